@@ -1,0 +1,105 @@
+cmake_minimum_required(VERSION 3.16)
+project(snake_ddqn)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(SNAKE_DDQN_WARNINGS -Wall -Wextra -Werror)
+
+option(SNAKE_DDQN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(SNAKE_DDQN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp
+  std_msgs
+  geometry_msgs
+  visualization_msgs
+  tf2_ros
+  message_generation
+)
+find_package(Bullet REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Torch REQUIRED)
+
+add_message_files(FILES
+  TrainingProgress.msg
+  EpisodeResult.msg
+)
+generate_messages(DEPENDENCIES std_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES snake_ddqn_core snake_ddqn_agent snake_ddqn_ros
+  CATKIN_DEPENDS roscpp std_msgs geometry_msgs visualization_msgs tf2_ros message_runtime
+  DEPENDS BULLET
+)
+
+# ---------------------------------------------------------------------------------------------------------
+# snake_ddqn_core: ROS-free simulator, gaits, terrains, state encoding, reward, config. No torch here, so
+# that the physics and its tests build fast.
+add_library(snake_ddqn_core
+  src/core/config_reader.cpp
+  src/core/snake_config.cpp
+  src/core/terrain.cpp
+  src/core/gait_generator.cpp
+  src/core/snake_world.cpp
+  src/core/snake_simulator.cpp
+  # [core: state encoding, task, replay - issue 3]
+)
+target_include_directories(snake_ddqn_core PUBLIC include ${BULLET_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+target_link_libraries(snake_ddqn_core PUBLIC ${BULLET_LIBRARIES} yaml-cpp)
+target_compile_options(snake_ddqn_core PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+# snake_ddqn_agent: the libtorch part of the core (network, Double-DQN agent, trainer, checkpoints), still
+# ROS-free. Only these sources include torch/torch.h.
+# [agent library - issue 3]
+
+# ---------------------------------------------------------------------------------------------------------
+# Executables of the core (no ROS master needed).
+add_executable(snake_probe src/snake_probe.cpp)
+target_link_libraries(snake_probe snake_ddqn_core)
+target_compile_options(snake_probe PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+# ---------------------------------------------------------------------------------------------------------
+# ROS layer: thin node classes over the core.
+# [ros library and nodes - issue 4]
+
+# ---------------------------------------------------------------------------------------------------------
+install(TARGETS snake_ddqn_core snake_probe
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ---------------------------------------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  # Tests of the core run without a ROS master. SNAKE_DDQN_SOURCE_DIR lets them load the shipped config.
+  set(SNAKE_DDQN_TEST_DEFS SNAKE_DDQN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+  catkin_add_gtest(test_config_reader test/test_config_reader.cpp)
+  target_link_libraries(test_config_reader snake_ddqn_core)
+  target_compile_definitions(test_config_reader PRIVATE ${SNAKE_DDQN_TEST_DEFS})
+
+  catkin_add_gtest(test_configs test/test_configs.cpp)
+  target_link_libraries(test_configs snake_ddqn_core)
+  target_compile_definitions(test_configs PRIVATE ${SNAKE_DDQN_TEST_DEFS})
+
+  catkin_add_gtest(test_gait_generator test/test_gait_generator.cpp)
+  target_link_libraries(test_gait_generator snake_ddqn_core)
+  target_compile_definitions(test_gait_generator PRIVATE ${SNAKE_DDQN_TEST_DEFS})
+
+  catkin_add_gtest(test_snake_world test/test_snake_world.cpp)
+  target_link_libraries(test_snake_world snake_ddqn_core)
+  target_compile_definitions(test_snake_world PRIVATE ${SNAKE_DDQN_TEST_DEFS})
+
+  # [agent tests - issue 3]
+  # [ros tests - issue 4]
+endif()

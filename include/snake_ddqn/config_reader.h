@@ -1,0 +1,75 @@
+// Reads plain config structs from YAML, one validated path for files and rosparam values alike.
+#ifndef SNAKE_DDQN_CONFIG_READER_H
+#define SNAKE_DDQN_CONFIG_READER_H
+
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace snake_ddqn
+{
+/// Any bad configuration input: the message names the source, the key, the value and what was expected.
+class ConfigError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Loads a YAML file; a missing, unreadable, malformed or empty file is a ConfigError naming the file.
+YAML::Node loadYamlFile(const std::string& path);
+
+/// Parses YAML text; `source` names it in errors.
+YAML::Node parseYamlText(const std::string& text, const std::string& source);
+
+/// The candidate closest to `word` by edit distance, or "" when none is close enough to be a likely typo.
+std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);
+
+/// Reads one YAML mapping and remembers which keys were read, so that finish() can reject unknown keys
+/// (with a "did you mean" for a near miss). Absent keys take the documented default passed by the caller.
+/// Integers are accepted where a double is expected (rosparam writes `1` for 1.0).
+class ConfigReader
+{
+public:
+  /// `context` names where the mapping came from, e.g. "config/snake.yaml: physics".
+  ConfigReader(const YAML::Node& node, std::string context);
+
+  double getDouble(const std::string& key, double default_value, double min_value, double max_value);
+  int getInt(const std::string& key, int default_value, int min_value, int max_value);
+  long long getInt64(const std::string& key, long long default_value, long long min_value, long long max_value);
+  bool getBool(const std::string& key, bool default_value);
+  /// `allowed` empty means any string.
+  std::string getString(const std::string& key, const std::string& default_value,
+                        const std::vector<std::string>& allowed = {});
+  /// A list of doubles, each in [min, max]; `size` 0 means any length.
+  std::vector<double> getDoubleList(const std::string& key, const std::vector<double>& default_value,
+                                    double min_value, double max_value, std::size_t size = 0);
+
+  bool has(const std::string& key) const;
+  /// A nested mapping; absent gives an empty mapping (all defaults). Marks the key as read.
+  ConfigReader child(const std::string& key);
+  /// All keys of this mapping, in file order.
+  std::vector<std::string> keys() const;
+
+  /// Throws ConfigError for every key that was never read.
+  void finish() const;
+
+  const std::string& context() const { return context_; }
+  /// Throws a ConfigError "<context>: key '<key>': value '<value>' is invalid: expected <expected>".
+  [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& expected) const;
+
+private:
+  /// The value of `key` (marking it read), or an undefined node when absent.
+  YAML::Node lookup(const std::string& key);
+  std::string scalarText(const YAML::Node& value) const;
+
+  YAML::Node node_;
+  std::string context_;
+  std::set<std::string> read_keys_;
+};
+
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_CONFIG_READER_H

@@ -1,0 +1,57 @@
+// The Bullet physics world of one snake robot on one terrain. Bullet types stay out of this header.
+#ifndef SNAKE_DDQN_SNAKE_WORLD_H
+#define SNAKE_DDQN_SNAKE_WORLD_H
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "snake_ddqn/snake_config.h"
+#include "snake_ddqn/terrain.h"
+
+namespace snake_ddqn
+{
+/// Pose of one link for display: position [m] and orientation quaternion (x, y, z, w).
+struct LinkPose
+{
+  double x, y, z;
+  double qx, qy, qz, qw;
+};
+
+/// Owns the Bullet world (ground plane + btMultiBody snake with position motors); steps it with a fixed dt.
+/// Locomotion only ever comes from motor torques and ground contact friction.
+class SnakeWorld
+{
+public:
+  SnakeWorld(const SnakeConfig& snake, const TerrainConfig& terrain);
+  ~SnakeWorld();
+  SnakeWorld(const SnakeWorld&) = delete;
+  SnakeWorld& operator=(const SnakeWorld&) = delete;
+
+  /// Puts the snake at rest, straight, with its head at (x, y) [m] heading `yaw` [rad]; time back to 0.
+  void reset(double x, double y, double yaw);
+  /// Sets the target angle [rad] of every joint's position motor.
+  void setJointTargets(const std::vector<double>& angles);
+  /// Advances by one physics step of PhysicsConfig::time_step.
+  void step();
+
+  double headX() const;    ///< [m]
+  double headY() const;    ///< [m]
+  double headYaw() const;  ///< heading of the head link about the vertical axis [rad], in (-pi, pi]
+  std::vector<double> jointAngles() const;  ///< [rad]
+  std::vector<LinkPose> linkPoses() const;
+  double time() const;  ///< simulated time since reset [s]
+  /// True once any state went NaN/Inf or a link exceeded PhysicsConfig::max_link_speed.
+  bool blownUp() const;
+
+  const SnakeConfig& snakeConfig() const;
+  const TerrainConfig& terrainConfig() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_SNAKE_WORLD_H

@@ -1,0 +1,35 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>snake_ddqn</name>
+  <version>0.1.0</version>
+  <description>
+    Motion planning for a snake robot with Double Deep Q-Learning: a Bullet physics snake
+    (10 actuated joints), three gaits as the action space, terrains as YAML parameter sets,
+    a libtorch Double-DQN agent and ROS 1 nodes for training and per-terrain evaluation.
+  </description>
+  <maintainer email="snake_ddqn@example.org">snake_ddqn developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <build_depend>message_generation</build_depend>
+  <build_export_depend>message_runtime</build_export_depend>
+  <exec_depend>message_runtime</exec_depend>
+
+  <depend>roscpp</depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>tf2_ros</depend>
+  <depend>bullet</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <depend>libtorch-dev</depend>
+
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>gtest</test_depend>
+</package>

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Installs every Debian package snake_ddqn needs, then builds it (Release) in the git-ignored catkin
+# workspace .catkin_ws/ inside the repository. Idempotent; works on a fresh Debian 12 machine.
+#   scripts/setup.sh            install + build
+#   SNAKE_DDQN_SKIP_APT=1 ...   build only (packages known to be there)
+#   SNAKE_DDQN_SANITIZE=1 ...   build the sanitizer variant in .catkin_ws_asan/
+set -euo pipefail
+
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+
+# Debian packages: ROS 1 (it lives in /usr on Debian), Bullet, libtorch, Eigen, yaml-cpp, gtest, matplotlib.
+PACKAGES=(
+  build-essential cmake g++ pkg-config
+  catkin python3-catkin-pkg python3-rospkg python3-empy
+  ros-core-dev libroscpp-dev rosbash rospack-tools python3-roslaunch python3-rosparam python3-rostest
+  librostest-dev ros-message-generation ros-message-runtime
+  ros-std-msgs ros-geometry-msgs ros-visualization-msgs ros-tf2-msgs libtf2-ros-dev
+  libbullet-dev libtorch-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
+  python3-matplotlib python3-numpy
+)
+
+if [[ "${SNAKE_DDQN_SKIP_APT:-0}" != "1" ]]; then
+  missing=()
+  for pkg in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
+  done
+  if ((${#missing[@]})); then
+    echo "[setup] installing ${#missing[@]} Debian packages: ${missing[*]}"
+    SUDO=""
+    [[ $(id -u) -ne 0 ]] && SUDO="sudo"
+    export DEBIAN_FRONTEND=noninteractive
+    $SUDO apt-get update -q
+    $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+  else
+    echo "[setup] all ${#PACKAGES[@]} Debian packages present"
+  fi
+fi
+
+# catkin's Python modules live in Debian's python3, not in a pyenv interpreter that may be first on PATH.
+export PATH="/usr/bin:$PATH"
+
+WS_NAME=".catkin_ws"
+EXTRA_CMAKE=()
+if [[ "${SNAKE_DDQN_SANITIZE:-0}" == "1" ]]; then
+  WS_NAME=".catkin_ws_asan"
+  EXTRA_CMAKE+=(-DSNAKE_DDQN_SANITIZE=ON)
+fi
+WS="$REPO/$WS_NAME"
+mkdir -p "$WS/src"
+if [[ ! -L "$WS/src/snake_ddqn" ]]; then
+  rm -rf "$WS/src/snake_ddqn"
+  ln -s "$REPO" "$WS/src/snake_ddqn"
+fi
+
+cd "$WS"
+JOBS="${SNAKE_DDQN_JOBS:-$(nproc)}"
+echo "[setup] building in $WS (Release, $JOBS jobs)"
+catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON \
+  "${EXTRA_CMAKE[@]}" -j"$JOBS" all
+echo "[setup] done: source $WS/devel/setup.bash"

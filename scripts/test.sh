@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Sets up (installs + builds), then runs every test of snake_ddqn (gtest and rostest) and prints
+# 'N passed, N failed' counted from the JUnit results. Exits non-zero on any failure.
+#   scripts/test.sh               all tests
+#   scripts/test.sh --sanitize    the core tests under AddressSanitizer + UBSan (separate workspace)
+set -uo pipefail
+
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+WS="$REPO/.catkin_ws"
+if [[ "${1:-}" == "--sanitize" ]]; then
+  export SNAKE_DDQN_SANITIZE=1
+  WS="$REPO/.catkin_ws_asan"
+fi
+
+"$REPO/scripts/setup.sh" || { echo "0 passed, 1 failed"; echo "[test] set-up or build failed"; exit 1; }
+
+export PATH="/usr/bin:$PATH"
+# shellcheck disable=SC1091
+source "$WS/devel/setup.bash"
+RESULTS="$WS/build/test_results"
+rm -rf "$RESULTS"
+cd "$WS"
+# ROS_HOME and logs inside the workspace, so tests leave nothing behind elsewhere.
+export ROS_HOME="$WS/ros_home"
+# A rostest master on a port of its own, on this machine only.
+export ROS_MASTER_URI="http://localhost:11411"
+export ROS_HOSTNAME=localhost
+catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 run_tests -j1 > "$WS/run_tests.log" 2>&1
+run_rc=$?
+grep -E "^\[ *(RUN|OK|FAILED|PASSED) *\]|Failure|error:" "$WS/run_tests.log" | grep -vE "^\[ *(RUN|OK) " | head -200
+if [[ $run_rc -ne 0 ]]; then
+  echo "[test] catkin_make run_tests exited $run_rc (see $WS/run_tests.log)"
+fi
+extra=()
+# A non-zero run_tests with every result passing means a test target failed to build or run at all.
+[[ $run_rc -ne 0 ]] && extra+=(--extra-failure "catkin_make run_tests exited $run_rc")
+/usr/bin/python3 "$REPO/scripts/count_test_results.py" "$RESULTS" "${extra[@]}"
