@@ -64,6 +64,7 @@ target_compile_options(snake_ddqn_core PRIVATE ${SNAKE_DDQN_WARNINGS})
 # Executables of the core (no ROS master needed).
 add_executable(snake_probe src/snake_probe.cpp)
 target_link_libraries(snake_probe snake_ddqn_core)
+target_compile_definitions(snake_probe PRIVATE SNAKE_DDQN_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 target_compile_options(snake_probe PRIVATE ${SNAKE_DDQN_WARNINGS})
 
 # ---------------------------------------------------------------------------------------------------------

@@ -1,0 +1,118 @@
+// Runs Double-DQN training episodes on an Environment, reports every step and episode, writes checkpoints and
+// CSV logs. Torch-free header (pimpl): the ROS training node includes it; link snake_ddqn_agent.
+#ifndef SNAKE_DDQN_TRAINER_H
+#define SNAKE_DDQN_TRAINER_H
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "snake_ddqn/agent_config.h"
+#include "snake_ddqn/environment.h"
+
+namespace snake_ddqn
+{
+/// One environment step of training (also one row of steps.csv).
+struct StepRecord
+{
+  long long step = 0;     ///< environment steps so far, including this one (1-based)
+  int episode = 0;        ///< the episode this step belongs to (1-based)
+  int action = 0;         ///< gait index taken
+  double reward = 0.0;    ///< reward of this step (Eq. 12)
+  double epsilon = 0.0;   ///< exploration rate used to pick this action
+  double loss = 0.0;      ///< TD loss of this step's gradient step; NaN when no gradient step ran (warm-up)
+  double max_q = 0.0;     ///< max_a Q(s, a) of the online net at the state the action was taken in
+};
+
+/// One finished training episode (also one row of episodes.csv).
+struct EpisodeRecord
+{
+  int episode = 0;              ///< episodes finished so far, including this one (1-based)
+  long long total_steps = 0;    ///< environment steps so far
+  double epsilon = 0.0;         ///< exploration rate after this episode (for the next step)
+  double reward = 0.0;          ///< sum of the rewards of this episode
+  int steps = 0;                ///< steps of this episode
+  bool reached_goal = false;    ///< ended "terminated" (head within goal_radius of the goal)
+  bool truncated = false;       ///< ended by the step limit (or by a stop request, see `interrupted`)
+  bool failed = false;          ///< ended because the simulation blew up
+  bool interrupted = false;     ///< cut short by the should_stop callback of Trainer::run
+  double mean_loss = 0.0;       ///< mean TD loss of this episode's gradient steps; NaN if none ran
+  double mean_max_q = 0.0;      ///< mean over the episode's steps of max_a Q(s, a) of the online net
+  double wall_time = 0.0;       ///< wall-clock time of this episode [s]
+  double sim_time = 0.0;        ///< simulated time of this episode (Environment::simTime) [s]
+  double total_wall_time = 0.0; ///< wall-clock time of training so far, over resumes [s]
+  double total_sim_time = 0.0;  ///< simulated time of training so far, over resumes [s]
+  double rolling_mean_reward = 0.0;  ///< over the last `rolling_window` episodes (fewer at the start)
+  double rolling_mean_steps = 0.0;   ///< over the last `rolling_window` episodes
+  int rolling_window = 0;            ///< episodes in the rolling means
+  bool new_best = false;        ///< this episode's reward is the highest so far: best.pt was written
+  bool target_synced = false;   ///< the target net was copied from the online net after this episode
+};
+
+/// Why Trainer::run returned.
+enum class StopReason : int
+{
+  EPISODES = 0,  ///< TrainingConfig::episodes reached
+  STEPS = 1,     ///< TrainingConfig::max_total_steps reached
+  REQUESTED = 2  ///< should_stop returned true
+};
+
+/// Trains the Double-DQN agent on an environment. Sets up torch threads (once per process), seeds every
+/// generator from TrainingConfig::seed, owns the agent, replay memory and run directory:
+///   <output_dir>/best.pt       whenever an episode's reward is the highest so far (the paper's selection)
+///   <output_dir>/latest.pt     every checkpoint_every episodes and when run() returns
+///   <output_dir>/episodes.csv  one EpisodeRecord per row
+///   <output_dir>/steps.csv     one StepRecord per row (if TrainingConfig::step_log)
+/// The environment must outlive the trainer; its stateCount() must be 121 (the encoded bins) and its
+/// actionCount() gives the network's outputs.
+class Trainer
+{
+public:
+  /// Throws ConfigError on an invalid config or an environment that does not match the network.
+  Trainer(const AgentConfig& agent, const TrainingConfig& training, Environment& env);
+  ~Trainer();
+  Trainer(const Trainer&) = delete;
+  Trainer& operator=(const Trainer&) = delete;
+
+  /// Called after every environment step (from the thread that calls run()).
+  void setStepCallback(std::function<void(const StepRecord&)> callback);
+  /// Called after every finished episode (after its checkpoints were written).
+  void setEpisodeCallback(std::function<void(const EpisodeRecord&)> callback);
+
+  /// Continues a run from a checkpoint written by saveCheckpoint (usually <run>/latest.pt): weights,
+  /// optimizer, counters, epsilon, RNG states, replay memory and best reward. The checkpoint's network
+  /// shape and action count must match this trainer's; otherwise (or for a corrupt or truncated file) a
+  /// CheckpointError is thrown and the trainer is unchanged. CSV logs are appended to. The TrainingConfig
+  /// given to the constructor (episodes, output_dir...) stays in effect, so a run can be extended.
+  void resume(const std::string& checkpoint_path);
+
+  /// Runs episodes until TrainingConfig::episodes or max_total_steps is reached, or `should_stop` returns
+  /// true (asked after every environment step; the current episode then ends as `interrupted`). Writes
+  /// latest.pt before returning. Can be called again to continue (e.g. after raising the episode count).
+  StopReason run(const std::function<bool()>& should_stop = {});
+
+  /// Writes a checkpoint of the whole training state atomically (temporary file in the same directory,
+  /// flushed, then renamed over `path`). Throws CheckpointError if it cannot be written.
+  void saveCheckpoint(const std::string& path) const;
+
+  int episode() const;           ///< episodes finished
+  long long totalSteps() const;  ///< environment steps taken
+  double epsilon() const;        ///< exploration rate for the next step
+  double bestReward() const;     ///< highest episode reward so far (-inf before the first episode)
+  long long gradientSteps() const;  ///< gradient steps taken
+  const std::string& outputDir() const;
+  const AgentConfig& agentConfig() const;
+  const TrainingConfig& trainingConfig() const;
+
+  /// The greedy action of the online net for `state_bin` (no exploration, no side effects).
+  int greedyAction(int state_bin) const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_TRAINER_H

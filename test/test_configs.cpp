@@ -1,0 +1,148 @@
+// The shipped config/*.yaml files load, and bad snake, gait and terrain input is rejected clearly.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "snake_ddqn/gait_generator.h"
+#include "snake_ddqn/snake_config.h"
+#include "snake_ddqn/terrain.h"
+
+using snake_ddqn::ConfigError;
+using snake_ddqn::parseYamlText;
+
+namespace
+{
+const std::string kConfigDir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
+
+template <typename F>
+std::string errorOf(F f)
+{
+  try
+  {
+    f();
+  }
+  catch (const ConfigError& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+void expectContains(const std::string& text, const std::string& part)
+{
+  EXPECT_NE(text.find(part), std::string::npos) << "'" << part << "' not in: " << text;
+}
+}  // namespace
+
+TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)
+{
+  const auto config = snake_ddqn::loadSnakeConfig(kConfigDir + "/snake.yaml");
+  EXPECT_EQ(config.body.link_count, 11);
+  EXPECT_EQ(config.jointCount(), 10);
+  EXPECT_NEAR(config.physics.time_step, 1.0 / 240.0, 1e-12);
+}
+
+TEST(ShippedConfig, GaitsYamlHasTheThreeGaitsInActionOrder)
+{
+  const auto config = snake_ddqn::loadGaitConfig(kConfigDir + "/gaits.yaml");
+  ASSERT_EQ(config.gaits.size(), 3u);
+  EXPECT_EQ(config.gaits[0].name, "rectilinear");
+  EXPECT_EQ(config.gaits[1].name, "left_serpentine");
+  EXPECT_EQ(config.gaits[2].name, "right_serpentine");
+  // Left and right turn by offsets of opposite sign.
+  EXPECT_GT(config.gaits[1].yaw.offset, 0.0);
+  EXPECT_LT(config.gaits[2].yaw.offset, 0.0);
+}
+
+TEST(ShippedConfig, TerrainsYamlHasTheFivePaperTerrains)
+{
+  const auto library = snake_ddqn::TerrainLibrary::load(kConfigDir + "/terrains.yaml");
+  for (const std::string name : { "concrete", "default", "metallic", "mud", "wooden" })
+    EXPECT_EQ(library.get(name).name, name);
+}
+
+TEST(ShippedConfig, TerrainsReallyDiffer)
+{
+  const auto library = snake_ddqn::TerrainLibrary::load(kConfigDir + "/terrains.yaml");
+  const auto names = library.names();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    for (std::size_t j = i + 1; j < names.size(); ++j)
+    {
+      const auto& a = library.get(names[i]);
+      const auto& b = library.get(names[j]);
+      const bool same = a.friction == b.friction && a.anisotropy_along == b.anisotropy_along &&
+                        a.anisotropy_side == b.anisotropy_side && a.linear_damping == b.linear_damping &&
+                        a.contact_stiffness == b.contact_stiffness && a.restitution == b.restitution;
+      EXPECT_FALSE(same) << names[i] << " and " << names[j] << " have the same contact parameters";
+    }
+}
+
+TEST(TerrainLibrary, UnknownTerrainListsTheKnownOnes)
+{
+  const auto library = snake_ddqn::TerrainLibrary::load(kConfigDir + "/terrains.yaml");
+  const std::string message = errorOf([&] { library.get("sand"); });
+  expectContains(message, "unknown terrain 'sand'");
+  for (const std::string name : { "concrete", "default", "metallic", "mud", "wooden" })
+    expectContains(message, name);
+  expectContains(errorOf([&] { library.get("wodden"); }), "did you mean 'wooden'");
+}
+
+TEST(TerrainLibrary, AUserFileDefinesItsOwnTerrain)
+{
+  const auto library = snake_ddqn::TerrainLibrary::fromYaml(
+      parseYamlText("terrains:\n  ice:\n    friction: 0.05\n    anisotropy_along: 0.5\n", "mine.yaml"), "mine.yaml");
+  EXPECT_DOUBLE_EQ(library.get("ice").friction, 0.05);
+  EXPECT_DOUBLE_EQ(library.get("ice").anisotropy_along, 0.5);
+  EXPECT_EQ(library.names(), std::vector<std::string>{ "ice" });
+}
+
+TEST(TerrainLibrary, BadTerrainValuesNameTheKey)
+{
+  const auto load = [](const std::string& text) {
+    return errorOf([&] { snake_ddqn::TerrainLibrary::fromYaml(parseYamlText(text, "t.yaml"), "t.yaml"); });
+  };
+  expectContains(load("terrains:\n  ice:\n    friction: -1\n"), "t.yaml: terrains: ice: key 'friction'");
+  expectContains(load("terrains:\n  ice:\n    fricton: 0.3\n"), "did you mean 'friction'");
+  expectContains(load("terrains:\n  ice:\n    contact_stiffness: 100\n"), "contact_damping");
+  expectContains(load("terrains: {}\n"), "no terrain defined");
+  expectContains(load("terrain:\n  ice: {}\n"), "unknown key 'terrain'");
+}
+
+TEST(SnakeConfig, OutOfRangeAndUnknownKeysAreRejected)
+{
+  const auto load = [](const std::string& text) {
+    return errorOf([&] { snake_ddqn::snakeConfigFromYaml(parseYamlText(text, "s.yaml"), "s.yaml"); });
+  };
+  expectContains(load("body:\n  link_count: 1\n"), "s.yaml: body: key 'link_count': value '1'");
+  expectContains(load("physics:\n  time_step: 0\n"), "key 'time_step'");
+  expectContains(load("physics:\n  solver_iterations: ten\n"), "value 'ten'");
+  expectContains(load("body:\n  link_mas: 0.2\n"), "did you mean 'link_mass'");
+  expectContains(load("bodies: {}\n"), "unknown key 'bodies'");
+}
+
+TEST(GaitConfig, MissingGaitsAndBadValuesAreRejected)
+{
+  const auto load = [](const std::string& text) {
+    return errorOf([&] { snake_ddqn::gaitConfigFromYaml(parseYamlText(text, "g.yaml"), "g.yaml"); });
+  };
+  const std::string gaits =
+      "gaits:\n  rectilinear: {}\n  left_serpentine: {}\n  right_serpentine: {}\n";
+  EXPECT_EQ(load(gaits), "");
+  expectContains(load("gaits:\n  rectilinear: {}\n"), "missing gait 'left_serpentine'");
+  expectContains(load(gaits + "  sidewinding: {}\n"), "unknown key 'sidewinding'");
+  expectContains(load("frequency: -1\n" + gaits), "key 'frequency'");
+  expectContains(load("action_duration: 1.0\ntransition_time: 2.0\n" + gaits), "key 'transition_time'");
+  expectContains(load("gaits:\n  rectilinear: {pitch: {amplitude: 9}}\n  left_serpentine: {}\n  right_serpentine: {}\n"),
+                 "g.yaml: gaits: rectilinear: pitch: key 'amplitude'");
+}
+
+TEST(GaitNames, RoundTripAndUnknownIsAnError)
+{
+  for (int a = 0; a < snake_ddqn::kGaitCount; ++a)
+  {
+    const auto gait = static_cast<snake_ddqn::Gait>(a);
+    EXPECT_EQ(snake_ddqn::gaitFromName(snake_ddqn::gaitName(gait)), gait);
+  }
+  expectContains(errorOf([] { snake_ddqn::gaitFromName("sidewinding"); }), "rectilinear");
+}
