@@ -13,6 +13,7 @@ PACKAGES=(
   build-essential cmake g++ pkg-config
   catkin python3-catkin-pkg python3-rospkg python3-empy
   ros-core-dev libroscpp-dev rosbash rospack-tools python3-roslaunch python3-rosparam python3-rostest
+  python3-rostopic python3-rosnode rviz
   librostest-dev ros-message-generation ros-message-runtime
   ros-std-msgs ros-geometry-msgs ros-visualization-msgs ros-tf2-msgs libtf2-ros-dev
   libbullet-dev libtorch-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
