@@ -51,6 +51,13 @@ add_library(snake_ddqn_core
   src/core/snake_world.cpp
   src/core/snake_simulator.cpp
   # [core: state encoding, task, replay - issue 3]
+  src/core/state_encoding.cpp
+  src/core/random_utils.cpp
+  src/core/replay_memory.cpp
+  src/core/epsilon_schedule.cpp
+  src/core/agent_config.cpp
+  src/core/csv_log.cpp
+  src/core/network_shape.cpp
 )
 target_include_directories(snake_ddqn_core PUBLIC include ${BULLET_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 target_link_libraries(snake_ddqn_core PUBLIC ${BULLET_LIBRARIES} yaml-cpp)
@@ -59,6 +66,17 @@ target_compile_options(snake_ddqn_core PRIVATE ${SNAKE_DDQN_WARNINGS})
 # snake_ddqn_agent: the libtorch part of the core (network, Double-DQN agent, trainer, checkpoints), still
 # ROS-free. Only these sources include torch/torch.h.
 # [agent library - issue 3]
+add_library(snake_ddqn_agent
+  src/agent/q_network.cpp
+  src/agent/ddqn_agent.cpp
+  src/agent/checkpoint.cpp
+  src/agent/torch_threads.cpp
+  src/agent/greedy_policy.cpp
+  src/agent/trainer.cpp
+)
+target_include_directories(snake_ddqn_agent PUBLIC include ${TORCH_INCLUDE_DIRS})
+target_link_libraries(snake_ddqn_agent PUBLIC snake_ddqn_core ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
+target_compile_options(snake_ddqn_agent PRIVATE ${SNAKE_DDQN_WARNINGS})
 
 # ---------------------------------------------------------------------------------------------------------
 # Executables of the core (no ROS master needed).
@@ -72,7 +90,7 @@ target_compile_options(snake_probe PRIVATE ${SNAKE_DDQN_WARNINGS})
 # [ros library and nodes - issue 4]
 
 # ---------------------------------------------------------------------------------------------------------
-install(TARGETS snake_ddqn_core snake_probe
+install(TARGETS snake_ddqn_core snake_ddqn_agent snake_probe
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "snake_ddqn/environment.h"
+#include "snake_ddqn/sim_clock.h"
 #include "snake_ddqn/snake_simulator.h"
 #include "snake_ddqn/state_encoding.h"
 
@@ -32,7 +33,7 @@ struct TaskConfig
 
 /// SnakeTask implements Environment on the Bullet snake: one step executes one gait for
 /// GaitConfig::action_duration. The step limit (truncation) is the trainer's, not the task's.
-class SnakeTask : public Environment
+class SnakeTask : public Environment, public SimClock
 {
 public:
   SnakeTask(const TaskConfig& task, const SnakeConfig& snake, const GaitConfig& gaits, const TerrainConfig& terrain);
@@ -53,7 +54,7 @@ public:
   double goalX() const { return goal_x_; }  ///< [m]
   double goalY() const { return goal_y_; }  ///< [m]
   double distanceToGoal() const;            ///< head to goal [m]
-  double simTime() const;                   ///< simulated time since the last reset [s]
+  double simTime() const override;          ///< simulated time since the last reset [s]
   const SnakeSimulator& simulator() const { return simulator_; }
   const TaskConfig& config() const { return config_; }
   /// Called after every physics step of an action (display, throttled by the caller).
@@ -64,6 +65,8 @@ private:
   SnakeSimulator simulator_;
   double goal_x_ = 0.0;
   double goal_y_ = 0.0;
+  int last_bin_ = kStateBins / 2;  ///< bin of the last finite beta (kept when the physics blows up)
+  double last_beta_ = 0.0;         ///< [deg]
   std::function<void(const SnakeWorld&)> observer_;
 };
 

@@ -40,7 +40,7 @@ struct EpisodeRecord
   double mean_loss = 0.0;       ///< mean TD loss of this episode's gradient steps; NaN if none ran
   double mean_max_q = 0.0;      ///< mean over the episode's steps of max_a Q(s, a) of the online net
   double wall_time = 0.0;       ///< wall-clock time of this episode [s]
-  double sim_time = 0.0;        ///< simulated time of this episode (SnakeTask's world clock; 0 for other envs) [s]
+  double sim_time = 0.0;        ///< simulated time of this episode (envs implementing SimClock, else 0) [s]
   double total_wall_time = 0.0; ///< wall-clock time of training so far, over resumes [s]
   double total_sim_time = 0.0;  ///< simulated time of training so far, over resumes [s]
   double rolling_mean_reward = 0.0;  ///< over the last `rolling_window` episodes (fewer at the start)

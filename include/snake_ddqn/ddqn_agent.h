@@ -1,0 +1,95 @@
+// The Double-DQN learner: online and target Q-networks, Adam, epsilon-greedy acting, the TD update on replay
+// batches. Includes torch: only for src/agent/*.cpp and tests.
+#ifndef SNAKE_DDQN_DDQN_AGENT_H
+#define SNAKE_DDQN_DDQN_AGENT_H
+
+#include <torch/torch.h>
+
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "snake_ddqn/agent_config.h"
+#include "snake_ddqn/q_network.h"
+#include "snake_ddqn/replay_memory.h"
+
+namespace snake_ddqn
+{
+/// TD targets of a batch (no gradient). rewards [B], terminated [B] (1 = terminal, no bootstrap; a
+/// time-limit truncation is not terminal), q_online_next = Q(s', .; w) [B, A], q_target_next =
+/// Q(s', .; w_tar) [B, A]:
+///   DOUBLE_DQN (Eq. 7): y = r + gamma (1 - terminated) Q(s', argmax_a Q(s', a; w); w_tar)
+///   DQN (Eq. 6):        y = r + gamma (1 - terminated) max_a Q(s', a; w_tar)   (q_online_next unused)
+torch::Tensor tdTargets(TargetType type, double gamma, const torch::Tensor& rewards, const torch::Tensor& terminated,
+                        const torch::Tensor& q_online_next, const torch::Tensor& q_target_next);
+
+/// Owns the two networks and the optimizer. The 121 encoded inputs (Eq. 11, 6 x 121 each) are computed
+/// once; a batch is gathered from them by bin into preallocated tensors. Weights are drawn from torch's
+/// global generator at construction (seed it first); all other randomness comes from the generators
+/// passed in.
+class DdqnAgent
+{
+public:
+  /// `states` encoded bins (kStateBins) and `actions` outputs. Throws ConfigError on an invalid config.
+  DdqnAgent(const AgentConfig& config, int actions);
+
+  /// Q-values of the online net for a bin (NoGradGuard), into `q` (size actions()).
+  void qValues(int bin, std::vector<float>& q);
+  /// argmax_a Q(s, a) of the online net (ties: lowest index); `max_q` receives the maximum if non-null.
+  int greedyAction(int bin, double* max_q = nullptr);
+  /// Epsilon-greedy: u ~ U[0,1) from `rng`; u < epsilon: a uniform action (a second draw), else greedy.
+  /// `max_q` gets max_a Q(s, a) of the online net in either case.
+  int act(int bin, double epsilon, std::mt19937_64& rng, double* max_q = nullptr);
+
+  /// TD targets for transitions (the inputs built from their bins), with the current networks.
+  torch::Tensor targets(const std::vector<Transition>& batch);
+  /// One gradient step on a uniform batch of `memory` drawn with `rng`; returns the loss.
+  /// Requires memory.size() >= batch_size.
+  double trainStep(const ReplayMemory& memory, std::mt19937_64& rng);
+  /// One gradient step on the given transitions (any count >= 1); returns the loss.
+  double trainOn(const std::vector<Transition>& batch);
+
+  /// Target net <- online net (copy_ of every parameter under NoGradGuard).
+  void syncTarget();
+
+  QNetworkImpl& online() { return *online_; }
+  QNetworkImpl& target() { return *target_; }
+  torch::optim::Adam& optimizer() { return *optimizer_; }
+  const AgentConfig& config() const { return config_; }
+  const NetworkShape& shape() const { return shape_; }
+  int actions() const { return shape_.actions; }
+  /// The 121 network inputs [121, 1, 6, 121], row i = bin i.
+  const torch::Tensor& encodedStates() const { return encoded_; }
+
+  /// Writes online, target and optimizer state as nested archives "online", "target", "optimizer".
+  void save(torch::serialize::OutputArchive& archive);
+  /// Reads what save() wrote, checking every parameter's shape first (CheckpointError naming `what`).
+  void load(torch::serialize::InputArchive& archive, const std::string& what);
+
+private:
+  /// Gathers the batch inputs of `count` transitions into the preallocated tensors.
+  void fillBatch(const Transition* const* transitions, int count);
+  /// TD targets of the filled batch (no grad) into targets_.
+  void computeTargets(int count);
+  /// The gradient step on the filled batch.
+  double update(int count);
+  void refreshTargetTable();
+
+  AgentConfig config_;
+  NetworkShape shape_;
+  QNetwork online_{ nullptr };
+  QNetwork target_{ nullptr };
+  std::unique_ptr<torch::optim::Adam> optimizer_;
+  torch::Tensor encoded_;       ///< [121, 1, rows, bins]
+  torch::Tensor target_table_;  ///< Q(s, .; w_tar) of every bin [121, A]; refreshed on every sync and load
+  // Preallocated batch tensors (batch_size rows; narrowed for smaller batches).
+  torch::Tensor state_idx_, next_idx_, action_idx_, rewards_, terminated_;
+  torch::Tensor states_, next_states_, targets_;
+  std::vector<int> sample_;
+  std::vector<const Transition*> batch_ptrs_;
+  std::vector<float> q_scratch_;
+};
+
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_DDQN_AGENT_H

@@ -1,0 +1,52 @@
+// The Q-network of Fig. 6 in libtorch. Includes torch: only for src/agent/*.cpp and tests.
+#ifndef SNAKE_DDQN_Q_NETWORK_H
+#define SNAKE_DDQN_Q_NETWORK_H
+
+#include <torch/torch.h>
+
+#include <string>
+#include <vector>
+
+#include "snake_ddqn/checkpoint.h"
+
+namespace snake_ddqn
+{
+/// Input 1@rows x bins -> Conv2d(1, C, k, s) + ReLU -> C@H x W -> flatten -> Linear(hidden) + ReLU ->
+/// Linear(actions) (linear output). The paper's shape: 1@6x121 -> 32@3x60 -> 5760 -> 64 -> 3.
+/// Weights are initialised as Keras does (the paper's framework): Glorot-uniform kernels, zero biases,
+/// drawn from torch's global generator (seed it with torch::manual_seed first).
+class QNetworkImpl : public torch::nn::Module
+{
+public:
+  /// Throws std::invalid_argument when the kernel does not fit the input or a size is < 1.
+  explicit QNetworkImpl(const NetworkShape& shape);
+
+  /// x [B, 1, rows, bins] -> Q-values [B, actions].
+  torch::Tensor forward(const torch::Tensor& x);
+  /// The conv + ReLU feature map [B, C, H, W] of x.
+  torch::Tensor features(const torch::Tensor& x);
+
+  const NetworkShape& shape() const { return shape_; }
+
+  torch::nn::Conv2d conv{ nullptr };
+  torch::nn::Linear fc1{ nullptr };
+  torch::nn::Linear fc2{ nullptr };
+
+private:
+  NetworkShape shape_;
+};
+TORCH_MODULE(QNetwork);
+
+/// Copies every parameter of `from` into `to` in place (copy_ under NoGradGuard): the target-net sync.
+void copyParameters(QNetworkImpl& from, QNetworkImpl& to);
+
+/// Writes the parameters of `net` by name into `archive`.
+void saveParameters(QNetworkImpl& net, torch::serialize::OutputArchive& archive);
+/// Reads the parameters of `net` by name from `archive`, checking each stored tensor's shape and dtype
+/// before copying it in (torch::load would silently adopt the stored shape). Throws CheckpointError naming
+/// `what` (e.g. the file) and the parameter on a missing or mismatched tensor; `net` is then unchanged.
+void loadParameters(QNetworkImpl& net, torch::serialize::InputArchive& archive, const std::string& what);
+
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_Q_NETWORK_H

@@ -1,0 +1,263 @@
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "snake_ddqn/checkpoint_io.h"
+
+namespace snake_ddqn
+{
+namespace
+{
+constexpr const char* kMagic = "SNAKE_DDQN_CHECKPOINT";
+constexpr std::size_t kMaxHeaderBytes = 1024;
+
+std::string errnoText()
+{
+  return std::strerror(errno);
+}
+
+// Splits off the next '\n'-terminated line starting at `pos`; false when there is none within the header.
+bool nextLine(const std::string& data, std::size_t& pos, std::string& line)
+{
+  const std::size_t end = data.find('\n', pos);
+  if (end == std::string::npos || end > kMaxHeaderBytes)
+    return false;
+  line = data.substr(pos, end - pos);
+  pos = end + 1;
+  return true;
+}
+
+}  // namespace
+
+long long checkpointInt(torch::serialize::InputArchive& archive, const std::string& key, const std::string& path)
+{
+  c10::IValue v;
+  if (!archive.try_read(key, v) || !v.isInt())
+    throw CheckpointError(path + ": the checkpoint lacks the integer '" + key + "'");
+  return v.toInt();
+}
+
+double checkpointDouble(torch::serialize::InputArchive& archive, const std::string& key, const std::string& path)
+{
+  c10::IValue v;
+  if (!archive.try_read(key, v) || !v.isDouble())
+    throw CheckpointError(path + ": the checkpoint lacks the number '" + key + "'");
+  return v.toDouble();
+}
+
+std::string checkpointString(torch::serialize::InputArchive& archive, const std::string& key, const std::string& path)
+{
+  c10::IValue v;
+  if (!archive.try_read(key, v) || !v.isString())
+    throw CheckpointError(path + ": the checkpoint lacks the text '" + key + "'");
+  return v.toStringRef();
+}
+
+torch::Tensor checkpointTensor(torch::serialize::InputArchive& archive, const std::string& key, const std::string& path,
+                               torch::ScalarType dtype)
+{
+  torch::Tensor t;
+  if (!archive.try_read(key, t, /*is_buffer=*/true) || !t.defined())
+    throw CheckpointError(path + ": the checkpoint lacks the tensor '" + key + "'");
+  if (t.scalar_type() != dtype || t.dim() != 1)
+    throw CheckpointError(path + ": the checkpoint's tensor '" + key + "' has the wrong type or shape");
+  return t.contiguous();
+}
+
+torch::serialize::InputArchive checkpointSection(torch::serialize::InputArchive& archive, const std::string& key,
+                                                 const std::string& path)
+{
+  torch::serialize::InputArchive section;
+  if (!archive.try_read(key, section))
+    throw CheckpointError(path + ": the checkpoint has no '" + key + "' section");
+  return section;
+}
+
+std::uint64_t fnv1a64(const char* data, std::size_t size)
+{
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (std::size_t i = 0; i < size; ++i)
+  {
+    hash ^= static_cast<unsigned char>(data[i]);
+    hash *= 0x100000001b3ULL;
+  }
+  return hash;
+}
+
+void writeFileAtomically(const std::string& path, const std::string& bytes)
+{
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  fs::path dir = target.parent_path();
+  if (dir.empty())
+    dir = ".";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw CheckpointError(path + ": cannot create the directory " + dir.string() + ": " + ec.message());
+  const std::string tmp = (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw CheckpointError(path + ": cannot create the temporary file " + tmp + ": " + errnoText());
+  std::size_t written = 0;
+  while (written < bytes.size())
+  {
+    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0)
+    {
+      const std::string why = errnoText();
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw CheckpointError(path + ": writing " + tmp + " failed: " + why);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0)
+  {
+    const std::string why = errnoText();
+    ::unlink(tmp.c_str());
+    throw CheckpointError(path + ": flushing " + tmp + " failed: " + why);
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0)
+  {
+    const std::string why = errnoText();
+    ::unlink(tmp.c_str());
+    throw CheckpointError(path + ": renaming " + tmp + " failed: " + why);
+  }
+  // Make the rename itself durable.
+  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir_fd >= 0)
+  {
+    ::fsync(dir_fd);
+    ::close(dir_fd);
+  }
+}
+
+void writeCheckpointFile(const std::string& path, const NetworkShape& shape, torch::serialize::OutputArchive& archive)
+{
+  std::ostringstream payload_stream;
+  try
+  {
+    archive.save_to(payload_stream);
+  }
+  catch (const c10::Error& e)
+  {
+    throw CheckpointError(path + ": cannot serialise the checkpoint: " + e.what_without_backtrace());
+  }
+  const std::string payload = payload_stream.str();
+  std::ostringstream header;
+  header << kMagic << " " << kCheckpointFormatVersion << "\n"
+         << "arch " << shape.rows << " " << shape.bins << " " << shape.conv_channels << " " << shape.kernel_size << " "
+         << shape.stride << " " << shape.hidden_units << " " << shape.actions << "\n"
+         << "payload " << payload.size() << " fnv1a64 " << std::hex << std::setw(16) << std::setfill('0')
+         << fnv1a64(payload.data(), payload.size()) << "\n";
+  writeFileAtomically(path, header.str() + payload);
+}
+
+NetworkShape readCheckpointFile(const std::string& path, torch::serialize::InputArchive& archive)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw CheckpointError(path + ": cannot open the checkpoint (missing or unreadable)");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string data = buffer.str();
+
+  std::size_t pos = 0;
+  std::string line;
+  if (!nextLine(data, pos, line) || line.rfind(std::string(kMagic) + " ", 0) != 0)
+    throw CheckpointError(path + ": not a snake_ddqn checkpoint (no '" + kMagic + "' header)");
+  int version = 0;
+  {
+    std::istringstream v(line.substr(std::strlen(kMagic)));
+    if (!(v >> version))
+      throw CheckpointError(path + ": corrupt checkpoint header (format version)");
+  }
+  if (version != kCheckpointFormatVersion)
+    throw CheckpointError(path + ": checkpoint format version " + std::to_string(version) + ": expected " +
+                          std::to_string(kCheckpointFormatVersion));
+  NetworkShape shape;
+  {
+    std::string word;
+    if (!nextLine(data, pos, line))
+      throw CheckpointError(path + ": truncated checkpoint header (no architecture line)");
+    std::istringstream a(line);
+    if (!(a >> word >> shape.rows >> shape.bins >> shape.conv_channels >> shape.kernel_size >> shape.stride >>
+          shape.hidden_units >> shape.actions) ||
+        word != "arch")
+      throw CheckpointError(path + ": corrupt checkpoint header (architecture line '" + line + "')");
+  }
+  std::uint64_t payload_size = 0;
+  std::uint64_t checksum = 0;
+  {
+    std::string word, algo;
+    if (!nextLine(data, pos, line))
+      throw CheckpointError(path + ": truncated checkpoint header (no payload line)");
+    std::istringstream p(line);
+    if (!(p >> word >> payload_size >> algo >> std::hex >> checksum) || word != "payload" || algo != "fnv1a64")
+      throw CheckpointError(path + ": corrupt checkpoint header (payload line '" + line + "')");
+  }
+  const std::uint64_t available = data.size() - pos;
+  if (available != payload_size)
+    throw CheckpointError(path + ": truncated or padded checkpoint: the payload has " + std::to_string(available) +
+                          " bytes, the header says " + std::to_string(payload_size));
+  if (fnv1a64(data.data() + pos, payload_size) != checksum)
+    throw CheckpointError(path + ": corrupt checkpoint: the payload checksum does not match");
+  try
+  {
+    archive.load_from(data.data() + pos, payload_size);
+  }
+  catch (const c10::Error& e)
+  {
+    throw CheckpointError(path + ": the checkpoint payload cannot be parsed: " + e.what_without_backtrace());
+  }
+  catch (const std::exception& e)
+  {
+    throw CheckpointError(path + ": the checkpoint payload cannot be parsed: " + e.what());
+  }
+  return shape;
+}
+
+void checkShape(const std::string& path, const NetworkShape& stored, const NetworkShape& expected)
+{
+  if (stored != expected)
+    throw CheckpointError(path + ": the checkpoint's network (" + stored.describe() +
+                          ") differs from the configured one (" + expected.describe() + ")");
+}
+
+CheckpointInfo readCheckpointInfo(const std::string& path)
+{
+  torch::serialize::InputArchive archive;
+  CheckpointInfo info;
+  info.path = path;
+  info.shape = readCheckpointFile(path, archive);
+  info.format_version = kCheckpointFormatVersion;
+  try
+  {
+    torch::serialize::InputArchive meta = checkpointSection(archive, "meta", path);
+    info.episode = static_cast<int>(checkpointInt(meta, "episode", path));
+    info.total_steps = checkpointInt(meta, "total_steps", path);
+    info.gradient_steps = checkpointInt(meta, "gradient_steps", path);
+    info.epsilon = checkpointDouble(meta, "epsilon", path);
+    info.best_reward = checkpointDouble(meta, "best_reward", path);
+    info.last_episode_reward = checkpointDouble(meta, "last_episode_reward", path);
+    info.replay_size = static_cast<int>(checkpointInt(meta, "replay_size", path));
+    info.config_yaml = checkpointString(meta, "config_yaml", path);
+  }
+  catch (const c10::Error& e)
+  {
+    throw CheckpointError(path + ": the checkpoint metadata cannot be read: " + e.what_without_backtrace());
+  }
+  return info;
+}
+
+}  // namespace snake_ddqn

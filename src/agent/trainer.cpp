@@ -1,0 +1,548 @@
+#include "snake_ddqn/trainer.h"
+
+#include <ATen/CPUGeneratorImpl.h>
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <filesystem>
+#include <limits>
+#include <mutex>
+#include <random>
+
+#include "snake_ddqn/checkpoint_io.h"
+#include "snake_ddqn/csv_log.h"
+#include "snake_ddqn/ddqn_agent.h"
+#include "snake_ddqn/epsilon_schedule.h"
+#include "snake_ddqn/random_utils.h"
+#include "snake_ddqn/replay_memory.h"
+#include "snake_ddqn/sim_clock.h"
+#include "snake_ddqn/state_encoding.h"
+#include "snake_ddqn/torch_threads.h"
+
+namespace snake_ddqn
+{
+namespace
+{
+// Generator streams derived from the one configured seed.
+constexpr std::uint64_t kEnvStream = 1;      // episode seeds for Environment::reset
+constexpr std::uint64_t kExploreStream = 2;  // epsilon-greedy draws
+constexpr std::uint64_t kReplayStream = 3;   // replay batch sampling
+constexpr std::uint64_t kTorchStream = 4;    // torch::manual_seed (network initialisation)
+
+const std::vector<std::string> kEpisodeColumns = { "episode",   "total_steps", "epsilon",    "reward",
+                                                   "steps",     "reached_goal", "truncated", "failed",
+                                                   "mean_loss", "mean_max_q",  "wall_time",  "sim_time" };
+const std::vector<std::string> kStepColumns = { "step", "episode", "action", "reward", "epsilon", "loss", "max_q" };
+
+double seconds(std::chrono::steady_clock::duration d)
+{
+  return std::chrono::duration<double>(d).count();
+}
+
+torch::Tensor torchGeneratorState()
+{
+  auto gen = at::detail::getDefaultCPUGenerator();
+  std::lock_guard<std::mutex> lock(gen.mutex());
+  return gen.get_state();
+}
+
+void setTorchGeneratorState(const torch::Tensor& state)
+{
+  auto gen = at::detail::getDefaultCPUGenerator();
+  std::lock_guard<std::mutex> lock(gen.mutex());
+  gen.set_state(state);
+}
+}  // namespace
+
+struct Trainer::Impl
+{
+  Impl(const AgentConfig& a, const TrainingConfig& t, Environment& e)
+    : agent_config(a)
+    , training(t)
+    , env(e)
+    , schedule(a.epsilon_initial, a.epsilon_final, a.epsilon_decay_steps, a.epsilon_update_every)
+    , memory(a.replay_capacity)
+  {
+  }
+
+  AgentConfig agent_config;
+  TrainingConfig training;
+  Environment& env;
+  const SimClock* sim_clock = nullptr;
+  EpsilonSchedule schedule;
+  ReplayMemory memory;
+  std::unique_ptr<DdqnAgent> agent;
+  std::mt19937_64 env_rng, explore_rng, replay_rng;
+
+  int episode = 0;
+  long long total_steps = 0;
+  long long gradient_steps = 0;
+  double best_reward = -std::numeric_limits<double>::infinity();
+  double last_episode_reward = 0.0;
+  double total_wall_time = 0.0;
+  double total_sim_time = 0.0;
+  std::deque<double> recent_rewards, recent_steps;
+
+  std::function<void(const StepRecord&)> step_callback;
+  std::function<void(const EpisodeRecord&)> episode_callback;
+  std::unique_ptr<CsvLog> episode_log, step_log;
+
+  std::string path(const char* name) const { return (std::filesystem::path(training.output_dir) / name).string(); }
+  double epsilonNow() const { return schedule.value(total_steps); }
+
+  void save(const std::string& file);
+  void openLogs();
+  /// Runs one episode; returns true when it was cut short by should_stop.
+  bool runEpisode(const std::function<bool()>& should_stop);
+};
+
+void Trainer::Impl::openLogs()
+{
+  std::error_code ec;
+  std::filesystem::create_directories(training.output_dir, ec);
+  if (ec)
+    throw ConfigError("training: key 'output_dir': value '" + training.output_dir +
+                      "' is invalid: expected a directory that can be created (" + ec.message() + ")");
+  try
+  {
+    if (!episode_log)
+      episode_log = std::make_unique<CsvLog>(path("episodes.csv"), kEpisodeColumns);
+    if (training.step_log && !step_log)
+      step_log = std::make_unique<CsvLog>(path("steps.csv"), kStepColumns);
+  }
+  catch (const std::runtime_error& e)
+  {
+    throw ConfigError(std::string("training: output_dir: ") + e.what());
+  }
+}
+
+void Trainer::Impl::save(const std::string& file)
+{
+  torch::serialize::OutputArchive archive;
+  agent->save(archive);
+
+  torch::serialize::OutputArchive meta;
+  meta.write("episode", c10::IValue(static_cast<int64_t>(episode)));
+  meta.write("total_steps", c10::IValue(static_cast<int64_t>(total_steps)));
+  meta.write("gradient_steps", c10::IValue(static_cast<int64_t>(gradient_steps)));
+  meta.write("epsilon", c10::IValue(epsilonNow()));
+  meta.write("best_reward", c10::IValue(best_reward));
+  meta.write("last_episode_reward", c10::IValue(last_episode_reward));
+  meta.write("total_wall_time", c10::IValue(total_wall_time));
+  meta.write("total_sim_time", c10::IValue(total_sim_time));
+  meta.write("replay_size", c10::IValue(static_cast<int64_t>(memory.size())));
+  meta.write("config_yaml", c10::IValue(ddqnConfigToYaml(agent_config, training)));
+  archive.write("meta", meta);
+
+  torch::serialize::OutputArchive rng;
+  rng.write("env", c10::IValue(rngToText(env_rng)));
+  rng.write("explore", c10::IValue(rngToText(explore_rng)));
+  rng.write("replay", c10::IValue(rngToText(replay_rng)));
+  rng.write("torch", torchGeneratorState(), /*is_buffer=*/true);
+  archive.write("rng", rng);
+
+  // The replay memory, oldest first, as compact columns.
+  const int n = memory.size();
+  torch::Tensor states = torch::empty({ n }, torch::kInt16);
+  torch::Tensor actions = torch::empty({ n }, torch::kInt8);
+  torch::Tensor rewards = torch::empty({ n }, torch::kFloat32);
+  torch::Tensor flags = torch::empty({ n }, torch::kUInt8);
+  torch::Tensor next = torch::empty({ n }, torch::kInt16);
+  for (int i = 0; i < n; ++i)
+  {
+    const Transition& t = memory.oldest(i);
+    states.data_ptr<int16_t>()[i] = t.state;
+    actions.data_ptr<int8_t>()[i] = t.action;
+    rewards.data_ptr<float>()[i] = t.reward;
+    flags.data_ptr<uint8_t>()[i] = t.flags;
+    next.data_ptr<int16_t>()[i] = t.next_state;
+  }
+  torch::serialize::OutputArchive replay;
+  replay.write("state", states, true);
+  replay.write("action", actions, true);
+  replay.write("reward", rewards, true);
+  replay.write("flags", flags, true);
+  replay.write("next_state", next, true);
+  archive.write("replay", replay);
+
+  torch::serialize::OutputArchive stats;
+  stats.write("recent_rewards", torch::tensor(std::vector<double>(recent_rewards.begin(), recent_rewards.end()),
+                                              torch::kFloat64),
+              true);
+  stats.write("recent_steps",
+              torch::tensor(std::vector<double>(recent_steps.begin(), recent_steps.end()), torch::kFloat64), true);
+  archive.write("stats", stats);
+
+  writeCheckpointFile(file, agent->shape(), archive);
+}
+
+bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
+{
+  const auto wall_start = std::chrono::steady_clock::now();
+  const int this_episode = episode + 1;
+  int state = env.reset(env_rng());
+  EpisodeRecord rec;
+  rec.episode = this_episode;
+  double loss_sum = 0.0;
+  int loss_count = 0;
+  double max_q_sum = 0.0;
+  bool interrupted = false;
+  StepRecord step_rec;
+  double row[12];
+
+  for (;;)
+  {
+    const double epsilon = epsilonNow();
+    double max_q = 0.0;
+    const int action = agent->act(state, epsilon, explore_rng, &max_q);
+    const StepResult result = env.step(action);
+    ++rec.steps;
+    ++total_steps;
+    const bool step_limit = training.max_total_steps > 0 && total_steps >= training.max_total_steps;
+    const bool truncated =
+        !result.terminated && !result.failed && (result.truncated || rec.steps >= training.max_episode_steps || step_limit);
+    if (!result.failed)
+    {
+      // A blown-up simulation gives no meaningful next state: that transition is not learned from.
+      Transition t;
+      t.state = static_cast<std::int16_t>(state);
+      t.action = static_cast<std::int8_t>(action);
+      t.reward = static_cast<float>(result.reward);
+      t.next_state = static_cast<std::int16_t>(result.next_state);
+      t.flags = static_cast<std::uint8_t>((result.terminated ? kTerminated : 0) | (truncated ? kTruncated : 0));
+      memory.push(t);
+    }
+    double loss = std::numeric_limits<double>::quiet_NaN();
+    if (memory.size() >= agent_config.min_replay_size)
+    {
+      for (int k = 0; k < agent_config.gradient_steps_per_env_step; ++k)
+      {
+        loss = agent->trainStep(memory, replay_rng);
+        ++gradient_steps;
+      }
+      loss_sum += loss;
+      ++loss_count;
+    }
+    rec.reward += result.reward;
+    max_q_sum += max_q;
+
+    step_rec.step = total_steps;
+    step_rec.episode = this_episode;
+    step_rec.action = action;
+    step_rec.reward = result.reward;
+    step_rec.epsilon = epsilon;
+    step_rec.loss = loss;
+    step_rec.max_q = max_q;
+    if (step_log)
+    {
+      row[0] = static_cast<double>(step_rec.step);
+      row[1] = step_rec.episode;
+      row[2] = step_rec.action;
+      row[3] = step_rec.reward;
+      row[4] = step_rec.epsilon;
+      row[5] = step_rec.loss;
+      row[6] = step_rec.max_q;
+      step_log->row(row, 7);
+    }
+    if (step_callback)
+      step_callback(step_rec);
+
+    if (result.terminated || result.failed || truncated)
+    {
+      rec.reached_goal = result.terminated;
+      rec.failed = result.failed;
+      rec.truncated = truncated;
+      break;
+    }
+    if (should_stop && should_stop())
+    {
+      interrupted = true;
+      rec.truncated = true;
+      break;
+    }
+    state = result.next_state;
+  }
+
+  episode = this_episode;
+  rec.interrupted = interrupted;
+  rec.total_steps = total_steps;
+  rec.epsilon = epsilonNow();
+  rec.mean_loss = loss_count ? loss_sum / loss_count : std::numeric_limits<double>::quiet_NaN();
+  rec.mean_max_q = rec.steps ? max_q_sum / rec.steps : 0.0;
+  rec.sim_time = sim_clock ? sim_clock->simTime() : 0.0;
+  last_episode_reward = rec.reward;
+
+  if (episode % agent_config.target_update_episodes == 0)
+  {
+    agent->syncTarget();
+    rec.target_synced = true;
+  }
+  recent_rewards.push_back(rec.reward);
+  recent_steps.push_back(rec.steps);
+  while (static_cast<int>(recent_rewards.size()) > training.rolling_window)
+  {
+    recent_rewards.pop_front();
+    recent_steps.pop_front();
+  }
+  double sum_r = 0.0, sum_s = 0.0;
+  for (std::size_t i = 0; i < recent_rewards.size(); ++i)
+  {
+    sum_r += recent_rewards[i];
+    sum_s += recent_steps[i];
+  }
+  rec.rolling_window = static_cast<int>(recent_rewards.size());
+  rec.rolling_mean_reward = sum_r / rec.rolling_window;
+  rec.rolling_mean_steps = sum_s / rec.rolling_window;
+
+  rec.wall_time = seconds(std::chrono::steady_clock::now() - wall_start);
+  total_wall_time += rec.wall_time;
+  total_sim_time += rec.sim_time;
+  rec.total_wall_time = total_wall_time;
+  rec.total_sim_time = total_sim_time;
+
+  // The paper's model selection: the highest episodic reward so far. A cut-short episode does not count.
+  if (!interrupted && rec.reward > best_reward)
+  {
+    best_reward = rec.reward;
+    rec.new_best = true;
+    save(path("best.pt"));
+  }
+  if (episode % training.checkpoint_every == 0)
+    save(path("latest.pt"));
+
+  row[0] = rec.episode;
+  row[1] = static_cast<double>(rec.total_steps);
+  row[2] = rec.epsilon;
+  row[3] = rec.reward;
+  row[4] = rec.steps;
+  row[5] = rec.reached_goal;
+  row[6] = rec.truncated;
+  row[7] = rec.failed;
+  row[8] = rec.mean_loss;
+  row[9] = rec.mean_max_q;
+  row[10] = rec.wall_time;
+  row[11] = rec.sim_time;
+  episode_log->row(row, 12);
+  episode_log->flush();
+  if (step_log)
+    step_log->flush();
+  if (episode_callback)
+    episode_callback(rec);
+  return interrupted;
+}
+
+Trainer::Trainer(const AgentConfig& agent, const TrainingConfig& training, Environment& env)
+{
+  agent.validate();
+  training.validate();
+  if (env.stateCount() != kStateBins)
+    throw ConfigError("Trainer: the environment has " + std::to_string(env.stateCount()) +
+                      " states: expected " + std::to_string(kStateBins) + " (the encoded bins of Eq. 10)");
+  if (env.actionCount() < 1 || env.actionCount() > 127)
+    throw ConfigError("Trainer: the environment has " + std::to_string(env.actionCount()) +
+                      " actions: expected 1..127");
+  impl_ = std::make_unique<Impl>(agent, training, env);
+  Impl& m = *impl_;
+  m.sim_clock = dynamic_cast<const SimClock*>(&env);
+  configureTorchThreads(training.threads, training.interop_threads);
+  m.env_rng.seed(streamSeed(training.seed, kEnvStream));
+  m.explore_rng.seed(streamSeed(training.seed, kExploreStream));
+  m.replay_rng.seed(streamSeed(training.seed, kReplayStream));
+  torch::manual_seed(streamSeed(training.seed, kTorchStream));
+  m.agent = std::make_unique<DdqnAgent>(agent, env.actionCount());
+}
+
+Trainer::~Trainer() = default;
+
+void Trainer::setStepCallback(std::function<void(const StepRecord&)> callback)
+{
+  impl_->step_callback = std::move(callback);
+}
+
+void Trainer::setEpisodeCallback(std::function<void(const EpisodeRecord&)> callback)
+{
+  impl_->episode_callback = std::move(callback);
+}
+
+void Trainer::resume(const std::string& checkpoint_path)
+{
+  Impl& m = *impl_;
+  torch::serialize::InputArchive archive;
+  const NetworkShape stored = readCheckpointFile(checkpoint_path, archive);
+  checkShape(checkpoint_path, stored, m.agent->shape());
+
+  // Everything is read into temporaries first, so a bad file leaves the trainer unchanged.
+  auto agent = std::make_unique<DdqnAgent>(m.agent_config, m.agent->actions());
+  agent->load(archive, checkpoint_path);
+  try
+  {
+    torch::serialize::InputArchive meta = checkpointSection(archive, "meta", checkpoint_path);
+    torch::serialize::InputArchive rng = checkpointSection(archive, "rng", checkpoint_path);
+    torch::serialize::InputArchive replay = checkpointSection(archive, "replay", checkpoint_path);
+    torch::serialize::InputArchive stats = checkpointSection(archive, "stats", checkpoint_path);
+
+    const long long episode = checkpointInt(meta, "episode", checkpoint_path);
+    const long long total_steps = checkpointInt(meta, "total_steps", checkpoint_path);
+    const long long gradient_steps = checkpointInt(meta, "gradient_steps", checkpoint_path);
+    const double best_reward = checkpointDouble(meta, "best_reward", checkpoint_path);
+    const double last_reward = checkpointDouble(meta, "last_episode_reward", checkpoint_path);
+    const double wall = checkpointDouble(meta, "total_wall_time", checkpoint_path);
+    const double sim = checkpointDouble(meta, "total_sim_time", checkpoint_path);
+    if (episode < 0 || total_steps < 0 || gradient_steps < 0 || episode > std::numeric_limits<int>::max())
+      throw CheckpointError(checkpoint_path + ": the checkpoint's counters are invalid");
+
+    std::mt19937_64 env_rng, explore_rng, replay_rng;
+    try
+    {
+      rngFromText(checkpointString(rng, "env", checkpoint_path), env_rng);
+      rngFromText(checkpointString(rng, "explore", checkpoint_path), explore_rng);
+      rngFromText(checkpointString(rng, "replay", checkpoint_path), replay_rng);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      throw CheckpointError(checkpoint_path + ": a generator state is corrupt: " + e.what());
+    }
+    const torch::Tensor torch_state = checkpointTensor(rng, "torch", checkpoint_path, torch::kUInt8);
+
+    const torch::Tensor states = checkpointTensor(replay, "state", checkpoint_path, torch::kInt16);
+    const torch::Tensor actions = checkpointTensor(replay, "action", checkpoint_path, torch::kInt8);
+    const torch::Tensor rewards = checkpointTensor(replay, "reward", checkpoint_path, torch::kFloat32);
+    const torch::Tensor flags = checkpointTensor(replay, "flags", checkpoint_path, torch::kUInt8);
+    const torch::Tensor next = checkpointTensor(replay, "next_state", checkpoint_path, torch::kInt16);
+    const int64_t n = states.numel();
+    if (actions.numel() != n || rewards.numel() != n || flags.numel() != n || next.numel() != n)
+      throw CheckpointError(checkpoint_path + ": the replay memory columns differ in length");
+    // A smaller configured capacity keeps the newest transitions.
+    const int64_t first = std::max<int64_t>(0, n - m.agent_config.replay_capacity);
+    std::vector<Transition> transitions;
+    transitions.reserve(static_cast<std::size_t>(n - first));
+    for (int64_t i = first; i < n; ++i)
+    {
+      Transition t;
+      t.state = states.data_ptr<int16_t>()[i];
+      t.action = actions.data_ptr<int8_t>()[i];
+      t.reward = rewards.data_ptr<float>()[i];
+      t.flags = flags.data_ptr<uint8_t>()[i];
+      t.next_state = next.data_ptr<int16_t>()[i];
+      if (t.state < 0 || t.state >= kStateBins || t.next_state < 0 || t.next_state >= kStateBins || t.action < 0 ||
+          t.action >= agent->actions())
+        throw CheckpointError(checkpoint_path + ": the replay memory holds an invalid transition");
+      transitions.push_back(t);
+    }
+    const torch::Tensor recent_r = checkpointTensor(stats, "recent_rewards", checkpoint_path, torch::kFloat64);
+    const torch::Tensor recent_s = checkpointTensor(stats, "recent_steps", checkpoint_path, torch::kFloat64);
+    if (recent_r.numel() != recent_s.numel())
+      throw CheckpointError(checkpoint_path + ": the rolling statistics differ in length");
+
+    // Commit.
+    m.agent = std::move(agent);
+    m.episode = static_cast<int>(episode);
+    m.total_steps = total_steps;
+    m.gradient_steps = gradient_steps;
+    m.best_reward = best_reward;
+    m.last_episode_reward = last_reward;
+    m.total_wall_time = wall;
+    m.total_sim_time = sim;
+    m.env_rng = env_rng;
+    m.explore_rng = explore_rng;
+    m.replay_rng = replay_rng;
+    setTorchGeneratorState(torch_state);
+    m.memory.assign(transitions);
+    m.recent_rewards.assign(recent_r.data_ptr<double>(), recent_r.data_ptr<double>() + recent_r.numel());
+    m.recent_steps.assign(recent_s.data_ptr<double>(), recent_s.data_ptr<double>() + recent_s.numel());
+    while (static_cast<int>(m.recent_rewards.size()) > m.training.rolling_window)
+    {
+      m.recent_rewards.pop_front();
+      m.recent_steps.pop_front();
+    }
+  }
+  catch (const c10::Error& e)
+  {
+    throw CheckpointError(checkpoint_path + ": the checkpoint cannot be read: " + e.what_without_backtrace());
+  }
+}
+
+StopReason Trainer::run(const std::function<bool()>& should_stop)
+{
+  Impl& m = *impl_;
+  m.openLogs();
+  StopReason reason = StopReason::EPISODES;
+  for (;;)
+  {
+    if (m.episode >= m.training.episodes)
+    {
+      reason = StopReason::EPISODES;
+      break;
+    }
+    if (m.training.max_total_steps > 0 && m.total_steps >= m.training.max_total_steps)
+    {
+      reason = StopReason::STEPS;
+      break;
+    }
+    if (should_stop && should_stop())
+    {
+      reason = StopReason::REQUESTED;
+      break;
+    }
+    if (m.runEpisode(should_stop))
+    {
+      reason = StopReason::REQUESTED;
+      break;
+    }
+  }
+  m.save(m.path("latest.pt"));
+  return reason;
+}
+
+void Trainer::saveCheckpoint(const std::string& path) const
+{
+  impl_->save(path);
+}
+
+int Trainer::episode() const
+{
+  return impl_->episode;
+}
+
+long long Trainer::totalSteps() const
+{
+  return impl_->total_steps;
+}
+
+double Trainer::epsilon() const
+{
+  return impl_->epsilonNow();
+}
+
+double Trainer::bestReward() const
+{
+  return impl_->best_reward;
+}
+
+long long Trainer::gradientSteps() const
+{
+  return impl_->gradient_steps;
+}
+
+const std::string& Trainer::outputDir() const
+{
+  return impl_->training.output_dir;
+}
+
+const AgentConfig& Trainer::agentConfig() const
+{
+  return impl_->agent_config;
+}
+
+const TrainingConfig& Trainer::trainingConfig() const
+{
+  return impl_->training;
+}
+
+int Trainer::greedyAction(int state_bin) const
+{
+  return impl_->agent->greedyAction(state_bin);
+}
+
+}  // namespace snake_ddqn
