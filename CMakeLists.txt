@@ -85,6 +85,12 @@ target_link_libraries(snake_probe snake_ddqn_core)
 target_compile_definitions(snake_probe PRIVATE SNAKE_DDQN_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 target_compile_options(snake_probe PRIVATE ${SNAKE_DDQN_WARNINGS})
 
+# Gait tuning: speed and turning rate of every gait on every terrain, physics steps/s.
+add_executable(gait_tuner src/tools/gait_tuner.cpp)
+target_link_libraries(gait_tuner snake_ddqn_core)
+target_compile_options(gait_tuner PRIVATE ${SNAKE_DDQN_WARNINGS})
+target_compile_definitions(gait_tuner PRIVATE SNAKE_DDQN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
 # ---------------------------------------------------------------------------------------------------------
 # ROS layer: thin node classes over the core.
 # [ros library and nodes - issue 4]

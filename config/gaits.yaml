@@ -1,15 +1,31 @@
 # The action space: three compound-serpenoid gaits (Tesch et al. 2009). Joint k of the pitch (or yaw)
-# group follows offset + amplitude * sin(2 pi frequency t + k * phase_lag). Angles [rad].
-frequency: 0.5         # temporal frequency of every gait [Hz]
-action_duration: 2.0   # one action runs its gait this long [s]
+# group (k = 0 next to the head) follows offset + amplitude * sin(2 pi frequency t + k * phase_lag).
+# Angles [rad]. Joints alternate pitch, yaw, pitch, ... so successive joints of a group are 2 links
+# (0.2 m) apart. Signs: a positive yaw angle bends the body to the left (head side counter-clockwise);
+# phase_lag > 0 makes the wave travel from the tail to the head, < 0 from the head to the tail.
+# Values tuned with gait_tuner (src/tools/gait_tuner.cpp) on all five terrains of terrains.yaml, so that
+# rectilinear goes straight at ~0.2-0.3 m/s and the serpentines turn ~20-55 deg per action (a half turn
+# in 4-9 actions). See gait_tuner's table in the commit message / README for the measured figures.
+frequency: 1.0         # temporal frequency of every gait [Hz]; one action = one full period
+action_duration: 1.0   # one action runs its gait this long [s]; a whole number of periods, so the head
+                       # yaw (which swings with the wave) is read at the same phase after every action
 transition_time: 0.5   # wave parameters blend from the previous gait over this time [s]
 gaits:
+  # Vertical travelling wave (caterpillar-like rectilinear motion): one wave on the 5 pitch joints
+  # (phase_lag 2 pi / 5), travelling tail to head, which carries the body forward. 0.9 rad is about the
+  # most the 2.5 N m servos lift at 1 Hz (1.0 rad: 0.1 rad tracking error; 1.15 rad: the snake can roll
+  # over on smooth floors). No yaw wave; its phase lag equals the serpentines' so switching only blends
+  # amplitudes and offsets.
   rectilinear:
-    pitch: {amplitude: 0.3, offset: 0.0, phase_lag: 1.2566}
-    yaw: {amplitude: 0.0, offset: 0.0, phase_lag: 0.0}
+    pitch: {amplitude: 0.9, offset: 0.0, phase_lag: 1.2566}
+    yaw: {amplitude: 0.0, offset: 0.0, phase_lag: -0.8}
+  # Lateral undulation with a constant bend: 0.6 rad, a wave about 1.6 m long (longer than the 1.1 m
+  # body, phase_lag -0.8), travelling head to tail. The offset curves the path: +0.25 rad turns left
+  # (counter-clockwise, yaw grows). Shorter waves (phase_lag -1.26 .. -2) turned erratically or not at all
+  # at the higher along-body friction of mud.
   left_serpentine:
-    pitch: {amplitude: 0.0, offset: 0.0, phase_lag: 0.0}
-    yaw: {amplitude: 0.5, offset: 0.2, phase_lag: 1.2566}
+    pitch: {amplitude: 0.0, offset: 0.0, phase_lag: 1.2566}
+    yaw: {amplitude: 0.6, offset: 0.25, phase_lag: -0.8}
   right_serpentine:
-    pitch: {amplitude: 0.0, offset: 0.0, phase_lag: 0.0}
-    yaw: {amplitude: 0.5, offset: -0.2, phase_lag: 1.2566}
+    pitch: {amplitude: 0.0, offset: 0.0, phase_lag: 1.2566}
+    yaw: {amplitude: 0.6, offset: -0.25, phase_lag: -0.8}

@@ -2,6 +2,7 @@
 #ifndef SNAKE_DDQN_GAIT_GENERATOR_H
 #define SNAKE_DDQN_GAIT_GENERATOR_H
 
+#include <string>
 #include <vector>
 
 #include "snake_ddqn/snake_config.h"
@@ -36,12 +37,23 @@ public:
   void reset();
 
   const GaitConfig& config() const { return config_; }
+  /// The gait selected last (RECTILINEAR after reset()).
+  Gait currentGait() const { return current_; }
+  /// True if joint k (0 = next to the head) belongs to the pitch group, else to the yaw group.
+  bool isPitchJoint(int k) const;
 
 private:
+  /// The wave parameters in effect at time `t`: a smooth blend from `from_*` to `to_*`.
+  void blended(double t, SerpenoidWave& pitch, SerpenoidWave& yaw) const;
+
   GaitConfig config_;
   int joint_count_;
   bool first_joint_is_pitch_;
-  // ... implementation state (previous and current gait, switch time)
+  SerpenoidWave from_pitch_, from_yaw_;  ///< parameters at the last switch
+  SerpenoidWave to_pitch_, to_yaw_;      ///< parameters of the selected gait
+  double switch_time_ = 0.0;             ///< gait time of the last select() [s]
+  bool has_gait_ = false;                ///< false until the first select() after reset()
+  Gait current_ = Gait::RECTILINEAR;
 };
 
 }  // namespace snake_ddqn

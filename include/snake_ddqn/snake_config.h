@@ -13,7 +13,7 @@ namespace snake_ddqn
 struct PhysicsConfig
 {
   double time_step = 1.0 / 240.0;  ///< fixed physics step [s]
-  int solver_iterations = 10;      ///< constraint solver iterations per step
+  int solver_iterations = 5;       ///< constraint solver iterations per step
   double gravity = 9.81;           ///< magnitude of gravity [m/s^2]
   double max_link_speed = 20.0;    ///< a link faster than this [m/s] means the simulation blew up
 };
@@ -27,9 +27,9 @@ struct SnakeBodyConfig
   double link_height = 0.06;        ///< vertical [m]
   double link_mass = 0.2;           ///< [kg]
   double joint_limit = 1.2;         ///< |angle| limit of every joint [rad]
-  double motor_torque_limit = 2.0;  ///< [N m]
-  double motor_position_gain = 1.0; ///< Bullet joint motor position gain (kp) [1]
-  double motor_velocity_gain = 0.1; ///< Bullet joint motor velocity gain (kd) [1]
+  double motor_torque_limit = 2.5;  ///< [N m]
+  double motor_position_gain = 0.5; ///< Bullet joint motor position gain (kp) [1]
+  double motor_velocity_gain = 1.0; ///< Bullet joint motor velocity gain (kd) [1]
   double motor_max_velocity = 6.0;  ///< [rad/s]
   bool first_joint_is_pitch = true; ///< joint 0 (head side) pitch, then alternating yaw, pitch, ...
 };
@@ -62,8 +62,8 @@ struct GaitDefinition
 /// config/gaits.yaml: the action space and how long one action runs.
 struct GaitConfig
 {
-  double frequency = 0.5;          ///< temporal frequency of every gait [Hz]
-  double action_duration = 2.0;    ///< one action executes a gait this long [s]
+  double frequency = 1.0;          ///< temporal frequency of every gait [Hz]
+  double action_duration = 1.0;    ///< one action executes a gait this long [s]
   double transition_time = 0.5;    ///< parameters blend from the previous gait over this time [s]
   std::vector<GaitDefinition> gaits;  ///< in action order: rectilinear, left_serpentine, right_serpentine
 };

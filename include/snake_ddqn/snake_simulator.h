@@ -31,7 +31,9 @@ private:
   SnakeWorld world_;
   GaitGenerator gaits_;
   int steps_per_action_;
-  std::vector<double> command_;
+  std::vector<double> command_;       ///< commanded angles at the step's start [rad]
+  std::vector<double> command_next_;  ///< ... and at its end [rad]
+  std::vector<double> velocity_;      ///< feed-forward joint velocities [rad/s]
 };
 
 }  // namespace snake_ddqn

@@ -30,15 +30,24 @@ public:
 
   /// Puts the snake at rest, straight, with its head at (x, y) [m] heading `yaw` [rad]; time back to 0.
   void reset(double x, double y, double yaw);
-  /// Sets the target angle [rad] of every joint's position motor.
+  /// Sets the target angle [rad] of every joint's position motor (clamped to +-joint_limit), with zero
+  /// target velocity.
   void setJointTargets(const std::vector<double>& angles);
+  /// Same with a feed-forward target velocity [rad/s] per joint (empty = all zero). Each servo (Bullet's
+  /// btMultiBodyJointMotor) asks for the joint velocity kp * (angle - q) / time_step + qdot
+  /// + kd * (velocity - qdot), with kp = motor_position_gain, kd = motor_velocity_gain, clamped to
+  /// +-motor_max_velocity, using at most motor_torque_limit.
+  void setJointTargets(const std::vector<double>& angles, const std::vector<double>& velocities);
   /// Advances by one physics step of PhysicsConfig::time_step.
   void step();
 
   double headX() const;    ///< [m]
   double headY() const;    ///< [m]
   double headYaw() const;  ///< heading of the head link about the vertical axis [rad], in (-pi, pi]
-  std::vector<double> jointAngles() const;  ///< [rad]
+  /// [rad], joint 0 next to the head. Positive = the head-side link rotated positively about the tail-side
+  /// link's y axis (pitch joints: head side nose-down) or z axis (yaw joints: the body bends to the left,
+  /// head side counter-clockwise seen from above).
+  std::vector<double> jointAngles() const;
   std::vector<LinkPose> linkPoses() const;
   double time() const;  ///< simulated time since reset [s]
   /// True once any state went NaN/Inf or a link exceeded PhysicsConfig::max_link_speed.

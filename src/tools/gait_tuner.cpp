@@ -1,0 +1,323 @@
+// Measures what each gait does on each terrain (speed, turning rate) and how fast the physics runs, with
+// parameters overridable on the command line; used to tune config/gaits.yaml, snake.yaml, terrains.yaml.
+#include <algorithm>
+#include <ctime>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "snake_ddqn/snake_simulator.h"
+#include "snake_ddqn/terrain.h"
+
+namespace
+{
+using namespace snake_ddqn;
+constexpr double kPi = 3.14159265358979323846;
+
+double wrap(double a)
+{
+  while (a > kPi)
+    a -= 2 * kPi;
+  while (a <= -kPi)
+    a += 2 * kPi;
+  return a;
+}
+
+void usage()
+{
+  std::cerr << "usage: gait_tuner [--config DIR] [--terrain NAME|all] [--gait NAME|all] [--actions N] [--warmup N]\n"
+               "                  [--trace] [--set KEY=VALUE]...\n"
+               "KEY: frequency | action_duration | transition_time | <gait>.<pitch|yaw>.<amplitude|offset|phase_lag>\n"
+               "     | physics.<time_step|solver_iterations> | body.<field> | terrain.<field> (all terrains)\n"
+               "     | <terrain>.<field>\n";
+}
+
+bool setWave(SerpenoidWave& w, const std::string& field, double v)
+{
+  if (field == "amplitude")
+    w.amplitude = v;
+  else if (field == "offset")
+    w.offset = v;
+  else if (field == "phase_lag")
+    w.phase_lag = v;
+  else
+    return false;
+  return true;
+}
+
+bool setBody(SnakeBodyConfig& b, const std::string& f, double v)
+{
+  if (f == "link_mass") b.link_mass = v;
+  else if (f == "link_length") b.link_length = v;
+  else if (f == "link_width") b.link_width = v;
+  else if (f == "link_height") b.link_height = v;
+  else if (f == "joint_limit") b.joint_limit = v;
+  else if (f == "motor_torque_limit") b.motor_torque_limit = v;
+  else if (f == "motor_position_gain") b.motor_position_gain = v;
+  else if (f == "motor_velocity_gain") b.motor_velocity_gain = v;
+  else if (f == "motor_max_velocity") b.motor_max_velocity = v;
+  else if (f == "first_joint_is_pitch") b.first_joint_is_pitch = v != 0.0;
+  else return false;
+  return true;
+}
+
+bool setTerrain(TerrainConfig& t, const std::string& f, double v)
+{
+  if (f == "friction") t.friction = v;
+  else if (f == "anisotropy_along") t.anisotropy_along = v;
+  else if (f == "anisotropy_side") t.anisotropy_side = v;
+  else if (f == "rolling_friction") t.rolling_friction = v;
+  else if (f == "spinning_friction") t.spinning_friction = v;
+  else if (f == "restitution") t.restitution = v;
+  else if (f == "linear_damping") t.linear_damping = v;
+  else if (f == "angular_damping") t.angular_damping = v;
+  else if (f == "contact_stiffness") t.contact_stiffness = v;
+  else if (f == "contact_damping") t.contact_damping = v;
+  else return false;
+  return true;
+}
+
+struct Result
+{
+  double forward_speed;  ///< displacement along the start heading / time [m/s]
+  double path_speed;     ///< distance between successive action-end positions / time [m/s]
+  double turn_rate;      ///< heading change / time [deg/s]
+  double lateral;        ///< displacement sideways of the start heading [m]
+  bool blown_up;
+};
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::string dir = SNAKE_DDQN_SOURCE_DIR "/config";
+  std::string terrain_sel = "all", gait_sel = "all";
+  int actions = 10, warmup = 1;
+  bool trace = false;
+  int fine = 0;   // print the body every `fine` physics steps
+  int bench = 0;  // > 0: only time this many random actions per terrain
+  std::vector<std::string> sets;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc)
+      {
+        usage();
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--config") dir = next();
+    else if (a == "--terrain") terrain_sel = next();
+    else if (a == "--gait") gait_sel = next();
+    else if (a == "--actions") actions = std::atoi(next().c_str());
+    else if (a == "--warmup") warmup = std::atoi(next().c_str());
+    else if (a == "--trace") trace = true;
+    else if (a == "--fine") fine = std::atoi(next().c_str());
+    else if (a == "--bench") bench = std::atoi(next().c_str());
+    else if (a == "--set") sets.push_back(next());
+    else
+    {
+      usage();
+      return 2;
+    }
+  }
+  try
+  {
+    SnakeConfig snake = loadSnakeConfig(dir + "/snake.yaml");
+    GaitConfig gaits = loadGaitConfig(dir + "/gaits.yaml");
+    TerrainLibrary library = TerrainLibrary::load(dir + "/terrains.yaml");
+    std::map<std::string, TerrainConfig> terrains;
+    for (const auto& n : library.names())
+      terrains[n] = library.get(n);
+
+    for (const auto& s : sets)
+    {
+      const auto eq = s.find('=');
+      if (eq == std::string::npos)
+        throw std::runtime_error("--set needs KEY=VALUE: " + s);
+      const std::string key = s.substr(0, eq);
+      const double v = std::stod(s.substr(eq + 1));
+      const auto dot = key.find('.');
+      const std::string head = key.substr(0, dot);
+      const std::string rest = dot == std::string::npos ? "" : key.substr(dot + 1);
+      bool ok = false;
+      if (key == "frequency") { gaits.frequency = v; ok = true; }
+      else if (key == "action_duration") { gaits.action_duration = v; ok = true; }
+      else if (key == "transition_time") { gaits.transition_time = v; ok = true; }
+      else if (head == "physics")
+      {
+        ok = true;
+        if (rest == "time_step") snake.physics.time_step = v;
+        else if (rest == "solver_iterations") snake.physics.solver_iterations = static_cast<int>(v);
+        else if (rest == "max_link_speed") snake.physics.max_link_speed = v;
+        else ok = false;
+      }
+      else if (head == "body") ok = setBody(snake.body, rest, v);
+      else if (head == "terrain")
+      {
+        ok = true;
+        for (auto& kv : terrains)
+          ok = ok && setTerrain(kv.second, rest, v);
+      }
+      else if (terrains.count(head)) ok = setTerrain(terrains[head], rest, v);
+      else
+      {
+        for (auto& g : gaits.gaits)
+          if (g.name == head)
+          {
+            const auto dot2 = rest.find('.');
+            const std::string group = rest.substr(0, dot2);
+            const std::string field = dot2 == std::string::npos ? "" : rest.substr(dot2 + 1);
+            if (group == "pitch") ok = setWave(g.pitch, field, v);
+            else if (group == "yaw") ok = setWave(g.yaw, field, v);
+          }
+      }
+      if (!ok)
+        throw std::runtime_error("unknown --set key: " + key);
+    }
+
+    std::vector<std::string> terrain_names;
+    for (const auto& n : library.names())
+      if (terrain_sel == "all" || terrain_sel == n)
+        terrain_names.push_back(n);
+    if (terrain_names.empty())
+      throw std::runtime_error("unknown terrain " + terrain_sel);
+
+    long long total_steps = 0;
+    double total_seconds = 0.0;
+    if (bench > 0)
+    {
+      // Random gait switches (fixed seed), the snake put back at the origin every 40 actions.
+      std::mt19937 rng(1);
+      std::uniform_int_distribution<int> pick(0, kGaitCount - 1);
+      int failures = 0;
+      for (const auto& tn : terrain_names)
+      {
+        SnakeSimulator sim(snake, gaits, terrains[tn]);
+        const std::clock_t t0 = std::clock();
+        for (int i = 0; i < bench; ++i)
+        {
+          if (i % 40 == 0)
+            sim.reset(0, 0, 0);
+          if (!sim.executeAction(static_cast<Gait>(pick(rng))))
+            ++failures;
+          total_steps += sim.stepsPerAction();
+        }
+        total_seconds += static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
+      }
+      std::printf("bench: %lld steps in %.2f s CPU = %.0f steps/s, real-time factor %.0f, %d blow-ups\n", total_steps,
+                  total_seconds, total_steps / total_seconds, total_steps * snake.physics.time_step / total_seconds,
+                  failures);
+      return 0;
+    }
+    std::printf("%-10s %-17s %9s %9s %9s %9s | per action: %-15s %-15s %s | %s %s %s\n", "terrain", "gait", "fwd[m/s]",
+                "path[m/s]", "turn[d/s]", "lat[m]", "turn min..max", "step min..max", "turn rms", "track[rad]", "sink[mm]", "roll[deg]");
+    for (const auto& tn : terrain_names)
+    {
+      for (int g = 0; g < kGaitCount; ++g)
+      {
+        const Gait gait = static_cast<Gait>(g);
+        if (gait_sel != "all" && gait_sel != gaitName(gait))
+          continue;
+        SnakeSimulator sim(snake, gaits, terrains[tn]);
+        sim.reset(0, 0, 0);
+        const std::clock_t t0 = std::clock();
+        for (int i = 0; i < warmup; ++i)
+          sim.executeAction(gait);
+        double x0 = sim.world().headX(), y0 = sim.world().headY(), yaw0 = sim.world().headYaw();
+        double yaw_prev = yaw0, turned = 0.0, path = 0.0, px = x0, py = y0;
+        double err_sq = 0.0, z_min = 1e9, tilt_max = 0.0;
+        long long err_n = 0;
+        double turn_min = 1e9, turn_max = -1e9, turn_sq = 0.0, step_min = 1e9, step_max = -1e9;
+        bool ok = true;
+        for (int i = 0; i < actions && ok; ++i)
+        {
+          int counter = 0;
+          auto observer = [&](const SnakeWorld& w) {
+            // Servo tracking error: commanded (at this step's start) vs reached angle after the step.
+            const std::vector<double> q = w.jointAngles();
+            std::vector<double> cmd;
+            sim.gaitGenerator().command(w.time(), cmd);
+            for (std::size_t k = 0; k < q.size(); ++k)
+            {
+              const double lim = snake.body.joint_limit;
+              const double e = std::max(-lim, std::min(lim, cmd[k])) - q[k];
+              err_sq += e * e;
+              ++err_n;
+            }
+            for (const auto& p : w.linkPoses())
+            {
+              z_min = std::min(z_min, p.z);
+              // Roll of the link: elevation of its sideways (y) axis [deg]; pitch and yaw leave it horizontal.
+              const double side_z = 2.0 * (p.qy * p.qz + p.qw * p.qx);
+              tilt_max = std::max(tilt_max, std::abs(std::asin(std::max(-1.0, std::min(1.0, side_z)))) * 180 / kPi);
+            }
+            if (fine <= 0 || ++counter % fine != 0)
+              return;
+            const auto poses = w.linkPoses();
+            const LinkPose& h = poses.front();
+            const LinkPose& t = poses.back();
+            double cx = 0, cy = 0, cz = 0, zmax = 0;
+            for (const auto& p : poses)
+            {
+              cx += p.x / poses.size();
+              cy += p.y / poses.size();
+              cz += p.z / poses.size();
+              zmax = std::max(zmax, p.z);
+            }
+            std::printf("      t=%6.3f head=(%6.3f,%6.3f) yaw=%7.1f body_dir=%7.1f com=(%6.3f,%6.3f,%5.3f) zmax=%5.3f\n",
+                        w.time(), h.x, h.y, w.headYaw() * 180 / kPi, std::atan2(h.y - t.y, h.x - t.x) * 180 / kPi,
+                        cx, cy, cz, zmax);
+          };
+          ok = sim.executeAction(gait, observer);
+          const SnakeWorld& w = sim.world();
+          const double dyaw = wrap(w.headYaw() - yaw_prev) * 180 / kPi;
+          turned += dyaw * kPi / 180;
+          turn_min = std::min(turn_min, dyaw);
+          turn_max = std::max(turn_max, dyaw);
+          turn_sq += dyaw * dyaw;
+          yaw_prev = w.headYaw();
+          const double step = std::hypot(w.headX() - px, w.headY() - py);
+          step_min = std::min(step_min, step);
+          step_max = std::max(step_max, step);
+          path += step;
+          px = w.headX();
+          py = w.headY();
+          if (trace)
+            std::printf("    t=%6.2f x=%7.3f y=%7.3f yaw=%7.1f deg\n", w.time(), w.headX(), w.headY(),
+                        w.headYaw() * 180 / kPi);
+        }
+        total_seconds += static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;  // CPU time of this thread
+        total_steps += static_cast<long long>(sim.stepsPerAction()) * (actions + warmup);
+        const double T = actions * gaits.action_duration;
+        const double dx = px - x0, dy = py - y0;
+        Result r;
+        r.forward_speed = (dx * std::cos(yaw0) + dy * std::sin(yaw0)) / T;
+        r.lateral = -dx * std::sin(yaw0) + dy * std::cos(yaw0);
+        r.path_speed = path / T;
+        r.turn_rate = turned / T * 180 / kPi;
+        r.blown_up = !ok;
+        std::printf("%-10s %-17s %9.3f %9.3f %9.1f %9.3f | %6.1f..%6.1f  %5.3f..%5.3f  %5.1f | %6.3f %6.1f %5.0f%s\n", tn.c_str(),
+                    gaitName(gait), r.forward_speed, r.path_speed, r.turn_rate, r.lateral, turn_min, turn_max, step_min,
+                    step_max, std::sqrt(turn_sq / std::max(1, actions)),
+                    std::sqrt(err_sq / std::max<long long>(1, err_n)), (snake.body.link_height / 2 - z_min) * 1000,
+                    tilt_max, r.blown_up ? "  BLOWN UP" : "");
+      }
+    }
+    std::printf("physics: %lld steps in %.2f s CPU = %.0f steps/s, real-time factor %.0f\n", total_steps, total_seconds,
+                total_steps / total_seconds, total_steps * snake.physics.time_step / total_seconds);
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "gait_tuner: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
