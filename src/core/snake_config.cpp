@@ -48,7 +48,9 @@ namespace
 SerpenoidWave waveFromYaml(ConfigReader reader)
 {
   SerpenoidWave wave;
-  wave.amplitude = reader.getDouble("amplitude", wave.amplitude, 0.0, M_PI);
+  // A negative amplitude is the mirror image of the positive one (half a period out of phase); the
+  // shipped right_serpentine is the exact mirror of left_serpentine that way.
+  wave.amplitude = reader.getDouble("amplitude", wave.amplitude, -M_PI, M_PI);
   wave.offset = reader.getDouble("offset", wave.offset, -M_PI, M_PI);
   wave.phase_lag = reader.getDouble("phase_lag", wave.phase_lag, -2.0 * M_PI, 2.0 * M_PI);
   reader.finish();
