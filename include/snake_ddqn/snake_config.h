@@ -47,7 +47,7 @@ struct SnakeConfig
 /// follows offset + amplitude * sin(omega * t + k * phase_lag).
 struct SerpenoidWave
 {
-  double amplitude = 0.0;  ///< [rad]
+  double amplitude = 0.0;  ///< [rad]; negative = the mirrored wave (shifted by half a period)
   double offset = 0.0;     ///< [rad]
   double phase_lag = 0.0;  ///< spatial phase between successive joints of the group [rad]
 };

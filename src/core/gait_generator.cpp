@@ -22,12 +22,30 @@ double smoothStep(double s)
   return s * s * (3.0 - 2.0 * s);
 }
 
-SerpenoidWave lerp(const SerpenoidWave& a, const SerpenoidWave& b, double w)
+/// Blend weight at transition progress s in [0, 1] for a parameter going from `from` to `to`: what
+/// shrinks does so in the first half of the transition, what grows in the second half, what keeps its
+/// size (e.g. an offset changing sign) over the whole transition. So a switch from lateral undulation to
+/// the vertical wave first straightens the body and only then lifts it: lifting a curved body tips the
+/// square-section snake onto its side.
+double blendWeight(double s, double from, double to)
+{
+  const double a = std::abs(from);
+  const double b = std::abs(to);
+  if (b < a)
+    return smoothStep(2.0 * s);
+  if (b > a)
+    return smoothStep(2.0 * s - 1.0);
+  return smoothStep(s);
+}
+
+SerpenoidWave blend(const SerpenoidWave& a, const SerpenoidWave& b, double s)
 {
   SerpenoidWave out;
-  out.amplitude = a.amplitude + w * (b.amplitude - a.amplitude);
-  out.offset = a.offset + w * (b.offset - a.offset);
-  out.phase_lag = a.phase_lag + w * (b.phase_lag - a.phase_lag);
+  const double w_amplitude = blendWeight(s, a.amplitude, b.amplitude);
+  out.amplitude = a.amplitude + w_amplitude * (b.amplitude - a.amplitude);
+  out.offset = a.offset + blendWeight(s, a.offset, b.offset) * (b.offset - a.offset);
+  // The spatial phase moves with the amplitude, so it changes while the wave is small.
+  out.phase_lag = a.phase_lag + w_amplitude * (b.phase_lag - a.phase_lag);
   return out;
 }
 }  // namespace
@@ -98,11 +116,11 @@ void GaitGenerator::reset()
 
 void GaitGenerator::blended(double t, SerpenoidWave& pitch, SerpenoidWave& yaw) const
 {
-  double w = 1.0;
+  double s = 1.0;  // progress of the transition
   if (config_.transition_time > 0.0)
-    w = smoothStep((t - switch_time_) / config_.transition_time);
-  pitch = lerp(from_pitch_, to_pitch_, w);
-  yaw = lerp(from_yaw_, to_yaw_, w);
+    s = std::min(1.0, std::max(0.0, (t - switch_time_) / config_.transition_time));
+  pitch = blend(from_pitch_, to_pitch_, s);
+  yaw = blend(from_yaw_, to_yaw_, s);
 }
 
 void GaitGenerator::select(Gait gait, double t)

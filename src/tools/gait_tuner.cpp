@@ -83,6 +83,22 @@ bool setTerrain(TerrainConfig& t, const std::string& f, double v)
   return true;
 }
 
+/// ZYX (yaw-pitch-roll) roll of a link [rad]: rotation about its own forward axis.
+double linkRoll(const LinkPose& p)
+{
+  const double r21 = 2.0 * (p.qy * p.qz + p.qw * p.qx);
+  const double r22 = 1.0 - 2.0 * (p.qx * p.qx + p.qy * p.qy);
+  return std::atan2(r21, r22);
+}
+
+double meanRoll(const std::vector<LinkPose>& poses)
+{
+  double sum = 0.0;
+  for (const auto& p : poses)
+    sum += std::abs(linkRoll(p));
+  return sum / static_cast<double>(poses.size());
+}
+
 struct Result
 {
   double forward_speed;  ///< displacement along the start heading / time [m/s]
@@ -101,6 +117,10 @@ int main(int argc, char** argv)
   bool trace = false;
   int fine = 0;   // print the body every `fine` physics steps
   int bench = 0;  // > 0: only time this many random actions per terrain
+  double yaw_start = 0.0;  // start heading [rad]
+  std::string sequence;  // e.g. "LLLRRR": run this gait sequence (R rectilinear? no: S straight, L, R)
+  int policy_episodes = 0;  // > 0: run a bang-bang heading policy to random goals (the paper's task)
+  double policy_threshold = 20.0;  // |beta| above which the policy turns [deg]
   std::vector<std::string> sets;
   for (int i = 1; i < argc; ++i)
   {
@@ -121,6 +141,10 @@ int main(int argc, char** argv)
     else if (a == "--trace") trace = true;
     else if (a == "--fine") fine = std::atoi(next().c_str());
     else if (a == "--bench") bench = std::atoi(next().c_str());
+    else if (a == "--yaw") yaw_start = std::atof(next().c_str());
+    else if (a == "--sequence") sequence = next();
+    else if (a == "--policy") policy_episodes = std::atoi(next().c_str());
+    else if (a == "--threshold") policy_threshold = std::atof(next().c_str());
     else if (a == "--set") sets.push_back(next());
     else
     {
@@ -192,6 +216,99 @@ int main(int argc, char** argv)
 
     long long total_steps = 0;
     double total_seconds = 0.0;
+    if (!sequence.empty())
+    {
+      // S = rectilinear (straight), L = left_serpentine, R = right_serpentine; one line per action with
+      // the head yaw and the tail-to-head chord direction, and with --fine the body within actions.
+      for (const auto& tn : terrain_names)
+      {
+        SnakeSimulator sim(snake, gaits, terrains[tn]);
+        sim.reset(0, 0, yaw_start);
+        int counter = 0;
+        auto print = [&](const SnakeWorld& w, const char* tag) {
+          const auto poses = w.linkPoses();
+          const LinkPose& h = poses.front();
+          const LinkPose& t = poses.back();
+          std::printf("%s t=%6.3f head=(%6.3f,%6.3f) yaw=%7.1f chord=%7.1f roll head %5.0f mean %5.0f\n", tag, w.time(),
+                      h.x, h.y, w.headYaw() * 180 / kPi, std::atan2(h.y - t.y, h.x - t.x) * 180 / kPi,
+                      linkRoll(h) * 180 / kPi, meanRoll(poses) * 180 / kPi);
+        };
+        auto observer = [&](const SnakeWorld& w) {
+          if (fine > 0 && ++counter % fine == 0)
+            print(w, "      ");
+        };
+        std::printf("%s\n", tn.c_str());
+        for (char c : sequence)
+        {
+          const Gait g = c == 'L' ? Gait::LEFT_SERPENTINE : c == 'R' ? Gait::RIGHT_SERPENTINE : Gait::RECTILINEAR;
+          sim.executeAction(g, observer);
+          print(sim.world(), gaitName(g));
+        }
+      }
+      return 0;
+    }
+    if (policy_episodes > 0)
+    {
+      // The paper's task in a 6 x 4 m arena: goal >= 2 m from the start, done within 1 m, 100 actions max.
+      // A hand-written policy (turn towards the goal while |beta| > threshold, else rectilinear) shows
+      // whether the gaits make the task solvable and how many actions it takes.
+      for (const auto& tn : terrain_names)
+      {
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> ux(-2.5, 2.5), uy(-1.5, 1.5), uyaw(-kPi, kPi);
+        SnakeSimulator sim(snake, gaits, terrains[tn]);
+        int successes = 0, within40 = 0;
+        long long steps_sum = 0;
+        int worst = 0;
+        for (int e = 0; e < policy_episodes; ++e)
+        {
+          double sx, sy, gx, gy;
+          do
+          {
+            sx = ux(rng);
+            sy = uy(rng);
+            gx = ux(rng);
+            gy = uy(rng);
+          } while (std::hypot(gx - sx, gy - sy) < 2.0);
+          sim.reset(sx, sy, uyaw(rng));
+          int n = 0;
+          bool done = false;
+          while (n < 100 && !done)
+          {
+            const SnakeWorld& w = sim.world();
+            const double beta = wrap(std::atan2(gy - w.headY(), gx - w.headX()) - w.headYaw()) * 180 / kPi;
+            const Gait g = beta > policy_threshold    ? Gait::LEFT_SERPENTINE
+                           : beta < -policy_threshold ? Gait::RIGHT_SERPENTINE
+                                                      : Gait::RECTILINEAR;
+            sim.executeAction(g);
+            ++n;
+            if (trace)
+            {
+              double roll = 0.0, zmax = 0.0;
+              for (const auto& p : sim.world().linkPoses())
+              {
+                roll = std::max(roll, std::abs(std::asin(std::max(-1.0, std::min(1.0, 2.0 * (p.qy * p.qz + p.qw * p.qx))))));
+                zmax = std::max(zmax, p.z);
+              }
+              std::printf("  ep %d n %d %-16s beta %7.1f -> head (%6.2f,%6.2f) yaw %7.1f dist %5.2f roll %4.0f zmax %.2f\n", e, n,
+                          gaitName(g), beta, sim.world().headX(), sim.world().headY(), sim.world().headYaw() * 180 / kPi,
+                          std::hypot(gx - sim.world().headX(), gy - sim.world().headY()), roll * 180 / kPi, zmax);
+            }
+            done = std::hypot(gx - sim.world().headX(), gy - sim.world().headY()) < 1.0;
+          }
+          if (done)
+          {
+            ++successes;
+            steps_sum += n;
+            within40 += n <= 40;
+            worst = std::max(worst, n);
+          }
+        }
+        std::printf("policy %-10s success %d/%d, within 40 actions %d, mean actions %.1f, worst %d\n", tn.c_str(),
+                    successes, policy_episodes, within40, successes ? double(steps_sum) / successes : 0.0, worst);
+      }
+      return 0;
+    }
     if (bench > 0)
     {
       // Random gait switches (fixed seed), the snake put back at the origin every 40 actions.
@@ -227,7 +344,7 @@ int main(int argc, char** argv)
         if (gait_sel != "all" && gait_sel != gaitName(gait))
           continue;
         SnakeSimulator sim(snake, gaits, terrains[tn]);
-        sim.reset(0, 0, 0);
+        sim.reset(0, 0, yaw_start);
         const std::clock_t t0 = std::clock();
         for (int i = 0; i < warmup; ++i)
           sim.executeAction(gait);
