@@ -50,6 +50,7 @@ add_library(snake_ddqn_core
   src/core/gait_generator.cpp
   src/core/snake_world.cpp
   src/core/snake_simulator.cpp
+  src/core/evaluator.cpp  # issue 4: evaluation episodes, heuristic/random baselines, Table II summary
   # [core: state encoding, task, replay - issue 3]
   src/core/state_encoding.cpp
   src/core/random_utils.cpp
@@ -94,6 +95,51 @@ target_compile_definitions(gait_tuner PRIVATE SNAKE_DDQN_SOURCE_DIR="${CMAKE_CUR
 # ---------------------------------------------------------------------------------------------------------
 # ROS layer: thin node classes over the core.
 # [ros library and nodes - issue 4]
+# snake_ddqn_ros: rosparam -> YAML -> the core's config structs, the display publishers and the two node
+# classes; each node's main is a few lines. It needs the agent library (the Trainer, the greedy policy).
+if(TARGET snake_ddqn_agent)
+  # The nodes run the SnakeTask of the core; add it if the core list does not have it yet.
+  get_target_property(_snake_ddqn_core_sources snake_ddqn_core SOURCES)
+  if(NOT "src/core/snake_task.cpp" IN_LIST _snake_ddqn_core_sources)
+    target_sources(snake_ddqn_core PRIVATE src/core/snake_task.cpp)
+  endif()
+  find_package(roslib REQUIRED)  # ros::package::getPath: the shipped config/ and models/
+  add_library(snake_ddqn_ros
+    src/ros/xmlrpc_yaml.cpp
+    src/ros/node_params.cpp
+    src/ros/private_params.cpp
+    src/ros/wall_throttle.cpp
+    src/ros/real_time_pacer.cpp
+    src/ros/stop_signal.cpp
+    src/ros/snake_display.cpp
+    src/ros/training_node.cpp
+    src/ros/evaluation_node.cpp
+  )
+  add_dependencies(snake_ddqn_ros ${PROJECT_NAME}_generate_messages_cpp)
+  target_include_directories(snake_ddqn_ros PUBLIC include ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION}
+    ${catkin_INCLUDE_DIRS} ${roslib_INCLUDE_DIRS})
+  target_link_libraries(snake_ddqn_ros PUBLIC snake_ddqn_agent snake_ddqn_core ${catkin_LIBRARIES} ${roslib_LIBRARIES})
+  target_compile_definitions(snake_ddqn_ros PRIVATE SNAKE_DDQN_PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_options(snake_ddqn_ros PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+  add_executable(train_node src/train_node.cpp)
+  target_link_libraries(train_node snake_ddqn_ros)
+  target_compile_options(train_node PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+  add_executable(evaluate_node src/evaluate_node.cpp)
+  target_link_libraries(evaluate_node snake_ddqn_ros)
+  target_compile_options(evaluate_node PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+  install(TARGETS snake_ddqn_ros train_node evaluate_node
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+  )
+  # Prints the Table II of evaluate_all.launch.
+  catkin_install_python(PROGRAMS nodes/evaluation_table.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+else()
+  message(WARNING "snake_ddqn: no snake_ddqn_agent target, so train_node and evaluate_node are not built")
+endif()
 
 # ---------------------------------------------------------------------------------------------------------
 install(TARGETS snake_ddqn_core snake_ddqn_agent snake_probe
@@ -127,4 +173,25 @@ if(CATKIN_ENABLE_TESTING)
 
   # [agent tests - issue 3]
   # [ros tests - issue 4]
+  catkin_add_gtest(test_evaluator test/test_evaluator.cpp)
+  target_link_libraries(test_evaluator snake_ddqn_core GTest::gtest_main)
+  target_compile_options(test_evaluator PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+  if(TARGET snake_ddqn_ros)
+    # rosparam (XmlRpc) -> YAML -> config structs, and the node parameters, without a master.
+    catkin_add_gtest(test_xmlrpc_yaml test/test_xmlrpc_yaml.cpp)
+    target_link_libraries(test_xmlrpc_yaml snake_ddqn_ros GTest::gtest_main)
+    target_compile_definitions(test_xmlrpc_yaml PRIVATE ${SNAKE_DDQN_TEST_DEFS})
+    target_compile_options(test_xmlrpc_yaml PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+    catkin_add_gtest(test_display_timing test/ros/test_display_timing.cpp)
+    target_link_libraries(test_display_timing snake_ddqn_ros GTest::gtest_main)
+    target_compile_options(test_display_timing PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+    # Node wiring with a master: each checker starts the node itself after subscribing (no lost messages).
+    find_package(rostest REQUIRED)
+    add_rostest(test/ros/train_node.test DEPENDENCIES train_node)
+    add_rostest(test/ros/evaluate_node.test DEPENDENCIES train_node evaluate_node)
+    add_rostest(test/ros/bad_params.test DEPENDENCIES train_node evaluate_node)
+  endif()
 endif()

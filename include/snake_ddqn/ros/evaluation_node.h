@@ -1,0 +1,56 @@
+// evaluate_node: wires the core's Evaluator to ROS (parameters in; one evaluation/episode per episode, the
+// snake display and CSV files out).
+#ifndef SNAKE_DDQN_ROS_EVALUATION_NODE_H
+#define SNAKE_DDQN_ROS_EVALUATION_NODE_H
+
+#include <ros/ros.h>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "snake_ddqn/evaluator.h"
+#include "snake_ddqn/greedy_policy.h"
+#include "snake_ddqn/ros/node_params.h"
+#include "snake_ddqn/ros/snake_display.h"
+#include "snake_ddqn/snake_task.h"
+
+namespace snake_ddqn
+{
+/// Runs ~episodes of ~policy on ~terrain and reports each episode and the Table II summary.
+class EvaluationNode
+{
+public:
+  /// Builds the task and the policy (loading the checkpoint) and only then advertises. Throws ConfigError
+  /// (including CheckpointError) before advertising anything.
+  EvaluationNode(const ros::NodeHandle& nh, const EvaluateNodeParams& params);
+  ~EvaluationNode();
+  EvaluationNode(const EvaluationNode&) = delete;
+  EvaluationNode& operator=(const EvaluationNode&) = delete;
+
+  /// Runs the episodes (stopping between episodes when `should_stop` says so), writes
+  /// <output_dir>/<terrain>_{episodes,summary}.csv and returns the summary.
+  EvaluationSummary run(const std::function<bool()>& should_stop);
+  /// "<terrain>": the stem of the CSV files (the policy is in their rows and, by convention, in output_dir).
+  std::string csvStem() const;
+  const std::string& policyName() const { return params_.policy; }
+
+private:
+  void publishEpisode(const EpisodeOutcome& outcome);
+
+  ros::NodeHandle nh_;
+  EvaluateNodeParams params_;
+  std::unique_ptr<SnakeTask> task_;
+  std::optional<GreedyPolicy> greedy_;
+  std::unique_ptr<Policy> policy_;
+  std::unique_ptr<SnakeDisplay> display_;
+  ros::Publisher episode_pub_;
+};
+
+/// The whole of evaluate_node's main after ros::init (with NoSigintHandler); returns the exit code
+/// (0 done or stopped cleanly, 1 bad parameter, 2 runtime error).
+int runEvaluateNode();
+
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_ROS_EVALUATION_NODE_H

@@ -1,0 +1,63 @@
+<?xml version="1.0"?>
+<!-- The paper's Table II: one policy on all five terrains (concrete, default, metallic, mud, wooden), one
+     evaluate_node per terrain in its own namespace (/<terrain>/evaluation/episode, /<terrain>/snake/...),
+     then one summary table printed by evaluation_table and written to
+     output_dir/table.txt. The launch ends when the table is printed.
+       roslaunch snake_ddqn evaluate_all.launch
+       roslaunch snake_ddqn evaluate_all.launch policy:=heuristic episodes:=20 -->
+<launch>
+  <arg name="checkpoint" default="$(find snake_ddqn)/models/best.pt"/>
+  <arg name="episodes" default="50"/>
+  <arg name="policy" default="checkpoint" doc="checkpoint (greedy) | heuristic | random"/>
+  <arg name="output_dir" default="$(find snake_ddqn)/results/eval/$(arg policy)"/>
+  <arg name="terrains_file" default="$(find snake_ddqn)/config/terrains.yaml"/>
+  <arg name="seed" default="2021"/>
+  <arg name="config" default="$(find snake_ddqn)/config/ddqn.yaml"/>
+  <arg name="overrides" default=""/>
+  <arg name="heuristic_threshold" default="15.0" doc="dead band of the heuristic policy [deg]"/>
+  <arg name="publish_rate" default="2.0" doc="per terrain; low, five simulations share the CPU"/>
+  <arg name="timeout" default="0" doc="give up on the table after this long [s]; 0 = wait for every terrain"/>
+
+  <group ns="concrete">
+    <include file="$(find snake_ddqn)/launch/evaluate.launch" pass_all_args="true">
+      <arg name="terrain" value="concrete"/>
+      <arg name="required" value="false"/>
+      <arg name="output" value="log"/>
+    </include>
+  </group>
+  <group ns="default">
+    <include file="$(find snake_ddqn)/launch/evaluate.launch" pass_all_args="true">
+      <arg name="terrain" value="default"/>
+      <arg name="required" value="false"/>
+      <arg name="output" value="log"/>
+    </include>
+  </group>
+  <group ns="metallic">
+    <include file="$(find snake_ddqn)/launch/evaluate.launch" pass_all_args="true">
+      <arg name="terrain" value="metallic"/>
+      <arg name="required" value="false"/>
+      <arg name="output" value="log"/>
+    </include>
+  </group>
+  <group ns="mud">
+    <include file="$(find snake_ddqn)/launch/evaluate.launch" pass_all_args="true">
+      <arg name="terrain" value="mud"/>
+      <arg name="required" value="false"/>
+      <arg name="output" value="log"/>
+    </include>
+  </group>
+  <group ns="wooden">
+    <include file="$(find snake_ddqn)/launch/evaluate.launch" pass_all_args="true">
+      <arg name="terrain" value="wooden"/>
+      <arg name="required" value="false"/>
+      <arg name="output" value="log"/>
+    </include>
+  </group>
+
+  <node pkg="snake_ddqn" type="evaluation_table.py" name="evaluation_table" output="screen" required="true">
+    <param name="output_dir" type="str" value="$(arg output_dir)"/>
+    <param name="policy" type="str" value="$(arg policy)"/>
+    <rosparam param="terrains">[concrete, default, metallic, mud, wooden]</rosparam>
+    <param name="timeout" type="double" value="$(arg timeout)"/>
+  </node>
+</launch>

@@ -1,0 +1,135 @@
+#include "snake_ddqn/ros/evaluation_node.h"
+
+#include <exception>
+
+#include "snake_ddqn/EpisodeResult.h"
+#include "snake_ddqn/checkpoint.h"
+#include "snake_ddqn/ros/private_params.h"
+#include "snake_ddqn/ros/stop_signal.h"
+
+namespace snake_ddqn
+{
+EvaluationNode::EvaluationNode(const ros::NodeHandle& nh, const EvaluateNodeParams& params) : nh_(nh), params_(params)
+{
+  task_ = std::make_unique<SnakeTask>(params_.task, params_.snake, params_.gaits, params_.terrain);
+  if (params_.policy == "checkpoint")
+  {
+    try
+    {
+      greedy_.emplace(GreedyPolicy::load(params_.checkpoint));
+    }
+    catch (const ConfigError& e)
+    {
+      throw ConfigError("rosparam " + nh_.resolveName("~checkpoint") + ": " + e.what());
+    }
+    if (greedy_->stateCount() != task_->stateCount() || greedy_->actionCount() != task_->actionCount())
+      throw ConfigError("rosparam " + nh_.resolveName("~checkpoint") + ": '" + params_.checkpoint +
+                        "' has a network for " +
+                        std::to_string(greedy_->stateCount()) + " states and " +
+                        std::to_string(greedy_->actionCount()) + " actions: expected " +
+                        std::to_string(task_->stateCount()) + " and " + std::to_string(task_->actionCount()));
+    const CheckpointInfo& info = greedy_->info();
+    ROS_INFO("checkpoint %s: %s, written after %d episodes / %lld steps, best episode reward %.2f",
+             info.path.c_str(), info.shape.describe().c_str(), info.episode, info.total_steps, info.best_reward);
+    const GreedyPolicy* greedy = &*greedy_;
+    policy_ = std::make_unique<FunctionPolicy>("checkpoint",
+                                               [greedy](const Observation& o) { return greedy->act(o.state); });
+  }
+  else
+  {
+    policy_ = makeBaselinePolicy(params_.policy, task_->actionCount(), params_.heuristic_threshold);
+  }
+  display_ = std::make_unique<SnakeDisplay>(nh_, params_.task, params_.snake.body, params_.publish_rate,
+                                            params_.real_time_factor);
+  display_->attach(*task_);
+  episode_pub_ = nh_.advertise<snake_ddqn::EpisodeResult>("evaluation/episode", 100);
+}
+
+EvaluationNode::~EvaluationNode()
+{
+  if (task_ && display_)
+    display_->detach(*task_);
+}
+
+std::string EvaluationNode::csvStem() const
+{
+  return params_.terrain_name;
+}
+
+EvaluationSummary EvaluationNode::run(const std::function<bool()>& should_stop)
+{
+  EvaluationConfig config;
+  config.episodes = params_.episodes;
+  config.seed = params_.seed;
+  config.max_episode_steps = params_.training.max_episode_steps;
+  Evaluator evaluator(*task_, *policy_, config, probesOf(*task_));
+  if (params_.wait_for_subscribers > 0.0 && !waitForSubscriber(episode_pub_, params_.wait_for_subscribers))
+    ROS_WARN("no subscriber to %s after %.1f s: starting anyway", episode_pub_.getTopic().c_str(),
+             params_.wait_for_subscribers);
+  const std::vector<EpisodeOutcome> outcomes =
+      evaluator.run([this](const EpisodeOutcome& outcome) { publishEpisode(outcome); }, should_stop);
+  const EvaluationSummary summary = summarize(outcomes);
+  writeEvaluationCsv(params_.output_dir, csvStem(), params_.terrain_name, params_.policy, outcomes, summary);
+  ROS_INFO("wrote %s/%s_episodes.csv and %s_summary.csv", params_.output_dir.c_str(), csvStem().c_str(),
+           csvStem().c_str());
+  return summary;
+}
+
+void EvaluationNode::publishEpisode(const EpisodeOutcome& o)
+{
+  snake_ddqn::EpisodeResult msg;
+  msg.header.stamp = ros::Time::now();
+  msg.terrain = params_.terrain_name;
+  msg.policy = params_.policy;
+  msg.episode = static_cast<uint32_t>(o.episode);
+  msg.seed = o.seed;
+  msg.reached_goal = o.reached_goal;
+  msg.failed = o.failed;
+  msg.steps = static_cast<uint32_t>(o.steps);
+  msg.reward = o.reward;
+  msg.sim_time = o.sim_time;
+  msg.wall_time = o.wall_time;
+  msg.final_distance = o.final_distance;
+  episode_pub_.publish(msg);
+  ROS_INFO("%s %s episode %d/%d: %s in %d steps, reward %.2f, %.1f s simulated, %.2f s wall",
+           params_.terrain_name.c_str(), params_.policy.c_str(), o.episode, params_.episodes,
+           o.reached_goal ? "goal" : (o.failed ? "FAILED (physics)" : "no goal"), o.steps, o.reward, o.sim_time,
+           o.wall_time);
+}
+
+int runEvaluateNode()
+{
+  installStopSignalHandlers();
+  ros::NodeHandle private_nh("~");
+  std::unique_ptr<EvaluationNode> node;
+  try
+  {
+    const EvaluateNodeParams params =
+        evaluateNodeParamsFromYaml(readPrivateParams(private_nh), private_nh.getNamespace(), packageDefaults());
+    ROS_INFO("evaluate_node parameters in effect:\n%s", params.describe().c_str());
+    node = std::make_unique<EvaluationNode>(ros::NodeHandle(), params);
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL("%s", e.what());
+    return 1;
+  }
+
+  try
+  {
+    const EvaluationSummary s = node->run(nodeShouldStop);
+    ROS_INFO("%s policy on %s: %d episodes, efficiency %.0f %% (%d reached the goal, %d physics failures), "
+             "mean reward %.2f, mean steps %.1f, total %.1f s simulated / %.1f s wall%s",
+             node->policyName().c_str(), node->csvStem().c_str(), s.episodes, 100.0 * s.efficiency, s.successes,
+             s.failures, s.mean_reward, s.mean_steps, s.total_sim_time, s.total_wall_time,
+             stopSignalReceived() ? " (stopped on request: fewer episodes than asked)" : "");
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL("evaluation failed: %s", e.what());
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace snake_ddqn

@@ -1,0 +1,206 @@
+#include "snake_ddqn/ros/snake_display.h"
+
+#include <geometry_msgs/PointStamped.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <std_msgs/Float64.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include "snake_ddqn/state_encoding.h"
+
+namespace snake_ddqn
+{
+namespace
+{
+constexpr int kCircleSegments = 72;
+constexpr double kLineWidth = 0.02;   ///< [m]
+constexpr double kGoalDiameter = 0.15;  ///< [m]
+
+double wallNow()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std_msgs::ColorRGBA color(float r, float g, float b, float a = 1.0f)
+{
+  std_msgs::ColorRGBA c;
+  c.r = r;
+  c.g = g;
+  c.b = b;
+  c.a = a;
+  return c;
+}
+
+geometry_msgs::Point point(double x, double y, double z)
+{
+  geometry_msgs::Point p;
+  p.x = x;
+  p.y = y;
+  p.z = z;
+  return p;
+}
+
+visualization_msgs::Marker baseMarker(const std::string& ns, int id, int type, const ros::Time& stamp)
+{
+  visualization_msgs::Marker m;
+  m.header.frame_id = kWorldFrame;
+  m.header.stamp = stamp;
+  m.ns = ns;
+  m.id = id;
+  m.type = type;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.orientation.w = 1.0;
+  return m;
+}
+}  // namespace
+
+SnakeDisplay::SnakeDisplay(ros::NodeHandle& nh, const TaskConfig& task, const SnakeBodyConfig& body,
+                           double publish_rate_hz, double real_time_factor)
+  : task_config_(task)
+  , body_(body)
+  , throttle_(publish_rate_hz)
+  , pacer_(real_time_factor)
+  , last_goal_x_(std::numeric_limits<double>::quiet_NaN())
+  , last_goal_y_(std::numeric_limits<double>::quiet_NaN())
+{
+  pose_pub_ = nh.advertise<geometry_msgs::PoseStamped>("snake/pose", 10);
+  beta_pub_ = nh.advertise<std_msgs::Float64>("snake/beta", 10);
+  goal_pub_ = nh.advertise<geometry_msgs::PointStamped>("snake/goal", 1, /*latch=*/true);
+  markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("snake/markers", 2);
+}
+
+void SnakeDisplay::attach(SnakeTask& task)
+{
+  const SnakeTask* observed = &task;
+  task.setPhysicsStepObserver([this, observed](const SnakeWorld& world) { onPhysicsStep(*observed, world); });
+}
+
+void SnakeDisplay::detach(SnakeTask& task)
+{
+  task.setPhysicsStepObserver({});
+}
+
+void SnakeDisplay::onPhysicsStep(const SnakeTask& task, const SnakeWorld& world)
+{
+  const double sim_time = world.time();
+  // A clock that went back means a reset: that step advanced from 0.
+  const double sim_dt = sim_time >= last_sim_time_ ? sim_time - last_sim_time_ : sim_time;
+  last_sim_time_ = sim_time;
+  const double wait_s = pacer_.advance(sim_dt, wallNow());
+  if (wait_s > 0.0)
+    std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));
+
+  if (task.goalX() != last_goal_x_ || task.goalY() != last_goal_y_)
+    throttle_.force();
+  if (throttle_.ready(wallNow()))
+    publish(task, world);
+}
+
+void SnakeDisplay::publishNow(const SnakeTask& task)
+{
+  if (throttle_.rateHz() <= 0.0)
+    return;
+  throttle_.force();
+  throttle_.ready(wallNow());
+  publish(task, task.simulator().world());
+}
+
+void SnakeDisplay::publish(const SnakeTask& task, const SnakeWorld& world)
+{
+  const ros::Time stamp = ros::Time::now();
+  const double x = world.headX();
+  const double y = world.headY();
+  const double yaw = world.headYaw();
+  const std::vector<LinkPose> links = world.linkPoses();
+  const double z = links.empty() ? 0.0 : links.front().z;
+
+  geometry_msgs::PoseStamped pose;
+  pose.header.frame_id = kWorldFrame;
+  pose.header.stamp = stamp;
+  pose.pose.position = point(x, y, z);
+  pose.pose.orientation.z = std::sin(0.5 * yaw);
+  pose.pose.orientation.w = std::cos(0.5 * yaw);
+  pose_pub_.publish(pose);
+
+  geometry_msgs::TransformStamped transform;
+  transform.header = pose.header;
+  transform.child_frame_id = kHeadFrame;
+  transform.transform.translation.x = x;
+  transform.transform.translation.y = y;
+  transform.transform.translation.z = z;
+  transform.transform.rotation = pose.pose.orientation;
+  tf_broadcaster_.sendTransform(transform);
+
+  std_msgs::Float64 beta;
+  beta.data = computeBeta(x, y, yaw, task.goalX(), task.goalY());
+  beta_pub_.publish(beta);
+
+  if (task.goalX() != last_goal_x_ || task.goalY() != last_goal_y_)
+  {
+    geometry_msgs::PointStamped goal;
+    goal.header = pose.header;
+    goal.point = point(task.goalX(), task.goalY(), 0.0);
+    goal_pub_.publish(goal);
+    last_goal_x_ = task.goalX();
+    last_goal_y_ = task.goalY();
+  }
+
+  if (markers_pub_.getNumSubscribers() > 0)
+    markers_pub_.publish(makeMarkers(world, task.goalX(), task.goalY(), stamp));
+}
+
+visualization_msgs::MarkerArray SnakeDisplay::makeMarkers(const SnakeWorld& world, double goal_x, double goal_y,
+                                                          const ros::Time& stamp) const
+{
+  visualization_msgs::MarkerArray array;
+  const std::vector<LinkPose> links = world.linkPoses();
+  for (std::size_t i = 0; i < links.size(); ++i)
+  {
+    auto m = baseMarker("links", static_cast<int>(i), visualization_msgs::Marker::CUBE, stamp);
+    const LinkPose& l = links[i];
+    m.pose.position = point(l.x, l.y, l.z);
+    m.pose.orientation.x = l.qx;
+    m.pose.orientation.y = l.qy;
+    m.pose.orientation.z = l.qz;
+    m.pose.orientation.w = l.qw;
+    m.scale.x = body_.link_length;
+    m.scale.y = body_.link_width;
+    m.scale.z = body_.link_height;
+    m.color = i == 0 ? color(0.85f, 0.15f, 0.1f) : color(0.95f, 0.6f, 0.1f);
+    array.markers.push_back(m);
+  }
+
+  auto goal = baseMarker("goal", 0, visualization_msgs::Marker::SPHERE, stamp);
+  goal.pose.position = point(goal_x, goal_y, 0.5 * kGoalDiameter);
+  goal.scale.x = goal.scale.y = goal.scale.z = kGoalDiameter;
+  goal.color = color(0.1f, 0.8f, 0.2f);
+  array.markers.push_back(goal);
+
+  auto circle = baseMarker("goal_circle", 0, visualization_msgs::Marker::LINE_STRIP, stamp);
+  circle.scale.x = kLineWidth;
+  circle.color = color(0.1f, 0.8f, 0.2f, 0.8f);
+  for (int k = 0; k <= kCircleSegments; ++k)
+  {
+    const double angle = 2.0 * M_PI * k / kCircleSegments;
+    circle.points.push_back(point(goal_x + task_config_.goal_radius * std::cos(angle),
+                                  goal_y + task_config_.goal_radius * std::sin(angle), 0.01));
+  }
+  array.markers.push_back(circle);
+
+  auto arena = baseMarker("arena", 0, visualization_msgs::Marker::LINE_STRIP, stamp);
+  arena.scale.x = kLineWidth;
+  arena.color = color(0.6f, 0.6f, 0.6f);
+  const double hx = 0.5 * task_config_.arena_length;
+  const double hy = 0.5 * task_config_.arena_width;
+  const double corners[][2] = { { -hx, -hy }, { hx, -hy }, { hx, hy }, { -hx, hy }, { -hx, -hy } };
+  for (const auto& corner : corners)
+    arena.points.push_back(point(corner[0], corner[1], 0.0));
+  array.markers.push_back(arena);
+  return array;
+}
+
+}  // namespace snake_ddqn

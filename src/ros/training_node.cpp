@@ -1,0 +1,118 @@
+#include "snake_ddqn/ros/training_node.h"
+
+#include <cmath>
+#include <exception>
+
+#include "snake_ddqn/TrainingProgress.h"
+#include "snake_ddqn/checkpoint.h"
+#include "snake_ddqn/ros/private_params.h"
+#include "snake_ddqn/ros/stop_signal.h"
+
+namespace snake_ddqn
+{
+TrainingNode::TrainingNode(const ros::NodeHandle& nh, const TrainNodeParams& params) : nh_(nh), params_(params)
+{
+  task_ = std::make_unique<SnakeTask>(params_.task, params_.snake, params_.gaits, params_.terrain);
+  trainer_ = std::make_unique<Trainer>(params_.agent, params_.training, *task_);
+  if (params_.resume)
+  {
+    trainer_->resume(params_.resume_checkpoint);
+    ROS_INFO("resumed from %s: %d episodes, %lld steps done, epsilon %.4f", params_.resume_checkpoint.c_str(),
+             trainer_->episode(), trainer_->totalSteps(), trainer_->epsilon());
+  }
+  // Everything that can fail on bad input has run: now the node shows itself.
+  display_ = std::make_unique<SnakeDisplay>(nh_, params_.task, params_.snake.body, params_.publish_rate,
+                                            params_.real_time_factor);
+  display_->attach(*task_);
+  progress_pub_ = nh_.advertise<snake_ddqn::TrainingProgress>("training/progress", 100);
+  trainer_->setEpisodeCallback([this](const EpisodeRecord& record) { publishProgress(record); });
+}
+
+TrainingNode::~TrainingNode()
+{
+  if (task_ && display_)
+    display_->detach(*task_);
+}
+
+StopReason TrainingNode::run(const std::function<bool()>& should_stop)
+{
+  if (params_.wait_for_subscribers > 0.0 && !waitForSubscriber(progress_pub_, params_.wait_for_subscribers))
+    ROS_WARN("no subscriber to %s after %.1f s: starting anyway", progress_pub_.getTopic().c_str(),
+             params_.wait_for_subscribers);
+  return trainer_->run(should_stop);
+}
+
+void TrainingNode::publishProgress(const EpisodeRecord& r)
+{
+  snake_ddqn::TrainingProgress msg;
+  msg.header.stamp = ros::Time::now();
+  msg.terrain = params_.terrain_name;
+  msg.episode = static_cast<uint32_t>(r.episode);
+  msg.total_steps = static_cast<uint64_t>(r.total_steps);
+  msg.epsilon = r.epsilon;
+  msg.episode_reward = r.reward;
+  msg.episode_steps = static_cast<uint32_t>(r.steps);
+  msg.reached_goal = r.reached_goal;
+  msg.failed = r.failed;
+  msg.interrupted = r.interrupted;
+  msg.new_best = r.new_best;
+  msg.mean_loss = r.mean_loss;
+  msg.mean_max_q = r.mean_max_q;
+  msg.rolling_mean_reward = r.rolling_mean_reward;
+  msg.rolling_mean_steps = r.rolling_mean_steps;
+  msg.rolling_window = static_cast<uint32_t>(r.rolling_window);
+  msg.episode_wall_time = r.wall_time;
+  msg.episode_sim_time = r.sim_time;
+  msg.wall_time = r.total_wall_time;
+  msg.sim_time = r.total_sim_time;
+  progress_pub_.publish(msg);
+  ROS_INFO("episode %d: %s in %d steps, reward %.2f, epsilon %.3f, loss %.4g, rolling reward %.2f / steps %.1f "
+           "over %d%s",
+           r.episode, r.reached_goal ? "goal" : (r.failed ? "FAILED (physics)" : "no goal"), r.steps, r.reward,
+           r.epsilon, r.mean_loss, r.rolling_mean_reward, r.rolling_mean_steps, r.rolling_window,
+           r.new_best ? ", new best" : "");
+  // Writing checkpoints took wall time: do not race to catch up with the real-time factor.
+  display_->restartPacing();
+}
+
+int runTrainNode()
+{
+  installStopSignalHandlers();
+  ros::NodeHandle private_nh("~");
+  std::unique_ptr<TrainingNode> node;
+  try
+  {
+    const TrainNodeParams params =
+        trainNodeParamsFromYaml(readPrivateParams(private_nh), private_nh.getNamespace(), packageDefaults());
+    ROS_INFO("train_node parameters in effect:\n%s", params.describe().c_str());
+    // Topics are relative to the node's namespace (a launch file's ns moves them), not its private one.
+    node = std::make_unique<TrainingNode>(ros::NodeHandle(), params);
+  }
+  catch (const ConfigError& e)
+  {
+    ROS_FATAL("%s", e.what());
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL("train_node could not start: %s", e.what());
+    return 1;
+  }
+
+  try
+  {
+    const StopReason reason = node->run(nodeShouldStop);
+    const Trainer& trainer = node->trainer();
+    ROS_INFO("training %s after %d episodes and %lld steps; best episode reward %.2f; latest.pt written in %s",
+             reason == StopReason::REQUESTED ? "stopped on request" : "finished", trainer.episode(),
+             trainer.totalSteps(), trainer.bestReward(), trainer.outputDir().c_str());
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL("training failed: %s", e.what());
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace snake_ddqn

@@ -1,0 +1,103 @@
+#!/usr/bin/env python3
+"""rostest checker of evaluate_node: starts the nodes itself (after subscribing) with the parameters that
+evaluate_node.test loaded into /eval_*."""
+import csv
+import math
+import os
+import shutil
+import sys
+import tempfile
+import time
+import unittest
+
+import rospy
+import rostest
+from std_msgs.msg import Float64
+
+from snake_ddqn.msg import EpisodeResult
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from node_runner import Collector, NodeProcess, set_private_params  # noqa: E402
+
+MAX_EPISODE_STEPS = 4  # tiny.yaml
+
+
+def read_csv(path):
+    with open(path, newline='') as f:
+        return list(csv.DictReader(f))
+
+
+class EvaluateNodeTest(unittest.TestCase):
+    def setUp(self):
+        self.output_dir = tempfile.mkdtemp(prefix='snake_ddqn_eval_test_')
+        self.episodes = Collector('/evaluation/episode', EpisodeResult)
+        self.beta = Collector('/snake/beta', Float64)
+
+    def tearDown(self):
+        self.episodes.close()
+        self.beta.close()
+        shutil.rmtree(self.output_dir, ignore_errors=True)
+
+    def evaluate(self, name, policy, episodes, extra_params=None):
+        params = {'output_dir': self.output_dir}
+        params.update(extra_params or {})
+        set_private_params(name, params)
+        node = NodeProcess('evaluate_node', name)
+        code = node.wait(timeout=120)
+        self.assertEqual(code, 0, '%s exit code %s; output:\n%s' % (name, code, node.output))
+        time.sleep(0.5)  # the last messages in flight
+
+        results = self.episodes.snapshot()
+        self.assertEqual([r.episode for r in results], list(range(1, episodes + 1)), node.output)
+        for r in results:
+            self.assertEqual(r.terrain, 'default')
+            self.assertEqual(r.policy, policy)
+            self.assertGreaterEqual(r.steps, 1)
+            self.assertLessEqual(r.steps, MAX_EPISODE_STEPS)
+            self.assertTrue(math.isfinite(r.reward))
+            self.assertGreater(r.sim_time, 0.0)
+            self.assertGreaterEqual(r.wall_time, 0.0)
+            self.assertGreaterEqual(r.final_distance, 0.0)
+            if r.reached_goal:
+                self.assertLessEqual(r.final_distance, 1.0)
+
+        rows = read_csv(os.path.join(self.output_dir, 'default_episodes.csv'))
+        self.assertEqual(len(rows), episodes)
+        for row, r in zip(rows, results):
+            self.assertEqual(int(row['episode']), r.episode)
+            self.assertEqual(int(row['steps']), r.steps)
+            self.assertEqual(int(row['reached_goal']), int(r.reached_goal))
+            self.assertEqual(row['policy'], policy)
+        summary = read_csv(os.path.join(self.output_dir, 'default_summary.csv'))
+        self.assertEqual(len(summary), 1)
+        self.assertEqual(int(summary[0]['episodes']), episodes)
+        successes = sum(1 for r in results if r.reached_goal)
+        self.assertEqual(int(summary[0]['successes']), successes)
+        self.assertAlmostEqual(float(summary[0]['efficiency']), successes / float(episodes), places=5)
+        self.assertAlmostEqual(float(summary[0]['mean_steps']), sum(r.steps for r in results) / float(episodes),
+                               places=4)
+        self.assertGreater(len(self.beta.snapshot()), 0, 'no snake/beta')
+        return results
+
+    def test_heuristic_writes_its_csv_and_publishes_one_result_per_episode(self):
+        results = self.evaluate('eval_heuristic', 'heuristic', 3)
+        # The seeds of the episodes depend only on ~seed: the same starts for every policy.
+        self.assertEqual(len(set(r.seed for r in results)), 3)
+
+    def test_random_policy(self):
+        self.evaluate('eval_random', 'random', 2)
+
+    def test_greedy_checkpoint_of_a_tiny_training_run(self):
+        train_dir = os.path.join(self.output_dir, 'train')
+        set_private_params('eval_train', {'output_dir': train_dir})
+        trainer = NodeProcess('train_node', 'eval_train')
+        code = trainer.wait(timeout=180)
+        self.assertEqual(code, 0, 'train_node exit code %s; output:\n%s' % (code, trainer.output))
+        checkpoint = os.path.join(train_dir, 'best.pt')
+        self.assertTrue(os.path.isfile(checkpoint), trainer.output)
+        self.evaluate('eval_checkpoint', 'checkpoint', 2, {'checkpoint': checkpoint})
+
+
+if __name__ == '__main__':
+    rospy.init_node('evaluate_node_test', anonymous=True)
+    rostest.rosrun('snake_ddqn', 'evaluate_node_wiring', EvaluateNodeTest)

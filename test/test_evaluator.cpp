@@ -1,0 +1,290 @@
+// The evaluator: baseline policies, episode bookkeeping, the Table II summary and the CSV files, on a small
+// hand-computable environment (no physics).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "snake_ddqn/config_reader.h"
+#include "snake_ddqn/evaluator.h"
+#include "snake_ddqn/gait_generator.h"
+
+using snake_ddqn::EnvironmentProbes;
+using snake_ddqn::EpisodeOutcome;
+using snake_ddqn::EvaluationConfig;
+using snake_ddqn::Evaluator;
+using snake_ddqn::Observation;
+using snake_ddqn::StepResult;
+
+namespace
+{
+constexpr int kLeft = static_cast<int>(snake_ddqn::Gait::LEFT_SERPENTINE);
+constexpr int kRight = static_cast<int>(snake_ddqn::Gait::RIGHT_SERPENTINE);
+constexpr int kStraight = static_cast<int>(snake_ddqn::Gait::RECTILINEAR);
+
+/// A toy goal-reaching task: the goal starts at distance 5 and bearing beta0 = +-60 deg (sign from the
+/// seed); a turn changes beta by 30 deg towards its side, going straight with |beta| < 45 moves 1 unit closer.
+/// Terminal below distance 1.5 (reward 100); else reward -1 per step. 1 s of simulated time per step.
+class ToyTask : public snake_ddqn::Environment
+{
+public:
+  int reset(std::uint64_t seed) override
+  {
+    beta_ = (seed % 2 == 0) ? 60.0 : -60.0;
+    distance_ = 5.0;
+    time_ = 0.0;
+    ++resets_;
+    last_seed_ = seed;
+    return observe();
+  }
+  StepResult step(int action) override
+  {
+    // Left turns the heading left, so the goal's bearing decreases (beta = theta - yaw).
+    if (action == kLeft)
+      beta_ -= 30.0;
+    else if (action == kRight)
+      beta_ += 30.0;
+    else if (std::abs(beta_) < 45.0)
+      distance_ -= 1.0;
+    time_ += 1.0;
+    StepResult result;
+    result.terminated = distance_ < 1.5;
+    result.reward = result.terminated ? 100.0 : -1.0;
+    result.failed = fail_on_step_ > 0 && ++steps_ >= fail_on_step_;
+    result.next_state = observe();
+    return result;
+  }
+  int observe() const override { return static_cast<int>(std::floor(beta_ / 3.0 + 60.0)); }
+  int stateCount() const override { return 121; }
+  int actionCount() const override { return 3; }
+
+  double beta_ = 0.0;
+  double distance_ = 0.0;
+  double time_ = 0.0;
+  int resets_ = 0;
+  int fail_on_step_ = 0;
+  int steps_ = 0;
+  std::uint64_t last_seed_ = 0;
+};
+
+EnvironmentProbes probesOf(const ToyTask& task)
+{
+  EnvironmentProbes probes;
+  probes.beta_deg = [&task] { return task.beta_; };
+  probes.sim_time = [&task] { return task.time_; };
+  probes.goal_distance = [&task] { return task.distance_; };
+  return probes;
+}
+}  // namespace
+
+TEST(HeuristicPolicy, TurnsTowardsTheGoalOutsideTheDeadBand)
+{
+  snake_ddqn::HeuristicPolicy policy(10.0);
+  EXPECT_EQ(policy.selectAction(Observation{ 0, 10.5 }), kLeft);
+  EXPECT_EQ(policy.selectAction(Observation{ 0, -10.5 }), kRight);
+  EXPECT_EQ(policy.selectAction(Observation{ 0, 10.0 }), kStraight);
+  EXPECT_EQ(policy.selectAction(Observation{ 0, -3.0 }), kStraight);
+  EXPECT_EQ(policy.name(), "heuristic");
+  EXPECT_THROW(snake_ddqn::HeuristicPolicy(-1.0), snake_ddqn::ConfigError);
+}
+
+TEST(RandomPolicy, IsReproduciblePerEpisodeSeedAndCoversAllActions)
+{
+  snake_ddqn::RandomPolicy a(3);
+  snake_ddqn::RandomPolicy b(3);
+  a.beginEpisode(7);
+  b.beginEpisode(7);
+  int counts[3] = { 0, 0, 0 };
+  for (int i = 0; i < 300; ++i)
+  {
+    const int action = a.selectAction(Observation{});
+    ASSERT_EQ(action, b.selectAction(Observation{}));
+    ASSERT_GE(action, 0);
+    ASSERT_LT(action, 3);
+    ++counts[action];
+  }
+  for (int count : counts)
+    EXPECT_GT(count, 50);
+}
+
+TEST(EpisodeSeed, DiffersPerEpisodeAndIsAFunctionOfSeedAndIndex)
+{
+  EXPECT_EQ(snake_ddqn::episodeSeed(5, 3), snake_ddqn::episodeSeed(5, 3));
+  EXPECT_NE(snake_ddqn::episodeSeed(5, 3), snake_ddqn::episodeSeed(5, 4));
+  EXPECT_NE(snake_ddqn::episodeSeed(5, 3), snake_ddqn::episodeSeed(6, 3));
+}
+
+TEST(Evaluator, HeuristicReachesTheToyGoalInTheHandComputedSteps)
+{
+  ToyTask task;
+  snake_ddqn::HeuristicPolicy policy(10.0);
+  EvaluationConfig config;
+  config.episodes = 4;
+  config.max_episode_steps = 20;
+  Evaluator evaluator(task, policy, config, probesOf(task));
+  std::vector<int> seen;
+  const auto outcomes = evaluator.run([&seen](const EpisodeOutcome& o) { seen.push_back(o.episode); });
+  ASSERT_EQ(outcomes.size(), 4u);
+  EXPECT_EQ(seen, (std::vector<int>{ 1, 2, 3, 4 }));
+  for (const auto& outcome : outcomes)
+  {
+    // |beta| 60 -> 30 -> 0 in two turns, then 5 -> 4 -> 3 -> 2 -> 1 (< 1.5) in four straight steps.
+    EXPECT_TRUE(outcome.reached_goal);
+    EXPECT_FALSE(outcome.failed);
+    EXPECT_EQ(outcome.steps, 6);
+    EXPECT_DOUBLE_EQ(outcome.reward, -5.0 + 100.0);
+    EXPECT_DOUBLE_EQ(outcome.sim_time, 6.0);
+    EXPECT_DOUBLE_EQ(outcome.final_distance, 1.0);
+    EXPECT_GE(outcome.wall_time, 0.0);
+    EXPECT_EQ(outcome.seed, snake_ddqn::episodeSeed(config.seed, outcome.episode - 1));
+  }
+  const auto summary = snake_ddqn::summarize(outcomes);
+  EXPECT_EQ(summary.episodes, 4);
+  EXPECT_EQ(summary.successes, 4);
+  EXPECT_DOUBLE_EQ(summary.efficiency, 1.0);
+  EXPECT_DOUBLE_EQ(summary.mean_reward, 95.0);
+  EXPECT_DOUBLE_EQ(summary.mean_steps, 6.0);
+  EXPECT_DOUBLE_EQ(summary.mean_success_steps, 6.0);
+  EXPECT_DOUBLE_EQ(summary.total_sim_time, 24.0);
+}
+
+TEST(Evaluator, WithoutABetaProbeThePolicySeesTheBinCentre)
+{
+  ToyTask task;
+  double seen_beta = 1000.0;
+  snake_ddqn::FunctionPolicy policy("spy", [&seen_beta](const Observation& o) {
+    seen_beta = o.beta_deg;
+    return kStraight;
+  });
+  EvaluationConfig config;
+  config.episodes = 1;
+  config.max_episode_steps = 1;
+  Evaluator evaluator(task, policy, config);
+  evaluator.runEpisode(1);
+  // beta = +-60 lies in bin 80 ([60, 63)) or 40 ([-60, -57)): centres 61.5 and -58.5.
+  EXPECT_TRUE(seen_beta == 61.5 || seen_beta == -58.5) << seen_beta;
+}
+
+TEST(Evaluator, TruncatesAtTheStepLimitAndCountsItAsAFailureToReach)
+{
+  ToyTask task;
+  snake_ddqn::FunctionPolicy policy("always_left", [](const Observation&) { return kLeft; });
+  EvaluationConfig config;
+  config.episodes = 2;
+  config.max_episode_steps = 7;
+  Evaluator evaluator(task, policy, config, probesOf(task));
+  const auto outcomes = evaluator.run();
+  const auto summary = snake_ddqn::summarize(outcomes);
+  EXPECT_EQ(summary.successes, 0);
+  EXPECT_DOUBLE_EQ(summary.efficiency, 0.0);
+  EXPECT_DOUBLE_EQ(summary.mean_steps, 7.0);
+  EXPECT_DOUBLE_EQ(summary.mean_reward, -7.0);
+  EXPECT_TRUE(std::isnan(summary.mean_success_steps));
+}
+
+TEST(Evaluator, APhysicsBlowUpEndsTheEpisodeAsFailed)
+{
+  ToyTask task;
+  task.fail_on_step_ = 2;
+  snake_ddqn::HeuristicPolicy policy(10.0);
+  EvaluationConfig config;
+  config.episodes = 1;
+  Evaluator evaluator(task, policy, config, probesOf(task));
+  const auto outcome = evaluator.runEpisode(1);
+  EXPECT_TRUE(outcome.failed);
+  EXPECT_FALSE(outcome.reached_goal);
+  EXPECT_EQ(outcome.steps, 2);
+  EXPECT_EQ(snake_ddqn::summarize({ outcome }).failures, 1);
+}
+
+TEST(Evaluator, StopsBetweenEpisodesWhenAsked)
+{
+  ToyTask task;
+  snake_ddqn::HeuristicPolicy policy(10.0);
+  EvaluationConfig config;
+  config.episodes = 10;
+  Evaluator evaluator(task, policy, config, probesOf(task));
+  const auto outcomes = evaluator.run({}, [&task] { return task.resets_ >= 3; });
+  EXPECT_EQ(outcomes.size(), 3u);
+}
+
+TEST(Evaluator, SameSeedSameEpisodesForEveryPolicy)
+{
+  ToyTask a;
+  ToyTask b;
+  snake_ddqn::HeuristicPolicy heuristic(10.0);
+  snake_ddqn::RandomPolicy random(3);
+  EvaluationConfig config;
+  config.episodes = 3;
+  config.seed = 99;
+  Evaluator(a, heuristic, config, probesOf(a)).runEpisode(3);
+  Evaluator(b, random, config, probesOf(b)).runEpisode(3);
+  EXPECT_EQ(a.last_seed_, b.last_seed_);
+}
+
+TEST(Evaluator, RejectsAnActionOutsideTheActionSpace)
+{
+  ToyTask task;
+  snake_ddqn::FunctionPolicy policy("bad", [](const Observation&) { return 3; });
+  EvaluationConfig config;
+  Evaluator evaluator(task, policy, config);
+  EXPECT_THROW(evaluator.runEpisode(1), std::logic_error);
+}
+
+TEST(Evaluator, RejectsABadConfig)
+{
+  ToyTask task;
+  snake_ddqn::HeuristicPolicy policy(10.0);
+  EvaluationConfig config;
+  config.episodes = 0;
+  EXPECT_THROW(Evaluator(task, policy, config), snake_ddqn::ConfigError);
+  config.episodes = 1;
+  config.max_episode_steps = 0;
+  EXPECT_THROW(Evaluator(task, policy, config), snake_ddqn::ConfigError);
+}
+
+TEST(MakeBaselinePolicy, KnowsHeuristicAndRandomOnly)
+{
+  EXPECT_EQ(snake_ddqn::makeBaselinePolicy("heuristic", 3, 5.0)->name(), "heuristic");
+  EXPECT_EQ(snake_ddqn::makeBaselinePolicy("random", 3, 5.0)->name(), "random");
+  EXPECT_THROW(snake_ddqn::makeBaselinePolicy("checkpoint", 3, 5.0), snake_ddqn::ConfigError);
+}
+
+TEST(EvaluationCsv, WritesOneRowPerEpisodeAndASummaryRow)
+{
+  const auto dir = std::filesystem::temp_directory_path() / ("snake_ddqn_test_evaluator_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  EpisodeOutcome a;
+  a.episode = 1;
+  a.reached_goal = true;
+  a.steps = 12;
+  a.reward = 80.5;
+  EpisodeOutcome b;
+  b.episode = 2;
+  b.steps = 100;
+  b.reward = -300.0;
+  const auto summary = snake_ddqn::summarize({ a, b });
+  snake_ddqn::writeEvaluationCsv(dir.string(), "mud", "mud", "heuristic", { a, b }, summary);
+
+  std::ifstream episodes(dir / "mud_episodes.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(episodes, line);)
+    lines.push_back(line);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0], snake_ddqn::episodeCsvHeader());
+  EXPECT_EQ(lines[1].rfind("mud,heuristic,1,0,1,0,12,80.5,", 0), 0u) << lines[1];
+
+  std::ifstream summary_file(dir / "mud_summary.csv");
+  std::string header;
+  std::string row;
+  std::getline(summary_file, header);
+  std::getline(summary_file, row);
+  EXPECT_EQ(header, snake_ddqn::summaryCsvHeader());
+  EXPECT_EQ(row.rfind("mud,heuristic,2,1,0,0.5,-109.75,56,12,", 0), 0u) << row;
+  EXPECT_FALSE(std::filesystem::exists(dir / "mud_summary.csv.tmp"));
+  std::filesystem::remove_all(dir);
+}
