@@ -78,6 +78,8 @@ add_library(snake_ddqn_agent
 target_include_directories(snake_ddqn_agent PUBLIC include ${TORCH_INCLUDE_DIRS})
 target_link_libraries(snake_ddqn_agent PUBLIC snake_ddqn_core ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
 target_compile_options(snake_ddqn_agent PRIVATE ${SNAKE_DDQN_WARNINGS})
+# The fused Adam loop vectorises only when sqrt need not set errno.
+set_source_files_properties(src/agent/ddqn_agent.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 # ---------------------------------------------------------------------------------------------------------
 # Executables of the core (no ROS master needed).
@@ -172,6 +174,18 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_snake_world PRIVATE ${SNAKE_DDQN_TEST_DEFS})
 
   # [agent tests - issue 3]
+  foreach(core_test test_state_encoding test_replay_memory test_agent_config)
+    catkin_add_gtest(${core_test} test/${core_test}.cpp)
+    target_link_libraries(${core_test} snake_ddqn_core GTest::gtest_main)
+    target_compile_definitions(${core_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})
+    target_compile_options(${core_test} PRIVATE ${SNAKE_DDQN_WARNINGS})
+  endforeach()
+  foreach(agent_test test_ddqn_agent)
+    catkin_add_gtest(${agent_test} test/${agent_test}.cpp)
+    target_link_libraries(${agent_test} snake_ddqn_agent GTest::gtest_main)
+    target_compile_definitions(${agent_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})
+    target_compile_options(${agent_test} PRIVATE ${SNAKE_DDQN_WARNINGS})
+  endforeach()
   # [ros tests - issue 4]
   catkin_add_gtest(test_evaluator test/test_evaluator.cpp)
   target_link_libraries(test_evaluator snake_ddqn_core GTest::gtest_main)

@@ -24,7 +24,9 @@ torch::Tensor tdTargets(TargetType type, double gamma, const torch::Tensor& rewa
                         const torch::Tensor& q_online_next, const torch::Tensor& q_target_next);
 
 /// Owns the two networks and the optimizer. The 121 encoded inputs (Eq. 11, 6 x 121 each) are computed
-/// once; a batch is gathered from them by bin into preallocated tensors. Weights are drawn from torch's
+/// once; a batch is gathered from them by bin into preallocated tensors. The networks are evaluated with
+/// QNetworkImpl::forwardRowReplicated (the same function as the Fig. 6 forward on these inputs, ~3x less
+/// work). The target net's Q-values of all 121 bins are cached and refreshed on every sync. Weights are drawn from torch's
 /// global generator at construction (seed it first); all other randomness comes from the generators
 /// passed in.
 class DdqnAgent
@@ -67,12 +69,13 @@ public:
   void load(torch::serialize::InputArchive& archive, const std::string& what);
 
 private:
-  /// Gathers the batch inputs of `count` transitions into the preallocated tensors.
+  void allocateBatch(int count);
+  /// Gathers the batch of `count` transitions into the preallocated tensors (inputs of distinct bins only).
   void fillBatch(const Transition* const* transitions, int count);
-  /// TD targets of the filled batch (no grad) into targets_.
-  void computeTargets(int count);
+  /// TD targets of the filled batch (no grad) into targets_; `online_folded` = online foldedFc1Weight().
+  void computeTargets(int count, const torch::Tensor& online_folded);
   /// The gradient step on the filled batch.
-  double update(int count);
+  double update(int count, const torch::Tensor& online_folded);
   void refreshTargetTable();
 
   AgentConfig config_;
@@ -81,10 +84,18 @@ private:
   QNetwork target_{ nullptr };
   std::unique_ptr<torch::optim::Adam> optimizer_;
   torch::Tensor encoded_;       ///< [121, 1, rows, bins]
+  torch::Tensor encoded_rows_;  ///< the first kernel_size rows of encoded_ [121, 1, k, bins]
   torch::Tensor target_table_;  ///< Q(s, .; w_tar) of every bin [121, A]; refreshed on every sync and load
-  // Preallocated batch tensors (batch_size rows; narrowed for smaller batches).
-  torch::Tensor state_idx_, next_idx_, action_idx_, rewards_, terminated_;
+  // Preallocated batch tensors (batch_size rows; narrowed for smaller batches). The networks run on the
+  // distinct bins of a batch: states_ holds unique_states_ inputs, next_states_ unique_next_ inputs.
+  torch::Tensor unique_state_idx_, unique_next_idx_;  ///< the distinct bins
+  torch::Tensor next_idx_;          ///< s' bin of each transition
+  torch::Tensor next_inverse_;      ///< row of each transition's s' in next_states_
+  torch::Tensor state_action_idx_;  ///< row * actions + a of each transition's Q(s, a) in the flat Q(unique s, .)
+  torch::Tensor rewards_, terminated_;
   torch::Tensor states_, next_states_, targets_;
+  int unique_states_ = 0;
+  int unique_next_ = 0;
   std::vector<int> sample_;
   std::vector<const Transition*> batch_ptrs_;
   std::vector<float> q_scratch_;

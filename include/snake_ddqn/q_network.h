@@ -25,6 +25,19 @@ public:
   torch::Tensor forward(const torch::Tensor& x);
   /// The conv + ReLU feature map [B, C, H, W] of x.
   torch::Tensor features(const torch::Tensor& x);
+  /// The same Q-values as forward() for inputs whose rows are all equal (every encoded state: V^i replicated
+  /// 6 times), computed from their first kernel_size rows `x_rows` [B, 1, kernel_size, bins]. Every output
+  /// row of the convolution is then the same, so fc1 acts on one of them through its weight summed over the
+  /// output rows: the same function and the same gradients as forward() on the full input (up to float
+  /// rounding), with about 1/H of the work (H = 3 for the paper's network). The parameters are unchanged.
+  torch::Tensor forwardRowReplicated(const torch::Tensor& x_rows);
+  /// fc1's weight summed over the convolution's output rows, [hidden, W * C] (differentiable). Compute it
+  /// once per update and pass it to forwardFolded for several batches.
+  torch::Tensor foldedFc1Weight();
+  /// forwardRowReplicated with a precomputed foldedFc1Weight().
+  torch::Tensor forwardFolded(const torch::Tensor& x_rows, const torch::Tensor& folded_fc1_weight);
+  /// conv + ReLU of one output row, as a product with the patches of `x_rows`: [B, W * C], order (w, c).
+  torch::Tensor rowFeatures(const torch::Tensor& x_rows);
 
   const NetworkShape& shape() const { return shape_; }
 

@@ -1,6 +1,8 @@
 #include "snake_ddqn/ddqn_agent.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -9,6 +11,71 @@
 
 namespace snake_ddqn
 {
+namespace
+{
+// torch::optim::Adam with its step fused into one pass over each parameter's floats (torch's step makes
+// six passes and a temporary per parameter, a quarter of an update's time here). Same state objects and
+// keys as Adam, so save()/load() are Adam's. Same update, in float arithmetic (no weight decay, no
+// amsgrad: not used here):
+//   m = b1 m + (1 - b1) g;  v = b2 v + (1 - b2) g^2;  p -= lr / (1 - b1^t) * m / (sqrt(v) / sqrt(1 - b2^t) + eps)
+class FusedAdam : public torch::optim::Adam
+{
+public:
+  using torch::optim::Adam::Adam;
+
+  torch::Tensor step(LossClosure closure = nullptr) override
+  {
+    TORCH_CHECK(!closure, "FusedAdam: closures are not supported");
+    torch::NoGradGuard no_grad;
+    for (auto& group : param_groups_)
+    {
+      const auto& options = static_cast<const torch::optim::AdamOptions&>(group.options());
+      TORCH_CHECK(options.weight_decay() == 0.0 && !options.amsgrad(), "FusedAdam: weight decay/amsgrad unsupported");
+      const double beta1 = std::get<0>(options.betas());
+      const double beta2 = std::get<1>(options.betas());
+      for (auto& p : group.params())
+      {
+        if (!p.grad().defined())
+          continue;
+        TORCH_CHECK(p.scalar_type() == torch::kFloat32 && p.is_contiguous() && p.grad().is_contiguous(),
+                    "FusedAdam: contiguous float parameters only");
+        const std::string key = c10::guts::to_string(p.unsafeGetTensorImpl());
+        auto found = state_.find(key);
+        if (found == state_.end())
+        {
+          auto state = std::make_unique<torch::optim::AdamParamState>();
+          state->step(0);
+          state->exp_avg(torch::zeros_like(p, torch::MemoryFormat::Preserve));
+          state->exp_avg_sq(torch::zeros_like(p, torch::MemoryFormat::Preserve));
+          found = state_.emplace(key, std::move(state)).first;
+        }
+        auto& state = static_cast<torch::optim::AdamParamState&>(*found->second);
+        state.step(state.step() + 1);
+        const double bias_correction1 = 1.0 - std::pow(beta1, static_cast<double>(state.step()));
+        const double bias_correction2 = 1.0 - std::pow(beta2, static_cast<double>(state.step()));
+        const float step_size = static_cast<float>(options.lr() / bias_correction1);
+        const float inv_sqrt_bc2 = static_cast<float>(1.0 / std::sqrt(bias_correction2));
+        const float b1 = static_cast<float>(beta1), c1 = static_cast<float>(1.0 - beta1);
+        const float b2 = static_cast<float>(beta2), c2 = static_cast<float>(1.0 - beta2);
+        const float eps = static_cast<float>(options.eps());
+        float* w = p.data_ptr<float>();
+        const float* g = p.grad().data_ptr<float>();
+        float* m = state.exp_avg().data_ptr<float>();
+        float* v = state.exp_avg_sq().data_ptr<float>();
+        const int64_t n = p.numel();
+        for (int64_t i = 0; i < n; ++i)
+        {
+          m[i] = b1 * m[i] + c1 * g[i];
+          v[i] = b2 * v[i] + c2 * g[i] * g[i];
+          w[i] -= step_size * m[i] / (std::sqrt(v[i]) * inv_sqrt_bc2 + eps);
+        }
+      }
+    }
+    return {};
+  }
+};
+}  // namespace
+
 torch::Tensor tdTargets(TargetType type, double gamma, const torch::Tensor& rewards, const torch::Tensor& terminated,
                         const torch::Tensor& q_online_next, const torch::Tensor& q_target_next)
 {
@@ -41,7 +108,7 @@ DdqnAgent::DdqnAgent(const AgentConfig& config, int actions) : config_(config)
   for (auto& p : target_->parameters())
     p.set_requires_grad(false);
   copyParameters(*online_, *target_);
-  optimizer_ = std::make_unique<torch::optim::Adam>(
+  optimizer_ = std::make_unique<FusedAdam>(
       online_->parameters(), torch::optim::AdamOptions(config_.learning_rate)
                                  .betas(std::make_tuple(config_.adam_beta1, config_.adam_beta2))
                                  .eps(config_.adam_epsilon));
@@ -53,25 +120,21 @@ DdqnAgent::DdqnAgent(const AgentConfig& config, int actions) : config_(config)
     const auto state = encodeState(bin);
     std::copy(state.begin(), state.end(), data + static_cast<std::size_t>(bin) * state.size());
   }
+  // Every encoded state has 6 equal rows: the networks run on the first kernel_size rows only
+  // (QNetworkImpl::forwardRowReplicated).
+  encoded_rows_ = encoded_.narrow(2, 0, shape_.kernel_size).contiguous();
   refreshTargetTable();
 
-  const int b = config_.batch_size;
-  state_idx_ = torch::empty({ b }, torch::kInt64);
-  next_idx_ = torch::empty({ b }, torch::kInt64);
-  action_idx_ = torch::empty({ b, 1 }, torch::kInt64);
-  rewards_ = torch::empty({ b }, torch::kFloat32);
-  terminated_ = torch::empty({ b }, torch::kFloat32);
-  states_ = torch::empty({ b, 1, kStateRows, kStateBins }, torch::kFloat32);
-  next_states_ = torch::empty({ b, 1, kStateRows, kStateBins }, torch::kFloat32);
-  sample_.reserve(static_cast<std::size_t>(b));
-  batch_ptrs_.reserve(static_cast<std::size_t>(b));
+  allocateBatch(config_.batch_size);
+  sample_.reserve(static_cast<std::size_t>(config_.batch_size));
+  batch_ptrs_.reserve(static_cast<std::size_t>(config_.batch_size));
   q_scratch_.resize(static_cast<std::size_t>(actions));
 }
 
 void DdqnAgent::refreshTargetTable()
 {
   torch::NoGradGuard no_grad;
-  target_table_ = target_->forward(encoded_).contiguous();
+  target_table_ = target_->forwardRowReplicated(encoded_rows_).contiguous();
 }
 
 void DdqnAgent::qValues(int bin, std::vector<float>& q)
@@ -80,6 +143,7 @@ void DdqnAgent::qValues(int bin, std::vector<float>& q)
     throw std::out_of_range("DdqnAgent: state bin " + std::to_string(bin) + " outside 0.." +
                             std::to_string(kStateBins - 1));
   torch::NoGradGuard no_grad;
+  // One state: the plain Fig. 6 forward (a 5760-long dot product per unit) is cheaper than folding fc1.
   const torch::Tensor out = online_->forward(encoded_.narrow(0, bin, 1)).contiguous();
   const float* values = out.data_ptr<float>();
   q.assign(values, values + shape_.actions);
@@ -105,66 +169,90 @@ int DdqnAgent::act(int bin, double epsilon, std::mt19937_64& rng, double* max_q)
   return greedy;
 }
 
+void DdqnAgent::allocateBatch(int count)
+{
+  // Every per-transition or per-unique-bin tensor has `count` rows (at most `count` distinct bins).
+  unique_state_idx_ = torch::empty({ count }, torch::kInt64);
+  unique_next_idx_ = torch::empty({ count }, torch::kInt64);
+  next_idx_ = torch::empty({ count }, torch::kInt64);
+  next_inverse_ = torch::empty({ count }, torch::kInt64);
+  state_action_idx_ = torch::empty({ count }, torch::kInt64);
+  rewards_ = torch::empty({ count }, torch::kFloat32);
+  terminated_ = torch::empty({ count }, torch::kFloat32);
+  states_ = torch::empty({ count, 1, shape_.kernel_size, kStateBins }, torch::kFloat32);
+  next_states_ = torch::empty({ count, 1, shape_.kernel_size, kStateBins }, torch::kFloat32);
+}
+
 void DdqnAgent::fillBatch(const Transition* const* transitions, int count)
 {
-  if (count > state_idx_.size(0))
-  {
-    state_idx_ = torch::empty({ count }, torch::kInt64);
-    next_idx_ = torch::empty({ count }, torch::kInt64);
-    action_idx_ = torch::empty({ count, 1 }, torch::kInt64);
-    rewards_ = torch::empty({ count }, torch::kFloat32);
-    terminated_ = torch::empty({ count }, torch::kFloat32);
-    states_ = torch::empty({ count, 1, kStateRows, kStateBins }, torch::kFloat32);
-    next_states_ = torch::empty({ count, 1, kStateRows, kStateBins }, torch::kFloat32);
-  }
-  int64_t* s = state_idx_.data_ptr<int64_t>();
-  int64_t* n = next_idx_.data_ptr<int64_t>();
-  int64_t* a = action_idx_.data_ptr<int64_t>();
+  if (count > next_idx_.size(0))
+    allocateBatch(count);
+  // A batch of 64 from 121 possible bins repeats bins: each network runs once per distinct bin.
+  std::array<int, kStateBins> state_slot, next_slot;
+  state_slot.fill(-1);
+  next_slot.fill(-1);
+  int64_t* unique_s = unique_state_idx_.data_ptr<int64_t>();
+  int64_t* unique_n = unique_next_idx_.data_ptr<int64_t>();
+  int64_t* next = next_idx_.data_ptr<int64_t>();
+  int64_t* next_inv = next_inverse_.data_ptr<int64_t>();
+  int64_t* sa = state_action_idx_.data_ptr<int64_t>();
   float* r = rewards_.data_ptr<float>();
   float* d = terminated_.data_ptr<float>();
+  unique_states_ = 0;
+  unique_next_ = 0;
   for (int i = 0; i < count; ++i)
   {
     const Transition& t = *transitions[i];
     if (t.state < 0 || t.state >= kStateBins || t.next_state < 0 || t.next_state >= kStateBins || t.action < 0 ||
         t.action >= shape_.actions)
       throw std::out_of_range("DdqnAgent: a transition with state, action or next state out of range");
-    s[i] = t.state;
-    n[i] = t.next_state;
-    a[i] = t.action;
+    if (state_slot[t.state] < 0)
+    {
+      state_slot[t.state] = unique_states_;
+      unique_s[unique_states_++] = t.state;
+    }
+    if (next_slot[t.next_state] < 0)
+    {
+      next_slot[t.next_state] = unique_next_;
+      unique_n[unique_next_++] = t.next_state;
+    }
+    sa[i] = static_cast<int64_t>(state_slot[t.state]) * shape_.actions + t.action;  // into Q(unique s, .)
+    next[i] = t.next_state;
+    next_inv[i] = next_slot[t.next_state];
     r[i] = t.reward;
     d[i] = t.terminated() ? 1.0f : 0.0f;  // truncated transitions still bootstrap
   }
   torch::NoGradGuard no_grad;
-  torch::Tensor states = states_.narrow(0, 0, count);
-  torch::Tensor next_states = next_states_.narrow(0, 0, count);
-  torch::index_select_out(states, encoded_, 0, state_idx_.narrow(0, 0, count));
-  torch::index_select_out(next_states, encoded_, 0, next_idx_.narrow(0, 0, count));
+  torch::Tensor states = states_.narrow(0, 0, unique_states_);
+  torch::Tensor next_states = next_states_.narrow(0, 0, unique_next_);
+  torch::index_select_out(states, encoded_rows_, 0, unique_state_idx_.narrow(0, 0, unique_states_));
+  torch::index_select_out(next_states, encoded_rows_, 0, unique_next_idx_.narrow(0, 0, unique_next_));
 }
 
-void DdqnAgent::computeTargets(int count)
+void DdqnAgent::computeTargets(int count, const torch::Tensor& online_folded)
 {
   torch::NoGradGuard no_grad;
-  const torch::Tensor next_idx = next_idx_.narrow(0, 0, count);
-  const torch::Tensor q_target_next = target_table_.index_select(0, next_idx);
+  const torch::Tensor q_target_next = target_table_.index_select(0, next_idx_.narrow(0, 0, count));
   torch::Tensor q_online_next;
   if (config_.target == TargetType::DOUBLE_DQN)
-    q_online_next = online_->forward(next_states_.narrow(0, 0, count));
+    q_online_next = online_->forwardFolded(next_states_.narrow(0, 0, unique_next_), online_folded)
+                        .index_select(0, next_inverse_.narrow(0, 0, count));
   else
     q_online_next = q_target_next;  // unused by Eq. 6
   targets_ = tdTargets(config_.target, config_.gamma, rewards_.narrow(0, 0, count), terminated_.narrow(0, 0, count),
                        q_online_next, q_target_next);
 }
 
-double DdqnAgent::update(int count)
+double DdqnAgent::update(int count, const torch::Tensor& online_folded)
 {
-  const torch::Tensor q_all = online_->forward(states_.narrow(0, 0, count));
-  const torch::Tensor q = q_all.gather(1, action_idx_.narrow(0, 0, count)).squeeze(1);
+  const torch::Tensor q_unique = online_->forwardFolded(states_.narrow(0, 0, unique_states_), online_folded);
+  const torch::Tensor q = q_unique.flatten().index_select(0, state_action_idx_.narrow(0, 0, count));  // Q(s, a)
   torch::Tensor loss;
   if (config_.loss == LossType::HUBER)
     loss = torch::huber_loss(q, targets_, at::Reduction::Mean, config_.huber_delta);
   else
     loss = torch::mse_loss(q, targets_);
-  optimizer_->zero_grad();
+  online_->zero_grad(/*set_to_none=*/true);
   loss.backward();
   if (config_.grad_clip_norm > 0.0)
     torch::nn::utils::clip_grad_norm_(online_->parameters(), config_.grad_clip_norm);
@@ -180,7 +268,8 @@ torch::Tensor DdqnAgent::targets(const std::vector<Transition>& batch)
   for (const Transition& t : batch)
     batch_ptrs_.push_back(&t);
   fillBatch(batch_ptrs_.data(), static_cast<int>(batch.size()));
-  computeTargets(static_cast<int>(batch.size()));
+  torch::NoGradGuard no_grad;
+  computeTargets(static_cast<int>(batch.size()), online_->foldedFc1Weight());
   return targets_.clone();
 }
 
@@ -193,8 +282,10 @@ double DdqnAgent::trainOn(const std::vector<Transition>& batch)
     batch_ptrs_.push_back(&t);
   const int count = static_cast<int>(batch.size());
   fillBatch(batch_ptrs_.data(), count);
-  computeTargets(count);
-  return update(count);
+  // fc1's folded weight once per update: detached for the targets, differentiable for the loss.
+  const torch::Tensor folded = online_->foldedFc1Weight();
+  computeTargets(count, folded.detach());
+  return update(count, folded);
 }
 
 double DdqnAgent::trainStep(const ReplayMemory& memory, std::mt19937_64& rng)
@@ -205,8 +296,10 @@ double DdqnAgent::trainStep(const ReplayMemory& memory, std::mt19937_64& rng)
   for (int index : sample_)
     batch_ptrs_.push_back(&memory.at(index));
   fillBatch(batch_ptrs_.data(), count);
-  computeTargets(count);
-  return update(count);
+  // fc1's folded weight once per update: detached for the targets, differentiable for the loss.
+  const torch::Tensor folded = online_->foldedFc1Weight();
+  computeTargets(count, folded.detach());
+  return update(count, folded);
 }
 
 void DdqnAgent::syncTarget()

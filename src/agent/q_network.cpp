@@ -51,6 +51,82 @@ torch::Tensor QNetworkImpl::forward(const torch::Tensor& x)
   return fc2->forward(h);  // linear output
 }
 
+namespace
+{
+// fc1's weight [hidden, C * H * W] (Fig. 6's flatten order c, h, w) summed over the H output rows of the
+// convolution and laid out [hidden, W * C] (order w, c) to match rowFeatures(). Forward by H - 1 strided
+// additions (much faster here than Tensor::sum over a middle dimension), backward by broadcasting the
+// gradient over H.
+class RowFold : public torch::autograd::Function<RowFold>
+{
+public:
+  static torch::Tensor forward(torch::autograd::AutogradContext* ctx, const torch::Tensor& weight, int64_t hidden,
+                               int64_t channels, int64_t rows, int64_t cols)
+  {
+    ctx->saved_data["hidden"] = hidden;
+    ctx->saved_data["channels"] = channels;
+    ctx->saved_data["rows"] = rows;
+    ctx->saved_data["cols"] = cols;
+    const torch::Tensor w = weight.view({ hidden, channels, rows, cols });
+    torch::Tensor folded = w.select(2, 0).clone();  // [hidden, C, W]
+    for (int64_t r = 1; r < rows; ++r)
+      folded.add_(w.select(2, r));
+    return folded.permute({ 0, 2, 1 }).reshape({ hidden, cols * channels });
+  }
+
+  static torch::autograd::variable_list backward(torch::autograd::AutogradContext* ctx,
+                                                 torch::autograd::variable_list grads)
+  {
+    const int64_t hidden = ctx->saved_data["hidden"].toInt();
+    const int64_t channels = ctx->saved_data["channels"].toInt();
+    const int64_t rows = ctx->saved_data["rows"].toInt();
+    const int64_t cols = ctx->saved_data["cols"].toInt();
+    const torch::Tensor g = grads[0]
+                                .view({ hidden, cols, channels })
+                                .permute({ 0, 2, 1 })        // [hidden, C, W]
+                                .unsqueeze(2)
+                                .expand({ hidden, channels, rows, cols })
+                                .reshape({ hidden, channels * rows * cols });
+    return { g, torch::Tensor(), torch::Tensor(), torch::Tensor(), torch::Tensor() };
+  }
+};
+}  // namespace
+
+torch::Tensor QNetworkImpl::foldedFc1Weight()
+{
+  const int64_t out_rows = (shape_.rows - shape_.kernel_size) / shape_.stride + 1;
+  const int64_t out_cols = (shape_.bins - shape_.kernel_size) / shape_.stride + 1;
+  return RowFold::apply(fc1->weight, static_cast<int64_t>(shape_.hidden_units),
+                        static_cast<int64_t>(shape_.conv_channels), out_rows, out_cols);
+}
+
+torch::Tensor QNetworkImpl::rowFeatures(const torch::Tensor& x_rows)
+{
+  // The convolution of one output row as a matrix product: patches [B * W, k * k] times the kernels
+  // [C, k * k]^T (what Conv2d computes, without its slow small-kernel path). Result [B, W * C], order (w, c).
+  const int64_t k = shape_.kernel_size;
+  const int64_t batch = x_rows.size(0);
+  const int64_t out_cols = (shape_.bins - k) / shape_.stride + 1;
+  const torch::Tensor patches = x_rows.select(1, 0)                  // [B, k, bins]
+                                    .unfold(2, k, shape_.stride)     // [B, k(row), W, k(col)]
+                                    .permute({ 0, 2, 1, 3 })         // [B, W, k(row), k(col)]
+                                    .reshape({ batch * out_cols, k * k });
+  const torch::Tensor out =
+      torch::addmm(conv->bias, patches, conv->weight.view({ shape_.conv_channels, k * k }).t());  // [B * W, C]
+  return torch::relu(out).view({ batch, out_cols * shape_.conv_channels });
+}
+
+torch::Tensor QNetworkImpl::forwardFolded(const torch::Tensor& x_rows, const torch::Tensor& folded_fc1_weight)
+{
+  const torch::Tensor hidden = torch::relu(torch::addmm(fc1->bias, rowFeatures(x_rows), folded_fc1_weight.t()));
+  return fc2->forward(hidden);
+}
+
+torch::Tensor QNetworkImpl::forwardRowReplicated(const torch::Tensor& x_rows)
+{
+  return forwardFolded(x_rows, foldedFc1Weight());
+}
+
 void copyParameters(QNetworkImpl& from, QNetworkImpl& to)
 {
   torch::NoGradGuard no_grad;
