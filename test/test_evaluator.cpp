@@ -208,8 +208,28 @@ TEST(Evaluator, StopsBetweenEpisodesWhenAsked)
   EvaluationConfig config;
   config.episodes = 10;
   Evaluator evaluator(task, policy, config, probesOf(task));
-  const auto outcomes = evaluator.run({}, [&task] { return task.resets_ >= 3; });
+  int done = 0;
+  const auto outcomes =
+      evaluator.run([&done](const EpisodeOutcome&) { ++done; }, [&done] { return done >= 3; });
   EXPECT_EQ(outcomes.size(), 3u);
+  EXPECT_EQ(task.resets_, 3);
+}
+
+TEST(Evaluator, AStopWithinAnEpisodeDropsThatEpisode)
+{
+  ToyTask task;
+  snake_ddqn::FunctionPolicy policy("always_left", [](const Observation&) { return kLeft; });
+  EvaluationConfig config;
+  config.episodes = 5;
+  config.max_episode_steps = 10;
+  Evaluator evaluator(task, policy, config, probesOf(task));
+  int checks = 0;
+  // 10 steps per episode: the 15th check falls in the middle of episode 2 (1 check before each episode).
+  const auto outcomes = evaluator.run({}, [&checks] { return ++checks >= 15; });
+  ASSERT_EQ(outcomes.size(), 1u);
+  EXPECT_FALSE(outcomes[0].interrupted);
+  EXPECT_EQ(outcomes[0].steps, 10);
+  EXPECT_EQ(task.resets_, 2);
 }
 
 TEST(Evaluator, SameSeedSameEpisodesForEveryPolicy)

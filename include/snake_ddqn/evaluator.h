@@ -120,6 +120,7 @@ struct EpisodeOutcome
   double sim_time = 0.0;       ///< simulated time of the episode [s]
   double wall_time = 0.0;      ///< wall time of the episode [s]
   double final_distance = 0.0; ///< head to goal at the end [m] (NaN without a goal_distance probe)
+  bool interrupted = false;    ///< cut short by a stop request: not a complete evaluation episode
 };
 
 /// The paper's Table II row of one terrain and policy.
@@ -155,10 +156,12 @@ public:
   /// Throws ConfigError when `config` is out of range.
   Evaluator(Environment& environment, Policy& policy, const EvaluationConfig& config, EnvironmentProbes probes = {});
 
-  /// Runs one episode (1-based `episode`, seed episodeSeed(config.seed, episode - 1)).
-  EpisodeOutcome runEpisode(int episode);
-  /// Runs config.episodes episodes in order, calling `on_episode` after each; stops early (between
-  /// episodes) when `should_stop` returns true. Returns the outcomes of the episodes that ran.
+  /// Runs one episode (1-based `episode`, seed episodeSeed(config.seed, episode - 1)). `should_stop` is
+  /// asked after every step; when it returns true the episode ends at once, marked `interrupted`.
+  EpisodeOutcome runEpisode(int episode, const StopPredicate& should_stop = {});
+  /// Runs config.episodes episodes in order, calling `on_episode` after each; stops early when
+  /// `should_stop` returns true (between episodes, or within one, which is then dropped). Returns the
+  /// outcomes of the complete episodes.
   std::vector<EpisodeOutcome> run(const EpisodeCallback& on_episode = {}, const StopPredicate& should_stop = {});
 
   const EvaluationConfig& config() const { return config_; }

@@ -112,7 +112,7 @@ double Evaluator::currentBeta(int state) const
   return std::max(-180.0, std::min(180.0, 3.0 * (state - 60) + 1.5));
 }
 
-EpisodeOutcome Evaluator::runEpisode(int episode)
+EpisodeOutcome Evaluator::runEpisode(int episode, const StopPredicate& should_stop)
 {
   using Clock = std::chrono::steady_clock;
   EpisodeOutcome outcome;
@@ -145,6 +145,11 @@ EpisodeOutcome Evaluator::runEpisode(int episode)
     }
     if (result.truncated)
       break;
+    if (should_stop && should_stop())
+    {
+      outcome.interrupted = true;
+      break;
+    }
   }
   outcome.sim_time = probes_.sim_time ? probes_.sim_time() - sim_start : 0.0;
   outcome.final_distance =
@@ -160,7 +165,10 @@ std::vector<EpisodeOutcome> Evaluator::run(const EpisodeCallback& on_episode, co
   {
     if (should_stop && should_stop())
       break;
-    outcomes.push_back(runEpisode(episode));
+    EpisodeOutcome outcome = runEpisode(episode, should_stop);
+    if (outcome.interrupted)
+      break;
+    outcomes.push_back(outcome);
     if (on_episode)
       on_episode(outcomes.back());
   }

@@ -87,6 +87,21 @@ class EvaluateNodeTest(unittest.TestCase):
     def test_random_policy(self):
         self.evaluate('eval_random', 'random', 2)
 
+    def test_sigint_ends_between_steps_and_still_writes_the_csv(self):
+        set_private_params('eval_sigint', {'output_dir': self.output_dir})
+        node = NodeProcess('evaluate_node', 'eval_sigint')
+        self.assertTrue(self.episodes.wait_for(2, timeout=60), 'no episodes; output:\n' + node.output)
+        node.interrupt()
+        code = node.wait(timeout=30)
+        self.assertEqual(code, 0, 'exit code %s after SIGINT; output:\n%s' % (code, node.output))
+        time.sleep(0.5)
+        published = len(self.episodes.snapshot())
+        rows = read_csv(os.path.join(self.output_dir, 'default_episodes.csv'))
+        self.assertEqual(len(rows), published)  # complete episodes only, all of them published
+        summary = read_csv(os.path.join(self.output_dir, 'default_summary.csv'))
+        self.assertEqual(int(summary[0]['episodes']), published)
+        self.assertIn('stopped on request', node.output)
+
     def test_greedy_checkpoint_of_a_tiny_training_run(self):
         train_dir = os.path.join(self.output_dir, 'train')
         set_private_params('eval_train', {'output_dir': train_dir})
