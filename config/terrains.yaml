@@ -16,9 +16,11 @@
 #   taken between wood and concrete.
 # - anisotropy: the belly is modelled as passive wheels/scales (as on Hirose's ACM snakes): along the
 #   body (and up it) the effective coefficient is friction * anisotropy_along, i.e. rolling/scale drag of
-#   0.025-0.12; sideways the full Coulomb friction. Smooth steel lets wheels roll most freely, rough
-#   concrete and wood least; in mud the wheels sink and plough. Lateral undulation speed and turning rate
-#   depend mostly on this ratio (physics-probe notes: 0.01 -> 0.49 m/s, 0.3 -> 0.15 m/s).
+#   0.02-0.14; sideways the full Coulomb friction. Smooth steel lets wheels roll most freely (but they
+#   also skid sideways more: anisotropy_side 0.6), rough concrete and wood least; in mud the wheels sink
+#   and plough. Lateral undulation speed and turning rate depend mostly on this ratio (physics-probe
+#   notes: 0.01 -> 0.49 m/s, 0.3 -> 0.15 m/s); on hard floors Coulomb friction itself changes little,
+#   as the normal force scales every friction force alike.
 # - mud: viscous drag (Bullet multibody drag force per link m v d (1 + |v|)) and a soft contact that
 #   lets the links sink a few millimetres.
 # - rolling/spinning friction stay 0: the links are boxes (they slide, not roll), and every non-zero value
@@ -27,7 +29,7 @@
 terrains:
   concrete:
     friction: 0.8
-    anisotropy_along: 0.15
+    anisotropy_along: 0.17
     anisotropy_side: 1.0
     rolling_friction: 0.0
     spinning_friction: 0.0
@@ -71,7 +73,7 @@ terrains:
     contact_damping: 100.0
   wooden:
     friction: 0.45
-    anisotropy_along: 0.12
+    anisotropy_along: 0.13
     anisotropy_side: 1.0
     rolling_friction: 0.0
     spinning_friction: 0.0

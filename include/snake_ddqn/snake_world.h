@@ -31,7 +31,7 @@ public:
   /// Puts the snake at rest, straight, with its head at (x, y) [m] heading `yaw` [rad]; time back to 0.
   void reset(double x, double y, double yaw);
   /// Sets the target angle [rad] of every joint's position motor (clamped to +-joint_limit), with zero
-  /// target velocity.
+  /// target velocity. Throws std::invalid_argument for a wrong count or a non-finite value.
   void setJointTargets(const std::vector<double>& angles);
   /// Same with a feed-forward target velocity [rad/s] per joint (empty = all zero). Each servo (Bullet's
   /// btMultiBodyJointMotor) asks for the joint velocity kp * (angle - q) / time_step + qdot

@@ -80,6 +80,9 @@ struct SnakeWorld::Impl
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;       ///< one per joint
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
 
+  int base_body = 0;              ///< body link (0 = head) that is the multibody's base
+  std::vector<int> mb_of_body;    ///< multibody link index of body link b (-1 for the base)
+  std::vector<int> mb_of_joint;   ///< multibody link index whose joint is snake joint j
   long long steps = 0;
   bool blown_up = false;
   std::vector<btVector3> previous_positions;  ///< link origins after the previous step [m]
@@ -157,9 +160,15 @@ void SnakeWorld::Impl::build(double x, double y, double yaw)
                                           static_cast<btScalar>(terrain.contact_damping));
   world->addRigidBody(ground.get(), kGroundGroup, kSnakeGroup);
 
-  // The snake: base = head (link -1), links 0..n-2 behind it along the head's -x axis.
+  // The snake: body links b = 0 (head) .. n-1 (tail) along the head's -x axis; joint j joins body links
+  // j and j+1. The multibody's base is the middle link and the others hang off it in two chains (Bullet
+  // needs parents before children: first the head side outwards, then the tail side). With the head as
+  // the base, Bullet's first-order position update (base moved along its velocity, joints along theirs)
+  // let the undulating snake creep ~2.5 cm/s without any friction (momentum drift, O(dt)); with the
+  // middle link as the base the drift is ~0.2 cm/s. The head is still what headX/headY/headYaw read.
   const int link_count = cfg.link_count;
   const int joint_count = link_count - 1;
+  base_body = (link_count - 1) / 2;
   const btVector3 half_extents(static_cast<btScalar>(cfg.link_length / 2), static_cast<btScalar>(cfg.link_width / 2),
                                static_cast<btScalar>(cfg.link_height / 2));
   link_shape = std::make_unique<btBoxShape>(half_extents);
@@ -168,27 +177,42 @@ void SnakeWorld::Impl::build(double x, double y, double yaw)
   link_shape->calculateLocalInertia(static_cast<btScalar>(cfg.link_mass), inertia);
 
   body = std::make_unique<btMultiBody>(joint_count, static_cast<btScalar>(cfg.link_mass), inertia, false, false);
-  const btVector3 half_link(static_cast<btScalar>(-cfg.link_length / 2), 0, 0);
-  for (int i = 0; i < joint_count; ++i)
-  {
-    const bool is_pitch = ((i % 2) == 0) == cfg.first_joint_is_pitch;
+  mb_of_body.assign(static_cast<std::size_t>(link_count), -1);
+  mb_of_joint.assign(static_cast<std::size_t>(joint_count), -1);
+  const btScalar half = static_cast<btScalar>(cfg.link_length / 2);
+  int next = 0;
+  auto addLink = [&](int b, int parent_body, int joint) {
+    const bool is_pitch = ((joint % 2) == 0) == cfg.first_joint_is_pitch;
     // Positive joint angle = the head-side link rotated positively about the tail-side link's y axis
     // (pitch: head side nose-down) or z axis (yaw: head side counter-clockwise seen from above). The axis
-    // is given in the child's (tail-side) frame, hence the minus sign.
-    const btVector3 axis = is_pitch ? btVector3(0, -1, 0) : btVector3(0, 0, -1);
-    body->setupRevolute(i, static_cast<btScalar>(cfg.link_mass), inertia, i - 1, btQuaternion::getIdentity(), axis,
-                        half_link, half_link, true);
-  }
+    // is given in the child's frame: + when the child is the head-side link, - when it is the tail side.
+    const bool child_is_head_side = b < parent_body;
+    const btScalar sign = child_is_head_side ? 1 : -1;
+    const btVector3 axis = is_pitch ? btVector3(0, sign, 0) : btVector3(0, 0, sign);
+    const btVector3 offset(child_is_head_side ? half : -half, 0, 0);  // parent COM -> pivot -> child COM
+    const int parent = parent_body == base_body ? -1 : mb_of_body[static_cast<std::size_t>(parent_body)];
+    body->setupRevolute(next, static_cast<btScalar>(cfg.link_mass), inertia, parent, btQuaternion::getIdentity(),
+                        axis, offset, offset, true);
+    mb_of_body[static_cast<std::size_t>(b)] = next;
+    mb_of_joint[static_cast<std::size_t>(joint)] = next;
+    ++next;
+  };
+  for (int b = base_body - 1; b >= 0; --b)
+    addLink(b, b + 1, b);
+  for (int b = base_body + 1; b < link_count; ++b)
+    addLink(b, b - 1, b - 1);
   body->setHasSelfCollision(false);
   body->setLinearDamping(static_cast<btScalar>(terrain.linear_damping));
   body->setAngularDamping(static_cast<btScalar>(terrain.angular_damping));
   body->setCanSleep(false);
   body->finalizeMultiDof();
 
+  const btVector3 forward(static_cast<btScalar>(std::cos(yaw)), static_cast<btScalar>(std::sin(yaw)), 0);
   btTransform base_pose;
   base_pose.setIdentity();
   base_pose.setOrigin(btVector3(static_cast<btScalar>(x), static_cast<btScalar>(y),
-                                static_cast<btScalar>(cfg.link_height / 2)));
+                                static_cast<btScalar>(cfg.link_height / 2)) -
+                      forward * static_cast<btScalar>(base_body * cfg.link_length));
   base_pose.setRotation(btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(yaw)));
   body->setBaseWorldTransform(base_pose);
   for (int i = 0; i < joint_count; ++i)
@@ -204,8 +228,9 @@ void SnakeWorld::Impl::build(double x, double y, double yaw)
   btAlignedObjectArray<btVector3> local_origin;
   body->forwardKinematics(world_to_local, local_origin);
 
-  for (int link = -1; link < joint_count; ++link)
+  for (int b = 0; b < link_count; ++b)  // colliders in body order: [0] = head
   {
+    const int link = b == base_body ? -1 : mb_of_body[static_cast<std::size_t>(b)];
     auto collider = std::make_unique<btMultiBodyLinkCollider>(body.get(), link);
     collider->setCollisionShape(link_shape.get());
     collider->setFriction(1);
@@ -232,7 +257,8 @@ void SnakeWorld::Impl::build(double x, double y, double yaw)
   const btScalar max_impulse = static_cast<btScalar>(cfg.motor_torque_limit * dt);
   for (int i = 0; i < joint_count; ++i)
   {
-    auto motor = std::make_unique<btMultiBodyJointMotor>(body.get(), i, 0, max_impulse);
+    auto motor = std::make_unique<btMultiBodyJointMotor>(body.get(), mb_of_joint[static_cast<std::size_t>(i)], 0,
+                                                         max_impulse);
     motor->setPositionTarget(0, static_cast<btScalar>(cfg.motor_position_gain));
     motor->setVelocityTarget(0, static_cast<btScalar>(cfg.motor_velocity_gain));
     motor->setRhsClamp(static_cast<btScalar>(cfg.motor_max_velocity));
@@ -244,7 +270,8 @@ void SnakeWorld::Impl::build(double x, double y, double yaw)
     for (int i = 0; i < joint_count; ++i)
     {
       auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(
-          body.get(), i, static_cast<btScalar>(-cfg.joint_limit), static_cast<btScalar>(cfg.joint_limit));
+          body.get(), mb_of_joint[static_cast<std::size_t>(i)], static_cast<btScalar>(-cfg.joint_limit),
+          static_cast<btScalar>(cfg.joint_limit));
       world->addMultiBodyConstraint(limit.get());
       limits.push_back(std::move(limit));
     }
@@ -326,6 +353,9 @@ void SnakeWorld::setJointTargets(const std::vector<double>& angles, const std::v
   const btScalar kd = static_cast<btScalar>(m.snake.body.motor_velocity_gain);
   for (std::size_t i = 0; i < n; ++i)
   {
+    if (!std::isfinite(angles[i]) || (!velocities.empty() && !std::isfinite(velocities[i])))
+      throw std::invalid_argument("SnakeWorld::setJointTargets: joint " + std::to_string(i) +
+                                  ": target is not a finite number");
     const double q = std::max(-limit, std::min(limit, angles[i]));
     m.motors[i]->setPositionTarget(static_cast<btScalar>(q), kp);
     m.motors[i]->setVelocityTarget(static_cast<btScalar>(velocities.empty() ? 0.0 : velocities[i]), kd);
@@ -344,12 +374,12 @@ void SnakeWorld::step()
 
 }
 
-double SnakeWorld::headX() const { return impl_->body->getBasePos().x(); }
-double SnakeWorld::headY() const { return impl_->body->getBasePos().y(); }
+double SnakeWorld::headX() const { return impl_->colliders.front()->getWorldTransform().getOrigin().x(); }
+double SnakeWorld::headY() const { return impl_->colliders.front()->getWorldTransform().getOrigin().y(); }
 
 double SnakeWorld::headYaw() const
 {
-  const btMatrix3x3 r(impl_->body->getWorldToBaseRot().inverse());
+  const btMatrix3x3& r = impl_->colliders.front()->getWorldTransform().getBasis();
   double yaw = std::atan2(static_cast<double>(r[1][0]), static_cast<double>(r[0][0]));
   if (yaw <= -kPi)
     yaw = kPi;
@@ -360,7 +390,7 @@ std::vector<double> SnakeWorld::jointAngles() const
 {
   std::vector<double> q(static_cast<std::size_t>(impl_->body->getNumLinks()));
   for (std::size_t i = 0; i < q.size(); ++i)
-    q[i] = impl_->body->getJointPos(static_cast<int>(i));
+    q[i] = impl_->body->getJointPos(impl_->mb_of_joint[i]);
   return q;
 }
 
