@@ -22,8 +22,10 @@ const char* gaitName(Gait gait);
 Gait gaitFromName(const std::string& name);
 
 /// Turns (gait, time) into commanded joint angles [rad]. The gait clock runs continuously across actions;
-/// on a switch the wave parameters blend from the previous gait over `transition_time`, so the command
-/// never jumps.
+/// on a switch the wave parameters blend (smoothstep) from wherever they are over `transition_time`, so
+/// the command never jumps: amplitudes and offsets that shrink do so in the first half, those that grow
+/// in the second half (the body straightens before the vertical wave lifts it), the others throughout.
+/// After reset() the first gait ramps up from a straight body the same way.
 class GaitGenerator
 {
 public:
