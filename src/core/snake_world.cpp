@@ -32,8 +32,8 @@ constexpr int kGroundGroup = 1;
 constexpr int kSnakeGroup = 2;
 
 // Hard joint stops at +-joint_limit besides the clamped servo targets: two more solver rows per joint,
-// about 10% of the step time, and never reached by the gaits (|command| <= joint_limit, the servos hold
-// the joints within a few hundredths of a radian). Off.
+// about 10% of the step time, and not needed by the gaits (|command| <= joint_limit, and the servos
+// track within ~0.07 rad rms). Off.
 constexpr bool kJointLimitConstraints = false;
 constexpr bool kMultipointPlaneContacts = false;
 
@@ -76,7 +76,7 @@ struct SnakeWorld::Impl
   std::unique_ptr<btRigidBody> ground;
   std::unique_ptr<btBoxShape> link_shape;
   std::unique_ptr<btMultiBody> body;
-  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  ///< [0] = base (head), [i+1] = link i
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  ///< [b] = body link b, [0] = head
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;       ///< one per joint
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
 
