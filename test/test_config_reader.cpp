@@ -125,3 +125,9 @@ TEST(ClosestMatch, FindsNearMissesOnly)
   EXPECT_EQ(snake_ddqn::closestMatch("wodden", { "wooden", "mud" }), "wooden");
   EXPECT_EQ(snake_ddqn::closestMatch("zzzzzzzz", { "wooden", "mud" }), "");
 }
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

@@ -146,3 +146,9 @@ TEST(GaitNames, RoundTripAndUnknownIsAnError)
   }
   expectContains(errorOf([] { snake_ddqn::gaitFromName("sidewinding"); }), "rectilinear");
 }
+
+int main(int argc, char** argv)
+{
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
