@@ -59,6 +59,7 @@ add_library(snake_ddqn_core
   src/core/agent_config.cpp
   src/core/csv_log.cpp
   src/core/network_shape.cpp
+  src/core/snake_task.cpp
 )
 target_include_directories(snake_ddqn_core PUBLIC include ${BULLET_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 target_link_libraries(snake_ddqn_core PUBLIC ${BULLET_LIBRARIES} yaml-cpp)
@@ -174,13 +175,13 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_snake_world PRIVATE ${SNAKE_DDQN_TEST_DEFS})
 
   # [agent tests - issue 3]
-  foreach(core_test test_state_encoding test_replay_memory test_agent_config)
+  foreach(core_test test_state_encoding test_replay_memory test_agent_config test_snake_task)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
     target_link_libraries(${core_test} snake_ddqn_core GTest::gtest_main)
     target_compile_definitions(${core_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})
     target_compile_options(${core_test} PRIVATE ${SNAKE_DDQN_WARNINGS})
   endforeach()
-  foreach(agent_test test_ddqn_agent)
+  foreach(agent_test test_ddqn_agent test_checkpoint test_trainer)
     catkin_add_gtest(${agent_test} test/${agent_test}.cpp)
     target_link_libraries(${agent_test} snake_ddqn_agent GTest::gtest_main)
     target_compile_definitions(${agent_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})

@@ -313,7 +313,26 @@ void DdqnAgent::save(torch::serialize::OutputArchive& archive)
   torch::serialize::OutputArchive online_archive, target_archive, optimizer_archive;
   saveParameters(*online_, online_archive);
   saveParameters(*target_, target_archive);
-  optimizer_->save(optimizer_archive);
+  // Adam's state per parameter, in parameter order. (torch's Optimizer::save keys it by tensor addresses
+  // in hash-map order, so two saves of the same state would differ.)
+  const auto params = online_->named_parameters(true);
+  for (const auto& item : params)
+  {
+    torch::serialize::OutputArchive entry;
+    const auto found = optimizer_->state().find(c10::guts::to_string(item.value().unsafeGetTensorImpl()));
+    if (found != optimizer_->state().end())
+    {
+      const auto& state = static_cast<const torch::optim::AdamParamState&>(*found->second);
+      entry.write("step", c10::IValue(static_cast<int64_t>(state.step())));
+      entry.write("exp_avg", state.exp_avg(), /*is_buffer=*/true);
+      entry.write("exp_avg_sq", state.exp_avg_sq(), /*is_buffer=*/true);
+    }
+    else
+    {
+      entry.write("step", c10::IValue(static_cast<int64_t>(0)));  // never stepped
+    }
+    optimizer_archive.write(item.key(), entry);
+  }
   archive.write("online", online_archive);
   archive.write("target", target_archive);
   archive.write("optimizer", optimizer_archive);
@@ -334,14 +353,39 @@ void DdqnAgent::load(torch::serialize::InputArchive& archive, const std::string&
   }
   loadParameters(*online_, online_archive, what + " (online net)");
   loadParameters(*target_, target_archive, what + " (target net)");
+  // Adam's state, checked like the parameters before it replaces anything.
+  std::vector<std::pair<std::string, std::unique_ptr<torch::optim::AdamParamState>>> states;
   try
   {
-    optimizer_->load(optimizer_archive);
+    for (const auto& item : online_->named_parameters(true))
+    {
+      torch::serialize::InputArchive entry;
+      if (!optimizer_archive.try_read(item.key(), entry))
+        throw CheckpointError(what + ": no optimizer state for '" + item.key() + "'");
+      c10::IValue step;
+      if (!entry.try_read("step", step) || !step.isInt() || step.toInt() < 0)
+        throw CheckpointError(what + ": corrupt optimizer step count for '" + item.key() + "'");
+      if (step.toInt() == 0)
+        continue;
+      torch::Tensor exp_avg, exp_avg_sq;
+      if (!entry.try_read("exp_avg", exp_avg, true) || !entry.try_read("exp_avg_sq", exp_avg_sq, true) ||
+          !exp_avg.sizes().equals(item.value().sizes()) || !exp_avg_sq.sizes().equals(item.value().sizes()) ||
+          exp_avg.scalar_type() != torch::kFloat32 || exp_avg_sq.scalar_type() != torch::kFloat32)
+        throw CheckpointError(what + ": the optimizer state of '" + item.key() + "' is missing or has another shape");
+      auto state = std::make_unique<torch::optim::AdamParamState>();
+      state->step(step.toInt());
+      state->exp_avg(exp_avg.contiguous().clone());
+      state->exp_avg_sq(exp_avg_sq.contiguous().clone());
+      states.emplace_back(c10::guts::to_string(item.value().unsafeGetTensorImpl()), std::move(state));
+    }
   }
   catch (const c10::Error& e)
   {
     throw CheckpointError(what + ": the optimizer state cannot be read: " + e.what_without_backtrace());
   }
+  optimizer_->state().clear();
+  for (auto& [key, state] : states)
+    optimizer_->state()[key] = std::move(state);
   // The configured hyper-parameters stay in effect (a resumed run may change them deliberately).
   for (auto& group : optimizer_->param_groups())
   {

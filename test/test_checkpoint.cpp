@@ -1,0 +1,250 @@
+// Checkpoints: bit-exact round trip, resume continues exactly like an uninterrupted run, corrupt, truncated,
+// foreign and wrong-shape files are clear CheckpointErrors, atomic writes, the greedy policy of a file.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "agent_test_util.h"
+#include "snake_ddqn/checkpoint_io.h"
+#include "snake_ddqn/greedy_policy.h"
+#include "snake_ddqn/trainer.h"
+#include "tiny_environment.h"
+
+namespace snake_ddqn
+{
+namespace
+{
+using test::TempDir;
+using test::TinyEnvironment;
+
+// The CheckpointError message of `f`, or "" when it succeeds.
+template <typename F>
+std::string errorOf(F f)
+{
+  try
+  {
+    f();
+  }
+  catch (const CheckpointError& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+bool contains(const std::string& text, const std::string& part)
+{
+  return text.find(part) != std::string::npos;
+}
+
+std::vector<StepRecord> steps(Trainer& trainer)
+{
+  std::vector<StepRecord> out;
+  trainer.setStepCallback([&out](const StepRecord& r) { out.push_back(r); });
+  trainer.run();
+  return out;
+}
+
+// A trained run of 6 episodes on the tiny environment, checkpointed.
+class CheckpointTest : public ::testing::Test
+{
+protected:
+  CheckpointTest() : dir_("checkpoint") {}
+  void SetUp() override
+  {
+    Trainer trainer(test::smallAgent(), test::smallTraining(dir_.file("run"), 6), env_);
+    trainer.run();
+    checkpoint_ = dir_.file("run/latest.pt");
+    ASSERT_TRUE(std::filesystem::exists(checkpoint_));
+    bytes_ = test::readFile(checkpoint_);
+  }
+  TempDir dir_;
+  TinyEnvironment env_;
+  std::string checkpoint_;
+  std::string bytes_;
+};
+
+TEST_F(CheckpointTest, RoundTripIsBitExact)
+{
+  TinyEnvironment env;
+  Trainer restored(test::smallAgent(), test::smallTraining(dir_.file("run"), 6), env);
+  restored.resume(checkpoint_);
+  EXPECT_EQ(restored.episode(), 6);
+  restored.saveCheckpoint(dir_.file("again.pt"));
+  // Weights, optimizer state, counters, generator states, replay memory and config: the same bytes.
+  EXPECT_TRUE(test::readFile(dir_.file("again.pt")) == bytes_);
+  const CheckpointInfo a = readCheckpointInfo(checkpoint_);
+  const CheckpointInfo b = readCheckpointInfo(dir_.file("again.pt"));
+  EXPECT_EQ(a.total_steps, b.total_steps);
+  EXPECT_EQ(a.epsilon, b.epsilon);
+  EXPECT_EQ(a.replay_size, b.replay_size);
+  EXPECT_EQ(a.gradient_steps, b.gradient_steps);
+}
+
+TEST_F(CheckpointTest, ResumeContinuesLikeAnUninterruptedRun)
+{
+  // Uninterrupted: 12 episodes. Resumed: the 6-episode checkpoint, continued to 12 in a new trainer.
+  TinyEnvironment env_full, env_resumed;
+  Trainer full(test::smallAgent(), test::smallTraining(dir_.file("full"), 12), env_full);
+  const std::vector<StepRecord> all = steps(full);
+  Trainer resumed(test::smallAgent(), test::smallTraining(dir_.file("resumed"), 12), env_resumed);
+  resumed.resume(checkpoint_);
+  const CheckpointInfo info = readCheckpointInfo(checkpoint_);
+  EXPECT_EQ(resumed.totalSteps(), info.total_steps);
+  EXPECT_DOUBLE_EQ(resumed.epsilon(), info.epsilon);
+  const std::vector<StepRecord> rest = steps(resumed);
+  ASSERT_EQ(static_cast<long long>(all.size()), info.total_steps + static_cast<long long>(rest.size()));
+  ASSERT_FALSE(rest.empty());
+  for (std::size_t i = 0; i < rest.size(); ++i)
+  {
+    const StepRecord& a = all[info.total_steps + i];
+    const StepRecord& b = rest[i];
+    ASSERT_EQ(a.step, b.step);
+    ASSERT_EQ(a.episode, b.episode);
+    ASSERT_EQ(a.action, b.action) << "step " << a.step;
+    ASSERT_EQ(a.reward, b.reward) << "step " << a.step;
+    ASSERT_EQ(a.epsilon, b.epsilon) << "step " << a.step;
+    ASSERT_EQ(a.loss, b.loss) << "step " << a.step;  // the same batches and the same optimizer state
+    ASSERT_EQ(a.max_q, b.max_q) << "step " << a.step;
+  }
+  EXPECT_EQ(full.bestReward(), resumed.bestReward());
+  for (int bin = 0; bin < kStateBins; ++bin)
+    EXPECT_EQ(full.greedyAction(bin), resumed.greedyAction(bin));
+  // Both runs end in the same state.
+  const CheckpointInfo end_full = readCheckpointInfo(dir_.file("full/latest.pt"));
+  const CheckpointInfo end_resumed = readCheckpointInfo(dir_.file("resumed/latest.pt"));
+  EXPECT_EQ(end_full.total_steps, end_resumed.total_steps);
+  EXPECT_EQ(end_full.gradient_steps, end_resumed.gradient_steps);
+}
+
+TEST_F(CheckpointTest, CorruptFilesAreClearErrors)
+{
+  TinyEnvironment env;
+  Trainer trainer(test::smallAgent(), test::smallTraining(dir_.file("other"), 6), env);
+  const std::string bad = dir_.file("bad.pt");
+
+  std::string flipped = bytes_;
+  flipped[flipped.size() / 2] ^= 0x40;
+  test::writeFile(bad, flipped);
+  std::string e = errorOf([&] { trainer.resume(bad); });
+  EXPECT_TRUE(contains(e, "checksum")) << e;
+  EXPECT_TRUE(contains(e, bad)) << e;
+
+  test::writeFile(bad, bytes_.substr(0, bytes_.size() - 1000));
+  e = errorOf([&] { trainer.resume(bad); });
+  EXPECT_TRUE(contains(e, "truncated")) << e;
+
+  test::writeFile(bad, bytes_.substr(0, 40));  // inside the header
+  e = errorOf([&] { trainer.resume(bad); });
+  EXPECT_TRUE(contains(e, "truncated") || contains(e, "corrupt")) << e;
+
+  test::writeFile(bad, "");
+  e = errorOf([&] { trainer.resume(bad); });
+  EXPECT_TRUE(contains(e, "not a snake_ddqn checkpoint")) << e;
+
+  test::writeFile(bad, "PK\x03\x04 some zip that is not ours\n");
+  e = errorOf([&] { trainer.resume(bad); });
+  EXPECT_TRUE(contains(e, "not a snake_ddqn checkpoint")) << e;
+
+  std::string future = bytes_;
+  future.replace(future.find("CHECKPOINT 1"), 12, "CHECKPOINT 9");
+  test::writeFile(bad, future);
+  e = errorOf([&] { trainer.resume(bad); });
+  EXPECT_TRUE(contains(e, "format version 9")) << e;
+
+  e = errorOf([&] { trainer.resume(dir_.file("missing.pt")); });
+  EXPECT_TRUE(contains(e, "cannot open")) << e;
+
+  // The same errors from the evaluation side.
+  test::writeFile(bad, flipped);
+  EXPECT_TRUE(contains(errorOf([&] { GreedyPolicy::load(bad); }), "checksum"));
+  EXPECT_TRUE(contains(errorOf([&] { readCheckpointInfo(bad); }), "checksum"));
+
+  // A failed resume leaves the trainer as it was: it still runs from scratch.
+  EXPECT_EQ(trainer.episode(), 0);
+  EXPECT_EQ(trainer.totalSteps(), 0);
+  trainer.run();
+  EXPECT_EQ(trainer.episode(), 6);
+}
+
+TEST_F(CheckpointTest, ResumingAnotherNetworkShapeIsAClearError)
+{
+  TinyEnvironment env;
+  AgentConfig other = test::smallAgent();
+  other.network.hidden_units = 32;
+  Trainer trainer(other, test::smallTraining(dir_.file("other"), 6), env);
+  const std::string e = errorOf([&] { trainer.resume(checkpoint_); });
+  EXPECT_TRUE(contains(e, "fc 64")) << e;
+  EXPECT_TRUE(contains(e, "fc 32")) << e;
+  EXPECT_TRUE(contains(e, "differs")) << e;
+
+  // A header that lies about the shape (the payload checksum still holds): the stored tensors are checked
+  // one by one before anything is copied, instead of torch::load silently adopting their shape.
+  std::string lying = bytes_;
+  lying.replace(lying.find("arch 6 121 32 2 2 64 3"), 22, "arch 6 121 32 2 2 32 3");
+  test::writeFile(dir_.file("lying.pt"), lying);
+  const std::string e2 = errorOf([&] { trainer.resume(dir_.file("lying.pt")); });
+  EXPECT_TRUE(contains(e2, "fc1.weight")) << e2;
+  EXPECT_TRUE(contains(e2, "[64, 5760]")) << e2;
+  EXPECT_EQ(trainer.episode(), 0);
+  EXPECT_TRUE(contains(errorOf([&] { GreedyPolicy::load(dir_.file("lying.pt")); }), "fc1.weight"));
+
+  AgentConfig conv = test::smallAgent();
+  conv.network.conv_channels = 16;
+  Trainer trainer2(conv, test::smallTraining(dir_.file("other2"), 6), env);
+  EXPECT_TRUE(contains(errorOf([&] { trainer2.resume(checkpoint_); }), "conv 32"));
+}
+
+TEST_F(CheckpointTest, AtomicWrites)
+{
+  TinyEnvironment env;
+  Trainer trainer(test::smallAgent(), test::smallTraining(dir_.file("other"), 6), env);
+  trainer.resume(checkpoint_);
+  trainer.saveCheckpoint(dir_.file("ref.pt"));
+  const std::string reference = test::readFile(dir_.file("ref.pt"));
+  // Into a new nested directory.
+  trainer.saveCheckpoint(dir_.file("a/b/c.pt"));
+  EXPECT_TRUE(test::readFile(dir_.file("a/b/c.pt")) == reference);
+  // Overwriting keeps a complete file; no temporaries remain.
+  trainer.saveCheckpoint(dir_.file("a/b/c.pt"));
+  EXPECT_TRUE(test::readFile(dir_.file("a/b/c.pt")) == reference);
+  for (const auto& entry : std::filesystem::directory_iterator(dir_.file("a/b")))
+    EXPECT_EQ(entry.path().filename(), "c.pt");
+  // A target that cannot be replaced (a directory) fails cleanly and leaves no temporary behind.
+  std::filesystem::create_directories(dir_.file("a/b/dir.pt/x"));
+  const std::string e = errorOf([&] { trainer.saveCheckpoint(dir_.file("a/b/dir.pt")); });
+  EXPECT_TRUE(contains(e, "dir.pt")) << e;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_.file("a/b")))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+  // A parent that is a file.
+  EXPECT_NE(errorOf([&] { trainer.saveCheckpoint(dir_.file("a/b/c.pt/x.pt")); }), "");
+  EXPECT_TRUE(test::readFile(dir_.file("a/b/c.pt")) == reference);
+}
+
+TEST_F(CheckpointTest, GreedyPolicyOfACheckpoint)
+{
+  TinyEnvironment env;
+  Trainer trainer(test::smallAgent(), test::smallTraining(dir_.file("other"), 6), env);
+  trainer.resume(checkpoint_);
+  const GreedyPolicy policy = GreedyPolicy::load(checkpoint_);
+  EXPECT_EQ(policy.stateCount(), 121);
+  EXPECT_EQ(policy.actionCount(), 3);
+  EXPECT_EQ(policy.info().episode, 6);
+  EXPECT_EQ(policy.info().shape.flattenSize(), 5760);
+  for (int bin = 0; bin < kStateBins; ++bin)
+  {
+    EXPECT_EQ(policy.act(bin), trainer.greedyAction(bin)) << "bin " << bin;
+    const std::vector<double> q = policy.qValues(bin);
+    ASSERT_EQ(q.size(), 3u);
+    EXPECT_EQ(std::max_element(q.begin(), q.end()) - q.begin(), policy.act(bin));
+  }
+  EXPECT_THROW(policy.act(121), std::out_of_range);
+  EXPECT_THROW(policy.act(-1), std::out_of_range);
+  const EvaluationEpisode e = runGreedyEpisode(env, policy, 11, 20);
+  EXPECT_GE(e.steps, 1);
+  EXPECT_LE(e.steps, 20);
+}
+
+}  // namespace
+}  // namespace snake_ddqn
