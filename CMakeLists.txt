@@ -101,11 +101,6 @@ target_compile_definitions(gait_tuner PRIVATE SNAKE_DDQN_SOURCE_DIR="${CMAKE_CUR
 # snake_ddqn_ros: rosparam -> YAML -> the core's config structs, the display publishers and the two node
 # classes; each node's main is a few lines. It needs the agent library (the Trainer, the greedy policy).
 if(TARGET snake_ddqn_agent)
-  # The nodes run the SnakeTask of the core; add it if the core list does not have it yet.
-  get_target_property(_snake_ddqn_core_sources snake_ddqn_core SOURCES)
-  if(NOT "src/core/snake_task.cpp" IN_LIST _snake_ddqn_core_sources)
-    target_sources(snake_ddqn_core PRIVATE src/core/snake_task.cpp)
-  endif()
   find_package(roslib REQUIRED)  # ros::package::getPath: the shipped config/ and models/
   add_library(snake_ddqn_ros
     src/ros/xmlrpc_yaml.cpp
