@@ -13,7 +13,8 @@ PACKAGES=(
   build-essential cmake g++ pkg-config
   catkin python3-catkin-pkg python3-rospkg python3-empy
   ros-core-dev libroscpp-dev rosbash rospack-tools python3-roslaunch python3-rosparam python3-rostest
-  python3-rostopic python3-rosnode rviz
+  python3-rostopic python3-rosnode python3-rospy rviz
+  python3-std-msgs python3-geometry-msgs python3-visualization-msgs
   librostest-dev ros-message-generation ros-message-runtime
   ros-std-msgs ros-geometry-msgs ros-visualization-msgs ros-tf2-msgs libtf2-ros-dev
   libbullet-dev libtorch-dev libeigen3-dev libyaml-cpp-dev libgtest-dev

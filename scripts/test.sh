@@ -15,8 +15,11 @@ fi
 "$REPO/scripts/setup.sh" || { echo "0 passed, 1 failed"; echo "[test] set-up or build failed"; exit 1; }
 
 export PATH="/usr/bin:$PATH"
+# ROS setup files read unset variables: source them without -u.
+set +u
 # shellcheck disable=SC1091
 source "$WS/devel/setup.bash"
+set -u
 RESULTS="$WS/build/test_results"
 rm -rf "$RESULTS"
 cd "$WS"
