@@ -39,6 +39,9 @@ torch::Tensor checkpointTensor(torch::serialize::InputArchive& archive, const st
 torch::serialize::InputArchive checkpointSection(torch::serialize::InputArchive& archive, const std::string& key,
                                                  const std::string& path);
 
+/// readCheckpointInfo that also hands back the parsed archive (one read of the file).
+CheckpointInfo readCheckpointInfo(const std::string& path, torch::serialize::InputArchive& archive);
+
 /// Throws CheckpointError unless `stored` equals `expected`, naming both shapes.
 void checkShape(const std::string& path, const NetworkShape& stored, const NetworkShape& expected);
 

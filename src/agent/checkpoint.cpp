@@ -237,6 +237,11 @@ void checkShape(const std::string& path, const NetworkShape& stored, const Netwo
 CheckpointInfo readCheckpointInfo(const std::string& path)
 {
   torch::serialize::InputArchive archive;
+  return readCheckpointInfo(path, archive);
+}
+
+CheckpointInfo readCheckpointInfo(const std::string& path, torch::serialize::InputArchive& archive)
+{
   CheckpointInfo info;
   info.path = path;
   info.shape = readCheckpointFile(path, archive);

@@ -1,5 +1,9 @@
 #include "snake_ddqn/ddqn_agent.h"
 
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,6 +17,23 @@ namespace snake_ddqn
 {
 namespace
 {
+/// Sets the SSE flush-to-zero and denormals-are-zero modes of this thread for its lifetime.
+class DenormalsAreZero
+{
+public:
+#if defined(__SSE__)
+  DenormalsAreZero() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040); }  // FTZ (bit 15) | DAZ (bit 6)
+  ~DenormalsAreZero() { _mm_setcsr(saved_); }
+#else
+  DenormalsAreZero() = default;
+#endif
+  DenormalsAreZero(const DenormalsAreZero&) = delete;
+  DenormalsAreZero& operator=(const DenormalsAreZero&) = delete;
+
+private:
+  unsigned int saved_ = 0;
+};
+
 // torch::optim::Adam with its step fused into one pass over each parameter's floats (torch's step makes
 // six passes and a temporary per parameter, a quarter of an update's time here). Same state objects and
 // keys as Adam, so save()/load() are Adam's. Same update, in float arithmetic (no weight decay, no
@@ -27,6 +48,10 @@ public:
   {
     TORCH_CHECK(!closure, "FusedAdam: closures are not supported");
     torch::NoGradGuard no_grad;
+    // The first moments of weights whose gradient is zero (dead ReLU units) decay by beta1 every step into
+    // denormal floats within a few hundred steps, and denormal arithmetic is ~100x slower on x86: flush
+    // them to zero for this loop (restored on return).
+    const DenormalsAreZero flush_denormals;
     for (auto& group : param_groups_)
     {
       const auto& options = static_cast<const torch::optim::AdamOptions&>(group.options());

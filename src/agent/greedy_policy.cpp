@@ -27,7 +27,8 @@ GreedyPolicy GreedyPolicy::load(const std::string& checkpoint_path)
 {
   GreedyPolicy policy;
   Impl& p = *policy.impl_;
-  p.info = readCheckpointInfo(checkpoint_path);
+  torch::serialize::InputArchive archive;
+  p.info = readCheckpointInfo(checkpoint_path, archive);
   const NetworkShape& shape = p.info.shape;
   if (shape.rows != kStateRows || shape.bins != kStateBins)
     throw CheckpointError(checkpoint_path + ": the checkpoint's network input is " + std::to_string(shape.rows) + "x" +
@@ -36,8 +37,6 @@ GreedyPolicy GreedyPolicy::load(const std::string& checkpoint_path)
   if (shape.flattenSize() < 1 || shape.actions < 1 || shape.hidden_units < 1)
     throw CheckpointError(checkpoint_path + ": the checkpoint's network is invalid: " + shape.describe());
 
-  torch::serialize::InputArchive archive;
-  readCheckpointFile(checkpoint_path, archive);
   QNetwork net(shape);
   torch::serialize::InputArchive online;
   try
