@@ -268,6 +268,66 @@ TEST_F(DdqnAgentTest, EpsilonGreedyActing)
   EXPECT_THROW(agent.greedyAction(121), std::out_of_range);
 }
 
+TEST_F(DdqnAgentTest, UpdateMatchesAPlainLibtorchImplementation)
+{
+  // The agent's update (distinct-bin batches, row-replicated forward, cached target Q-table, fused Adam)
+  // against the textbook one: Fig. 6 forward on the full 6 x 121 inputs, Eq. 7 target, MSE,
+  // torch::optim::Adam.
+  for (TargetType type : { TargetType::DOUBLE_DQN, TargetType::DQN })
+  {
+    AgentConfig config;
+    config.target = type;
+    DdqnAgent agent(config, 3);
+    const NetworkShape shape = agent.shape();
+    QNetwork online(shape), target(shape);
+    copyParameters(agent.online(), *online);
+    copyParameters(agent.target(), *target);
+    torch::optim::Adam adam(online->parameters(), torch::optim::AdamOptions(config.learning_rate)
+                                                      .betas(std::make_tuple(config.adam_beta1, config.adam_beta2))
+                                                      .eps(config.adam_epsilon));
+    std::vector<Transition> batch;
+    for (int i = 0; i < 24; ++i)  // repeated states and next states, all flag kinds
+      batch.push_back(transition((i * 7) % 13 * 9, i % 3, static_cast<float>(i % 5) - 2.5f, (i * 5) % 11 * 11,
+                                 i % 4 == 0 ? kTerminated : (i % 4 == 1 ? kTruncated : 0)));
+    torch::Tensor x = torch::empty({ 24, 1, kStateRows, kStateBins });
+    torch::Tensor xn = torch::empty({ 24, 1, kStateRows, kStateBins });
+    torch::Tensor a = torch::empty({ 24, 1 }, torch::kLong);
+    torch::Tensor r = torch::empty({ 24 });
+    torch::Tensor d = torch::empty({ 24 });
+    for (int i = 0; i < 24; ++i)
+    {
+      x[i].copy_(input(batch[i].state)[0]);
+      xn[i].copy_(input(batch[i].next_state)[0]);
+      a[i][0] = batch[i].action;
+      r[i] = batch[i].reward;
+      d[i] = batch[i].terminated() ? 1.0f : 0.0f;
+    }
+    for (int step = 0; step < 4; ++step)
+    {
+      const double loss = agent.trainOn(batch);
+      torch::Tensor y;
+      {
+        torch::NoGradGuard no_grad;
+        const torch::Tensor qn_target = target->forward(xn);
+        torch::Tensor next_value;
+        if (type == TargetType::DOUBLE_DQN)
+          next_value = qn_target.gather(1, online->forward(xn).argmax(1, true)).squeeze(1);
+        else
+          next_value = std::get<0>(qn_target.max(1));
+        y = r + config.gamma * (1 - d) * next_value;
+      }
+      const torch::Tensor reference_loss = torch::mse_loss(online->forward(x).gather(1, a).squeeze(1), y);
+      adam.zero_grad();
+      reference_loss.backward();
+      adam.step();
+      EXPECT_NEAR(loss, reference_loss.item<double>(), 1e-4 * std::abs(loss) + 1e-6) << "step " << step;
+    }
+    auto mine = agent.online().named_parameters();
+    for (const auto& item : online->named_parameters())
+      EXPECT_TRUE(torch::allclose(*mine.find(item.key()), item.value(), 1e-4, 2e-6)) << item.key();
+  }
+}
+
 TEST_F(DdqnAgentTest, GradientStepsReduceTheLoss)
 {
   AgentConfig config;
