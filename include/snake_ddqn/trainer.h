@@ -66,6 +66,17 @@ enum class StopReason : int
 ///   <output_dir>/steps.csv     one StepRecord per row (if TrainingConfig::step_log)
 /// The environment must outlive the trainer; its stateCount() must be 121 (the encoded bins) and its
 /// actionCount() gives the network's outputs.
+///
+/// Per environment step: epsilon = schedule(steps taken so far); epsilon-greedy action; env.step; the
+/// transition (s, a, r, s', terminated, truncated) is stored (not when the simulation failed: its s' is
+/// meaningless); once the memory holds min_replay_size transitions, gradient_steps_per_env_step updates on
+/// uniform batches. An episode ends terminated, failed, or truncated at max_episode_steps (also when
+/// max_total_steps is reached). After each episode: every target_update_episodes episodes the target net is
+/// copied from the online net; best.pt if the reward is the highest so far; latest.pt every
+/// checkpoint_every episodes. Choices where the paper is silent: epsilon decays from the first step (also
+/// during the replay warm-up); batches are drawn without replacement; the loss is the mean over the batch
+/// of the squared TD error of the taken action; weights start Glorot-uniform with zero biases (Keras).
+/// One thread (TrainingConfig::threads = 1) and one seed reproduce a run exactly.
 class Trainer
 {
 public:
