@@ -16,6 +16,6 @@ for terrain in "${TERRAINS[@]}"; do
       /usr/bin/python3 -c '
 import json, sys
 s = json.loads(sys.stdin.read())
-print(f"| {s[\"terrain\"]} | {s[\"gait\"]} | {s[\"speed\"]:.3f} | {s[\"turn_rate_deg_s\"]:+.1f} | {s[\"real_time_factor\"]:.0f} |")'
+print("| %s | %s | %.3f | %+.1f | %.0f |" % (s["terrain"], s["gait"], s["speed"], s["turn_rate_deg_s"], s["real_time_factor"]))'
   done
 done
