@@ -4,7 +4,11 @@
 #include <cstdio>
 #include <fstream>
 
+#include <dirent.h>
+
+#include "snake_ddqn/agent_config.h"
 #include "snake_ddqn/gait_generator.h"
+#include "snake_ddqn/snake_task.h"
 #include "snake_ddqn/snake_config.h"
 #include "snake_ddqn/terrain.h"
 
@@ -34,6 +38,41 @@ void expectContains(const std::string& text, const std::string& part)
   EXPECT_NE(text.find(part), std::string::npos) << "'" << part << "' not in: " << text;
 }
 }  // namespace
+
+// Every YAML file shipped in config/ is loaded by its own loader: a new file without a loader fails here.
+TEST(ShippedConfig, EveryYamlFileLoads)
+{
+  DIR* dir = opendir(kConfigDir.c_str());
+  ASSERT_NE(dir, nullptr) << kConfigDir;
+  int loaded = 0;
+  for (dirent* entry = readdir(dir); entry != nullptr; entry = readdir(dir))
+  {
+    const std::string name = entry->d_name;
+    if (name.size() < 5 || name.substr(name.size() - 5) != ".yaml")
+      continue;
+    const std::string path = kConfigDir + "/" + name;
+    SCOPED_TRACE(path);
+    if (name == "snake.yaml")
+      EXPECT_NO_THROW(snake_ddqn::loadSnakeConfig(path));
+    else if (name == "gaits.yaml")
+      EXPECT_NO_THROW(snake_ddqn::loadGaitConfig(path));
+    else if (name == "terrains.yaml")
+      EXPECT_NO_THROW(snake_ddqn::TerrainLibrary::load(path));
+    else if (name == "task.yaml")
+      EXPECT_NO_THROW(snake_ddqn::loadTaskConfig(path));
+    else if (name == "ddqn.yaml")
+    {
+      snake_ddqn::AgentConfig agent;
+      snake_ddqn::TrainingConfig training;
+      EXPECT_NO_THROW(snake_ddqn::loadDdqnConfig(path, agent, training));
+    }
+    else
+      ADD_FAILURE() << "no loader test for shipped config file " << name;
+    ++loaded;
+  }
+  closedir(dir);
+  EXPECT_EQ(loaded, 5);
+}
 
 TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)
 {
