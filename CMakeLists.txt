@@ -140,6 +140,27 @@ else()
 endif()
 
 # ---------------------------------------------------------------------------------------------------------
+# [benchmarks - issue 6]
+# Figures of scripts/bench.sh. bench_bare_bullet is the reference loop: Bullet and yaml-cpp only, no project
+# code. The others time the project's simulator, task, agent and the paper's protocol.
+add_executable(bench_bare_bullet src/tools/bench_bare_bullet.cpp)
+target_include_directories(bench_bare_bullet PRIVATE ${BULLET_INCLUDE_DIRS})
+target_link_libraries(bench_bare_bullet ${BULLET_LIBRARIES} yaml-cpp)
+target_compile_options(bench_bare_bullet PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+add_executable(bench_physics src/tools/bench_physics.cpp)
+target_link_libraries(bench_physics snake_ddqn_core)
+target_compile_options(bench_physics PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+add_executable(bench_ddqn src/tools/bench_ddqn.cpp)
+target_link_libraries(bench_ddqn snake_ddqn_agent)
+target_compile_options(bench_ddqn PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+add_executable(bench_protocol src/tools/bench_protocol.cpp)
+target_link_libraries(bench_protocol snake_ddqn_agent)
+target_compile_options(bench_protocol PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+# ---------------------------------------------------------------------------------------------------------
 install(TARGETS snake_ddqn_core snake_ddqn_agent snake_probe
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

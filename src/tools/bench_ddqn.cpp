@@ -1,0 +1,237 @@
+// Issue 6 benchmark of the Double-DQN update, batch 64, the paper's network (Fig. 6), on a replay memory
+// filled to capacity with random transitions (uniform state bins and actions, rewards of Eq. 12's range, 2 %
+// terminal):
+//   agent   DdqnAgent::trainStep, the project's update (row-replicated network, distinct bins, cached target
+//           table, fused Adam): what training runs;
+//   plain   the textbook update in libtorch, written as a Python user writes it (and as
+//           scripts/bench_ddqn_torch.py does): Fig. 6 forward on the full 6 x 121 inputs of s (online) and s'
+//           (online and target), MSE loss, backward, torch's Adam. Same library as the Python script, so
+//           agent / plain separates the algorithmic shortcuts from the language.
+// Also times DdqnAgent::act (one greedy forward, what every environment step costs the actor).
+//
+//   bench_ddqn --impl agent|plain [--threads N] [--blas-threads M] [--updates K] [--reps R]
+// --threads sets torch's intra-op threads and OpenBLAS's (configureTorchThreads, as training does);
+// --blas-threads then overrides OpenBLAS's alone (to tell the two thread pools apart).
+//
+// FLOPs of one update (the textbook count, the same for every implementation, so GFLOP/s compare):
+//   forward of one input F = 2 (C H W k^2 + C H W * hidden + hidden * A) = 2 (23040 + 368640 + 192) = 783744
+//   update = B (F [online, s] + F [online, s'] + F [target, s'] + 2 F [backward of online, s]) = 5 B F
+//          = 250.8 MFLOP for B = 64.
+// The backward is counted as 2 F (weight and input gradients of every layer); exactly it is 2 F less the
+// conv layer's input gradient, which is never needed (247.9 MFLOP in all). The agent path executes far
+// less than this (one conv row per input, each distinct bin once, the target net's Q of all bins cached):
+// agent_executed_mflop estimates that from the expected number of distinct bins in a batch.
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "bench_common.h"
+#include "snake_ddqn/ddqn_agent.h"
+#include "snake_ddqn/state_encoding.h"
+#include "snake_ddqn/torch_threads.h"
+
+namespace
+{
+using namespace snake_ddqn;
+
+/// The textbook Double-DQN step on full inputs, torch's Adam.
+class PlainUpdate
+{
+public:
+  PlainUpdate(const AgentConfig& config, const NetworkShape& shape)
+    : config_(config), online_(shape), target_(shape)
+  {
+    for (auto& p : target_->parameters())
+      p.set_requires_grad(false);
+    copyParameters(*online_, *target_);
+    optimizer_ = std::make_unique<torch::optim::Adam>(
+        online_->parameters(), torch::optim::AdamOptions(config.learning_rate)
+                                   .betas(std::make_tuple(config.adam_beta1, config.adam_beta2))
+                                   .eps(config.adam_epsilon));
+    table_ = torch::empty({ kStateBins, 1, kStateRows, kStateBins });
+    float* data = table_.data_ptr<float>();
+    for (int bin = 0; bin < kStateBins; ++bin)
+    {
+      const auto s = encodeState(bin);
+      std::copy(s.begin(), s.end(), data + static_cast<std::size_t>(bin) * s.size());
+    }
+  }
+
+  double step(const ReplayMemory& memory, std::mt19937_64& rng)
+  {
+    const int batch = config_.batch_size;
+    memory.sample(rng, batch, sample_);
+    torch::Tensor s_idx = torch::empty({ batch }, torch::kInt64), n_idx = torch::empty({ batch }, torch::kInt64);
+    torch::Tensor a_idx = torch::empty({ batch, 1 }, torch::kInt64);
+    torch::Tensor r = torch::empty({ batch }), done = torch::empty({ batch });
+    for (int i = 0; i < batch; ++i)
+    {
+      const Transition& t = memory.at(sample_[static_cast<std::size_t>(i)]);
+      s_idx.data_ptr<int64_t>()[i] = t.state;
+      n_idx.data_ptr<int64_t>()[i] = t.next_state;
+      a_idx.data_ptr<int64_t>()[i] = t.action;
+      r.data_ptr<float>()[i] = t.reward;
+      done.data_ptr<float>()[i] = t.terminated() ? 1.0f : 0.0f;
+    }
+    const torch::Tensor states = table_.index_select(0, s_idx);
+    const torch::Tensor next = table_.index_select(0, n_idx);
+    torch::Tensor y;
+    {
+      torch::NoGradGuard no_grad;
+      const torch::Tensor best = online_->forward(next).argmax(1, true);
+      const torch::Tensor value = target_->forward(next).gather(1, best).squeeze(1);
+      y = r + config_.gamma * (1.0 - done) * value;
+    }
+    const torch::Tensor q = online_->forward(states).gather(1, a_idx).squeeze(1);
+    const torch::Tensor loss = torch::mse_loss(q, y);
+    optimizer_->zero_grad();
+    loss.backward();
+    optimizer_->step();
+    return loss.item<double>();
+  }
+
+private:
+  AgentConfig config_;
+  QNetwork online_, target_;
+  std::unique_ptr<torch::optim::Adam> optimizer_;
+  torch::Tensor table_;
+  std::vector<int> sample_;
+};
+
+void usage()
+{
+  std::cerr << "usage: bench_ddqn --impl agent|plain [--threads N] [--blas-threads M] [--updates K] [--reps R]\n";
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::string impl;
+  int threads = 1, blas_threads = 0, updates = 300, reps = 5;
+  for (int i = 1; i + 1 < argc; i += 2)
+  {
+    const std::string a = argv[i], v = argv[i + 1];
+    if (a == "--impl")
+      impl = v;
+    else if (a == "--threads")
+      threads = std::atoi(v.c_str());
+    else if (a == "--blas-threads")
+      blas_threads = std::atoi(v.c_str());
+    else if (a == "--updates")
+      updates = std::atoi(v.c_str());
+    else if (a == "--reps")
+      reps = std::atoi(v.c_str());
+    else
+    {
+      usage();
+      return 2;
+    }
+  }
+  if ((argc % 2) != 1 || (impl != "agent" && impl != "plain") || threads < 1 || updates < 1 || reps < 1)
+  {
+    usage();
+    return 2;
+  }
+  configureTorchThreads(threads, 1);
+  if (blas_threads > 0)
+  {
+    using SetThreads = void (*)(int);
+    if (auto set = reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+      set(blas_threads);
+  }
+  torch::manual_seed(1);
+  const AgentConfig config;  // the paper's Table I
+  const int actions = 3;
+
+  ReplayMemory memory(config.replay_capacity);
+  std::mt19937_64 fill(42);
+  for (int i = 0; i < config.replay_capacity; ++i)
+  {
+    Transition t;
+    t.state = static_cast<std::int16_t>(fill() % kStateBins);
+    t.action = static_cast<std::int8_t>(fill() % actions);
+    t.next_state = static_cast<std::int16_t>(fill() % kStateBins);
+    const bool terminal = fill() % 50 == 0;
+    t.flags = terminal ? kTerminated : 0;
+    t.reward = terminal ? 100.0f : static_cast<float>(-1.0 - 9.0 * static_cast<double>(fill() % 1000) / 1000.0);
+    memory.push(t);
+  }
+
+  std::mt19937_64 rng(3);
+  DdqnAgent agent(config, actions);
+  std::unique_ptr<PlainUpdate> plain;
+  if (impl == "plain")
+    plain = std::make_unique<PlainUpdate>(config, agent.shape());
+  auto update = [&]() { return plain ? plain->step(memory, rng) : agent.trainStep(memory, rng); };
+
+  for (int i = 0; i < 30; ++i)  // warm-up: allocator, OpenBLAS buffers, Adam state
+    update();
+  std::vector<double> rates, cpu_rates;
+  double loss_sum = 0.0;
+  for (int r = 0; r < reps; ++r)
+  {
+    const double w0 = bench::wallSeconds();
+    const double c0 = bench::processCpuSeconds();
+    for (int i = 0; i < updates; ++i)
+      loss_sum += update();
+    const double wall = bench::wallSeconds() - w0;
+    rates.push_back(updates / wall);
+    cpu_rates.push_back(updates / (bench::processCpuSeconds() - c0));
+  }
+  const std::string p =
+      impl + "_t" + std::to_string(threads) + (blas_threads > 0 ? "b" + std::to_string(blas_threads) : "") + "_";
+  const double nominal_flop = 5.0 * config.batch_size * 2.0 * (23040.0 + 368640.0 + 192.0);
+  const double ups = bench::median(rates);
+  bench::printResult(p + "updates_per_s", ups, "updates/s");
+  bench::printResult(p + "update_ms", 1e3 / ups, "ms");
+  bench::printResult(p + "cpu_updates_per_s", bench::median(cpu_rates), "updates/s(cpu)");
+  bench::printResult(p + "gflops", nominal_flop * ups * 1e-9, "GFLOP/s");
+  bench::printResult(p + "mean_loss", loss_sum / (static_cast<double>(reps) * updates), "1");
+  if (impl == "agent")
+  {
+    // Expected distinct bins among 64 transitions of this memory (for the executed-work estimate).
+    std::mt19937_64 probe(11);
+    std::vector<int> idx;
+    double distinct_s = 0.0, distinct_n = 0.0;
+    const int probes = 200;
+    for (int k = 0; k < probes; ++k)
+    {
+      memory.sample(probe, config.batch_size, idx);
+      std::vector<bool> seen_s(kStateBins), seen_n(kStateBins);
+      for (int i : idx)
+      {
+        distinct_s += !seen_s[memory.at(i).state];
+        seen_s[memory.at(i).state] = true;
+        distinct_n += !seen_n[memory.at(i).next_state];
+        seen_n[memory.at(i).next_state] = true;
+      }
+    }
+    distinct_s /= probes;
+    distinct_n /= probes;
+    // One folded input: 1 conv row (60 x 32 x 4 MACs), fc1 on 1920 inputs, fc2; fold of fc1 (5760 x 64 adds).
+    const double row_flop = 2.0 * (60.0 * 32 * 4 + 1920.0 * 64 + 64.0 * 3);
+    const double executed = (3.0 * distinct_s + distinct_n) * row_flop + 2.0 * 5760 * 64;
+    bench::printResult(p + "distinct_bins_per_batch", distinct_s, "bins");
+    bench::printResult(p + "executed_mflop", executed * 1e-6, "MFLOP");
+    bench::printResult(p + "executed_gflops", executed * ups * 1e-9, "GFLOP/s");
+
+    // The actor: one greedy forward per environment step.
+    std::vector<double> act_rates;
+    double max_q = 0.0;
+    long long sink = 0;
+    for (int r = 0; r < reps; ++r)
+    {
+      const double w0 = bench::wallSeconds();
+      for (int i = 0; i < 2000; ++i)
+        sink += agent.act(i % kStateBins, 0.0, rng, &max_q);
+      act_rates.push_back(2000.0 / (bench::wallSeconds() - w0));
+    }
+    bench::printResult(p + "act_per_s", bench::median(act_rates) + 0.0 * static_cast<double>(sink), "calls/s");
+  }
+  bench::printResult(p + "nominal_mflop", nominal_flop * 1e-6, "MFLOP");
+  return 0;
+}

@@ -1,0 +1,200 @@
+// Issue 6 benchmark of the project's simulator, three layers:
+//   world      SnakeWorld::setJointTargets + step() under the targets of bench::BenchGait: exactly what
+//              bench_bare_bullet does with Bullet alone, so the ratio of the two is our overhead (and the
+//              final head positions must agree: the same world);
+//   simulator  SnakeSimulator::executeAction (the project's GaitGenerator), the same gait sequence;
+//   task       SnakeTask::step (one action: all physics sub-steps, beta, state bin, reward) with random actions,
+//              episodes of at most 100 steps; SnakeTask::reset (the world is rebuilt) timed apart.
+//
+//   bench_physics --config DIR --mode world|simulator|task [--terrain NAME] [--actions N] [--reps R] [--gait G]
+// (--gait 0..2: world and simulator run that gait only; default: the sequence bench::gaitOfAction).
+// Prints RESULT lines (see bench_common.h) with medians over the repetitions.
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "bench_common.h"
+#include "snake_ddqn/snake_simulator.h"
+#include "snake_ddqn/snake_task.h"
+#include "snake_ddqn/terrain.h"
+
+namespace
+{
+using namespace snake_ddqn;
+
+bench::GaitTable tableOf(const GaitConfig& g, const SnakeConfig& s)
+{
+  bench::GaitTable t;
+  t.frequency = g.frequency;
+  t.action_duration = g.action_duration;
+  t.transition_time = g.transition_time;
+  for (int i = 0; i < 3; ++i)
+  {
+    t.pitch[i] = { g.gaits[i].pitch.amplitude, g.gaits[i].pitch.offset, g.gaits[i].pitch.phase_lag };
+    t.yaw[i] = { g.gaits[i].yaw.amplitude, g.gaits[i].yaw.offset, g.gaits[i].yaw.phase_lag };
+  }
+  t.joints = s.jointCount();
+  t.first_joint_is_pitch = s.body.first_joint_is_pitch;
+  return t;
+}
+
+void usage()
+{
+  std::cerr << "usage: bench_physics --config DIR --mode world|simulator|task [--terrain NAME] [--actions N]"
+               " [--reps R] [--gait G]\n";
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::string dir, mode, terrain_name = "default";
+  int actions = 20, reps = 7, only_gait = -1;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (i + 1 >= argc)
+    {
+      usage();
+      return 2;
+    }
+    const std::string v = argv[++i];
+    if (a == "--config")
+      dir = v;
+    else if (a == "--mode")
+      mode = v;
+    else if (a == "--terrain")
+      terrain_name = v;
+    else if (a == "--actions")
+      actions = std::atoi(v.c_str());
+    else if (a == "--reps")
+      reps = std::atoi(v.c_str());
+    else if (a == "--gait")
+      only_gait = std::atoi(v.c_str());
+    else
+    {
+      usage();
+      return 2;
+    }
+  }
+  if (dir.empty() || actions < 1 || reps < 1 || only_gait < -1 || only_gait > 2 || (mode != "world" && mode != "simulator" && mode != "task"))
+  {
+    usage();
+    return 2;
+  }
+  const SnakeConfig snake = loadSnakeConfig(dir + "/snake.yaml");
+  const GaitConfig gaits = loadGaitConfig(dir + "/gaits.yaml");
+  const TerrainConfig terrain = TerrainLibrary::load(dir + "/terrains.yaml").get(terrain_name);
+  const double dt = snake.physics.time_step;
+  std::vector<double> wall_rates, cpu_rates;
+  const std::string p = mode + "_";
+
+  if (mode == "world")
+  {
+    SnakeWorld world(snake, terrain);
+    const bench::GaitTable table = tableOf(gaits, snake);
+    const int steps_per_action = static_cast<int>(std::lround(gaits.action_duration / dt));
+    std::vector<double> q, q_next, v;
+    for (int r = 0; r < reps; ++r)
+    {
+      world.reset(0.0, 0.0, 0.0);
+      bench::BenchGait gait(table);
+      long long steps = 0;
+      const double wall0 = bench::wallSeconds();
+      const double cpu0 = bench::threadCpuSeconds();
+      for (int a = 0; a < actions; ++a)
+      {
+        gait.select(only_gait >= 0 ? only_gait : bench::gaitOfAction(static_cast<std::uint64_t>(a)), steps * dt);
+        for (int n = 0; n < steps_per_action; ++n, ++steps)
+        {
+          const double t = steps * dt;
+          gait.command(t, q);
+          gait.command(t + dt, q_next);
+          v.resize(q.size());
+          for (std::size_t j = 0; j < q.size(); ++j)
+            v[j] = (q_next[j] - q[j]) / dt;
+          world.setJointTargets(q, v);
+          world.step();
+        }
+      }
+      const double cpu = bench::threadCpuSeconds() - cpu0;
+      wall_rates.push_back(steps / (bench::wallSeconds() - wall0));
+      cpu_rates.push_back(steps / cpu);
+    }
+    bench::printResult(p + "head_x", world.headX(), "m");
+    bench::printResult(p + "head_y", world.headY(), "m");
+    bench::printResult(p + "blown_up", world.blownUp() ? 1 : 0, "bool");
+  }
+  else if (mode == "simulator")
+  {
+    SnakeSimulator sim(snake, gaits, terrain);
+    for (int r = 0; r < reps; ++r)
+    {
+      sim.reset(0.0, 0.0, 0.0);
+      long long steps = 0;
+      const double wall0 = bench::wallSeconds();
+      const double cpu0 = bench::threadCpuSeconds();
+      for (int a = 0; a < actions; ++a)
+      {
+        sim.executeAction(
+            static_cast<Gait>(only_gait >= 0 ? only_gait : bench::gaitOfAction(static_cast<std::uint64_t>(a))));
+        steps += sim.stepsPerAction();
+      }
+      const double cpu = bench::threadCpuSeconds() - cpu0;
+      wall_rates.push_back(steps / (bench::wallSeconds() - wall0));
+      cpu_rates.push_back(steps / cpu);
+    }
+    bench::printResult(p + "head_x", sim.world().headX(), "m");
+    bench::printResult(p + "head_y", sim.world().headY(), "m");
+  }
+  else
+  {
+    // `actions` environment steps per repetition, random actions, an episode ends at the goal, on a blow-up or
+    // after 100 steps; resets are timed apart from the steps.
+    SnakeTask task(TaskConfig{}, snake, gaits, terrain);
+    std::mt19937_64 rng(7);
+    std::vector<double> env_wall, env_cpu, reset_ms;
+    std::uint64_t episode_seed = 1;
+    for (int r = 0; r < reps; ++r)
+    {
+      double step_wall = 0.0, step_cpu = 0.0, reset_wall = 0.0;
+      int resets = 0, in_episode = 0;
+      bool need_reset = true;
+      for (int s = 0; s < actions; ++s)
+      {
+        if (need_reset)
+        {
+          const double w0 = bench::wallSeconds();
+          task.reset(episode_seed++);
+          reset_wall += bench::wallSeconds() - w0;
+          ++resets;
+          in_episode = 0;
+          need_reset = false;
+        }
+        const int action = static_cast<int>(rng() % kGaitCount);
+        const double w0 = bench::wallSeconds();
+        const double c0 = bench::threadCpuSeconds();
+        const StepResult res = task.step(action);
+        step_cpu += bench::threadCpuSeconds() - c0;
+        step_wall += bench::wallSeconds() - w0;
+        need_reset = res.terminated || res.failed || ++in_episode >= 100;
+      }
+      env_wall.push_back(actions / step_wall);
+      env_cpu.push_back(actions / step_cpu);
+      reset_ms.push_back(1e3 * reset_wall / resets);
+    }
+    const int steps_per_action = task.simulator().stepsPerAction();
+    bench::printResult("env_steps_per_s", bench::median(env_wall), "steps/s");
+    bench::printResult("env_cpu_steps_per_s", bench::median(env_cpu), "steps/s");
+    bench::printResult("env_physics_steps_per_s", bench::median(env_wall) * steps_per_action, "steps/s");
+    bench::printResult("env_reset_ms", bench::median(reset_ms), "ms");
+    bench::printResult("env_physics_steps_per_action", steps_per_action, "steps");
+    return 0;
+  }
+  bench::printResult(p + "steps_per_s", bench::median(wall_rates), "steps/s");
+  bench::printResult(p + "cpu_steps_per_s", bench::median(cpu_rates), "steps/s");
+  bench::printResult(p + "rtf", bench::median(wall_rates) * dt, "x");
+  return 0;
+}

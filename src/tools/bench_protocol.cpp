@@ -1,0 +1,281 @@
+// Issue 6 benchmark of whole runs, through the same Trainer, SnakeTask, GreedyPolicy and Evaluator as the
+// nodes (no ROS):
+//   protocol  the paper's protocol: training on `--train-terrain` (mud) for `--episodes` (662) episodes with
+//             config/ddqn.yaml, then `--eval-episodes` (50) greedy episodes of best.pt on each of the five
+//             terrains. Wall time split into physics (SnakeTask::step and reset), learning (from the end of
+//             an environment step to the trainer's step callback: replay push, the gradient step, the step
+//             log), acting (from the callback to the next environment step within an episode: the greedy
+//             forward and epsilon draw) and the rest (episode ends: checkpoints, CSV flushes, target syncs).
+//             --eval-threads 2 evaluates the terrains on two threads (each its own task; the greedy policy
+//             is a table): the same episodes, the same outcomes.
+//   soak      resident memory over a long training run: the real task with one physics step per action
+//             (so the run is learning-bound), VmRSS sampled every 1000 environment steps up to `--steps`.
+//
+//   bench_protocol --config DIR --mode protocol [--episodes N] [--eval-episodes M] [--eval-threads T]
+//                  [--train-terrain NAME] [--out DIR]
+//   bench_protocol --config DIR --mode soak [--steps N] [--out DIR]
+// Prints RESULT lines (see bench_common.h).
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "bench_common.h"
+#include "snake_ddqn/agent_config.h"
+#include "snake_ddqn/evaluator.h"
+#include "snake_ddqn/greedy_policy.h"
+#include "snake_ddqn/snake_task.h"
+#include "snake_ddqn/terrain.h"
+#include "snake_ddqn/trainer.h"
+
+namespace
+{
+using namespace snake_ddqn;
+
+/// Forwards to a SnakeTask and accounts the time spent in it [s]; remembers when the last step ended.
+class TimedTask : public Environment, public SimClock
+{
+public:
+  explicit TimedTask(SnakeTask& task) : task_(task) {}
+  int reset(std::uint64_t seed) override
+  {
+    const double t0 = bench::wallSeconds();
+    const int s = task_.reset(seed);
+    reset_time += bench::wallSeconds() - t0;
+    return s;
+  }
+  StepResult step(int action) override
+  {
+    const double t0 = bench::wallSeconds();
+    if (last_callback_end > 0.0 && in_episode)
+      act_time += t0 - last_callback_end;
+    const StepResult r = task_.step(action);
+    step_end = bench::wallSeconds();
+    step_time += step_end - t0;
+    ++steps;
+    in_episode = true;
+    return r;
+  }
+  int observe() const override { return task_.observe(); }
+  int stateCount() const override { return task_.stateCount(); }
+  int actionCount() const override { return task_.actionCount(); }
+  double simTime() const override { return task_.simTime(); }
+
+  double step_time = 0.0, reset_time = 0.0, act_time = 0.0;
+  double step_end = 0.0, last_callback_end = 0.0;
+  long long steps = 0;
+  bool in_episode = false;
+
+private:
+  SnakeTask& task_;
+};
+
+struct Configs
+{
+  SnakeConfig snake;
+  GaitConfig gaits;
+  TerrainLibrary terrains;
+  TaskConfig task;
+  AgentConfig agent;
+  TrainingConfig training;
+};
+
+Configs loadConfigs(const std::string& dir)
+{
+  Configs c{ loadSnakeConfig(dir + "/snake.yaml"), loadGaitConfig(dir + "/gaits.yaml"),
+             TerrainLibrary::load(dir + "/terrains.yaml"), loadTaskConfig(dir + "/task.yaml"), {}, {} };
+  loadDdqnConfig(dir + "/ddqn.yaml", c.agent, c.training);
+  return c;
+}
+
+/// Trains with `training` on `env`, accounting learning time through the step callback.
+struct TrainTiming
+{
+  double wall = 0.0, learn = 0.0;
+  long long steps = 0;
+  int episodes = 0;
+};
+
+TrainTiming train(const Configs& c, const TrainingConfig& training, TimedTask& env,
+                  const std::function<void(const StepRecord&)>& extra = {})
+{
+  TrainTiming t;
+  const double w0 = bench::wallSeconds();
+  Trainer trainer(c.agent, training, env);
+  trainer.setStepCallback([&](const StepRecord& rec) {
+    const double now = bench::wallSeconds();
+    t.learn += now - env.step_end;
+    if (extra)
+      extra(rec);
+    env.last_callback_end = bench::wallSeconds();
+  });
+  trainer.setEpisodeCallback([&](const EpisodeRecord&) { env.in_episode = false; });
+  trainer.run();
+  t.wall = bench::wallSeconds() - w0;
+  t.steps = trainer.totalSteps();
+  t.episodes = trainer.episode();
+  return t;
+}
+
+int runProtocol(const Configs& c, int episodes, int eval_episodes, int eval_threads, const std::string& train_terrain,
+                const std::string& out)
+{
+  TrainingConfig training = c.training;
+  training.episodes = episodes;
+  training.output_dir = out + "/train";
+  std::filesystem::remove_all(training.output_dir);
+
+  SnakeTask task(c.task, c.snake, c.gaits, c.terrains.get(train_terrain));
+  TimedTask env(task);
+  const double cpu0 = bench::processCpuSeconds();
+  const TrainTiming t = train(c, training, env);
+  const double train_cpu = bench::processCpuSeconds() - cpu0;
+  const double physics = env.step_time + env.reset_time;
+  bench::printResult("train_wall_s", t.wall, "s");
+  bench::printResult("train_cpu_s", train_cpu, "s");
+  bench::printResult("train_episodes", t.episodes, "episodes");
+  bench::printResult("train_env_steps", static_cast<double>(t.steps), "steps");
+  bench::printResult("train_physics_s", physics, "s");
+  bench::printResult("train_learning_s", t.learn, "s");
+  bench::printResult("train_acting_s", env.act_time, "s");
+  bench::printResult("train_rest_s", t.wall - physics - t.learn - env.act_time, "s");
+
+  // Evaluation of the paper's selection (best.pt) on every terrain, each with the same 50 episode seeds.
+  const GreedyPolicy policy = GreedyPolicy::load(training.output_dir + "/best.pt");
+  const std::vector<std::string> names = c.terrains.names();
+  std::vector<EvaluationSummary> summaries(names.size());
+  std::vector<double> eval_physics(names.size(), 0.0);
+  std::atomic<std::size_t> next{ 0 };
+  auto worker = [&]() {
+    for (std::size_t i = next++; i < names.size(); i = next++)
+    {
+      SnakeTask eval_task(c.task, c.snake, c.gaits, c.terrains.get(names[i]));
+      TimedTask eval_env(eval_task);
+      FunctionPolicy greedy("checkpoint", [&policy](const Observation& o) { return policy.act(o.state); });
+      EvaluationConfig config;
+      config.episodes = eval_episodes;
+      config.max_episode_steps = training.max_episode_steps;
+      Evaluator evaluator(eval_env, greedy, config, probesOf(eval_task));
+      summaries[i] = summarize(evaluator.run());
+      eval_physics[i] = eval_env.step_time + eval_env.reset_time;
+    }
+  };
+  const double e0 = bench::wallSeconds();
+  std::vector<std::thread> pool;
+  for (int k = 1; k < eval_threads; ++k)
+    pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool)
+    th.join();
+  const double eval_wall = bench::wallSeconds() - e0;
+  double eval_phys = 0.0, eval_steps = 0.0;
+  for (std::size_t i = 0; i < names.size(); ++i)
+  {
+    eval_phys += eval_physics[i];
+    eval_steps += summaries[i].mean_steps * summaries[i].episodes;
+    bench::printResult("eval_efficiency_" + names[i], summaries[i].efficiency, "1");
+  }
+  bench::printResult("eval_wall_s", eval_wall, "s");
+  bench::printResult("eval_threads", eval_threads, "threads");
+  bench::printResult("eval_env_steps", eval_steps, "steps");
+  bench::printResult("eval_physics_thread_s", eval_phys, "s");
+  bench::printResult("protocol_wall_s", t.wall + eval_wall, "s");
+  bench::printResult("protocol_rss_mb", bench::procStatusKb("VmHWM") / 1024.0, "MB");
+  return 0;
+}
+
+int runSoak(const Configs& c, long long steps, const std::string& out)
+{
+  TrainingConfig training = c.training;
+  training.episodes = 1000000;
+  training.max_total_steps = steps;
+  training.output_dir = out + "/soak";
+  std::filesystem::remove_all(training.output_dir);
+  GaitConfig one_step = c.gaits;
+  one_step.action_duration = c.snake.physics.time_step;  // one physics step per action
+  SnakeTask task(c.task, c.snake, one_step, c.terrains.get("default"));
+  TimedTask env(task);
+  std::vector<double> rss_mb;
+  const TrainTiming t = train(c, training, env, [&](const StepRecord& rec) {
+    if (rec.step % 1000 == 0)
+    {
+      const double mb = bench::procStatusKb("VmRSS") / 1024.0;
+      rss_mb.push_back(mb);
+      if (rec.step == 1000 || rec.step == 10000 || rec.step == 30000 || rec.step % 50000 == 0)
+        bench::printResult("soak_rss_mb_at_" + std::to_string(rec.step), mb, "MB");
+    }
+  });
+  bench::printResult("soak_steps", static_cast<double>(t.steps), "steps");
+  bench::printResult("soak_episodes", t.episodes, "episodes");
+  bench::printResult("soak_wall_s", t.wall, "s");
+  bench::printResult("soak_rss_mb_final", bench::procStatusKb("VmRSS") / 1024.0, "MB");
+  bench::printResult("soak_hwm_mb", bench::procStatusKb("VmHWM") / 1024.0, "MB");
+  if (rss_mb.size() >= 20)
+  {
+    // Growth after the replay memory is full (30000 transitions): the slope over the last half [MB / 10k steps].
+    const std::size_t half = rss_mb.size() / 2;
+    const double slope = (rss_mb.back() - rss_mb[half]) / static_cast<double>(rss_mb.size() - 1 - half) * 10.0;
+    bench::printResult("soak_rss_growth_mb_per_10k", slope, "MB/10k steps");
+  }
+  return 0;
+}
+
+void usage()
+{
+  std::cerr << "usage: bench_protocol --config DIR --mode protocol|soak [--episodes N] [--eval-episodes M]\n"
+               "                      [--eval-threads T] [--train-terrain NAME] [--steps N] [--out DIR]\n";
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::string dir, mode, train_terrain = "mud", out = "/tmp/snake_ddqn_bench";
+  int episodes = 662, eval_episodes = 50, eval_threads = 1;
+  long long steps = 100000;
+  for (int i = 1; i + 1 < argc; i += 2)
+  {
+    const std::string a = argv[i], v = argv[i + 1];
+    if (a == "--config")
+      dir = v;
+    else if (a == "--mode")
+      mode = v;
+    else if (a == "--episodes")
+      episodes = std::atoi(v.c_str());
+    else if (a == "--eval-episodes")
+      eval_episodes = std::atoi(v.c_str());
+    else if (a == "--eval-threads")
+      eval_threads = std::atoi(v.c_str());
+    else if (a == "--train-terrain")
+      train_terrain = v;
+    else if (a == "--steps")
+      steps = std::atoll(v.c_str());
+    else if (a == "--out")
+      out = v;
+    else
+    {
+      usage();
+      return 2;
+    }
+  }
+  if ((argc % 2) != 1 || dir.empty() || (mode != "protocol" && mode != "soak") || episodes < 1 || eval_episodes < 1 ||
+      eval_threads < 1 || steps < 1)
+  {
+    usage();
+    return 2;
+  }
+  try
+  {
+    const Configs c = loadConfigs(dir);
+    return mode == "protocol" ? runProtocol(c, episodes, eval_episodes, eval_threads, train_terrain, out)
+                              : runSoak(c, steps, out);
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "bench_protocol: " << e.what() << "\n";
+    return 1;
+  }
+}
