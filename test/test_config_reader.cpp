@@ -1,8 +1,13 @@
 // ConfigReader: the one validated path from YAML to config structs.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "snake_ddqn/config_reader.h"
 
@@ -118,6 +123,110 @@ TEST(YamlFile, MissingFileIsAnErrorNamingIt)
 {
   const std::string message = errorOf([] { snake_ddqn::loadYamlFile("/nonexistent/dir/x.yaml"); });
   EXPECT_NE(message.find("/nonexistent/dir/x.yaml"), std::string::npos) << message;
+}
+
+namespace
+{
+// A file of its own in the temporary directory, removed at the end of the test.
+class TempFile
+{
+public:
+  explicit TempFile(const std::string& name)
+    : path_((std::filesystem::temp_directory_path() / ("snake_ddqn_" + name + "_" + std::to_string(::getpid())))
+                .string())
+  {
+  }
+  ~TempFile() { std::filesystem::remove_all(path_); }
+  const std::string& path() const { return path_; }
+  void write(const std::string& text) const { std::ofstream(path_, std::ios::binary) << text; }
+
+private:
+  std::string path_;
+};
+
+double secondsOf(const std::function<void()>& f)
+{
+  const auto start = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+TEST(YamlFile, EmptyFileAndDirectoryAreErrorsNamingThem)
+{
+  TempFile empty("empty.yaml");
+  empty.write("");
+  std::string message = errorOf([&] { snake_ddqn::loadYamlFile(empty.path()); });
+  EXPECT_NE(message.find(empty.path() + ": the file is empty"), std::string::npos) << message;
+
+  TempFile blank("blank.yaml");
+  blank.write("\n\n   \n# nothing but a comment\n");
+  message = errorOf([&] { snake_ddqn::loadYamlFile(blank.path()); });
+  EXPECT_NE(message.find("empty"), std::string::npos) << message;
+
+  TempFile dir("a_dir.yaml");
+  std::filesystem::create_directories(dir.path());
+  message = errorOf([&] { snake_ddqn::loadYamlFile(dir.path()); });
+  EXPECT_NE(message.find(dir.path() + ": is a directory"), std::string::npos) << message;
+}
+
+TEST(YamlFile, HugeFilesAreRefusedWithoutReadingThem)
+{
+  // 50 MB (sparse, so the test writes nothing): refused from its size, at once, naming size and limit.
+  TempFile huge("huge.yaml");
+  {
+    std::ofstream out(huge.path(), std::ios::binary);
+    out << "a: 1\n";
+  }
+  std::filesystem::resize_file(huge.path(), 50u << 20);
+  std::string message;
+  const double seconds = secondsOf([&] { message = errorOf([&] { snake_ddqn::loadYamlFile(huge.path()); }); });
+  EXPECT_NE(message.find(huge.path()), std::string::npos) << message;
+  EXPECT_NE(message.find("52428800 bytes"), std::string::npos) << message;
+  EXPECT_NE(message.find("at most " + std::to_string(snake_ddqn::kMaxYamlFileBytes)), std::string::npos) << message;
+  EXPECT_LT(seconds, 1.0);
+
+  // Something endless that is not a regular file: the read stops after the limit.
+  message = errorOf([] { snake_ddqn::loadYamlFile("/dev/zero"); });
+  EXPECT_NE(message.find("/dev/zero: more than"), std::string::npos) << message;
+
+  // Just under the limit still loads (a long but legal file).
+  TempFile big("big.yaml");
+  {
+    std::ofstream out(big.path(), std::ios::binary);
+    out << "a: 1\n";
+    const std::string comment = "# " + std::string(1000, 'x') + "\n";
+    for (std::size_t written = 5; written + comment.size() < snake_ddqn::kMaxYamlFileBytes; written += comment.size())
+      out << comment;
+  }
+  EXPECT_EQ(errorOf([&] { snake_ddqn::loadYamlFile(big.path()); }), "");
+}
+
+TEST(YamlText, AliasBombsAndDeepNestingAreRefused)
+{
+  // "Billion laughs": 9 levels of 10 aliases each expand to 10^9 values, from 500 bytes of text. Refused after
+  // kMaxYamlNodes, quickly, instead of exploding later in a merge, a clone or the log of the values in effect.
+  std::string bomb = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level <= 9; ++level)
+  {
+    const std::string prev = "*a" + std::to_string(level - 1);
+    bomb += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [";
+    for (int i = 0; i < 10; ++i)
+      bomb += (i ? ", " : "") + prev;
+    bomb += "]\n";
+  }
+  std::string message;
+  const double seconds = secondsOf([&] { message = errorOf([&] { parseYamlText(bomb, "bomb.yaml"); }); });
+  EXPECT_NE(message.find("bomb.yaml: the YAML document holds more than"), std::string::npos) << message;
+  EXPECT_LT(seconds, 2.0);
+
+  // Nesting: ours (64) and yaml-cpp's own guard (a parse error, not a stack overflow).
+  const auto nested = [](int depth) { return "a: " + std::string(depth, '[') + std::string(depth, ']') + "\n"; };
+  EXPECT_EQ(errorOf([&] { parseYamlText(nested(50), "ok.yaml"); }), "");
+  message = errorOf([&] { parseYamlText(nested(100), "deep.yaml"); });
+  EXPECT_NE(message.find("deep.yaml: the YAML document is nested deeper than 64"), std::string::npos) << message;
+  message = errorOf([&] { parseYamlText(nested(100000), "deeper.yaml"); });
+  EXPECT_NE(message.find("deeper.yaml: malformed YAML"), std::string::npos) << message;
 }
 
 TEST(ClosestMatch, FindsNearMissesOnly)

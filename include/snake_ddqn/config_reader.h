@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstddef>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -18,11 +19,25 @@ public:
   using std::runtime_error::runtime_error;
 };
 
-/// Loads a YAML file; a missing, unreadable, malformed or empty file is a ConfigError naming the file.
+/// Largest configuration file loadYamlFile reads [bytes]; the shipped files are a few kB.
+constexpr std::size_t kMaxYamlFileBytes = 4u << 20;
+/// Most values (scalars, lists, mappings, keys) a configuration document may hold, counting a node reached
+/// through an alias once per use: keeps a small "billion laughs" file of nested aliases from exploding when
+/// merged, cloned or logged.
+constexpr std::size_t kMaxYamlNodes = 200000;
+/// Deepest nesting of lists and mappings a configuration document may have.
+constexpr std::size_t kMaxYamlDepth = 64;
+
+/// Loads a YAML file; a missing, unreadable, malformed, empty, oversized (kMaxYamlFileBytes, read bounded even
+/// from a FIFO or device) or over-large (checkYamlSize) file, or a directory, is a ConfigError naming the file.
 YAML::Node loadYamlFile(const std::string& path);
 
-/// Parses YAML text; `source` names it in errors.
+/// Parses YAML text (a mapping at the top level, checked with checkYamlSize); `source` names it in errors.
 YAML::Node parseYamlText(const std::string& text, const std::string& source);
+
+/// Throws ConfigError naming `source` when `root` holds more than kMaxYamlNodes values (aliases expanded) or
+/// is nested deeper than kMaxYamlDepth.
+void checkYamlSize(const YAML::Node& root, const std::string& source);
 
 /// The candidate closest to `word` by edit distance, or "" when none is close enough to be a likely typo.
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -53,17 +54,73 @@ YAML::Node parseYamlText(const std::string& text, const std::string& source)
     throw ConfigError(source + ": the file is empty: expected a YAML mapping of keys to values");
   if (!root.IsMap())
     throw ConfigError(source + ": the top level is not a mapping: expected 'key: value' lines");
+  checkYamlSize(root, source);
   return root;
+}
+
+void checkYamlSize(const YAML::Node& root, const std::string& source)
+{
+  // Iterative, so that the check itself cannot overflow the stack. A node reached through several aliases is
+  // counted once per path: that is the size a clone, a merge or an emitter walks.
+  std::vector<std::pair<YAML::Node, std::size_t>> pending{ { root, 1 } };
+  std::size_t nodes = 0;
+  while (!pending.empty())
+  {
+    const auto [node, depth] = pending.back();
+    pending.pop_back();
+    if (++nodes > kMaxYamlNodes)
+      throw ConfigError(source + ": the YAML document holds more than " + std::to_string(kMaxYamlNodes) +
+                        " values (anchors and aliases count once per use): expected a configuration of at most "
+                        "that size");
+    if (depth > kMaxYamlDepth)
+      throw ConfigError(source + ": the YAML document is nested deeper than " + std::to_string(kMaxYamlDepth) +
+                        " levels: expected a configuration file");
+    if (node.IsMap())
+    {
+      for (auto it = node.begin(); it != node.end(); ++it)
+      {
+        pending.emplace_back(it->first, depth + 1);
+        pending.emplace_back(it->second, depth + 1);
+      }
+    }
+    else if (node.IsSequence())
+    {
+      for (auto it = node.begin(); it != node.end(); ++it)
+        pending.emplace_back(*it, depth + 1);
+    }
+  }
 }
 
 YAML::Node loadYamlFile(const std::string& path)
 {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (fs::is_directory(status))
+    throw ConfigError(path + ": is a directory: expected a YAML file");
+  if (fs::is_regular_file(status))
+  {
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (!ec && size > kMaxYamlFileBytes)
+      throw ConfigError(path + ": the file is " + std::to_string(size) + " bytes: expected a YAML configuration "
+                        "file of at most " + std::to_string(kMaxYamlFileBytes) + " bytes");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw ConfigError(path + ": cannot open the file (missing or unreadable)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseYamlText(text.str(), path);
+  // A bounded read also for what is not a regular file (a FIFO, /dev/zero) or grows while being read.
+  std::string text;
+  char buffer[65536];
+  while (in.read(buffer, sizeof(buffer)) || in.gcount() > 0)
+  {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxYamlFileBytes)
+      throw ConfigError(path + ": more than " + std::to_string(kMaxYamlFileBytes) +
+                        " bytes: expected a YAML configuration file of at most that size");
+  }
+  if (in.bad())
+    throw ConfigError(path + ": reading the file failed");
+  return parseYamlText(text, path);
 }
 
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates)
