@@ -225,4 +225,13 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/evaluate_node.test DEPENDENCIES train_node evaluate_node)
     add_rostest(test/ros/bad_params.test DEPENDENCIES train_node evaluate_node)
   endif()
+
+  # [reliability tests - issue 7]
+  # snake_probe run as a process: exit status and the one message of every kind of bad input.
+  catkin_add_gtest(test_probe_cli test/test_probe_cli.cpp)
+  target_link_libraries(test_probe_cli GTest::gtest_main)
+  add_dependencies(test_probe_cli snake_probe)
+  target_compile_definitions(test_probe_cli PRIVATE ${SNAKE_DDQN_TEST_DEFS}
+    SNAKE_PROBE_EXECUTABLE="$<TARGET_FILE:snake_probe>")
+  target_compile_options(test_probe_cli PRIVATE ${SNAKE_DDQN_WARNINGS})
 endif()

@@ -18,7 +18,9 @@ const char* const kUsage =
     "usage: snake_probe --terrain NAME --gait NAME --actions N [--seed S] [--terrains FILE]\n"
     "                   [--snake FILE] [--gaits FILE]\n"
     "  gaits: rectilinear, left_serpentine, right_serpentine\n"
-    "  --seed S draws the start heading from S (without it the snake starts at the origin heading +x)";
+    "  --seed S draws the start heading from S (without it the snake starts at the origin heading +x)\n"
+    "  exit status: 0 done, 2 bad arguments or configuration (one message on stderr naming the file, key,\n"
+    "  value and what was expected), 3 the physics blew up, 1 any other error";
 
 struct ProbeArgs
 {
@@ -171,6 +173,11 @@ int main(int argc, char** argv)
   {
     std::cerr << "snake_probe: " << e.what() << std::endl;
     return 2;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "snake_probe: error: " << e.what() << std::endl;
+    return 1;
   }
   return 0;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace snake_ddqn
 {
@@ -73,9 +74,16 @@ Gait gaitFromName(const std::string& name)
       return gait;
   }
   std::ostringstream msg;
+  std::vector<std::string> names;
   msg << "unknown gait '" << name << "': expected one of";
   for (int i = 0; i < kGaitCount; ++i)
-    msg << (i == 0 ? " " : ", ") << gaitName(static_cast<Gait>(i));
+  {
+    names.push_back(gaitName(static_cast<Gait>(i)));
+    msg << (i == 0 ? " " : ", ") << names.back();
+  }
+  const std::string near = closestMatch(name, names);
+  if (!near.empty())
+    msg << " (did you mean '" << near << "'?)";
   throw ConfigError(msg.str());
 }
 

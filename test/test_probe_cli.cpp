@@ -1,0 +1,145 @@
+// snake_probe on bad input: every wrong argument or configuration file ends it with exit status 2, nothing on
+// stdout, and one message on stderr naming the file, the key, the value and what was expected.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "process_util.h"
+
+namespace snake_ddqn
+{
+namespace
+{
+const std::string kConfigDir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
+
+class ProbeCliTest : public ::testing::Test
+{
+protected:
+  ProbeCliTest()
+    : dir_(std::filesystem::temp_directory_path() / ("snake_ddqn_probe_cli_" + std::to_string(::getpid())))
+  {
+    std::filesystem::create_directories(dir_);
+  }
+  ~ProbeCliTest() override { std::filesystem::remove_all(dir_); }
+
+  std::string file(const std::string& name, const std::string& text) const
+  {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+  static std::string shipped(const std::string& name)
+  {
+    std::ifstream in(kConfigDir + "/" + name);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  /// A shipped file with its first occurrence of `from` replaced by `to`.
+  std::string edited(const std::string& name, const std::string& from, const std::string& to) const
+  {
+    std::string text = shipped(name);
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from << " not in " << name;
+    if (at != std::string::npos)
+      text.replace(at, from.size(), to);
+    return file("edited_" + name, text);
+  }
+
+  static test::ProcessResult probe(std::vector<std::string> args)
+  {
+    args.insert(args.begin(), SNAKE_PROBE_EXECUTABLE);
+    return test::runProcess(args, 60.0);
+  }
+  /// Bad input: status 2, no output, one stderr line "snake_probe: ..." holding every part of `parts`.
+  static void expectBadInput(const std::vector<std::string>& args, const std::vector<std::string>& parts,
+                             bool usage = false)
+  {
+    const test::ProcessResult r = probe(args);
+    std::string cmd;
+    for (const auto& a : args)
+      cmd += " " + a;
+    SCOPED_TRACE("snake_probe" + cmd + "\nstderr: " + r.err);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_FALSE(r.timed_out);
+    EXPECT_EQ(r.out, "");
+    ASSERT_EQ(r.err.rfind("snake_probe: ", 0), 0u);
+    const std::string first_line = r.err.substr(0, r.err.find('\n'));
+    for (const auto& part : parts)
+      EXPECT_NE(first_line.find(part), std::string::npos) << "'" << part << "' missing";
+    if (usage)
+      EXPECT_NE(r.err.find("usage: snake_probe"), std::string::npos);
+    else
+      EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line";
+  }
+
+  std::filesystem::path dir_;
+};
+
+const std::vector<std::string> kRun = { "--terrain", "mud", "--gait", "rectilinear", "--actions", "1" };
+
+std::vector<std::string> with(std::vector<std::string> args, const std::string& flag, const std::string& value)
+{
+  args.push_back(flag);
+  args.push_back(value);
+  return args;
+}
+
+TEST_F(ProbeCliTest, GoodInputRuns)
+{
+  const test::ProcessResult r = probe(kRun);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"summary\":true"), std::string::npos) << r.out;
+}
+
+TEST_F(ProbeCliTest, BadArguments)
+{
+  expectBadInput({ "--terrain", "mud", "--gait", "rectilinear", "--actions", "many" },
+                 { "--actions 'many'", "an integer >= 0" }, true);
+  expectBadInput({ "--terrain", "mud", "--gait", "rectilinear" }, { "--actions is required" }, true);
+  expectBadInput(with(kRun, "--speed", "1"), { "unknown argument '--speed'" }, true);
+  expectBadInput({ "--terrain", "mudd", "--gait", "rectilinear", "--actions", "1" },
+                 { "terrains.yaml", "unknown terrain 'mudd'", "did you mean 'mud'" });
+  expectBadInput({ "--terrain", "mud", "--gait", "rectiliner", "--actions", "1" },
+                 { "unknown gait 'rectiliner'", "did you mean 'rectilinear'" });
+}
+
+TEST_F(ProbeCliTest, MalformedEmptyMissingAndDirectoryFiles)
+{
+  const std::string malformed = file("malformed.yaml", "physics: {time_step: 0.004\nbody: [\n");
+  expectBadInput(with(kRun, "--snake", malformed), { malformed, "malformed YAML at line" });
+  const std::string empty = file("empty.yaml", "");
+  expectBadInput(with(kRun, "--gaits", empty), { empty, "the file is empty" });
+  expectBadInput(with(kRun, "--terrains", "/nonexistent/terrains.yaml"),
+                 { "/nonexistent/terrains.yaml", "cannot open" });
+  expectBadInput(with(kRun, "--snake", dir_.string()), { dir_.string(), "is a directory" });
+}
+
+TEST_F(ProbeCliTest, WrongTypesUnknownKeysRangesAndContradictions)
+{
+  std::string path = edited("snake.yaml", "time_step: 0.004166666666666667", "time_step: fast");
+  expectBadInput(with(kRun, "--snake", path), { path, "'time_step'", "'fast'", "a number in" });
+  path = edited("snake.yaml", "gravity:", "gravty:");
+  expectBadInput(with(kRun, "--snake", path), { path, "unknown key 'gravty'", "did you mean 'gravity'" });
+  path = edited("snake.yaml", "link_count: 11", "link_count: 1");
+  expectBadInput(with(kRun, "--snake", path), { path, "'link_count'", "'1'", "[" });
+  path = edited("gaits.yaml", "frequency: 1.0", "frequency: -1.0");
+  expectBadInput(with(kRun, "--gaits", path), { path, "'frequency'", "'-1.0'" });
+  // Contradictory: the gait blend takes longer than the whole action.
+  path = edited("gaits.yaml", "transition_time: 0.5", "transition_time: 2.0");
+  expectBadInput(with(kRun, "--gaits", path), { path, "transition_time", "action_duration" });
+  path = edited("terrains.yaml", "friction: 0.8", "friction: [0.8]");
+  expectBadInput(with(kRun, "--terrains", path), { path, "'friction'", "<a list>" });
+}
+
+TEST_F(ProbeCliTest, HugeFileIsRefusedAtOnce)
+{
+  // 50 MB: refused from its size (a sparse file, so nothing is written), well within the test's timeout.
+  const std::string huge = file("huge.yaml", "physics: {}\n");
+  std::filesystem::resize_file(huge, 50u << 20);
+  const auto start = std::chrono::steady_clock::now();
+  expectBadInput(with(kRun, "--snake", huge), { huge, "52428800 bytes", "at most" });
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+}
+
+}  // namespace
+}  // namespace snake_ddqn
