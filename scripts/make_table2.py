@@ -3,7 +3,8 @@
 
 usage: make_table2.py --results RESULTS_DIR [--out-md table2.md] [--out-csv table2.csv]
 
-RESULTS_DIR/seed_<S>/eval/<policy>/<terrain>_summary.csv are read (as evaluate_node writes them).
+RESULTS_DIR/seed_<S>/eval/<policy>/<terrain>_summary.csv (learned policies) and
+RESULTS_DIR/baselines/eval/<policy>/<terrain>_summary.csv are read (as evaluate_node writes them).
 Efficiency is reported per seed and as mean and spread (min..max, std) over the seeds.
 """
 import argparse
@@ -21,8 +22,9 @@ POLICY_ORDER = ["checkpoint", "heuristic", "random"]
 def load(results: Path):
     """{(policy, terrain): {seed: summary_row}}"""
     table = defaultdict(dict)
-    for path in sorted(results.glob("seed_*/eval/*/*_summary.csv")):
-        seed = path.parts[-4].split("_", 1)[1]
+    for path in sorted(results.glob("*/eval/*/*_summary.csv")):
+        run = path.parts[-4]  # seed_<S>, or "baselines" for the policies that do not learn
+        seed = run.split("_", 1)[1] if run.startswith("seed_") else "-"
         with path.open(newline="") as handle:
             for row in csv.DictReader(handle):
                 table[(row["policy"], row["terrain"])][seed] = row
