@@ -8,7 +8,7 @@
 # own on a local port. Prints progress while it trains and the time of every phase.
 #
 # usage: scripts/run.sh [--seeds "1 2 3"] [--episodes 662] [--eval-episodes 50] [--run NAME] [--jobs N]
-#                       [--skip-setup]
+#                       [--target double_dqn|dqn] [--no-baselines] [--skip-setup]
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
@@ -18,6 +18,8 @@ EVAL_EPISODES=50
 RUN_NAME="$(date +%Y%m%d-%H%M%S)"
 JOBS="$(nproc)"
 SKIP_SETUP=0
+TARGET=double_dqn
+BASELINES=1
 while (($#)); do
   case "$1" in
     --seeds) SEEDS="$2"; shift 2 ;;
@@ -26,12 +28,15 @@ while (($#)); do
     --run) RUN_NAME="$2"; shift 2 ;;
     --jobs) JOBS="$2"; shift 2 ;;
     --skip-setup) SKIP_SETUP=1; shift ;;
+    --target) TARGET="$2"; shift 2 ;;
+    --no-baselines) BASELINES=0; shift ;;
     -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 [[ "$EPISODES" =~ ^[1-9][0-9]*$ ]] || { echo "run.sh: --episodes '$EPISODES': expected a positive integer" >&2; exit 2; }
 [[ "$EVAL_EPISODES" =~ ^[1-9][0-9]*$ ]] || { echo "run.sh: --eval-episodes '$EVAL_EPISODES': expected a positive integer" >&2; exit 2; }
+[[ "$TARGET" == double_dqn || "$TARGET" == dqn ]] || { echo "run.sh: --target '$TARGET': expected double_dqn or dqn" >&2; exit 2; }
 for seed in $SEEDS; do
   [[ "$seed" =~ ^[0-9]+$ ]] || { echo "run.sh: --seeds: '$seed' is not a non-negative integer" >&2; exit 2; }
 done
@@ -76,7 +81,7 @@ launch_cmd() {  # launch_cmd <port> <log> <launch file> <args...>: a roslaunch w
     dir="$OUT/seed_$seed"
     overrides="$dir/overrides.yaml"
     mkdir -p "$dir"
-    printf 'training:\n  seed: %s\n  episodes: %s\n' "$seed" "$EPISODES" > "$overrides"
+    printf 'agent:\n  target: %s\ntraining:\n  seed: %s\n  episodes: %s\n' "$TARGET" "$seed" "$EPISODES" > "$overrides"
     echo "$dir/train/latest.pt:"
     port=$((port + 1))
     echo "	$(launch_cmd $port "$OUT/logs/train_seed_$seed.log" train.launch output:=log publish_rate:=0 \
@@ -89,7 +94,9 @@ launch_cmd() {  # launch_cmd <port> <log> <launch file> <args...>: a roslaunch w
     eval_targets+=" $dir/eval/checkpoint/table.csv"
   done
   # The baselines do not depend on training: evaluated once, on the same episodes.
-  for policy in heuristic random; do
+  baseline_policies="heuristic random"
+  [[ $BASELINES -eq 1 ]] || baseline_policies=""
+  for policy in $baseline_policies; do
     echo "$OUT/baselines/eval/$policy/table.csv:"
     port=$((port + 1))
     echo "	$(launch_cmd $port "$OUT/logs/eval_$policy.log" evaluate_all.launch policy:=$policy \
@@ -100,7 +107,7 @@ launch_cmd() {  # launch_cmd <port> <log> <launch file> <args...>: a roslaunch w
   echo "all: train$eval_targets"
 } > "$MK"
 
-phase "training on mud (seeds: $SEEDS; $EPISODES episodes each) and evaluation (${EVAL_EPISODES} episodes per terrain), $JOBS jobs in parallel"
+phase "training ($TARGET) on mud (seeds: $SEEDS; $EPISODES episodes each) and evaluation (${EVAL_EPISODES} episodes per terrain), $JOBS jobs in parallel"
 train_dirs=()
 for seed in $SEEDS; do train_dirs+=("$OUT/seed_$seed/train"); done
 /usr/bin/python3 "$REPO/scripts/progress.py" --episodes "$EPISODES" --interval 20 "${train_dirs[@]}" &
