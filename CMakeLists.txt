@@ -160,6 +160,11 @@ add_executable(bench_protocol src/tools/bench_protocol.cpp)
 target_link_libraries(bench_protocol snake_ddqn_agent)
 target_compile_options(bench_protocol PRIVATE ${SNAKE_DDQN_WARNINGS})
 
+# Prototype of training with physics and learning overlapped on two threads (issue 6, phase 2).
+add_executable(bench_pipeline src/tools/bench_pipeline.cpp)
+target_link_libraries(bench_pipeline snake_ddqn_agent)
+target_compile_options(bench_pipeline PRIVATE ${SNAKE_DDQN_WARNINGS})
+
 # ---------------------------------------------------------------------------------------------------------
 install(TARGETS snake_ddqn_core snake_ddqn_agent snake_probe
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

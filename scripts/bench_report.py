@@ -1,0 +1,272 @@
+#!/usr/bin/env python3
+"""Turns the log of scripts/bench.sh into bench/results.md (and prints it).
+
+  bench_report.py LOG REPORT
+
+LOG holds "RESULT key value unit" lines (a key repeated once per repetition: the report gives the median) and
+"META key value" lines (machine, load, mode).
+"""
+import statistics
+import sys
+from collections import defaultdict
+
+
+def load(path):
+    results, units, meta = defaultdict(list), {}, {}
+    with open(path) as f:
+        for line in f:
+            parts = line.split()
+            if len(parts) >= 3 and parts[0] == "RESULT":
+                try:
+                    results[parts[1]].append(float(parts[2]))
+                except ValueError:
+                    continue
+                units[parts[1]] = " ".join(parts[3:])
+            elif len(parts) >= 2 and parts[0] == "META":
+                meta[parts[1]] = " ".join(parts[2:])
+    return results, units, meta
+
+
+class Figures:
+    def __init__(self, results):
+        self.r = results
+
+    def has(self, key):
+        return key in self.r and self.r[key]
+
+    def med(self, key):
+        return statistics.median(self.r[key]) if self.has(key) else float("nan")
+
+    def n(self, key):
+        return len(self.r.get(key, []))
+
+    def spread(self, key):
+        """min-max of the repetitions, as a relative half-width (noise indicator)."""
+        v = self.r.get(key, [])
+        if len(v) < 2:
+            return ""
+        m = statistics.median(v)
+        return f"±{50.0 * (max(v) - min(v)) / m:.0f} %" if m else ""
+
+
+def fmt(x, digits=0):
+    if x != x:  # NaN
+        return "n/a"
+    return f"{x:,.{digits}f}"
+
+
+def main():
+    log, out = sys.argv[1], sys.argv[2]
+    results, units, meta = load(log)
+    f = Figures(results)
+    lines = []
+    w = lines.append
+
+    w("# snake_ddqn benchmark (issue 6)")
+    w("")
+    w("Written by `scripts/bench.sh`" + (f" `--{meta['mode']}`" if meta.get("mode") not in (None, "default") else "")
+      + f"; every figure is the median of {meta.get('reps', '?')} repetitions (separate processes, interleaved), "
+      "the spread column gives (max - min) / 2 / median.")
+    w("")
+    w(f"- CPU: {meta.get('cpu', '?')}, {meta.get('cores', '?')} cores; commit {meta.get('commit', '?')}, "
+      f"{meta.get('date', '?')}")
+    loads = ", ".join(f"{k[5:]} {v}" for k, v in meta.items() if k.startswith("load_"))
+    w(f"- Load (/proc/loadavg, 1 min) at the start {meta.get('loadavg_start', '?')}, at the end "
+      f"{meta.get('loadavg_end', '?')}; per section: {loads}. The machine is shared: a load above 1 means other "
+      "work competed for the two cores and the wall-clock figures are low; the CPU-time figures are less affected.")
+    w("")
+
+    # 1. physics
+    bare = f.med("bare_steps_per_s")
+    world = f.med("world_steps_per_s")
+    sim = f.med("simulator_steps_per_s")
+    pyb = f.med("pybullet_steps_per_s")
+    w("## 1. Physics: steps per second on the default terrain (240 Hz, 5 solver iterations)")
+    w("")
+    w("The snake of config/snake.yaml driven through a fixed pseudo-random sequence of the three gaits (one per "
+      "second of simulated time), from rest at the origin.")
+    w("")
+    w("| implementation | steps/s (wall) | spread | steps/s (CPU time) | real-time factor | relative to bare Bullet |")
+    w("|---|---:|---:|---:|---:|---:|")
+    for name, key in (("bare Bullet loop (`bench_bare_bullet`, no project code)", "bare"),
+                      ("`SnakeWorld` (same targets: `bench_physics --mode world`)", "world"),
+                      ("`SnakeSimulator::executeAction` (project gait generator)", "simulator"),
+                      ("pybullet 3.2.7 (`scripts/bench_pybullet.py`)", "pybullet")):
+        v = f.med(f"{key}_steps_per_s")
+        w(f"| {name} | {fmt(v)} | {f.spread(key + '_steps_per_s')} | {fmt(f.med(key + '_cpu_steps_per_s'))} | "
+          f"{fmt(f.med(key + '_rtf'))} | {fmt(v / bare, 2)} |")
+    w("")
+    cpu_ratio = f.med("bare_cpu_steps_per_s") / f.med("world_cpu_steps_per_s")
+    w(f"- Simulator overhead over bare Bullet: SnakeWorld {fmt(100.0 * (bare / world - 1.0), 1)} % (wall), "
+      f"{fmt(100.0 * (cpu_ratio - 1.0), 1)} % (CPU time); SnakeSimulator {fmt(100.0 * (bare / sim - 1.0), 1)} % "
+      "(its gait blending gives a slightly different trajectory, hence different contacts).")
+    w(f"- Against pybullet: SnakeWorld is {fmt(world / pyb, 2)}x, bare Bullet {fmt(bare / pyb, 2)}x as fast. Both "
+      "run the same Bullet algorithms; the remaining gap is pybullet's command layer and its compound collision "
+      "shapes per link. Bullet's own step dominates both (profile: bench/README.md).")
+    w("")
+    w("Same physics? Head position [m] after 10 actions of one gait from the same start:")
+    w("")
+    w("| gait | bare Bullet | SnakeWorld | SnakeSimulator | pybullet |")
+    w("|---|---|---|---|---|")
+    same = True
+    for g, name in enumerate(("rectilinear", "left_serpentine", "right_serpentine")):
+        cells = []
+        for key in ("bare", "world", "simulator", "pybullet"):
+            x, y = f.med(f"fid_g{g}_{key}_head_x"), f.med(f"fid_g{g}_{key}_head_y")
+            cells.append(f"({fmt(x, 3)}, {fmt(y, 3)})")
+        if (f.med(f"fid_g{g}_bare_head_x"), f.med(f"fid_g{g}_bare_head_y")) != (
+                f.med(f"fid_g{g}_world_head_x"), f.med(f"fid_g{g}_world_head_y")):
+            same = False
+        w(f"| {name} | " + " | ".join(cells) + " |")
+    w("")
+    w("- bare Bullet and SnakeWorld: " + ("**identical** (the same world, bit for bit)." if same else
+                                          "**differ**: the bare loop no longer builds SnakeWorld's world."))
+    w("- SnakeSimulator blends gaits with the project's smoothstep schedule (the bare loop blends linearly), and "
+      "pybullet differs in contact details (compound shapes, box margin 1 mm instead of 3 mm), so their paths "
+      "differ within the gaits' scatter.")
+    w("")
+
+    # 2. environment
+    w("## 2. Environment steps (`SnakeTask::step`: one action, all physics sub-steps, beta, state bin, reward)")
+    w("")
+    w("| terrain | env steps/s | spread | physics steps/s inside | world rebuild at reset [ms] |")
+    w("|---|---:|---:|---:|---:|")
+    for t in ("default", "mud"):
+        w(f"| {t} | {fmt(f.med(t + '_env_steps_per_s'), 1)} | {f.spread(t + '_env_steps_per_s')} | "
+          f"{fmt(f.med(t + '_env_physics_steps_per_s'))} | {fmt(f.med(t + '_env_reset_ms'), 2)} |")
+    w("")
+
+    # 3. DDQN
+    py1 = f.med("python_t1_updates_per_s")
+    w("## 3. Double-DQN updates, batch 64, Fig. 6 network")
+    w("")
+    w("| implementation | torch intra-op / OpenBLAS threads | updates/s | spread | ms/update | GFLOP/s | vs PyTorch (1 thread) |")
+    w("|---|---|---:|---:|---:|---:|---:|")
+    rows = (("agent (`DdqnAgent::trainStep`)", "agent_t1", "1 / 1"),
+            ("agent", "agent_t2b1", "2 / 1"),
+            ("agent", "agent_t1b2", "1 / 2"),
+            ("agent (`training.threads: 2`)", "agent_t2", "2 / 2"),
+            ("textbook update in libtorch (`--impl plain`)", "plain_t1", "1 / 1"),
+            ("textbook update in PyTorch (`bench_ddqn_torch.py`)", "python_t1", "1 / 1"),
+            ("textbook update in PyTorch", "python_t2", "2 / 2"))
+    for name, key, threads in rows:
+        if not f.has(key + "_updates_per_s"):
+            continue
+        v = f.med(key + "_updates_per_s")
+        w(f"| {name} | {threads} | {fmt(v)} | {f.spread(key + '_updates_per_s')} | {fmt(1e3 / v, 2)} | "
+          f"{fmt(f.med(key + '_gflops'), 1)} | {fmt(v / py1, 2)}x |")
+    w("")
+    w(f"- FLOPs of one update (textbook count, the same for every row): forward of one input F = 2 (C H W k^2 + "
+      f"C H W hidden + hidden A) = 2 (23040 + 368640 + 192) = 783,744; update = B (F online on s + F online on s' + "
+      f"F target on s' + 2 F backward) = 5 B F = {fmt(f.med('agent_t1_nominal_mflop'), 1)} MFLOP (exactly, the "
+      "backward skips the conv layer's input gradient: 247.9 MFLOP). GFLOP/s = that / time.")
+    w(f"- The agent executes much less: one conv row per input (the 6 rows are equal), each distinct bin once "
+      f"({fmt(f.med('agent_t1_distinct_bins_per_batch'), 1)} of 64 on average here), the target net's Q of all "
+      f"121 bins cached between syncs: about {fmt(f.med('agent_t1_executed_mflop'), 1)} MFLOP per update, i.e. "
+      f"{fmt(f.med('agent_t1_executed_gflops'), 1)} GFLOP/s executed (the CPU does ~100 GFLOP/s in a large "
+      "matrix product: at this size the update is bound by per-operator overhead, not arithmetic).")
+    w(f"- The actor's greedy forward (`DdqnAgent::act`): {fmt(f.med('agent_t1_act_per_s'))} calls/s.")
+    w("- Two threads do not help at this size, and with both thread pools at 2 (`training.threads: 2`, or "
+      "PyTorch's default) OpenMP and OpenBLAS threads oversubscribe the two cores and spin against each "
+      "other: more than ten times slower. Keep `threads: 1` and use the second core for physics.")
+    w("")
+
+    # 4. protocol
+    w("## 4. The paper's protocol (662 training episodes on mud, then 5 terrains x 50 greedy episodes)")
+    w("")
+    for prefix, title in (("full_", "full protocol"), ("short_", "short run: 25 training episodes, 5 x 5 evaluation")):
+        if not f.has(prefix + "train_wall_s"):
+            if prefix == "full_":
+                w("Full run not measured in this report (run `scripts/bench.sh --full`).")
+                w("")
+            continue
+        tw = f.med(prefix + "train_wall_s")
+        w(f"**{title}**: {fmt(f.med(prefix + 'protocol_wall_s'), 1)} s wall in all; training "
+          f"{fmt(tw, 1)} s for {fmt(f.med(prefix + 'train_env_steps'))} environment steps "
+          f"({fmt(f.med(prefix + 'train_episodes'))} episodes), evaluation {fmt(f.med(prefix + 'eval_wall_s'), 1)} s "
+          f"for {fmt(f.med(prefix + 'eval_env_steps'))} steps on {fmt(f.med(prefix + 'eval_threads'))} threads.")
+        w("")
+        w("| part of training | wall [s] | share |")
+        w("|---|---:|---:|")
+        for part, key in (("physics (SnakeTask step + reset)", "train_physics_s"),
+                          ("learning (replay push, gradient step, step log)", "train_learning_s"),
+                          ("acting (greedy forward, epsilon)", "train_acting_s"),
+                          ("rest (episode ends: checkpoints, CSV, target sync)", "train_rest_s")):
+            v = f.med(prefix + key)
+            w(f"| {part} | {fmt(v, 1)} | {fmt(100.0 * v / tw, 1)} % |")
+        eff = ", ".join(f"{t} {fmt(100 * f.med(prefix + 'eval_efficiency_' + t))} %"
+                        for t in ("concrete", "default", "metallic", "mud", "wooden")
+                        if f.has(prefix + "eval_efficiency_" + t))
+        w("")
+        w(f"Evaluation success rates (best.pt): {eff}. Peak resident memory "
+          f"{fmt(f.med(prefix + 'protocol_rss_mb'))} MB.")
+        w("")
+
+    # overlap prototype
+    if f.has("sequential_wall_s") and f.has("overlap_wall_s"):
+        sw, ow = f.med("sequential_wall_s"), f.med("overlap_wall_s")
+        w("### Physics and learning overlapped on two threads (`bench_pipeline`, prototype for the Trainer)")
+        w("")
+        w("The same training loop (the Trainer's algorithm without logs and checkpoints), run sequentially and with "
+          "the physics of step t+1 on a second thread during the gradient step of step t; the action of step t+1 "
+          "is then chosen with the weights before that gradient step (one update older).")
+        w("")
+        w("| loop | wall [s] | env steps | physics [s] | learning [s] | env steps/s |")
+        w("|---|---:|---:|---:|---:|---:|")
+        for m in ("sequential", "overlap"):
+            w(f"| {m} | {fmt(f.med(m + '_wall_s'), 1)} | {fmt(f.med(m + '_env_steps'))} | "
+              f"{fmt(f.med(m + '_physics_s'), 1)} | {fmt(f.med(m + '_learning_s'), 1)} | "
+              f"{fmt(f.med(m + '_env_steps_per_s'), 1)} |")
+        w("")
+        w(f"Speed-up {fmt(sw / ow, 2)}x. The greedy action at s_(t+1) differs between the weights before and after "
+          f"the update in {fmt(100.0 * f.med('overlap_greedy_flip_rate'), 2)} % of the steps (the action actually "
+          "changes only when it is greedy, i.e. with probability 1 - epsilon of that).")
+        w("")
+
+    # 5. memory
+    w("## 5. Resident memory over a long run")
+    w("")
+    w("Training on the real task with one physics step per action (so the run is learning-bound), replay "
+      "capacity 30000, checkpoints and CSV logs as configured in ddqn.yaml.")
+    w("")
+    w("| environment steps | VmRSS [MB] |")
+    w("|---:|---:|")
+    marks = sorted(int(k.rsplit("_", 1)[1]) for k in results if k.startswith("soak_rss_mb_at_"))
+    for m in marks:
+        w(f"| {m:,} | {fmt(f.med(f'soak_rss_mb_at_{m}'), 1)} |")
+    w(f"| {fmt(f.med('soak_steps'))} (end) | {fmt(f.med('soak_rss_mb_final'), 1)} |")
+    w("")
+    w(f"Growth over the second half of the run: {fmt(f.med('soak_rss_growth_mb_per_10k'), 2)} MB per 10k steps; "
+      f"peak {fmt(f.med('soak_hwm_mb'), 1)} MB; {fmt(f.med('soak_wall_s'), 1)} s for the soak.")
+    w("")
+
+    # targets
+    w("## Targets of issue 6")
+    w("")
+    w("| target | measured | met |")
+    w("|---|---|---|")
+    a1 = f.med("agent_t1_updates_per_s")
+    w(f"| >= 400 DDQN updates/s on one thread | {fmt(a1)} | {'yes' if a1 >= 400 else 'no'} |")
+    w(f"| several times the Python version | {fmt(a1 / py1, 2)}x PyTorch | {'yes' if a1 / py1 >= 2.5 else 'no'} |")
+    ov = 100.0 * (bare / world - 1.0)
+    w(f"| simulator overhead <= 10 % over bare Bullet | {fmt(ov, 1)} % (wall), "
+      f"{fmt(100.0 * (cpu_ratio - 1.0), 1)} % (CPU) | {'yes' if ov <= 10 else 'no'} |")
+    w(f"| same physics >= 5x faster than pybullet | {fmt(world / pyb, 2)}x | {'yes' if world / pyb >= 5 else 'no'} |")
+    if f.has("full_protocol_wall_s"):
+        pw = f.med("full_protocol_wall_s")
+        w(f"| full protocol <= 5 min wall | {fmt(pw / 60.0, 1)} min | {'yes' if pw <= 300 else 'no'} |")
+    else:
+        w("| full protocol <= 5 min wall | not run (`--full`) | - |")
+    growth = f.med("soak_rss_growth_mb_per_10k")
+    w(f"| resident memory flat | {fmt(growth, 2)} MB / 10k steps after the replay is full | "
+      f"{'yes' if abs(growth) < 1.0 else 'no'} |")
+    w("")
+
+    text = "\n".join(lines) + "\n"
+    with open(out, "w") as fo:
+        fo.write(text)
+    sys.stdout.write(text)
+
+
+if __name__ == "__main__":
+    main()
