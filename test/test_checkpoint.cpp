@@ -1,9 +1,18 @@
 // Checkpoints: bit-exact round trip, resume continues exactly like an uninterrupted run, corrupt, truncated,
 // foreign and wrong-shape files are clear CheckpointErrors, atomic writes, the greedy policy of a file.
+#include <sys/types.h>  // off_t, which in_memory_adapter.h uses without including
+
+#include <caffe2/serialize/in_memory_adapter.h>
+#include <caffe2/serialize/inline_container.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <functional>
+#include <iomanip>
+#include <limits>
+#include <random>
 
 #include "agent_test_util.h"
 #include "snake_ddqn/checkpoint_io.h"
@@ -44,6 +53,54 @@ std::vector<StepRecord> steps(Trainer& trainer)
   trainer.setStepCallback([&out](const StepRecord& r) { out.push_back(r); });
   trainer.run();
   return out;
+}
+
+// The header our writer puts before a payload (format version `version`, the paper's network).
+std::string headerFor(const std::string& payload, int version = kCheckpointFormatVersion)
+{
+  std::ostringstream header;
+  header << "SNAKE_DDQN_CHECKPOINT " << version << "\narch 6 121 32 2 2 64 3\npayload " << payload.size()
+         << " fnv1a64 " << std::hex << std::setw(16) << std::setfill('0')
+         << fnv1a64(payload.data(), payload.size()) << "\n";
+  return header.str();
+}
+
+// The torch archive after the 3 header lines of a checkpoint.
+std::string payloadOf(const std::string& checkpoint)
+{
+  std::size_t pos = 0;
+  for (int i = 0; i < 3; ++i)
+    pos = checkpoint.find('\n', pos) + 1;
+  return checkpoint.substr(pos);
+}
+
+// The checkpoint with every record of its archive passed through `edit` (name without the archive prefix,
+// contents), rewritten with torch's own zip writer and given a header whose size and checksum hold: what a
+// deliberate forgery looks like.
+std::string rewritten(const std::string& checkpoint, const std::function<void(const std::string&, std::string&)>& edit)
+{
+  const std::string payload = payloadOf(checkpoint);
+  caffe2::serialize::PyTorchStreamReader reader(
+      std::make_shared<caffe2::serialize::MemoryReadAdapter>(payload.data(), static_cast<off_t>(payload.size())));
+  std::string out;
+  {
+    caffe2::serialize::PyTorchStreamWriter writer([&out](const void* data, std::size_t n) {
+      out.append(static_cast<const char*>(data), n);
+      return n;
+    });
+    writer.setMinVersion(reader.version());
+    for (const std::string& name : reader.getAllRecords())
+    {
+      if (name == "version")
+        continue;  // the writer adds it
+      const auto record = reader.getRecord(name);
+      std::string data(static_cast<const char*>(std::get<0>(record).get()), std::get<1>(record));
+      edit(name, data);
+      writer.writeRecord(name, data.data(), data.size());
+    }
+    writer.writeEndOfFile();
+  }
+  return headerFor(out) + out;
 }
 
 // A trained run of 6 episodes on the tiny environment, checkpointed.
@@ -166,6 +223,106 @@ TEST_F(CheckpointTest, CorruptFilesAreClearErrors)
   EXPECT_EQ(trainer.totalSteps(), 0);
   trainer.run();
   EXPECT_EQ(trainer.episode(), 6);
+}
+
+TEST_F(CheckpointTest, RandomBytesAndOlderFormatsAreClearErrors)
+{
+  TinyEnvironment env;
+  Trainer trainer(test::smallAgent(), test::smallTraining(dir_.file("other"), 6), env);
+  const std::string bad = dir_.file("bad.pt");
+  const auto expectRefused = [&](const std::string& bytes, const std::string& why) {
+    test::writeFile(bad, bytes);
+    std::string e = errorOf([&] { trainer.resume(bad); });
+    EXPECT_TRUE(contains(e, bad) && contains(e, why)) << e;
+    e = errorOf([&] { GreedyPolicy::load(bad); });
+    EXPECT_TRUE(contains(e, bad) && contains(e, why)) << e;
+    e = errorOf([&] { readCheckpointInfo(bad); });
+    EXPECT_TRUE(contains(e, why)) << e;
+  };
+
+  std::mt19937_64 rng(7);
+  std::string noise(1 << 20, '\0');
+  for (char& c : noise)
+    c = static_cast<char>(rng());
+  expectRefused(noise, "not a snake_ddqn checkpoint");
+  // Random bytes behind a header whose size and checksum hold: torch's zip reader must not see them.
+  expectRefused(headerFor(noise) + noise, "not a valid archive");
+  // A zip that is almost ours: the archive cut in the middle, re-checksummed.
+  const std::string half = payloadOf(bytes_).substr(0, bytes_.size() / 2);
+  expectRefused(headerFor(half) + half, "not a valid archive");
+  // Before the header existed a checkpoint was torch's archive alone (what torch::save writes).
+  expectRefused(payloadOf(bytes_), "not a snake_ddqn checkpoint");
+  // An older (or newer) header version.
+  expectRefused(headerFor(payloadOf(bytes_), 0) + payloadOf(bytes_), "checkpoint format version 0: expected 1");
+
+  // None of it changed the trainer.
+  EXPECT_EQ(trainer.episode(), 0);
+  // The rewriting itself keeps a good file good.
+  test::writeFile(bad, rewritten(bytes_, [](const std::string&, std::string&) {}));
+  trainer.resume(bad);
+  EXPECT_EQ(trainer.episode(), 6);
+}
+
+TEST_F(CheckpointTest, TorchScriptCodeInACheckpointIsNeverRun)
+{
+  // torch's loader compiles the archive's code/ sources and, while unpickling, calls __setstate__ of a class
+  // that has __getstate__ and __setstate__: with torch's loader alone the print below runs (tried with
+  // libtorch 1.13.1). A forged checkpoint (checksum recomputed) with any method is refused before torch
+  // parses anything.
+  TinyEnvironment env;
+  Trainer trainer(test::smallAgent(), test::smallTraining(dir_.file("other"), 6), env);
+  const std::string forged = dir_.file("forged.pt");
+  std::string edited;
+  test::writeFile(forged, rewritten(bytes_, [&](const std::string& name, std::string& data) {
+                    if (name.rfind("code/", 0) == 0 && contains(data, "recent_rewards : Tensor"))
+                    {
+                      data += "  def __getstate__(self) -> Dict[str, Tensor]:\n"
+                              "    return {\"r\": self.recent_rewards}\n"
+                              "  def __setstate__(self, state: Dict[str, Tensor]) -> None:\n"
+                              "    print(\"code from the checkpoint ran\")\n";
+                      edited = name;
+                    }
+                  }));
+  ASSERT_NE(edited, "");
+  for (const std::string& e : { errorOf([&] { trainer.resume(forged); }), errorOf([&] { GreedyPolicy::load(forged); }),
+                                errorOf([&] { readCheckpointInfo(forged); }) })
+  {
+    EXPECT_TRUE(contains(e, "holds TorchScript code")) << e;
+    EXPECT_TRUE(contains(e, edited + " line")) << e;
+    EXPECT_TRUE(contains(e, "def __getstate__")) << e;
+  }
+  // A free function is code too, even if nothing calls it.
+  test::writeFile(forged, rewritten(bytes_, [&](const std::string& name, std::string& data) {
+                    if (name == "code/__torch__/___torch_mangle_9.py")
+                      data = "def f(x: int) -> int:\n  return x\n" + data;
+                  }));
+  EXPECT_TRUE(contains(errorOf([&] { readCheckpointInfo(forged); }), "holds TorchScript code"));
+  EXPECT_EQ(trainer.episode(), 0);
+}
+
+TEST_F(CheckpointTest, NonFiniteWeightsAreRefused)
+{
+  // A forged or diverged file whose network holds NaN: refused by name, not turned into a NaN policy.
+  TinyEnvironment env;
+  Trainer trainer(test::smallAgent(), test::smallTraining(dir_.file("other"), 6), env);
+  const std::string nan_file = dir_.file("nan.pt");
+  int poisoned = 0;
+  test::writeFile(nan_file, rewritten(bytes_, [&](const std::string& name, std::string& data) {
+                    // fc2.bias (3 floats) of both nets and its Adam moments: the only 12-byte tensors.
+                    if (name.rfind("data/", 0) == 0 && data.size() == 12)
+                    {
+                      const float nan = std::numeric_limits<float>::quiet_NaN();
+                      for (int i = 0; i < 3; ++i)
+                        std::memcpy(&data[i * sizeof(float)], &nan, sizeof(float));
+                      ++poisoned;
+                    }
+                  }));
+  ASSERT_GE(poisoned, 2);
+  std::string e = errorOf([&] { trainer.resume(nan_file); });
+  EXPECT_TRUE(contains(e, "fc2.bias") && contains(e, "NaN")) << e;
+  e = errorOf([&] { GreedyPolicy::load(nan_file); });
+  EXPECT_TRUE(contains(e, "fc2.bias") && contains(e, "NaN")) << e;
+  EXPECT_EQ(trainer.episode(), 0);
 }
 
 TEST_F(CheckpointTest, ResumingAnotherNetworkShapeIsAClearError)

@@ -8,6 +8,9 @@
 //   <payload bytes>
 // The header is checked (magic, version, size, checksum, architecture) before torch sees any byte, so a
 // truncated, corrupt or mismatched file is a CheckpointError, never a libtorch crash or a silent reshape.
+// The payload is a TorchScript archive: torch's loader would compile its code/ sources and run methods such
+// as __setstate__ while unpickling, so any code beyond attribute declarations is refused before torch
+// parses the archive (loading never runs code from the file). Weights holding NaN or Inf are refused too.
 #ifndef SNAKE_DDQN_CHECKPOINT_H
 #define SNAKE_DDQN_CHECKPOINT_H
 

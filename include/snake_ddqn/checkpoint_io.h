@@ -24,8 +24,13 @@ void writeFileAtomically(const std::string& path, const std::string& bytes);
 /// atomically to `path`.
 void writeCheckpointFile(const std::string& path, const NetworkShape& shape, torch::serialize::OutputArchive& archive);
 
-/// Reads `path`, verifies the header (magic, version, payload size, checksum) and only then lets torch
-/// parse the payload into `archive`. Returns the stored shape. Throws CheckpointError for a missing,
+/// Throws CheckpointError unless the torch archive of `size` bytes at `data` is a valid zip whose code/
+/// sources hold class declarations with attributes only (what OutputArchive writes): no method, so no
+/// __setstate__ or other TorchScript that torch's loader would run.
+void checkArchiveHasNoCode(const std::string& path, const char* data, std::size_t size);
+
+/// Reads `path`, verifies the header (magic, version, payload size, checksum) and the archive's code
+/// (checkArchiveHasNoCode), and only then lets torch parse the payload into `archive`. Returns the stored shape. Throws CheckpointError for a missing,
 /// unreadable, truncated, corrupt or foreign file; torch errors are converted to CheckpointError too.
 NetworkShape readCheckpointFile(const std::string& path, torch::serialize::InputArchive& archive);
 

@@ -57,7 +57,8 @@ void copyParameters(QNetworkImpl& from, QNetworkImpl& to);
 void saveParameters(QNetworkImpl& net, torch::serialize::OutputArchive& archive);
 /// Reads the parameters of `net` by name from `archive`, checking each stored tensor's shape and dtype
 /// before copying it in (torch::load would silently adopt the stored shape). Throws CheckpointError naming
-/// `what` (e.g. the file) and the parameter on a missing or mismatched tensor; `net` is then unchanged.
+/// `what` (e.g. the file) and the parameter on a missing or mismatched tensor, or one holding NaN or infinite
+/// values; `net` is then unchanged.
 void loadParameters(QNetworkImpl& net, torch::serialize::InputArchive& archive, const std::string& what);
 
 }  // namespace snake_ddqn

@@ -1,3 +1,7 @@
+#include <sys/types.h>  // off_t, which in_memory_adapter.h uses without including
+
+#include <caffe2/serialize/in_memory_adapter.h>
+#include <caffe2/serialize/inline_container.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -7,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <regex>
 #include <sstream>
 
 #include "snake_ddqn/checkpoint_io.h"
@@ -34,7 +39,54 @@ bool nextLine(const std::string& data, std::size_t& pos, std::string& line)
   return true;
 }
 
+// One line of the TorchScript source that torch's OutputArchive stores for each (sub)archive under code/: a
+// class declaration whose members are attributes only. Nothing here is a statement that runs.
+bool isDeclarationLine(const std::string& line)
+{
+  static const std::string type = R"([A-Za-z_][A-Za-z0-9_.\[\], ]*)";
+  static const std::regex declaration(
+      "(|"
+      R"(class [A-Za-z_][A-Za-z0-9_]*\([A-Za-z_][A-Za-z0-9_.]*\):|)"
+      R"(  __(parameters|buffers)__ = \[("[^"\\]*", )*\]|)"
+      R"(  __annotations__ = \[\]|)"
+      R"(  __annotations__\["[^"\\]*"\] = )" + type + "|"
+      R"(  [A-Za-z_][A-Za-z0-9_]* : )" + type + ")");
+  return std::regex_match(line, declaration);
+}
+
 }  // namespace
+
+void checkArchiveHasNoCode(const std::string& path, const char* data, std::size_t size)
+{
+  try
+  {
+    caffe2::serialize::PyTorchStreamReader reader(
+        std::make_shared<caffe2::serialize::MemoryReadAdapter>(data, static_cast<off_t>(size)));
+    for (const std::string& name : reader.getAllRecords())
+    {
+      if (name.rfind("code/", 0) != 0 || name.size() < 3 || name.compare(name.size() - 3, 3, ".py") != 0)
+        continue;
+      const auto record = reader.getRecord(name);
+      const std::string source(static_cast<const char*>(std::get<0>(record).get()), std::get<1>(record));
+      std::istringstream lines(source);
+      int number = 0;
+      for (std::string line; std::getline(lines, line);)
+      {
+        ++number;
+        while (!line.empty() && (line.back() == ' ' || line.back() == '\r'))
+          line.pop_back();
+        if (!isDeclarationLine(line))
+          throw CheckpointError(path + ": the checkpoint holds TorchScript code (" + name + " line " +
+                                std::to_string(number) + ": '" + line.substr(0, 80) +
+                                "'): refused, a snake_ddqn checkpoint holds data only");
+      }
+    }
+  }
+  catch (const c10::Error& e)
+  {
+    throw CheckpointError(path + ": the checkpoint payload is not a valid archive: " + e.what_without_backtrace());
+  }
+}
 
 long long checkpointInt(torch::serialize::InputArchive& archive, const std::string& key, const std::string& path)
 {
@@ -212,6 +264,9 @@ NetworkShape readCheckpointFile(const std::string& path, torch::serialize::Input
                           " bytes, the header says " + std::to_string(payload_size));
   if (fnv1a64(data.data() + pos, payload_size) != checksum)
     throw CheckpointError(path + ": corrupt checkpoint: the payload checksum does not match");
+  // torch's loader compiles the TorchScript of the archive and runs methods such as __setstate__: a file
+  // whose checksum holds can still have been crafted. Only declarations get through.
+  checkArchiveHasNoCode(path, data.data() + pos, payload_size);
   try
   {
     archive.load_from(data.data() + pos, payload_size);

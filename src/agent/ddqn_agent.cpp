@@ -397,6 +397,8 @@ void DdqnAgent::load(torch::serialize::InputArchive& archive, const std::string&
           !exp_avg.sizes().equals(item.value().sizes()) || !exp_avg_sq.sizes().equals(item.value().sizes()) ||
           exp_avg.scalar_type() != torch::kFloat32 || exp_avg_sq.scalar_type() != torch::kFloat32)
         throw CheckpointError(what + ": the optimizer state of '" + item.key() + "' is missing or has another shape");
+      if (!torch::isfinite(exp_avg).all().item<bool>() || !torch::isfinite(exp_avg_sq).all().item<bool>())
+        throw CheckpointError(what + ": the optimizer state of '" + item.key() + "' holds NaN or infinite values");
       auto state = std::make_unique<torch::optim::AdamParamState>();
       state->step(step.toInt());
       state->exp_avg(exp_avg.contiguous().clone());

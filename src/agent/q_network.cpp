@@ -174,6 +174,9 @@ void loadParameters(QNetworkImpl& net, torch::serialize::InputArchive& archive, 
           << ") for the network " << net.shape().describe();
       throw CheckpointError(msg.str());
     }
+    if (!torch::isfinite(stored).all().item<bool>())
+      throw CheckpointError(what + ": parameter '" + item.key() +
+                            "' holds NaN or infinite values (written by a run whose learning diverged?)");
     loaded.push_back(stored);
   }
   torch::NoGradGuard no_grad;
