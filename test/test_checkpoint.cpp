@@ -255,6 +255,17 @@ TEST_F(CheckpointTest, RandomBytesAndOlderFormatsAreClearErrors)
   // An older (or newer) header version.
   expectRefused(headerFor(payloadOf(bytes_), 0) + payloadOf(bytes_), "checkpoint format version 0: expected 1");
 
+  // A huge file (sparse: nothing written) or a directory: refused before reading.
+  test::writeFile(bad, bytes_);
+  std::filesystem::resize_file(bad, kMaxCheckpointBytes + 1);
+  std::string e = errorOf([&] { trainer.resume(bad); });
+  EXPECT_TRUE(contains(e, std::to_string(kMaxCheckpointBytes + 1) + " bytes")) << e;
+  std::filesystem::remove(bad);
+  std::filesystem::create_directories(bad);
+  e = errorOf([&] { GreedyPolicy::load(bad); });
+  EXPECT_TRUE(contains(e, "is a directory")) << e;
+  std::filesystem::remove(bad);
+
   // None of it changed the trainer.
   EXPECT_EQ(trainer.episode(), 0);
   // The rewriting itself keeps a good file good.

@@ -29,6 +29,10 @@ void writeCheckpointFile(const std::string& path, const NetworkShape& shape, tor
 /// __setstate__ or other TorchScript that torch's loader would run.
 void checkArchiveHasNoCode(const std::string& path, const char* data, std::size_t size);
 
+/// Largest checkpoint file readCheckpointFile reads into memory [bytes] (the paper's network with a full
+/// replay memory: about 6 MB).
+constexpr std::uintmax_t kMaxCheckpointBytes = std::uintmax_t(4) << 30;
+
 /// Reads `path`, verifies the header (magic, version, payload size, checksum) and the archive's code
 /// (checkArchiveHasNoCode), and only then lets torch parse the payload into `archive`. Returns the stored shape. Throws CheckpointError for a missing,
 /// unreadable, truncated, corrupt or foreign file; torch errors are converted to CheckpointError too.

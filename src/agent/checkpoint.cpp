@@ -217,6 +217,13 @@ void writeCheckpointFile(const std::string& path, const NetworkShape& shape, tor
 
 NetworkShape readCheckpointFile(const std::string& path, torch::serialize::InputArchive& archive)
 {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw CheckpointError(path + ": is a directory: expected a checkpoint file");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxCheckpointBytes)
+    throw CheckpointError(path + ": the file is " + std::to_string(size) + " bytes: expected a checkpoint of at most " +
+                          std::to_string(kMaxCheckpointBytes) + " bytes");
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw CheckpointError(path + ": cannot open the checkpoint (missing or unreadable)");
