@@ -35,7 +35,7 @@ def main() -> int:
     parser.add_argument("--window", type=int, default=50)
     parser.add_argument("runs", nargs="+", type=Path)
     args = parser.parse_args()
-    start = time.monotonic()
+    first_seen = {}  # run -> (time, steps) when its first episode was seen: the rate is per run
     while True:
         finished = 0
         for run in args.runs:
@@ -51,13 +51,15 @@ def main() -> int:
             mean_reward = sum(float(r["reward"]) for r in rows) / len(rows)
             mean_steps = sum(float(r["steps"]) for r in rows) / len(rows)
             goals = sum(int(r["reached_goal"]) for r in rows)
-            elapsed = time.monotonic() - start
-            rate = steps / elapsed if elapsed > 0 else 0.0
+            now = time.monotonic()
+            seen_at, seen_steps = first_seen.setdefault(run, (now, steps))
+            rate = (steps - seen_steps) / (now - seen_at) if now > seen_at else 0.0
             remaining = max(args.episodes - episode, 0) * mean_steps
             eta = remaining / rate if rate > 0 else float("inf")
             print(f"[progress] {run.parent.name}/{run.name}: episode {episode}/{args.episodes}, "
                   f"epsilon {float(last['epsilon']):.3f}, rolling reward {mean_reward:.1f}, rolling steps "
-                  f"{mean_steps:.1f}, goals {goals}/{len(rows)}, {rate:.0f} steps/s, eta {fmt_duration(eta)}",
+                  f"{mean_steps:.1f}, goals {goals}/{len(rows)}, {rate:.0f} steps/s, "
+                  f"eta {fmt_duration(eta) if rate > 0 else '-'}",
                   flush=True)
             finished += episode >= args.episodes or done_marker.exists()
         if finished == len(args.runs):
