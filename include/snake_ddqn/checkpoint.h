@@ -67,6 +67,7 @@ struct CheckpointInfo
   double best_reward = 0.0;   ///< highest episode reward so far
   double last_episode_reward = 0.0;  ///< reward of the last finished episode (of the best one, for best.pt)
   int replay_size = 0;        ///< transitions in the stored replay memory
+  int failed_episodes = 0;    ///< episodes ended by a physics blow-up (0 in checkpoints that predate it)
   std::string config_yaml;    ///< the agent: and training: sections in effect (ddqnConfigToYaml)
 };
 

@@ -23,7 +23,11 @@ public:
   void row(const std::vector<double>& values);
   /// Same, from a fixed array, without allocating.
   void row(const double* values, std::size_t count);
+  /// Hands the buffered rows to the kernel (they survive a kill -9). Throws std::runtime_error naming the path
+  /// when a write failed (a full disk, an I/O error), so that no row is lost silently.
   void flush();
+  /// flush(), then fsync: the rows survive a power loss too.
+  void sync();
   const std::string& path() const { return path_; }
 
 private:

@@ -46,10 +46,13 @@ public:
   /// TD targets for transitions (the inputs built from their bins), with the current networks.
   torch::Tensor targets(const std::vector<Transition>& batch);
   /// One gradient step on a uniform batch of `memory` drawn with `rng`; returns the loss.
-  /// Requires memory.size() >= batch_size.
+  /// Requires memory.size() >= batch_size. A NaN or infinite loss is returned without a step (the networks
+  /// and Adam's state stay as they were).
   double trainStep(const ReplayMemory& memory, std::mt19937_64& rng);
-  /// One gradient step on the given transitions (any count >= 1); returns the loss.
+  /// One gradient step on the given transitions (any count >= 1); returns the loss (no step if non-finite).
   double trainOn(const std::vector<Transition>& batch);
+  /// True when every weight of both networks and every Adam moment is finite.
+  bool finite();
 
   /// Target net <- online net (copy_ of every parameter under NoGradGuard).
   void syncTarget();

@@ -319,6 +319,9 @@ CheckpointInfo readCheckpointInfo(const std::string& path, torch::serialize::Inp
     info.last_episode_reward = checkpointDouble(meta, "last_episode_reward", path);
     info.replay_size = static_cast<int>(checkpointInt(meta, "replay_size", path));
     info.config_yaml = checkpointString(meta, "config_yaml", path);
+    c10::IValue failed;
+    if (meta.try_read("failed_episodes", failed) && failed.isInt())
+      info.failed_episodes = static_cast<int>(failed.toInt());
   }
   catch (const c10::Error& e)
   {

@@ -277,12 +277,31 @@ double DdqnAgent::update(int count, const torch::Tensor& online_folded)
     loss = torch::huber_loss(q, targets_, at::Reduction::Mean, config_.huber_delta);
   else
     loss = torch::mse_loss(q, targets_);
+  const double value = loss.item<double>();
+  if (!std::isfinite(value))
+    return value;  // no step: a NaN or infinite gradient would poison every weight and Adam's moments
   online_->zero_grad(/*set_to_none=*/true);
   loss.backward();
   if (config_.grad_clip_norm > 0.0)
     torch::nn::utils::clip_grad_norm_(online_->parameters(), config_.grad_clip_norm);
   optimizer_->step();
-  return loss.item<double>();
+  return value;
+}
+
+bool DdqnAgent::finite()
+{
+  torch::NoGradGuard no_grad;
+  for (QNetworkImpl* net : { &*online_, &*target_ })
+    for (const auto& p : net->parameters())
+      if (!torch::isfinite(p).all().item<bool>())
+        return false;
+  for (const auto& entry : optimizer_->state())
+  {
+    const auto& state = static_cast<const torch::optim::AdamParamState&>(*entry.second);
+    if (!torch::isfinite(state.exp_avg()).all().item<bool>() || !torch::isfinite(state.exp_avg_sq()).all().item<bool>())
+      return false;
+  }
+  return true;
 }
 
 torch::Tensor DdqnAgent::targets(const std::vector<Transition>& batch)

@@ -1,14 +1,21 @@
 #include "snake_ddqn/trainer.h"
 
 #include <ATen/CPUGeneratorImpl.h>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <mutex>
 #include <random>
+#include <sstream>
 
 #include "snake_ddqn/checkpoint_io.h"
 #include "snake_ddqn/csv_log.h"
@@ -53,6 +60,50 @@ void setTorchGeneratorState(const torch::Tensor& state)
   std::lock_guard<std::mutex> lock(gen.mutex());
   gen.set_state(state);
 }
+
+/// The files that make a directory "hold a run".
+const char* const kRunFiles[] = { "latest.pt", "best.pt", "episodes.csv", "steps.csv" };
+
+/// Keeps the header line and the complete rows of CSV file `path` whose first column is at most `limit`;
+/// drops the rest (rows after a checkpoint, a row cut off mid-line). Returns the rows dropped (0 and no
+/// rewrite when nothing is to drop or the file is absent).
+long long trimCsv(const std::string& path, double limit)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return 0;
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  std::size_t keep = 0;  // bytes kept
+  long long dropped = 0;
+  std::size_t pos = 0;
+  bool header = true, cut = false;
+  while (pos < text.size())
+  {
+    const std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos)
+    {
+      ++dropped;  // no newline: cut off by a kill
+      break;
+    }
+    if (!header && !cut)
+    {
+      char* parsed_end = nullptr;
+      const double first = std::strtod(text.c_str() + pos, &parsed_end);
+      cut = parsed_end == text.c_str() + pos || *parsed_end != ',' || !(first <= limit);
+    }
+    if (header || !cut)
+      keep = end + 1;
+    else
+      ++dropped;
+    header = false;
+    pos = end + 1;
+  }
+  if (dropped > 0)
+    writeFileAtomically(path, text.substr(0, keep));
+  return dropped;
+}
 }  // namespace
 
 struct Trainer::Impl
@@ -78,6 +129,14 @@ struct Trainer::Impl
   int episode = 0;
   long long total_steps = 0;
   long long gradient_steps = 0;
+  int failed_episodes = 0;
+  bool resumed = false;
+  bool output_open = false;
+  bool diverged = false;
+  int latest_episode = -1;  ///< episode of the latest.pt on disk (written or resumed from); -1 none
+  int best_episode = -1;    ///< episode of the best.pt written by this process; -1 none
+  int lock_fd = -1;         ///< flock on <output_dir>/.lock
+  OutputDirReport report;
   double best_reward = -std::numeric_limits<double>::infinity();
   double last_episode_reward = 0.0;
   double total_wall_time = 0.0;
@@ -91,19 +150,121 @@ struct Trainer::Impl
   std::string path(const char* name) const { return (std::filesystem::path(training.output_dir) / name).string(); }
   double epsilonNow() const { return schedule.value(total_steps); }
 
+  ~Impl()
+  {
+    if (lock_fd >= 0)
+      ::close(lock_fd);
+  }
   void save(const std::string& file);
   void openLogs();
+  OutputDirReport openOutputDir();
+  /// openOutputDir once the lock is held: the checks, the clean-up, the probe, the logs.
+  void prepareLockedOutputDir();
+  /// Stops learning: throws TrainingDivergedError naming the step and the checkpoints kept.
+  [[noreturn]] void diverge(const std::string& what);
   /// Runs one episode; returns true when it was cut short by should_stop.
   bool runEpisode(const std::function<bool()>& should_stop);
 };
 
+void Trainer::Impl::diverge(const std::string& what)
+{
+  diverged = true;
+  std::ostringstream msg;
+  msg << "training: learning diverged at environment step " << total_steps << " (episode " << episode + 1
+      << ", gradient step " << gradient_steps << "): " << what << ". Learning stopped; ";
+  if (latest_episode >= 0)
+    msg << "the last good checkpoint " << path("latest.pt") << " (episode " << latest_episode << ")";
+  else
+    msg << "no latest.pt had been written yet";
+  if (best_episode >= 0)
+    msg << " and best.pt (episode " << best_episode << ")";
+  msg << " are kept as they were. Lower agent.learning_rate or set agent.grad_clip_norm, then resume";
+  throw TrainingDivergedError(msg.str());
+}
+
+OutputDirReport Trainer::Impl::openOutputDir()
+{
+  if (output_open)
+    return report;
+  namespace fs = std::filesystem;
+  const std::string where = "training: key 'output_dir': value '" + training.output_dir + "' is invalid: expected ";
+  std::error_code ec;
+  fs::create_directories(training.output_dir, ec);
+  if (ec)
+    throw ConfigError(where + "a directory that can be created (" + ec.message() + ")");
+  if (lock_fd < 0)
+  {
+    const std::string lock_path = path(".lock");
+    const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0)
+      throw ConfigError(where + "a writable directory (cannot create " + lock_path + ": " + std::strerror(errno) + ")");
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0)
+    {
+      ::close(fd);
+      throw ConfigError(where + "a directory no other training process uses (another one holds " + lock_path + ")");
+    }
+    lock_fd = fd;
+  }
+  try
+  {
+    prepareLockedOutputDir();
+  }
+  catch (...)
+  {
+    ::close(lock_fd);  // a refused directory is not kept locked
+    lock_fd = -1;
+    throw;
+  }
+  output_open = true;
+  return report;
+}
+
+void Trainer::Impl::prepareLockedOutputDir()
+{
+  namespace fs = std::filesystem;
+  const std::string where = "training: key 'output_dir': value '" + training.output_dir + "' is invalid: expected ";
+  std::error_code ec;
+  if (!resumed)
+  {
+    std::string found;
+    for (const char* name : kRunFiles)
+      if (fs::exists(path(name)))
+        found += (found.empty() ? "" : ", ") + std::string(name);
+    if (!found.empty())
+      throw ConfigError("training: key 'output_dir': '" + training.output_dir + "' already holds a run (" + found +
+                        "): it is not overwritten. Resume it (train_node: ~resume true, launch argument "
+                        "resume:=true) or choose another output_dir");
+  }
+  // Temporaries of a writer killed mid-checkpoint (we hold the lock: no live writer owns them).
+  for (const auto& entry : fs::directory_iterator(training.output_dir, ec))
+  {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 1 && name[0] == '.' && name.find(".tmp-") != std::string::npos)
+      report.removed_temporaries.push_back(name);
+  }
+  for (const std::string& name : report.removed_temporaries)
+    fs::remove(path(name.c_str()), ec);
+  // A probe checkpoint of full size: an unwritable directory or a full disk fails now, not hours later.
+  const std::string probe = path(".write_probe.pt");
+  try
+  {
+    save(probe);
+  }
+  catch (const CheckpointError& e)
+  {
+    throw ConfigError(where + "a directory with room for checkpoints: the probe write failed: " + e.what());
+  }
+  fs::remove(probe, ec);
+  if (resumed)
+  {
+    report.episode_rows_dropped = static_cast<int>(trimCsv(path("episodes.csv"), episode));
+    report.step_rows_dropped = trimCsv(path("steps.csv"), static_cast<double>(total_steps));
+  }
+  openLogs();
+}
+
 void Trainer::Impl::openLogs()
 {
-  std::error_code ec;
-  std::filesystem::create_directories(training.output_dir, ec);
-  if (ec)
-    throw ConfigError("training: key 'output_dir': value '" + training.output_dir +
-                      "' is invalid: expected a directory that can be created (" + ec.message() + ")");
   try
   {
     if (!episode_log)
@@ -119,6 +280,10 @@ void Trainer::Impl::openLogs()
 
 void Trainer::Impl::save(const std::string& file)
 {
+  if (diverged)
+    throw TrainingDivergedError("training: learning diverged: " + file + " is not written from that state");
+  if (!agent->finite())
+    diverge("a weight or an Adam moment is NaN or infinite; " + file + " was not written");
   torch::serialize::OutputArchive archive;
   agent->save(archive);
 
@@ -132,6 +297,7 @@ void Trainer::Impl::save(const std::string& file)
   meta.write("total_wall_time", c10::IValue(total_wall_time));
   meta.write("total_sim_time", c10::IValue(total_sim_time));
   meta.write("replay_size", c10::IValue(static_cast<int64_t>(memory.size())));
+  meta.write("failed_episodes", c10::IValue(static_cast<int64_t>(failed_episodes)));
   meta.write("config_yaml", c10::IValue(ddqnConfigToYaml(agent_config, training)));
   archive.write("meta", meta);
 
@@ -196,7 +362,9 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
     const double epsilon = epsilonNow();
     double max_q = 0.0;
     const int action = agent->act(state, epsilon, explore_rng, &max_q);
-    const StepResult result = env.step(action);
+    StepResult result = env.step(action);
+    if (!std::isfinite(result.reward))
+      result.failed = true;  // learning from it would turn every weight into NaN: handled like a blow-up
     ++rec.steps;
     ++total_steps;
     const bool step_limit = training.max_total_steps > 0 && total_steps >= training.max_total_steps;
@@ -219,6 +387,9 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
       for (int k = 0; k < agent_config.gradient_steps_per_env_step; ++k)
       {
         loss = agent->trainStep(memory, replay_rng);
+        if (!std::isfinite(loss))
+          diverge(std::string("the TD loss is ") + (std::isnan(loss) ? "NaN" : "infinite") +
+                  " (no gradient step was taken with it)");
         ++gradient_steps;
       }
       loss_sum += loss;
@@ -265,6 +436,9 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
   }
 
   episode = this_episode;
+  if (rec.failed)
+    ++failed_episodes;
+  rec.failed_episodes = failed_episodes;
   rec.interrupted = interrupted;
   rec.total_steps = total_steps;
   rec.epsilon = epsilonNow();
@@ -302,15 +476,16 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
   rec.total_sim_time = total_sim_time;
 
   // The paper's model selection: the highest episodic reward so far. A cut-short episode does not count.
-  if (!interrupted && rec.reward > best_reward)
+  const bool new_best = !interrupted && rec.reward > best_reward;
+  const bool checkpoint = episode % training.checkpoint_every == 0;
+  if (new_best)
   {
     best_reward = rec.reward;
     rec.new_best = true;
-    save(path("best.pt"));
   }
-  if (episode % training.checkpoint_every == 0)
-    save(path("latest.pt"));
 
+  // The episode's rows reach the files before any checkpoint that counts it: after a kill the logs hold at
+  // least what latest.pt holds, and resuming drops the rest.
   row[0] = rec.episode;
   row[1] = static_cast<double>(rec.total_steps);
   row[2] = rec.epsilon;
@@ -324,9 +499,28 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
   row[10] = rec.wall_time;
   row[11] = rec.sim_time;
   episode_log->row(row, 12);
-  episode_log->flush();
-  if (step_log)
-    step_log->flush();
+  if (new_best || checkpoint)
+  {
+    episode_log->sync();
+    if (step_log)
+      step_log->sync();
+  }
+  else
+  {
+    episode_log->flush();
+    if (step_log)
+      step_log->flush();
+  }
+  if (new_best)
+  {
+    save(path("best.pt"));
+    best_episode = episode;
+  }
+  if (checkpoint)
+  {
+    save(path("latest.pt"));
+    latest_episode = episode;
+  }
   if (episode_callback)
     episode_callback(rec);
   return interrupted;
@@ -368,6 +562,8 @@ void Trainer::setEpisodeCallback(std::function<void(const EpisodeRecord&)> callb
 void Trainer::resume(const std::string& checkpoint_path)
 {
   Impl& m = *impl_;
+  if (m.output_open)
+    throw std::logic_error("Trainer::resume: call it before openOutputDir() or run()");
   torch::serialize::InputArchive archive;
   const NetworkShape stored = readCheckpointFile(checkpoint_path, archive);
   checkShape(checkpoint_path, stored, m.agent->shape());
@@ -389,7 +585,11 @@ void Trainer::resume(const std::string& checkpoint_path)
     const double last_reward = checkpointDouble(meta, "last_episode_reward", checkpoint_path);
     const double wall = checkpointDouble(meta, "total_wall_time", checkpoint_path);
     const double sim = checkpointDouble(meta, "total_sim_time", checkpoint_path);
-    if (episode < 0 || total_steps < 0 || gradient_steps < 0 || episode > std::numeric_limits<int>::max())
+    c10::IValue failed_value;  // absent in checkpoints written before it was counted
+    const long long failed =
+        meta.try_read("failed_episodes", failed_value) && failed_value.isInt() ? failed_value.toInt() : 0;
+    if (episode < 0 || total_steps < 0 || gradient_steps < 0 || episode > std::numeric_limits<int>::max() ||
+        failed < 0 || failed > episode)
       throw CheckpointError(checkpoint_path + ": the checkpoint's counters are invalid");
 
     std::mt19937_64 env_rng, explore_rng, replay_rng;
@@ -440,6 +640,11 @@ void Trainer::resume(const std::string& checkpoint_path)
     m.episode = static_cast<int>(episode);
     m.total_steps = total_steps;
     m.gradient_steps = gradient_steps;
+    m.failed_episodes = static_cast<int>(failed);
+    m.resumed = true;
+    std::error_code ec;
+    if (std::filesystem::equivalent(checkpoint_path, m.path("latest.pt"), ec))
+      m.latest_episode = static_cast<int>(episode);
     m.best_reward = best_reward;
     m.last_episode_reward = last_reward;
     m.total_wall_time = wall;
@@ -463,10 +668,17 @@ void Trainer::resume(const std::string& checkpoint_path)
   }
 }
 
+OutputDirReport Trainer::openOutputDir()
+{
+  return impl_->openOutputDir();
+}
+
 StopReason Trainer::run(const std::function<bool()>& should_stop)
 {
   Impl& m = *impl_;
-  m.openLogs();
+  if (m.diverged)
+    throw TrainingDivergedError("training: learning diverged earlier: resume from a good checkpoint in a new trainer");
+  m.openOutputDir();
   StopReason reason = StopReason::EPISODES;
   for (;;)
   {
@@ -492,6 +704,7 @@ StopReason Trainer::run(const std::function<bool()>& should_stop)
     }
   }
   m.save(m.path("latest.pt"));
+  m.latest_episode = m.episode;
   return reason;
 }
 
@@ -518,6 +731,11 @@ double Trainer::epsilon() const
 double Trainer::bestReward() const
 {
   return impl_->best_reward;
+}
+
+int Trainer::failedEpisodes() const
+{
+  return impl_->failed_episodes;
 }
 
 long long Trainer::gradientSteps() const

@@ -1,5 +1,7 @@
 #include "snake_ddqn/csv_log.h"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -54,7 +56,19 @@ void CsvLog::row(const double* values, std::size_t count)
 
 void CsvLog::flush()
 {
-  std::fflush(file_);
+  if (std::fflush(file_) != 0 || std::ferror(file_))
+  {
+    const std::string why = std::strerror(errno);
+    std::clearerr(file_);
+    throw std::runtime_error(path_ + ": writing failed: " + why);
+  }
+}
+
+void CsvLog::sync()
+{
+  flush();
+  if (::fsync(::fileno(file_)) != 0)
+    throw std::runtime_error(path_ + ": flushing to disk failed: " + std::strerror(errno));
 }
 
 }  // namespace snake_ddqn
