@@ -166,6 +166,14 @@ target_link_libraries(bench_pipeline snake_ddqn_agent)
 target_compile_options(bench_pipeline PRIVATE ${SNAKE_DDQN_WARNINGS})
 
 # ---------------------------------------------------------------------------------------------------------
+# [reliability tools - issue 7]
+# snake_train: train_node's training without ROS (crash/kill tests, soak runs).
+add_executable(snake_train src/tools/snake_train.cpp)
+target_link_libraries(snake_train snake_ddqn_agent)
+target_compile_definitions(snake_train PRIVATE SNAKE_DDQN_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+target_compile_options(snake_train PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+# ---------------------------------------------------------------------------------------------------------
 install(TARGETS snake_ddqn_core snake_ddqn_agent snake_probe
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -202,7 +210,7 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${core_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})
     target_compile_options(${core_test} PRIVATE ${SNAKE_DDQN_WARNINGS})
   endforeach()
-  foreach(agent_test test_ddqn_agent test_checkpoint test_trainer)
+  foreach(agent_test test_ddqn_agent test_checkpoint test_trainer test_shipped_model)
     catkin_add_gtest(${agent_test} test/${agent_test}.cpp)
     target_link_libraries(${agent_test} snake_ddqn_agent GTest::gtest_main)
     target_compile_definitions(${agent_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})
@@ -244,4 +252,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_trainer_faults snake_ddqn_agent GTest::gtest_main)
   target_compile_definitions(test_trainer_faults PRIVATE ${SNAKE_DDQN_TEST_DEFS})
   target_compile_options(test_trainer_faults PRIVATE ${SNAKE_DDQN_WARNINGS})
+  # kill -9 of snake_train at random moments, 22 times in a row; SIGINT/SIGTERM; refusal without resume.
+  catkin_add_gtest(test_crash_resume test/test_crash_resume.cpp)
+  target_link_libraries(test_crash_resume snake_ddqn_agent GTest::gtest_main)
+  add_dependencies(test_crash_resume snake_train)
+  target_compile_definitions(test_crash_resume PRIVATE ${SNAKE_DDQN_TEST_DEFS}
+    SNAKE_TRAIN_EXECUTABLE="$<TARGET_FILE:snake_train>")
+  target_compile_options(test_crash_resume PRIVATE ${SNAKE_DDQN_WARNINGS})
 endif()

@@ -64,6 +64,9 @@ def figure7(steps, out: Path, window: int, epsilon_final: float):
     reached = next((s for s, e in zip(step, epsilon) if e <= epsilon_final + 1e-9), None)
     if reached is not None:
         ax.axvline(reached, color="tab:red", linestyle=":", label=f"epsilon = {epsilon_final} (step {int(reached)})")
+    else:  # the run ended before the schedule's end (our snake needs fewer steps than the paper's)
+        ax.plot([], [], color="tab:red", linestyle=":",
+                label=f"epsilon = {epsilon_final} not reached (last step {int(step[-1])}, epsilon {epsilon[-1]:.3f})")
     ax.set_xlabel("training step")
     ax.set_ylabel("step reward")
     ax.set_title("Fig. 7: step reward during training (mud)")

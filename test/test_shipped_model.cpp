@@ -1,0 +1,59 @@
+// The checkpoint shipped in models/best.pt still loads with the current code, steers by beta as a learned
+// policy should, and reaches the goal on the paper's task (so evaluate.launch works right after set-up).
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "snake_ddqn/greedy_policy.h"
+#include "snake_ddqn/snake_config.h"
+#include "snake_ddqn/snake_task.h"
+#include "snake_ddqn/state_encoding.h"
+#include "snake_ddqn/terrain.h"
+
+namespace
+{
+const std::string kSourceDir = SNAKE_DDQN_SOURCE_DIR;
+
+std::string policyTable(const snake_ddqn::GreedyPolicy& policy)
+{
+  std::ostringstream out;
+  for (int bin = 0; bin < policy.stateCount(); ++bin)
+    out << policy.act(bin);
+  return out.str();
+}
+}  // namespace
+
+TEST(ShippedModel, LoadsWithThePaperNetwork)
+{
+  const auto policy = snake_ddqn::GreedyPolicy::load(kSourceDir + "/models/best.pt");
+  EXPECT_EQ(policy.stateCount(), snake_ddqn::kStateBins);
+  EXPECT_EQ(policy.actionCount(), 3);
+}
+
+TEST(ShippedModel, TurnsTowardsTheGoal)
+{
+  const auto policy = snake_ddqn::GreedyPolicy::load(kSourceDir + "/models/best.pt");
+  // beta = theta - yaw > 0: the goal lies to the left, so the left serpentine (action 1); < 0: right (2).
+  for (const double beta : { 60.0, 90.0, 135.0, 170.0 })
+    EXPECT_EQ(policy.act(snake_ddqn::betaToBin(beta)), 1) << "beta " << beta << ", policy " << policyTable(policy);
+  for (const double beta : { -60.0, -90.0, -135.0, -170.0 })
+    EXPECT_EQ(policy.act(snake_ddqn::betaToBin(beta)), 2) << "beta " << beta << ", policy " << policyTable(policy);
+}
+
+TEST(ShippedModel, ReachesTheGoalOnMud)
+{
+  const auto policy = snake_ddqn::GreedyPolicy::load(kSourceDir + "/models/best.pt");
+  const std::string config = kSourceDir + "/config";
+  snake_ddqn::SnakeTask task(snake_ddqn::loadTaskConfig(config + "/task.yaml"),
+                             snake_ddqn::loadSnakeConfig(config + "/snake.yaml"),
+                             snake_ddqn::loadGaitConfig(config + "/gaits.yaml"),
+                             snake_ddqn::TerrainLibrary::load(config + "/terrains.yaml").get("mud"));
+  int reached = 0;
+  for (std::uint64_t seed = 100; seed < 110; ++seed)
+  {
+    const auto episode = snake_ddqn::runGreedyEpisode(task, policy, seed, 100);
+    reached += episode.reached_goal;
+    EXPECT_FALSE(episode.failed) << "seed " << seed;
+  }
+  EXPECT_GE(reached, 9) << "policy " << policyTable(policy);
+}
