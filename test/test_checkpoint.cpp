@@ -175,6 +175,30 @@ TEST_F(CheckpointTest, ResumeContinuesLikeAnUninterruptedRun)
   EXPECT_EQ(end_full.gradient_steps, end_resumed.gradient_steps);
 }
 
+TEST_F(CheckpointTest, ResumeAfterTheReplayMemoryWrappedIsExact)
+{
+  // A ring of 70 transitions wraps after 3 or 4 episodes: the checkpoint of episode 6 restores its slot layout
+  // too, so that the resumed run draws the very batches of the uninterrupted one.
+  AgentConfig agent = test::smallAgent();
+  agent.replay_capacity = 70;
+  TinyEnvironment env_full, env_part, env_resumed;
+  Trainer full(agent, test::smallTraining(dir_.file("wrap_full"), 12), env_full);
+  const std::vector<StepRecord> all = steps(full);
+  Trainer part(agent, test::smallTraining(dir_.file("wrap_part"), 6), env_part);
+  part.run();
+  const CheckpointInfo info = readCheckpointInfo(dir_.file("wrap_part/latest.pt"));
+  ASSERT_GT(info.total_steps, 70) << "the ring has not wrapped";
+  Trainer resumed(agent, test::smallTraining(dir_.file("wrap_resumed"), 12), env_resumed);
+  resumed.resume(dir_.file("wrap_part/latest.pt"));
+  const std::vector<StepRecord> rest = steps(resumed);
+  ASSERT_EQ(static_cast<long long>(all.size()), info.total_steps + static_cast<long long>(rest.size()));
+  for (std::size_t i = 0; i < rest.size(); ++i)
+  {
+    ASSERT_EQ(all[info.total_steps + i].loss, rest[i].loss) << "step " << rest[i].step;
+    ASSERT_EQ(all[info.total_steps + i].action, rest[i].action) << "step " << rest[i].step;
+  }
+}
+
 TEST_F(CheckpointTest, CorruptFilesAreClearErrors)
 {
   TinyEnvironment env;

@@ -67,6 +67,36 @@ TEST(ReplayMemory, ContentsRoundTrip)
   EXPECT_THROW(small.assign(a.contents()), std::invalid_argument);
 }
 
+TEST(ReplayMemory, RestoringTheSlotLayoutGivesTheSameBatches)
+{
+  // A wrapped ring restored oldest first holds the same transitions in other slots: the same generator
+  // state then draws other batches. Restored with its next slot, it draws the same ones.
+  ReplayMemory a(5);
+  for (int k = 0; k < 8; ++k)
+    a.push(numbered(k));
+  ReplayMemory oldest_first(5), layout(5);
+  oldest_first.assign(a.contents());
+  layout.assign(a.contents(), a.nextSlot());
+  EXPECT_EQ(layout.nextSlot(), a.nextSlot());
+  for (int i = 0; i < 5; ++i)
+    EXPECT_EQ(layout.at(i), a.at(i)) << "slot " << i;
+  EXPECT_FALSE(oldest_first.at(0) == a.at(0));
+  std::mt19937_64 rng_a(9), rng_b(9);
+  std::vector<int> batch_a, batch_b;
+  a.sample(rng_a, 3, batch_a);
+  layout.sample(rng_b, 3, batch_b);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(a.at(batch_a[i]), layout.at(batch_b[i]));
+  a.push(numbered(100));
+  layout.push(numbered(100));
+  EXPECT_EQ(a.contents(), layout.contents());
+  // A ring that is not full: the next slot is the count.
+  ReplayMemory partial(5);
+  EXPECT_NO_THROW(partial.assign({ numbered(1), numbered(2) }, 2));
+  EXPECT_THROW(partial.assign({ numbered(1), numbered(2) }, 0), std::invalid_argument);
+  EXPECT_THROW(partial.assign(a.contents(), 5), std::invalid_argument);
+}
+
 TEST(ReplayMemory, NeverSamplesEmptySlots)
 {
   ReplayMemory memory(1000);

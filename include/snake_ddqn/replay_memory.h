@@ -60,6 +60,12 @@ public:
   /// Replaces the contents with `transitions` given oldest first (at most capacity(); throws
   /// std::invalid_argument otherwise). Used to restore a checkpoint.
   void assign(const std::vector<Transition>& transitions_oldest_first);
+  /// The same, restoring the slot layout of a ring whose nextSlot() was `next_slot`: when the transitions fill
+  /// the ring, the oldest goes to slot next_slot and the others follow, so that sample() draws the same
+  /// transitions from the same generator state as the ring that was saved (a resumed run repeats the
+  /// uninterrupted one exactly). When they do not fill it, next_slot must equal their count
+  /// (std::invalid_argument otherwise, or when next_slot is outside [0, capacity())).
+  void assign(const std::vector<Transition>& transitions_oldest_first, int next_slot);
   /// All stored transitions, oldest first.
   std::vector<Transition> contents() const;
 

@@ -298,6 +298,7 @@ void Trainer::Impl::save(const std::string& file)
   meta.write("total_sim_time", c10::IValue(total_sim_time));
   meta.write("replay_size", c10::IValue(static_cast<int64_t>(memory.size())));
   meta.write("failed_episodes", c10::IValue(static_cast<int64_t>(failed_episodes)));
+  meta.write("replay_next_slot", c10::IValue(static_cast<int64_t>(memory.nextSlot())));
   meta.write("config_yaml", c10::IValue(ddqnConfigToYaml(agent_config, training)));
   archive.write("meta", meta);
 
@@ -585,6 +586,9 @@ void Trainer::resume(const std::string& checkpoint_path)
     const double last_reward = checkpointDouble(meta, "last_episode_reward", checkpoint_path);
     const double wall = checkpointDouble(meta, "total_wall_time", checkpoint_path);
     const double sim = checkpointDouble(meta, "total_sim_time", checkpoint_path);
+    c10::IValue next_value;  // absent in checkpoints written before the slot layout was stored
+    const long long replay_next =
+        meta.try_read("replay_next_slot", next_value) && next_value.isInt() ? next_value.toInt() : -1;
     c10::IValue failed_value;  // absent in checkpoints written before it was counted
     const long long failed =
         meta.try_read("failed_episodes", failed_value) && failed_value.isInt() ? failed_value.toInt() : 0;
@@ -653,7 +657,12 @@ void Trainer::resume(const std::string& checkpoint_path)
     m.explore_rng = explore_rng;
     m.replay_rng = replay_rng;
     setTorchGeneratorState(torch_state);
-    m.memory.assign(transitions);
+    // The ring's slot layout too (checkpoints before it was stored: oldest first), when it fits this ring.
+    if (replay_next >= 0 && replay_next < m.agent_config.replay_capacity && first == 0 &&
+        (n == m.agent_config.replay_capacity || replay_next == n % m.agent_config.replay_capacity))
+      m.memory.assign(transitions, static_cast<int>(replay_next));
+    else
+      m.memory.assign(transitions);
     m.recent_rewards.assign(recent_r.data_ptr<double>(), recent_r.data_ptr<double>() + recent_r.numel());
     m.recent_steps.assign(recent_s.data_ptr<double>(), recent_s.data_ptr<double>() + recent_s.numel());
     while (static_cast<int>(m.recent_rewards.size()) > m.training.rolling_window)

@@ -68,6 +68,20 @@ void ReplayMemory::assign(const std::vector<Transition>& transitions_oldest_firs
     push(t);
 }
 
+void ReplayMemory::assign(const std::vector<Transition>& transitions_oldest_first, int next_slot)
+{
+  const int count = static_cast<int>(transitions_oldest_first.size());
+  if (next_slot < 0 || next_slot >= capacity() || (count < capacity() && next_slot != count % capacity()))
+    throw std::invalid_argument("ReplayMemory::assign: next slot " + std::to_string(next_slot) + " for " +
+                                std::to_string(count) + " transitions in a ring of " + std::to_string(capacity()));
+  assign(transitions_oldest_first);
+  if (count < capacity())
+    return;
+  for (int i = 0; i < count; ++i)
+    slots_[(next_slot + i) % count] = transitions_oldest_first[i];
+  next_ = next_slot;
+}
+
 std::vector<Transition> ReplayMemory::contents() const
 {
   std::vector<Transition> out;
