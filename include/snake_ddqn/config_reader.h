@@ -39,6 +39,11 @@ YAML::Node parseYamlText(const std::string& text, const std::string& source);
 /// is nested deeper than kMaxYamlDepth.
 void checkYamlSize(const YAML::Node& root, const std::string& source);
 
+/// Deep merge: two mappings merge key by key (recursively); anything else in `over` replaces `base`; an
+/// absent or null `over` keeps `base`. Neither input is modified. (Node parameters and tool overrides over
+/// the shipped files.)
+YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& over);
+
 /// The candidate closest to `word` by edit distance, or "" when none is close enough to be a likely typo.
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);
 

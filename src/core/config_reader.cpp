@@ -36,6 +36,14 @@ std::size_t editDistance(const std::string& a, const std::string& b)
   }
   return row[b.size()];
 }
+// The value of `key` in mapping `map`, or an undefined node (without inserting anything).
+YAML::Node memberOf(const YAML::Node& map, const std::string& key)
+{
+  for (auto it = map.begin(); it != map.end(); ++it)
+    if (it->first.Scalar() == key)
+      return it->second;
+  return YAML::Node(YAML::NodeType::Undefined);
+}
 }  // namespace
 
 YAML::Node parseYamlText(const std::string& text, const std::string& source)
@@ -121,6 +129,21 @@ YAML::Node loadYamlFile(const std::string& path)
   if (in.bad())
     throw ConfigError(path + ": reading the file failed");
   return parseYamlText(text, path);
+}
+
+YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& over)
+{
+  if (!over.IsDefined() || over.IsNull())
+    return YAML::Clone(base);
+  if (!base.IsDefined() || !base.IsMap() || !over.IsMap())
+    return YAML::Clone(over);
+  YAML::Node merged = YAML::Clone(base);
+  for (auto it = over.begin(); it != over.end(); ++it)
+  {
+    const std::string key = it->first.Scalar();
+    merged[key] = mergeYaml(memberOf(base, key), it->second);
+  }
+  return merged;
 }
 
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates)

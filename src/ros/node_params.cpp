@@ -162,21 +162,6 @@ void readCommon(ConfigReader& reader, const YAML::Node& ns, const std::string& n
 }
 }  // namespace
 
-YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& over)
-{
-  if (!over.IsDefined() || over.IsNull())
-    return YAML::Clone(base);
-  if (!base.IsDefined() || !base.IsMap() || !over.IsMap())
-    return YAML::Clone(over);
-  YAML::Node merged = YAML::Clone(base);
-  for (auto it = over.begin(); it != over.end(); ++it)
-  {
-    const std::string key = it->first.Scalar();
-    merged[key] = mergeYaml(member(base, key), it->second);
-  }
-  return merged;
-}
-
 std::string CommonNodeParams::describe() const
 {
   YAML::Emitter out;

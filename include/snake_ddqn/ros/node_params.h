@@ -10,16 +10,13 @@
 #include <string>
 
 #include "snake_ddqn/agent_config.h"
+#include "snake_ddqn/config_reader.h"  // mergeYaml
 #include "snake_ddqn/snake_config.h"
 #include "snake_ddqn/snake_task.h"
 #include "snake_ddqn/terrain.h"
 
 namespace snake_ddqn
 {
-/// Deep merge: two mappings merge key by key (recursively); anything else in `over` replaces `base`; an
-/// absent or null `over` keeps `base`. Neither input is modified.
-YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& over);
-
 /// Where a node finds its shipped files when no parameter says otherwise.
 struct NodeDefaults
 {
