@@ -20,10 +20,10 @@ EvaluationNode::EvaluationNode(const ros::NodeHandle& nh, const EvaluateNodePara
     }
     catch (const ConfigError& e)
     {
-      throw ConfigError("rosparam " + nh_.resolveName("~checkpoint") + ": " + e.what());
+      throw ConfigError("rosparam " + ros::names::resolve("~checkpoint") + ": " + e.what());
     }
     if (greedy_->stateCount() != task_->stateCount() || greedy_->actionCount() != task_->actionCount())
-      throw ConfigError("rosparam " + nh_.resolveName("~checkpoint") + ": '" + params_.checkpoint +
+      throw ConfigError("rosparam " + ros::names::resolve("~checkpoint") + ": '" + params_.checkpoint +
                         "' has a network for " +
                         std::to_string(greedy_->stateCount()) + " states and " +
                         std::to_string(greedy_->actionCount()) + " actions: expected " +

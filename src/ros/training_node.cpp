@@ -16,10 +16,35 @@ TrainingNode::TrainingNode(const ros::NodeHandle& nh, const TrainNodeParams& par
   trainer_ = std::make_unique<Trainer>(params_.agent, params_.training, *task_);
   if (params_.resume)
   {
-    trainer_->resume(params_.resume_checkpoint);
-    ROS_INFO("resumed from %s: %d episodes, %lld steps done, epsilon %.4f", params_.resume_checkpoint.c_str(),
-             trainer_->episode(), trainer_->totalSteps(), trainer_->epsilon());
+    try
+    {
+      trainer_->resume(params_.resume_checkpoint);
+    }
+    catch (const ConfigError& e)
+    {
+      throw ConfigError("rosparam " + ros::names::resolve("~resume") + ": " + e.what());
+    }
+    ROS_INFO("resumed from %s: %d episodes (%d ended by a physics blow-up), %lld steps done, epsilon %.4f",
+             params_.resume_checkpoint.c_str(), trainer_->episode(), trainer_->failedEpisodes(),
+             trainer_->totalSteps(), trainer_->epsilon());
   }
+  // The run directory: locked, never overwritten without ~resume, probe-written (a full disk fails now).
+  OutputDirReport report;
+  try
+  {
+    report = trainer_->openOutputDir();
+  }
+  catch (const ConfigError& e)
+  {
+    throw ConfigError("rosparam " + ros::names::resolve("~output_dir") + ": " + e.what());
+  }
+  for (const std::string& name : report.removed_temporaries)
+    ROS_WARN("removed %s/%s, a checkpoint copy left half-written by a killed process", params_.output_dir.c_str(),
+             name.c_str());
+  if (report.episode_rows_dropped > 0 || report.step_rows_dropped > 0)
+    ROS_WARN("dropped %d rows of episodes.csv and %lld of steps.csv written after the checkpoint: those episodes "
+             "run again from the checkpoint",
+             report.episode_rows_dropped, report.step_rows_dropped);
   // Everything that can fail on bad input has run: now the node shows itself.
   display_ = std::make_unique<SnakeDisplay>(nh_, params_.task, params_.snake.body, params_.publish_rate,
                                             params_.real_time_factor);
@@ -66,6 +91,10 @@ void TrainingNode::publishProgress(const EpisodeRecord& r)
   msg.wall_time = r.total_wall_time;
   msg.sim_time = r.total_sim_time;
   progress_pub_.publish(msg);
+  if (r.failed)
+    ROS_WARN("episode %d: ended after %d steps because the physics blew up (NaN or an absurd speed: check the "
+             "terrain and gait definitions); %d such episodes so far, training goes on",
+             r.episode, r.steps, r.failed_episodes);
   ROS_INFO("episode %d: %s in %d steps, reward %.2f, epsilon %.3f, loss %.4g, rolling reward %.2f / steps %.1f "
            "over %d%s",
            r.episode, r.reached_goal ? "goal" : (r.failed ? "FAILED (physics)" : "no goal"), r.steps, r.reward,
@@ -103,9 +132,15 @@ int runTrainNode()
   {
     const StopReason reason = node->run(nodeShouldStop);
     const Trainer& trainer = node->trainer();
-    ROS_INFO("training %s after %d episodes and %lld steps; best episode reward %.2f; latest.pt written in %s",
+    ROS_INFO("training %s after %d episodes (%d ended by a physics blow-up) and %lld steps; best episode reward "
+             "%.2f; latest.pt written in %s",
              reason == StopReason::REQUESTED ? "stopped on request" : "finished", trainer.episode(),
-             trainer.totalSteps(), trainer.bestReward(), trainer.outputDir().c_str());
+             trainer.failedEpisodes(), trainer.totalSteps(), trainer.bestReward(), trainer.outputDir().c_str());
+  }
+  catch (const TrainingDivergedError& e)
+  {
+    ROS_FATAL("%s", e.what());
+    return 2;
   }
   catch (const std::exception& e)
   {

@@ -75,6 +75,9 @@ class NodeProcess(object):
     def interrupt(self):
         self.process.send_signal(signal.SIGINT)
 
+    def terminate(self):
+        self.process.send_signal(signal.SIGTERM)
+
 
 def set_private_params(name, params):
     for key, value in params.items():

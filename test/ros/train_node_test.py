@@ -114,6 +114,82 @@ class TrainNodeTest(unittest.TestCase):
         self.assertLess(len(self.collectors['progress'].snapshot()), 100000)
 
 
+    def rows(self, name):
+        with open(os.path.join(self.output_dir, name)) as f:
+            return f.read().splitlines()[1:]
+
+    def test_sigterm_stops_a_long_run_cleanly_after_writing_latest(self):
+        set_private_params('train_sigint', {'output_dir': self.output_dir})
+        node = NodeProcess('train_node', 'train_sigint')
+        self.assertTrue(self.collectors['progress'].wait_for(1, timeout=120), 'no progress; output:\n' + node.output)
+        node.terminate()
+        code = node.wait(timeout=60)
+        self.assertEqual(code, 0, 'exit code %s after SIGTERM; output:\n%s' % (code, node.output))
+        self.assertTrue(os.path.isfile(os.path.join(self.output_dir, 'latest.pt')), node.output)
+        self.assertIn('stopped on request', node.output)
+
+    def test_an_existing_run_is_refused_and_resume_continues_it(self):
+        set_private_params('train_tiny', {'output_dir': self.output_dir, 'resume': False})
+        first = NodeProcess('train_node', 'train_tiny')
+        self.assertEqual(first.wait(timeout=180), 0, first.output)
+        before = {name: open(os.path.join(self.output_dir, name), 'rb').read()
+                  for name in ('latest.pt', 'best.pt', 'episodes.csv')}
+
+        # Again without ~resume: refused at start-up, nothing published, nothing touched.
+        again = NodeProcess('train_node', 'train_tiny')
+        code = again.wait(timeout=60)
+        self.assertEqual(code, 1, again.output)
+        self.assertIn('FATAL', again.output)
+        self.assertIn('already holds a run', again.output)
+        self.assertIn('resume', again.output)
+        for name, data in before.items():
+            self.assertEqual(open(os.path.join(self.output_dir, name), 'rb').read(), data, name + ' changed')
+
+        # ~resume: true (launch argument resume:=true) and more episodes: continues from latest.pt.
+        set_private_params('train_tiny', {'resume': True, 'training/episodes': 5})
+        try:
+            resumed = NodeProcess('train_node', 'train_tiny')
+            code = resumed.wait(timeout=180)
+        finally:
+            set_private_params('train_tiny', {'resume': False, 'training/episodes': 3})
+        self.assertEqual(code, 0, resumed.output)
+        self.assertIn('resumed from %s/latest.pt: 3 episodes' % self.output_dir, resumed.output)
+        self.assertEqual([r.split(',')[0] for r in self.rows('episodes.csv')], ['1', '2', '3', '4', '5'])
+        episodes = [p.episode for p in self.collectors['progress'].snapshot()]
+        self.assertEqual(episodes[-2:], [4, 5], resumed.output)
+
+    def test_kill_9_then_resume_continues_from_the_last_checkpoint(self):
+        # A few kills of the real node (scripts and the gtest test_crash_resume do many more, ROS-free).
+        set_private_params('train_kill', {'output_dir': self.output_dir, 'resume': False})
+        try:
+            self.kill_and_resume()
+        finally:
+            set_private_params('train_kill', {'resume': False})
+
+    def kill_and_resume(self):
+        last_episode = 0
+        for kill in range(3):
+            node = NodeProcess('train_node', 'train_kill')
+            progress = self.collectors['progress']
+            self.assertTrue(progress.wait_for(len(progress.snapshot()) + 1, timeout=120), node.output)
+            time.sleep(0.2 * kill)
+            node.process.kill()
+            node.wait(timeout=30)
+            # The logs hold every episode of latest.pt; resuming drops any later rows and repeats them.
+            rows = self.rows('episodes.csv')
+            self.assertGreaterEqual(len(rows), last_episode)
+            set_private_params('train_kill', {'resume': True})
+            last_episode = len(rows)
+        node = NodeProcess('train_node', 'train_kill')
+        self.assertTrue(self.collectors['progress'].wait_for(len(self.collectors['progress'].snapshot()) + 1,
+                                                             timeout=120), node.output)
+        node.interrupt()
+        self.assertEqual(node.wait(timeout=60), 0, node.output)
+        self.assertIn('resumed from', node.output)
+        numbers = [int(r.split(',')[0]) for r in self.rows('episodes.csv')]
+        self.assertEqual(numbers, list(range(1, len(numbers) + 1)), 'episodes.csv rows not 1..N: %s' % numbers)
+
+
 if __name__ == '__main__':
     rospy.init_node('train_node_test', anonymous=True)
     rostest.rosrun('snake_ddqn', 'train_node_wiring', TrainNodeTest)

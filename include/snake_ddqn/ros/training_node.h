@@ -17,8 +17,10 @@ namespace snake_ddqn
 class TrainingNode
 {
 public:
-  /// Builds the task and the trainer from validated parameters (resuming if asked) and only then
-  /// advertises its topics. Throws ConfigError (including CheckpointError) before advertising anything.
+  /// Builds the task and the trainer from validated parameters (resuming if asked), prepares the output
+  /// directory (Trainer::openOutputDir: refused if it holds a run and ~resume is false, locked, probe-written)
+  /// and only then advertises its topics. Throws ConfigError (including CheckpointError) before advertising
+  /// anything.
   TrainingNode(const ros::NodeHandle& nh, const TrainNodeParams& params);
   ~TrainingNode();
   TrainingNode(const TrainingNode&) = delete;
@@ -41,7 +43,8 @@ private:
 };
 
 /// The whole of train_node's main after ros::init (with NoSigintHandler): reads ~ parameters, logs them,
-/// trains, and returns the process exit code (0 done or stopped cleanly, 1 bad parameter, 2 runtime error).
+/// trains, and returns the process exit code (0 done or stopped cleanly by SIGINT/SIGTERM, 1 bad parameter
+/// or unusable output directory, 2 runtime error: learning diverged, a checkpoint could not be written...).
 int runTrainNode();
 
 }  // namespace snake_ddqn
