@@ -259,4 +259,10 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_crash_resume PRIVATE ${SNAKE_DDQN_TEST_DEFS}
     SNAKE_TRAIN_EXECUTABLE="$<TARGET_FILE:snake_train>")
   target_compile_options(test_crash_resume PRIVATE ${SNAKE_DDQN_WARNINGS})
+  # The inputs of the config fuzzer (scripts/fuzz_config.sh), seeds and found crashes, replayed.
+  catkin_add_gtest(test_fuzz_corpus test/test_fuzz_corpus.cpp)
+  target_link_libraries(test_fuzz_corpus snake_ddqn_core GTest::gtest_main)
+  target_include_directories(test_fuzz_corpus PRIVATE src/tools)
+  target_compile_definitions(test_fuzz_corpus PRIVATE ${SNAKE_DDQN_TEST_DEFS})
+  target_compile_options(test_fuzz_corpus PRIVATE ${SNAKE_DDQN_WARNINGS})
 endif()

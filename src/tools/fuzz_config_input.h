@@ -1,0 +1,70 @@
+// One input of the config fuzzer: YAML text through every config loader of the core. Shared by the libFuzzer
+// harness (fuzz_config.cpp) and the gtest that replays test/fuzz_corpus/, so that a crash found once stays a
+// regression test.
+#ifndef SNAKE_DDQN_TOOLS_FUZZ_CONFIG_INPUT_H
+#define SNAKE_DDQN_TOOLS_FUZZ_CONFIG_INPUT_H
+
+#include <yaml-cpp/yaml.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "snake_ddqn/agent_config.h"
+#include "snake_ddqn/config_reader.h"
+#include "snake_ddqn/snake_config.h"
+#include "snake_ddqn/snake_task.h"
+#include "snake_ddqn/terrain.h"
+
+namespace snake_ddqn
+{
+/// Feeds `text` to parseYamlText and, if it parses, to every loader (snake, gaits, task, agent/training,
+/// terrains), a merge over itself and the emitter. A config or a ConfigError is the only acceptable outcome:
+/// anything else thrown (a yaml-cpp exception, std::out_of_range...) leaves this function, and a crash, a
+/// hang or a sanitizer report is a bug. A ddqn config that loads must read back equal from ddqnConfigToYaml
+/// (std::logic_error otherwise).
+inline void fuzzConfigText(const std::string& text)
+{
+  YAML::Node root;
+  try
+  {
+    root = parseYamlText(text, "fuzz.yaml");
+  }
+  catch (const ConfigError&)
+  {
+    return;
+  }
+  const auto attempt = [](auto load) {
+    try
+    {
+      load();
+    }
+    catch (const ConfigError&)
+    {
+    }
+  };
+  attempt([&] { snakeConfigFromYaml(root, "fuzz.yaml"); });
+  attempt([&] { gaitConfigFromYaml(root, "fuzz.yaml"); });
+  attempt([&] { taskConfigFromYaml(root, "fuzz.yaml"); });
+  attempt([&] { TerrainLibrary::fromYaml(root, "fuzz.yaml"); });
+  attempt([&] {
+    AgentConfig agent;
+    TrainingConfig training;
+    ddqnConfigFromYaml(root, "fuzz.yaml", agent, training);
+    AgentConfig agent2;
+    TrainingConfig training2;
+    const std::string again = ddqnConfigToYaml(agent, training);
+    ddqnConfigFromYaml(parseYamlText(again, "round trip"), "round trip", agent2, training2);
+    if (ddqnConfigToYaml(agent2, training2) != again)
+      throw std::logic_error("ddqnConfigToYaml does not read back equal:\n" + again);
+  });
+  attempt([&] { agentConfigFromYaml(root, "fuzz.yaml"); });
+  attempt([&] { trainingConfigFromYaml(root, "fuzz.yaml"); });
+  // What the nodes do with a namespace: merge it over a file, log it.
+  const YAML::Node merged = mergeYaml(root, root);
+  YAML::Emitter out;
+  out << merged;
+}
+
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_TOOLS_FUZZ_CONFIG_INPUT_H
