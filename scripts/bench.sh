@@ -7,8 +7,8 @@
 #   scripts/bench.sh --quick    the same with fewer repetitions and shorter runs, a 10k-step soak
 #   scripts/bench.sh --full     the default run plus the full paper protocol (662 training episodes on mud,
 #                               5 x 50 evaluation episodes; several minutes)
-# Environment: SNAKE_DDQN_SKIP_APT=1 skips apt (set-up and python3-torch); SNAKE_DDQN_BENCH_OUT=FILE writes
-# the report elsewhere than bench/results.md; SNAKE_DDQN_BENCH_BIN=DIR takes the programs from DIR (a build of
+# Environment: SNAKE_DDQN_SKIP_APT=1 skips apt (set-up and python3-torch); SNAKE_DDQN_BENCH_OUT=FILE.md writes
+# the report (and FILE.log, the raw RESULT lines) elsewhere than bench/results.md; SNAKE_DDQN_BENCH_BIN=DIR takes the programs from DIR (a build of
 # your own) instead of building the workspace.
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -84,6 +84,7 @@ meta mode "$MODE"
 meta reps "$REPS"
 meta commit "$(git -C "$REPO" rev-parse --short HEAD 2>/dev/null || echo unknown)"
 meta cpu "$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')"
+meta cpu_detail "$(awk -F': ' '/^cpu family/{f=$2} /^model\t/{m=$2} /^flags/{print "family " f ", model " m ", " (index($2, "avx512f") ? "AVX-512" : (index($2, "avx2") ? "AVX2" : "SSE")); exit}' /proc/cpuinfo)"
 meta cores "$(nproc)"
 meta date "$(date -u +%Y-%m-%dT%H:%MZ)"
 meta loadavg_start "$(cut -d' ' -f1-3 /proc/loadavg | tr ' ' '/')"
@@ -156,4 +157,5 @@ fi
 REPORT="${SNAKE_DDQN_BENCH_OUT:-$REPO/bench/results.md}"
 mkdir -p "$(dirname "$REPORT")"
 "$PY" "$REPO/scripts/bench_report.py" "$LOG" "$REPORT"
-echo "[bench] report written to $REPORT"
+cp "$LOG" "${REPORT%.md}.log"
+echo "[bench] report written to $REPORT (raw figures: ${REPORT%.md}.log)"

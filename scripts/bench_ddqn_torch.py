@@ -15,6 +15,7 @@ loads it). Prints "RESULT key value unit" lines. Needs Debian's python3-torch (t
 import argparse
 import os
 import random
+import statistics
 import sys
 import time
 
@@ -98,12 +99,13 @@ def main():
 
     for _ in range(30):
         update()
-    rates = []
+    rates, cpu_rates = [], []
     for _ in range(args.reps):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         for _ in range(args.updates):
             update()
         rates.append(args.updates / (time.perf_counter() - t0))
+        cpu_rates.append(args.updates / (time.process_time() - c0))
     rates.sort()
     n = len(rates)
     ups = rates[n // 2] if n % 2 else 0.5 * (rates[n // 2 - 1] + rates[n // 2])
@@ -111,6 +113,7 @@ def main():
     key = f"python_t{args.threads}_"
     print(f"RESULT {key}updates_per_s {ups:.6g} updates/s")
     print(f"RESULT {key}update_ms {1e3 / ups:.6g} ms")
+    print(f"RESULT {key}cpu_updates_per_s {statistics.median(cpu_rates):.6g} updates/s(cpu)")
     print(f"RESULT {key}gflops {flop * ups * 1e-9:.6g} GFLOP/s")
     print(f"RESULT python_torch_version 0 {torch.__version__}")
 

@@ -68,7 +68,7 @@ def main():
       + f"; every figure is the median of {meta.get('reps', '?')} repetitions (separate processes, interleaved), "
       "the spread column gives (max - min) / 2 / median.")
     w("")
-    w(f"- CPU: {meta.get('cpu', '?')}, {meta.get('cores', '?')} cores; commit {meta.get('commit', '?')}, "
+    w(f"- CPU: {meta.get('cpu', '?')} ({meta.get('cpu_detail', '?')}), {meta.get('cores', '?')} cores; commit {meta.get('commit', '?')}, "
       f"{meta.get('date', '?')}")
     loads = ", ".join(f"{k[5:]} {v}" for k, v in meta.items() if k.startswith("load_"))
     w(f"- Load (/proc/loadavg, 1 min) at the start {meta.get('loadavg_start', '?')}, at the end "
@@ -140,8 +140,9 @@ def main():
     py1 = f.med("python_t1_updates_per_s")
     w("## 3. Double-DQN updates, batch 64, Fig. 6 network")
     w("")
-    w("| implementation | torch intra-op / OpenBLAS threads | updates/s | spread | ms/update | GFLOP/s | vs PyTorch (1 thread) |")
-    w("|---|---|---:|---:|---:|---:|---:|")
+    w("| implementation | torch intra-op / OpenBLAS threads | updates/s | spread | updates per CPU-second | ms/update | "
+      "GFLOP/s | vs PyTorch (1 thread) |")
+    w("|---|---|---:|---:|---:|---:|---:|---:|")
     rows = (("agent (`DdqnAgent::trainStep`)", "agent_t1", "1 / 1"),
             ("agent", "agent_t2b1", "2 / 1"),
             ("agent", "agent_t1b2", "1 / 2"),
@@ -153,7 +154,8 @@ def main():
         if not f.has(key + "_updates_per_s"):
             continue
         v = f.med(key + "_updates_per_s")
-        w(f"| {name} | {threads} | {fmt(v)} | {f.spread(key + '_updates_per_s')} | {fmt(1e3 / v, 2)} | "
+        cpu = fmt(f.med(key + "_cpu_updates_per_s")) if f.has(key + "_cpu_updates_per_s") else "n/a"
+        w(f"| {name} | {threads} | {fmt(v)} | {f.spread(key + '_updates_per_s')} | {cpu} | {fmt(1e3 / v, 2)} | "
           f"{fmt(f.med(key + '_gflops'), 1)} | {fmt(v / py1, 2)}x |")
     w("")
     w(f"- FLOPs of one update (textbook count, the same for every row): forward of one input F = 2 (C H W k^2 + "
@@ -184,7 +186,9 @@ def main():
         w(f"**{title}**: {fmt(f.med(prefix + 'protocol_wall_s'), 1)} s wall in all; training "
           f"{fmt(tw, 1)} s for {fmt(f.med(prefix + 'train_env_steps'))} environment steps "
           f"({fmt(f.med(prefix + 'train_episodes'))} episodes), evaluation {fmt(f.med(prefix + 'eval_wall_s'), 1)} s "
-          f"for {fmt(f.med(prefix + 'eval_env_steps'))} steps on {fmt(f.med(prefix + 'eval_threads'))} threads.")
+          f"for {fmt(f.med(prefix + 'eval_env_steps'))} steps on {fmt(f.med(prefix + 'eval_threads'))} threads. "
+          f"Training used {fmt(f.med(prefix + 'train_cpu_s'), 1)} s of CPU time (contention from other work "
+          "inflates CPU time too, less than wall time).")
         w("")
         w("| part of training | wall [s] | share |")
         w("|---|---:|---:|")
@@ -246,7 +250,9 @@ def main():
     w("| target | measured | met |")
     w("|---|---|---|")
     a1 = f.med("agent_t1_updates_per_s")
-    w(f"| >= 400 DDQN updates/s on one thread | {fmt(a1)} | {'yes' if a1 >= 400 else 'no'} |")
+    a1c = f.med("agent_t1_cpu_updates_per_s")
+    w(f"| >= 400 DDQN updates/s on one thread | {fmt(a1)} wall, {fmt(a1c)} per CPU-second (load "
+      f"{meta.get('load_ddqn', '?')}) | {'yes' if a1 >= 400 else ('on CPU time' if a1c >= 400 else 'no')} |")
     w(f"| several times the Python version | {fmt(a1 / py1, 2)}x PyTorch | {'yes' if a1 / py1 >= 2.5 else 'no'} |")
     ov = 100.0 * (bare / world - 1.0)
     w(f"| simulator overhead <= 10 % over bare Bullet | {fmt(ov, 1)} % (wall), "
@@ -254,7 +260,8 @@ def main():
     w(f"| same physics >= 5x faster than pybullet | {fmt(world / pyb, 2)}x | {'yes' if world / pyb >= 5 else 'no'} |")
     if f.has("full_protocol_wall_s"):
         pw = f.med("full_protocol_wall_s")
-        w(f"| full protocol <= 5 min wall | {fmt(pw / 60.0, 1)} min | {'yes' if pw <= 300 else 'no'} |")
+        w(f"| full protocol <= 5 min wall | {fmt(pw / 60.0, 1)} min (load {meta.get('load_protocol_full', '?')}) | "
+          f"{'yes' if pw <= 300 else 'no'} |")
     else:
         w("| full protocol <= 5 min wall | not run (`--full`) | - |")
     growth = f.med("soak_rss_growth_mb_per_10k")
