@@ -12,6 +12,8 @@ option(SNAKE_DDQN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 if(SNAKE_DDQN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's -Wmaybe-uninitialized is unreliable under the sanitizers (false reports in libtorch's headers).
+  list(APPEND SNAKE_DDQN_WARNINGS -Wno-maybe-uninitialized)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
@@ -265,4 +267,8 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_fuzz_corpus PRIVATE src/tools)
   target_compile_definitions(test_fuzz_corpus PRIVATE ${SNAKE_DDQN_TEST_DEFS})
   target_compile_options(test_fuzz_corpus PRIVATE ${SNAKE_DDQN_WARNINGS})
+  if(TARGET snake_ddqn_ros)
+    # Every launch file keeps its nodes on this machine unless the user sets an address.
+    add_rostest(test/ros/launch_defaults.test)
+  endif()
 endif()

@@ -20,6 +20,13 @@
   <arg name="required" default="true" doc="end the launch when the evaluation ends"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
 
+  <!-- ROS 1 has no authentication: by default the node is reachable from this machine only (it advertises
+       localhost and accepts topic connections on the loopback interface). Set ROS_HOSTNAME or ROS_IP, or this
+       argument, to another address only on a trusted network (README: Security). -->
+  <arg name="ros_hostname" default="$(eval optenv('ROS_HOSTNAME', optenv('ROS_IP', 'localhost')))"
+       doc="address the node advertises to its peers; localhost (the default when neither ROS_HOSTNAME nor ROS_IP is set) keeps it on this machine"/>
+  <env name="ROS_HOSTNAME" value="$(arg ros_hostname)"/>
+
   <node pkg="snake_ddqn" type="evaluate_node" name="evaluate_node" output="$(arg output)" required="$(arg required)">
     <rosparam file="$(arg config)" command="load"/>
     <rosparam if="$(eval arg('overrides') != '')" file="$(arg overrides)" command="load"/>

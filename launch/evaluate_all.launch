@@ -18,6 +18,12 @@
   <arg name="publish_rate" default="2.0" doc="per terrain; low, five simulations share the CPU"/>
   <arg name="timeout" default="0" doc="give up on the table after this long [s]; 0 = wait for every terrain"/>
 
+  <!-- ROS 1 has no authentication: by default every node here is reachable from this machine only (README:
+       Security); passed on to each evaluate.launch. -->
+  <arg name="ros_hostname" default="$(eval optenv('ROS_HOSTNAME', optenv('ROS_IP', 'localhost')))"
+       doc="address the nodes advertise to their peers; localhost keeps them on this machine"/>
+  <env name="ROS_HOSTNAME" value="$(arg ros_hostname)"/>
+
   <group ns="concrete">
     <include file="$(find snake_ddqn)/launch/evaluate.launch" pass_all_args="true">
       <arg name="terrain" value="concrete"/>
