@@ -240,7 +240,8 @@ def main():
         w(f"| {m:,} | {fmt(f.med(f'soak_rss_mb_at_{m}'), 1)} |")
     w(f"| {fmt(f.med('soak_steps'))} (end) | {fmt(f.med('soak_rss_mb_final'), 1)} |")
     w("")
-    w(f"Growth over the second half of the run: {fmt(f.med('soak_rss_growth_mb_per_10k'), 2)} MB per 10k steps; "
+    w(f"Growth over the second half of the run: {fmt(f.med('soak_rss_growth_mb_per_10k'), 2)} MB per 10k steps "
+      "(n/a below 20k steps); "
       f"peak {fmt(f.med('soak_hwm_mb'), 1)} MB; {fmt(f.med('soak_wall_s'), 1)} s for the soak.")
     w("")
 
@@ -265,8 +266,12 @@ def main():
     else:
         w("| full protocol <= 5 min wall | not run (`--full`) | - |")
     growth = f.med("soak_rss_growth_mb_per_10k")
-    w(f"| resident memory flat | {fmt(growth, 2)} MB / 10k steps after the replay is full | "
-      f"{'yes' if abs(growth) < 1.0 else 'no'} |")
+    if growth == growth:
+        w(f"| resident memory flat | {fmt(growth, 2)} MB / 10k steps after the replay is full | "
+          f"{'yes' if abs(growth) < 1.0 else 'no'} |")
+    else:
+        w(f"| resident memory flat | soak of {fmt(f.med('soak_steps'))} steps: too short for a slope (20k+ "
+          "steps; the default run soaks 100k) | - |")
     w("")
 
     text = "\n".join(lines) + "\n"
