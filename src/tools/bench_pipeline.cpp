@@ -37,7 +37,7 @@ struct Stats
 {
   long long steps = 0, updates = 0, greedy_checks = 0, greedy_flips = 0;
   int goals = 0;
-  double physics = 0.0, learn = 0.0, reward_sum_last50 = 0.0;
+  double physics = 0.0, learn = 0.0, reward_sum_last50 = 0.0, steps_sum_last50 = 0.0;
   int last50 = 0;
 };
 
@@ -167,6 +167,7 @@ int main(int argc, char** argv)
     if (episode > episodes - 50)
     {
       st.reward_sum_last50 += reward;
+      st.steps_sum_last50 += steps;
       ++st.last50;
     }
   }
@@ -180,6 +181,7 @@ int main(int argc, char** argv)
   bench::printResult(p + "env_steps_per_s", st.steps / wall, "steps/s");
   bench::printResult(p + "goals", st.goals, "episodes");
   bench::printResult(p + "mean_reward_last50", st.last50 ? st.reward_sum_last50 / st.last50 : 0.0, "1");
+  bench::printResult(p + "mean_steps_last50", st.last50 ? st.steps_sum_last50 / st.last50 : 0.0, "steps");
   if (overlap)
     bench::printResult(p + "greedy_flip_rate",
                        st.greedy_checks ? static_cast<double>(st.greedy_flips) / st.greedy_checks : 0.0, "1");
