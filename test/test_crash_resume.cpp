@@ -123,23 +123,29 @@ TEST_F(CrashResumeTest, TwentyTwoKillsInARowLoseNothing)
   std::string kept_rows;  // episodes.csv rows of that checkpoint's episodes
   int kills_mid_checkpoint = 0;
   int kills_in_training = 0;  // after the process had finished an episode
+  long long start_up_us = 1000000;  // measured by the first run [us]
 
   for (int kill = 0; kill < kKills; ++kill)
   {
     SCOPED_TRACE("kill " + std::to_string(kill + 1));
     const std::string log = dir_.file("kill_" + std::to_string(kill) + ".log");
+    const auto started = std::chrono::steady_clock::now();
     const pid_t pid = test::startProcess(command("run", "endless.yaml", have_checkpoint), log);
     if (!have_checkpoint)
     {
-      // The first kill once an episode is done (a run killed before its first checkpoint cannot be resumed).
+      // The first kill once an episode is done (a run killed before its first checkpoint cannot be resumed);
+      // the time that took is the start-up time of this machine (about 1 s; more under a sanitizer).
       ASSERT_TRUE(waitForText(log, "episode 1 ", pid, 60.0)) << test::readFile(log);
+      start_up_us = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - started)
+                        .count();
     }
-    // A random moment: a third of the kills during start-up (loading, resume, CSV trimming: about 1 s), the
-    // others during training (an episode, the CSV flush, a checkpoint write: about 35 ms an episode).
+    // A random moment: a third of the kills during start-up (loading, resume, CSV trimming), the others during
+    // the following second of training (episodes of about 35 ms: steps, the CSV flush, checkpoint writes).
     const bool in_start_up = std::uniform_int_distribution<int>(0, 2)(rng) == 0;
-    std::this_thread::sleep_for(std::chrono::microseconds(
-        in_start_up ? std::uniform_int_distribution<int>(0, 1200000)(rng)
-                    : std::uniform_int_distribution<int>(1200000, 2200000)(rng)));
+    std::this_thread::sleep_until(
+        started + std::chrono::microseconds(
+                      in_start_up ? std::uniform_int_distribution<long long>(0, start_up_us)(rng)
+                                  : std::uniform_int_distribution<long long>(start_up_us, start_up_us + 1000000)(rng)));
     ::kill(pid, SIGKILL);
     const test::ProcessResult r = test::waitProcess(pid, 30.0);
     const std::string output = test::readFile(log);
