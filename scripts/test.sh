@@ -2,13 +2,19 @@
 # Sets up (installs + builds), then runs every test of snake_ddqn (gtest and rostest) and prints
 # 'N passed, N failed' counted from the JUnit results. Exits non-zero on any failure.
 #   scripts/test.sh               all tests
-#   scripts/test.sh --sanitize    the core tests under AddressSanitizer + UBSan (separate workspace)
+#   scripts/test.sh --sanitize    every gtest (core, agent with libtorch, ROS layer without a master, the
+#                                 kill -9 loop) under AddressSanitizer + UBSan, in .catkin_ws_asan/; any
+#                                 report fails its test. The rostests are not run there (python checkers
+#                                 starting nodes; the nodes' code is what the gtests run). Not in CI: the
+#                                 instrumented build takes about 30 min on 2 cores.
 set -uo pipefail
 
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 WS="$REPO/.catkin_ws"
+SANITIZE=0
 if [[ "${1:-}" == "--sanitize" ]]; then
   export SNAKE_DDQN_SANITIZE=1
+  SANITIZE=1
   WS="$REPO/.catkin_ws_asan"
 fi
 
@@ -28,6 +34,31 @@ export ROS_HOME="$WS/ros_home"
 # A rostest master on a port of its own, on this machine only.
 export ROS_MASTER_URI="http://localhost:11411"
 export ROS_HOSTNAME=localhost
+
+if [[ $SANITIZE -eq 1 ]]; then
+  # libtorch, Bullet and yaml-cpp are not instrumented; they run clean under these options (leak checking
+  # included), so any report is ours.
+  export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0"
+  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+  catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"${SNAKE_DDQN_JOBS:-$(nproc)}" tests > "$WS/build_tests.log" 2>&1 ||
+    { echo "0 passed, 1 failed"; echo "[test] building the tests failed (see $WS/build_tests.log)"; exit 1; }
+  mkdir -p "$RESULTS"
+  extra=()
+  for test_binary in "$WS"/devel/lib/snake_ddqn/test_*; do
+    name="$(basename "$test_binary")"
+    "$test_binary" --gtest_output="xml:$RESULTS/$name.xml" > "$WS/$name.log" 2>&1
+    rc=$?
+    if grep -qE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:" "$WS/$name.log"; then
+      extra+=(--extra-failure "$name: sanitizer report (see $WS/$name.log)")
+    elif [[ $rc -ne 0 ]]; then
+      extra+=(--extra-failure "$name exited $rc (see $WS/$name.log)")
+    fi
+    echo "[test] $name: exit $rc"
+  done
+  /usr/bin/python3 "$REPO/scripts/count_test_results.py" "$RESULTS" "${extra[@]}"
+  exit $?
+fi
+
 catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 run_tests -j1 > "$WS/run_tests.log" 2>&1
 run_rc=$?
 grep -E "^\[ *(RUN|OK|FAILED|PASSED) *\]|Failure|error:" "$WS/run_tests.log" | grep -vE "^\[ *(RUN|OK) " | head -200
