@@ -308,3 +308,23 @@ TEST(EvaluationCsv, WritesOneRowPerEpisodeAndASummaryRow)
   EXPECT_FALSE(std::filesystem::exists(dir / "mud_summary.csv.tmp"));
   std::filesystem::remove_all(dir);
 }
+
+TEST(EvaluationCsv, AnUnwritableOutputDirectoryIsFoundBeforeTheEpisodes)
+{
+  const auto dir = std::filesystem::temp_directory_path() / ("snake_ddqn_test_eval_probe_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  EXPECT_NO_THROW(snake_ddqn::checkEvaluationOutputDir((dir / "a" / "b").string()));
+  EXPECT_TRUE(std::filesystem::is_directory(dir / "a" / "b"));
+  EXPECT_TRUE(std::filesystem::is_empty(dir / "a" / "b")) << "the probe is removed";
+  std::string message;
+  try
+  {
+    snake_ddqn::checkEvaluationOutputDir("/proc/self/eval");  // nothing can be created there, even by root
+  }
+  catch (const std::runtime_error& e)
+  {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("/proc/self/eval: cannot create the output directory"), std::string::npos) << message;
+  std::filesystem::remove_all(dir);
+}

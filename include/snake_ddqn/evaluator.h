@@ -187,6 +187,10 @@ std::string episodeCsvRow(const std::string& terrain, const std::string& policy,
 std::string summaryCsvHeader();
 std::string summaryCsvRow(const std::string& terrain, const std::string& policy, const EvaluationSummary& summary);
 
+/// Creates `dir` and writes, then removes, a small probe file in it, so that an unwritable output directory
+/// is reported before the episodes run rather than after. Throws std::runtime_error naming `dir`.
+void checkEvaluationOutputDir(const std::string& dir);
+
 /// Writes `<dir>/<stem>_episodes.csv` (one row per episode) and `<dir>/<stem>_summary.csv` (one row),
 /// creating `dir` (the nodes use stem = terrain and one directory per policy, as scripts/make_table2.py and
 /// scripts/plot_results.py read them). Each file is written to a temporary name and renamed, so a reader

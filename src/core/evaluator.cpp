@@ -246,6 +246,17 @@ std::string summaryCsvRow(const std::string& terrain, const std::string& policy,
   return row.str();
 }
 
+void checkEvaluationOutputDir(const std::string& dir)
+{
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error)
+    throw std::runtime_error(dir + ": cannot create the output directory: " + error.message());
+  const std::filesystem::path probe = std::filesystem::path(dir) / ".write_probe.csv";
+  writeAtomically(probe, episodeCsvHeader() + "\n");
+  std::filesystem::remove(probe, error);
+}
+
 void writeEvaluationCsv(const std::string& dir, const std::string& stem, const std::string& terrain,
                         const std::string& policy, const std::vector<EpisodeOutcome>& outcomes,
                         const EvaluationSummary& summary)

@@ -39,6 +39,14 @@ EvaluationNode::EvaluationNode(const ros::NodeHandle& nh, const EvaluateNodePara
   {
     policy_ = makeBaselinePolicy(params_.policy, task_->actionCount(), params_.heuristic_threshold);
   }
+  try
+  {
+    checkEvaluationOutputDir(params_.output_dir);  // fails now, not after every episode has run
+  }
+  catch (const std::runtime_error& e)
+  {
+    throw ConfigError("rosparam " + ros::names::resolve("~output_dir") + ": " + e.what());
+  }
   display_ = std::make_unique<SnakeDisplay>(nh_, params_.task, params_.snake.body, params_.publish_rate,
                                             params_.real_time_factor);
   display_->attach(*task_);

@@ -135,6 +135,8 @@ class BadParamsTest(unittest.TestCase):
                 ('train_node', {'output_dir': '/proc/self'}, ['output_dir', 'writable directory']),
                 ('train_node', {'output_dir': corrupt_run, 'resume': True},
                  [corrupt_run + '/latest.pt', 'not a snake_ddqn checkpoint']),
+                ('evaluate_node', {'policy': 'heuristic', 'output_dir': '/proc/self/eval'},
+                 ['output_dir', '/proc/self/eval', 'cannot create']),
                 ('evaluate_node', {'policy': 'checkpoint', 'checkpoint': noise}, [noise, 'not a snake_ddqn checkpoint']),
                 ('evaluate_node', {'policy': 'checkpoint', 'checkpoint': truncated}, [truncated, 'truncated']),
             ]
