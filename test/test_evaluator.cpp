@@ -2,10 +2,13 @@
 // hand-computable environment (no physics).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 #include <unistd.h>
 
@@ -326,5 +329,36 @@ TEST(EvaluationCsv, AnUnwritableOutputDirectoryIsFoundBeforeTheEpisodes)
     message = e.what();
   }
   EXPECT_NE(message.find("/proc/self/eval: cannot create the output directory"), std::string::npos) << message;
+  std::filesystem::remove_all(dir);
+}
+
+// evaluate_all.launch starts five evaluate_nodes on one output directory at the same moment: their start-up
+// probes must not collide (one shared probe name once made a node fail with "cannot rename ... .tmp").
+TEST(EvaluationCsv, ConcurrentProbesOfOneDirectoryDoNotCollide)
+{
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("snake_ddqn_test_eval_probes_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::atomic<int> failures{ 0 };
+  std::vector<std::thread> probes;
+  for (int k = 0; k < 8; ++k)
+    probes.emplace_back([&] {
+      for (int i = 0; i < 200; ++i)
+      {
+        try
+        {
+          snake_ddqn::checkEvaluationOutputDir(dir.string());
+        }
+        catch (const std::exception&)
+        {
+          ++failures;
+        }
+      }
+    });
+  for (auto& t : probes)
+    t.join();
+  EXPECT_EQ(failures.load(), 0);
+  EXPECT_TRUE(std::filesystem::is_empty(dir)) << "every probe is removed";
   std::filesystem::remove_all(dir);
 }

@@ -1,6 +1,7 @@
 #include "snake_ddqn/evaluator.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,8 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+
+#include <unistd.h>
 
 #include "snake_ddqn/config_reader.h"
 #include "snake_ddqn/gait_generator.h"
@@ -252,7 +255,10 @@ void checkEvaluationOutputDir(const std::string& dir)
   std::filesystem::create_directories(dir, error);
   if (error)
     throw std::runtime_error(dir + ": cannot create the output directory: " + error.message());
-  const std::filesystem::path probe = std::filesystem::path(dir) / ".write_probe.csv";
+  // Named per process and call: the five evaluate_nodes of evaluate_all.launch share one output directory.
+  static std::atomic<unsigned> probe_count{ 0 };
+  const std::filesystem::path probe = std::filesystem::path(dir) / (".write_probe." + std::to_string(::getpid()) +
+                                                                    "." + std::to_string(probe_count++) + ".csv");
   writeAtomically(probe, episodeCsvHeader() + "\n");
   std::filesystem::remove(probe, error);
 }
