@@ -249,6 +249,11 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_probe_cli PRIVATE ${SNAKE_DDQN_TEST_DEFS}
     SNAKE_PROBE_EXECUTABLE="$<TARGET_FILE:snake_probe>")
   target_compile_options(test_probe_cli PRIVATE ${SNAKE_DDQN_WARNINGS})
+  # The main job's Table II script: mean and spread over seeds, a missing evaluation fails.
+  catkin_add_gtest(test_table2_script test/test_table2_script.cpp)
+  target_link_libraries(test_table2_script GTest::gtest_main)
+  target_compile_definitions(test_table2_script PRIVATE ${SNAKE_DDQN_TEST_DEFS})
+  target_compile_options(test_table2_script PRIVATE ${SNAKE_DDQN_WARNINGS})
   # The trainer under faults: blow-ups, divergence, existing/locked/unwritable/full run directories, resume.
   catkin_add_gtest(test_trainer_faults test/test_trainer_faults.cpp)
   target_link_libraries(test_trainer_faults snake_ddqn_agent GTest::gtest_main)

@@ -46,6 +46,14 @@ def main():
         print(f"make_table2.py: no seed_*/eval/*/*_summary.csv under {args.results}", file=sys.stderr)
         return 2
     policies = sorted({p for p, _ in table}, key=lambda p: (POLICY_ORDER.index(p) if p in POLICY_ORDER else 99, p))
+    # A terrain that a seed did not evaluate (its node failed) would silently average over fewer seeds.
+    missing = []
+    for policy in policies:
+        seeds = sorted({s for (p, _), runs in table.items() if p == policy for s in runs})
+        for terrain in TERRAINS:
+            for seed in seeds:
+                if seed not in table.get((policy, terrain), {}):
+                    missing.append(f"{policy} on {terrain}" + (f" (seed {seed})" if seed != "-" else ""))
 
     csv_rows = []
     lines = [
@@ -84,6 +92,8 @@ def main():
                 "paper_efficiency": PAPER_EFFICIENCY[terrain] if policy == "checkpoint" else "",
             })
     text = "\n".join(lines) + "\n"
+    if missing:
+        text += "\nMISSING (no summary, see the evaluation logs): " + ", ".join(missing) + "\n"
     print(text)
     if args.out_md:
         args.out_md.write_text("# Table II (measured)\n\n" + text)
@@ -92,6 +102,9 @@ def main():
             writer = csv.DictWriter(handle, fieldnames=list(csv_rows[0].keys()))
             writer.writeheader()
             writer.writerows(csv_rows)
+    if missing:
+        print("make_table2.py: evaluations missing: " + ", ".join(missing), file=sys.stderr)
+        return 1
     return 0
 
 

@@ -4,8 +4,8 @@
 #   2. evaluate each run's best.pt for 50 episodes on concrete, default, metallic, mud and wooden, and the
 #      heuristic and random baselines on the same episodes                   (launch/evaluate_all.launch)
 #   3. print Table II, write results/<run>/table2.{md,csv} and Figures 7-10 (PNG)
-# Jobs run in parallel on all cores (a generated Makefile orders them); each roslaunch has a master of its
-# own on a local port. Prints progress while it trains and the time of every phase.
+# Jobs run in parallel (a generated Makefile orders them; --jobs defaults to every training plus one slot for
+# the baselines); each roslaunch has a master of its own on a local port. Prints progress while it trains and the time of every phase.
 #
 # usage: scripts/run.sh [--seeds "1 2 3"] [--episodes 662] [--eval-episodes 50] [--run NAME] [--jobs N]
 #                       [--target double_dqn|dqn] [--no-baselines] [--skip-setup]
@@ -16,7 +16,7 @@ SEEDS="1 2 3"
 EPISODES=662
 EVAL_EPISODES=50
 RUN_NAME="$(date +%Y%m%d-%H%M%S)"
-JOBS="$(nproc)"
+JOBS=""  # default: every training and baseline at once (see below)
 SKIP_SETUP=0
 TARGET=double_dqn
 BASELINES=1
@@ -40,6 +40,13 @@ done
 for seed in $SEEDS; do
   [[ "$seed" =~ ^[0-9]+$ ]] || { echo "run.sh: --seeds: '$seed' is not a non-negative integer" >&2; exit 2; }
 done
+if [[ -z "$JOBS" ]]; then
+  # All trainings at once, plus one slot for the baselines: with 3 seeds on 2 cores no core idles while the
+  # last training runs alone (measured: 2 jobs left one seed training by itself for 5 minutes).
+  JOBS=$(( $(wc -w <<<"$SEEDS") + BASELINES ))
+  (( JOBS >= $(nproc) )) || JOBS=$(nproc)
+fi
+[[ "$JOBS" =~ ^[1-9][0-9]*$ ]] || { echo "run.sh: --jobs '$JOBS': expected a positive integer" >&2; exit 2; }
 
 phase_start=$SECONDS
 phase() {  # prints how long the previous phase took, then names the next one
@@ -68,6 +75,13 @@ export ROS_HOME="$OUT/ros_home"
 # One make target per job; each roslaunch gets a master of its own on a port of its own.
 MK="$OUT/jobs.mk"
 port=11900
+# An evaluation job succeeds only if every terrain wrote its summary (evaluation_table.py writes table.csv
+# with a FAILED row when a node died).
+summaries_exist() {  # summaries_exist <dir>: the shell test of the five summaries
+  local t out=""
+  for t in concrete default metallic mud wooden; do out+="${out:+ && }test -f $1/${t}_summary.csv"; done
+  echo "$out"
+}
 launch_cmd() {  # launch_cmd <port> <log> <launch file> <args...>: a roslaunch with its own master
   local port="$1" log="$2"; shift 2
   echo "ROS_MASTER_URI=http://localhost:$port roslaunch -p $port snake_ddqn $* > $log 2>&1"
@@ -90,7 +104,7 @@ launch_cmd() {  # launch_cmd <port> <log> <launch file> <args...>: a roslaunch w
     echo "$dir/eval/checkpoint/table.csv: $dir/train/latest.pt"
     port=$((port + 1))
     echo "	$(launch_cmd $port "$OUT/logs/eval_seed_$seed.log" evaluate_all.launch policy:=checkpoint \
-      checkpoint:="$dir/train/best.pt" episodes:="$EVAL_EPISODES" publish_rate:=0 output_dir:="$dir/eval/checkpoint") && test -f $dir/eval/checkpoint/table.csv"
+      checkpoint:="$dir/train/best.pt" episodes:="$EVAL_EPISODES" publish_rate:=0 output_dir:="$dir/eval/checkpoint") && $(summaries_exist "$dir/eval/checkpoint")"
     eval_targets+=" $dir/eval/checkpoint/table.csv"
   done
   # The baselines do not depend on training: evaluated once, on the same episodes.
@@ -100,7 +114,7 @@ launch_cmd() {  # launch_cmd <port> <log> <launch file> <args...>: a roslaunch w
     echo "$OUT/baselines/eval/$policy/table.csv:"
     port=$((port + 1))
     echo "	$(launch_cmd $port "$OUT/logs/eval_$policy.log" evaluate_all.launch policy:=$policy \
-      episodes:="$EVAL_EPISODES" publish_rate:=0 output_dir:="$OUT/baselines/eval/$policy") && test -f $OUT/baselines/eval/$policy/table.csv"
+      episodes:="$EVAL_EPISODES" publish_rate:=0 output_dir:="$OUT/baselines/eval/$policy") && $(summaries_exist "$OUT/baselines/eval/$policy")"
     eval_targets+=" $OUT/baselines/eval/$policy/table.csv"
   done
   echo "train:$train_targets"
