@@ -38,3 +38,4 @@ training:
   step_log: true                # write steps.csv (one row per environment step)
   threads: 1                    # torch intra-op threads (1 reproduces a run exactly)
   interop_threads: 1            # torch inter-op threads (set once per process)
+  overlap_physics: true         # next step's physics on a 2nd core during the gradient step; same results as false

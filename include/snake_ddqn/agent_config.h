@@ -76,6 +76,9 @@ struct TrainingConfig
   bool step_log = true;              ///< write steps.csv (one row per environment step)
   int threads = 1;                   ///< torch intra-op threads (1 = reproducible)
   int interop_threads = 1;           ///< torch inter-op threads
+  /// Step the physics of the next action on a second thread during this step's gradient step (environments
+  /// with Environment::deterministicReplay only). Results are bit-identical to false (see Trainer).
+  bool overlap_physics = true;
 
   void validate() const;
 };

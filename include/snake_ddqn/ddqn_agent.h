@@ -42,6 +42,9 @@ public:
   /// Epsilon-greedy: u ~ U[0,1) from `rng`; u < epsilon: a uniform action (a second draw), else greedy.
   /// `max_q` gets max_a Q(s, a) of the online net in either case.
   int act(int bin, double epsilon, std::mt19937_64& rng, double* max_q = nullptr);
+  /// The draws of act() alone, which do not depend on the weights: the uniform action, or -1 for greedy.
+  /// Leaves `rng` exactly as act() would.
+  int drawExploration(double epsilon, std::mt19937_64& rng) const;
 
   /// TD targets for transitions (the inputs built from their bins), with the current networks.
   torch::Tensor targets(const std::vector<Transition>& batch);

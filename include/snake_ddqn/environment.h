@@ -27,6 +27,9 @@ public:
   virtual int observe() const = 0;
   virtual int stateCount() const = 0;
   virtual int actionCount() const = 0;
+  /// True if reset(seed) followed by the same actions reproduces the same step results bit for bit, whatever
+  /// ran before. The trainer's overlapped loop needs it to redo a step it started with a speculative action.
+  virtual bool deterministicReplay() const { return false; }
 };
 
 }  // namespace snake_ddqn

@@ -49,6 +49,8 @@ public:
   int observe() const override;
   int stateCount() const override { return kStateBins; }
   int actionCount() const override { return kGaitCount; }
+  /// reset() rebuilds the Bullet world from scratch: a replay repeats the physics bit for bit (tested).
+  bool deterministicReplay() const override { return true; }
 
   double beta() const;  ///< [deg] in [-180, 180]
   double goalX() const { return goal_x_; }  ///< [m]

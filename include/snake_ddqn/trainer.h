@@ -102,6 +102,13 @@ enum class StopReason : int
 /// during the replay warm-up); batches are drawn without replacement; the loss is the mean over the batch
 /// of the squared TD error of the taken action; weights start Glorot-uniform with zero biases (Keras).
 /// One thread (TrainingConfig::threads = 1) and one seed reproduce a run exactly.
+///
+/// With TrainingConfig::overlap_physics and an environment with deterministicReplay() (SnakeTask), the
+/// physics of step t+1 runs on a second thread during the gradient step of step t: its action is chosen
+/// speculatively with the weights before that gradient step (the exploration draws do not depend on the
+/// weights), then chosen again after it; when the two differ the step is redone after replaying the episode
+/// from its reset seed. Every record, weight and checkpoint is the same as in the sequential loop, bit for
+/// bit (tested); only wall time changes. The environment is then stepped from two threads, never at once.
 class Trainer
 {
 public:
@@ -111,7 +118,8 @@ public:
   Trainer(const Trainer&) = delete;
   Trainer& operator=(const Trainer&) = delete;
 
-  /// Called after every environment step (from the thread that calls run()).
+  /// Called after every environment step (from the thread that calls run()). With overlapped physics the
+  /// environment may already have taken the next step: read the record, not the environment.
   void setStepCallback(std::function<void(const StepRecord&)> callback);
   /// Called after every finished episode (after its checkpoints were written).
   void setEpisodeCallback(std::function<void(const EpisodeRecord&)> callback);
@@ -151,6 +159,11 @@ public:
   double bestReward() const;     ///< highest episode reward so far (-inf before the first episode)
   int failedEpisodes() const;    ///< episodes ended by a physics blow-up (or a non-finite reward), over resumes
   long long gradientSteps() const;  ///< gradient steps taken
+  /// Steps this process started on the physics thread before their action was final (0 when sequential).
+  long long speculativeSteps() const;
+  /// Of those, the steps whose action changed with the gradient step: the episode was replayed and the
+  /// step redone (the wall-time cost of the overlap).
+  long long redoneSteps() const;
   const std::string& outputDir() const;
   const AgentConfig& agentConfig() const;
   const TrainingConfig& trainingConfig() const;

@@ -189,9 +189,15 @@ int DdqnAgent::greedyAction(int bin, double* max_q)
 int DdqnAgent::act(int bin, double epsilon, std::mt19937_64& rng, double* max_q)
 {
   const int greedy = greedyAction(bin, max_q);
+  const int random_action = drawExploration(epsilon, rng);
+  return random_action >= 0 ? random_action : greedy;
+}
+
+int DdqnAgent::drawExploration(double epsilon, std::mt19937_64& rng) const
+{
   if (uniform01(rng) < epsilon)
     return static_cast<int>(uniformIndex(rng, static_cast<std::uint64_t>(shape_.actions)));
-  return greedy;
+  return -1;
 }
 
 void DdqnAgent::allocateBatch(int count)

@@ -162,6 +162,7 @@ TrainingConfig readTraining(ConfigReader reader, const std::string& source)
   t.rolling_window = reader.getInt("rolling_window", t.rolling_window, 1, kMaxCount);
   t.output_dir = reader.getString("output_dir", t.output_dir);
   t.step_log = reader.getBool("step_log", t.step_log);
+  t.overlap_physics = reader.getBool("overlap_physics", t.overlap_physics);
   t.threads = reader.getInt("threads", t.threads, 1, 256);
   t.interop_threads = reader.getInt("interop_threads", t.interop_threads, 1, 256);
   reader.finish();
@@ -247,6 +248,7 @@ std::string ddqnConfigToYaml(const AgentConfig& a, const TrainingConfig& t)
   out << YAML::Key << "rolling_window" << YAML::Value << t.rolling_window;
   out << YAML::Key << "output_dir" << YAML::Value << YAML::DoubleQuoted << t.output_dir;
   out << YAML::Key << "step_log" << YAML::Value << t.step_log;
+  out << YAML::Key << "overlap_physics" << YAML::Value << t.overlap_physics;
   out << YAML::Key << "threads" << YAML::Value << t.threads;
   out << YAML::Key << "interop_threads" << YAML::Value << t.interop_threads;
   out << YAML::EndMap << YAML::EndMap;

@@ -13,7 +13,15 @@ namespace snake_ddqn
 TrainingNode::TrainingNode(const ros::NodeHandle& nh, const TrainNodeParams& params) : nh_(nh), params_(params)
 {
   task_ = std::make_unique<SnakeTask>(params_.task, params_.snake, params_.gaits, params_.terrain);
-  trainer_ = std::make_unique<Trainer>(params_.agent, params_.training, *task_);
+  TrainingConfig training = params_.training;
+  if (params_.real_time_factor > 0.0 && training.overlap_physics)
+  {
+    // Paced, the wall clock bounds the speed anyway, and a redone step would replay its episode on screen.
+    training.overlap_physics = false;
+    ROS_INFO("real_time_factor %.3g: training.overlap_physics off (the same results, one core)",
+             params_.real_time_factor);
+  }
+  trainer_ = std::make_unique<Trainer>(params_.agent, training, *task_);
   if (params_.resume)
   {
     try
