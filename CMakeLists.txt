@@ -162,11 +162,6 @@ add_executable(bench_protocol src/tools/bench_protocol.cpp)
 target_link_libraries(bench_protocol snake_ddqn_agent)
 target_compile_options(bench_protocol PRIVATE ${SNAKE_DDQN_WARNINGS})
 
-# Prototype of training with physics and learning overlapped on two threads (issue 6, phase 2).
-add_executable(bench_pipeline src/tools/bench_pipeline.cpp)
-target_link_libraries(bench_pipeline snake_ddqn_agent)
-target_compile_options(bench_pipeline PRIVATE ${SNAKE_DDQN_WARNINGS})
-
 # ---------------------------------------------------------------------------------------------------------
 # [reliability tools - issue 7]
 # snake_train: train_node's training without ROS (crash/kill tests, soak runs).

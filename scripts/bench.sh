@@ -2,7 +2,7 @@
 # The benchmark of issue 6: builds snake_ddqn in Release (scripts/setup.sh), runs the benchmark programs
 # (src/tools/bench_*.cpp) and scripts (scripts/bench_*.py) several times, interleaved, and prints each figure
 # as the median over the repetitions; writes them to bench/results.md with the CPU model and the load.
-#   scripts/bench.sh            physics, environment, DDQN update, a short protocol run, the overlap prototype,
+#   scripts/bench.sh            physics, environment, DDQN update, a short protocol run (overlapped and sequential),
 #                               memory soak to 100k steps (about 10 minutes on an idle machine)
 #   scripts/bench.sh --quick    the same with fewer repetitions and shorter runs, a 10k-step soak
 #   scripts/bench.sh --full     the default run plus the full paper protocol (662 training episodes on mud,
@@ -27,10 +27,10 @@ done
 
 if [[ "$MODE" == quick ]]; then
   REPS=3; ACTIONS=10; UPDATES=100; SOAK_STEPS=10000; ENV_ACTIONS=20; SLOW_REPS=1; SHORT_EPISODES=10
-  SHORT_EVAL=2; OVERLAP_EPISODES=8
+  SHORT_EVAL=2
 else
   REPS=7; ACTIONS=20; UPDATES=200; SOAK_STEPS=100000; ENV_ACTIONS=40; SLOW_REPS=3; SHORT_EPISODES=25
-  SHORT_EVAL=5; OVERLAP_EPISODES=30
+  SHORT_EVAL=5
 fi
 
 # --- what the comparisons need --------------------------------------------------------------------------
@@ -62,7 +62,7 @@ if [[ -z "${SNAKE_DDQN_BENCH_BIN:-}" ]]; then
   "$REPO/scripts/setup.sh"
 fi
 BIN="${SNAKE_DDQN_BENCH_BIN:-$REPO/.catkin_ws/devel/lib/snake_ddqn}"
-for b in bench_bare_bullet bench_physics bench_ddqn bench_protocol bench_pipeline; do
+for b in bench_bare_bullet bench_physics bench_ddqn bench_protocol; do
   [[ -x "$BIN/$b" ]] || { echo "bench.sh: $BIN/$b is missing (build failed?)" >&2; exit 1; }
 done
 CFG="$REPO/config"
@@ -129,21 +129,23 @@ for ((r = 0; r < SLOW_REPS; ++r)); do
   run "" "$PY" "$REPO/scripts/bench_ddqn_torch.py" --threads 2 --updates 30 --reps 1
 done
 
-# 4. The paper's protocol: short run always (split), full run with --full.
+# 4. The paper's protocol: short run always, full run with --full; each with the Trainer's overlapped loop
+# (the default) and with the sequential loop (which gives the split into physics, learning and acting).
 section "protocol: short run ($SHORT_EPISODES training episodes on mud, 5 x $SHORT_EVAL evaluation episodes)" \
   protocol_short
-run "short_" "$BIN/bench_protocol" --config "$CFG" --mode protocol --episodes "$SHORT_EPISODES" \
-  --eval-episodes "$SHORT_EVAL" --eval-threads 2 --out "$OUT_DIR"
+for loop in 1 0; do
+  prefix="short_"; [[ $loop == 0 ]] && prefix="short_seq_"
+  run "$prefix" "$BIN/bench_protocol" --config "$CFG" --mode protocol --episodes "$SHORT_EPISODES" \
+    --eval-episodes "$SHORT_EVAL" --eval-threads 2 --overlap "$loop" --out "$OUT_DIR"
+done
 if [[ "$MODE" == full ]]; then
   section "protocol: full (662 training episodes on mud, 5 x 50 evaluation episodes on 2 threads)" protocol_full
-  run "full_" "$BIN/bench_protocol" --config "$CFG" --mode protocol --episodes 662 --eval-episodes 50 \
-    --eval-threads 2 --out "$OUT_DIR"
+  for loop in 1 0; do
+    prefix="full_"; [[ $loop == 0 ]] && prefix="full_seq_"
+    run "$prefix" "$BIN/bench_protocol" --config "$CFG" --mode protocol --episodes 662 --eval-episodes 50 \
+      --eval-threads 2 --overlap "$loop" --out "$OUT_DIR"
+  done
 fi
-
-# Physics of step t+1 overlapped with the gradient step of step t (prototype of the two-core trainer).
-section "overlap prototype: $OVERLAP_EPISODES training episodes on mud, sequential and overlapped" overlap
-run "" "$BIN/bench_pipeline" --config "$CFG" --mode sequential --episodes "$OVERLAP_EPISODES"
-run "" "$BIN/bench_pipeline" --config "$CFG" --mode overlap --episodes "$OVERLAP_EPISODES"
 
 # 5. Resident memory over a long run (real task, one physics step per action).
 section "memory: training soak to $SOAK_STEPS environment steps" soak

@@ -176,55 +176,59 @@ def main():
     # 4. protocol
     w("## 4. The paper's protocol (662 training episodes on mud, then 5 terrains x 50 greedy episodes)")
     w("")
-    for prefix, title in (("full_", "full protocol"), ("short_", "short run: 25 training episodes, 5 x 5 evaluation")):
-        if not f.has(prefix + "train_wall_s"):
-            if prefix == "full_":
+    w("Each run twice: with the Trainer's overlapped loop (`training.overlap_physics: true`, the default: the "
+      "physics of step t+1 on a second thread during the gradient step of step t, the action chosen again "
+      "after it and the step redone when it changed) and with the sequential loop, which also gives the split "
+      "of the training time. Equal record hashes mean the two runs took the same actions with the same "
+      "rewards, losses and Q-values at every step.")
+    w("")
+    for base, title in (("full", "full protocol"), ("short", "short run: 25 training episodes, 5 x 5 evaluation")):
+        ovl, seq = base + "_", base + "_seq_"
+        if not f.has(ovl + "train_wall_s"):
+            if base == "full":
                 w("Full run not measured in this report (run `scripts/bench.sh --full`).")
                 w("")
             continue
-        tw = f.med(prefix + "train_wall_s")
-        w(f"**{title}**: {fmt(f.med(prefix + 'protocol_wall_s'), 1)} s wall in all; training "
-          f"{fmt(tw, 1)} s for {fmt(f.med(prefix + 'train_env_steps'))} environment steps "
-          f"({fmt(f.med(prefix + 'train_episodes'))} episodes), evaluation {fmt(f.med(prefix + 'eval_wall_s'), 1)} s "
-          f"for {fmt(f.med(prefix + 'eval_env_steps'))} steps on {fmt(f.med(prefix + 'eval_threads'))} threads. "
-          f"Training used {fmt(f.med(prefix + 'train_cpu_s'), 1)} s of CPU time (contention from other work "
-          "inflates CPU time too, less than wall time).")
+        w(f"**{title}**")
         w("")
-        w("| part of training | wall [s] | share |")
-        w("|---|---:|---:|")
-        for part, key in (("physics (SnakeTask step + reset)", "train_physics_s"),
-                          ("learning (replay push, gradient step, step log)", "train_learning_s"),
-                          ("acting (greedy forward, epsilon)", "train_acting_s"),
-                          ("rest (episode ends: checkpoints, CSV, target sync)", "train_rest_s")):
-            v = f.med(prefix + key)
-            w(f"| {part} | {fmt(v, 1)} | {fmt(100.0 * v / tw, 1)} % |")
-        eff = ", ".join(f"{t} {fmt(100 * f.med(prefix + 'eval_efficiency_' + t))} %"
+        w("| loop | protocol wall [s] | training wall [s] | training CPU [s] | env steps | physics work [s] | "
+          "evaluation wall [s] (threads) | record hash |")
+        w("|---|---:|---:|---:|---:|---:|---:|---|")
+        for p, name in ((ovl, "overlapped (default)"), (seq, "sequential")):
+            if not f.has(p + "train_wall_s"):
+                continue
+            w(f"| {name} | {fmt(f.med(p + 'protocol_wall_s'), 1)} | {fmt(f.med(p + 'train_wall_s'), 1)} | "
+              f"{fmt(f.med(p + 'train_cpu_s'), 1)} | {fmt(f.med(p + 'train_env_steps'))} | "
+              f"{fmt(f.med(p + 'train_physics_s'), 1)} | {fmt(f.med(p + 'eval_wall_s'), 1)} "
+              f"({fmt(f.med(p + 'eval_threads'))}) | {int(f.med(p + 'train_record_hash')):013x} |")
+        w("")
+        if f.has(seq + "train_wall_s"):
+            same = f.med(ovl + "train_record_hash") == f.med(seq + "train_record_hash")
+            w(f"Overlapped vs sequential: {fmt(f.med(seq + 'protocol_wall_s') / f.med(ovl + 'protocol_wall_s'), 2)}x "
+              f"on the whole protocol, {fmt(f.med(seq + 'train_wall_s') / f.med(ovl + 'train_wall_s'), 2)}x on "
+              f"training; identical runs: {'yes' if same else 'NO (a bug: the loops must agree bit for bit)'}.")
+        if f.has(ovl + "train_speculative_steps"):
+            sp, rd = f.med(ovl + "train_speculative_steps"), f.med(ovl + "train_redone_steps")
+            w(f" Of {fmt(sp)} steps started before their action was final, {fmt(rd)} "
+              f"({fmt(100.0 * rd / sp if sp else 0.0, 2)} %) had to be redone (the gradient step changed the "
+              "greedy action): the episode replayed from its seed, then the step.")
+        w("")
+        if f.has(seq + "train_learning_s"):
+            tw = f.med(seq + "train_wall_s")
+            w("| part of training (sequential loop) | wall [s] | share |")
+            w("|---|---:|---:|")
+            for part, key in (("physics (SnakeTask step + reset)", "train_physics_s"),
+                              ("learning (replay push, gradient step, step log)", "train_learning_s"),
+                              ("acting (greedy forward, epsilon)", "train_acting_s"),
+                              ("rest (episode ends: checkpoints, CSV, target sync)", "train_rest_s")):
+                v = f.med(seq + key)
+                w(f"| {part} | {fmt(v, 1)} | {fmt(100.0 * v / tw, 1)} % |")
+            w("")
+        eff = ", ".join(f"{t} {fmt(100 * f.med(ovl + 'eval_efficiency_' + t))} %"
                         for t in ("concrete", "default", "metallic", "mud", "wooden")
-                        if f.has(prefix + "eval_efficiency_" + t))
-        w("")
+                        if f.has(ovl + "eval_efficiency_" + t))
         w(f"Evaluation success rates (best.pt): {eff}. Peak resident memory "
-          f"{fmt(f.med(prefix + 'protocol_rss_mb'))} MB.")
-        w("")
-
-    # overlap prototype
-    if f.has("sequential_wall_s") and f.has("overlap_wall_s"):
-        sw, ow = f.med("sequential_wall_s"), f.med("overlap_wall_s")
-        w("### Physics and learning overlapped on two threads (`bench_pipeline`, prototype for the Trainer)")
-        w("")
-        w("The same training loop (the Trainer's algorithm without logs and checkpoints), run sequentially and with "
-          "the physics of step t+1 on a second thread during the gradient step of step t; the action of step t+1 "
-          "is then chosen with the weights before that gradient step (one update older).")
-        w("")
-        w("| loop | wall [s] | env steps | physics [s] | learning [s] | env steps/s |")
-        w("|---|---:|---:|---:|---:|---:|")
-        for m in ("sequential", "overlap"):
-            w(f"| {m} | {fmt(f.med(m + '_wall_s'), 1)} | {fmt(f.med(m + '_env_steps'))} | "
-              f"{fmt(f.med(m + '_physics_s'), 1)} | {fmt(f.med(m + '_learning_s'), 1)} | "
-              f"{fmt(f.med(m + '_env_steps_per_s'), 1)} |")
-        w("")
-        w(f"Speed-up {fmt(sw / ow, 2)}x. The greedy action at s_(t+1) differs between the weights before and after "
-          f"the update in {fmt(100.0 * f.med('overlap_greedy_flip_rate'), 2)} % of the steps (the action actually "
-          "changes only when it is greedy, i.e. with probability 1 - epsilon of that).")
+          f"{fmt(f.med(ovl + 'protocol_rss_mb'))} MB.")
         w("")
 
     # 5. memory

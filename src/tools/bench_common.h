@@ -168,7 +168,7 @@ inline long procStatusKb(const std::string& field)
 /// One figure for scripts/bench.sh: "RESULT <key> <value> <unit>". Keys are unique per program.
 inline void printResult(const std::string& key, double value, const std::string& unit)
 {
-  std::printf("RESULT %s %.6g %s\n", key.c_str(), value, unit.c_str());
+  std::printf("RESULT %s %.17g %s\n", key.c_str(), value, unit.c_str());
   std::fflush(stdout);
 }
 

@@ -7,16 +7,22 @@
 //             log), acting (from the callback to the next environment step within an episode: the greedy
 //             forward and epsilon draw) and the rest (episode ends: checkpoints, CSV flushes, target syncs).
 //             --eval-threads 2 evaluates the terrains on two threads (each its own task; the greedy policy
-//             is a table): the same episodes, the same outcomes.
+//             is a table): the same episodes, the same outcomes. --overlap 1 (the default, as in
+//             config/ddqn.yaml) trains with the physics of the next step on a second thread during the
+//             gradient step; the split into learning and acting is then not measurable and only the physics
+//             work (on either thread) is reported; --overlap 0 is the sequential loop with the full split.
+//             Both print train_record_hash, a hash of every step record: equal hashes, identical runs.
 //   soak      resident memory over a long training run: the real task with one physics step per action
 //             (so the run is learning-bound), VmRSS sampled every 1000 environment steps up to `--steps`.
 //
 //   bench_protocol --config DIR --mode protocol [--episodes N] [--eval-episodes M] [--eval-threads T]
-//                  [--train-terrain NAME] [--out DIR]
+//                  [--overlap 0|1] [--train-terrain NAME] [--out DIR]
 //   bench_protocol --config DIR --mode soak [--steps N] [--out DIR]
 // Prints RESULT lines (see bench_common.h).
 #include <atomic>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -63,6 +69,7 @@ public:
   int observe() const override { return task_.observe(); }
   int stateCount() const override { return task_.stateCount(); }
   int actionCount() const override { return task_.actionCount(); }
+  bool deterministicReplay() const override { return task_.deterministicReplay(); }
   double simTime() const override { return task_.simTime(); }
 
   double step_time = 0.0, reset_time = 0.0, act_time = 0.0;
@@ -92,13 +99,21 @@ Configs loadConfigs(const std::string& dir)
   return c;
 }
 
-/// Trains with `training` on `env`, accounting learning time through the step callback.
+/// Trains with `training` on `env`, accounting learning time through the step callback (sequential loop).
 struct TrainTiming
 {
   double wall = 0.0, learn = 0.0;
-  long long steps = 0;
+  long long steps = 0, speculative_steps = 0, redone_steps = 0;
   int episodes = 0;
+  std::uint64_t record_hash = 1469598103934665603ull;  ///< FNV-1a over every step record's fields
 };
+
+void hashBytes(std::uint64_t& h, const void* data, std::size_t n)
+{
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i)
+    h = (h ^ p[i]) * 1099511628211ull;
+}
 
 TrainTiming train(const Configs& c, const TrainingConfig& training, TimedTask& env,
                   const std::function<void(const StepRecord&)>& extra = {})
@@ -106,26 +121,37 @@ TrainTiming train(const Configs& c, const TrainingConfig& training, TimedTask& e
   TrainTiming t;
   const double w0 = bench::wallSeconds();
   Trainer trainer(c.agent, training, env);
+  // With overlapped physics the environment runs on the other thread meanwhile: no learning/acting split.
+  const bool split = !training.overlap_physics || !env.deterministicReplay();
   trainer.setStepCallback([&](const StepRecord& rec) {
     const double now = bench::wallSeconds();
-    t.learn += now - env.step_end;
+    if (split)
+      t.learn += now - env.step_end;
+    for (const double v : { rec.reward, rec.epsilon, rec.loss, rec.max_q })
+      hashBytes(t.record_hash, &v, sizeof v);
+    hashBytes(t.record_hash, &rec.action, sizeof rec.action);
     if (extra)
       extra(rec);
-    env.last_callback_end = bench::wallSeconds();
+    if (split)
+      env.last_callback_end = bench::wallSeconds();
   });
   trainer.setEpisodeCallback([&](const EpisodeRecord&) { env.in_episode = false; });
   trainer.run();
   t.wall = bench::wallSeconds() - w0;
   t.steps = trainer.totalSteps();
   t.episodes = trainer.episode();
+  t.speculative_steps = trainer.speculativeSteps();
+  t.redone_steps = trainer.redoneSteps();
   return t;
 }
 
-int runProtocol(const Configs& c, int episodes, int eval_episodes, int eval_threads, const std::string& train_terrain,
-                const std::string& out)
+int runProtocol(const Configs& c, int episodes, int eval_episodes, int eval_threads, int overlap,
+                const std::string& train_terrain, const std::string& out)
 {
   TrainingConfig training = c.training;
   training.episodes = episodes;
+  if (overlap >= 0)
+    training.overlap_physics = overlap == 1;
   training.output_dir = out + "/train";
   std::filesystem::remove_all(training.output_dir);
 
@@ -140,9 +166,20 @@ int runProtocol(const Configs& c, int episodes, int eval_episodes, int eval_thre
   bench::printResult("train_episodes", t.episodes, "episodes");
   bench::printResult("train_env_steps", static_cast<double>(t.steps), "steps");
   bench::printResult("train_physics_s", physics, "s");
-  bench::printResult("train_learning_s", t.learn, "s");
-  bench::printResult("train_acting_s", env.act_time, "s");
-  bench::printResult("train_rest_s", t.wall - physics - t.learn - env.act_time, "s");
+  bench::printResult("train_overlap", training.overlap_physics ? 1 : 0, "1");
+  // 52 bits: exact in the double that RESULT lines carry.
+  bench::printResult("train_record_hash", static_cast<double>(t.record_hash >> 12), "1");
+  if (training.overlap_physics)
+  {
+    bench::printResult("train_speculative_steps", static_cast<double>(t.speculative_steps), "steps");
+    bench::printResult("train_redone_steps", static_cast<double>(t.redone_steps), "steps");
+  }
+  else
+  {
+    bench::printResult("train_learning_s", t.learn, "s");
+    bench::printResult("train_acting_s", env.act_time, "s");
+    bench::printResult("train_rest_s", t.wall - physics - t.learn - env.act_time, "s");
+  }
 
   // Evaluation of the paper's selection (best.pt) on every terrain, each with the same 50 episode seeds.
   const GreedyPolicy policy = GreedyPolicy::load(training.output_dir + "/best.pt");
@@ -227,14 +264,15 @@ int runSoak(const Configs& c, long long steps, const std::string& out)
 void usage()
 {
   std::cerr << "usage: bench_protocol --config DIR --mode protocol|soak [--episodes N] [--eval-episodes M]\n"
-               "                      [--eval-threads T] [--train-terrain NAME] [--steps N] [--out DIR]\n";
+               "                      [--eval-threads T] [--overlap 0|1] [--train-terrain NAME] [--steps N]\n"
+               "                      [--out DIR]\n";
 }
 }  // namespace
 
 int main(int argc, char** argv)
 {
   std::string dir, mode, train_terrain = "mud", out = "/tmp/snake_ddqn_bench";
-  int episodes = 662, eval_episodes = 50, eval_threads = 1;
+  int episodes = 662, eval_episodes = 50, eval_threads = 1, overlap = -1;  // -1: as in ddqn.yaml
   long long steps = 100000;
   for (int i = 1; i + 1 < argc; i += 2)
   {
@@ -249,6 +287,8 @@ int main(int argc, char** argv)
       eval_episodes = std::atoi(v.c_str());
     else if (a == "--eval-threads")
       eval_threads = std::atoi(v.c_str());
+    else if (a == "--overlap")
+      overlap = v == "1" ? 1 : (v == "0" ? 0 : -2);
     else if (a == "--train-terrain")
       train_terrain = v;
     else if (a == "--steps")
@@ -262,7 +302,7 @@ int main(int argc, char** argv)
     }
   }
   if ((argc % 2) != 1 || dir.empty() || (mode != "protocol" && mode != "soak") || episodes < 1 || eval_episodes < 1 ||
-      eval_threads < 1 || steps < 1)
+      eval_threads < 1 || steps < 1 || overlap < -1)
   {
     usage();
     return 2;
@@ -270,7 +310,7 @@ int main(int argc, char** argv)
   try
   {
     const Configs c = loadConfigs(dir);
-    return mode == "protocol" ? runProtocol(c, episodes, eval_episodes, eval_threads, train_terrain, out)
+    return mode == "protocol" ? runProtocol(c, episodes, eval_episodes, eval_threads, overlap, train_terrain, out)
                               : runSoak(c, steps, out);
   }
   catch (const std::exception& e)
