@@ -144,6 +144,10 @@ int runTrainNode()
              "%.2f; latest.pt written in %s",
              reason == StopReason::REQUESTED ? "stopped on request" : "finished", trainer.episode(),
              trainer.failedEpisodes(), trainer.totalSteps(), trainer.bestReward(), trainer.outputDir().c_str());
+    if (trainer.speculativeSteps() > 0)
+      ROS_INFO("physics overlapped with learning on %lld steps; %lld of them redone because the gradient step "
+               "changed the greedy action",
+               trainer.speculativeSteps(), trainer.redoneSteps());
   }
   catch (const TrainingDivergedError& e)
   {
