@@ -5,8 +5,8 @@
 #   scripts/test.sh --sanitize    every gtest (core, agent with libtorch, ROS layer without a master, the
 #                                 kill -9 loop) under AddressSanitizer + UBSan, in .catkin_ws_asan/; any
 #                                 report fails its test. The rostests are not run there (python checkers
-#                                 starting nodes; the nodes' code is what the gtests run). Not in CI: the
-#                                 instrumented build takes about 30 min on 2 cores.
+#                                 starting nodes; the nodes' code is what the gtests run). CI (.ci/run)
+#                                 runs it after the normal tests.
 set -uo pipefail
 
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
