@@ -4,12 +4,16 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "snake_ddqn/agent_config.h"
+#include "snake_ddqn/trainer.h"
 
 namespace snake_ddqn
 {
@@ -69,6 +73,44 @@ inline void writeFile(const std::string& path, const std::string& bytes)
 {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << bytes;
+}
+
+/// The lines of `text`, without their newlines.
+inline std::vector<std::string> splitLines(const std::string& text)
+{
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    out.push_back(line);
+  return out;
+}
+
+/// The lines of the file at `path`.
+inline std::vector<std::string> fileLines(const std::string& path)
+{
+  return splitLines(readFile(path));
+}
+
+/// Equal, or both NaN (a loss is NaN when no gradient step ran).
+inline bool sameDouble(double a, double b)
+{
+  return (std::isnan(a) && std::isnan(b)) || a == b;
+}
+
+/// Every step and episode record of one Trainer::run.
+struct Recorded
+{
+  std::vector<StepRecord> steps;
+  std::vector<EpisodeRecord> episodes;
+};
+
+inline Recorded record(Trainer& trainer, const std::function<bool()>& should_stop = {})
+{
+  Recorded run;
+  trainer.setStepCallback([&run](const StepRecord& r) { run.steps.push_back(r); });
+  trainer.setEpisodeCallback([&run](const EpisodeRecord& r) { run.episodes.push_back(r); });
+  trainer.run(should_stop);
+  return run;
 }
 
 }  // namespace test

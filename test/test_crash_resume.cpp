@@ -40,20 +40,11 @@ std::string tinyOverrides(int episodes)
          "  seed: 11\n";
 }
 
-std::vector<std::string> lines(const std::string& text)
-{
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);)
-    out.push_back(line);
-  return out;
-}
-
 /// Every column of a CSV text but `skip` (the wall times differ between runs).
 std::string withoutColumn(const std::string& text, int skip)
 {
   std::string out;
-  for (const auto& line : lines(text))
+  for (const auto& line : test::splitLines(text))
   {
     std::istringstream row(line);
     std::string cell;
@@ -178,7 +169,7 @@ TEST_F(CrashResumeTest, TwentyTwoKillsInARowLoseNothing)
     // Nothing written is lost: the rows of every checkpointed episode are still there, unchanged.
     const std::string csv = test::readFile(episodes_csv);
     EXPECT_EQ(csv.substr(0, kept_rows.size()), kept_rows) << "rows of checkpointed episodes changed";
-    EXPECT_GE(static_cast<int>(lines(csv).size()) - 1, info.episode) << "a row of a checkpointed episode is missing";
+    EXPECT_GE(static_cast<int>(test::splitLines(csv).size()) - 1, info.episode) << "a row of a checkpointed episode is missing";
     kept_rows = firstRows(csv, info.episode);
     before = info;
     have_checkpoint = true;
@@ -197,7 +188,7 @@ TEST_F(CrashResumeTest, TwentyTwoKillsInARowLoseNothing)
   ASSERT_EQ(reference.exit_code, 0) << reference.out << reference.err;
   const std::string resumed_csv = test::readFile(episodes_csv);
   const std::string reference_csv = test::readFile(dir_.file("reference/episodes.csv"));
-  EXPECT_EQ(static_cast<int>(lines(resumed_csv).size()), total + 1);
+  EXPECT_EQ(static_cast<int>(test::splitLines(resumed_csv).size()), total + 1);
   EXPECT_EQ(withoutColumn(resumed_csv, 10), withoutColumn(reference_csv, 10));
   EXPECT_TRUE(test::readFile(dir_.file("run/steps.csv")) == test::readFile(dir_.file("reference/steps.csv")))
       << "steps.csv differs from the uninterrupted run's";
@@ -225,7 +216,7 @@ TEST_F(CrashResumeTest, SigintAndSigtermStopCleanlyAndSave)
     EXPECT_NE(output.find("stopped on request"), std::string::npos) << output;
     const CheckpointInfo info = readCheckpointInfo(dir_.file(run + "/latest.pt"));
     // latest.pt holds everything up to the stop: the last (cut-short) episode included.
-    const auto rows = lines(test::readFile(dir_.file(run + "/episodes.csv")));
+    const auto rows = test::fileLines(dir_.file(run + "/episodes.csv"));
     EXPECT_EQ(static_cast<int>(rows.size()) - 1, info.episode);
     EXPECT_GE(info.episode, 2);
   }

@@ -21,35 +21,10 @@ namespace
 {
 using test::TempDir;
 using test::TinyEnvironment;
-
-struct Recorded
-{
-  std::vector<StepRecord> steps;
-  std::vector<EpisodeRecord> episodes;
-};
-
-Recorded record(Trainer& trainer, const std::function<bool()>& should_stop = {})
-{
-  Recorded run;
-  trainer.setStepCallback([&run](const StepRecord& r) { run.steps.push_back(r); });
-  trainer.setEpisodeCallback([&run](const EpisodeRecord& r) { run.episodes.push_back(r); });
-  trainer.run(should_stop);
-  return run;
-}
-
-bool sameDouble(double a, double b)
-{
-  return (std::isnan(a) && std::isnan(b)) || a == b;
-}
-
-std::vector<std::string> lines(const std::string& path)
-{
-  std::vector<std::string> out;
-  std::istringstream in(test::readFile(path));
-  for (std::string line; std::getline(in, line);)
-    out.push_back(line);
-  return out;
-}
+using test::Recorded;
+using test::fileLines;
+using test::record;
+using test::sameDouble;
 
 // The parameters of one network ("online" or "target") stored in a checkpoint.
 std::vector<torch::Tensor> storedNet(const std::string& path, const std::string& which)
@@ -87,11 +62,11 @@ TEST(Trainer, WritesCheckpointsAndLogs)
 
   for (const char* name : { "best.pt", "latest.pt", "episodes.csv", "steps.csv" })
     EXPECT_TRUE(std::filesystem::exists(dir.file(name))) << name;
-  const auto episodes = lines(dir.file("episodes.csv"));
+  const auto episodes = fileLines(dir.file("episodes.csv"));
   ASSERT_EQ(episodes.size(), 11u);
   EXPECT_EQ(episodes[0],
             "episode,total_steps,epsilon,reward,steps,reached_goal,truncated,failed,mean_loss,mean_max_q,wall_time,sim_time");
-  const auto steps = lines(dir.file("steps.csv"));
+  const auto steps = fileLines(dir.file("steps.csv"));
   ASSERT_EQ(steps.size(), run.steps.size() + 1);
   EXPECT_EQ(steps[0], "step,episode,action,reward,epsilon,loss,max_q");
   EXPECT_EQ(steps[1].substr(0, 4), "1,1,");
@@ -341,8 +316,8 @@ TEST(Trainer, ShortRunOnTheSnakeTask)
   ASSERT_EQ(run.episodes.size(), 3u);
   for (const char* name : { "best.pt", "latest.pt", "episodes.csv", "steps.csv" })
     EXPECT_TRUE(std::filesystem::exists(dir.file(name))) << name;
-  EXPECT_EQ(lines(dir.file("episodes.csv")).size(), 4u);
-  EXPECT_EQ(lines(dir.file("steps.csv")).size(), run.steps.size() + 1);
+  EXPECT_EQ(fileLines(dir.file("episodes.csv")).size(), 4u);
+  EXPECT_EQ(fileLines(dir.file("steps.csv")).size(), run.steps.size() + 1);
   for (const auto& e : run.episodes)
   {
     EXPECT_FALSE(e.failed);

@@ -48,20 +48,11 @@ bool contains(const std::string& text, const std::string& part)
   return text.find(part) != std::string::npos;
 }
 
-std::vector<std::string> lines(const std::string& path)
-{
-  std::vector<std::string> out;
-  std::istringstream in(test::readFile(path));
-  for (std::string line; std::getline(in, line);)
-    out.push_back(line);
-  return out;
-}
-
 /// Column `column` of every data row of a CSV file.
 std::vector<std::string> column(const std::string& path, int column)
 {
   std::vector<std::string> out;
-  const auto rows = lines(path);
+  const auto rows = test::fileLines(path);
   for (std::size_t i = 1; i < rows.size(); ++i)
   {
     std::istringstream row(rows[i]);
@@ -241,7 +232,7 @@ TEST(TrainerFaults, AnInfiniteLossStopsLearningAndKeepsTheLastGoodCheckpoint)
   EXPECT_EQ(readCheckpointInfo(dir.file("latest.pt")).episode, last_episode);
   EXPECT_NO_THROW(GreedyPolicy::load(dir.file("best.pt")));
   // The log holds the good episodes only; the trainer refuses to go on.
-  EXPECT_EQ(lines(dir.file("episodes.csv")).size(), static_cast<std::size_t>(last_episode) + 1);
+  EXPECT_EQ(test::fileLines(dir.file("episodes.csv")).size(), static_cast<std::size_t>(last_episode) + 1);
   EXPECT_NE(errorOf<TrainingDivergedError>([&] { trainer.run(); }), "");
   // Its memory holds the absurd transition: a checkpoint of it would diverge again on resume.
   EXPECT_NE(errorOf<TrainingDivergedError>([&] { trainer.saveCheckpoint(dir.file("x.pt")); }), "");
@@ -432,7 +423,7 @@ TEST(TrainerFaults, ResumeDropsTheRowsAfterTheCheckpointAndRepeatsTheSameEpisode
   EXPECT_EQ(report.episode_rows_dropped, 2);  // episode 7 and the half row
   EXPECT_EQ(report.removed_temporaries, (std::vector<std::string>{ ".latest.pt.tmp-4242" }));
   EXPECT_FALSE(std::filesystem::exists(dir.file(".latest.pt.tmp-4242")));
-  const auto episode_rows = lines(dir.file("episodes.csv"));
+  const auto episode_rows = test::fileLines(dir.file("episodes.csv"));
   ASSERT_EQ(episode_rows.size(), 7u);  // header + 6
   EXPECT_EQ(episodes7.substr(0, test::readFile(dir.file("episodes.csv")).size()), test::readFile(dir.file("episodes.csv")))
       << "the kept rows are the rows written before, byte for byte";

@@ -20,6 +20,9 @@ namespace
 {
 using test::TempDir;
 using test::TinyEnvironment;
+using test::Recorded;
+using test::record;
+using test::sameDouble;
 
 /// The tiny environment declares what it already is: reset(seed) and the same actions repeat every result.
 class ReplayableTiny : public TinyEnvironment
@@ -44,26 +47,6 @@ private:
   long long throw_at_;
 };
 
-struct Recorded
-{
-  std::vector<StepRecord> steps;
-  std::vector<EpisodeRecord> episodes;
-};
-
-Recorded record(Trainer& trainer, const std::function<bool()>& should_stop = {})
-{
-  Recorded run;
-  trainer.setStepCallback([&run](const StepRecord& r) { run.steps.push_back(r); });
-  trainer.setEpisodeCallback([&run](const EpisodeRecord& r) { run.episodes.push_back(r); });
-  trainer.run(should_stop);
-  return run;
-}
-
-bool same(double a, double b)
-{
-  return (std::isnan(a) && std::isnan(b)) || a == b;
-}
-
 void expectSameRecords(const Recorded& a, const Recorded& b)
 {
   ASSERT_EQ(a.steps.size(), b.steps.size());
@@ -74,7 +57,7 @@ void expectSameRecords(const Recorded& a, const Recorded& b)
     ASSERT_EQ(a.steps[i].action, b.steps[i].action) << "step " << i;
     ASSERT_EQ(a.steps[i].reward, b.steps[i].reward) << "step " << i;
     ASSERT_EQ(a.steps[i].epsilon, b.steps[i].epsilon) << "step " << i;
-    ASSERT_TRUE(same(a.steps[i].loss, b.steps[i].loss)) << "step " << i;
+    ASSERT_TRUE(sameDouble(a.steps[i].loss, b.steps[i].loss)) << "step " << i;
     ASSERT_EQ(a.steps[i].max_q, b.steps[i].max_q) << "step " << i;
   }
   ASSERT_EQ(a.episodes.size(), b.episodes.size());
@@ -88,7 +71,7 @@ void expectSameRecords(const Recorded& a, const Recorded& b)
     EXPECT_EQ(x.truncated, y.truncated) << "episode " << i;
     EXPECT_EQ(x.interrupted, y.interrupted) << "episode " << i;
     EXPECT_EQ(x.epsilon, y.epsilon) << "episode " << i;
-    EXPECT_TRUE(same(x.mean_loss, y.mean_loss)) << "episode " << i;
+    EXPECT_TRUE(sameDouble(x.mean_loss, y.mean_loss)) << "episode " << i;
     EXPECT_EQ(x.mean_max_q, y.mean_max_q) << "episode " << i;
     EXPECT_EQ(x.sim_time, y.sim_time) << "episode " << i;
     EXPECT_EQ(x.new_best, y.new_best) << "episode " << i;
