@@ -500,6 +500,7 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
   int action = agent->act(state, epsilon, explore_rng, &max_q);
   StepResult next_result;
   bool have_next_result = false;
+  std::mt19937_64 next_explore_rng;  // the next step's exploration draws, before they are adopted
   for (;;)
   {
     StepResult result = have_next_result ? next_result : env.step(action);
@@ -526,7 +527,6 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
     const bool episode_ends = result.terminated || result.failed || truncated;
 
     bool speculating = false;
-    std::mt19937_64 next_explore_rng;
     double next_epsilon = 0.0;
     int next_random_action = -1, speculative_action = -1;
     if (overlap && !episode_ends)
