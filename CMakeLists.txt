@@ -62,6 +62,7 @@ add_library(snake_ddqn_core
   src/core/csv_log.cpp
   src/core/network_shape.cpp
   src/core/snake_task.cpp
+  src/core/stop_signal.cpp  # SIGINT/SIGTERM stop request of the nodes and snake_train
 )
 target_include_directories(snake_ddqn_core PUBLIC include ${BULLET_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 target_link_libraries(snake_ddqn_core PUBLIC ${BULLET_LIBRARIES} yaml-cpp)

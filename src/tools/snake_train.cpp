@@ -4,7 +4,6 @@
 #include <dirent.h>
 #include <unistd.h>
 
-#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <cstdlib>
@@ -17,6 +16,7 @@
 #include "snake_ddqn/config_reader.h"
 #include "snake_ddqn/snake_config.h"
 #include "snake_ddqn/snake_task.h"
+#include "snake_ddqn/stop_signal.h"
 #include "snake_ddqn/terrain.h"
 #include "snake_ddqn/trainer.h"
 
@@ -31,19 +31,6 @@ const char* const kUsage =
     "  --report-every N prints resident memory and open file descriptors every N episodes.\n"
     "  exit status: 0 done or stopped by SIGINT/SIGTERM, 2 bad arguments or configuration, 1 runtime error\n"
     "  (learning diverged, a checkpoint or log could not be written)";
-
-volatile std::sig_atomic_t g_stop = 0;
-
-extern "C" void onStopSignal(int signal_number)
-{
-  if (g_stop)
-  {
-    std::signal(signal_number, SIG_DFL);
-    std::raise(signal_number);
-    return;
-  }
-  g_stop = signal_number;
-}
 
 struct Args
 {
@@ -153,8 +140,7 @@ int main(int argc, char** argv)
 {
   using namespace snake_ddqn;
   const Args args = parseArgs(argc, argv);
-  std::signal(SIGINT, onStopSignal);
-  std::signal(SIGTERM, onStopSignal);
+  installStopSignalHandlers();
 
   std::unique_ptr<SnakeTask> task;
   std::unique_ptr<Trainer> trainer;
@@ -225,7 +211,7 @@ int main(int argc, char** argv)
   try
   {
     std::fflush(stdout);
-    const StopReason reason = trainer->run([] { return g_stop != 0; });
+    const StopReason reason = trainer->run(stopSignalReceived);
     std::printf("%s after %d episodes (%d failed) and %lld steps; best reward %.6g; latest.pt in %s\n",
                 reason == StopReason::REQUESTED ? "stopped on request" : "finished", trainer->episode(),
                 trainer->failedEpisodes(), trainer->totalSteps(), trainer->bestReward(), args.output_dir.c_str());
