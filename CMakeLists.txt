@@ -37,41 +37,53 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES snake_ddqn_core snake_ddqn_agent snake_ddqn_ros
+  LIBRARIES snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent snake_ddqn_ros
   CATKIN_DEPENDS roscpp std_msgs geometry_msgs visualization_msgs tf2_ros message_runtime
   DEPENDS BULLET
 )
 
 # ---------------------------------------------------------------------------------------------------------
-# snake_ddqn_core: ROS-free simulator, gaits, terrains, state encoding, reward, config. No torch here, so
-# that the physics and its tests build fast.
-add_library(snake_ddqn_core
-  src/core/config_reader.cpp
-  src/core/snake_config.cpp
-  src/core/terrain.cpp
-  src/core/gait_generator.cpp
-  src/core/snake_world.cpp
-  src/core/snake_simulator.cpp
-  src/core/evaluator.cpp  # issue 4: evaluation episodes, heuristic/random baselines, Table II summary
-  # [core: state encoding, task, replay - issue 3]
-  src/core/state_encoding.cpp
-  src/core/random_utils.cpp
-  src/core/replay_memory.cpp
-  src/core/epsilon_schedule.cpp
-  src/core/agent_config.cpp
-  src/core/csv_log.cpp
-  src/core/network_shape.cpp
-  src/core/snake_task.cpp
-  src/core/stop_signal.cpp  # SIGINT/SIGTERM stop request of the nodes and snake_train
+# The layers, lowest first; a layer includes and links only those below it (README: Architecture).
+# snake_ddqn_common: YAML config reading, CSV logs, seeded generators, the stop request. No ROS, no torch.
+add_library(snake_ddqn_common
+  src/common/config_reader.cpp
+  src/common/csv_log.cpp
+  src/common/random_utils.cpp
+  src/common/stop_signal.cpp
 )
-target_include_directories(snake_ddqn_core PUBLIC include ${BULLET_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
-target_link_libraries(snake_ddqn_core PUBLIC ${BULLET_LIBRARIES} yaml-cpp)
-target_compile_options(snake_ddqn_core PRIVATE ${SNAKE_DDQN_WARNINGS})
+target_include_directories(snake_ddqn_common PUBLIC include)
+target_link_libraries(snake_ddqn_common PUBLIC yaml-cpp)
+target_compile_options(snake_ddqn_common PRIVATE ${SNAKE_DDQN_WARNINGS})
 
-# snake_ddqn_agent: the libtorch part of the core (network, Double-DQN agent, trainer, checkpoints), still
-# ROS-free. Only these sources include torch/torch.h.
-# [agent library - issue 3]
+# snake_ddqn_sim: the Bullet snake, its gaits and terrains.
+add_library(snake_ddqn_sim
+  src/sim/snake_config.cpp
+  src/sim/terrain.cpp
+  src/sim/gait_generator.cpp
+  src/sim/snake_world.cpp
+  src/sim/snake_simulator.cpp
+)
+target_include_directories(snake_ddqn_sim PUBLIC include ${BULLET_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+target_link_libraries(snake_ddqn_sim PUBLIC snake_ddqn_common ${BULLET_LIBRARIES})
+target_compile_options(snake_ddqn_sim PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+# snake_ddqn_rl: the paper's task (state, reward), replay, exploration, evaluation and baselines, the
+# Table I config. Torch-free, so that the physics and its tests build fast.
+add_library(snake_ddqn_rl
+  src/rl/state_encoding.cpp
+  src/rl/snake_task.cpp
+  src/rl/replay_memory.cpp
+  src/rl/epsilon_schedule.cpp
+  src/rl/agent_config.cpp
+  src/rl/evaluator.cpp
+)
+target_link_libraries(snake_ddqn_rl PUBLIC snake_ddqn_sim)
+target_compile_options(snake_ddqn_rl PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+# snake_ddqn_agent: the libtorch Double-DQN (network, agent, checkpoints, trainer, greedy policy). Only
+# these sources include torch/torch.h.
 add_library(snake_ddqn_agent
+  src/agent/network_shape.cpp
   src/agent/q_network.cpp
   src/agent/ddqn_agent.cpp
   src/agent/checkpoint.cpp
@@ -80,27 +92,26 @@ add_library(snake_ddqn_agent
   src/agent/trainer.cpp
 )
 target_include_directories(snake_ddqn_agent PUBLIC include ${TORCH_INCLUDE_DIRS})
-target_link_libraries(snake_ddqn_agent PUBLIC snake_ddqn_core ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
+target_link_libraries(snake_ddqn_agent PUBLIC snake_ddqn_rl ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
 target_compile_options(snake_ddqn_agent PRIVATE ${SNAKE_DDQN_WARNINGS})
 # The fused Adam loop vectorises only when sqrt need not set errno.
 set_source_files_properties(src/agent/ddqn_agent.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 # ---------------------------------------------------------------------------------------------------------
-# Executables of the core (no ROS master needed).
-add_executable(snake_probe src/snake_probe.cpp)
-target_link_libraries(snake_probe snake_ddqn_core)
+# tools: programs over the layers (no ROS master needed).
+add_executable(snake_probe src/tools/snake_probe.cpp)
+target_link_libraries(snake_probe snake_ddqn_rl)
 target_compile_definitions(snake_probe PRIVATE SNAKE_DDQN_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 target_compile_options(snake_probe PRIVATE ${SNAKE_DDQN_WARNINGS})
 
 # Gait tuning: speed and turning rate of every gait on every terrain, physics steps/s.
 add_executable(gait_tuner src/tools/gait_tuner.cpp)
-target_link_libraries(gait_tuner snake_ddqn_core)
+target_link_libraries(gait_tuner snake_ddqn_rl)
 target_compile_options(gait_tuner PRIVATE ${SNAKE_DDQN_WARNINGS})
 target_compile_definitions(gait_tuner PRIVATE SNAKE_DDQN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # ---------------------------------------------------------------------------------------------------------
 # ROS layer: thin node classes over the core.
-# [ros library and nodes - issue 4]
 # snake_ddqn_ros: rosparam -> YAML -> the core's config structs, the display publishers and the two node
 # classes; each node's main is a few lines. It needs the agent library (the Trainer, the greedy policy).
 if(TARGET snake_ddqn_agent)
@@ -119,15 +130,15 @@ if(TARGET snake_ddqn_agent)
   add_dependencies(snake_ddqn_ros ${PROJECT_NAME}_generate_messages_cpp)
   target_include_directories(snake_ddqn_ros PUBLIC include ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION}
     ${catkin_INCLUDE_DIRS} ${roslib_INCLUDE_DIRS})
-  target_link_libraries(snake_ddqn_ros PUBLIC snake_ddqn_agent snake_ddqn_core ${catkin_LIBRARIES} ${roslib_LIBRARIES})
+  target_link_libraries(snake_ddqn_ros PUBLIC snake_ddqn_agent ${catkin_LIBRARIES} ${roslib_LIBRARIES})
   target_compile_definitions(snake_ddqn_ros PRIVATE SNAKE_DDQN_PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_options(snake_ddqn_ros PRIVATE ${SNAKE_DDQN_WARNINGS})
 
-  add_executable(train_node src/train_node.cpp)
+  add_executable(train_node src/ros/train_node.cpp)
   target_link_libraries(train_node snake_ddqn_ros)
   target_compile_options(train_node PRIVATE ${SNAKE_DDQN_WARNINGS})
 
-  add_executable(evaluate_node src/evaluate_node.cpp)
+  add_executable(evaluate_node src/ros/evaluate_node.cpp)
   target_link_libraries(evaluate_node snake_ddqn_ros)
   target_compile_options(evaluate_node PRIVATE ${SNAKE_DDQN_WARNINGS})
 
@@ -143,7 +154,6 @@ else()
 endif()
 
 # ---------------------------------------------------------------------------------------------------------
-# [benchmarks - issue 6]
 # Figures of scripts/bench.sh. bench_bare_bullet is the reference loop: Bullet and yaml-cpp only, no project
 # code. The others time the project's simulator, task, agent and the paper's protocol.
 add_executable(bench_bare_bullet src/tools/bench_bare_bullet.cpp)
@@ -152,7 +162,7 @@ target_link_libraries(bench_bare_bullet ${BULLET_LIBRARIES} yaml-cpp)
 target_compile_options(bench_bare_bullet PRIVATE ${SNAKE_DDQN_WARNINGS})
 
 add_executable(bench_physics src/tools/bench_physics.cpp)
-target_link_libraries(bench_physics snake_ddqn_core)
+target_link_libraries(bench_physics snake_ddqn_rl)
 target_compile_options(bench_physics PRIVATE ${SNAKE_DDQN_WARNINGS})
 
 add_executable(bench_ddqn src/tools/bench_ddqn.cpp)
@@ -164,7 +174,6 @@ target_link_libraries(bench_protocol snake_ddqn_agent)
 target_compile_options(bench_protocol PRIVATE ${SNAKE_DDQN_WARNINGS})
 
 # ---------------------------------------------------------------------------------------------------------
-# [reliability tools - issue 7]
 # snake_train: train_node's training without ROS (crash/kill tests, soak runs).
 add_executable(snake_train src/tools/snake_train.cpp)
 target_link_libraries(snake_train snake_ddqn_agent)
@@ -172,7 +181,7 @@ target_compile_definitions(snake_train PRIVATE SNAKE_DDQN_CONFIG_DIR="${CMAKE_CU
 target_compile_options(snake_train PRIVATE ${SNAKE_DDQN_WARNINGS})
 
 # ---------------------------------------------------------------------------------------------------------
-install(TARGETS snake_ddqn_core snake_ddqn_agent snake_probe
+install(TARGETS snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent snake_probe
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -186,25 +195,24 @@ if(CATKIN_ENABLE_TESTING)
   set(SNAKE_DDQN_TEST_DEFS SNAKE_DDQN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   catkin_add_gtest(test_config_reader test/test_config_reader.cpp)
-  target_link_libraries(test_config_reader snake_ddqn_core)
+  target_link_libraries(test_config_reader snake_ddqn_rl)
   target_compile_definitions(test_config_reader PRIVATE ${SNAKE_DDQN_TEST_DEFS})
 
   catkin_add_gtest(test_configs test/test_configs.cpp)
-  target_link_libraries(test_configs snake_ddqn_core)
+  target_link_libraries(test_configs snake_ddqn_rl)
   target_compile_definitions(test_configs PRIVATE ${SNAKE_DDQN_TEST_DEFS})
 
   catkin_add_gtest(test_gait_generator test/test_gait_generator.cpp)
-  target_link_libraries(test_gait_generator snake_ddqn_core)
+  target_link_libraries(test_gait_generator snake_ddqn_rl)
   target_compile_definitions(test_gait_generator PRIVATE ${SNAKE_DDQN_TEST_DEFS})
 
   catkin_add_gtest(test_snake_world test/test_snake_world.cpp)
-  target_link_libraries(test_snake_world snake_ddqn_core)
+  target_link_libraries(test_snake_world snake_ddqn_rl)
   target_compile_definitions(test_snake_world PRIVATE ${SNAKE_DDQN_TEST_DEFS})
 
-  # [agent tests - issue 3]
   foreach(core_test test_state_encoding test_replay_memory test_agent_config test_snake_task)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
-    target_link_libraries(${core_test} snake_ddqn_core GTest::gtest_main)
+    target_link_libraries(${core_test} snake_ddqn_rl GTest::gtest_main)
     target_compile_definitions(${core_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})
     target_compile_options(${core_test} PRIVATE ${SNAKE_DDQN_WARNINGS})
   endforeach()
@@ -214,9 +222,8 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${agent_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})
     target_compile_options(${agent_test} PRIVATE ${SNAKE_DDQN_WARNINGS})
   endforeach()
-  # [ros tests - issue 4]
   catkin_add_gtest(test_evaluator test/test_evaluator.cpp)
-  target_link_libraries(test_evaluator snake_ddqn_core GTest::gtest_main)
+  target_link_libraries(test_evaluator snake_ddqn_rl GTest::gtest_main)
   target_compile_options(test_evaluator PRIVATE ${SNAKE_DDQN_WARNINGS})
 
   if(TARGET snake_ddqn_ros)
@@ -237,7 +244,6 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/bad_params.test DEPENDENCIES train_node evaluate_node)
   endif()
 
-  # [reliability tests - issue 7]
   # snake_probe run as a process: exit status and the one message of every kind of bad input.
   catkin_add_gtest(test_probe_cli test/test_probe_cli.cpp)
   target_link_libraries(test_probe_cli GTest::gtest_main)
@@ -264,7 +270,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_options(test_crash_resume PRIVATE ${SNAKE_DDQN_WARNINGS})
   # The inputs of the config fuzzer (scripts/fuzz_config.sh), seeds and found crashes, replayed.
   catkin_add_gtest(test_fuzz_corpus test/test_fuzz_corpus.cpp)
-  target_link_libraries(test_fuzz_corpus snake_ddqn_core GTest::gtest_main)
+  target_link_libraries(test_fuzz_corpus snake_ddqn_rl GTest::gtest_main)
   target_include_directories(test_fuzz_corpus PRIVATE src/tools)
   target_compile_definitions(test_fuzz_corpus PRIVATE ${SNAKE_DDQN_TEST_DEFS})
   target_compile_options(test_fuzz_corpus PRIVATE ${SNAKE_DDQN_WARNINGS})

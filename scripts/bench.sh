@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The benchmark of issue 6: builds snake_ddqn in Release (scripts/setup.sh), runs the benchmark programs
+# The benchmark: builds snake_ddqn in Release (scripts/setup.sh), runs the benchmark programs
 # (src/tools/bench_*.cpp) and scripts (scripts/bench_*.py) several times, interleaved, and prints each figure
 # as the median over the repetitions; writes them to bench/results.md with the CPU model and the load.
 #   scripts/bench.sh            physics, environment, DDQN update, a short protocol run (overlapped and sequential),

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Issue 6 benchmark: the Double-DQN update of the paper (batch 64, the Fig. 6 network, Adam, MSE) written in
+"""Benchmark: the Double-DQN update of the paper (batch 64, the Fig. 6 network, Adam, MSE) written in
 Python with PyTorch, as a Python user writes it; the reference of src/tools/bench_ddqn.cpp (its "plain"
 update is the same code in libtorch; its "agent" update is the project's).
 

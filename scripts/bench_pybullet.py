@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Issue 6 benchmark: the snake world of src/tools/bench_bare_bullet.cpp written with pybullet (Bullet's own
+"""Benchmark: the snake world of src/tools/bench_bare_bullet.cpp written with pybullet (Bullet's own
 Python binding), as a Python user would write it, stepped with the same joint targets (the BenchGait of
 src/tools/bench_common.h, same gait sequence).
 

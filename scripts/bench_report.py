@@ -62,7 +62,7 @@ def main():
     lines = []
     w = lines.append
 
-    w("# snake_ddqn benchmark (issue 6)")
+    w("# snake_ddqn benchmark")
     w("")
     w("Written by `scripts/bench.sh`" + (f" `--{meta['mode']}`" if meta.get("mode") not in (None, "default") else "")
       + f"; every figure is the median of {meta.get('reps', '?')} repetitions (separate processes, interleaved), "
@@ -250,7 +250,7 @@ def main():
     w("")
 
     # targets
-    w("## Targets of issue 6")
+    w("## Performance targets")
     w("")
     w("| target | measured | met |")
     w("|---|---|---|")

@@ -35,12 +35,12 @@ mkdir -p "$OUT/obj" "$OUT/corpus"
 FLAGS=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined
   -I"$REPO/include" $(pkg-config --cflags bullet eigen3))
 # The core's config code, instrumented for coverage; the harness links libFuzzer's main.
-SOURCES=(config_reader snake_config terrain gait_generator agent_config snake_task snake_simulator snake_world
-  state_encoding random_utils)
+SOURCES=(common/config_reader sim/snake_config sim/terrain sim/gait_generator rl/agent_config rl/snake_task
+  sim/snake_simulator sim/snake_world rl/state_encoding common/random_utils)
 objects=()
 for name in "${SOURCES[@]}"; do
-  src="$REPO/src/core/$name.cpp"
-  obj="$OUT/obj/$name.o"
+  src="$REPO/src/$name.cpp"
+  obj="$OUT/obj/${name//\//_}.o"
   if [[ ! -f "$obj" || "$src" -nt "$obj" || -n "$(find "$REPO/include" -newer "$obj" -name '*.h' -print -quit)" ]]; then
     echo "[fuzz] compiling $name.cpp"
     "$CXX" "${FLAGS[@]}" -fsanitize=fuzzer-no-link -c "$src" -o "$obj"

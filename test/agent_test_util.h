@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "snake_ddqn/agent_config.h"
-#include "snake_ddqn/trainer.h"
+#include "snake_ddqn/rl/agent_config.h"
+#include "snake_ddqn/agent/trainer.h"
 
 namespace snake_ddqn
 {

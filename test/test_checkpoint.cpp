@@ -15,9 +15,9 @@
 #include <random>
 
 #include "agent_test_util.h"
-#include "snake_ddqn/checkpoint_io.h"
-#include "snake_ddqn/greedy_policy.h"
-#include "snake_ddqn/trainer.h"
+#include "snake_ddqn/agent/checkpoint_io.h"
+#include "snake_ddqn/agent/greedy_policy.h"
+#include "snake_ddqn/agent/trainer.h"
 #include "tiny_environment.h"
 
 namespace snake_ddqn

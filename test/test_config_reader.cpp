@@ -9,7 +9,7 @@
 #include <fstream>
 #include <functional>
 
-#include "snake_ddqn/config_reader.h"
+#include "snake_ddqn/common/config_reader.h"
 
 using snake_ddqn::ConfigError;
 using snake_ddqn::ConfigReader;

@@ -6,11 +6,11 @@
 
 #include <dirent.h>
 
-#include "snake_ddqn/agent_config.h"
-#include "snake_ddqn/gait_generator.h"
-#include "snake_ddqn/snake_task.h"
-#include "snake_ddqn/snake_config.h"
-#include "snake_ddqn/terrain.h"
+#include "snake_ddqn/rl/agent_config.h"
+#include "snake_ddqn/sim/gait_generator.h"
+#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/sim/snake_config.h"
+#include "snake_ddqn/sim/terrain.h"
 
 using snake_ddqn::ConfigError;
 using snake_ddqn::parseYamlText;

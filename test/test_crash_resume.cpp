@@ -12,8 +12,8 @@
 
 #include "agent_test_util.h"
 #include "process_util.h"
-#include "snake_ddqn/checkpoint.h"
-#include "snake_ddqn/greedy_policy.h"
+#include "snake_ddqn/agent/checkpoint.h"
+#include "snake_ddqn/agent/greedy_policy.h"
 
 namespace snake_ddqn
 {

@@ -4,9 +4,9 @@
 
 #include <array>
 
-#include "snake_ddqn/ddqn_agent.h"
-#include "snake_ddqn/state_encoding.h"
-#include "snake_ddqn/torch_threads.h"
+#include "snake_ddqn/agent/ddqn_agent.h"
+#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/agent/torch_threads.h"
 
 namespace snake_ddqn
 {

@@ -12,9 +12,9 @@
 
 #include <unistd.h>
 
-#include "snake_ddqn/config_reader.h"
-#include "snake_ddqn/evaluator.h"
-#include "snake_ddqn/gait_generator.h"
+#include "snake_ddqn/common/config_reader.h"
+#include "snake_ddqn/rl/evaluator.h"
+#include "snake_ddqn/sim/gait_generator.h"
 
 using snake_ddqn::EnvironmentProbes;
 using snake_ddqn::EpisodeOutcome;

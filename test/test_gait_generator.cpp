@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "snake_ddqn/gait_generator.h"
+#include "snake_ddqn/sim/gait_generator.h"
 
 namespace snake_ddqn
 {

@@ -4,11 +4,11 @@
 
 #include <sstream>
 
-#include "snake_ddqn/greedy_policy.h"
-#include "snake_ddqn/snake_config.h"
-#include "snake_ddqn/snake_task.h"
-#include "snake_ddqn/state_encoding.h"
-#include "snake_ddqn/terrain.h"
+#include "snake_ddqn/agent/greedy_policy.h"
+#include "snake_ddqn/sim/snake_config.h"
+#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/sim/terrain.h"
 
 namespace
 {

@@ -4,8 +4,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "snake_ddqn/snake_task.h"
-#include "snake_ddqn/terrain.h"
+#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/sim/terrain.h"
 
 namespace snake_ddqn
 {

@@ -13,13 +13,13 @@
 #include <limits>
 
 #include "agent_test_util.h"
-#include "snake_ddqn/checkpoint_io.h"
-#include "snake_ddqn/csv_log.h"
-#include "snake_ddqn/ddqn_agent.h"
-#include "snake_ddqn/greedy_policy.h"
-#include "snake_ddqn/snake_task.h"
-#include "snake_ddqn/terrain.h"
-#include "snake_ddqn/trainer.h"
+#include "snake_ddqn/agent/checkpoint_io.h"
+#include "snake_ddqn/common/csv_log.h"
+#include "snake_ddqn/agent/ddqn_agent.h"
+#include "snake_ddqn/agent/greedy_policy.h"
+#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/sim/terrain.h"
+#include "snake_ddqn/agent/trainer.h"
 #include "tiny_environment.h"
 
 namespace snake_ddqn

@@ -8,10 +8,10 @@
 #include <stdexcept>
 
 #include "agent_test_util.h"
-#include "snake_ddqn/checkpoint_io.h"
-#include "snake_ddqn/snake_task.h"
-#include "snake_ddqn/terrain.h"
-#include "snake_ddqn/trainer.h"
+#include "snake_ddqn/agent/checkpoint_io.h"
+#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/sim/terrain.h"
+#include "snake_ddqn/agent/trainer.h"
 #include "tiny_environment.h"
 
 namespace snake_ddqn

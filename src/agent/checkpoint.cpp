@@ -14,7 +14,7 @@
 #include <regex>
 #include <sstream>
 
-#include "snake_ddqn/checkpoint_io.h"
+#include "snake_ddqn/agent/checkpoint_io.h"
 
 namespace snake_ddqn
 {

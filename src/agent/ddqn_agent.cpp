@@ -1,4 +1,4 @@
-#include "snake_ddqn/ddqn_agent.h"
+#include "snake_ddqn/agent/ddqn_agent.h"
 
 #if defined(__SSE__)
 #include <xmmintrin.h>
@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "snake_ddqn/random_utils.h"
-#include "snake_ddqn/state_encoding.h"
+#include "snake_ddqn/common/random_utils.h"
+#include "snake_ddqn/rl/state_encoding.h"
 
 namespace snake_ddqn
 {

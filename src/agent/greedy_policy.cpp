@@ -1,11 +1,11 @@
-#include "snake_ddqn/greedy_policy.h"
+#include "snake_ddqn/agent/greedy_policy.h"
 
 #include <chrono>
 #include <stdexcept>
 
-#include "snake_ddqn/checkpoint_io.h"
-#include "snake_ddqn/q_network.h"
-#include "snake_ddqn/state_encoding.h"
+#include "snake_ddqn/agent/checkpoint_io.h"
+#include "snake_ddqn/agent/q_network.h"
+#include "snake_ddqn/rl/state_encoding.h"
 
 namespace snake_ddqn
 {

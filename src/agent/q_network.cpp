@@ -1,4 +1,4 @@
-#include "snake_ddqn/q_network.h"
+#include "snake_ddqn/agent/q_network.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "snake_ddqn/torch_threads.h"
+#include "snake_ddqn/agent/torch_threads.h"
 
 #include <dlfcn.h>
 

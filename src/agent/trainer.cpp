@@ -1,4 +1,4 @@
-#include "snake_ddqn/trainer.h"
+#include "snake_ddqn/agent/trainer.h"
 
 #include <ATen/CPUGeneratorImpl.h>
 #include <fcntl.h>
@@ -20,15 +20,15 @@
 #include <sstream>
 #include <thread>
 
-#include "snake_ddqn/checkpoint_io.h"
-#include "snake_ddqn/csv_log.h"
-#include "snake_ddqn/ddqn_agent.h"
-#include "snake_ddqn/epsilon_schedule.h"
-#include "snake_ddqn/random_utils.h"
-#include "snake_ddqn/replay_memory.h"
-#include "snake_ddqn/sim_clock.h"
-#include "snake_ddqn/state_encoding.h"
-#include "snake_ddqn/torch_threads.h"
+#include "snake_ddqn/agent/checkpoint_io.h"
+#include "snake_ddqn/common/csv_log.h"
+#include "snake_ddqn/agent/ddqn_agent.h"
+#include "snake_ddqn/rl/epsilon_schedule.h"
+#include "snake_ddqn/common/random_utils.h"
+#include "snake_ddqn/rl/replay_memory.h"
+#include "snake_ddqn/rl/sim_clock.h"
+#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/agent/torch_threads.h"
 
 namespace snake_ddqn
 {

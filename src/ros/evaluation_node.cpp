@@ -3,7 +3,7 @@
 #include <exception>
 
 #include "snake_ddqn/EpisodeResult.h"
-#include "snake_ddqn/checkpoint.h"
+#include "snake_ddqn/agent/checkpoint.h"
 #include "snake_ddqn/ros/private_params.h"
 #include "snake_ddqn/ros/stop_signal.h"
 

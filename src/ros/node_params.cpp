@@ -5,7 +5,7 @@
 #include <map>
 #include <vector>
 
-#include "snake_ddqn/config_reader.h"
+#include "snake_ddqn/common/config_reader.h"
 #include "snake_ddqn/ros/xmlrpc_yaml.h"
 
 namespace snake_ddqn

@@ -10,7 +10,7 @@
 #include <limits>
 #include <thread>
 
-#include "snake_ddqn/state_encoding.h"
+#include "snake_ddqn/rl/state_encoding.h"
 
 namespace snake_ddqn
 {

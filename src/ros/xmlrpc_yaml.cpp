@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "snake_ddqn/config_reader.h"
+#include "snake_ddqn/common/config_reader.h"
 
 namespace snake_ddqn
 {

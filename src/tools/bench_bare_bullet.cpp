@@ -1,4 +1,4 @@
-// Issue 6 benchmark, the reference loop: the snake of config/snake.yaml on one terrain of
+// Benchmark, the reference loop: the snake of config/snake.yaml on one terrain of
 // config/terrains.yaml built directly with Bullet (btMultiBody, the same links, joints, position motors,
 // ground plane, contact parameters and solver settings as SnakeWorld), stepped with the joint targets of
 // bench::BenchGait. No project code: the YAML files are read with yaml-cpp here, so the loop shows what

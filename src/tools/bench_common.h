@@ -1,4 +1,4 @@
-// Helpers shared by the benchmark programs of issue 6 (src/tools/bench_*.cpp): a stand-alone gait (so the bare
+// Helpers shared by the benchmark programs (src/tools/bench_*.cpp): a stand-alone gait (so the bare
 // Bullet loop and the project's SnakeWorld can be driven by exactly the same joint targets), clocks, medians,
 // resident memory and the result lines that scripts/bench.sh parses. Standard C++ only: the bare Bullet
 // benchmark includes it and must not depend on any project code.

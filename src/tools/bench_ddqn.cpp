@@ -1,4 +1,4 @@
-// Issue 6 benchmark of the Double-DQN update, batch 64, the paper's network (Fig. 6), on a replay memory
+// Benchmark of the Double-DQN update, batch 64, the paper's network (Fig. 6), on a replay memory
 // filled to capacity with random transitions (uniform state bins and actions, rewards of Eq. 12's range, 2 %
 // terminal):
 //   agent   DdqnAgent::trainStep, the project's update (row-replicated network, distinct bins, cached target
@@ -30,9 +30,9 @@
 #include <vector>
 
 #include "bench_common.h"
-#include "snake_ddqn/ddqn_agent.h"
-#include "snake_ddqn/state_encoding.h"
-#include "snake_ddqn/torch_threads.h"
+#include "snake_ddqn/agent/ddqn_agent.h"
+#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/agent/torch_threads.h"
 
 namespace
 {

@@ -1,4 +1,4 @@
-// Issue 6 benchmark of the project's simulator, three layers:
+// Benchmark of the project's simulator, three layers:
 //   world      SnakeWorld::setJointTargets + step() under the targets of bench::BenchGait: exactly what
 //              bench_bare_bullet does with Bullet alone, so the ratio of the two is our overhead (and the
 //              final head positions must agree: the same world);
@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "bench_common.h"
-#include "snake_ddqn/snake_simulator.h"
-#include "snake_ddqn/snake_task.h"
-#include "snake_ddqn/terrain.h"
+#include "snake_ddqn/sim/snake_simulator.h"
+#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/sim/terrain.h"
 
 namespace
 {

@@ -1,4 +1,4 @@
-// Issue 6 benchmark of whole runs, through the same Trainer, SnakeTask, GreedyPolicy and Evaluator as the
+// Benchmark of whole runs, through the same Trainer, SnakeTask, GreedyPolicy and Evaluator as the
 // nodes (no ROS):
 //   protocol  the paper's protocol: training on `--train-terrain` (mud) for `--episodes` (662) episodes with
 //             config/ddqn.yaml, then `--eval-episodes` (50) greedy episodes of best.pt on each of the five
@@ -31,12 +31,12 @@
 #include <vector>
 
 #include "bench_common.h"
-#include "snake_ddqn/agent_config.h"
-#include "snake_ddqn/evaluator.h"
-#include "snake_ddqn/greedy_policy.h"
-#include "snake_ddqn/snake_task.h"
-#include "snake_ddqn/terrain.h"
-#include "snake_ddqn/trainer.h"
+#include "snake_ddqn/rl/agent_config.h"
+#include "snake_ddqn/rl/evaluator.h"
+#include "snake_ddqn/agent/greedy_policy.h"
+#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/sim/terrain.h"
+#include "snake_ddqn/agent/trainer.h"
 
 namespace
 {

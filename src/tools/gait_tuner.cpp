@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "snake_ddqn/snake_simulator.h"
-#include "snake_ddqn/terrain.h"
+#include "snake_ddqn/sim/snake_simulator.h"
+#include "snake_ddqn/sim/terrain.h"
 
 namespace
 {

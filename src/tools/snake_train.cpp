@@ -12,13 +12,13 @@
 #include <sstream>
 #include <string>
 
-#include "snake_ddqn/agent_config.h"
-#include "snake_ddqn/config_reader.h"
-#include "snake_ddqn/snake_config.h"
-#include "snake_ddqn/snake_task.h"
-#include "snake_ddqn/stop_signal.h"
-#include "snake_ddqn/terrain.h"
-#include "snake_ddqn/trainer.h"
+#include "snake_ddqn/rl/agent_config.h"
+#include "snake_ddqn/common/config_reader.h"
+#include "snake_ddqn/sim/snake_config.h"
+#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/common/stop_signal.h"
+#include "snake_ddqn/sim/terrain.h"
+#include "snake_ddqn/agent/trainer.h"
 
 namespace
 {

@@ -9,11 +9,11 @@
 #include <optional>
 #include <vector>
 
-#include "snake_ddqn/evaluator.h"
-#include "snake_ddqn/greedy_policy.h"
+#include "snake_ddqn/rl/evaluator.h"
+#include "snake_ddqn/agent/greedy_policy.h"
 #include "snake_ddqn/ros/node_params.h"
 #include "snake_ddqn/ros/snake_display.h"
-#include "snake_ddqn/snake_task.h"
+#include "snake_ddqn/rl/snake_task.h"
 
 namespace snake_ddqn
 {

@@ -9,11 +9,11 @@
 #include <cstdint>
 #include <string>
 
-#include "snake_ddqn/agent_config.h"
-#include "snake_ddqn/config_reader.h"  // mergeYaml
-#include "snake_ddqn/snake_config.h"
-#include "snake_ddqn/snake_task.h"
-#include "snake_ddqn/terrain.h"
+#include "snake_ddqn/rl/agent_config.h"
+#include "snake_ddqn/common/config_reader.h"  // mergeYaml
+#include "snake_ddqn/sim/snake_config.h"
+#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/sim/terrain.h"
 
 namespace snake_ddqn
 {

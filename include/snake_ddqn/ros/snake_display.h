@@ -11,8 +11,8 @@
 
 #include "snake_ddqn/ros/real_time_pacer.h"
 #include "snake_ddqn/ros/wall_throttle.h"
-#include "snake_ddqn/snake_config.h"
-#include "snake_ddqn/snake_task.h"
+#include "snake_ddqn/sim/snake_config.h"
+#include "snake_ddqn/rl/snake_task.h"
 
 namespace snake_ddqn
 {

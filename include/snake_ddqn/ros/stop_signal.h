@@ -2,7 +2,7 @@
 #ifndef SNAKE_DDQN_ROS_STOP_SIGNAL_H
 #define SNAKE_DDQN_ROS_STOP_SIGNAL_H
 
-#include "snake_ddqn/stop_signal.h"
+#include "snake_ddqn/common/stop_signal.h"
 
 namespace snake_ddqn
 {

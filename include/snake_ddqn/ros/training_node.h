@@ -8,8 +8,8 @@
 
 #include "snake_ddqn/ros/node_params.h"
 #include "snake_ddqn/ros/snake_display.h"
-#include "snake_ddqn/snake_task.h"
-#include "snake_ddqn/trainer.h"
+#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/agent/trainer.h"
 
 namespace snake_ddqn
 {

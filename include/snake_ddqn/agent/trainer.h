@@ -1,0 +1,181 @@
+// Runs Double-DQN training episodes on an Environment, reports every step and episode, writes checkpoints and
+// CSV logs. Torch-free header (pimpl): the ROS training node includes it; link snake_ddqn_agent.
+#ifndef SNAKE_DDQN_AGENT_TRAINER_H
+#define SNAKE_DDQN_AGENT_TRAINER_H
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "snake_ddqn/rl/agent_config.h"
+#include "snake_ddqn/rl/environment.h"
+
+namespace snake_ddqn
+{
+/// One environment step of training (also one row of steps.csv).
+struct StepRecord
+{
+  long long step = 0;     ///< environment steps so far, including this one (1-based)
+  int episode = 0;        ///< the episode this step belongs to (1-based)
+  int action = 0;         ///< gait index taken
+  double reward = 0.0;    ///< reward of this step (Eq. 12)
+  double epsilon = 0.0;   ///< exploration rate used to pick this action
+  double loss = 0.0;      ///< TD loss of this step's gradient step; NaN when no gradient step ran (warm-up)
+  double max_q = 0.0;     ///< max_a Q(s, a) of the online net at the state the action was taken in
+};
+
+/// One finished training episode (also one row of episodes.csv).
+struct EpisodeRecord
+{
+  int episode = 0;              ///< episodes finished so far, including this one (1-based)
+  long long total_steps = 0;    ///< environment steps so far
+  double epsilon = 0.0;         ///< exploration rate after this episode (for the next step)
+  double reward = 0.0;          ///< sum of the rewards of this episode
+  int steps = 0;                ///< steps of this episode
+  bool reached_goal = false;    ///< ended "terminated" (head within goal_radius of the goal)
+  bool truncated = false;       ///< ended by the step limit (or by a stop request, see `interrupted`)
+  bool failed = false;          ///< ended because the simulation blew up (or gave a non-finite reward)
+  int failed_episodes = 0;      ///< episodes so far, over resumes, that ended `failed`
+  bool interrupted = false;     ///< cut short by the should_stop callback of Trainer::run
+  double mean_loss = 0.0;       ///< mean TD loss of this episode's gradient steps; NaN if none ran
+  double mean_max_q = 0.0;      ///< mean over the episode's steps of max_a Q(s, a) of the online net
+  double wall_time = 0.0;       ///< wall-clock time of this episode [s]
+  double sim_time = 0.0;        ///< simulated time of this episode (envs implementing SimClock, else 0) [s]
+  double total_wall_time = 0.0; ///< wall-clock time of training so far, over resumes [s]
+  double total_sim_time = 0.0;  ///< simulated time of training so far, over resumes [s]
+  double rolling_mean_reward = 0.0;  ///< over the last `rolling_window` episodes (fewer at the start)
+  double rolling_mean_steps = 0.0;   ///< over the last `rolling_window` episodes
+  int rolling_window = 0;            ///< episodes in the rolling means
+  bool new_best = false;        ///< this episode's reward is the highest so far: best.pt was written
+  bool target_synced = false;   ///< the target net was copied from the online net after this episode
+};
+
+/// Learning produced a NaN or infinite loss, weight or Adam moment. Trainer::run stops at once and writes no
+/// checkpoint of that state, so latest.pt and best.pt stay the last good ones; the message names the step,
+/// the episode and those checkpoints.
+class TrainingDivergedError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// What Trainer::openOutputDir found and repaired in the run directory.
+struct OutputDirReport
+{
+  std::vector<std::string> removed_temporaries;  ///< half-written checkpoint copies of a killed process
+  int episode_rows_dropped = 0;    ///< episodes.csv rows after the resumed checkpoint (or cut off mid-line)
+  long long step_rows_dropped = 0; ///< steps.csv rows after the resumed checkpoint (or cut off mid-line)
+};
+
+/// Why Trainer::run returned.
+enum class StopReason : int
+{
+  EPISODES = 0,  ///< TrainingConfig::episodes reached
+  STEPS = 1,     ///< TrainingConfig::max_total_steps reached
+  REQUESTED = 2  ///< should_stop returned true
+};
+
+/// Trains the Double-DQN agent on an environment. Sets up torch threads (once per process), seeds every
+/// generator from TrainingConfig::seed, owns the agent, replay memory and run directory:
+///   <output_dir>/best.pt       whenever an episode's reward is the highest so far (the paper's selection)
+///   <output_dir>/latest.pt     every checkpoint_every episodes and when run() returns
+///   <output_dir>/episodes.csv  one EpisodeRecord per row
+///   <output_dir>/steps.csv     one StepRecord per row (if TrainingConfig::step_log)
+///   <output_dir>/.lock         held (flock) while a trainer uses the directory
+/// After each episode its CSV rows are flushed first, then best.pt and latest.pt are written, so a process
+/// killed at any moment leaves CSV files that hold at least the episodes of latest.pt; resuming drops the
+/// rows written after the checkpoint (those episodes are run again, the same way with one thread).
+/// The environment must outlive the trainer; its stateCount() must be 121 (the encoded bins) and its
+/// actionCount() gives the network's outputs.
+///
+/// Per environment step: epsilon = schedule(steps taken so far); epsilon-greedy action; env.step; the
+/// transition (s, a, r, s', terminated, truncated) is stored (not when the simulation failed: its s' is
+/// meaningless; a non-finite reward counts as a failure); once the memory holds min_replay_size transitions,
+/// gradient_steps_per_env_step updates on uniform batches (a NaN or infinite loss stops learning:
+/// TrainingDivergedError). An episode ends terminated, failed, or truncated at max_episode_steps (also when
+/// max_total_steps is reached). After each episode: every target_update_episodes episodes the target net is
+/// copied from the online net; best.pt if the reward is the highest so far; latest.pt every
+/// checkpoint_every episodes. Choices where the paper is silent: epsilon decays from the first step (also
+/// during the replay warm-up); batches are drawn without replacement; the loss is the mean over the batch
+/// of the squared TD error of the taken action; weights start Glorot-uniform with zero biases (Keras).
+/// One thread (TrainingConfig::threads = 1) and one seed reproduce a run exactly.
+///
+/// With TrainingConfig::overlap_physics and an environment with deterministicReplay() (SnakeTask), the
+/// physics of step t+1 runs on a second thread during the gradient step of step t: its action is chosen
+/// speculatively with the weights before that gradient step (the exploration draws do not depend on the
+/// weights), then chosen again after it; when the two differ the step is redone after replaying the episode
+/// from its reset seed. Every record, weight and checkpoint is the same as in the sequential loop, bit for
+/// bit (tested); only wall time changes. The environment is then stepped from two threads, never at once.
+class Trainer
+{
+public:
+  /// Throws ConfigError on an invalid config or an environment that does not match the network.
+  Trainer(const AgentConfig& agent, const TrainingConfig& training, Environment& env);
+  ~Trainer();
+  Trainer(const Trainer&) = delete;
+  Trainer& operator=(const Trainer&) = delete;
+
+  /// Called after every environment step (from the thread that calls run()). With overlapped physics the
+  /// environment may already have taken the next step: read the record, not the environment.
+  void setStepCallback(std::function<void(const StepRecord&)> callback);
+  /// Called after every finished episode (after its checkpoints were written).
+  void setEpisodeCallback(std::function<void(const EpisodeRecord&)> callback);
+
+  /// Continues a run from a checkpoint written by saveCheckpoint (usually <run>/latest.pt): weights,
+  /// optimizer, counters, epsilon, RNG states, replay memory, best reward and failure count. The checkpoint's
+  /// network shape and action count must match this trainer's; otherwise (or for a corrupt or truncated
+  /// file) a CheckpointError is thrown and the trainer is unchanged. CSV logs are appended to, after
+  /// openOutputDir dropped their rows beyond the checkpoint. The TrainingConfig given to the constructor
+  /// (episodes, output_dir...) stays in effect, so a run can be extended. Call before openOutputDir or run
+  /// (std::logic_error after).
+  void resume(const std::string& checkpoint_path);
+
+  /// Prepares the output directory, so that a bad one fails at start-up rather than hours later: creates it,
+  /// locks it (a second trainer on the same directory is refused), refuses one that already holds a run
+  /// (latest.pt, best.pt, episodes.csv or steps.csv) unless resume() was called, removes temporaries of a
+  /// killed writer, writes and removes a probe checkpoint of full size (an unwritable directory or a full
+  /// disk fails here), trims the CSV logs of a resumed run to its checkpoint and opens them. Throws
+  /// ConfigError naming output_dir. run() calls it when it has not been called; later calls do nothing.
+  OutputDirReport openOutputDir();
+
+  /// Runs episodes until TrainingConfig::episodes or max_total_steps is reached, or `should_stop` returns
+  /// true (asked after every environment step; the current episode then ends as `interrupted`). Writes
+  /// latest.pt before returning. Can be called again to continue (e.g. after raising the episode count).
+  /// Throws TrainingDivergedError (without writing any checkpoint) when learning produces a NaN or infinite
+  /// loss or weight, CheckpointError or std::runtime_error when a checkpoint or log cannot be written.
+  StopReason run(const std::function<bool()>& should_stop = {});
+
+  /// Writes a checkpoint of the whole training state atomically (temporary file in the same directory,
+  /// flushed, then renamed over `path`). Throws CheckpointError if it cannot be written, and
+  /// TrainingDivergedError (writing nothing) if a weight or Adam moment is NaN or infinite.
+  void saveCheckpoint(const std::string& path) const;
+
+  int episode() const;           ///< episodes finished
+  long long totalSteps() const;  ///< environment steps taken
+  double epsilon() const;        ///< exploration rate for the next step
+  double bestReward() const;     ///< highest episode reward so far (-inf before the first episode)
+  int failedEpisodes() const;    ///< episodes ended by a physics blow-up (or a non-finite reward), over resumes
+  long long gradientSteps() const;  ///< gradient steps taken
+  /// Steps this process started on the physics thread before their action was final (0 when sequential).
+  long long speculativeSteps() const;
+  /// Of those, the steps whose action changed with the gradient step: the episode was replayed and the
+  /// step redone (the wall-time cost of the overlap).
+  long long redoneSteps() const;
+  const std::string& outputDir() const;
+  const AgentConfig& agentConfig() const;
+  const TrainingConfig& trainingConfig() const;
+
+  /// The greedy action of the online net for `state_bin` (no exploration, no side effects).
+  int greedyAction(int state_bin) const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_AGENT_TRAINER_H

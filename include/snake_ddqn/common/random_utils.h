@@ -1,0 +1,57 @@
+// Portable, seeded random draws (the same numbers on every standard library, unlike std::*_distribution).
+#ifndef SNAKE_DDQN_COMMON_RANDOM_UTILS_H
+#define SNAKE_DDQN_COMMON_RANDOM_UTILS_H
+
+#include <cstdint>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+namespace snake_ddqn
+{
+/// SplitMix64 of `x`: derives independent seeds of the generators from one configured seed.
+inline std::uint64_t splitMix64(std::uint64_t x)
+{
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+/// The seed of generator stream `stream` (1, 2, ...) of a run with seed `seed`.
+inline std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream)
+{
+  return splitMix64(splitMix64(seed) ^ splitMix64(0xA5A5A5A5ULL + stream));
+}
+
+/// Uniform in [0, 1) with 53 random bits.
+inline double uniform01(std::mt19937_64& rng)
+{
+  return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+}
+
+/// Uniform in [lo, hi).
+inline double uniformReal(std::mt19937_64& rng, double lo, double hi)
+{
+  return lo + (hi - lo) * uniform01(rng);
+}
+
+/// Uniform integer in [0, n), unbiased (rejection of the incomplete last block).
+inline std::uint64_t uniformIndex(std::mt19937_64& rng, std::uint64_t n)
+{
+  if (n == 0)
+    throw std::invalid_argument("uniformIndex: empty range");
+  const std::uint64_t limit = (~std::uint64_t{ 0 }) - ((~std::uint64_t{ 0 }) % n + 1) % n;
+  std::uint64_t x = rng();
+  while (x > limit)
+    x = rng();
+  return x % n;
+}
+
+/// The full state of a generator as text (operator<<), and back. fromText throws std::invalid_argument.
+std::string rngToText(const std::mt19937_64& rng);
+void rngFromText(const std::string& text, std::mt19937_64& rng);
+
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_COMMON_RANDOM_UTILS_H

@@ -1,0 +1,82 @@
+// The paper's task: reach a random goal in an obstacle-free 4 x 6 m arena, state from beta (Eq. 8-11),
+// reward Eq. 12.
+#ifndef SNAKE_DDQN_RL_SNAKE_TASK_H
+#define SNAKE_DDQN_RL_SNAKE_TASK_H
+
+#include <cstdint>
+#include <functional>
+#include <random>
+#include <string>
+
+#include "snake_ddqn/rl/environment.h"
+#include "snake_ddqn/rl/sim_clock.h"
+#include "snake_ddqn/sim/snake_simulator.h"
+#include "snake_ddqn/rl/state_encoding.h"
+
+namespace snake_ddqn
+{
+/// config/task.yaml (or the `task` section of the node parameters).
+struct TaskConfig
+{
+  double arena_length = 6.0;         ///< along x [m]; the arena spans [-length/2, length/2]
+  double arena_width = 4.0;          ///< along y [m]; the arena spans [-width/2, width/2]
+  double goal_radius = 1.0;          ///< head within this distance of the goal ends the episode [m]
+  double min_goal_distance = 2.0;    ///< start-to-goal distance at reset at least this [m]
+  double start_margin = 0.5;         ///< start and goal kept this far inside the arena edge [m]
+  double goal_reward = 100.0;        ///< Eq. 12, terminal
+  double beta_penalty_scale = 20.0;  ///< Eq. 12: -1 - |beta / scale| with beta [deg]
+
+  /// Throws ConfigError when the goal cannot be placed (min_goal_distance longer than the usable arena's
+  /// diagonal, margins wider than the arena).
+  void validate() const;
+};
+
+/// SnakeTask implements Environment on the Bullet snake: one step executes one gait for
+/// GaitConfig::action_duration. The step limit (truncation) is the trainer's, not the task's.
+class SnakeTask : public Environment, public SimClock
+{
+public:
+  SnakeTask(const TaskConfig& task, const SnakeConfig& snake, const GaitConfig& gaits, const TerrainConfig& terrain);
+
+  /// Start: uniform head position inside the arena (start_margin from the edges) and uniform heading;
+  /// goal: uniform inside the arena at least min_goal_distance from the head (rejection sampling, all
+  /// draws from a std::mt19937_64 seeded with `seed`). Returns the first state bin.
+  int reset(std::uint64_t seed) override;
+  /// Executes gait `action` (0..2, GaitConfig order). terminated: the head ended within goal_radius of the
+  /// goal (reward goal_reward); otherwise reward -1 - |beta / beta_penalty_scale|; failed: the physics blew
+  /// up (the episode must end; reward is the non-terminal one). Throws std::out_of_range for a bad action.
+  StepResult step(int action) override;
+  int observe() const override;
+  int stateCount() const override { return kStateBins; }
+  int actionCount() const override { return kGaitCount; }
+  /// reset() rebuilds the Bullet world from scratch: a replay repeats the physics bit for bit (tested).
+  bool deterministicReplay() const override { return true; }
+
+  double beta() const;  ///< [deg] in [-180, 180]
+  double goalX() const { return goal_x_; }  ///< [m]
+  double goalY() const { return goal_y_; }  ///< [m]
+  double distanceToGoal() const;            ///< head to goal [m]
+  double simTime() const override;          ///< simulated time since the last reset [s]
+  const SnakeSimulator& simulator() const { return simulator_; }
+  const TaskConfig& config() const { return config_; }
+  /// Called after every physics step of an action (display, throttled by the caller).
+  void setPhysicsStepObserver(std::function<void(const SnakeWorld&)> observer) { observer_ = std::move(observer); }
+
+private:
+  TaskConfig config_;
+  SnakeSimulator simulator_;
+  double goal_x_ = 0.0;
+  double goal_y_ = 0.0;
+  int last_bin_ = kStateBins / 2;  ///< bin of the last finite beta (kept when the physics blows up)
+  double last_beta_ = 0.0;         ///< [deg]
+  std::function<void(const SnakeWorld&)> observer_;
+};
+
+/// Reads a task mapping: the whole of `root` (config/task.yaml) with its keys at the top level.
+/// Unknown keys are errors; every value is range-checked; then TaskConfig::validate.
+TaskConfig taskConfigFromYaml(const YAML::Node& root, const std::string& source);
+TaskConfig loadTaskConfig(const std::string& path);
+
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_RL_SNAKE_TASK_H

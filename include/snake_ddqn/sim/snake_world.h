@@ -1,0 +1,66 @@
+// The Bullet physics world of one snake robot on one terrain. Bullet types stay out of this header.
+#ifndef SNAKE_DDQN_SIM_SNAKE_WORLD_H
+#define SNAKE_DDQN_SIM_SNAKE_WORLD_H
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "snake_ddqn/sim/snake_config.h"
+#include "snake_ddqn/sim/terrain.h"
+
+namespace snake_ddqn
+{
+/// Pose of one link for display: position [m] and orientation quaternion (x, y, z, w).
+struct LinkPose
+{
+  double x, y, z;
+  double qx, qy, qz, qw;
+};
+
+/// Owns the Bullet world (ground plane + btMultiBody snake with position motors); steps it with a fixed dt.
+/// Locomotion only ever comes from motor torques and ground contact friction.
+class SnakeWorld
+{
+public:
+  SnakeWorld(const SnakeConfig& snake, const TerrainConfig& terrain);
+  ~SnakeWorld();
+  SnakeWorld(const SnakeWorld&) = delete;
+  SnakeWorld& operator=(const SnakeWorld&) = delete;
+
+  /// Puts the snake at rest, straight, with its head at (x, y) [m] heading `yaw` [rad]; time back to 0.
+  void reset(double x, double y, double yaw);
+  /// Sets the target angle [rad] of every joint's position motor (clamped to +-joint_limit), with zero
+  /// target velocity. Throws std::invalid_argument for a wrong count or a non-finite value.
+  void setJointTargets(const std::vector<double>& angles);
+  /// Same with a feed-forward target velocity [rad/s] per joint (empty = all zero). Each servo (Bullet's
+  /// btMultiBodyJointMotor) asks for the joint velocity kp * (angle - q) / time_step + qdot
+  /// + kd * (velocity - qdot), with kp = motor_position_gain, kd = motor_velocity_gain, clamped to
+  /// +-motor_max_velocity, using at most motor_torque_limit.
+  void setJointTargets(const std::vector<double>& angles, const std::vector<double>& velocities);
+  /// Advances by one physics step of PhysicsConfig::time_step.
+  void step();
+
+  double headX() const;    ///< [m]
+  double headY() const;    ///< [m]
+  double headYaw() const;  ///< heading of the head link about the vertical axis [rad], in (-pi, pi]
+  /// [rad], joint 0 next to the head. Positive = the head-side link rotated positively about the tail-side
+  /// link's y axis (pitch joints: head side nose-down) or z axis (yaw joints: the body bends to the left,
+  /// head side counter-clockwise seen from above).
+  std::vector<double> jointAngles() const;
+  std::vector<LinkPose> linkPoses() const;
+  double time() const;  ///< simulated time since reset [s]
+  /// True once any state went NaN/Inf or a link exceeded PhysicsConfig::max_link_speed.
+  bool blownUp() const;
+
+  const SnakeConfig& snakeConfig() const;
+  const TerrainConfig& terrainConfig() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_SIM_SNAKE_WORLD_H

@@ -1,0 +1,48 @@
+// Terrains as named sets of contact parameters, loaded from config/terrains.yaml or a user's own file.
+#ifndef SNAKE_DDQN_SIM_TERRAIN_H
+#define SNAKE_DDQN_SIM_TERRAIN_H
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "snake_ddqn/common/config_reader.h"
+
+namespace snake_ddqn
+{
+/// Contact parameters of one ground surface.
+struct TerrainConfig
+{
+  std::string name;
+  double friction = 0.6;            ///< Coulomb friction coefficient between ground and belly [1]
+  double anisotropy_along = 0.1;    ///< friction scale along the body (belly scales / passive wheels) [1]
+  double anisotropy_side = 1.0;     ///< friction scale sideways [1]
+  double rolling_friction = 0.0;    ///< [m]
+  double spinning_friction = 0.0;   ///< [m]
+  double restitution = 0.0;         ///< [1]
+  double linear_damping = 0.0;      ///< viscous drag of the medium on every link (mud) [1/s]
+  double angular_damping = 0.0;     ///< [1/s]
+  double contact_stiffness = 0.0;   ///< 0 = rigid contact; else soft ground (sinkage) [N/m]
+  double contact_damping = 0.0;     ///< with contact_stiffness [N s/m]
+};
+
+/// All terrains known by name.
+class TerrainLibrary
+{
+public:
+  static TerrainLibrary fromYaml(const YAML::Node& root, const std::string& source);
+  static TerrainLibrary load(const std::string& path);
+
+  /// Throws ConfigError listing the known names when `name` is unknown.
+  const TerrainConfig& get(const std::string& name) const;
+  std::vector<std::string> names() const;
+
+private:
+  std::map<std::string, TerrainConfig> terrains_;
+  std::vector<std::string> order_;
+  std::string source_;
+};
+
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_SIM_TERRAIN_H

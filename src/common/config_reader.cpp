@@ -1,0 +1,380 @@
+#include "snake_ddqn/common/config_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace snake_ddqn
+{
+namespace
+{
+std::string describeRange(double lo, double hi)
+{
+  std::ostringstream out;
+  out << "a number in [" << lo << ", " << hi << "]";
+  return out.str();
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b)
+{
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j)
+    row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+  {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+    {
+      const std::size_t above = row[j];
+      row[j] = std::min({ row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1) });
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+// The value of `key` in mapping `map`, or an undefined node (without inserting anything).
+YAML::Node memberOf(const YAML::Node& map, const std::string& key)
+{
+  for (auto it = map.begin(); it != map.end(); ++it)
+    if (it->first.Scalar() == key)
+      return it->second;
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+}  // namespace
+
+YAML::Node parseYamlText(const std::string& text, const std::string& source)
+{
+  YAML::Node root;
+  try
+  {
+    root = YAML::Load(text);
+  }
+  catch (const YAML::Exception& e)
+  {
+    throw ConfigError(source + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ", column " +
+                      std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  if (!root || root.IsNull())
+    throw ConfigError(source + ": the file is empty: expected a YAML mapping of keys to values");
+  if (!root.IsMap())
+    throw ConfigError(source + ": the top level is not a mapping: expected 'key: value' lines");
+  checkYamlSize(root, source);
+  return root;
+}
+
+void checkYamlSize(const YAML::Node& root, const std::string& source)
+{
+  // Iterative, so that the check itself cannot overflow the stack. A node reached through several aliases is
+  // counted once per path: that is the size a clone, a merge or an emitter walks.
+  std::vector<std::pair<YAML::Node, std::size_t>> pending{ { root, 1 } };
+  std::size_t nodes = 0;
+  while (!pending.empty())
+  {
+    const auto [node, depth] = pending.back();
+    pending.pop_back();
+    if (++nodes > kMaxYamlNodes)
+      throw ConfigError(source + ": the YAML document holds more than " + std::to_string(kMaxYamlNodes) +
+                        " values (anchors and aliases count once per use): expected a configuration of at most "
+                        "that size");
+    if (depth > kMaxYamlDepth)
+      throw ConfigError(source + ": the YAML document is nested deeper than " + std::to_string(kMaxYamlDepth) +
+                        " levels: expected a configuration file");
+    if (node.IsMap())
+    {
+      for (auto it = node.begin(); it != node.end(); ++it)
+      {
+        pending.emplace_back(it->first, depth + 1);
+        pending.emplace_back(it->second, depth + 1);
+      }
+    }
+    else if (node.IsSequence())
+    {
+      for (auto it = node.begin(); it != node.end(); ++it)
+        pending.emplace_back(*it, depth + 1);
+    }
+  }
+}
+
+YAML::Node loadYamlFile(const std::string& path)
+{
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (fs::is_directory(status))
+    throw ConfigError(path + ": is a directory: expected a YAML file");
+  if (fs::is_regular_file(status))
+  {
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (!ec && size > kMaxYamlFileBytes)
+      throw ConfigError(path + ": the file is " + std::to_string(size) + " bytes: expected a YAML configuration "
+                        "file of at most " + std::to_string(kMaxYamlFileBytes) + " bytes");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw ConfigError(path + ": cannot open the file (missing or unreadable)");
+  // A bounded read also for what is not a regular file (a FIFO, /dev/zero) or grows while being read.
+  std::string text;
+  char buffer[65536];
+  while (in.read(buffer, sizeof(buffer)) || in.gcount() > 0)
+  {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxYamlFileBytes)
+      throw ConfigError(path + ": more than " + std::to_string(kMaxYamlFileBytes) +
+                        " bytes: expected a YAML configuration file of at most that size");
+  }
+  if (in.bad())
+    throw ConfigError(path + ": reading the file failed");
+  return parseYamlText(text, path);
+}
+
+YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& over)
+{
+  if (!over.IsDefined() || over.IsNull())
+    return YAML::Clone(base);
+  if (!base.IsDefined() || !base.IsMap() || !over.IsMap())
+    return YAML::Clone(over);
+  YAML::Node merged = YAML::Clone(base);
+  for (auto it = over.begin(); it != over.end(); ++it)
+  {
+    const std::string key = it->first.Scalar();
+    merged[key] = mergeYaml(memberOf(base, key), it->second);
+  }
+  return merged;
+}
+
+std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates)
+{
+  std::string best;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  for (const auto& candidate : candidates)
+  {
+    const std::size_t d = editDistance(word, candidate);
+    if (d < best_distance)
+    {
+      best_distance = d;
+      best = candidate;
+    }
+  }
+  // A near miss: at most a third of the word's letters differ (and at least one edit allowed).
+  const std::size_t allowed = std::max<std::size_t>(1, word.size() / 3);
+  return best_distance <= allowed ? best : std::string();
+}
+
+ConfigReader::ConfigReader(const YAML::Node& node, std::string context) : node_(node), context_(std::move(context))
+{
+  if (node_ && !node_.IsNull() && !node_.IsMap())
+    throw ConfigError(context_ + ": expected a mapping of keys to values");
+}
+
+void ConfigReader::fail(const std::string& key, const std::string& value, const std::string& expected) const
+{
+  throw ConfigError(context_ + ": key '" + key + "': value '" + value + "' is invalid: expected " + expected);
+}
+
+YAML::Node ConfigReader::lookup(const std::string& key)
+{
+  read_keys_.insert(key);
+  if (!node_ || node_.IsNull())
+    return YAML::Node(YAML::NodeType::Undefined);
+  for (auto it = node_.begin(); it != node_.end(); ++it)
+    if (it->first.Scalar() == key)
+      return it->second;
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+std::string ConfigReader::scalarText(const YAML::Node& value) const
+{
+  if (value.IsScalar())
+    return value.Scalar();
+  if (value.IsSequence())
+    return "<a list>";
+  if (value.IsMap())
+    return "<a mapping>";
+  return "<null>";
+}
+
+bool ConfigReader::has(const std::string& key) const
+{
+  if (!node_ || node_.IsNull())
+    return false;
+  for (auto it = node_.begin(); it != node_.end(); ++it)
+    if (it->first.Scalar() == key)
+      return true;
+  return false;
+}
+
+std::vector<std::string> ConfigReader::keys() const
+{
+  std::vector<std::string> out;
+  if (!node_ || node_.IsNull())
+    return out;
+  for (auto it = node_.begin(); it != node_.end(); ++it)
+    out.push_back(it->first.Scalar());
+  return out;
+}
+
+namespace
+{
+// Parses a YAML scalar as a finite double; false for anything else (bools, text, lists).
+bool parseDouble(const YAML::Node& value, double& out)
+{
+  if (!value.IsScalar())
+    return false;
+  const std::string& text = value.Scalar();
+  if (text.empty())
+    return false;
+  try
+  {
+    std::size_t used = 0;
+    out = std::stod(text, &used);
+    return used == text.size() && std::isfinite(out);
+  }
+  catch (const std::exception&)
+  {
+    return false;
+  }
+}
+
+bool parseInteger(const YAML::Node& value, long long& out)
+{
+  if (!value.IsScalar())
+    return false;
+  const std::string& text = value.Scalar();
+  if (text.empty())
+    return false;
+  try
+  {
+    std::size_t used = 0;
+    out = std::stoll(text, &used, 10);
+    return used == text.size();
+  }
+  catch (const std::exception&)
+  {
+    return false;
+  }
+}
+}  // namespace
+
+double ConfigReader::getDouble(const std::string& key, double default_value, double min_value, double max_value)
+{
+  const YAML::Node value = lookup(key);
+  if (!value.IsDefined())
+    return default_value;
+  double parsed = 0.0;
+  if (!parseDouble(value, parsed))
+    fail(key, scalarText(value), describeRange(min_value, max_value));
+  if (parsed < min_value || parsed > max_value)
+    fail(key, value.Scalar(), describeRange(min_value, max_value));
+  return parsed;
+}
+
+long long ConfigReader::getInt64(const std::string& key, long long default_value, long long min_value,
+                                 long long max_value)
+{
+  const YAML::Node value = lookup(key);
+  const std::string expected =
+      "an integer in [" + std::to_string(min_value) + ", " + std::to_string(max_value) + "]";
+  if (!value.IsDefined())
+    return default_value;
+  long long parsed = 0;
+  if (!parseInteger(value, parsed))
+    fail(key, scalarText(value), expected);
+  if (parsed < min_value || parsed > max_value)
+    fail(key, value.Scalar(), expected);
+  return parsed;
+}
+
+int ConfigReader::getInt(const std::string& key, int default_value, int min_value, int max_value)
+{
+  return static_cast<int>(getInt64(key, default_value, min_value, max_value));
+}
+
+bool ConfigReader::getBool(const std::string& key, bool default_value)
+{
+  const YAML::Node value = lookup(key);
+  if (!value.IsDefined())
+    return default_value;
+  if (value.IsScalar())
+  {
+    const std::string& text = value.Scalar();
+    if (text == "true" || text == "True" || text == "TRUE")
+      return true;
+    if (text == "false" || text == "False" || text == "FALSE")
+      return false;
+  }
+  fail(key, scalarText(value), "true or false");
+}
+
+std::string ConfigReader::getString(const std::string& key, const std::string& default_value,
+                                    const std::vector<std::string>& allowed)
+{
+  const YAML::Node value = lookup(key);
+  std::string expected = "a string";
+  if (!allowed.empty())
+  {
+    expected = "one of";
+    for (std::size_t i = 0; i < allowed.size(); ++i)
+      expected += (i ? ", " : " ") + allowed[i];
+  }
+  if (!value.IsDefined())
+    return default_value;
+  if (!value.IsScalar())
+    fail(key, scalarText(value), expected);
+  const std::string text = value.Scalar();
+  if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), text) == allowed.end())
+  {
+    const std::string near = closestMatch(text, allowed);
+    fail(key, text, expected + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+  }
+  return text;
+}
+
+std::vector<double> ConfigReader::getDoubleList(const std::string& key, const std::vector<double>& default_value,
+                                                double min_value, double max_value, std::size_t size)
+{
+  const YAML::Node value = lookup(key);
+  std::string expected = "a list of " + (size ? std::to_string(size) + " " : std::string()) + "numbers in [" +
+                         std::to_string(min_value) + ", " + std::to_string(max_value) + "]";
+  if (!value.IsDefined())
+    return default_value;
+  if (!value.IsSequence())
+    fail(key, scalarText(value), expected);
+  if (size && value.size() != size)
+    fail(key, "<a list of " + std::to_string(value.size()) + ">", expected);
+  std::vector<double> out;
+  for (const auto& item : value)
+  {
+    double parsed = 0.0;
+    if (!parseDouble(item, parsed) || parsed < min_value || parsed > max_value)
+      fail(key, scalarText(item), expected);
+    out.push_back(parsed);
+  }
+  return out;
+}
+
+ConfigReader ConfigReader::child(const std::string& key)
+{
+  const YAML::Node value = lookup(key);
+  if (value.IsDefined() && !value.IsNull() && !value.IsMap())
+    fail(key, scalarText(value), "a mapping of keys to values");
+  return ConfigReader(value.IsDefined() ? value : YAML::Node(), context_ + ": " + key);
+}
+
+void ConfigReader::finish() const
+{
+  std::vector<std::string> known(read_keys_.begin(), read_keys_.end());
+  for (const auto& key : keys())
+  {
+    if (read_keys_.count(key))
+      continue;
+    const std::string near = closestMatch(key, known);
+    throw ConfigError(context_ + ": unknown key '" + key + "'" +
+                      (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
+  }
+}
+
+}  // namespace snake_ddqn

@@ -1,0 +1,74 @@
+#include "snake_ddqn/common/csv_log.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace snake_ddqn
+{
+CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns)
+  : path_(path), columns_(columns.size())
+{
+  file_ = std::fopen(path.c_str(), "a");
+  if (!file_)
+    throw std::runtime_error(path + ": cannot open for writing: " + std::strerror(errno));
+  std::fseek(file_, 0, SEEK_END);
+  if (std::ftell(file_) == 0)
+  {
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      std::fprintf(file_, "%s%s", i ? "," : "", columns[i].c_str());
+    std::fprintf(file_, "\n");
+  }
+}
+
+CsvLog::~CsvLog()
+{
+  if (file_)
+    std::fclose(file_);
+}
+
+void CsvLog::row(const std::vector<double>& values)
+{
+  row(values.data(), values.size());
+}
+
+void CsvLog::row(const double* values, std::size_t count)
+{
+  if (count != columns_)
+    throw std::invalid_argument(path_ + ": a row of " + std::to_string(count) + " values for " +
+                                std::to_string(columns_) + " columns");
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const double v = values[i];
+    const char* sep = i ? "," : "";
+    if (std::isnan(v))
+      std::fprintf(file_, "%snan", sep);
+    else if (v == std::floor(v) && std::abs(v) < 1e15)
+      std::fprintf(file_, "%s%.0f", sep, v);
+    else
+      std::fprintf(file_, "%s%.9g", sep, v);
+  }
+  std::fputc('\n', file_);
+}
+
+void CsvLog::flush()
+{
+  if (std::fflush(file_) != 0 || std::ferror(file_))
+  {
+    const std::string why = std::strerror(errno);
+    std::clearerr(file_);
+    throw std::runtime_error(path_ + ": writing failed: " + why);
+  }
+}
+
+void CsvLog::sync()
+{
+  flush();
+  if (::fsync(::fileno(file_)) != 0)
+    throw std::runtime_error(path_ + ": flushing to disk failed: " + std::strerror(errno));
+}
+
+}  // namespace snake_ddqn
