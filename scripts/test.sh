@@ -31,8 +31,8 @@ rm -rf "$RESULTS"
 cd "$WS"
 # ROS_HOME and logs inside the workspace, so tests leave nothing behind elsewhere.
 export ROS_HOME="$WS/ros_home"
-# A rostest master on a port of its own, on this machine only.
-export ROS_MASTER_URI="http://localhost:11411"
+# A rostest master on a port of its own (SNAKE_DDQN_TEST_PORT, default 11411), on this machine only.
+export ROS_MASTER_URI="http://localhost:${SNAKE_DDQN_TEST_PORT:-11411}"
 export ROS_HOSTNAME=localhost
 
 if [[ $SANITIZE -eq 1 ]]; then
