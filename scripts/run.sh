@@ -8,7 +8,7 @@
 # the baselines); each roslaunch has a master of its own on a local port. Prints progress while it trains and the time of every phase.
 #
 # usage: scripts/run.sh [--seeds "1 2 3"] [--episodes 662] [--eval-episodes 50] [--run NAME] [--jobs N]
-#                       [--target double_dqn|dqn] [--no-baselines] [--skip-setup]
+#                       [--target double_dqn|dqn] [--overlap on|off] [--no-baselines] [--skip-setup]
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
@@ -19,6 +19,7 @@ RUN_NAME="$(date +%Y%m%d-%H%M%S)"
 JOBS=""  # default: every training and baseline at once (see below)
 SKIP_SETUP=0
 TARGET=double_dqn
+OVERLAP=""
 BASELINES=1
 while (($#)); do
   case "$1" in
@@ -29,6 +30,7 @@ while (($#)); do
     --jobs) JOBS="$2"; shift 2 ;;
     --skip-setup) SKIP_SETUP=1; shift ;;
     --target) TARGET="$2"; shift 2 ;;
+    --overlap) OVERLAP="$2"; shift 2 ;;
     --no-baselines) BASELINES=0; shift ;;
     -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -37,6 +39,7 @@ done
 [[ "$EPISODES" =~ ^[1-9][0-9]*$ ]] || { echo "run.sh: --episodes '$EPISODES': expected a positive integer" >&2; exit 2; }
 [[ "$EVAL_EPISODES" =~ ^[1-9][0-9]*$ ]] || { echo "run.sh: --eval-episodes '$EVAL_EPISODES': expected a positive integer" >&2; exit 2; }
 [[ "$TARGET" == double_dqn || "$TARGET" == dqn ]] || { echo "run.sh: --target '$TARGET': expected double_dqn or dqn" >&2; exit 2; }
+[[ -z "$OVERLAP" || "$OVERLAP" == on || "$OVERLAP" == off ]] || { echo "run.sh: --overlap '$OVERLAP': expected on or off" >&2; exit 2; }
 for seed in $SEEDS; do
   [[ "$seed" =~ ^[0-9]+$ ]] || { echo "run.sh: --seeds: '$seed' is not a non-negative integer" >&2; exit 2; }
 done
@@ -96,6 +99,8 @@ launch_cmd() {  # launch_cmd <port> <log> <launch file> <args...>: a roslaunch w
     overrides="$dir/overrides.yaml"
     mkdir -p "$dir"
     printf 'agent:\n  target: %s\ntraining:\n  seed: %s\n  episodes: %s\n' "$TARGET" "$seed" "$EPISODES" > "$overrides"
+    # training.overlap_physics: absent keeps config/ddqn.yaml's value.
+    [[ -z "$OVERLAP" ]] || printf '  overlap_physics: %s\n' "$([[ $OVERLAP == on ]] && echo true || echo false)" >> "$overrides"
     echo "$dir/train/latest.pt:"
     port=$((port + 1))
     echo "	$(launch_cmd $port "$OUT/logs/train_seed_$seed.log" train.launch output:=log publish_rate:=0 \
