@@ -222,6 +222,12 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${agent_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})
     target_compile_options(${agent_test} PRIVATE ${SNAKE_DDQN_WARNINGS})
   endforeach()
+  # The layers of the tree: no layer includes a higher one; ROS only in ros/, libtorch only in agent/.
+  catkin_add_gtest(test_layers test/test_layers.cpp)
+  target_link_libraries(test_layers GTest::gtest_main)
+  target_compile_definitions(test_layers PRIVATE ${SNAKE_DDQN_TEST_DEFS})
+  target_compile_options(test_layers PRIVATE ${SNAKE_DDQN_WARNINGS})
+
   catkin_add_gtest(test_evaluator test/test_evaluator.cpp)
   target_link_libraries(test_evaluator snake_ddqn_rl GTest::gtest_main)
   target_compile_options(test_evaluator PRIVATE ${SNAKE_DDQN_WARNINGS})

@@ -1,0 +1,128 @@
+// The layers of the tree (README: Architecture): every header and source sits in a layer folder, includes
+// only its own layer and the ones below it, ROS only in ros/, libtorch only in agent/.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <string>
+#include <vector>
+
+namespace
+{
+namespace fs = std::filesystem;
+
+// Lowest first; tools/ may use every layer but ros/.
+const std::map<std::string, int> kLayerRank = { { "common", 0 }, { "sim", 1 }, { "rl", 2 }, { "agent", 3 }, { "ros", 4 } };
+const int kToolsRank = 3;
+
+struct SourceFile
+{
+  std::string path;   ///< relative to the source tree
+  std::string layer;  ///< common | sim | rl | agent | ros | tools
+};
+
+std::vector<SourceFile> layeredFiles()
+{
+  const fs::path root = SNAKE_DDQN_SOURCE_DIR;
+  std::vector<SourceFile> files;
+  for (const char* top : { "include/snake_ddqn", "src" })
+    for (const auto& entry : fs::recursive_directory_iterator(root / top))
+    {
+      if (!entry.is_regular_file())
+        continue;
+      const std::string ext = entry.path().extension().string();
+      if (ext != ".h" && ext != ".cpp")
+        continue;
+      const fs::path relative = fs::relative(entry.path(), root / top);
+      const std::string layer = relative.begin()->string();
+      files.push_back({ (fs::path(top) / relative).string(), relative.has_parent_path() ? layer : "" });
+    }
+  return files;
+}
+
+std::vector<std::string> includes(const std::string& path)
+{
+  std::ifstream in(std::string(SNAKE_DDQN_SOURCE_DIR) + "/" + path);
+  static const std::regex include_line(R"(^\s*#\s*include\s*[<"]([^>"]+)[>"])");
+  std::vector<std::string> found;
+  std::string line;
+  std::smatch match;
+  while (std::getline(in, line))
+    if (std::regex_search(line, match, include_line))
+      found.push_back(match[1]);
+  return found;
+}
+
+bool isRosHeader(const std::string& header)
+{
+  static const std::regex ros(R"(^(ros/|XmlRpc|xmlrpcpp/|tf2|tf2_ros/|[a-z_]+_msgs/|rosgraph_msgs/|actionlib/))");
+  return std::regex_search(header, ros);
+}
+
+bool isTorchHeader(const std::string& header)
+{
+  return header.rfind("torch/", 0) == 0 || header.rfind("ATen/", 0) == 0 || header.rfind("c10/", 0) == 0;
+}
+
+TEST(Layers, EveryFileSitsInALayerFolder)
+{
+  const std::vector<SourceFile> files = layeredFiles();
+  ASSERT_GT(files.size(), 40u);
+  for (const SourceFile& file : files)
+    EXPECT_TRUE(kLayerRank.count(file.layer) || file.layer == "tools") << file.path << " is outside the layer folders";
+}
+
+TEST(Layers, NoLayerIncludesAHigherOne)
+{
+  static const std::regex own_header(R"(^snake_ddqn/([a-z_]+)/)");
+  for (const SourceFile& file : layeredFiles())
+  {
+    const int rank = file.layer == "tools" ? kToolsRank : kLayerRank.count(file.layer) ? kLayerRank.at(file.layer) : -1;
+    for (const std::string& header : includes(file.path))
+    {
+      std::smatch match;
+      if (!std::regex_search(header, match, own_header) || !kLayerRank.count(match[1]))
+        continue;
+      EXPECT_LE(kLayerRank.at(match[1]), rank) << file.path << " (" << file.layer << ") includes " << header;
+    }
+  }
+}
+
+TEST(Layers, RosOnlyInTheRosLayer)
+{
+  for (const SourceFile& file : layeredFiles())
+  {
+    if (file.layer == "ros")
+      continue;
+    for (const std::string& header : includes(file.path))
+      EXPECT_FALSE(isRosHeader(header)) << file.path << " includes the ROS header " << header;
+  }
+}
+
+TEST(Layers, TorchOnlyInTheAgentLayer)
+{
+  for (const SourceFile& file : layeredFiles())
+  {
+    if (file.layer == "agent")
+      continue;
+    for (const std::string& header : includes(file.path))
+      EXPECT_FALSE(isTorchHeader(header)) << file.path << " includes the libtorch header " << header;
+  }
+}
+
+// The checks above must be able to fail: a hand-made violation of each rule is recognised.
+TEST(Layers, RulesRecogniseViolations)
+{
+  EXPECT_TRUE(isRosHeader("ros/ros.h"));
+  EXPECT_TRUE(isRosHeader("sensor_msgs/LaserScan.h"));
+  EXPECT_TRUE(isRosHeader("tf2_ros/transform_broadcaster.h"));
+  EXPECT_FALSE(isRosHeader("snake_ddqn/ros/node_params.h"));
+  EXPECT_FALSE(isRosHeader("yaml-cpp/yaml.h"));
+  EXPECT_TRUE(isTorchHeader("torch/torch.h"));
+  EXPECT_TRUE(isTorchHeader("ATen/CPUGeneratorImpl.h"));
+  EXPECT_FALSE(isTorchHeader("snake_ddqn/agent/trainer.h"));
+}
+
+}  // namespace
