@@ -48,11 +48,17 @@ if [[ "${SNAKE_DDQN_SANITIZE:-0}" == "1" ]]; then
   EXTRA_CMAKE+=(-DSNAKE_DDQN_SANITIZE=ON)
 fi
 WS="$REPO/$WS_NAME"
+# The package in the workspace is a directory of links to the repository's top-level entries, not one link
+# to the repository itself: that would put the workspace inside its own package, and every rosrun (which
+# walks the package with find -L) would print "File system loop detected".
+PKG="$WS/src/snake_ddqn"
 mkdir -p "$WS/src"
-if [[ ! -L "$WS/src/snake_ddqn" ]]; then
-  rm -rf "$WS/src/snake_ddqn"
-  ln -s "$REPO" "$WS/src/snake_ddqn"
-fi
+[[ -L "$PKG" ]] && rm "$PKG"  # the earlier layout: one link to the repository
+mkdir -p "$PKG"
+find "$PKG" -mindepth 1 -maxdepth 1 -type l ! -exec test -e {} \; -delete  # entries gone from the repository
+for entry in "$REPO"/*; do
+  ln -sfn "$entry" "$PKG/$(basename "$entry")"
+done
 
 cd "$WS"
 JOBS="${SNAKE_DDQN_JOBS:-$(nproc)}"
