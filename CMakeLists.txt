@@ -89,6 +89,8 @@ add_library(snake_ddqn_agent
   src/agent/checkpoint.cpp
   src/agent/torch_threads.cpp
   src/agent/greedy_policy.cpp
+  src/agent/stepper.cpp
+  src/agent/speculative_stepper.cpp
   src/agent/trainer.cpp
 )
 target_include_directories(snake_ddqn_agent PUBLIC include ${TORCH_INCLUDE_DIRS})

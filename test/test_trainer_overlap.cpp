@@ -136,10 +136,10 @@ TEST(TrainerOverlap, TinyEnvironmentRunIsBitIdenticalIncludingRedoneSteps)
   const Recorded rs = record(sequential);
   const Recorded ro = record(overlapped);
   expectSameRecords(rs, ro);
-  EXPECT_EQ(sequential.speculativeSteps(), 0);
-  EXPECT_GT(overlapped.speculativeSteps(), 100);
-  EXPECT_GT(overlapped.redoneSteps(), 0) << "the redo path was not exercised: make the agent jumpier";
-  EXPECT_LT(overlapped.redoneSteps(), overlapped.speculativeSteps());
+  EXPECT_EQ(sequential.stepperStats().early_steps, 0);
+  EXPECT_GT(overlapped.stepperStats().early_steps, 100);
+  EXPECT_GT(overlapped.stepperStats().redone_steps, 0) << "the redo path was not exercised: make the agent jumpier";
+  EXPECT_LT(overlapped.stepperStats().redone_steps, overlapped.stepperStats().early_steps);
   expectSameCheckpoints(dir_seq.file("latest.pt"), dir_ovl.file("latest.pt"));
   expectSameCheckpoints(dir_seq.file("best.pt"), dir_ovl.file("best.pt"));
   // The discarded speculative steps and the replays are the only extra environment calls.
@@ -153,7 +153,7 @@ TEST(TrainerOverlap, EnvironmentsWithoutDeterministicReplayRunSequentially)
   TinyEnvironment env;  // deterministicReplay() is false by default
   Trainer trainer(jumpyAgent(), mode(test::smallTraining(dir.path(), 5), true), env);
   record(trainer);
-  EXPECT_EQ(trainer.speculativeSteps(), 0);
+  EXPECT_EQ(trainer.stepperStats().early_steps, 0);
   EXPECT_EQ(env.steps_, trainer.totalSteps());
 }
 
@@ -188,7 +188,7 @@ TEST(TrainerOverlap, AStepThatThrowsOnThePhysicsThreadReachesTheCaller)
   ThrowingTiny env(200);
   Trainer trainer(jumpyAgent(), mode(test::smallTraining(dir.path(), 30), true), env);
   EXPECT_THROW(trainer.run(), std::runtime_error);
-  EXPECT_GT(trainer.speculativeSteps(), 0);
+  EXPECT_GT(trainer.stepperStats().early_steps, 0);
 }
 
 // The Bullet snake: a replay from reset(seed) must repeat the physics bit for bit, or the redone steps and
@@ -214,7 +214,7 @@ TEST(TrainerOverlap, SnakeTaskRunIsBitIdenticalIncludingRedoneSteps)
   const Recorded rs = record(sequential);
   const Recorded ro = record(overlapped);
   expectSameRecords(rs, ro);
-  EXPECT_GT(overlapped.redoneSteps(), 0) << "the redo path was not exercised on the snake";
+  EXPECT_GT(overlapped.stepperStats().redone_steps, 0) << "the redo path was not exercised on the snake";
   expectSameCheckpoints(dir_seq.file("latest.pt"), dir_ovl.file("latest.pt"));
 }
 

@@ -8,25 +8,22 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstring>
 #include <deque>
-#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <mutex>
 #include <random>
 #include <sstream>
-#include <thread>
 
 #include "snake_ddqn/agent/checkpoint_io.h"
 #include "snake_ddqn/common/csv_log.h"
 #include "snake_ddqn/agent/ddqn_agent.h"
+#include "snake_ddqn/agent/stepper.h"
 #include "snake_ddqn/rl/epsilon_schedule.h"
 #include "snake_ddqn/common/random_utils.h"
 #include "snake_ddqn/rl/replay_memory.h"
-#include "snake_ddqn/rl/sim_clock.h"
 #include "snake_ddqn/rl/state_encoding.h"
 #include "snake_ddqn/agent/torch_threads.h"
 
@@ -108,112 +105,6 @@ long long trimCsv(const std::string& path, double limit)
   return dropped;
 }
 
-/// Runs Environment::step on a thread of its own, one call at a time: the physics of the next step then
-/// overlaps the gradient step of this one. start() and wait() are called from one thread only.
-class StepThread
-{
-public:
-  explicit StepThread(Environment& env) : env_(env), thread_([this] { loop(); }) {}
-  ~StepThread()
-  {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      quit_ = true;
-    }
-    wake_.notify_all();
-    thread_.join();
-  }
-  StepThread(const StepThread&) = delete;
-  StepThread& operator=(const StepThread&) = delete;
-
-  void start(int action)
-  {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      action_ = action;
-      job_ = Job::REQUESTED;
-    }
-    started_ = true;
-    wake_.notify_all();
-  }
-  bool started() const { return started_; }
-  /// The result of the step started last; rethrows what env.step threw.
-  StepResult wait()
-  {
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [this] { return job_ == Job::DONE; });
-    job_ = Job::NONE;
-    started_ = false;
-    if (error_)
-    {
-      std::exception_ptr error = error_;
-      error_ = nullptr;
-      std::rethrow_exception(error);
-    }
-    return result_;
-  }
-
-private:
-  enum class Job { NONE, REQUESTED, DONE };
-  void loop()
-  {
-    std::unique_lock<std::mutex> lock(mutex_);
-    for (;;)
-    {
-      wake_.wait(lock, [this] { return quit_ || job_ == Job::REQUESTED; });
-      if (quit_)
-        return;
-      const int action = action_;
-      lock.unlock();
-      StepResult result;
-      std::exception_ptr error;
-      try
-      {
-        result = env_.step(action);
-      }
-      catch (...)
-      {
-        error = std::current_exception();
-      }
-      lock.lock();
-      result_ = result;
-      error_ = error;
-      job_ = Job::DONE;
-      done_.notify_all();
-    }
-  }
-
-  Environment& env_;
-  std::mutex mutex_;
-  std::condition_variable wake_, done_;
-  Job job_ = Job::NONE;
-  bool quit_ = false;
-  bool started_ = false;  // owner thread only
-  int action_ = 0;
-  StepResult result_;
-  std::exception_ptr error_;
-  std::thread thread_;  // last: starts once every other member exists
-};
-
-/// Waits for a step still running when runEpisode leaves by an exception (the environment must be idle
-/// before anyone touches it again).
-struct StepThreadDrain
-{
-  StepThread* step_thread;
-  ~StepThreadDrain()
-  {
-    if (step_thread && step_thread->started())
-    {
-      try
-      {
-        step_thread->wait();
-      }
-      catch (...)
-      {
-      }
-    }
-  }
-};
 }  // namespace
 
 struct Trainer::Impl
@@ -230,7 +121,6 @@ struct Trainer::Impl
   AgentConfig agent_config;
   TrainingConfig training;
   Environment& env;
-  const SimClock* sim_clock = nullptr;
   EpsilonSchedule schedule;
   ReplayMemory memory;
   std::unique_ptr<DdqnAgent> agent;
@@ -256,10 +146,7 @@ struct Trainer::Impl
   std::function<void(const StepRecord&)> step_callback;
   std::function<void(const EpisodeRecord&)> episode_callback;
   std::unique_ptr<CsvLog> episode_log, step_log;
-  std::unique_ptr<StepThread> step_thread;  ///< the overlapped loop's physics thread (created on first use)
-  std::vector<int> episode_actions;         ///< actions of the running episode (to replay it)
-  long long speculative_steps = 0;          ///< steps started on step_thread before their action was final
-  long long redone_steps = 0;               ///< of those, steps whose action changed: replayed, then redone
+  std::unique_ptr<Stepper> stepper;  ///< created by run(), once the agent is final
 
   std::string path(const char* name) const { return (std::filesystem::path(training.output_dir) / name).string(); }
   double epsilonNow() const { return schedule.value(total_steps); }
@@ -278,18 +165,10 @@ struct Trainer::Impl
   [[noreturn]] void diverge(const std::string& what);
   /// Runs one episode; returns true when it was cut short by should_stop.
   bool runEpisode(const std::function<bool()>& should_stop);
-  /// The physics thread of the overlapped loop, or null when training runs sequentially.
-  StepThread* overlapThread();
+  /// gradient_steps_per_env_step updates once the memory holds min_replay_size transitions; the last loss,
+  /// NaN when none ran (warm-up).
+  double learn();
 };
-
-StepThread* Trainer::Impl::overlapThread()
-{
-  if (!training.overlap_physics || !env.deterministicReplay())
-    return nullptr;
-  if (!step_thread)
-    step_thread = std::make_unique<StepThread>(env);
-  return step_thread.get();
-}
 
 void Trainer::Impl::diverge(const std::string& what)
 {
@@ -469,12 +348,26 @@ void Trainer::Impl::save(const std::string& file)
   writeCheckpointFile(file, agent->shape(), archive);
 }
 
+double Trainer::Impl::learn()
+{
+  double loss = std::numeric_limits<double>::quiet_NaN();
+  if (memory.size() < agent_config.min_replay_size)
+    return loss;
+  for (int k = 0; k < agent_config.gradient_steps_per_env_step; ++k)
+  {
+    loss = agent->trainStep(memory, replay_rng);
+    if (!std::isfinite(loss))
+      diverge(std::string("the TD loss is ") + (std::isnan(loss) ? "NaN" : "infinite") +
+              " (no gradient step was taken with it)");
+    ++gradient_steps;
+  }
+  return loss;
+}
+
 bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
 {
   const auto wall_start = std::chrono::steady_clock::now();
   const int this_episode = episode + 1;
-  const std::uint64_t episode_seed = env_rng();
-  int state = env.reset(episode_seed);
   EpisodeRecord rec;
   rec.episode = this_episode;
   double loss_sum = 0.0;
@@ -484,28 +377,11 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
   StepRecord step_rec;
   double row[12];
 
-  // The overlapped loop (training.overlap_physics): after env.step of step t, the draws of step t+1's
-  // epsilon-greedy choice are made (they do not depend on the weights) and its physics starts on
-  // step_thread, with the greedy action of the weights *before* step t's gradient step. After that gradient
-  // step the action is chosen again exactly as the sequential loop does; if it differs (the update changed
-  // the greedy action), the speculative step is discarded: the episode is replayed from reset(seed) and the
-  // step redone. So every record, weight and checkpoint is bit-identical to the sequential loop's.
-  StepThread* const overlap = overlapThread();
-  const StepThreadDrain drain{ overlap };
-  episode_actions.clear();
-  double sim_time_before_speculation = 0.0;  // simulated time before a step that an interrupt discards [s]
-
-  double epsilon = epsilonNow();
-  double max_q = 0.0;
-  int action = agent->act(state, epsilon, explore_rng, &max_q);
-  StepResult next_result;
-  bool have_next_result = false;
-  std::mt19937_64 next_explore_rng;  // the next step's exploration draws, before they are adopted
+  int state = stepper->reset(env_rng());
   for (;;)
   {
-    StepResult result = have_next_result ? next_result : env.step(action);
-    have_next_result = false;
-    episode_actions.push_back(action);
+    const ActionChoice choice = stepper->choose(state, epsilonNow());
+    StepResult result = stepper->step(choice.action);
     if (!std::isfinite(result.reward))
       result.failed = true;  // learning from it would turn every weight into NaN: handled like a blow-up
     ++rec.steps;
@@ -518,7 +394,7 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
       // A blown-up simulation gives no meaningful next state: that transition is not learned from.
       Transition t;
       t.state = static_cast<std::int16_t>(state);
-      t.action = static_cast<std::int8_t>(action);
+      t.action = static_cast<std::int8_t>(choice.action);
       t.reward = static_cast<float>(result.reward);
       t.next_state = static_cast<std::int16_t>(result.next_state);
       t.flags = static_cast<std::uint8_t>((result.terminated ? kTerminated : 0) | (truncated ? kTruncated : 0));
@@ -526,65 +402,23 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
     }
     const bool episode_ends = result.terminated || result.failed || truncated;
 
-    bool speculating = false;
-    double next_epsilon = 0.0;
-    int next_random_action = -1, speculative_action = -1;
-    if (overlap && !episode_ends)
-    {
-      next_epsilon = epsilonNow();
-      next_explore_rng = explore_rng;  // adopted only if the episode goes on, as the sequential loop draws
-      next_random_action = agent->drawExploration(next_epsilon, next_explore_rng);
-      speculative_action =
-          next_random_action >= 0 ? next_random_action : agent->greedyAction(result.next_state);
-      if (sim_clock)
-        sim_time_before_speculation = sim_clock->simTime();
-      overlap->start(speculative_action);
-      speculating = true;
-      ++speculative_steps;
-    }
-
     double loss = std::numeric_limits<double>::quiet_NaN();
-    if (memory.size() >= agent_config.min_replay_size)
+    stepper->learn([&] { loss = learn(); }, !episode_ends, result.next_state, epsilonNow());
+    if (!std::isnan(loss))
     {
-      for (int k = 0; k < agent_config.gradient_steps_per_env_step; ++k)
-      {
-        loss = agent->trainStep(memory, replay_rng);
-        if (!std::isfinite(loss))
-          diverge(std::string("the TD loss is ") + (std::isnan(loss) ? "NaN" : "infinite") +
-                  " (no gradient step was taken with it)");
-        ++gradient_steps;
-      }
       loss_sum += loss;
       ++loss_count;
     }
     rec.reward += result.reward;
-    max_q_sum += max_q;
-
-    int next_action = -1;
-    double next_max_q = 0.0;
-    if (speculating)
-    {
-      // The choice the sequential loop makes here, with the weights after this step's gradient step.
-      const int greedy = agent->greedyAction(result.next_state, &next_max_q);
-      next_action = next_random_action >= 0 ? next_random_action : greedy;
-      next_result = overlap->wait();
-      if (next_action != speculative_action)
-      {
-        ++redone_steps;
-        env.reset(episode_seed);
-        for (const int taken : episode_actions)
-          env.step(taken);
-        next_result = env.step(next_action);
-      }
-    }
+    max_q_sum += choice.max_q;
 
     step_rec.step = total_steps;
     step_rec.episode = this_episode;
-    step_rec.action = action;
+    step_rec.action = choice.action;
     step_rec.reward = result.reward;
-    step_rec.epsilon = epsilon;
+    step_rec.epsilon = choice.epsilon;
     step_rec.loss = loss;
-    step_rec.max_q = max_q;
+    step_rec.max_q = choice.max_q;
     if (step_log)
     {
       row[0] = static_cast<double>(step_rec.step);
@@ -599,7 +433,7 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
     if (step_callback)
       step_callback(step_rec);
 
-    if (result.terminated || result.failed || truncated)
+    if (episode_ends)
     {
       rec.reached_goal = result.terminated;
       rec.failed = result.failed;
@@ -613,19 +447,6 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
       break;
     }
     state = result.next_state;
-    if (speculating)
-    {
-      explore_rng = next_explore_rng;
-      epsilon = next_epsilon;
-      max_q = next_max_q;
-      action = next_action;
-      have_next_result = true;
-    }
-    else
-    {
-      epsilon = epsilonNow();
-      action = agent->act(state, epsilon, explore_rng, &max_q);
-    }
   }
 
   episode = this_episode;
@@ -637,8 +458,7 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
   rec.epsilon = epsilonNow();
   rec.mean_loss = loss_count ? loss_sum / loss_count : std::numeric_limits<double>::quiet_NaN();
   rec.mean_max_q = rec.steps ? max_q_sum / rec.steps : 0.0;
-  // An interrupt after a speculative step: that step is not part of the episode.
-  rec.sim_time = !sim_clock ? 0.0 : (interrupted && overlap ? sim_time_before_speculation : sim_clock->simTime());
+  rec.sim_time = stepper->simTime();
   last_episode_reward = rec.reward;
 
   if (episode % agent_config.target_update_episodes == 0)
@@ -732,7 +552,6 @@ Trainer::Trainer(const AgentConfig& agent, const TrainingConfig& training, Envir
                       " actions: expected 1..127");
   impl_ = std::make_unique<Impl>(agent, training, env);
   Impl& m = *impl_;
-  m.sim_clock = dynamic_cast<const SimClock*>(&env);
   configureTorchThreads(training.threads, training.interop_threads);
   m.env_rng.seed(streamSeed(training.seed, kEnvStream));
   m.explore_rng.seed(streamSeed(training.seed, kExploreStream));
@@ -881,6 +700,8 @@ StopReason Trainer::run(const std::function<bool()>& should_stop)
   if (m.diverged)
     throw TrainingDivergedError("training: learning diverged earlier: resume from a good checkpoint in a new trainer");
   m.openOutputDir();
+  if (!m.stepper)
+    m.stepper = makeStepper(m.training.overlap_physics, m.env, *m.agent, m.explore_rng);
   StopReason reason = StopReason::EPISODES;
   for (;;)
   {
@@ -945,14 +766,10 @@ long long Trainer::gradientSteps() const
   return impl_->gradient_steps;
 }
 
-long long Trainer::speculativeSteps() const
+const StepperStats& Trainer::stepperStats() const
 {
-  return impl_->speculative_steps;
-}
-
-long long Trainer::redoneSteps() const
-{
-  return impl_->redone_steps;
+  static const StepperStats kNone;
+  return impl_->stepper ? impl_->stepper->stats() : kNone;
 }
 
 const std::string& Trainer::outputDir() const

@@ -14,13 +14,8 @@ TrainingNode::TrainingNode(const ros::NodeHandle& nh, const TrainNodeParams& par
 {
   task_ = std::make_unique<SnakeTask>(params_.task, params_.snake, params_.gaits, params_.terrain);
   TrainingConfig training = params_.training;
-  if (params_.real_time_factor > 0.0 && training.overlap_physics)
-  {
-    // Paced, the wall clock bounds the speed anyway, and a redone step would replay its episode on screen.
-    training.overlap_physics = false;
-    ROS_INFO("real_time_factor %.3g: training.overlap_physics off (the same results, one core)",
-             params_.real_time_factor);
-  }
+  // Paced, the wall clock bounds the speed anyway, and a redone step would replay its episode on screen.
+  training.overlap_physics = training.overlap_physics && params_.real_time_factor <= 0.0;
   trainer_ = std::make_unique<Trainer>(params_.agent, training, *task_);
   if (params_.resume)
   {
@@ -144,10 +139,6 @@ int runTrainNode()
              "%.2f; latest.pt written in %s",
              reason == StopReason::REQUESTED ? "stopped on request" : "finished", trainer.episode(),
              trainer.failedEpisodes(), trainer.totalSteps(), trainer.bestReward(), trainer.outputDir().c_str());
-    if (trainer.speculativeSteps() > 0)
-      ROS_INFO("physics overlapped with learning on %lld steps; %lld of them redone because the gradient step "
-               "changed the greedy action",
-               trainer.speculativeSteps(), trainer.redoneSteps());
   }
   catch (const TrainingDivergedError& e)
   {

@@ -140,8 +140,8 @@ TrainTiming train(const Configs& c, const TrainingConfig& training, TimedTask& e
   t.wall = bench::wallSeconds() - w0;
   t.steps = trainer.totalSteps();
   t.episodes = trainer.episode();
-  t.speculative_steps = trainer.speculativeSteps();
-  t.redone_steps = trainer.redoneSteps();
+  t.speculative_steps = trainer.stepperStats().early_steps;
+  t.redone_steps = trainer.stepperStats().redone_steps;
   return t;
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "snake_ddqn/agent/stepper.h"
 #include "snake_ddqn/rl/agent_config.h"
 #include "snake_ddqn/rl/environment.h"
 
@@ -103,12 +104,9 @@ enum class StopReason : int
 /// of the squared TD error of the taken action; weights start Glorot-uniform with zero biases (Keras).
 /// One thread (TrainingConfig::threads = 1) and one seed reproduce a run exactly.
 ///
-/// With TrainingConfig::overlap_physics and an environment with deterministicReplay() (SnakeTask), the
-/// physics of step t+1 runs on a second thread during the gradient step of step t: its action is chosen
-/// speculatively with the weights before that gradient step (the exploration draws do not depend on the
-/// weights), then chosen again after it; when the two differ the step is redone after replaying the episode
-/// from its reset seed. Every record, weight and checkpoint is the same as in the sequential loop, bit for
-/// bit (tested); only wall time changes. The environment is then stepped from two threads, never at once.
+/// How the steps are taken is the Stepper's (stepper.h): with TrainingConfig::overlap_physics and an
+/// environment with deterministicReplay() the next step's physics overlaps this step's gradient steps, with
+/// the same records, weights and checkpoints bit for bit; only wall time changes.
 class Trainer
 {
 public:
@@ -118,8 +116,8 @@ public:
   Trainer(const Trainer&) = delete;
   Trainer& operator=(const Trainer&) = delete;
 
-  /// Called after every environment step (from the thread that calls run()). With overlapped physics the
-  /// environment may already have taken the next step: read the record, not the environment.
+  /// Called after every environment step (from the thread that calls run()). The environment may already
+  /// have taken the next step (overlapped physics): read the record, not the environment.
   void setStepCallback(std::function<void(const StepRecord&)> callback);
   /// Called after every finished episode (after its checkpoints were written).
   void setEpisodeCallback(std::function<void(const EpisodeRecord&)> callback);
@@ -159,11 +157,8 @@ public:
   double bestReward() const;     ///< highest episode reward so far (-inf before the first episode)
   int failedEpisodes() const;    ///< episodes ended by a physics blow-up (or a non-finite reward), over resumes
   long long gradientSteps() const;  ///< gradient steps taken
-  /// Steps this process started on the physics thread before their action was final (0 when sequential).
-  long long speculativeSteps() const;
-  /// Of those, the steps whose action changed with the gradient step: the episode was replayed and the
-  /// step redone (the wall-time cost of the overlap).
-  long long redoneSteps() const;
+  /// Environment work beyond the steps taken, in this process (all zero before run() and when sequential).
+  const StepperStats& stepperStats() const;
   const std::string& outputDir() const;
   const AgentConfig& agentConfig() const;
   const TrainingConfig& trainingConfig() const;
