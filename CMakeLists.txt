@@ -48,6 +48,7 @@ catkin_package(
 add_library(snake_ddqn_common
   src/common/config_reader.cpp
   src/common/csv_log.cpp
+  src/common/atomic_file.cpp
   src/common/random_utils.cpp
   src/common/stop_signal.cpp
 )
@@ -76,6 +77,8 @@ add_library(snake_ddqn_rl
   src/rl/epsilon_schedule.cpp
   src/rl/agent_config.cpp
   src/rl/evaluator.cpp
+  src/rl/training_log.cpp
+  src/rl/run_directory.cpp
 )
 target_link_libraries(snake_ddqn_rl PUBLIC snake_ddqn_sim)
 target_compile_options(snake_ddqn_rl PRIVATE ${SNAKE_DDQN_WARNINGS})
@@ -91,7 +94,9 @@ add_library(snake_ddqn_agent
   src/agent/greedy_policy.cpp
   src/agent/stepper.cpp
   src/agent/speculative_stepper.cpp
+  src/agent/training_state.cpp
   src/agent/trainer.cpp
+  src/agent/trainer_checkpoint.cpp
 )
 target_include_directories(snake_ddqn_agent PUBLIC include ${TORCH_INCLUDE_DIRS})
 target_link_libraries(snake_ddqn_agent PUBLIC snake_ddqn_rl ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})

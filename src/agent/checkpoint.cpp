@@ -2,11 +2,7 @@
 
 #include <caffe2/serialize/in_memory_adapter.h>
 #include <caffe2/serialize/inline_container.h>
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
-#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +11,7 @@
 #include <sstream>
 
 #include "snake_ddqn/agent/checkpoint_io.h"
+#include "snake_ddqn/common/atomic_file.h"
 
 namespace snake_ddqn
 {
@@ -22,11 +19,6 @@ namespace
 {
 constexpr const char* kMagic = "SNAKE_DDQN_CHECKPOINT";
 constexpr std::size_t kMaxHeaderBytes = 1024;
-
-std::string errnoText()
-{
-  return std::strerror(errno);
-}
 
 // Splits off the next '\n'-terminated line starting at `pos`; false when there is none within the header.
 bool nextLine(const std::string& data, std::size_t& pos, std::string& line)
@@ -143,57 +135,6 @@ std::uint64_t fnv1a64(const char* data, std::size_t size)
   return hash;
 }
 
-void writeFileAtomically(const std::string& path, const std::string& bytes)
-{
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  fs::path dir = target.parent_path();
-  if (dir.empty())
-    dir = ".";
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec)
-    throw CheckpointError(path + ": cannot create the directory " + dir.string() + ": " + ec.message());
-  const std::string tmp = (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0)
-    throw CheckpointError(path + ": cannot create the temporary file " + tmp + ": " + errnoText());
-  std::size_t written = 0;
-  while (written < bytes.size())
-  {
-    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-    if (n < 0 && errno == EINTR)
-      continue;
-    if (n <= 0)
-    {
-      const std::string why = errnoText();
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw CheckpointError(path + ": writing " + tmp + " failed: " + why);
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0)
-  {
-    const std::string why = errnoText();
-    ::unlink(tmp.c_str());
-    throw CheckpointError(path + ": flushing " + tmp + " failed: " + why);
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0)
-  {
-    const std::string why = errnoText();
-    ::unlink(tmp.c_str());
-    throw CheckpointError(path + ": renaming " + tmp + " failed: " + why);
-  }
-  // Make the rename itself durable.
-  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir_fd >= 0)
-  {
-    ::fsync(dir_fd);
-    ::close(dir_fd);
-  }
-}
-
 void writeCheckpointFile(const std::string& path, const NetworkShape& shape, torch::serialize::OutputArchive& archive)
 {
   std::ostringstream payload_stream;
@@ -212,7 +153,14 @@ void writeCheckpointFile(const std::string& path, const NetworkShape& shape, tor
          << shape.stride << " " << shape.hidden_units << " " << shape.actions << "\n"
          << "payload " << payload.size() << " fnv1a64 " << std::hex << std::setw(16) << std::setfill('0')
          << fnv1a64(payload.data(), payload.size()) << "\n";
-  writeFileAtomically(path, header.str() + payload);
+  try
+  {
+    writeFileAtomically(path, header.str() + payload);
+  }
+  catch (const std::runtime_error& e)
+  {
+    throw CheckpointError(e.what());
+  }
 }
 
 NetworkShape readCheckpointFile(const std::string& path, torch::serialize::InputArchive& archive)
@@ -311,17 +259,7 @@ CheckpointInfo readCheckpointInfo(const std::string& path, torch::serialize::Inp
   try
   {
     torch::serialize::InputArchive meta = checkpointSection(archive, "meta", path);
-    info.episode = static_cast<int>(checkpointInt(meta, "episode", path));
-    info.total_steps = checkpointInt(meta, "total_steps", path);
-    info.gradient_steps = checkpointInt(meta, "gradient_steps", path);
-    info.epsilon = checkpointDouble(meta, "epsilon", path);
-    info.best_reward = checkpointDouble(meta, "best_reward", path);
-    info.last_episode_reward = checkpointDouble(meta, "last_episode_reward", path);
-    info.replay_size = static_cast<int>(checkpointInt(meta, "replay_size", path));
-    info.config_yaml = checkpointString(meta, "config_yaml", path);
-    c10::IValue failed;
-    if (meta.try_read("failed_episodes", failed) && failed.isInt())
-      info.failed_episodes = static_cast<int>(failed.toInt());
+    static_cast<TrainingState&>(info) = readTrainingState(meta, path);
   }
   catch (const c10::Error& e)
   {

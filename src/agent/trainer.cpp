@@ -1,31 +1,16 @@
+// The training loop: Double DQN with experience replay (the paper's algorithm), episode by episode. The run
+// directory is RunDirectory's, the checkpoint trainer_checkpoint.cpp's, the way steps are taken a Stepper's.
 #include "snake_ddqn/agent/trainer.h"
 
-#include <ATen/CPUGeneratorImpl.h>
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <chrono>
 #include <cmath>
-#include <cstring>
-#include <deque>
-#include <filesystem>
-#include <fstream>
+#include <cstdint>
 #include <limits>
-#include <mutex>
-#include <random>
 #include <sstream>
 
-#include "snake_ddqn/agent/checkpoint_io.h"
-#include "snake_ddqn/common/csv_log.h"
-#include "snake_ddqn/agent/ddqn_agent.h"
-#include "snake_ddqn/agent/stepper.h"
-#include "snake_ddqn/rl/epsilon_schedule.h"
-#include "snake_ddqn/common/random_utils.h"
-#include "snake_ddqn/rl/replay_memory.h"
-#include "snake_ddqn/rl/state_encoding.h"
 #include "snake_ddqn/agent/torch_threads.h"
+#include "snake_ddqn/common/random_utils.h"
+#include "snake_ddqn/rl/state_encoding.h"
+#include "trainer_impl.h"
 
 namespace snake_ddqn
 {
@@ -37,372 +22,55 @@ constexpr std::uint64_t kExploreStream = 2;  // epsilon-greedy draws
 constexpr std::uint64_t kReplayStream = 3;   // replay batch sampling
 constexpr std::uint64_t kTorchStream = 4;    // torch::manual_seed (network initialisation)
 
-const std::vector<std::string> kEpisodeColumns = { "episode",   "total_steps", "epsilon",    "reward",
-                                                   "steps",     "reached_goal", "truncated", "failed",
-                                                   "mean_loss", "mean_max_q",  "wall_time",  "sim_time" };
-const std::vector<std::string> kStepColumns = { "step", "episode", "action", "reward", "epsilon", "loss", "max_q" };
+constexpr double kNoLoss = std::numeric_limits<double>::quiet_NaN();
 
 double seconds(std::chrono::steady_clock::duration d)
 {
   return std::chrono::duration<double>(d).count();
 }
 
-torch::Tensor torchGeneratorState()
+/// The replay memory's record of the step from `state` with `action`.
+Transition transitionOf(int state, int action, const StepResult& result, bool truncated)
 {
-  auto gen = at::detail::getDefaultCPUGenerator();
-  std::lock_guard<std::mutex> lock(gen.mutex());
-  return gen.get_state();
+  Transition t;
+  t.state = static_cast<std::int16_t>(state);
+  t.action = static_cast<std::int8_t>(action);
+  t.reward = static_cast<float>(result.reward);
+  t.next_state = static_cast<std::int16_t>(result.next_state);
+  t.flags = static_cast<std::uint8_t>((result.terminated ? kTerminated : 0) | (truncated ? kTruncated : 0));
+  return t;
 }
-
-void setTorchGeneratorState(const torch::Tensor& state)
-{
-  auto gen = at::detail::getDefaultCPUGenerator();
-  std::lock_guard<std::mutex> lock(gen.mutex());
-  gen.set_state(state);
-}
-
-/// The files that make a directory "hold a run".
-const char* const kRunFiles[] = { "latest.pt", "best.pt", "episodes.csv", "steps.csv" };
-
-/// Keeps the header line and the complete rows of CSV file `path` whose first column is at most `limit`;
-/// drops the rest (rows after a checkpoint, a row cut off mid-line). Returns the rows dropped (0 and no
-/// rewrite when nothing is to drop or the file is absent).
-long long trimCsv(const std::string& path, double limit)
-{
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    return 0;
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  std::size_t keep = 0;  // bytes kept
-  long long dropped = 0;
-  std::size_t pos = 0;
-  bool header = true, cut = false;
-  while (pos < text.size())
-  {
-    const std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos)
-    {
-      ++dropped;  // no newline: cut off by a kill
-      break;
-    }
-    if (!header && !cut)
-    {
-      char* parsed_end = nullptr;
-      const double first = std::strtod(text.c_str() + pos, &parsed_end);
-      cut = parsed_end == text.c_str() + pos || *parsed_end != ',' || !(first <= limit);
-    }
-    if (header || !cut)
-      keep = end + 1;
-    else
-      ++dropped;
-    header = false;
-    pos = end + 1;
-  }
-  if (dropped > 0)
-    writeFileAtomically(path, text.substr(0, keep));
-  return dropped;
-}
-
 }  // namespace
-
-struct Trainer::Impl
-{
-  Impl(const AgentConfig& a, const TrainingConfig& t, Environment& e)
-    : agent_config(a)
-    , training(t)
-    , env(e)
-    , schedule(a.epsilon_initial, a.epsilon_final, a.epsilon_decay_steps, a.epsilon_update_every)
-    , memory(a.replay_capacity)
-  {
-  }
-
-  AgentConfig agent_config;
-  TrainingConfig training;
-  Environment& env;
-  EpsilonSchedule schedule;
-  ReplayMemory memory;
-  std::unique_ptr<DdqnAgent> agent;
-  std::mt19937_64 env_rng, explore_rng, replay_rng;
-
-  int episode = 0;
-  long long total_steps = 0;
-  long long gradient_steps = 0;
-  int failed_episodes = 0;
-  bool resumed = false;
-  bool output_open = false;
-  bool diverged = false;
-  int latest_episode = -1;  ///< episode of the latest.pt on disk (written or resumed from); -1 none
-  int best_episode = -1;    ///< episode of the best.pt written by this process; -1 none
-  int lock_fd = -1;         ///< flock on <output_dir>/.lock
-  OutputDirReport report;
-  double best_reward = -std::numeric_limits<double>::infinity();
-  double last_episode_reward = 0.0;
-  double total_wall_time = 0.0;
-  double total_sim_time = 0.0;
-  std::deque<double> recent_rewards, recent_steps;
-
-  std::function<void(const StepRecord&)> step_callback;
-  std::function<void(const EpisodeRecord&)> episode_callback;
-  std::unique_ptr<CsvLog> episode_log, step_log;
-  std::unique_ptr<Stepper> stepper;  ///< created by run(), once the agent is final
-
-  std::string path(const char* name) const { return (std::filesystem::path(training.output_dir) / name).string(); }
-  double epsilonNow() const { return schedule.value(total_steps); }
-
-  ~Impl()
-  {
-    if (lock_fd >= 0)
-      ::close(lock_fd);
-  }
-  void save(const std::string& file);
-  void openLogs();
-  OutputDirReport openOutputDir();
-  /// openOutputDir once the lock is held: the checks, the clean-up, the probe, the logs.
-  void prepareLockedOutputDir();
-  /// Stops learning: throws TrainingDivergedError naming the step and the checkpoints kept.
-  [[noreturn]] void diverge(const std::string& what);
-  /// Runs one episode; returns true when it was cut short by should_stop.
-  bool runEpisode(const std::function<bool()>& should_stop);
-  /// gradient_steps_per_env_step updates once the memory holds min_replay_size transitions; the last loss,
-  /// NaN when none ran (warm-up).
-  double learn();
-};
-
-void Trainer::Impl::diverge(const std::string& what)
-{
-  diverged = true;
-  std::ostringstream msg;
-  msg << "training: learning diverged at environment step " << total_steps << " (episode " << episode + 1
-      << ", gradient step " << gradient_steps << "): " << what << ". Learning stopped; ";
-  if (latest_episode >= 0)
-    msg << "the last good checkpoint " << path("latest.pt") << " (episode " << latest_episode << ")";
-  else
-    msg << "no latest.pt had been written yet";
-  if (best_episode >= 0)
-    msg << " and best.pt (episode " << best_episode << ")";
-  msg << " are kept as they were. Lower agent.learning_rate or set agent.grad_clip_norm, then resume";
-  throw TrainingDivergedError(msg.str());
-}
-
-OutputDirReport Trainer::Impl::openOutputDir()
-{
-  if (output_open)
-    return report;
-  namespace fs = std::filesystem;
-  const std::string where = "training: key 'output_dir': value '" + training.output_dir + "' is invalid: expected ";
-  std::error_code ec;
-  fs::create_directories(training.output_dir, ec);
-  if (ec)
-    throw ConfigError(where + "a directory that can be created (" + ec.message() + ")");
-  if (lock_fd < 0)
-  {
-    const std::string lock_path = path(".lock");
-    const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd < 0)
-      throw ConfigError(where + "a writable directory (cannot create " + lock_path + ": " + std::strerror(errno) + ")");
-    if (::flock(fd, LOCK_EX | LOCK_NB) != 0)
-    {
-      ::close(fd);
-      throw ConfigError(where + "a directory no other training process uses (another one holds " + lock_path + ")");
-    }
-    lock_fd = fd;
-  }
-  try
-  {
-    prepareLockedOutputDir();
-  }
-  catch (...)
-  {
-    ::close(lock_fd);  // a refused directory is not kept locked
-    lock_fd = -1;
-    throw;
-  }
-  output_open = true;
-  return report;
-}
-
-void Trainer::Impl::prepareLockedOutputDir()
-{
-  namespace fs = std::filesystem;
-  const std::string where = "training: key 'output_dir': value '" + training.output_dir + "' is invalid: expected ";
-  std::error_code ec;
-  if (!resumed)
-  {
-    std::string found;
-    for (const char* name : kRunFiles)
-      if (fs::exists(path(name)))
-        found += (found.empty() ? "" : ", ") + std::string(name);
-    if (!found.empty())
-      throw ConfigError("training: key 'output_dir': '" + training.output_dir + "' already holds a run (" + found +
-                        "): it is not overwritten. Resume it (train_node: ~resume true, launch argument "
-                        "resume:=true) or choose another output_dir");
-  }
-  // Temporaries of a writer killed mid-checkpoint (we hold the lock: no live writer owns them).
-  for (const auto& entry : fs::directory_iterator(training.output_dir, ec))
-  {
-    const std::string name = entry.path().filename().string();
-    if (name.size() > 1 && name[0] == '.' && name.find(".tmp-") != std::string::npos)
-      report.removed_temporaries.push_back(name);
-  }
-  for (const std::string& name : report.removed_temporaries)
-    fs::remove(path(name.c_str()), ec);
-  // A probe checkpoint of full size: an unwritable directory or a full disk fails now, not hours later.
-  const std::string probe = path(".write_probe.pt");
-  try
-  {
-    save(probe);
-  }
-  catch (const CheckpointError& e)
-  {
-    throw ConfigError(where + "a directory with room for checkpoints: the probe write failed: " + e.what());
-  }
-  fs::remove(probe, ec);
-  if (resumed)
-  {
-    report.episode_rows_dropped = static_cast<int>(trimCsv(path("episodes.csv"), episode));
-    report.step_rows_dropped = trimCsv(path("steps.csv"), static_cast<double>(total_steps));
-  }
-  openLogs();
-}
-
-void Trainer::Impl::openLogs()
-{
-  try
-  {
-    if (!episode_log)
-      episode_log = std::make_unique<CsvLog>(path("episodes.csv"), kEpisodeColumns);
-    if (training.step_log && !step_log)
-      step_log = std::make_unique<CsvLog>(path("steps.csv"), kStepColumns);
-  }
-  catch (const std::runtime_error& e)
-  {
-    throw ConfigError(std::string("training: output_dir: ") + e.what());
-  }
-}
-
-void Trainer::Impl::save(const std::string& file)
-{
-  if (diverged)
-    throw TrainingDivergedError("training: learning diverged: " + file + " is not written from that state");
-  if (!agent->finite())
-    diverge("a weight or an Adam moment is NaN or infinite; " + file + " was not written");
-  torch::serialize::OutputArchive archive;
-  agent->save(archive);
-
-  torch::serialize::OutputArchive meta;
-  meta.write("episode", c10::IValue(static_cast<int64_t>(episode)));
-  meta.write("total_steps", c10::IValue(static_cast<int64_t>(total_steps)));
-  meta.write("gradient_steps", c10::IValue(static_cast<int64_t>(gradient_steps)));
-  meta.write("epsilon", c10::IValue(epsilonNow()));
-  meta.write("best_reward", c10::IValue(best_reward));
-  meta.write("last_episode_reward", c10::IValue(last_episode_reward));
-  meta.write("total_wall_time", c10::IValue(total_wall_time));
-  meta.write("total_sim_time", c10::IValue(total_sim_time));
-  meta.write("replay_size", c10::IValue(static_cast<int64_t>(memory.size())));
-  meta.write("failed_episodes", c10::IValue(static_cast<int64_t>(failed_episodes)));
-  meta.write("replay_next_slot", c10::IValue(static_cast<int64_t>(memory.nextSlot())));
-  meta.write("config_yaml", c10::IValue(ddqnConfigToYaml(agent_config, training)));
-  archive.write("meta", meta);
-
-  torch::serialize::OutputArchive rng;
-  rng.write("env", c10::IValue(rngToText(env_rng)));
-  rng.write("explore", c10::IValue(rngToText(explore_rng)));
-  rng.write("replay", c10::IValue(rngToText(replay_rng)));
-  rng.write("torch", torchGeneratorState(), /*is_buffer=*/true);
-  archive.write("rng", rng);
-
-  // The replay memory, oldest first, as compact columns.
-  const int n = memory.size();
-  torch::Tensor states = torch::empty({ n }, torch::kInt16);
-  torch::Tensor actions = torch::empty({ n }, torch::kInt8);
-  torch::Tensor rewards = torch::empty({ n }, torch::kFloat32);
-  torch::Tensor flags = torch::empty({ n }, torch::kUInt8);
-  torch::Tensor next = torch::empty({ n }, torch::kInt16);
-  for (int i = 0; i < n; ++i)
-  {
-    const Transition& t = memory.oldest(i);
-    states.data_ptr<int16_t>()[i] = t.state;
-    actions.data_ptr<int8_t>()[i] = t.action;
-    rewards.data_ptr<float>()[i] = t.reward;
-    flags.data_ptr<uint8_t>()[i] = t.flags;
-    next.data_ptr<int16_t>()[i] = t.next_state;
-  }
-  torch::serialize::OutputArchive replay;
-  replay.write("state", states, true);
-  replay.write("action", actions, true);
-  replay.write("reward", rewards, true);
-  replay.write("flags", flags, true);
-  replay.write("next_state", next, true);
-  archive.write("replay", replay);
-
-  torch::serialize::OutputArchive stats;
-  stats.write("recent_rewards", torch::tensor(std::vector<double>(recent_rewards.begin(), recent_rewards.end()),
-                                              torch::kFloat64),
-              true);
-  stats.write("recent_steps",
-              torch::tensor(std::vector<double>(recent_steps.begin(), recent_steps.end()), torch::kFloat64), true);
-  archive.write("stats", stats);
-
-  writeCheckpointFile(file, agent->shape(), archive);
-}
-
-double Trainer::Impl::learn()
-{
-  double loss = std::numeric_limits<double>::quiet_NaN();
-  if (memory.size() < agent_config.min_replay_size)
-    return loss;
-  for (int k = 0; k < agent_config.gradient_steps_per_env_step; ++k)
-  {
-    loss = agent->trainStep(memory, replay_rng);
-    if (!std::isfinite(loss))
-      diverge(std::string("the TD loss is ") + (std::isnan(loss) ? "NaN" : "infinite") +
-              " (no gradient step was taken with it)");
-    ++gradient_steps;
-  }
-  return loss;
-}
 
 bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
 {
   const auto wall_start = std::chrono::steady_clock::now();
-  const int this_episode = episode + 1;
   EpisodeRecord rec;
-  rec.episode = this_episode;
-  double loss_sum = 0.0;
+  rec.episode = progress.episode + 1;
+  double loss_sum = 0.0, max_q_sum = 0.0;
   int loss_count = 0;
-  double max_q_sum = 0.0;
-  bool interrupted = false;
-  StepRecord step_rec;
-  double row[12];
 
+  // Observe the first state s_1 (the episode's randomness from the environment stream).
   int state = stepper->reset(env_rng());
   for (;;)
   {
+    // a_t: with probability epsilon a uniform action, else argmax_a Q(s_t, a).
     const ActionChoice choice = stepper->choose(state, epsilonNow());
+    // Execute a_t, observe r_t and s_t+1.
     StepResult result = stepper->step(choice.action);
     if (!std::isfinite(result.reward))
       result.failed = true;  // learning from it would turn every weight into NaN: handled like a blow-up
     ++rec.steps;
-    ++total_steps;
-    const bool step_limit = training.max_total_steps > 0 && total_steps >= training.max_total_steps;
-    const bool truncated =
-        !result.terminated && !result.failed && (result.truncated || rec.steps >= training.max_episode_steps || step_limit);
-    if (!result.failed)
-    {
-      // A blown-up simulation gives no meaningful next state: that transition is not learned from.
-      Transition t;
-      t.state = static_cast<std::int16_t>(state);
-      t.action = static_cast<std::int8_t>(choice.action);
-      t.reward = static_cast<float>(result.reward);
-      t.next_state = static_cast<std::int16_t>(result.next_state);
-      t.flags = static_cast<std::uint8_t>((result.terminated ? kTerminated : 0) | (truncated ? kTruncated : 0));
-      memory.push(t);
-    }
+    ++progress.total_steps;
+    const bool step_limit = training.max_total_steps > 0 && progress.total_steps >= training.max_total_steps;
+    const bool truncated = !result.terminated && !result.failed &&
+                           (result.truncated || rec.steps >= training.max_episode_steps || step_limit);
     const bool episode_ends = result.terminated || result.failed || truncated;
-
-    double loss = std::numeric_limits<double>::quiet_NaN();
+    // Store (s_t, a_t, r_t, s_t+1); a blown-up simulation gives no meaningful s_t+1: not learned from.
+    if (!result.failed)
+      memory.push(transitionOf(state, choice.action, result, truncated));
+    // Learn from uniform minibatches (the stepper may take the next step meanwhile).
+    double loss = kNoLoss;
     stepper->learn([&] { loss = learn(); }, !episode_ends, result.next_state, epsilonNow());
     if (!std::isnan(loss))
     {
@@ -412,26 +80,17 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
     rec.reward += result.reward;
     max_q_sum += choice.max_q;
 
-    step_rec.step = total_steps;
-    step_rec.episode = this_episode;
-    step_rec.action = choice.action;
-    step_rec.reward = result.reward;
-    step_rec.epsilon = choice.epsilon;
-    step_rec.loss = loss;
-    step_rec.max_q = choice.max_q;
-    if (step_log)
-    {
-      row[0] = static_cast<double>(step_rec.step);
-      row[1] = step_rec.episode;
-      row[2] = step_rec.action;
-      row[3] = step_rec.reward;
-      row[4] = step_rec.epsilon;
-      row[5] = step_rec.loss;
-      row[6] = step_rec.max_q;
-      step_log->row(row, 7);
-    }
+    StepRecord step;
+    step.step = progress.total_steps;
+    step.episode = rec.episode;
+    step.action = choice.action;
+    step.reward = result.reward;
+    step.epsilon = choice.epsilon;
+    step.loss = loss;
+    step.max_q = choice.max_q;
+    run_dir.log().write(step);
     if (step_callback)
-      step_callback(step_rec);
+      step_callback(step);
 
     if (episode_ends)
     {
@@ -442,26 +101,47 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
     }
     if (should_stop && should_stop())
     {
-      interrupted = true;
+      rec.interrupted = true;
       rec.truncated = true;
       break;
     }
     state = result.next_state;
   }
-
-  episode = this_episode;
-  if (rec.failed)
-    ++failed_episodes;
-  rec.failed_episodes = failed_episodes;
-  rec.interrupted = interrupted;
-  rec.total_steps = total_steps;
-  rec.epsilon = epsilonNow();
-  rec.mean_loss = loss_count ? loss_sum / loss_count : std::numeric_limits<double>::quiet_NaN();
+  rec.mean_loss = loss_count ? loss_sum / loss_count : kNoLoss;
   rec.mean_max_q = rec.steps ? max_q_sum / rec.steps : 0.0;
-  rec.sim_time = stepper->simTime();
-  last_episode_reward = rec.reward;
+  endEpisode(rec, wall_start);
+  return rec.interrupted;
+}
 
-  if (episode % agent_config.target_update_episodes == 0)
+double Trainer::Impl::learn()
+{
+  double loss = kNoLoss;
+  if (memory.size() < agent_config.min_replay_size)
+    return loss;
+  for (int k = 0; k < agent_config.gradient_steps_per_env_step; ++k)
+  {
+    loss = agent->trainStep(memory, replay_rng);
+    if (!std::isfinite(loss))
+      diverge(std::string("the TD loss is ") + (std::isnan(loss) ? "NaN" : "infinite") +
+              " (no gradient step was taken with it)");
+    ++progress.gradient_steps;
+  }
+  return loss;
+}
+
+void Trainer::Impl::endEpisode(EpisodeRecord& rec, std::chrono::steady_clock::time_point wall_start)
+{
+  progress.episode = rec.episode;
+  if (rec.failed)
+    ++progress.failed_episodes;
+  rec.failed_episodes = progress.failed_episodes;
+  rec.total_steps = progress.total_steps;
+  rec.epsilon = epsilonNow();
+  rec.sim_time = stepper->simTime();
+  progress.last_episode_reward = rec.reward;
+
+  // Every target_update_episodes episodes the target net becomes a copy of the online net.
+  if (progress.episode % agent_config.target_update_episodes == 0)
   {
     agent->syncTarget();
     rec.target_synced = true;
@@ -484,60 +164,56 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
   rec.rolling_mean_steps = sum_s / rec.rolling_window;
 
   rec.wall_time = seconds(std::chrono::steady_clock::now() - wall_start);
-  total_wall_time += rec.wall_time;
-  total_sim_time += rec.sim_time;
-  rec.total_wall_time = total_wall_time;
-  rec.total_sim_time = total_sim_time;
+  progress.total_wall_time += rec.wall_time;
+  progress.total_sim_time += rec.sim_time;
+  rec.total_wall_time = progress.total_wall_time;
+  rec.total_sim_time = progress.total_sim_time;
 
   // The paper's model selection: the highest episodic reward so far. A cut-short episode does not count.
-  const bool new_best = !interrupted && rec.reward > best_reward;
-  const bool checkpoint = episode % training.checkpoint_every == 0;
-  if (new_best)
-  {
-    best_reward = rec.reward;
-    rec.new_best = true;
-  }
+  rec.new_best = !rec.interrupted && rec.reward > progress.best_reward;
+  const bool checkpoint = progress.episode % training.checkpoint_every == 0;
+  if (rec.new_best)
+    progress.best_reward = rec.reward;
 
   // The episode's rows reach the files before any checkpoint that counts it: after a kill the logs hold at
   // least what latest.pt holds, and resuming drops the rest.
-  row[0] = rec.episode;
-  row[1] = static_cast<double>(rec.total_steps);
-  row[2] = rec.epsilon;
-  row[3] = rec.reward;
-  row[4] = rec.steps;
-  row[5] = rec.reached_goal;
-  row[6] = rec.truncated;
-  row[7] = rec.failed;
-  row[8] = rec.mean_loss;
-  row[9] = rec.mean_max_q;
-  row[10] = rec.wall_time;
-  row[11] = rec.sim_time;
-  episode_log->row(row, 12);
-  if (new_best || checkpoint)
+  run_dir.log().write(rec);
+  run_dir.log().flush(/*durable=*/rec.new_best || checkpoint);
+  if (rec.new_best)
   {
-    episode_log->sync();
-    if (step_log)
-      step_log->sync();
-  }
-  else
-  {
-    episode_log->flush();
-    if (step_log)
-      step_log->flush();
-  }
-  if (new_best)
-  {
-    save(path("best.pt"));
-    best_episode = episode;
+    save(run_dir.path("best.pt"));
+    best_episode = progress.episode;
   }
   if (checkpoint)
   {
-    save(path("latest.pt"));
-    latest_episode = episode;
+    save(run_dir.path("latest.pt"));
+    latest_episode = progress.episode;
   }
   if (episode_callback)
     episode_callback(rec);
-  return interrupted;
+}
+
+void Trainer::Impl::diverge(const std::string& what)
+{
+  diverged = true;
+  std::ostringstream msg;
+  msg << "training: learning diverged at environment step " << progress.total_steps << " (episode "
+      << progress.episode + 1 << ", gradient step " << progress.gradient_steps << "): " << what
+      << ". Learning stopped; ";
+  if (latest_episode >= 0)
+    msg << "the last good checkpoint " << run_dir.path("latest.pt") << " (episode " << latest_episode << ")";
+  else
+    msg << "no latest.pt had been written yet";
+  if (best_episode >= 0)
+    msg << " and best.pt (episode " << best_episode << ")";
+  msg << " are kept as they were. Lower agent.learning_rate or set agent.grad_clip_norm, then resume";
+  throw TrainingDivergedError(msg.str());
+}
+
+OutputDirReport Trainer::Impl::openOutputDir()
+{
+  const ResumePoint point{ progress.episode, progress.total_steps };
+  return run_dir.open(resumed ? &point : nullptr, training.step_log, [this](const std::string& probe) { save(probe); });
 }
 
 Trainer::Trainer(const AgentConfig& agent, const TrainingConfig& training, Environment& env)
@@ -574,119 +250,7 @@ void Trainer::setEpisodeCallback(std::function<void(const EpisodeRecord&)> callb
 
 void Trainer::resume(const std::string& checkpoint_path)
 {
-  Impl& m = *impl_;
-  if (m.output_open)
-    throw std::logic_error("Trainer::resume: call it before openOutputDir() or run()");
-  torch::serialize::InputArchive archive;
-  const NetworkShape stored = readCheckpointFile(checkpoint_path, archive);
-  checkShape(checkpoint_path, stored, m.agent->shape());
-
-  // Everything is read into temporaries first, so a bad file leaves the trainer unchanged.
-  auto agent = std::make_unique<DdqnAgent>(m.agent_config, m.agent->actions());
-  agent->load(archive, checkpoint_path);
-  try
-  {
-    torch::serialize::InputArchive meta = checkpointSection(archive, "meta", checkpoint_path);
-    torch::serialize::InputArchive rng = checkpointSection(archive, "rng", checkpoint_path);
-    torch::serialize::InputArchive replay = checkpointSection(archive, "replay", checkpoint_path);
-    torch::serialize::InputArchive stats = checkpointSection(archive, "stats", checkpoint_path);
-
-    const long long episode = checkpointInt(meta, "episode", checkpoint_path);
-    const long long total_steps = checkpointInt(meta, "total_steps", checkpoint_path);
-    const long long gradient_steps = checkpointInt(meta, "gradient_steps", checkpoint_path);
-    const double best_reward = checkpointDouble(meta, "best_reward", checkpoint_path);
-    const double last_reward = checkpointDouble(meta, "last_episode_reward", checkpoint_path);
-    const double wall = checkpointDouble(meta, "total_wall_time", checkpoint_path);
-    const double sim = checkpointDouble(meta, "total_sim_time", checkpoint_path);
-    c10::IValue next_value;  // absent in checkpoints written before the slot layout was stored
-    const long long replay_next =
-        meta.try_read("replay_next_slot", next_value) && next_value.isInt() ? next_value.toInt() : -1;
-    c10::IValue failed_value;  // absent in checkpoints written before it was counted
-    const long long failed =
-        meta.try_read("failed_episodes", failed_value) && failed_value.isInt() ? failed_value.toInt() : 0;
-    if (episode < 0 || total_steps < 0 || gradient_steps < 0 || episode > std::numeric_limits<int>::max() ||
-        failed < 0 || failed > episode)
-      throw CheckpointError(checkpoint_path + ": the checkpoint's counters are invalid");
-
-    std::mt19937_64 env_rng, explore_rng, replay_rng;
-    try
-    {
-      rngFromText(checkpointString(rng, "env", checkpoint_path), env_rng);
-      rngFromText(checkpointString(rng, "explore", checkpoint_path), explore_rng);
-      rngFromText(checkpointString(rng, "replay", checkpoint_path), replay_rng);
-    }
-    catch (const std::invalid_argument& e)
-    {
-      throw CheckpointError(checkpoint_path + ": a generator state is corrupt: " + e.what());
-    }
-    const torch::Tensor torch_state = checkpointTensor(rng, "torch", checkpoint_path, torch::kUInt8);
-
-    const torch::Tensor states = checkpointTensor(replay, "state", checkpoint_path, torch::kInt16);
-    const torch::Tensor actions = checkpointTensor(replay, "action", checkpoint_path, torch::kInt8);
-    const torch::Tensor rewards = checkpointTensor(replay, "reward", checkpoint_path, torch::kFloat32);
-    const torch::Tensor flags = checkpointTensor(replay, "flags", checkpoint_path, torch::kUInt8);
-    const torch::Tensor next = checkpointTensor(replay, "next_state", checkpoint_path, torch::kInt16);
-    const int64_t n = states.numel();
-    if (actions.numel() != n || rewards.numel() != n || flags.numel() != n || next.numel() != n)
-      throw CheckpointError(checkpoint_path + ": the replay memory columns differ in length");
-    // A smaller configured capacity keeps the newest transitions.
-    const int64_t first = std::max<int64_t>(0, n - m.agent_config.replay_capacity);
-    std::vector<Transition> transitions;
-    transitions.reserve(static_cast<std::size_t>(n - first));
-    for (int64_t i = first; i < n; ++i)
-    {
-      Transition t;
-      t.state = states.data_ptr<int16_t>()[i];
-      t.action = actions.data_ptr<int8_t>()[i];
-      t.reward = rewards.data_ptr<float>()[i];
-      t.flags = flags.data_ptr<uint8_t>()[i];
-      t.next_state = next.data_ptr<int16_t>()[i];
-      if (t.state < 0 || t.state >= kStateBins || t.next_state < 0 || t.next_state >= kStateBins || t.action < 0 ||
-          t.action >= agent->actions())
-        throw CheckpointError(checkpoint_path + ": the replay memory holds an invalid transition");
-      transitions.push_back(t);
-    }
-    const torch::Tensor recent_r = checkpointTensor(stats, "recent_rewards", checkpoint_path, torch::kFloat64);
-    const torch::Tensor recent_s = checkpointTensor(stats, "recent_steps", checkpoint_path, torch::kFloat64);
-    if (recent_r.numel() != recent_s.numel())
-      throw CheckpointError(checkpoint_path + ": the rolling statistics differ in length");
-
-    // Commit.
-    m.agent = std::move(agent);
-    m.episode = static_cast<int>(episode);
-    m.total_steps = total_steps;
-    m.gradient_steps = gradient_steps;
-    m.failed_episodes = static_cast<int>(failed);
-    m.resumed = true;
-    std::error_code ec;
-    if (std::filesystem::equivalent(checkpoint_path, m.path("latest.pt"), ec))
-      m.latest_episode = static_cast<int>(episode);
-    m.best_reward = best_reward;
-    m.last_episode_reward = last_reward;
-    m.total_wall_time = wall;
-    m.total_sim_time = sim;
-    m.env_rng = env_rng;
-    m.explore_rng = explore_rng;
-    m.replay_rng = replay_rng;
-    setTorchGeneratorState(torch_state);
-    // The ring's slot layout too (checkpoints before it was stored: oldest first), when it fits this ring.
-    if (replay_next >= 0 && replay_next < m.agent_config.replay_capacity && first == 0 &&
-        (n == m.agent_config.replay_capacity || replay_next == n % m.agent_config.replay_capacity))
-      m.memory.assign(transitions, static_cast<int>(replay_next));
-    else
-      m.memory.assign(transitions);
-    m.recent_rewards.assign(recent_r.data_ptr<double>(), recent_r.data_ptr<double>() + recent_r.numel());
-    m.recent_steps.assign(recent_s.data_ptr<double>(), recent_s.data_ptr<double>() + recent_s.numel());
-    while (static_cast<int>(m.recent_rewards.size()) > m.training.rolling_window)
-    {
-      m.recent_rewards.pop_front();
-      m.recent_steps.pop_front();
-    }
-  }
-  catch (const c10::Error& e)
-  {
-    throw CheckpointError(checkpoint_path + ": the checkpoint cannot be read: " + e.what_without_backtrace());
-  }
+  impl_->resume(checkpoint_path);
 }
 
 OutputDirReport Trainer::openOutputDir()
@@ -705,29 +269,24 @@ StopReason Trainer::run(const std::function<bool()>& should_stop)
   StopReason reason = StopReason::EPISODES;
   for (;;)
   {
-    if (m.episode >= m.training.episodes)
+    if (m.progress.episode >= m.training.episodes)
     {
       reason = StopReason::EPISODES;
       break;
     }
-    if (m.training.max_total_steps > 0 && m.total_steps >= m.training.max_total_steps)
+    if (m.training.max_total_steps > 0 && m.progress.total_steps >= m.training.max_total_steps)
     {
       reason = StopReason::STEPS;
       break;
     }
-    if (should_stop && should_stop())
-    {
-      reason = StopReason::REQUESTED;
-      break;
-    }
-    if (m.runEpisode(should_stop))
+    if ((should_stop && should_stop()) || m.runEpisode(should_stop))
     {
       reason = StopReason::REQUESTED;
       break;
     }
   }
-  m.save(m.path("latest.pt"));
-  m.latest_episode = m.episode;
+  m.save(m.run_dir.path("latest.pt"));
+  m.latest_episode = m.progress.episode;
   return reason;
 }
 
@@ -738,12 +297,12 @@ void Trainer::saveCheckpoint(const std::string& path) const
 
 int Trainer::episode() const
 {
-  return impl_->episode;
+  return impl_->progress.episode;
 }
 
 long long Trainer::totalSteps() const
 {
-  return impl_->total_steps;
+  return impl_->progress.total_steps;
 }
 
 double Trainer::epsilon() const
@@ -753,17 +312,17 @@ double Trainer::epsilon() const
 
 double Trainer::bestReward() const
 {
-  return impl_->best_reward;
+  return impl_->progress.best_reward;
 }
 
 int Trainer::failedEpisodes() const
 {
-  return impl_->failed_episodes;
+  return impl_->progress.failed_episodes;
 }
 
 long long Trainer::gradientSteps() const
 {
-  return impl_->gradient_steps;
+  return impl_->progress.gradient_steps;
 }
 
 const StepperStats& Trainer::stepperStats() const

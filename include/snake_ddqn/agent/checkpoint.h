@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <string>
 
+#include "snake_ddqn/agent/training_state.h"
 #include "snake_ddqn/rl/agent_config.h"
 #include "snake_ddqn/common/config_reader.h"
 
@@ -54,21 +55,13 @@ struct NetworkShape
 /// NetworkShape of a config for an environment with `actions` actions.
 NetworkShape networkShapeOf(const NetworkConfig& network, int actions);
 
-/// What a checkpoint says about the run that wrote it.
-struct CheckpointInfo
+/// What a checkpoint says about the run that wrote it: the file, its network and the run's TrainingState
+/// (episode, total_steps, epsilon, best_reward, replay_size, config_yaml...).
+struct CheckpointInfo : TrainingState
 {
   std::string path;
   int format_version = 0;
   NetworkShape shape;
-  int episode = 0;            ///< episodes finished when written
-  long long total_steps = 0;  ///< environment steps taken when written
-  long long gradient_steps = 0;
-  double epsilon = 0.0;       ///< exploration rate for the next step
-  double best_reward = 0.0;   ///< highest episode reward so far
-  double last_episode_reward = 0.0;  ///< reward of the last finished episode (of the best one, for best.pt)
-  int replay_size = 0;        ///< transitions in the stored replay memory
-  int failed_episodes = 0;    ///< episodes ended by a physics blow-up (0 in checkpoints that predate it)
-  std::string config_yaml;    ///< the agent: and training: sections in effect (ddqnConfigToYaml)
 };
 
 /// Reads and verifies a checkpoint (header, checksum, payload) and returns its metadata.

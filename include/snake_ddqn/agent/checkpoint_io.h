@@ -15,13 +15,8 @@ namespace snake_ddqn
 /// 64-bit FNV-1a of `size` bytes.
 std::uint64_t fnv1a64(const char* data, std::size_t size);
 
-/// Writes `bytes` to `path` atomically: a temporary file in the same directory (created if missing),
-/// flushed to disk (fsync), renamed over `path`. Throws CheckpointError naming the path on failure
-/// (the temporary file is removed; an existing `path` is untouched).
-void writeFileAtomically(const std::string& path, const std::string& bytes);
-
 /// Serialises `archive` behind the header (format version, `shape`, payload size, checksum) and writes it
-/// atomically to `path`.
+/// atomically to `path` (writeFileAtomically; CheckpointError on failure).
 void writeCheckpointFile(const std::string& path, const NetworkShape& shape, torch::serialize::OutputArchive& archive);
 
 /// Throws CheckpointError unless the torch archive of `size` bytes at `data` is a valid zip whose code/

@@ -13,47 +13,11 @@
 #include "snake_ddqn/agent/stepper.h"
 #include "snake_ddqn/rl/agent_config.h"
 #include "snake_ddqn/rl/environment.h"
+#include "snake_ddqn/rl/run_directory.h"
+#include "snake_ddqn/rl/training_log.h"
 
 namespace snake_ddqn
 {
-/// One environment step of training (also one row of steps.csv).
-struct StepRecord
-{
-  long long step = 0;     ///< environment steps so far, including this one (1-based)
-  int episode = 0;        ///< the episode this step belongs to (1-based)
-  int action = 0;         ///< gait index taken
-  double reward = 0.0;    ///< reward of this step (Eq. 12)
-  double epsilon = 0.0;   ///< exploration rate used to pick this action
-  double loss = 0.0;      ///< TD loss of this step's gradient step; NaN when no gradient step ran (warm-up)
-  double max_q = 0.0;     ///< max_a Q(s, a) of the online net at the state the action was taken in
-};
-
-/// One finished training episode (also one row of episodes.csv).
-struct EpisodeRecord
-{
-  int episode = 0;              ///< episodes finished so far, including this one (1-based)
-  long long total_steps = 0;    ///< environment steps so far
-  double epsilon = 0.0;         ///< exploration rate after this episode (for the next step)
-  double reward = 0.0;          ///< sum of the rewards of this episode
-  int steps = 0;                ///< steps of this episode
-  bool reached_goal = false;    ///< ended "terminated" (head within goal_radius of the goal)
-  bool truncated = false;       ///< ended by the step limit (or by a stop request, see `interrupted`)
-  bool failed = false;          ///< ended because the simulation blew up (or gave a non-finite reward)
-  int failed_episodes = 0;      ///< episodes so far, over resumes, that ended `failed`
-  bool interrupted = false;     ///< cut short by the should_stop callback of Trainer::run
-  double mean_loss = 0.0;       ///< mean TD loss of this episode's gradient steps; NaN if none ran
-  double mean_max_q = 0.0;      ///< mean over the episode's steps of max_a Q(s, a) of the online net
-  double wall_time = 0.0;       ///< wall-clock time of this episode [s]
-  double sim_time = 0.0;        ///< simulated time of this episode (envs implementing SimClock, else 0) [s]
-  double total_wall_time = 0.0; ///< wall-clock time of training so far, over resumes [s]
-  double total_sim_time = 0.0;  ///< simulated time of training so far, over resumes [s]
-  double rolling_mean_reward = 0.0;  ///< over the last `rolling_window` episodes (fewer at the start)
-  double rolling_mean_steps = 0.0;   ///< over the last `rolling_window` episodes
-  int rolling_window = 0;            ///< episodes in the rolling means
-  bool new_best = false;        ///< this episode's reward is the highest so far: best.pt was written
-  bool target_synced = false;   ///< the target net was copied from the online net after this episode
-};
-
 /// Learning produced a NaN or infinite loss, weight or Adam moment. Trainer::run stops at once and writes no
 /// checkpoint of that state, so latest.pt and best.pt stay the last good ones; the message names the step,
 /// the episode and those checkpoints.
@@ -61,14 +25,6 @@ class TrainingDivergedError : public std::runtime_error
 {
 public:
   using std::runtime_error::runtime_error;
-};
-
-/// What Trainer::openOutputDir found and repaired in the run directory.
-struct OutputDirReport
-{
-  std::vector<std::string> removed_temporaries;  ///< half-written checkpoint copies of a killed process
-  int episode_rows_dropped = 0;    ///< episodes.csv rows after the resumed checkpoint (or cut off mid-line)
-  long long step_rows_dropped = 0; ///< steps.csv rows after the resumed checkpoint (or cut off mid-line)
 };
 
 /// Why Trainer::run returned.

@@ -1,0 +1,94 @@
+#include "snake_ddqn/rl/training_log.h"
+
+#include <filesystem>
+
+namespace snake_ddqn
+{
+namespace
+{
+double count(long long n)
+{
+  return static_cast<double>(n);
+}
+
+/// The largest column count of a log (a row is built on the stack).
+constexpr std::size_t kMaxColumns = 16;
+
+template <class Record>
+void writeRow(CsvLog& log, const std::vector<LogColumn<Record>>& columns, const Record& record)
+{
+  double row[kMaxColumns];
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    row[i] = columns[i].value(record);
+  log.row(row, columns.size());
+}
+}  // namespace
+
+const std::vector<LogColumn<StepRecord>>& stepLogColumns()
+{
+  using R = StepRecord;
+  static const std::vector<LogColumn<R>> columns = {
+    { "step", [](const R& r) { return count(r.step); } },
+    { "episode", [](const R& r) { return count(r.episode); } },
+    { "action", [](const R& r) { return count(r.action); } },
+    { "reward", [](const R& r) { return r.reward; } },
+    { "epsilon", [](const R& r) { return r.epsilon; } },
+    { "loss", [](const R& r) { return r.loss; } },
+    { "max_q", [](const R& r) { return r.max_q; } },
+  };
+  return columns;
+}
+
+const std::vector<LogColumn<EpisodeRecord>>& episodeLogColumns()
+{
+  using R = EpisodeRecord;
+  static const std::vector<LogColumn<R>> columns = {
+    { "episode", [](const R& r) { return count(r.episode); } },
+    { "total_steps", [](const R& r) { return count(r.total_steps); } },
+    { "epsilon", [](const R& r) { return r.epsilon; } },
+    { "reward", [](const R& r) { return r.reward; } },
+    { "steps", [](const R& r) { return count(r.steps); } },
+    { "reached_goal", [](const R& r) { return count(r.reached_goal); } },
+    { "truncated", [](const R& r) { return count(r.truncated); } },
+    { "failed", [](const R& r) { return count(r.failed); } },
+    { "mean_loss", [](const R& r) { return r.mean_loss; } },
+    { "mean_max_q", [](const R& r) { return r.mean_max_q; } },
+    { "wall_time", [](const R& r) { return r.wall_time; } },
+    { "sim_time", [](const R& r) { return r.sim_time; } },
+  };
+  return columns;
+}
+
+TrainingLog::TrainingLog(const std::string& dir, bool step_log)
+{
+  const std::filesystem::path d(dir);
+  episodes_ = std::make_unique<CsvLog>((d / "episodes.csv").string(), columnNames(episodeLogColumns()));
+  if (step_log)
+    steps_ = std::make_unique<CsvLog>((d / "steps.csv").string(), columnNames(stepLogColumns()));
+}
+
+void TrainingLog::write(const StepRecord& record)
+{
+  if (steps_)
+    writeRow(*steps_, stepLogColumns(), record);
+}
+
+void TrainingLog::write(const EpisodeRecord& record)
+{
+  writeRow(*episodes_, episodeLogColumns(), record);
+}
+
+void TrainingLog::flush(bool durable)
+{
+  for (CsvLog* log : { episodes_.get(), steps_.get() })
+  {
+    if (!log)
+      continue;
+    if (durable)
+      log->sync();
+    else
+      log->flush();
+  }
+}
+
+}  // namespace snake_ddqn
