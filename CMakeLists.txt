@@ -48,6 +48,7 @@ catkin_package(
 add_library(snake_ddqn_common
   src/common/config_reader.cpp
   src/common/csv_log.cpp
+  src/common/atomic_file.cpp
   src/common/random_utils.cpp
   src/common/stop_signal.cpp
 )
@@ -76,6 +77,8 @@ add_library(snake_ddqn_rl
   src/rl/epsilon_schedule.cpp
   src/rl/agent_config.cpp
   src/rl/evaluator.cpp
+  src/rl/training_log.cpp
+  src/rl/run_directory.cpp
 )
 target_link_libraries(snake_ddqn_rl PUBLIC snake_ddqn_sim)
 target_compile_options(snake_ddqn_rl PRIVATE ${SNAKE_DDQN_WARNINGS})
@@ -89,7 +92,11 @@ add_library(snake_ddqn_agent
   src/agent/checkpoint.cpp
   src/agent/torch_threads.cpp
   src/agent/greedy_policy.cpp
+  src/agent/stepper.cpp
+  src/agent/speculative_stepper.cpp
+  src/agent/training_state.cpp
   src/agent/trainer.cpp
+  src/agent/trainer_checkpoint.cpp
 )
 target_include_directories(snake_ddqn_agent PUBLIC include ${TORCH_INCLUDE_DIRS})
 target_link_libraries(snake_ddqn_agent PUBLIC snake_ddqn_rl ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
@@ -210,7 +217,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_snake_world snake_ddqn_rl)
   target_compile_definitions(test_snake_world PRIVATE ${SNAKE_DDQN_TEST_DEFS})
 
-  foreach(core_test test_state_encoding test_replay_memory test_agent_config test_snake_task)
+  foreach(core_test test_state_encoding test_replay_memory test_agent_config test_snake_task test_run_directory
+          test_training_log)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
     target_link_libraries(${core_test} snake_ddqn_rl GTest::gtest_main)
     target_compile_definitions(${core_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})
