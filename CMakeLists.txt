@@ -71,6 +71,7 @@ target_compile_options(snake_ddqn_sim PRIVATE ${SNAKE_DDQN_WARNINGS})
 # Table I config. Torch-free, so that the physics and its tests build fast.
 add_library(snake_ddqn_rl
   src/rl/state_encoding.cpp
+  src/rl/task_config.cpp
   src/rl/snake_task.cpp
   src/rl/replay_memory.cpp
   src/rl/epsilon_schedule.cpp

@@ -1,0 +1,34 @@
+// The paper's task parameters (config/task.yaml): arena, goal and reward.
+#ifndef SNAKE_DDQN_RL_TASK_CONFIG_H
+#define SNAKE_DDQN_RL_TASK_CONFIG_H
+
+#include <string>
+
+#include "snake_ddqn/common/config_reader.h"
+
+namespace snake_ddqn
+{
+/// config/task.yaml (or the `task` section of the node parameters).
+struct TaskConfig
+{
+  double arena_length = 6.0;         ///< along x [m]; the arena spans [-length/2, length/2]
+  double arena_width = 4.0;          ///< along y [m]; the arena spans [-width/2, width/2]
+  double goal_radius = 1.0;          ///< head within this distance of the goal ends the episode [m]
+  double min_goal_distance = 2.0;    ///< start-to-goal distance at reset at least this [m]
+  double start_margin = 0.5;         ///< start and goal kept this far inside the arena edge [m]
+  double goal_reward = 100.0;        ///< Eq. 12, terminal
+  double beta_penalty_scale = 20.0;  ///< Eq. 12: -1 - |beta / scale| with beta [deg]
+
+  /// Throws ConfigError when the goal cannot be placed (min_goal_distance longer than the usable arena's
+  /// diagonal, margins wider than the arena).
+  void validate() const;
+};
+
+/// Reads a task mapping: the whole of `root` (config/task.yaml) with its keys at the top level.
+/// Unknown keys are errors; every value is range-checked; then TaskConfig::validate.
+TaskConfig taskConfigFromYaml(const YAML::Node& root, const std::string& source);
+TaskConfig loadTaskConfig(const std::string& path);
+
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_RL_TASK_CONFIG_H
