@@ -47,6 +47,7 @@ catkin_package(
 # snake_ddqn_common: YAML config reading, CSV logs, seeded generators, the stop request. No ROS, no torch.
 add_library(snake_ddqn_common
   src/common/config_reader.cpp
+  src/common/cli.cpp
   src/common/csv_log.cpp
   src/common/random_utils.cpp
   src/common/stop_signal.cpp
@@ -72,6 +73,7 @@ target_compile_options(snake_ddqn_sim PRIVATE ${SNAKE_DDQN_WARNINGS})
 add_library(snake_ddqn_rl
   src/rl/state_encoding.cpp
   src/rl/task_config.cpp
+  src/rl/run_config.cpp
   src/rl/snake_task.cpp
   src/rl/replay_memory.cpp
   src/rl/epsilon_schedule.cpp

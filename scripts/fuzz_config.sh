@@ -35,7 +35,7 @@ mkdir -p "$OUT/obj" "$OUT/corpus"
 FLAGS=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined
   -I"$REPO/include" $(pkg-config --cflags bullet eigen3))
 # The core's config code, instrumented for coverage; the harness links libFuzzer's main.
-SOURCES=(common/config_reader sim/snake_config sim/terrain sim/gait_generator rl/agent_config rl/task_config rl/snake_task
+SOURCES=(common/config_reader common/cli sim/snake_config sim/terrain sim/gait_generator rl/agent_config rl/task_config rl/run_config rl/snake_task
   sim/snake_simulator sim/snake_world rl/state_encoding common/random_utils)
 objects=()
 for name in "${SOURCES[@]}"; do

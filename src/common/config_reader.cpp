@@ -1,6 +1,7 @@
 #include "snake_ddqn/common/config_reader.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -9,14 +10,20 @@
 
 namespace snake_ddqn
 {
-namespace
-{
 std::string describeRange(double lo, double hi)
 {
   std::ostringstream out;
   out << "a number in [" << lo << ", " << hi << "]";
   return out.str();
 }
+
+std::string describeIntegerRange(long long lo, long long hi)
+{
+  return "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+}
+
+namespace
+{
 
 std::size_t editDistance(const std::string& a, const std::string& b)
 {
@@ -35,14 +42,6 @@ std::size_t editDistance(const std::string& a, const std::string& b)
     }
   }
   return row[b.size()];
-}
-// The value of `key` in mapping `map`, or an undefined node (without inserting anything).
-YAML::Node memberOf(const YAML::Node& map, const std::string& key)
-{
-  for (auto it = map.begin(); it != map.end(); ++it)
-    if (it->first.Scalar() == key)
-      return it->second;
-  return YAML::Node(YAML::NodeType::Undefined);
 }
 }  // namespace
 
@@ -137,13 +136,64 @@ YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& over)
     return YAML::Clone(base);
   if (!base.IsDefined() || !base.IsMap() || !over.IsMap())
     return YAML::Clone(over);
-  YAML::Node merged = YAML::Clone(base);
+  // Built entry by entry with force_insert: yaml-cpp's operator[] searches the mapping linearly, which made
+  // a merge of two large mappings quadratic.
+  std::unordered_map<std::string, YAML::Node> over_by_key;
+  for (auto it = over.begin(); it != over.end(); ++it)
+    over_by_key.emplace(it->first.Scalar(), it->second);
+  YAML::Node merged(YAML::NodeType::Map);
+  std::set<std::string> done;
+  for (auto it = base.begin(); it != base.end(); ++it)
+  {
+    const std::string key = it->first.Scalar();
+    if (!done.insert(key).second)
+      continue;
+    const auto replacement = over_by_key.find(key);
+    merged.force_insert(key, replacement == over_by_key.end() ? YAML::Clone(it->second)
+                                                              : mergeYaml(it->second, replacement->second));
+  }
   for (auto it = over.begin(); it != over.end(); ++it)
   {
     const std::string key = it->first.Scalar();
-    merged[key] = mergeYaml(memberOf(base, key), it->second);
+    if (done.insert(key).second)
+      merged.force_insert(key, mergeYaml(YAML::Node(), it->second));
   }
   return merged;
+}
+
+YAML::Node yamlMember(const YAML::Node& map, const std::string& key)
+{
+  if (map && map.IsMap())
+    for (auto it = map.begin(); it != map.end(); ++it)
+      if (it->first.Scalar() == key)
+        return it->second;
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+std::string describeChoices(const std::vector<std::string>& names)
+{
+  std::string out;
+  const std::size_t listed = std::min(names.size(), kMaxListedNames);
+  for (std::size_t i = 0; i < listed; ++i)
+    out += (i ? ", " : "") + names[i];
+  if (names.size() > listed)
+    out += ", ... and " + std::to_string(names.size() - listed) + " more";
+  return out;
+}
+
+std::string doubleToYamlText(double value)
+{
+  if (std::isnan(value))
+    return ".nan";
+  if (std::isinf(value))
+    return value > 0 ? ".inf" : "-.inf";
+  char text[64];
+  // Shortest text that reads back exactly (0.1 stays "0.1").
+  const auto result = std::to_chars(text, text + sizeof(text), value);
+  std::string out(text, result.ptr);
+  if (out.find_first_of(".eE") == std::string::npos)
+    out += ".0";
+  return out;
 }
 
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates)
@@ -168,6 +218,13 @@ ConfigReader::ConfigReader(const YAML::Node& node, std::string context) : node_(
 {
   if (node_ && !node_.IsNull() && !node_.IsMap())
     throw ConfigError(context_ + ": expected a mapping of keys to values");
+  if (!node_ || node_.IsNull())
+    return;
+  for (auto it = node_.begin(); it != node_.end(); ++it)
+  {
+    entries_.emplace_back(it->first.Scalar(), it->second);
+    index_.emplace(entries_.back().first, entries_.size() - 1);  // keeps the first of a repeated key
+  }
 }
 
 void ConfigReader::fail(const std::string& key, const std::string& value, const std::string& expected) const
@@ -178,12 +235,8 @@ void ConfigReader::fail(const std::string& key, const std::string& value, const 
 YAML::Node ConfigReader::lookup(const std::string& key)
 {
   read_keys_.insert(key);
-  if (!node_ || node_.IsNull())
-    return YAML::Node(YAML::NodeType::Undefined);
-  for (auto it = node_.begin(); it != node_.end(); ++it)
-    if (it->first.Scalar() == key)
-      return it->second;
-  return YAML::Node(YAML::NodeType::Undefined);
+  const auto it = index_.find(key);
+  return it == index_.end() ? YAML::Node(YAML::NodeType::Undefined) : entries_[it->second].second;
 }
 
 std::string ConfigReader::scalarText(const YAML::Node& value) const
@@ -199,21 +252,15 @@ std::string ConfigReader::scalarText(const YAML::Node& value) const
 
 bool ConfigReader::has(const std::string& key) const
 {
-  if (!node_ || node_.IsNull())
-    return false;
-  for (auto it = node_.begin(); it != node_.end(); ++it)
-    if (it->first.Scalar() == key)
-      return true;
-  return false;
+  return index_.count(key) > 0;
 }
 
 std::vector<std::string> ConfigReader::keys() const
 {
   std::vector<std::string> out;
-  if (!node_ || node_.IsNull())
-    return out;
-  for (auto it = node_.begin(); it != node_.end(); ++it)
-    out.push_back(it->first.Scalar());
+  out.reserve(entries_.size());
+  for (const auto& entry : entries_)
+    out.push_back(entry.first);
   return out;
 }
 
@@ -276,8 +323,7 @@ long long ConfigReader::getInt64(const std::string& key, long long default_value
                                  long long max_value)
 {
   const YAML::Node value = lookup(key);
-  const std::string expected =
-      "an integer in [" + std::to_string(min_value) + ", " + std::to_string(max_value) + "]";
+  const std::string expected = describeIntegerRange(min_value, max_value);
   if (!value.IsDefined())
     return default_value;
   long long parsed = 0;
@@ -313,13 +359,7 @@ std::string ConfigReader::getString(const std::string& key, const std::string& d
                                     const std::vector<std::string>& allowed)
 {
   const YAML::Node value = lookup(key);
-  std::string expected = "a string";
-  if (!allowed.empty())
-  {
-    expected = "one of";
-    for (std::size_t i = 0; i < allowed.size(); ++i)
-      expected += (i ? ", " : " ") + allowed[i];
-  }
+  const std::string expected = allowed.empty() ? "a string" : "one of " + describeChoices(allowed);
   if (!value.IsDefined())
     return default_value;
   if (!value.IsScalar())
@@ -367,7 +407,7 @@ ConfigReader ConfigReader::child(const std::string& key)
 void ConfigReader::finish() const
 {
   std::vector<std::string> known(read_keys_.begin(), read_keys_.end());
-  for (const auto& key : keys())
+  for (const auto& [key, value] : entries_)
   {
     if (read_keys_.count(key))
       continue;

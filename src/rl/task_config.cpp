@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "snake_ddqn/common/config_fields.h"
+
 namespace snake_ddqn
 {
 namespace
@@ -43,17 +45,29 @@ void TaskConfig::validate() const
     failTask("goal_reward", goal_reward, "a finite reward");
 }
 
+namespace
+{
+const FieldTable<TaskConfig>& taskFields()
+{
+  using T = TaskConfig;
+  static const FieldTable<T> table = {
+    field("arena_length", &T::arena_length, 0.1, 1000.0, "m", "along x"),
+    field("arena_width", &T::arena_width, 0.1, 1000.0, "m", "along y"),
+    field("goal_radius", &T::goal_radius, 0.01, 100.0, "m", "head within this of the goal ends the episode"),
+    field("min_goal_distance", &T::min_goal_distance, 0.0, 1000.0, "m", "start to goal at reset, at least"),
+    field("start_margin", &T::start_margin, 0.0, 100.0, "m", "start and goal this far inside the edge"),
+    field("goal_reward", &T::goal_reward, -1e6, 1e6, "", "Eq. 12, terminal"),
+    field("beta_penalty_scale", &T::beta_penalty_scale, 1e-6, 1e6, "deg", "Eq. 12: -1 - |beta / scale|"),
+  };
+  return table;
+}
+}  // namespace
+
 TaskConfig taskConfigFromYaml(const YAML::Node& root, const std::string& source)
 {
   ConfigReader r(root, source);
   TaskConfig c;
-  c.arena_length = r.getDouble("arena_length", c.arena_length, 0.1, 1000.0);
-  c.arena_width = r.getDouble("arena_width", c.arena_width, 0.1, 1000.0);
-  c.goal_radius = r.getDouble("goal_radius", c.goal_radius, 0.01, 100.0);
-  c.min_goal_distance = r.getDouble("min_goal_distance", c.min_goal_distance, 0.0, 1000.0);
-  c.start_margin = r.getDouble("start_margin", c.start_margin, 0.0, 100.0);
-  c.goal_reward = r.getDouble("goal_reward", c.goal_reward, -1e6, 1e6);
-  c.beta_penalty_scale = r.getDouble("beta_penalty_scale", c.beta_penalty_scale, 1e-6, 1e6);
+  readFields(r, taskFields(), c);
   r.finish();
   try
   {
@@ -64,6 +78,11 @@ TaskConfig taskConfigFromYaml(const YAML::Node& root, const std::string& source)
     throw ConfigError(source + ": " + e.what());
   }
   return c;
+}
+
+YAML::Node taskConfigToYaml(const TaskConfig& config)
+{
+  return fieldsToYaml(taskFields(), config);
 }
 
 TaskConfig loadTaskConfig(const std::string& path)

@@ -4,6 +4,7 @@
 
 #include "snake_ddqn/EpisodeResult.h"
 #include "snake_ddqn/agent/checkpoint.h"
+#include "snake_ddqn/common/exit_codes.h"
 #include "snake_ddqn/ros/private_params.h"
 #include "snake_ddqn/ros/stop_signal.h"
 
@@ -117,10 +118,15 @@ int runEvaluateNode()
     ROS_INFO("evaluate_node parameters in effect:\n%s", params.describe().c_str());
     node = std::make_unique<EvaluationNode>(ros::NodeHandle(), params);
   }
-  catch (const std::exception& e)
+  catch (const ConfigError& e)
   {
     ROS_FATAL("%s", e.what());
-    return 1;
+    return kExitBadInput;
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL("evaluate_node could not start: %s", e.what());
+    return kExitRuntimeFailure;
   }
 
   try
@@ -135,9 +141,9 @@ int runEvaluateNode()
   catch (const std::exception& e)
   {
     ROS_FATAL("evaluation failed: %s", e.what());
-    return 2;
+    return kExitRuntimeFailure;
   }
-  return 0;
+  return kExitSuccess;
 }
 
 }  // namespace snake_ddqn

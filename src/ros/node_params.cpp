@@ -5,19 +5,12 @@
 #include <map>
 #include <vector>
 
-#include "snake_ddqn/common/config_reader.h"
-#include "snake_ddqn/ros/xmlrpc_yaml.h"
+#include "snake_ddqn/common/config_fields.h"
 
 namespace snake_ddqn
 {
 namespace
 {
-/// The node's sections that are config files of their own; agent and training form ddqn.yaml.
-const char* const kSectionFiles[][2] = { { "snake", "snake.yaml" },
-                                          { "gaits", "gaits.yaml" },
-                                          { "task", "task.yaml" } };
-const char* const kDdqnSections[] = { "agent", "training" };
-
 /// Parameters of the other node: a clear hint instead of a bare "unknown key".
 const std::map<std::string, std::string> kTrainOnlyHints = {
   { "resume", "is a train_node parameter" },
@@ -29,16 +22,6 @@ const std::map<std::string, std::string> kEvaluateOnlyHints = {
   { "checkpoint", "is an evaluate_node parameter (to continue training set ~resume: true)" },
   { "heuristic_threshold", "is an evaluate_node parameter" },
 };
-
-/// The value of `key` in mapping `map`, or an undefined node (without inserting anything).
-YAML::Node member(const YAML::Node& map, const std::string& key)
-{
-  if (map && map.IsMap())
-    for (auto it = map.begin(); it != map.end(); ++it)
-      if (it->first.Scalar() == key)
-        return it->second;
-  return YAML::Node(YAML::NodeType::Undefined);
-}
 
 std::string absolutePath(const std::string& path)
 {
@@ -54,31 +37,43 @@ void rejectKeysOfTheOtherNode(const YAML::Node& ns, const std::string& context,
                               const std::map<std::string, std::string>& hints)
 {
   for (const auto& [key, hint] : hints)
-    if (member(ns, key).IsDefined())
+    if (yamlMember(ns, key).IsDefined())
       failKey(context, key, "unknown parameter here: '" + key + "' " + hint);
 }
 
-/// A double as its shortest exact text (0.6, not 0.59999999999999998) for the log of values in effect.
-YAML::Node number(double value)
+const FieldTable<CommonNodeParams>& commonFields()
 {
-  return YAML::Node(doubleToYamlText(value));
+  using C = CommonNodeParams;
+  static const FieldTable<C> table = {
+    field("publish_rate", &C::publish_rate, 0.0, 1000.0, "Hz", "pose, markers and TF at most this often"),
+    field("real_time_factor", &C::real_time_factor, 0.0, 1000.0, "", "simulated / wall time; 0 = unpaced"),
+    field("wait_for_subscribers", &C::wait_for_subscribers, 0.0, 3600.0, "s", "for the main topic's first one"),
+  };
+  return table;
 }
 
-YAML::Node terrainToYaml(const TerrainConfig& t)
+const FieldTable<EvaluateNodeParams>& evaluateFields()
 {
-  YAML::Node node(YAML::NodeType::Map);
-  node["name"] = t.name;
-  node["friction"] = number(t.friction);
-  node["anisotropy_along"] = number(t.anisotropy_along);
-  node["anisotropy_side"] = number(t.anisotropy_side);
-  node["rolling_friction"] = number(t.rolling_friction);
-  node["spinning_friction"] = number(t.spinning_friction);
-  node["restitution"] = number(t.restitution);
-  node["linear_damping"] = number(t.linear_damping);
-  node["angular_damping"] = number(t.angular_damping);
-  node["contact_stiffness"] = number(t.contact_stiffness);
-  node["contact_damping"] = number(t.contact_damping);
-  return node;
+  using E = EvaluateNodeParams;
+  static const FieldTable<E> table = [] {
+    FieldTable<E> t = {
+      field("episodes", &E::episodes, 1, 1000000, "episodes", "to run"),
+      field("seed", &E::seed, 0, LLONG_MAX, "", "episode i resets with episodeSeed(seed, i)"),
+      field("policy", &E::policy, "checkpoint | heuristic | random"),
+      field("checkpoint", &E::checkpoint, "with policy checkpoint"),
+      field("heuristic_threshold", &E::heuristic_threshold, 0.0, 180.0, "deg", "dead band of the heuristic"),
+    };
+    t[2].choices = { "checkpoint", "heuristic", "random" };
+    return t;
+  }();
+  return table;
+}
+
+/// Copies every key of `from` (a mapping) into `to`.
+void addAll(YAML::Node& to, const YAML::Node& from)
+{
+  for (auto it = from.begin(); it != from.end(); ++it)
+    to[it->first.Scalar()] = it->second;
 }
 
 /// Reads what both nodes share. `reader` is over the whole namespace; node-specific keys are read by the
@@ -87,85 +82,33 @@ void readCommon(ConfigReader& reader, const YAML::Node& ns, const std::string& n
                 CommonNodeParams& p)
 {
   const std::string& context = reader.context();
-  p.config_dir = absolutePath(reader.getString("config_dir", defaults.config_dir));
-  p.terrains_file = absolutePath(reader.getString("terrains_file", p.config_dir + "/terrains.yaml"));
-  p.terrain_name = reader.getString("terrain", "mud");
-  p.publish_rate = reader.getDouble("publish_rate", 10.0, 0.0, 1000.0);
-  p.real_time_factor = reader.getDouble("real_time_factor", 0.0, 0.0, 1000.0);
-  p.wait_for_subscribers = reader.getDouble("wait_for_subscribers", 0.0, 0.0, 3600.0);
-
-  YAML::Node sections(YAML::NodeType::Map);
-  for (const auto& [section, file] : kSectionFiles)
+  RunSources sources;
+  sources.config_dir = reader.getString("config_dir", defaults.config_dir);
+  sources.terrains_file = reader.getString("terrains_file", sources.terrains_file);
+  sources.terrain = reader.getString("terrain", sources.terrain);
+  sources.overrides = YAML::Node(YAML::NodeType::Map);
+  for (const std::string& section : kRunSections)
   {
     reader.child(section);  // a mapping or absent; marks the key as known
-    const std::string path = p.config_dir + "/" + file;
-    const YAML::Node over = member(ns, section);
-    const std::string source =
-        over.IsDefined() ? path + " with rosparam " + ns_name + "/" + section + " over it" : path;
-    const YAML::Node merged = mergeYaml(loadYamlFile(path), over);
-    if (std::string(section) == "snake")
-      p.snake = snakeConfigFromYaml(merged, source);
-    else if (std::string(section) == "gaits")
-      p.gaits = gaitConfigFromYaml(merged, source);
-    else
-      p.task = taskConfigFromYaml(merged, source);
-    sections[section] = merged;
+    const YAML::Node over = yamlMember(ns, section);
+    if (over.IsDefined())
+      sources.overrides.force_insert(section, over);
   }
-
-  const std::string ddqn_path = p.config_dir + "/ddqn.yaml";
-  YAML::Node ddqn_over(YAML::NodeType::Map);
-  std::string ddqn_source = ddqn_path;
-  for (const char* section : kDdqnSections)
-  {
-    reader.child(section);
-    const YAML::Node over = member(ns, section);
-    if (!over.IsDefined())
-      continue;
-    ddqn_over[section] = over;
-    ddqn_source += std::string(ddqn_source == ddqn_path ? " with rosparam " : " and ") + ns_name + "/" + section;
-  }
-  if (ddqn_source != ddqn_path)
-    ddqn_source += " over it";
-  ddqnConfigFromYaml(mergeYaml(loadYamlFile(ddqn_path), ddqn_over), ddqn_source, p.agent, p.training);
-
-  TerrainLibrary library;
-  try
-  {
-    library = TerrainLibrary::load(p.terrains_file);
-  }
-  catch (const ConfigError& e)
-  {
-    failKey(context, "terrains_file", e.what());
-  }
-  try
-  {
-    p.terrain = library.get(p.terrain_name);
-  }
-  catch (const ConfigError& e)
-  {
-    failKey(context, "terrain", e.what());
-  }
-
-  p.effective = YAML::Node(YAML::NodeType::Map);
-  p.effective["config_dir"] = p.config_dir;
-  p.effective["terrains_file"] = p.terrains_file;
-  p.effective["terrain"] = p.terrain_name;
-  p.effective["publish_rate"] = number(p.publish_rate);
-  p.effective["real_time_factor"] = number(p.real_time_factor);
-  p.effective["wait_for_subscribers"] = number(p.wait_for_subscribers);
-  for (auto it = sections.begin(); it != sections.end(); ++it)
-    p.effective[it->first.Scalar()] = it->second;
-  const YAML::Node ddqn = YAML::Load(ddqnConfigToYaml(p.agent, p.training));
-  for (auto it = ddqn.begin(); it != ddqn.end(); ++it)
-    p.effective[it->first.Scalar()] = it->second;
-  p.effective["terrain_definition"] = terrainToYaml(p.terrain);
+  sources.overrides_source = "rosparam " + ns_name;
+  sources.terrains_file_context = context + ": key 'terrains_file'";
+  sources.terrain_context = context + ": key 'terrain'";
+  readFields(reader, commonFields(), p);
+  static_cast<RunConfig&>(p) = loadRunConfig(sources);
+  addAll(p.node_values, fieldsToYaml(commonFields(), p));
 }
 }  // namespace
 
 std::string CommonNodeParams::describe() const
 {
+  YAML::Node all = YAML::Clone(node_values);
+  addAll(all, effective());
   YAML::Emitter out;
-  out << effective;
+  out << all;
   return out.c_str();
 }
 
@@ -180,7 +123,7 @@ TrainNodeParams trainNodeParamsFromYaml(const YAML::Node& ns, const std::string&
   readCommon(reader, ns, ns_name, defaults, p);
   const bool has_output_dir = reader.has("output_dir");
   const std::string output_dir = reader.getString("output_dir", p.training.output_dir);
-  p.resume = reader.getBool("resume", false);
+  p.resume = reader.getBool("resume", p.resume);
   reader.finish();
 
   if (output_dir.empty())
@@ -194,13 +137,11 @@ TrainNodeParams trainNodeParamsFromYaml(const YAML::Node& ns, const std::string&
       failKey(context, "resume", "true, but there is no checkpoint to resume from: '" + p.resume_checkpoint +
                                      "' does not exist (train once without ~resume, or set ~output_dir)");
   }
-  p.effective["output_dir"] = p.output_dir;
-  p.effective["output_dir_from"] = has_output_dir ? "~output_dir" : "~training/output_dir";
-  p.effective["resume"] = p.resume;
+  p.node_values["output_dir"] = p.output_dir;
+  p.node_values["output_dir_from"] = has_output_dir ? "~output_dir" : "~training/output_dir";
+  p.node_values["resume"] = p.resume;
   if (p.resume)
-    p.effective["resume_checkpoint"] = p.resume_checkpoint;
-  // The trainer reads its output directory from the training section: show that it is the same.
-  p.effective["training"]["output_dir"] = p.output_dir;
+    p.node_values["resume_checkpoint"] = p.resume_checkpoint;
   return p;
 }
 
@@ -214,12 +155,9 @@ EvaluateNodeParams evaluateNodeParamsFromYaml(const YAML::Node& ns, const std::s
   ConfigReader reader(ns, context);
   EvaluateNodeParams p;
   readCommon(reader, ns, ns_name, defaults, p);
-  p.output_dir = reader.getString("output_dir", "results/eval");
-  p.episodes = reader.getInt("episodes", 50, 1, 1000000);
-  p.seed = static_cast<std::uint64_t>(reader.getInt64("seed", 2021, 0, LLONG_MAX));
-  p.policy = reader.getString("policy", "checkpoint", { "checkpoint", "heuristic", "random" });
-  p.checkpoint = reader.getString("checkpoint", defaults.default_checkpoint);
-  p.heuristic_threshold = reader.getDouble("heuristic_threshold", 15.0, 0.0, 180.0);
+  p.output_dir = reader.getString("output_dir", p.output_dir);
+  p.checkpoint = defaults.default_checkpoint;
+  readFields(reader, evaluateFields(), p);
   reader.finish();
 
   if (p.output_dir.empty())
@@ -232,12 +170,10 @@ EvaluateNodeParams evaluateNodeParamsFromYaml(const YAML::Node& ns, const std::s
       failKey(context, "checkpoint", "file '" + p.checkpoint + "' does not exist (train first, or set ~checkpoint, "
                                      "or use ~policy heuristic or random)");
   }
-  p.effective["output_dir"] = p.output_dir;
-  p.effective["episodes"] = p.episodes;
-  p.effective["seed"] = p.seed;
-  p.effective["policy"] = p.policy;
-  p.effective["checkpoint"] = p.policy == "checkpoint" ? p.checkpoint : std::string("(unused with this policy)");
-  p.effective["heuristic_threshold"] = number(p.heuristic_threshold);
+  p.node_values["output_dir"] = p.output_dir;
+  addAll(p.node_values, fieldsToYaml(evaluateFields(), p));
+  if (p.policy != "checkpoint")
+    p.node_values["checkpoint"] = "(unused with this policy)";
   return p;
 }
 

@@ -5,6 +5,7 @@
 
 #include "snake_ddqn/TrainingProgress.h"
 #include "snake_ddqn/agent/checkpoint.h"
+#include "snake_ddqn/common/exit_codes.h"
 #include "snake_ddqn/ros/private_params.h"
 #include "snake_ddqn/ros/stop_signal.h"
 
@@ -128,12 +129,12 @@ int runTrainNode()
   catch (const ConfigError& e)
   {
     ROS_FATAL("%s", e.what());
-    return 1;
+    return kExitBadInput;
   }
   catch (const std::exception& e)
   {
     ROS_FATAL("train_node could not start: %s", e.what());
-    return 1;
+    return kExitRuntimeFailure;
   }
 
   try
@@ -152,14 +153,14 @@ int runTrainNode()
   catch (const TrainingDivergedError& e)
   {
     ROS_FATAL("%s", e.what());
-    return 2;
+    return kExitRuntimeFailure;
   }
   catch (const std::exception& e)
   {
     ROS_FATAL("training failed: %s", e.what());
-    return 2;
+    return kExitRuntimeFailure;
   }
-  return 0;
+  return kExitSuccess;
 }
 
 }  // namespace snake_ddqn

@@ -1,6 +1,5 @@
 #include "snake_ddqn/ros/xmlrpc_yaml.h"
 
-#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -8,21 +7,6 @@
 
 namespace snake_ddqn
 {
-std::string doubleToYamlText(double value)
-{
-  if (std::isnan(value))
-    return ".nan";
-  if (std::isinf(value))
-    return value > 0 ? ".inf" : "-.inf";
-  char text[64];
-  // Shortest text that reads back exactly (0.1 stays "0.1").
-  const auto result = std::to_chars(text, text + sizeof(text), value);
-  std::string out(text, result.ptr);
-  if (out.find_first_of(".eE") == std::string::npos)
-    out += ".0";
-  return out;
-}
-
 YAML::Node xmlRpcToYaml(const XmlRpc::XmlRpcValue& value, const std::string& path)
 {
   switch (value.getType())

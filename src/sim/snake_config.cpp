@@ -2,38 +2,84 @@
 
 #include <cmath>
 
+#include "snake_ddqn/common/config_fields.h"
 #include "snake_ddqn/sim/gait_generator.h"
 
 namespace snake_ddqn
 {
+namespace
+{
+const FieldTable<PhysicsConfig>& physicsFields()
+{
+  using P = PhysicsConfig;
+  static const FieldTable<P> table = {
+    field("time_step", &P::time_step, 1e-4, 0.05, "s", "fixed physics step"),
+    field("solver_iterations", &P::solver_iterations, 1, 1000, "", "constraint solver iterations per step"),
+    field("gravity", &P::gravity, 0.0, 100.0, "m/s^2", "magnitude of gravity"),
+    field("max_link_speed", &P::max_link_speed, 0.1, 1000.0, "m/s", "faster means the simulation blew up"),
+  };
+  return table;
+}
+
+const FieldTable<SnakeBodyConfig>& bodyFields()
+{
+  using B = SnakeBodyConfig;
+  static const FieldTable<B> table = {
+    field("link_count", &B::link_count, 2, 64, "", "links; joints = links - 1"),
+    field("link_length", &B::link_length, 0.01, 2.0, "m", "along the body"),
+    field("link_width", &B::link_width, 0.005, 1.0, "m", "sideways"),
+    field("link_height", &B::link_height, 0.005, 1.0, "m", "vertical"),
+    field("link_mass", &B::link_mass, 0.001, 100.0, "kg", "per link"),
+    field("joint_limit", &B::joint_limit, 0.01, M_PI, "rad", "|angle| limit of every joint"),
+    field("motor_torque_limit", &B::motor_torque_limit, 1e-4, 1000.0, "N m", "per joint motor"),
+    field("motor_position_gain", &B::motor_position_gain, 0.0, 1000.0, "", "Bullet joint motor kp"),
+    field("motor_velocity_gain", &B::motor_velocity_gain, 0.0, 1000.0, "", "Bullet joint motor kd"),
+    field("motor_max_velocity", &B::motor_max_velocity, 0.01, 1000.0, "rad/s", "per joint motor"),
+    field("first_joint_is_pitch", &B::first_joint_is_pitch, "joint 0 pitch, then alternating yaw, pitch, ..."),
+  };
+  return table;
+}
+
+const FieldTable<GaitConfig>& gaitFields()
+{
+  using G = GaitConfig;
+  static const FieldTable<G> table = {
+    field("frequency", &G::frequency, 0.01, 20.0, "Hz", "temporal frequency of every gait"),
+    field("action_duration", &G::action_duration, 0.01, 60.0, "s", "one action runs a gait this long"),
+    field("transition_time", &G::transition_time, 0.0, 60.0, "s", "blend from the previous gait; <= action_duration"),
+  };
+  return table;
+}
+
+const FieldTable<SerpenoidWave>& waveFields()
+{
+  using W = SerpenoidWave;
+  // A negative amplitude is the mirror image of the positive one (half a period out of phase); the
+  // shipped right_serpentine is the exact mirror of left_serpentine that way.
+  static const FieldTable<W> table = {
+    field("amplitude", &W::amplitude, -M_PI, M_PI, "rad", "negative = the mirrored wave"),
+    field("offset", &W::offset, -M_PI, M_PI, "rad", "constant added to every joint of the group"),
+    field("phase_lag", &W::phase_lag, -2.0 * M_PI, 2.0 * M_PI, "rad", "between successive joints of the group"),
+  };
+  return table;
+}
+
+/// A section of `top` read through `table`, unknown keys rejected.
+template <class S>
+void readChild(ConfigReader& top, const std::string& key, const FieldTable<S>& table, S& s)
+{
+  ConfigReader child = top.child(key);
+  readFields(child, table, s);
+  child.finish();
+}
+}  // namespace
+
 SnakeConfig snakeConfigFromYaml(const YAML::Node& root, const std::string& source)
 {
   SnakeConfig config;
   ConfigReader top(root, source);
-
-  ConfigReader physics = top.child("physics");
-  PhysicsConfig& p = config.physics;
-  p.time_step = physics.getDouble("time_step", p.time_step, 1e-4, 0.05);
-  p.solver_iterations = physics.getInt("solver_iterations", p.solver_iterations, 1, 1000);
-  p.gravity = physics.getDouble("gravity", p.gravity, 0.0, 100.0);
-  p.max_link_speed = physics.getDouble("max_link_speed", p.max_link_speed, 0.1, 1000.0);
-  physics.finish();
-
-  ConfigReader body = top.child("body");
-  SnakeBodyConfig& b = config.body;
-  b.link_count = body.getInt("link_count", b.link_count, 2, 64);
-  b.link_length = body.getDouble("link_length", b.link_length, 0.01, 2.0);
-  b.link_width = body.getDouble("link_width", b.link_width, 0.005, 1.0);
-  b.link_height = body.getDouble("link_height", b.link_height, 0.005, 1.0);
-  b.link_mass = body.getDouble("link_mass", b.link_mass, 0.001, 100.0);
-  b.joint_limit = body.getDouble("joint_limit", b.joint_limit, 0.01, M_PI);
-  b.motor_torque_limit = body.getDouble("motor_torque_limit", b.motor_torque_limit, 1e-4, 1000.0);
-  b.motor_position_gain = body.getDouble("motor_position_gain", b.motor_position_gain, 0.0, 1000.0);
-  b.motor_velocity_gain = body.getDouble("motor_velocity_gain", b.motor_velocity_gain, 0.0, 1000.0);
-  b.motor_max_velocity = body.getDouble("motor_max_velocity", b.motor_max_velocity, 0.01, 1000.0);
-  b.first_joint_is_pitch = body.getBool("first_joint_is_pitch", b.first_joint_is_pitch);
-  body.finish();
-
+  readChild(top, "physics", physicsFields(), config.physics);
+  readChild(top, "body", bodyFields(), config.body);
   top.finish();
   return config;
 }
@@ -43,28 +89,19 @@ SnakeConfig loadSnakeConfig(const std::string& path)
   return snakeConfigFromYaml(loadYamlFile(path), path);
 }
 
-namespace
+YAML::Node snakeConfigToYaml(const SnakeConfig& config)
 {
-SerpenoidWave waveFromYaml(ConfigReader reader)
-{
-  SerpenoidWave wave;
-  // A negative amplitude is the mirror image of the positive one (half a period out of phase); the
-  // shipped right_serpentine is the exact mirror of left_serpentine that way.
-  wave.amplitude = reader.getDouble("amplitude", wave.amplitude, -M_PI, M_PI);
-  wave.offset = reader.getDouble("offset", wave.offset, -M_PI, M_PI);
-  wave.phase_lag = reader.getDouble("phase_lag", wave.phase_lag, -2.0 * M_PI, 2.0 * M_PI);
-  reader.finish();
-  return wave;
+  YAML::Node node(YAML::NodeType::Map);
+  node["physics"] = fieldsToYaml(physicsFields(), config.physics);
+  node["body"] = fieldsToYaml(bodyFields(), config.body);
+  return node;
 }
-}  // namespace
 
 GaitConfig gaitConfigFromYaml(const YAML::Node& root, const std::string& source)
 {
   GaitConfig config;
   ConfigReader top(root, source);
-  config.frequency = top.getDouble("frequency", config.frequency, 0.01, 20.0);
-  config.action_duration = top.getDouble("action_duration", config.action_duration, 0.01, 60.0);
-  config.transition_time = top.getDouble("transition_time", config.transition_time, 0.0, 60.0);
+  readFields(top, gaitFields(), config);
   if (config.transition_time > config.action_duration)
     top.fail("transition_time", std::to_string(config.transition_time),
              "at most action_duration (" + std::to_string(config.action_duration) + " s)");
@@ -79,8 +116,8 @@ GaitConfig gaitConfigFromYaml(const YAML::Node& root, const std::string& source)
       throw ConfigError(gaits.context() + ": missing gait '" + gait.name +
                         "': expected the three gaits rectilinear, left_serpentine, right_serpentine");
     ConfigReader definition = gaits.child(gait.name);
-    gait.pitch = waveFromYaml(definition.child("pitch"));
-    gait.yaw = waveFromYaml(definition.child("yaw"));
+    readChild(definition, "pitch", waveFields(), gait.pitch);
+    readChild(definition, "yaw", waveFields(), gait.yaw);
     definition.finish();
     config.gaits.push_back(gait);
   }
@@ -92,6 +129,21 @@ GaitConfig gaitConfigFromYaml(const YAML::Node& root, const std::string& source)
 GaitConfig loadGaitConfig(const std::string& path)
 {
   return gaitConfigFromYaml(loadYamlFile(path), path);
+}
+
+YAML::Node gaitConfigToYaml(const GaitConfig& config)
+{
+  YAML::Node node = fieldsToYaml(gaitFields(), config);
+  YAML::Node gaits(YAML::NodeType::Map);
+  for (const GaitDefinition& gait : config.gaits)
+  {
+    YAML::Node definition(YAML::NodeType::Map);
+    definition["pitch"] = fieldsToYaml(waveFields(), gait.pitch);
+    definition["yaw"] = fieldsToYaml(waveFields(), gait.yaw);
+    gaits[gait.name] = definition;
+  }
+  node["gaits"] = gaits;
+  return node;
 }
 
 }  // namespace snake_ddqn

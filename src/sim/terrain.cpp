@@ -1,23 +1,34 @@
 #include "snake_ddqn/sim/terrain.h"
 
+#include "snake_ddqn/common/config_fields.h"
+
 namespace snake_ddqn
 {
 namespace
 {
+const FieldTable<TerrainConfig>& terrainFields()
+{
+  using T = TerrainConfig;
+  static const FieldTable<T> table = {
+    field("friction", &T::friction, 0.0, 10.0, "", "Coulomb friction between ground and belly"),
+    field("anisotropy_along", &T::anisotropy_along, 0.0, 1.0, "", "friction scale along the body"),
+    field("anisotropy_side", &T::anisotropy_side, 0.0, 10.0, "", "friction scale sideways"),
+    field("rolling_friction", &T::rolling_friction, 0.0, 1.0, "m", "Bullet rolling friction"),
+    field("spinning_friction", &T::spinning_friction, 0.0, 1.0, "m", "Bullet spinning friction"),
+    field("restitution", &T::restitution, 0.0, 1.0, "", "bounce"),
+    field("linear_damping", &T::linear_damping, 0.0, 100.0, "1/s", "viscous drag of the medium (mud)"),
+    field("angular_damping", &T::angular_damping, 0.0, 100.0, "1/s", "viscous drag of the medium"),
+    field("contact_stiffness", &T::contact_stiffness, 0.0, 1e9, "N/m", "0 = rigid; else soft ground"),
+    field("contact_damping", &T::contact_damping, 0.0, 1e7, "N s/m", "positive exactly with contact_stiffness"),
+  };
+  return table;
+}
+
 TerrainConfig terrainFromYaml(ConfigReader reader, const std::string& name)
 {
   TerrainConfig t;
   t.name = name;
-  t.friction = reader.getDouble("friction", t.friction, 0.0, 10.0);
-  t.anisotropy_along = reader.getDouble("anisotropy_along", t.anisotropy_along, 0.0, 1.0);
-  t.anisotropy_side = reader.getDouble("anisotropy_side", t.anisotropy_side, 0.0, 10.0);
-  t.rolling_friction = reader.getDouble("rolling_friction", t.rolling_friction, 0.0, 1.0);
-  t.spinning_friction = reader.getDouble("spinning_friction", t.spinning_friction, 0.0, 1.0);
-  t.restitution = reader.getDouble("restitution", t.restitution, 0.0, 1.0);
-  t.linear_damping = reader.getDouble("linear_damping", t.linear_damping, 0.0, 100.0);
-  t.angular_damping = reader.getDouble("angular_damping", t.angular_damping, 0.0, 100.0);
-  t.contact_stiffness = reader.getDouble("contact_stiffness", t.contact_stiffness, 0.0, 1e9);
-  t.contact_damping = reader.getDouble("contact_damping", t.contact_damping, 0.0, 1e7);
+  readFields(reader, terrainFields(), t);
   if ((t.contact_stiffness > 0.0) != (t.contact_damping > 0.0))
     reader.fail("contact_damping", std::to_string(t.contact_damping),
                 "a positive value exactly when contact_stiffness is positive (both 0 = rigid ground)");
@@ -25,6 +36,16 @@ TerrainConfig terrainFromYaml(ConfigReader reader, const std::string& name)
   return t;
 }
 }  // namespace
+
+YAML::Node terrainToYaml(const TerrainConfig& terrain)
+{
+  YAML::Node node(YAML::NodeType::Map);
+  node["name"] = terrain.name;
+  const YAML::Node fields = fieldsToYaml(terrainFields(), terrain);
+  for (auto it = fields.begin(); it != fields.end(); ++it)
+    node[it->first.Scalar()] = it->second;
+  return node;
+}
 
 TerrainLibrary TerrainLibrary::fromYaml(const YAML::Node& root, const std::string& source)
 {
@@ -56,11 +77,8 @@ const TerrainConfig& TerrainLibrary::get(const std::string& name) const
   const auto it = terrains_.find(name);
   if (it != terrains_.end())
     return it->second;
-  std::string known;
-  for (const auto& n : order_)
-    known += (known.empty() ? "" : ", ") + n;
   const std::string near = closestMatch(name, order_);
-  throw ConfigError(source_ + ": unknown terrain '" + name + "': expected one of " + known +
+  throw ConfigError(source_ + ": unknown terrain '" + name + "': expected one of " + describeChoices(order_) +
                     (near.empty() ? "" : " (did you mean '" + near + "'?)"));
 }
 

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "bench_common.h"
+#include "snake_ddqn/common/cli.h"
 #include "snake_ddqn/agent/ddqn_agent.h"
 #include "snake_ddqn/rl/state_encoding.h"
 #include "snake_ddqn/agent/torch_threads.h"
@@ -102,40 +103,19 @@ private:
   std::vector<int> sample_;
 };
 
-void usage()
-{
-  std::cerr << "usage: bench_ddqn --impl agent|plain [--threads N] [--blas-threads M] [--updates K] [--reps R]\n";
-}
 }  // namespace
 
 int main(int argc, char** argv)
 {
   std::string impl;
   int threads = 1, blas_threads = 0, updates = 300, reps = 5;
-  for (int i = 1; i + 1 < argc; i += 2)
-  {
-    const std::string a = argv[i], v = argv[i + 1];
-    if (a == "--impl")
-      impl = v;
-    else if (a == "--threads")
-      threads = std::atoi(v.c_str());
-    else if (a == "--blas-threads")
-      blas_threads = std::atoi(v.c_str());
-    else if (a == "--updates")
-      updates = std::atoi(v.c_str());
-    else if (a == "--reps")
-      reps = std::atoi(v.c_str());
-    else
-    {
-      usage();
-      return 2;
-    }
-  }
-  if ((argc % 2) != 1 || (impl != "agent" && impl != "plain") || threads < 1 || updates < 1 || reps < 1)
-  {
-    usage();
-    return 2;
-  }
+  CommandLine cli("bench_ddqn", "  Prints RESULT lines; exit status: 0 done, 2 bad arguments");
+  cli.choice("--impl", impl, { "agent", "plain" }, "the project's update or the textbook one", true)
+      .integer("--threads", threads, 1, 256, "torch intra-op threads (and OpenBLAS's)")
+      .integer("--blas-threads", blas_threads, 0, 256, "OpenBLAS threads alone; 0 = as --threads")
+      .integer("--updates", updates, 1, 100000000, "updates per repetition")
+      .integer("--reps", reps, 1, 100000, "repetitions (the median is printed)");
+  cli.parse(argc, argv);
   configureTorchThreads(threads, 1);
   if (blas_threads > 0)
   {

@@ -10,16 +10,17 @@
 // (--gait 0..2: world and simulator run that gait only; default: the sequence bench::gaitOfAction).
 // Prints RESULT lines (see bench_common.h) with medians over the repetitions.
 #include <cmath>
-#include <cstdlib>
 #include <iostream>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "bench_common.h"
-#include "snake_ddqn/sim/snake_simulator.h"
+#include "snake_ddqn/common/cli.h"
+#include "snake_ddqn/common/exit_codes.h"
+#include "snake_ddqn/rl/run_config.h"
 #include "snake_ddqn/rl/snake_task.h"
-#include "snake_ddqn/sim/terrain.h"
+#include "snake_ddqn/sim/snake_simulator.h"
 
 namespace
 {
@@ -41,52 +42,35 @@ bench::GaitTable tableOf(const GaitConfig& g, const SnakeConfig& s)
   return t;
 }
 
-void usage()
-{
-  std::cerr << "usage: bench_physics --config DIR --mode world|simulator|task [--terrain NAME] [--actions N]"
-               " [--reps R] [--gait G]\n";
-}
 }  // namespace
 
 int main(int argc, char** argv)
 {
-  std::string dir, mode, terrain_name = "default";
+  RunSources sources;
+  sources.terrain = "default";
+  std::string mode;
   int actions = 20, reps = 7, only_gait = -1;
-  for (int i = 1; i < argc; ++i)
+  CommandLine cli("bench_physics", "  Prints RESULT lines; exit status: 0 done, 2 bad arguments or configuration, 1 any other error");
+  cli.text("--config", sources.config_dir, "config directory", true)
+      .choice("--mode", mode, { "world", "simulator", "task" }, "what to time", true)
+      .text("--terrain", sources.terrain, "terrain name")
+      .integer("--actions", actions, 1, 100000000, "actions per repetition")
+      .integer("--reps", reps, 1, 100000, "repetitions (the median is printed)")
+      .integer("--gait", only_gait, -1, 2, "world and simulator: only this gait; -1 = the benchmark sequence");
+  cli.parse(argc, argv);
+  RunConfig run;
+  try
   {
-    const std::string a = argv[i];
-    if (i + 1 >= argc)
-    {
-      usage();
-      return 2;
-    }
-    const std::string v = argv[++i];
-    if (a == "--config")
-      dir = v;
-    else if (a == "--mode")
-      mode = v;
-    else if (a == "--terrain")
-      terrain_name = v;
-    else if (a == "--actions")
-      actions = std::atoi(v.c_str());
-    else if (a == "--reps")
-      reps = std::atoi(v.c_str());
-    else if (a == "--gait")
-      only_gait = std::atoi(v.c_str());
-    else
-    {
-      usage();
-      return 2;
-    }
+    run = loadRunConfig(sources);
   }
-  if (dir.empty() || actions < 1 || reps < 1 || only_gait < -1 || only_gait > 2 || (mode != "world" && mode != "simulator" && mode != "task"))
+  catch (const ConfigError& e)
   {
-    usage();
-    return 2;
+    std::cerr << "bench_physics: " << e.what() << "\n";
+    return kExitBadInput;
   }
-  const SnakeConfig snake = loadSnakeConfig(dir + "/snake.yaml");
-  const GaitConfig gaits = loadGaitConfig(dir + "/gaits.yaml");
-  const TerrainConfig terrain = TerrainLibrary::load(dir + "/terrains.yaml").get(terrain_name);
+  const SnakeConfig& snake = run.snake;
+  const GaitConfig& gaits = run.gaits;
+  const TerrainConfig& terrain = run.terrain;
   const double dt = snake.physics.time_step;
   std::vector<double> wall_rates, cpu_rates;
   const std::string p = mode + "_";
@@ -153,7 +137,7 @@ int main(int argc, char** argv)
   {
     // `actions` environment steps per repetition, random actions, an episode ends at the goal, on a blow-up or
     // after 100 steps; resets are timed apart from the steps.
-    SnakeTask task(TaskConfig{}, snake, gaits, terrain);
+    SnakeTask task(run.task, snake, gaits, terrain);
     std::mt19937_64 rng(7);
     std::vector<double> env_wall, env_cpu, reset_ms;
     std::uint64_t episode_seed = 1;
@@ -191,10 +175,10 @@ int main(int argc, char** argv)
     bench::printResult("env_physics_steps_per_s", bench::median(env_wall) * steps_per_action, "steps/s");
     bench::printResult("env_reset_ms", bench::median(reset_ms), "ms");
     bench::printResult("env_physics_steps_per_action", steps_per_action, "steps");
-    return 0;
+    return kExitSuccess;
   }
   bench::printResult(p + "steps_per_s", bench::median(wall_rates), "steps/s");
   bench::printResult(p + "cpu_steps_per_s", bench::median(cpu_rates), "steps/s");
   bench::printResult(p + "rtf", bench::median(wall_rates) * dt, "x");
-  return 0;
+  return kExitSuccess;
 }

@@ -31,7 +31,10 @@
 #include <vector>
 
 #include "bench_common.h"
+#include "snake_ddqn/common/cli.h"
+#include "snake_ddqn/common/exit_codes.h"
 #include "snake_ddqn/rl/agent_config.h"
+#include "snake_ddqn/rl/run_config.h"
 #include "snake_ddqn/rl/evaluator.h"
 #include "snake_ddqn/agent/greedy_policy.h"
 #include "snake_ddqn/rl/snake_task.h"
@@ -81,23 +84,8 @@ private:
   SnakeTask& task_;
 };
 
-struct Configs
-{
-  SnakeConfig snake;
-  GaitConfig gaits;
-  TerrainLibrary terrains;
-  TaskConfig task;
-  AgentConfig agent;
-  TrainingConfig training;
-};
-
-Configs loadConfigs(const std::string& dir)
-{
-  Configs c{ loadSnakeConfig(dir + "/snake.yaml"), loadGaitConfig(dir + "/gaits.yaml"),
-             TerrainLibrary::load(dir + "/terrains.yaml"), loadTaskConfig(dir + "/task.yaml"), {}, {} };
-  loadDdqnConfig(dir + "/ddqn.yaml", c.agent, c.training);
-  return c;
-}
+/// The run configuration of --config (every terrain; each mode picks its own).
+using Configs = RunConfig;
 
 /// Trains with `training` on `env`, accounting learning time through the step callback (sequential loop).
 struct TrainTiming
@@ -149,7 +137,8 @@ int runProtocol(const Configs& c, int episodes, int eval_episodes, int eval_thre
                 const std::string& train_terrain, const std::string& out)
 {
   TrainingConfig training = c.training;
-  training.episodes = episodes;
+  if (episodes > 0)
+    training.episodes = episodes;
   if (overlap >= 0)
     training.overlap_physics = overlap == 1;
   training.output_dir = out + "/train";
@@ -261,61 +250,42 @@ int runSoak(const Configs& c, long long steps, const std::string& out)
   return 0;
 }
 
-void usage()
-{
-  std::cerr << "usage: bench_protocol --config DIR --mode protocol|soak [--episodes N] [--eval-episodes M]\n"
-               "                      [--eval-threads T] [--overlap 0|1] [--train-terrain NAME] [--steps N]\n"
-               "                      [--out DIR]\n";
-}
 }  // namespace
 
 int main(int argc, char** argv)
 {
-  std::string dir, mode, train_terrain = "mud", out = "/tmp/snake_ddqn_bench";
-  int episodes = 662, eval_episodes = 50, eval_threads = 1, overlap = -1;  // -1: as in ddqn.yaml
+  RunSources sources;
+  std::string mode, train_terrain = sources.terrain, out = "/tmp/snake_ddqn_bench";
+  // -1: as in ddqn.yaml (training.episodes, training.overlap_physics)
+  int episodes = -1, eval_episodes = EvaluationConfig().episodes, eval_threads = 1, overlap = -1;
   long long steps = 100000;
-  for (int i = 1; i + 1 < argc; i += 2)
-  {
-    const std::string a = argv[i], v = argv[i + 1];
-    if (a == "--config")
-      dir = v;
-    else if (a == "--mode")
-      mode = v;
-    else if (a == "--episodes")
-      episodes = std::atoi(v.c_str());
-    else if (a == "--eval-episodes")
-      eval_episodes = std::atoi(v.c_str());
-    else if (a == "--eval-threads")
-      eval_threads = std::atoi(v.c_str());
-    else if (a == "--overlap")
-      overlap = v == "1" ? 1 : (v == "0" ? 0 : -2);
-    else if (a == "--train-terrain")
-      train_terrain = v;
-    else if (a == "--steps")
-      steps = std::atoll(v.c_str());
-    else if (a == "--out")
-      out = v;
-    else
-    {
-      usage();
-      return 2;
-    }
-  }
-  if ((argc % 2) != 1 || dir.empty() || (mode != "protocol" && mode != "soak") || episodes < 1 || eval_episodes < 1 ||
-      eval_threads < 1 || steps < 1 || overlap < -1)
-  {
-    usage();
-    return 2;
-  }
+  CommandLine cli("bench_protocol", "  Prints RESULT lines; exit status: 0 done, 2 bad arguments or configuration, 1 any other error");
+  cli.text("--config", sources.config_dir, "config directory", true)
+      .choice("--mode", mode, { "protocol", "soak" }, "what to run", true)
+      .integer("--episodes", episodes, 1, 100000000, "protocol: training episodes (default: as in ddqn.yaml)")
+      .integer("--eval-episodes", eval_episodes, 1, 100000000, "protocol: evaluation episodes per terrain")
+      .integer("--eval-threads", eval_threads, 1, 64, "protocol: threads evaluating the terrains")
+      .integer("--overlap", overlap, 0, 1, "protocol: training.overlap_physics (default: as in ddqn.yaml)")
+      .text("--train-terrain", train_terrain, "protocol: terrain of the training")
+      .integer("--steps", steps, 1, 1000000000000LL, "soak: environment steps")
+      .text("--out", out, "output directory");
+  cli.parse(argc, argv);
+  sources.terrain = "";  // every terrain: the protocol trains on one and evaluates on all
   try
   {
-    const Configs c = loadConfigs(dir);
+    const Configs c = loadRunConfig(sources);
+    c.terrains.get(train_terrain);  // an unknown terrain is bad input, found before anything runs
     return mode == "protocol" ? runProtocol(c, episodes, eval_episodes, eval_threads, overlap, train_terrain, out)
                               : runSoak(c, steps, out);
+  }
+  catch (const ConfigError& e)
+  {
+    std::cerr << "bench_protocol: " << e.what() << "\n";
+    return kExitBadInput;
   }
   catch (const std::exception& e)
   {
     std::cerr << "bench_protocol: " << e.what() << "\n";
-    return 1;
+    return kExitRuntimeFailure;
   }
 }

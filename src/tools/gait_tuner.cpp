@@ -4,7 +4,6 @@
 #include <ctime>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <random>
@@ -12,8 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "snake_ddqn/common/cli.h"
+#include "snake_ddqn/common/exit_codes.h"
+#include "snake_ddqn/rl/run_config.h"
 #include "snake_ddqn/sim/snake_simulator.h"
-#include "snake_ddqn/sim/terrain.h"
 
 namespace
 {
@@ -29,58 +30,44 @@ double wrap(double a)
   return a;
 }
 
-void usage()
-{
-  std::cerr << "usage: gait_tuner [--config DIR] [--terrain NAME|all] [--gait NAME|all] [--actions N] [--warmup N]\n"
-               "                  [--trace] [--set KEY=VALUE]...\n"
-               "KEY: frequency | action_duration | transition_time | <gait>.<pitch|yaw>.<amplitude|offset|phase_lag>\n"
-               "     | physics.<time_step|solver_iterations> | body.<field> | terrain.<field> (all terrains)\n"
-               "     | <terrain>.<field>\n";
-}
+const char* const kSetHelp =
+    "override KEY=VALUE (repeatable), checked like a config file's value; KEY: frequency | action_duration |\n"
+    "      transition_time | <gait>.<pitch|yaw>.<amplitude|offset|phase_lag> | physics.<field> | body.<field> |\n"
+    "      terrain.<field> (every terrain) | <terrain>.<field>";
 
-bool setWave(SerpenoidWave& w, const std::string& field, double v)
+/// The --set KEY=VALUE overrides as a mapping of run-configuration sections; `terrains` are the names that
+/// "terrain.<field>" and "<terrain>.<field>" refer to. The values stay text: the config readers check them.
+YAML::Node setOverrides(const std::vector<std::string>& sets, const std::vector<std::string>& terrains)
 {
-  if (field == "amplitude")
-    w.amplitude = v;
-  else if (field == "offset")
-    w.offset = v;
-  else if (field == "phase_lag")
-    w.phase_lag = v;
-  else
-    return false;
-  return true;
-}
-
-bool setBody(SnakeBodyConfig& b, const std::string& f, double v)
-{
-  if (f == "link_mass") b.link_mass = v;
-  else if (f == "link_length") b.link_length = v;
-  else if (f == "link_width") b.link_width = v;
-  else if (f == "link_height") b.link_height = v;
-  else if (f == "joint_limit") b.joint_limit = v;
-  else if (f == "motor_torque_limit") b.motor_torque_limit = v;
-  else if (f == "motor_position_gain") b.motor_position_gain = v;
-  else if (f == "motor_velocity_gain") b.motor_velocity_gain = v;
-  else if (f == "motor_max_velocity") b.motor_max_velocity = v;
-  else if (f == "first_joint_is_pitch") b.first_joint_is_pitch = v != 0.0;
-  else return false;
-  return true;
-}
-
-bool setTerrain(TerrainConfig& t, const std::string& f, double v)
-{
-  if (f == "friction") t.friction = v;
-  else if (f == "anisotropy_along") t.anisotropy_along = v;
-  else if (f == "anisotropy_side") t.anisotropy_side = v;
-  else if (f == "rolling_friction") t.rolling_friction = v;
-  else if (f == "spinning_friction") t.spinning_friction = v;
-  else if (f == "restitution") t.restitution = v;
-  else if (f == "linear_damping") t.linear_damping = v;
-  else if (f == "angular_damping") t.angular_damping = v;
-  else if (f == "contact_stiffness") t.contact_stiffness = v;
-  else if (f == "contact_damping") t.contact_damping = v;
-  else return false;
-  return true;
+  YAML::Node root(YAML::NodeType::Map);
+  for (const auto& s : sets)
+  {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos)
+      throw ConfigError("--set '" + s + "': expected KEY=VALUE");
+    const std::string key = s.substr(0, eq);
+    const YAML::Node value(s.substr(eq + 1));
+    const auto dot = key.find('.');
+    const std::string head = key.substr(0, dot);
+    const std::string rest = dot == std::string::npos ? "" : key.substr(dot + 1);
+    const bool is_terrain = std::find(terrains.begin(), terrains.end(), head) != terrains.end();
+    const bool is_gait = head == gaitName(Gait::RECTILINEAR) || head == gaitName(Gait::LEFT_SERPENTINE) ||
+                         head == gaitName(Gait::RIGHT_SERPENTINE);
+    if (key == "frequency" || key == "action_duration" || key == "transition_time")
+      root["gaits"][key] = value;
+    else if ((head == "physics" || head == "body") && !rest.empty())
+      root["snake"][head][rest] = value;
+    else if (head == "terrain" && !rest.empty())
+      for (const auto& name : terrains)
+        root["terrains"][name][rest] = value;
+    else if (is_terrain && !rest.empty())
+      root["terrains"][head][rest] = value;
+    else if (is_gait && rest.find('.') != std::string::npos)
+      root["gaits"]["gaits"][head][rest.substr(0, rest.find('.'))][rest.substr(rest.find('.') + 1)] = value;
+    else
+      throw ConfigError("--set '" + s + "': unknown key '" + key + "': expected " + kSetHelp);
+  }
+  return root;
 }
 
 /// ZYX (yaw-pitch-roll) roll of a link [rad]: rotation about its own forward axis.
@@ -111,108 +98,53 @@ struct Result
 
 int main(int argc, char** argv)
 {
-  std::string dir = SNAKE_DDQN_SOURCE_DIR "/config";
+  RunSources sources;
+  sources.config_dir = SNAKE_DDQN_SOURCE_DIR "/config";
   std::string terrain_sel = "all", gait_sel = "all";
   int actions = 10, warmup = 1;
   bool trace = false;
   int fine = 0;   // print the body every `fine` physics steps
   int bench = 0;  // > 0: only time this many random actions per terrain
   double yaw_start = 0.0;  // start heading [rad]
-  std::string sequence;  // e.g. "LLLRRR": run this gait sequence (R rectilinear? no: S straight, L, R)
+  std::string sequence;  // e.g. "LLLRRR": run this gait sequence (S straight, L left, R right)
   int policy_episodes = 0;  // > 0: run a bang-bang heading policy to random goals (the paper's task)
   double policy_threshold = 20.0;  // |beta| above which the policy turns [deg]
   std::vector<std::string> sets;
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc)
-      {
-        usage();
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "--config") dir = next();
-    else if (a == "--terrain") terrain_sel = next();
-    else if (a == "--gait") gait_sel = next();
-    else if (a == "--actions") actions = std::atoi(next().c_str());
-    else if (a == "--warmup") warmup = std::atoi(next().c_str());
-    else if (a == "--trace") trace = true;
-    else if (a == "--fine") fine = std::atoi(next().c_str());
-    else if (a == "--bench") bench = std::atoi(next().c_str());
-    else if (a == "--yaw") yaw_start = std::atof(next().c_str());
-    else if (a == "--sequence") sequence = next();
-    else if (a == "--policy") policy_episodes = std::atoi(next().c_str());
-    else if (a == "--threshold") policy_threshold = std::atof(next().c_str());
-    else if (a == "--set") sets.push_back(next());
-    else
-    {
-      usage();
-      return 2;
-    }
-  }
+  CommandLine cli("gait_tuner", "  exit status: 0 done, 2 bad arguments or configuration, 1 any other error");
+  cli.text("--config", sources.config_dir, "config directory")
+      .text("--terrain", terrain_sel, "terrain name, or all")
+      .text("--gait", gait_sel, "gait name, or all")
+      .integer("--actions", actions, 1, 1000000, "measured actions per gait")
+      .integer("--warmup", warmup, 0, 1000000, "actions before measuring")
+      .flag("--trace", trace, "print the head after every action")
+      .integer("--fine", fine, 0, 1000000, "print the body every N physics steps (with --sequence)")
+      .integer("--bench", bench, 0, 100000000, "only time N random actions per terrain")
+      .number("--yaw", yaw_start, -kPi, kPi, "start heading [rad]")
+      .text("--sequence", sequence, "run this gait sequence: S straight, L left, R right")
+      .integer("--policy", policy_episodes, 0, 1000000, "episodes of a bang-bang heading policy")
+      .number("--threshold", policy_threshold, 0.0, 180.0, "|beta| above which the policy turns [deg]")
+      .list("--set", sets, kSetHelp);
+  cli.parse(argc, argv);
   try
   {
-    SnakeConfig snake = loadSnakeConfig(dir + "/snake.yaml");
-    GaitConfig gaits = loadGaitConfig(dir + "/gaits.yaml");
-    TerrainLibrary library = TerrainLibrary::load(dir + "/terrains.yaml");
-    std::map<std::string, TerrainConfig> terrains;
-    for (const auto& n : library.names())
-      terrains[n] = library.get(n);
-
-    for (const auto& s : sets)
+    sources.terrain = terrain_sel == "all" ? "" : terrain_sel;
+    RunConfig run = loadRunConfig(sources);
+    if (!sets.empty())
     {
-      const auto eq = s.find('=');
-      if (eq == std::string::npos)
-        throw std::runtime_error("--set needs KEY=VALUE: " + s);
-      const std::string key = s.substr(0, eq);
-      const double v = std::stod(s.substr(eq + 1));
-      const auto dot = key.find('.');
-      const std::string head = key.substr(0, dot);
-      const std::string rest = dot == std::string::npos ? "" : key.substr(dot + 1);
-      bool ok = false;
-      if (key == "frequency") { gaits.frequency = v; ok = true; }
-      else if (key == "action_duration") { gaits.action_duration = v; ok = true; }
-      else if (key == "transition_time") { gaits.transition_time = v; ok = true; }
-      else if (head == "physics")
-      {
-        ok = true;
-        if (rest == "time_step") snake.physics.time_step = v;
-        else if (rest == "solver_iterations") snake.physics.solver_iterations = static_cast<int>(v);
-        else if (rest == "max_link_speed") snake.physics.max_link_speed = v;
-        else ok = false;
-      }
-      else if (head == "body") ok = setBody(snake.body, rest, v);
-      else if (head == "terrain")
-      {
-        ok = true;
-        for (auto& kv : terrains)
-          ok = ok && setTerrain(kv.second, rest, v);
-      }
-      else if (terrains.count(head)) ok = setTerrain(terrains[head], rest, v);
-      else
-      {
-        for (auto& g : gaits.gaits)
-          if (g.name == head)
-          {
-            const auto dot2 = rest.find('.');
-            const std::string group = rest.substr(0, dot2);
-            const std::string field = dot2 == std::string::npos ? "" : rest.substr(dot2 + 1);
-            if (group == "pitch") ok = setWave(g.pitch, field, v);
-            else if (group == "yaw") ok = setWave(g.yaw, field, v);
-          }
-      }
-      if (!ok)
-        throw std::runtime_error("unknown --set key: " + key);
+      sources.overrides = setOverrides(sets, run.terrains.names());
+      sources.overrides_source = "--set";
+      run = loadRunConfig(sources);
     }
+    const SnakeConfig& snake = run.snake;
+    const GaitConfig& gaits = run.gaits;
+    std::map<std::string, TerrainConfig> terrains;
+    for (const auto& n : run.terrains.names())
+      terrains[n] = run.terrains.get(n);
 
     std::vector<std::string> terrain_names;
-    for (const auto& n : library.names())
+    for (const auto& n : run.terrains.names())
       if (terrain_sel == "all" || terrain_sel == n)
         terrain_names.push_back(n);
-    if (terrain_names.empty())
-      throw std::runtime_error("unknown terrain " + terrain_sel);
 
     long long total_steps = 0;
     double total_seconds = 0.0;
@@ -245,7 +177,7 @@ int main(int argc, char** argv)
           print(sim.world(), gaitName(g));
         }
       }
-      return 0;
+      return kExitSuccess;
     }
     if (policy_episodes > 0)
     {
@@ -307,7 +239,7 @@ int main(int argc, char** argv)
         std::printf("policy %-10s success %d/%d, within 40 actions %d, mean actions %.1f, worst %d\n", tn.c_str(),
                     successes, policy_episodes, within40, successes ? double(steps_sum) / successes : 0.0, worst);
       }
-      return 0;
+      return kExitSuccess;
     }
     if (bench > 0)
     {
@@ -332,7 +264,7 @@ int main(int argc, char** argv)
       std::printf("bench: %lld steps in %.2f s CPU = %.0f steps/s, real-time factor %.0f, %d blow-ups\n", total_steps,
                   total_seconds, total_steps / total_seconds, total_steps * snake.physics.time_step / total_seconds,
                   failures);
-      return 0;
+      return kExitSuccess;
     }
     std::printf("%-10s %-17s %9s %9s %9s %9s | per action: %-15s %-15s %s | %s %s %s\n", "terrain", "gait", "fwd[m/s]",
                 "path[m/s]", "turn[d/s]", "lat[m]", "turn min..max", "step min..max", "turn rms", "track[rad]", "sink[mm]", "roll[deg]");
@@ -431,10 +363,15 @@ int main(int argc, char** argv)
     std::printf("physics: %lld steps in %.2f s CPU = %.0f steps/s, real-time factor %.0f\n", total_steps, total_seconds,
                 total_steps / total_seconds, total_steps * snake.physics.time_step / total_seconds);
   }
+  catch (const ConfigError& e)
+  {
+    std::cerr << "gait_tuner: " << e.what() << "\n";
+    return kExitBadInput;
+  }
   catch (const std::exception& e)
   {
     std::cerr << "gait_tuner: " << e.what() << "\n";
-    return 1;
+    return kExitRuntimeFailure;
   }
-  return 0;
+  return kExitSuccess;
 }

@@ -3,100 +3,50 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <random>
 #include <string>
 
+#include "snake_ddqn/common/cli.h"
+#include "snake_ddqn/common/exit_codes.h"
+#include "snake_ddqn/rl/run_config.h"
 #include "snake_ddqn/sim/gait_generator.h"
 #include "snake_ddqn/sim/snake_simulator.h"
-#include "snake_ddqn/sim/terrain.h"
 
 namespace
 {
-const char* const kUsage =
-    "usage: snake_probe --terrain NAME --gait NAME --actions N [--seed S] [--terrains FILE]\n"
-    "                   [--snake FILE] [--gaits FILE]\n"
-    "  gaits: rectilinear, left_serpentine, right_serpentine\n"
-    "  --seed S draws the start heading from S (without it the snake starts at the origin heading +x)\n"
-    "  exit status: 0 done, 2 bad arguments or configuration (one message on stderr naming the file, key,\n"
-    "  value and what was expected), 3 the physics blew up, 1 any other error";
-
 struct ProbeArgs
 {
-  std::string terrain;
+  snake_ddqn::RunSources run;
   std::string gait;
   long long actions = -1;
-  bool has_seed = false;
-  unsigned long long seed = 0;
-  std::string terrains_file = std::string(SNAKE_DDQN_CONFIG_DIR) + "/terrains.yaml";
-  std::string snake_file = std::string(SNAKE_DDQN_CONFIG_DIR) + "/snake.yaml";
-  std::string gaits_file = std::string(SNAKE_DDQN_CONFIG_DIR) + "/gaits.yaml";
+  long long seed = -1;  ///< -1: none
 };
-
-[[noreturn]] void usageError(const std::string& message)
-{
-  std::cerr << "snake_probe: " << message << "\n" << kUsage << std::endl;
-  std::exit(2);
-}
-
-long long parseCount(const std::string& flag, const std::string& text, long long min_value)
-{
-  std::size_t used = 0;
-  long long value = 0;
-  try
-  {
-    value = std::stoll(text, &used);
-  }
-  catch (const std::exception&)
-  {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || value < min_value)
-    usageError(flag + " '" + text + "': expected an integer >= " + std::to_string(min_value));
-  return value;
-}
 
 ProbeArgs parseArgs(int argc, char** argv)
 {
   ProbeArgs args;
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string flag = argv[i];
-    if (flag == "-h" || flag == "--help")
-    {
-      std::cout << kUsage << std::endl;
-      std::exit(0);
-    }
-    if (i + 1 >= argc)
-      usageError(flag + ": missing value");
-    const std::string value = argv[++i];
-    if (flag == "--terrain")
-      args.terrain = value;
-    else if (flag == "--gait")
-      args.gait = value;
-    else if (flag == "--actions")
-      args.actions = parseCount(flag, value, 0);
-    else if (flag == "--seed")
-    {
-      args.seed = static_cast<unsigned long long>(parseCount(flag, value, 0));
-      args.has_seed = true;
-    }
-    else if (flag == "--terrains")
-      args.terrains_file = value;
-    else if (flag == "--snake")
-      args.snake_file = value;
-    else if (flag == "--gaits")
-      args.gaits_file = value;
-    else
-      usageError("unknown argument '" + flag + "'");
-  }
-  if (args.terrain.empty())
-    usageError("--terrain is required");
-  if (args.gait.empty())
-    usageError("--gait is required");
-  if (args.actions < 0)
-    usageError("--actions is required");
+  args.run.config_dir = SNAKE_DDQN_CONFIG_DIR;
+  std::string snake_file, gaits_file;
+  snake_ddqn::CommandLine cli(
+      "snake_probe",
+      "  gaits: rectilinear, left_serpentine, right_serpentine\n"
+      "  --seed S draws the start heading from S (without it the snake starts at the origin heading +x)\n"
+      "  exit status: 0 done, 2 bad arguments or configuration (one message on stderr naming the file, key,\n"
+      "  value and what was expected), 1 the physics blew up or any other error");
+  cli.text("--terrain", args.run.terrain, "terrain name in the terrains file", true)
+      .text("--gait", args.gait, "gait to run", true)
+      .integer("--actions", args.actions, 0, std::numeric_limits<long long>::max(), "actions to run", true)
+      .integer("--seed", args.seed, 0, std::numeric_limits<long long>::max(), "seed of the start heading")
+      .text("--terrains", args.run.terrains_file, "terrains file (default config/terrains.yaml)")
+      .text("--snake", snake_file, "snake file (default config/snake.yaml)")
+      .text("--gaits", gaits_file, "gaits file (default config/gaits.yaml)");
+  cli.parse(argc, argv);
+  if (!snake_file.empty())
+    args.run.files["snake.yaml"] = snake_file;
+  if (!gaits_file.empty())
+    args.run.files["gaits.yaml"] = gaits_file;
   return args;
 }
 
@@ -113,15 +63,15 @@ int main(int argc, char** argv)
   try
   {
     const snake_ddqn::Gait gait = snake_ddqn::gaitFromName(args.gait);
-    const snake_ddqn::TerrainLibrary terrains = snake_ddqn::TerrainLibrary::load(args.terrains_file);
-    const snake_ddqn::TerrainConfig& terrain = terrains.get(args.terrain);
-    const snake_ddqn::SnakeConfig snake = snake_ddqn::loadSnakeConfig(args.snake_file);
-    const snake_ddqn::GaitConfig gaits = snake_ddqn::loadGaitConfig(args.gaits_file);
+    const snake_ddqn::RunConfig run = snake_ddqn::loadRunConfig(args.run);
+    const snake_ddqn::TerrainConfig& terrain = run.terrain;
+    const snake_ddqn::SnakeConfig& snake = run.snake;
+    const snake_ddqn::GaitConfig& gaits = run.gaits;
 
     double start_yaw = 0.0;  // [rad]
-    if (args.has_seed)
+    if (args.seed >= 0)
     {
-      std::mt19937_64 rng(args.seed);
+      std::mt19937_64 rng(static_cast<unsigned long long>(args.seed));
       start_yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
     }
     snake_ddqn::SnakeSimulator simulator(snake, gaits, terrain);
@@ -166,18 +116,18 @@ int main(int argc, char** argv)
     {
       std::cerr << "snake_probe: the physics blew up (NaN or absurd velocity) at t = " << sim_time << " s"
                 << std::endl;
-      return 3;
+      return snake_ddqn::kExitRuntimeFailure;
     }
   }
   catch (const ConfigError& e)
   {
     std::cerr << "snake_probe: " << e.what() << std::endl;
-    return 2;
+    return snake_ddqn::kExitBadInput;
   }
   catch (const std::exception& e)
   {
     std::cerr << "snake_probe: error: " << e.what() << std::endl;
-    return 1;
+    return snake_ddqn::kExitRuntimeFailure;
   }
-  return 0;
+  return snake_ddqn::kExitSuccess;
 }

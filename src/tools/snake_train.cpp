@@ -5,88 +5,52 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <memory>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
-#include <sstream>
+#include <limits>
+#include <memory>
 #include <string>
 
-#include "snake_ddqn/rl/agent_config.h"
-#include "snake_ddqn/common/config_reader.h"
-#include "snake_ddqn/sim/snake_config.h"
-#include "snake_ddqn/rl/snake_task.h"
-#include "snake_ddqn/common/stop_signal.h"
-#include "snake_ddqn/sim/terrain.h"
 #include "snake_ddqn/agent/trainer.h"
+#include "snake_ddqn/common/cli.h"
+#include "snake_ddqn/common/exit_codes.h"
+#include "snake_ddqn/common/stop_signal.h"
+#include "snake_ddqn/rl/run_config.h"
+#include "snake_ddqn/rl/snake_task.h"
 
 namespace
 {
-const char* const kUsage =
-    "usage: snake_train --output-dir DIR [--resume] [--terrain NAME] [--config-dir DIR] [--overrides FILE]\n"
-    "                   [--report-every N]\n"
-    "  Trains on TERRAIN (default mud) with DIR/{snake,gaits,task,ddqn,terrains}.yaml of --config-dir (default\n"
-    "  the package's config/); --overrides is a YAML file of sections snake, gaits, task, agent, training\n"
-    "  merged over them. --resume continues from DIR/latest.pt; without it a DIR holding a run is refused.\n"
-    "  --report-every N prints resident memory and open file descriptors every N episodes.\n"
-    "  exit status: 0 done or stopped by SIGINT/SIGTERM, 2 bad arguments or configuration, 1 runtime error\n"
-    "  (learning diverged, a checkpoint or log could not be written)";
-
 struct Args
 {
+  snake_ddqn::RunSources run;
   std::string output_dir;
-  std::string config_dir = SNAKE_DDQN_CONFIG_DIR;
-  std::string terrain = "mud";
   std::string overrides;
   bool resume = false;
   long long report_every = 0;
 };
 
-[[noreturn]] void usageError(const std::string& message)
-{
-  std::cerr << "snake_train: " << message << "\n" << kUsage << std::endl;
-  std::exit(2);
-}
-
 Args parseArgs(int argc, char** argv)
 {
   Args args;
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string flag = argv[i];
-    if (flag == "-h" || flag == "--help")
-    {
-      std::cout << kUsage << std::endl;
-      std::exit(0);
-    }
-    if (flag == "--resume")
-    {
-      args.resume = true;
-      continue;
-    }
-    if (i + 1 >= argc)
-      usageError(flag + ": missing value");
-    const std::string value = argv[++i];
-    if (flag == "--output-dir")
-      args.output_dir = value;
-    else if (flag == "--config-dir")
-      args.config_dir = value;
-    else if (flag == "--terrain")
-      args.terrain = value;
-    else if (flag == "--overrides")
-      args.overrides = value;
-    else if (flag == "--report-every")
-    {
-      char* end = nullptr;
-      args.report_every = std::strtoll(value.c_str(), &end, 10);
-      if (value.empty() || *end != '\0' || args.report_every < 1)
-        usageError("--report-every '" + value + "': expected an integer >= 1");
-    }
-    else
-      usageError("unknown argument '" + flag + "'");
-  }
-  if (args.output_dir.empty())
-    usageError("--output-dir is required");
+  args.run.config_dir = SNAKE_DDQN_CONFIG_DIR;
+  snake_ddqn::CommandLine cli(
+      "snake_train",
+      "  Trains on TERRAIN with DIR/{snake,gaits,task,ddqn,terrains}.yaml of --config-dir (default the package's\n"
+      "  config/); --overrides is a YAML file of sections snake, gaits, task, agent, training, terrains merged\n"
+      "  over them. --resume continues from DIR/latest.pt; without it a DIR holding a run is refused.\n"
+      "  exit status: 0 done or stopped by SIGINT/SIGTERM, 2 bad arguments or configuration, 1 runtime error\n"
+      "  (learning diverged, a checkpoint or log could not be written)");
+  cli.text("--output-dir", args.output_dir, "run directory: best.pt, latest.pt, episodes.csv, steps.csv", true)
+      .flag("--resume", args.resume, "continue from DIR/latest.pt")
+      .text("--terrain", args.run.terrain, "terrain name in terrains.yaml (default " + args.run.terrain + ")")
+      .text("--config-dir", args.run.config_dir, "directory of the config files")
+      .text("--overrides", args.overrides, "YAML file of sections merged over the config files")
+      .integer("--report-every", args.report_every, 1, std::numeric_limits<long long>::max(),
+               "print resident memory and open file descriptors every N episodes");
+  cli.parse(argc, argv);
+  if (!args.overrides.empty())
+    args.run.override_files.push_back(args.overrides);
   return args;
 }
 
@@ -114,26 +78,6 @@ int openFds()
   return count - 1;
 }
 
-/// The value of `key` in the overrides mapping, or an undefined node.
-YAML::Node overrideOf(const YAML::Node& overrides, const std::string& key)
-{
-  if (overrides.IsMap())
-    for (auto it = overrides.begin(); it != overrides.end(); ++it)
-      if (it->first.Scalar() == key)
-        return it->second;
-  return YAML::Node(YAML::NodeType::Undefined);
-}
-
-/// `section` of the overrides merged over the file `name` of the config directory.
-YAML::Node section(const Args& args, const YAML::Node& overrides, const std::string& section, const std::string& name,
-                   std::string& source)
-{
-  source = args.config_dir + "/" + name;
-  const YAML::Node over = overrideOf(overrides, section);
-  if (over.IsDefined())
-    source += " with " + args.overrides + ": " + section + " over it";
-  return snake_ddqn::mergeYaml(snake_ddqn::loadYamlFile(args.config_dir + "/" + name), over);
-}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -146,34 +90,10 @@ int main(int argc, char** argv)
   std::unique_ptr<Trainer> trainer;
   try
   {
-    YAML::Node overrides;
-    if (!args.overrides.empty())
-    {
-      overrides = loadYamlFile(args.overrides);
-      ConfigReader known(overrides, args.overrides);
-      for (const char* key : { "snake", "gaits", "task", "agent", "training" })
-        known.child(key);
-      known.finish();
-    }
-    std::string source;
-    const SnakeConfig snake = snakeConfigFromYaml(section(args, overrides, "snake", "snake.yaml", source), source);
-    const GaitConfig gaits = gaitConfigFromYaml(section(args, overrides, "gaits", "gaits.yaml", source), source);
-    const TaskConfig task_config = taskConfigFromYaml(section(args, overrides, "task", "task.yaml", source), source);
-    YAML::Node ddqn_over(YAML::NodeType::Map);
-    for (const char* key : { "agent", "training" })
-      if (overrideOf(overrides, key).IsDefined())
-        ddqn_over[key] = overrideOf(overrides, key);
-    AgentConfig agent;
-    TrainingConfig training;
-    const std::string ddqn_path = args.config_dir + "/ddqn.yaml";
-    ddqnConfigFromYaml(mergeYaml(loadYamlFile(ddqn_path), ddqn_over),
-                       ddqn_path + (args.overrides.empty() ? "" : " with " + args.overrides + " over it"), agent,
-                       training);
-    training.output_dir = args.output_dir;
-    const TerrainConfig terrain = TerrainLibrary::load(args.config_dir + "/terrains.yaml").get(args.terrain);
-
-    task = std::make_unique<SnakeTask>(task_config, snake, gaits, terrain);
-    trainer = std::make_unique<Trainer>(agent, training, *task);
+    RunConfig run = loadRunConfig(args.run);
+    run.training.output_dir = args.output_dir;
+    task = std::make_unique<SnakeTask>(run.task, run.snake, run.gaits, run.terrain);
+    trainer = std::make_unique<Trainer>(run.agent, run.training, *task);
     if (args.resume)
     {
       trainer->resume(args.output_dir + "/latest.pt");
@@ -192,12 +112,12 @@ int main(int argc, char** argv)
   catch (const ConfigError& e)
   {
     std::cerr << "snake_train: " << e.what() << std::endl;
-    return 2;
+    return kExitBadInput;
   }
   catch (const std::exception& e)
   {
     std::cerr << "snake_train: error: " << e.what() << std::endl;
-    return 1;
+    return kExitRuntimeFailure;
   }
 
   trainer->setEpisodeCallback([&args](const EpisodeRecord& r) {
@@ -221,7 +141,7 @@ int main(int argc, char** argv)
   catch (const std::exception& e)
   {
     std::cerr << "snake_train: " << e.what() << std::endl;
-    return 1;
+    return kExitRuntimeFailure;
   }
-  return 0;
+  return kExitSuccess;
 }

@@ -8,6 +8,8 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace snake_ddqn
@@ -41,11 +43,28 @@ void checkYamlSize(const YAML::Node& root, const std::string& source);
 
 /// Deep merge: two mappings merge key by key (recursively); anything else in `over` replaces `base`; an
 /// absent or null `over` keeps `base`. Neither input is modified. (Node parameters and tool overrides over
-/// the shipped files.)
+/// the shipped files.) Linear in the size of both: keys are matched through a hash index.
 YAML::Node mergeYaml(const YAML::Node& base, const YAML::Node& over);
+
+/// The value of `key` in `map` (the first one if the key repeats), or an undefined node when `map` is not a
+/// mapping or lacks the key. Never inserts anything (unlike yaml-cpp's non-const operator[]).
+YAML::Node yamlMember(const YAML::Node& map, const std::string& key);
 
 /// The candidate closest to `word` by edit distance, or "" when none is close enough to be a likely typo.
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);
+
+/// Text of a double that parses back to the same value and always contains '.', 'e', "inf" or "nan"
+/// (0.1 stays "0.1"): values in effect and stored configurations read back exactly.
+std::string doubleToYamlText(double value);
+/// "a number in [lo, hi]" and "an integer in [lo, hi]": the expected range in every error message.
+std::string describeRange(double lo, double hi);
+std::string describeIntegerRange(long long lo, long long hi);
+
+/// Most names an error message lists (describeChoices); the rest are counted.
+constexpr std::size_t kMaxListedNames = 30;
+/// "a, b, c" for at most kMaxListedNames names, then "... and N more": an error stays one readable line
+/// however many names a user's file defines.
+std::string describeChoices(const std::vector<std::string>& names);
 
 /// Reads one YAML mapping and remembers which keys were read, so that finish() can reject unknown keys
 /// (with a "did you mean" for a near miss). Absent keys take the documented default passed by the caller.
@@ -88,6 +107,10 @@ private:
   YAML::Node node_;
   std::string context_;
   std::set<std::string> read_keys_;
+  /// The mapping's entries in file order and an index of each key's first entry: a lookup costs O(1), so
+  /// reading a mapping of n keys is linear in n (a file of 20,000 terrains).
+  std::vector<std::pair<std::string, YAML::Node>> entries_;
+  std::unordered_map<std::string, std::size_t> index_;
 };
 
 }  // namespace snake_ddqn

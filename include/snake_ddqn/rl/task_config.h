@@ -28,6 +28,8 @@ struct TaskConfig
 /// Unknown keys are errors; every value is range-checked; then TaskConfig::validate.
 TaskConfig taskConfigFromYaml(const YAML::Node& root, const std::string& source);
 TaskConfig loadTaskConfig(const std::string& path);
+/// The values in effect, in the layout of task.yaml.
+YAML::Node taskConfigToYaml(const TaskConfig& config);
 
 }  // namespace snake_ddqn
 

@@ -9,11 +9,8 @@
 #include <cstdint>
 #include <string>
 
-#include "snake_ddqn/rl/agent_config.h"
-#include "snake_ddqn/common/config_reader.h"  // mergeYaml
-#include "snake_ddqn/sim/snake_config.h"
-#include "snake_ddqn/rl/snake_task.h"
-#include "snake_ddqn/sim/terrain.h"
+#include "snake_ddqn/rl/evaluator.h"  // EvaluationConfig
+#include "snake_ddqn/rl/run_config.h"
 
 namespace snake_ddqn
 {
@@ -25,20 +22,11 @@ struct NodeDefaults
   std::string default_checkpoint;  ///< the package's models/best.pt
 };
 
-/// What both nodes read. Sections snake, gaits, task, agent and training are the shipped files
-/// <config_dir>/{snake,gaits,task,ddqn}.yaml with the namespace's sections of the same name merged over them
-/// (agent and training are the two sections of ddqn.yaml).
-struct CommonNodeParams
+/// What both nodes read. The run (RunConfig, loadRunConfig) comes from ~config_dir, ~terrains_file (default
+/// <config_dir>/terrains.yaml), ~terrain and the namespace's sections snake, gaits, task, agent, training and
+/// terrains merged over the files of config_dir; the node-specific keys follow. Defaults are the structs'.
+struct CommonNodeParams : RunConfig
 {
-  std::string config_dir;        ///< ~config_dir
-  std::string terrains_file;     ///< ~terrains_file (default <config_dir>/terrains.yaml)
-  std::string terrain_name;      ///< ~terrain
-  TerrainConfig terrain;         ///< the definition of terrain_name in terrains_file
-  SnakeConfig snake;             ///< ~snake over snake.yaml
-  GaitConfig gaits;              ///< ~gaits over gaits.yaml
-  TaskConfig task;               ///< ~task over task.yaml
-  AgentConfig agent;             ///< ~agent over ddqn.yaml's agent
-  TrainingConfig training;       ///< ~training over ddqn.yaml's training
   std::string output_dir;        ///< ~output_dir, made absolute
   double publish_rate = 10.0;    ///< ~publish_rate: pose, markers and TF at most this often [Hz wall]; 0 = never
   double real_time_factor = 0.0; ///< ~real_time_factor: simulated / wall time; 0 = as fast as possible
@@ -47,9 +35,10 @@ struct CommonNodeParams
   /// 0 = start at once.
   double wait_for_subscribers = 0.0;
 
-  /// Every value in effect: the node parameters, then the sections (as merged and validated) and the terrain.
-  YAML::Node effective;
-  /// `effective` as YAML text, for the one log message of the values in effect.
+  /// The node-specific values in effect (the run's are RunConfig::effective()).
+  YAML::Node node_values{ YAML::NodeType::Map };
+  /// Every value in effect as YAML text: the node parameters, then the run's sections and the terrain; for
+  /// the one log message of the values in effect.
   std::string describe() const;
 };
 
@@ -63,10 +52,12 @@ struct TrainNodeParams : CommonNodeParams
 /// evaluate_node: ~episodes of ~policy on ~terrain with ~seed.
 struct EvaluateNodeParams : CommonNodeParams
 {
-  int episodes = 50;                    ///< ~episodes
-  std::uint64_t seed = 2021;            ///< ~seed: episode i resets with episodeSeed(seed, i)
+  EvaluateNodeParams() { output_dir = "results/eval"; }
+  int episodes = EvaluationConfig().episodes;  ///< ~episodes
+  std::uint64_t seed = EvaluationConfig().seed;  ///< ~seed: episode i resets with episodeSeed(seed, i)
   std::string policy = "checkpoint";    ///< ~policy: checkpoint | heuristic | random
-  std::string checkpoint;               ///< ~checkpoint (checked to exist when policy is checkpoint)
+  std::string checkpoint;               ///< ~checkpoint (default NodeDefaults::default_checkpoint; checked to
+                                        ///< exist when policy is checkpoint)
   double heuristic_threshold = 15.0;    ///< ~heuristic_threshold: dead band of the heuristic [deg]
 };
 

@@ -8,6 +8,8 @@
 
 #include <string>
 
+#include "snake_ddqn/common/config_reader.h"  // doubleToYamlText
+
 namespace snake_ddqn
 {
 /// The YAML node holding the same data as `value`:
@@ -19,9 +21,6 @@ namespace snake_ddqn
 /// - An invalid (unset) value -> a null node.
 /// Date-time and base64 values throw ConfigError naming `path` (e.g. "/train_node/agent/gamma").
 YAML::Node xmlRpcToYaml(const XmlRpc::XmlRpcValue& value, const std::string& path);
-
-/// Text of a double that parses back to the same value and always contains '.', 'e', "inf" or "nan".
-std::string doubleToYamlText(double value);
 
 }  // namespace snake_ddqn
 

@@ -72,6 +72,9 @@ SnakeConfig snakeConfigFromYaml(const YAML::Node& root, const std::string& sourc
 SnakeConfig loadSnakeConfig(const std::string& path);
 GaitConfig gaitConfigFromYaml(const YAML::Node& root, const std::string& source);
 GaitConfig loadGaitConfig(const std::string& path);
+/// The values in effect, in the layout of snake.yaml and gaits.yaml (read back by the functions above).
+YAML::Node snakeConfigToYaml(const SnakeConfig& config);
+YAML::Node gaitConfigToYaml(const GaitConfig& config);
 
 }  // namespace snake_ddqn
 

@@ -26,6 +26,9 @@ struct TerrainConfig
   double contact_damping = 0.0;     ///< with contact_stiffness [N s/m]
 };
 
+/// `terrain` as YAML: its name and every contact parameter (the values in effect).
+YAML::Node terrainToYaml(const TerrainConfig& terrain);
+
 /// All terrains known by name.
 class TerrainLibrary
 {
@@ -33,7 +36,7 @@ public:
   static TerrainLibrary fromYaml(const YAML::Node& root, const std::string& source);
   static TerrainLibrary load(const std::string& path);
 
-  /// Throws ConfigError listing the known names when `name` is unknown.
+  /// Throws ConfigError listing (at most kMaxListedNames of) the known names when `name` is unknown.
   const TerrainConfig& get(const std::string& name) const;
   std::vector<std::string> names() const;
 

@@ -1,0 +1,73 @@
+// A run's whole configuration assembled in one place, for both nodes and every tool: the shipped (or a
+// user's) config directory, the terrains file and terrain, override files and a mapping of further overrides
+// (rosparam), merged once, validated once, and the values in effect as one YAML document.
+#ifndef SNAKE_DDQN_RL_RUN_CONFIG_H
+#define SNAKE_DDQN_RL_RUN_CONFIG_H
+
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "snake_ddqn/rl/agent_config.h"
+#include "snake_ddqn/rl/task_config.h"
+#include "snake_ddqn/sim/snake_config.h"
+#include "snake_ddqn/sim/terrain.h"
+
+namespace snake_ddqn
+{
+/// The sections an override (a file or the `overrides` mapping) may hold: snake, gaits, task (merged over
+/// snake.yaml, gaits.yaml, task.yaml), agent, training (over the two sections of ddqn.yaml) and terrains (a
+/// mapping of terrain names to contact parameters, merged over the terrains file's `terrains:`).
+extern const std::vector<std::string> kRunSections;
+
+/// Where a run's configuration comes from. Merge order: the base files, each override file in turn, then
+/// `overrides`.
+struct RunSources
+{
+  /// snake.yaml, gaits.yaml, task.yaml, ddqn.yaml, terrains.yaml; made absolute.
+  std::string config_dir;
+  /// A base file in place of <config_dir>/<name>, by name ("snake.yaml", "gaits.yaml", "task.yaml",
+  /// "ddqn.yaml"); e.g. snake_probe --snake FILE.
+  std::map<std::string, std::string> files;
+  std::string terrains_file;  ///< "" = <config_dir>/terrains.yaml
+  std::string terrain = "mud";  ///< the terrain of the run (the paper trains on mud); "" = none selected
+  std::vector<std::string> override_files;  ///< YAML files holding some of kRunSections
+  YAML::Node overrides;           ///< a mapping holding some of kRunSections (a node's rosparam), merged last
+  std::string overrides_source;   ///< names `overrides` in errors, e.g. "rosparam /train_node"
+  /// Prefixes an error about `terrains_file` or `terrain` (e.g. "rosparam /train_node: key 'terrain'");
+  /// "" = the error as the terrain library words it.
+  std::string terrains_file_context;
+  std::string terrain_context;
+};
+
+/// Everything a run uses, validated.
+struct RunConfig
+{
+  std::string config_dir;     ///< absolute
+  std::string terrains_file;  ///< absolute
+  std::string terrain_name;   ///< "" when none was selected
+  SnakeConfig snake;
+  GaitConfig gaits;
+  TaskConfig task;
+  AgentConfig agent;
+  TrainingConfig training;
+  TerrainLibrary terrains;  ///< every terrain of terrains_file, with the overrides' terrains section
+  TerrainConfig terrain;    ///< terrains.get(terrain_name) when a terrain was selected
+
+  /// The values in effect: config_dir, terrains_file, terrain, then each section as read (every field, the
+  /// defaults included) and terrain_definition.
+  YAML::Node effective() const;
+  /// effective() as YAML text, for the one log message of the values in effect.
+  std::string describe() const;
+};
+
+/// Loads, merges and validates the run that `sources` describe. Throws ConfigError naming the file (or
+/// override) and the key for the first bad value, an unknown section or key, a missing file, an unknown
+/// terrain.
+RunConfig loadRunConfig(const RunSources& sources);
+
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_RL_RUN_CONFIG_H
