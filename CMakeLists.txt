@@ -213,7 +213,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_snake_world snake_ddqn_rl)
   target_compile_definitions(test_snake_world PRIVATE ${SNAKE_DDQN_TEST_DEFS})
 
-  foreach(core_test test_state_encoding test_replay_memory test_agent_config test_snake_task)
+  foreach(core_test test_state_encoding test_replay_memory test_agent_config test_snake_task test_run_config
+      test_cli)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
     target_link_libraries(${core_test} snake_ddqn_rl GTest::gtest_main)
     target_compile_definitions(${core_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})

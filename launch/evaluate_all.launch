@@ -6,15 +6,16 @@
        roslaunch snake_ddqn evaluate_all.launch
        roslaunch snake_ddqn evaluate_all.launch policy:=heuristic episodes:=20 -->
 <launch>
-  <arg name="checkpoint" default="$(find snake_ddqn)/models/best.pt"/>
-  <arg name="episodes" default="50"/>
+  <!-- An argument left empty leaves its parameter unset: evaluate_node's default applies (see evaluate.launch). -->
+  <arg name="checkpoint" default="" doc="used with policy checkpoint; empty: the package's models/best.pt"/>
+  <arg name="episodes" default="" doc="episodes per terrain; empty: the node's default (Table II's 50)"/>
   <arg name="policy" default="checkpoint" doc="checkpoint (greedy) | heuristic | random"/>
   <arg name="output_dir" default="$(find snake_ddqn)/results/eval/$(arg policy)"/>
-  <arg name="terrains_file" default="$(find snake_ddqn)/config/terrains.yaml"/>
-  <arg name="seed" default="2021"/>
+  <arg name="terrains_file" default="" doc="terrain definitions by name; empty: the package's config/terrains.yaml"/>
+  <arg name="seed" default="" doc="episode seeds, the same for every policy; empty: the node's default"/>
   <arg name="config" default="$(find snake_ddqn)/config/ddqn.yaml"/>
   <arg name="overrides" default=""/>
-  <arg name="heuristic_threshold" default="15.0" doc="dead band of the heuristic policy [deg]"/>
+  <arg name="heuristic_threshold" default="" doc="dead band of the heuristic policy [deg]; empty: the node's default"/>
   <arg name="publish_rate" default="2.0" doc="per terrain; low, five simulations share the CPU"/>
   <arg name="timeout" default="0" doc="give up on the table after this long [s]; 0 = wait for every terrain"/>
 

@@ -6,14 +6,16 @@
        roslaunch snake_ddqn train.launch output_dir:=/tmp/run1 resume:=true        (continue a run)
        roslaunch snake_ddqn train.launch overrides:=my_params.yaml                 (any section, merged) -->
 <launch>
-  <arg name="terrain" default="mud" doc="terrain name in terrains_file"/>
+  <!-- An argument left empty leaves its parameter unset: the node's default applies (the config structs'
+       defaults, printed with every value in effect when the node starts). -->
+  <arg name="terrain" default="" doc="terrain name in terrains_file; empty: the node's default (the paper's mud)"/>
   <arg name="output_dir" default="$(find snake_ddqn)/results/train" doc="best.pt, latest.pt, episodes.csv, steps.csv"/>
   <arg name="config" default="$(find snake_ddqn)/config/ddqn.yaml" doc="hyper-parameters (agent:, training:)"/>
   <arg name="overrides" default="" doc="optional YAML of further parameters (agent, training, snake, gaits, task...), loaded after config"/>
-  <arg name="terrains_file" default="$(find snake_ddqn)/config/terrains.yaml" doc="terrain definitions by name"/>
-  <arg name="resume" default="false" doc="continue from output_dir/latest.pt"/>
-  <arg name="publish_rate" default="10.0" doc="pose, markers and TF at most this often [Hz wall]; 0 = never"/>
-  <arg name="real_time_factor" default="0.0" doc="simulated / wall time; 0 = as fast as possible, 1 = real time"/>
+  <arg name="terrains_file" default="" doc="terrain definitions by name; empty: the package's config/terrains.yaml"/>
+  <arg name="resume" default="" doc="true: continue from output_dir/latest.pt; empty: the node's default (a new run)"/>
+  <arg name="publish_rate" default="" doc="pose, markers and TF at most this often [Hz wall]; 0 = never; empty: the node's default"/>
+  <arg name="real_time_factor" default="" doc="simulated / wall time; 0 = as fast as possible, 1 = real time; empty: the node's default"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
 
   <!-- ROS 1 has no authentication: by default the node is reachable from this machine only (it advertises
@@ -26,11 +28,11 @@
   <node pkg="snake_ddqn" type="train_node" name="train_node" output="$(arg output)" required="true">
     <rosparam file="$(arg config)" command="load"/>
     <rosparam if="$(eval arg('overrides') != '')" file="$(arg overrides)" command="load"/>
-    <param name="terrain" type="str" value="$(arg terrain)"/>
     <param name="output_dir" type="str" value="$(arg output_dir)"/>
-    <param name="terrains_file" type="str" value="$(arg terrains_file)"/>
-    <param name="resume" type="bool" value="$(arg resume)"/>
-    <param name="publish_rate" type="double" value="$(arg publish_rate)"/>
-    <param name="real_time_factor" type="double" value="$(arg real_time_factor)"/>
+    <param if="$(eval arg('terrain') != '')" name="terrain" type="str" value="$(arg terrain)"/>
+    <param if="$(eval arg('terrains_file') != '')" name="terrains_file" type="str" value="$(arg terrains_file)"/>
+    <param if="$(eval arg('resume') != '')" name="resume" type="bool" value="$(arg resume)"/>
+    <param if="$(eval arg('publish_rate') != '')" name="publish_rate" type="double" value="$(arg publish_rate)"/>
+    <param if="$(eval arg('real_time_factor') != '')" name="real_time_factor" type="double" value="$(arg real_time_factor)"/>
   </node>
 </launch>

@@ -3,11 +3,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "snake_ddqn/common/config_reader.h"
 
@@ -239,4 +242,64 @@ int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
+}
+
+TEST(MergeYaml, LinearInTheSizeOfTheMappings)
+{
+  // Two mappings of n keys each, half of them shared: 10 times the keys take about 10 times as long (a
+  // lookup per key through yaml-cpp's operator[] made it quadratic).
+  const auto mapping = [](int n, int offset) {
+    YAML::Node node(YAML::NodeType::Map);
+    for (int i = 0; i < n; ++i)
+      node.force_insert("k" + std::to_string(i + offset), i);
+    return node;
+  };
+  const auto seconds = [&](int n) {
+    const YAML::Node base = mapping(n, 0);
+    const YAML::Node over = mapping(n, n / 2);
+    double best = 1e9;
+    for (int rep = 0; rep < 3; ++rep)
+    {
+      const auto start = std::chrono::steady_clock::now();
+      const YAML::Node merged = snake_ddqn::mergeYaml(base, over);
+      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      EXPECT_EQ(merged.size(), static_cast<std::size_t>(n + n / 2));
+    }
+    return best;
+  };
+  const double small = seconds(2000);
+  const double large = seconds(20000);
+  EXPECT_LT(large, 30.0 * small) << "2,000 keys: " << small << " s, 20,000: " << large << " s";
+}
+
+TEST(MergeYaml, KeepsTheBaseOrderAndAppendsNewKeys)
+{
+  const YAML::Node merged =
+      snake_ddqn::mergeYaml(parseYamlText("a: 1\nb: {x: 1, y: 2}\nc: 3\n", "base"), parseYamlText("d: 4\nb: {y: 5}\n", "over"));
+  std::vector<std::string> keys;
+  for (auto it = merged.begin(); it != merged.end(); ++it)
+    keys.push_back(it->first.Scalar());
+  EXPECT_EQ(keys, (std::vector<std::string>{ "a", "b", "c", "d" }));
+  EXPECT_EQ(merged["b"]["x"].as<int>(), 1);
+  EXPECT_EQ(merged["b"]["y"].as<int>(), 5);
+}
+
+TEST(DescribeChoices, ListsAFewDozenNamesAndCountsTheRest)
+{
+  EXPECT_EQ(snake_ddqn::describeChoices({ "a", "b" }), "a, b");
+  std::vector<std::string> names;
+  for (int i = 0; i < 100; ++i)
+    names.push_back("n" + std::to_string(i));
+  const std::string text = snake_ddqn::describeChoices(names);
+  EXPECT_NE(text.find("n29, ... and 70 more"), std::string::npos) << text;
+  EXPECT_EQ(text.find("n30"), std::string::npos) << text;
+}
+
+TEST(YamlMember, FindsAKeyWithoutInsertingIt)
+{
+  const YAML::Node map = parseYamlText("a: 1\n", "t");
+  EXPECT_EQ(snake_ddqn::yamlMember(map, "a").as<int>(), 1);
+  EXPECT_FALSE(snake_ddqn::yamlMember(map, "b").IsDefined());
+  EXPECT_FALSE(snake_ddqn::yamlMember(YAML::Node("scalar"), "a").IsDefined());
+  EXPECT_EQ(map.size(), 1u);
 }

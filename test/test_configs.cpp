@@ -1,6 +1,8 @@
 // The shipped config/*.yaml files load, and bad snake, gait and terrain input is rejected clearly.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 
@@ -125,6 +127,54 @@ TEST(TerrainLibrary, UnknownTerrainListsTheKnownOnes)
   for (const std::string name : { "concrete", "default", "metallic", "mud", "wooden" })
     expectContains(message, name);
   expectContains(errorOf([&] { library.get("wodden"); }), "did you mean 'wooden'");
+}
+
+/// A well-formed terrains file of `count` entries (about 23 bytes each: 20,000 make 460 kB).
+std::string manyTerrains(int count)
+{
+  std::string text = "terrains:\n";
+  char line[64];
+  for (int i = 0; i < count; ++i)
+  {
+    std::snprintf(line, sizeof(line), "  t%05d: {friction: 0.5}\n", i);
+    text += line;
+  }
+  return text;
+}
+
+/// Fastest of three loads of `text` as a terrains file [s].
+double loadSeconds(const std::string& text)
+{
+  double best = 1e9;
+  for (int rep = 0; rep < 3; ++rep)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    snake_ddqn::TerrainLibrary::fromYaml(parseYamlText(text, "many.yaml"), "many.yaml");
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  return best;
+}
+
+TEST(TerrainLibrary, LoadingIsLinearInTheNumberOfTerrains)
+{
+  // Ten times the entries take about ten times as long; the quadratic loader this replaces took 100 times
+  // as long (18 s for 20,000 entries). A ratio, not an absolute time: the machine may be busy.
+  const double small = loadSeconds(manyTerrains(2000));
+  const double large = loadSeconds(manyTerrains(20000));
+  EXPECT_LT(large, 30.0 * small) << "2,000 terrains: " << small << " s, 20,000: " << large << " s";
+}
+
+TEST(TerrainLibrary, AnUnknownNameAmongManyGivesABoundedMessage)
+{
+  const auto library =
+      snake_ddqn::TerrainLibrary::fromYaml(parseYamlText(manyTerrains(20000), "many.yaml"), "many.yaml");
+  EXPECT_EQ(library.names().size(), 20000u);
+  const std::string message = errorOf([&] { library.get("lava"); });
+  expectContains(message, "unknown terrain 'lava'");
+  expectContains(message, "t00000, t00001");
+  expectContains(message, "... and " + std::to_string(20000 - snake_ddqn::kMaxListedNames) + " more");
+  EXPECT_LT(message.size(), 1000u) << message;
+  expectContains(errorOf([&] { library.get("t0001"); }), "did you mean 't0");
 }
 
 TEST(TerrainLibrary, AUserFileDefinesItsOwnTerrain)

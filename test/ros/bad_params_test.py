@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""rostest checker: every wrong parameter of bad_params.test ends its node with a non-zero exit code and a
-FATAL message naming the parameter, and the node never advertises or publishes anything."""
+"""rostest checker: every wrong parameter of bad_params.test ends its node with exit code 2 (bad input, the
+convention of every program of the package) and a FATAL message naming the parameter, and the node never
+advertises or publishes anything."""
 import os
 import random
 import shutil
@@ -20,6 +21,8 @@ from snake_ddqn.msg import EpisodeResult, TrainingProgress
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from node_runner import Collector, NodeProcess, set_private_params  # noqa: E402
+
+EXIT_BAD_INPUT = 2  # snake_ddqn/common/exit_codes.h: kExitBadInput
 
 # (node type, namespace loaded by bad_params.test, text the FATAL message must contain)
 CASES = [
@@ -77,6 +80,7 @@ class BadParamsTest(unittest.TestCase):
         self.assertIsNotNone(code, '%s %s did not exit; output:\n%s' % (node_type, name, node.output))
         self.assertNotEqual(code, 0, '%s %s exited 0; output:\n%s' % (node_type, name, node.output))
         self.assertGreater(code, 0, '%s %s died of signal %d; output:\n%s' % (node_type, name, -code, node.output))
+        self.assertEqual(code, EXIT_BAD_INPUT, '%s %s: exit code %d; output:\n%s' % (node_type, name, code, node.output))
         self.assertIn('FATAL', node.output, node.output)
         fatal = [line for line in node.output.splitlines() if 'FATAL' in line]
         self.assertEqual(len(fatal), 1, node.output)  # one message, naming everything
@@ -96,7 +100,8 @@ class BadParamsTest(unittest.TestCase):
 
     def test_bad_files_and_directories_fail_cleanly(self):
         """Empty, malformed and huge config files, a config_dir with a broken ddqn.yaml, a run directory that
-        already holds a run, an unwritable one, corrupt checkpoints: one FATAL naming the file, exit 1."""
+        already holds a run, an unwritable one, corrupt checkpoints: one FATAL naming the file, exit 2 (bad
+        input)."""
         tmp = tempfile.mkdtemp(prefix='snake_ddqn_bad_files_')
         try:
             def write(name, data):

@@ -1,0 +1,168 @@
+// loadRunConfig: a whole run from a config directory, override files and a mapping of overrides, merged in
+// that order, validated once, with the values in effect.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "snake_ddqn/rl/run_config.h"
+
+namespace snake_ddqn
+{
+namespace
+{
+const std::string kConfigDir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
+
+template <typename F>
+std::string errorOf(F f)
+{
+  try
+  {
+    f();
+  }
+  catch (const ConfigError& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+void expectContains(const std::string& text, const std::string& part)
+{
+  EXPECT_NE(text.find(part), std::string::npos) << "'" << part << "' not in: " << text;
+}
+
+class RunConfigTest : public ::testing::Test
+{
+protected:
+  RunConfigTest()
+    : dir_(std::filesystem::temp_directory_path() / ("snake_ddqn_run_config_" + std::to_string(::getpid())))
+  {
+    std::filesystem::create_directories(dir_);
+  }
+  ~RunConfigTest() override { std::filesystem::remove_all(dir_); }
+
+  std::string file(const std::string& name, const std::string& text) const
+  {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << text;
+    return path;
+  }
+  static RunSources shipped()
+  {
+    RunSources sources;
+    sources.config_dir = kConfigDir;
+    return sources;
+  }
+
+  std::filesystem::path dir_;
+};
+
+TEST_F(RunConfigTest, TheShippedDirectoryGivesThePapersRun)
+{
+  const RunConfig run = loadRunConfig(shipped());
+  EXPECT_EQ(run.terrain_name, "mud");
+  EXPECT_EQ(run.terrain.name, "mud");
+  EXPECT_EQ(run.terrains.names().size(), 5u);
+  EXPECT_EQ(run.training.episodes, 662);
+  EXPECT_EQ(run.agent.batch_size, 64);
+  EXPECT_EQ(run.snake.body.link_count, 11);
+  EXPECT_EQ(run.gaits.gaits.size(), 3u);
+  EXPECT_DOUBLE_EQ(run.task.goal_radius, 1.0);
+  EXPECT_TRUE(std::filesystem::path(run.terrains_file).is_absolute());
+}
+
+TEST_F(RunConfigTest, OverrideFilesThenTheMappingAreMergedInOrder)
+{
+  RunSources sources = shipped();
+  sources.override_files = { file("a.yaml", "training: {episodes: 3, seed: 7}\nsnake: {physics: {solver_iterations: 9}}\n"),
+                             file("b.yaml", "training: {episodes: 4}\nterrains: {mud: {friction: 0.25}}\n") };
+  sources.overrides = YAML::Load("{training: {episodes: 5}, task: {goal_radius: 0.5}}");
+  sources.overrides_source = "rosparam /node";
+  const RunConfig run = loadRunConfig(sources);
+  EXPECT_EQ(run.training.episodes, 5);  // the mapping last
+  EXPECT_EQ(run.training.seed, 7u);     // a.yaml's, not overridden later
+  EXPECT_EQ(run.training.max_episode_steps, 100);  // ddqn.yaml's
+  EXPECT_EQ(run.snake.physics.solver_iterations, 9);
+  EXPECT_DOUBLE_EQ(run.task.goal_radius, 0.5);
+  EXPECT_DOUBLE_EQ(run.terrain.friction, 0.25);
+  EXPECT_DOUBLE_EQ(run.terrains.get("mud").anisotropy_along, loadRunConfig(shipped()).terrain.anisotropy_along);
+}
+
+TEST_F(RunConfigTest, ErrorsNameTheFileAndTheOverride)
+{
+  RunSources sources = shipped();
+  const std::string bad = file("bad.yaml", "agent: {gamma: 1.5}\n");
+  sources.override_files = { bad };
+  std::string e = errorOf([&] { loadRunConfig(sources); });
+  expectContains(e, "ddqn.yaml with " + bad + ": agent over it");
+  expectContains(e, "'gamma'");
+  expectContains(e, "'1.5'");
+
+  sources.override_files = { file("typo.yaml", "trainig: {episodes: 3}\n") };
+  e = errorOf([&] { loadRunConfig(sources); });
+  expectContains(e, "unknown key 'trainig'");
+  expectContains(e, "did you mean 'training'");
+
+  sources = shipped();
+  sources.overrides = YAML::Load("{snake: {physics: {time_stepp: 0.01}}}");
+  sources.overrides_source = "rosparam /node";
+  e = errorOf([&] { loadRunConfig(sources); });
+  expectContains(e, "rosparam /node/snake over it");
+  expectContains(e, "time_stepp");
+
+  sources = shipped();
+  sources.terrain = "lava";
+  sources.terrain_context = "rosparam /node: key 'terrain'";
+  e = errorOf([&] { loadRunConfig(sources); });
+  expectContains(e, "rosparam /node: key 'terrain'");
+  expectContains(e, "unknown terrain 'lava'");
+  expectContains(e, "wooden");
+}
+
+TEST_F(RunConfigTest, ABaseFileCanBeReplacedAndNoTerrainSelected)
+{
+  RunSources sources = shipped();
+  sources.files["snake.yaml"] = file("snake.yaml", "body: {link_count: 5}\n");
+  sources.terrain = "";
+  const RunConfig run = loadRunConfig(sources);
+  EXPECT_EQ(run.snake.body.link_count, 5);
+  EXPECT_EQ(run.snake.physics.solver_iterations, SnakeConfig().physics.solver_iterations);  // struct default
+  EXPECT_EQ(run.terrain_name, "");
+  EXPECT_FALSE(run.effective()["terrain_definition"]);
+}
+
+TEST_F(RunConfigTest, TheValuesInEffectReadBackAsTheSameRun)
+{
+  RunSources sources = shipped();
+  sources.overrides = YAML::Load("{agent: {learning_rate: 0.001}, gaits: {action_duration: 0.5}}");
+  sources.overrides_source = "rosparam /node";
+  const RunConfig run = loadRunConfig(sources);
+  const YAML::Node effective = run.effective();
+  expectContains(run.describe(), "learning_rate: 0.001");
+  expectContains(run.describe(), "terrain: mud");
+  // Every section as emitted is a complete config of its own: written as files, it loads the same run.
+  const std::string dir = (dir_ / "effective").string();
+  std::filesystem::create_directories(dir);
+  for (const char* name : { "snake", "gaits", "task" })
+  {
+    YAML::Emitter out;
+    out << effective[name];
+    std::ofstream(dir + "/" + name + ".yaml") << out.c_str();
+  }
+  std::ofstream(dir + "/ddqn.yaml") << ddqnConfigToYaml(run.agent, run.training);
+  std::filesystem::copy_file(kConfigDir + "/terrains.yaml", dir + "/terrains.yaml");
+  RunSources again;
+  again.config_dir = dir;
+  const RunConfig reread = loadRunConfig(again);
+  EXPECT_EQ(reread.describe().substr(reread.describe().find("snake:")),
+            run.describe().substr(run.describe().find("snake:")));
+  EXPECT_DOUBLE_EQ(reread.gaits.action_duration, 0.5);
+  EXPECT_DOUBLE_EQ(reread.agent.learning_rate, 0.001);
+}
+
+}  // namespace
+}  // namespace snake_ddqn
