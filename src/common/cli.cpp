@@ -1,49 +1,17 @@
 #include "snake_ddqn/common/cli.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
 
+#include "snake_ddqn/common/config_reader.h"
 #include "snake_ddqn/common/exit_codes.h"
 
 namespace snake_ddqn
 {
 namespace
 {
-bool parseInteger(const std::string& text, long long& out)
-{
-  if (text.empty())
-    return false;
-  try
-  {
-    std::size_t used = 0;
-    out = std::stoll(text, &used, 10);
-    return used == text.size();
-  }
-  catch (const std::exception&)
-  {
-    return false;
-  }
-}
-
-bool parseNumber(const std::string& text, double& out)
-{
-  if (text.empty())
-    return false;
-  try
-  {
-    std::size_t used = 0;
-    out = std::stod(text, &used);
-    return used == text.size() && std::isfinite(out);
-  }
-  catch (const std::exception&)
-  {
-    return false;
-  }
-}
-
 std::string integerRange(long long lo, long long hi)
 {
   if (hi == std::numeric_limits<long long>::max())
@@ -92,7 +60,7 @@ CommandLine& CommandLine::integer(const std::string& flag, long long& value, lon
 {
   return add({ flag, "N", help, required, [&value, min_value, max_value](const std::string& v) {
                 long long parsed = 0;
-                if (!parseInteger(v, parsed) || parsed < min_value || parsed > max_value)
+                if (!parseIntegerText(v, parsed) || parsed < min_value || parsed > max_value)
                   return integerRange(min_value, max_value);
                 value = parsed;
                 return std::string();
@@ -104,7 +72,7 @@ CommandLine& CommandLine::integer(const std::string& flag, int& value, int min_v
 {
   return add({ flag, "N", help, required, [&value, min_value, max_value](const std::string& v) {
                 long long parsed = 0;
-                if (!parseInteger(v, parsed) || parsed < min_value || parsed > max_value)
+                if (!parseIntegerText(v, parsed) || parsed < min_value || parsed > max_value)
                   return integerRange(min_value, max_value);
                 value = static_cast<int>(parsed);
                 return std::string();
@@ -116,7 +84,7 @@ CommandLine& CommandLine::number(const std::string& flag, double& value, double 
 {
   return add({ flag, "X", help, false, [&value, min_value, max_value](const std::string& v) {
                 double parsed = 0.0;
-                if (!parseNumber(v, parsed) || parsed < min_value || parsed > max_value)
+                if (!parseNumberText(v, parsed) || parsed < min_value || parsed > max_value)
                 {
                   std::ostringstream expected;
                   expected << "a number in [" << min_value << ", " << max_value << "]";

@@ -264,14 +264,8 @@ std::vector<std::string> ConfigReader::keys() const
   return out;
 }
 
-namespace
+bool parseNumberText(const std::string& text, double& out)
 {
-// Parses a YAML scalar as a finite double; false for anything else (bools, text, lists).
-bool parseDouble(const YAML::Node& value, double& out)
-{
-  if (!value.IsScalar())
-    return false;
-  const std::string& text = value.Scalar();
   if (text.empty())
     return false;
   try
@@ -286,11 +280,8 @@ bool parseDouble(const YAML::Node& value, double& out)
   }
 }
 
-bool parseInteger(const YAML::Node& value, long long& out)
+bool parseIntegerText(const std::string& text, long long& out)
 {
-  if (!value.IsScalar())
-    return false;
-  const std::string& text = value.Scalar();
   if (text.empty())
     return false;
   try
@@ -303,6 +294,19 @@ bool parseInteger(const YAML::Node& value, long long& out)
   {
     return false;
   }
+}
+
+namespace
+{
+// A YAML scalar as a finite double or a decimal integer; false for anything else (bools, text, lists).
+bool parseDouble(const YAML::Node& value, double& out)
+{
+  return value.IsScalar() && parseNumberText(value.Scalar(), out);
+}
+
+bool parseInteger(const YAML::Node& value, long long& out)
+{
+  return value.IsScalar() && parseIntegerText(value.Scalar(), out);
 }
 }  // namespace
 

@@ -12,13 +12,13 @@
 #include "snake_ddqn/rl/agent_config.h"
 #include "snake_ddqn/common/config_reader.h"
 #include "snake_ddqn/sim/snake_config.h"
-#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/rl/task_config.h"
 #include "snake_ddqn/sim/terrain.h"
 
 namespace snake_ddqn
 {
 /// Feeds `text` to parseYamlText and, if it parses, to every loader (snake, gaits, task, agent/training,
-/// terrains), a merge over itself and the emitter. A config or a ConfigError is the only acceptable outcome:
+/// terrains), a merge over itself and the emitters (each config's values in effect must read back equal). A config or a ConfigError is the only acceptable outcome:
 /// anything else thrown (a yaml-cpp exception, std::out_of_range...) leaves this function, and a crash, a
 /// hang or a sanitizer report is a bug. A ddqn config that loads must read back equal from ddqnConfigToYaml
 /// (std::logic_error otherwise).
@@ -42,9 +42,27 @@ inline void fuzzConfigText(const std::string& text)
     {
     }
   };
-  attempt([&] { snakeConfigFromYaml(root, "fuzz.yaml"); });
-  attempt([&] { gaitConfigFromYaml(root, "fuzz.yaml"); });
-  attempt([&] { taskConfigFromYaml(root, "fuzz.yaml"); });
+  // What loads must read back the same from its values in effect (the field tables' emitters).
+  const auto roundTrip = [](const YAML::Node& emitted, const auto& read_back, const auto& emit) {
+    YAML::Emitter first;
+    first << emitted;
+    YAML::Emitter again;
+    again << emit(read_back(parseYamlText(first.c_str(), "round trip")));
+    if (std::string(first.c_str()) != again.c_str())
+      throw std::logic_error(std::string("the values in effect do not read back equal:\n") + first.c_str());
+  };
+  attempt([&] {
+    roundTrip(snakeConfigToYaml(snakeConfigFromYaml(root, "fuzz.yaml")),
+              [](const YAML::Node& n) { return snakeConfigFromYaml(n, "round trip"); }, snakeConfigToYaml);
+  });
+  attempt([&] {
+    roundTrip(gaitConfigToYaml(gaitConfigFromYaml(root, "fuzz.yaml")),
+              [](const YAML::Node& n) { return gaitConfigFromYaml(n, "round trip"); }, gaitConfigToYaml);
+  });
+  attempt([&] {
+    roundTrip(taskConfigToYaml(taskConfigFromYaml(root, "fuzz.yaml")),
+              [](const YAML::Node& n) { return taskConfigFromYaml(n, "round trip"); }, taskConfigToYaml);
+  });
   attempt([&] { TerrainLibrary::fromYaml(root, "fuzz.yaml"); });
   attempt([&] {
     AgentConfig agent;

@@ -138,7 +138,7 @@ class TrainNodeTest(unittest.TestCase):
         # Again without ~resume: refused at start-up, nothing published, nothing touched.
         again = NodeProcess('train_node', 'train_tiny')
         code = again.wait(timeout=60)
-        self.assertEqual(code, 1, again.output)
+        self.assertEqual(code, 2, again.output)  # bad input (snake_ddqn/common/exit_codes.h)
         self.assertIn('FATAL', again.output)
         self.assertIn('already holds a run', again.output)
         self.assertIn('resume', again.output)

@@ -44,56 +44,47 @@ template <class S>
 using FieldTable = std::vector<ConfigField<S>>;
 
 /// Table rows: a number in [lo, hi], an integer in [lo, hi], a bool, a string, one of `choices`.
-template <class S>
-ConfigField<S> field(const char* key, double S::*m, double lo, double hi, const char* unit, const char* doc)
+template <class S, class M>
+ConfigField<S> field(const char* key, M member, const char* unit, const char* doc)
 {
   ConfigField<S> f;
   f.key = key;
-  f.member = m;
-  f.min_value = lo;
-  f.max_value = hi;
+  f.member = member;
   f.unit = unit;
   f.doc = doc;
+  return f;
+}
+template <class S>
+ConfigField<S> field(const char* key, double S::*m, double lo, double hi, const char* unit, const char* doc)
+{
+  ConfigField<S> f = field<S>(key, m, unit, doc);
+  f.min_value = lo;
+  f.max_value = hi;
   return f;
 }
 template <class S, class Int, class = std::enable_if_t<std::is_integral_v<Int> && !std::is_same_v<Int, bool>>>
 ConfigField<S> field(const char* key, Int S::*m, long long lo, long long hi, const char* unit, const char* doc)
 {
-  ConfigField<S> f;
-  f.key = key;
-  f.member = m;
+  ConfigField<S> f = field<S>(key, m, unit, doc);
   f.min_int = lo;
   f.max_int = hi;
-  f.unit = unit;
-  f.doc = doc;
   return f;
 }
 template <class S>
 ConfigField<S> field(const char* key, bool S::*m, const char* doc)
 {
-  ConfigField<S> f;
-  f.key = key;
-  f.member = m;
-  f.doc = doc;
-  return f;
+  return field<S>(key, m, "", doc);
 }
 template <class S>
 ConfigField<S> field(const char* key, std::string S::*m, const char* doc)
 {
-  ConfigField<S> f;
-  f.key = key;
-  f.member = m;
-  f.doc = doc;
-  return f;
+  return field<S>(key, m, "", doc);
 }
 template <class S>
 ConfigField<S> field(const char* key, NamedMember<S> m, std::vector<std::string> choices, const char* doc)
 {
-  ConfigField<S> f;
-  f.key = key;
-  f.member = m;
+  ConfigField<S> f = field<S>(key, m, "", doc);
   f.choices = std::move(choices);
-  f.doc = doc;
   return f;
 }
 

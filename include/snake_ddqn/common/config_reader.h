@@ -53,6 +53,10 @@ YAML::Node yamlMember(const YAML::Node& map, const std::string& key);
 /// The candidate closest to `word` by edit distance, or "" when none is close enough to be a likely typo.
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);
 
+/// The whole of `text` as a finite number / a decimal integer; false (and `out` unspecified) otherwise.
+bool parseNumberText(const std::string& text, double& out);
+bool parseIntegerText(const std::string& text, long long& out);
+
 /// Text of a double that parses back to the same value and always contains '.', 'e', "inf" or "nan"
 /// (0.1 stays "0.1"): values in effect and stored configurations read back exactly.
 std::string doubleToYamlText(double value);
