@@ -143,14 +143,7 @@ S readSection(ConfigReader reader, const std::string& source, void (*read_nested
     read_nested(reader, s);
   readFields(reader, table, s);
   reader.finish();
-  try
-  {
-    s.validate();
-  }
-  catch (const ConfigError& e)
-  {
-    throw ConfigError(source + ": " + e.what());
-  }
+  validateFrom(source, s);
   return s;
 }
 

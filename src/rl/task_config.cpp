@@ -69,14 +69,7 @@ TaskConfig taskConfigFromYaml(const YAML::Node& root, const std::string& source)
   TaskConfig c;
   readFields(r, taskFields(), c);
   r.finish();
-  try
-  {
-    c.validate();
-  }
-  catch (const ConfigError& e)
-  {
-    throw ConfigError(source + ": " + e.what());
-  }
+  validateFrom(source, c);
   return c;
 }
 

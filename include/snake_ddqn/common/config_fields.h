@@ -184,6 +184,20 @@ void emitFields(YAML::Emitter& out, const FieldTable<S>& table, const S& s)
   }
 }
 
+/// s.validate() (the rules between fields), its ConfigError prefixed with `source`, where the values came from.
+template <class S>
+void validateFrom(const std::string& source, const S& s)
+{
+  try
+  {
+    s.validate();
+  }
+  catch (const ConfigError& e)
+  {
+    throw ConfigError(source + ": " + e.what());
+  }
+}
+
 /// The fields of `s` as a YAML mapping (emitFields, parsed): a section of the values in effect.
 template <class S>
 YAML::Node fieldsToYaml(const FieldTable<S>& table, const S& s)
