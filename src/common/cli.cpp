@@ -31,9 +31,10 @@ CommandLine& CommandLine::add(Option option)
   return *this;
 }
 
-CommandLine& CommandLine::text(const std::string& flag, std::string& value, const std::string& help, bool required)
+CommandLine& CommandLine::text(const std::string& flag, std::string& value, const std::string& help, bool required,
+                               const std::string& value_name)
 {
-  return add({ flag, "VALUE", help, required, [&value](const std::string& v) {
+  return add({ flag, value_name, help, required, [&value](const std::string& v) {
                 if (v.empty())
                   return std::string("a non-empty value");
                 value = v;

@@ -51,9 +51,9 @@ int main(int argc, char** argv)
   std::string mode;
   int actions = 20, reps = 7, only_gait = -1;
   CommandLine cli("bench_physics", "  Prints RESULT lines; exit status: 0 done, 2 bad arguments or configuration, 1 any other error");
-  cli.text("--config", sources.config_dir, "config directory", true)
+  cli.text("--config", sources.config_dir, "config directory", true, "DIR")
       .choice("--mode", mode, { "world", "simulator", "task" }, "what to time", true)
-      .text("--terrain", sources.terrain, "terrain name")
+      .text("--terrain", sources.terrain, "terrain name", false, "NAME")
       .integer("--actions", actions, 1, 100000000, "actions per repetition")
       .integer("--reps", reps, 1, 100000, "repetitions (the median is printed)")
       .integer("--gait", only_gait, -1, 2, "world and simulator: only this gait; -1 = the benchmark sequence");

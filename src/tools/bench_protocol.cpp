@@ -260,15 +260,15 @@ int main(int argc, char** argv)
   int episodes = -1, eval_episodes = EvaluationConfig().episodes, eval_threads = 1, overlap = -1;
   long long steps = 100000;
   CommandLine cli("bench_protocol", "  Prints RESULT lines; exit status: 0 done, 2 bad arguments or configuration, 1 any other error");
-  cli.text("--config", sources.config_dir, "config directory", true)
+  cli.text("--config", sources.config_dir, "config directory", true, "DIR")
       .choice("--mode", mode, { "protocol", "soak" }, "what to run", true)
       .integer("--episodes", episodes, 1, 100000000, "protocol: training episodes (default: as in ddqn.yaml)")
       .integer("--eval-episodes", eval_episodes, 1, 100000000, "protocol: evaluation episodes per terrain")
       .integer("--eval-threads", eval_threads, 1, 64, "protocol: threads evaluating the terrains")
       .integer("--overlap", overlap, 0, 1, "protocol: training.overlap_physics (default: as in ddqn.yaml)")
-      .text("--train-terrain", train_terrain, "protocol: terrain of the training")
+      .text("--train-terrain", train_terrain, "protocol: terrain of the training", false, "NAME")
       .integer("--steps", steps, 1, 1000000000000LL, "soak: environment steps")
-      .text("--out", out, "output directory");
+      .text("--out", out, "output directory", false, "DIR");
   cli.parse(argc, argv);
   sources.terrain = "";  // every terrain: the protocol trains on one and evaluates on all
   try

@@ -111,9 +111,9 @@ int main(int argc, char** argv)
   double policy_threshold = 20.0;  // |beta| above which the policy turns [deg]
   std::vector<std::string> sets;
   CommandLine cli("gait_tuner", "  exit status: 0 done, 2 bad arguments or configuration, 1 any other error");
-  cli.text("--config", sources.config_dir, "config directory")
-      .text("--terrain", terrain_sel, "terrain name, or all")
-      .text("--gait", gait_sel, "gait name, or all")
+  cli.text("--config", sources.config_dir, "config directory", false, "DIR")
+      .text("--terrain", terrain_sel, "terrain name, or all", false, "NAME")
+      .text("--gait", gait_sel, "gait name, or all", false, "NAME")
       .integer("--actions", actions, 1, 1000000, "measured actions per gait")
       .integer("--warmup", warmup, 0, 1000000, "actions before measuring")
       .flag("--trace", trace, "print the head after every action")

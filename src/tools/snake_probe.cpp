@@ -35,13 +35,13 @@ ProbeArgs parseArgs(int argc, char** argv)
       "  --seed S draws the start heading from S (without it the snake starts at the origin heading +x)\n"
       "  exit status: 0 done, 2 bad arguments or configuration (one message on stderr naming the file, key,\n"
       "  value and what was expected), 1 the physics blew up or any other error");
-  cli.text("--terrain", args.run.terrain, "terrain name in the terrains file", true)
-      .text("--gait", args.gait, "gait to run", true)
+  cli.text("--terrain", args.run.terrain, "terrain name in the terrains file", true, "NAME")
+      .text("--gait", args.gait, "gait to run", true, "NAME")
       .integer("--actions", args.actions, 0, std::numeric_limits<long long>::max(), "actions to run", true)
       .integer("--seed", args.seed, 0, std::numeric_limits<long long>::max(), "seed of the start heading")
-      .text("--terrains", args.run.terrains_file, "terrains file (default config/terrains.yaml)")
-      .text("--snake", snake_file, "snake file (default config/snake.yaml)")
-      .text("--gaits", gaits_file, "gaits file (default config/gaits.yaml)");
+      .text("--terrains", args.run.terrains_file, "terrains file (default config/terrains.yaml)", false, "FILE")
+      .text("--snake", snake_file, "snake file (default config/snake.yaml)", false, "FILE")
+      .text("--gaits", gaits_file, "gaits file (default config/gaits.yaml)", false, "FILE");
   cli.parse(argc, argv);
   if (!snake_file.empty())
     args.run.files["snake.yaml"] = snake_file;

@@ -41,11 +41,11 @@ Args parseArgs(int argc, char** argv)
       "  over them. --resume continues from DIR/latest.pt; without it a DIR holding a run is refused.\n"
       "  exit status: 0 done or stopped by SIGINT/SIGTERM, 2 bad arguments or configuration, 1 runtime error\n"
       "  (learning diverged, a checkpoint or log could not be written)");
-  cli.text("--output-dir", args.output_dir, "run directory: best.pt, latest.pt, episodes.csv, steps.csv", true)
+  cli.text("--output-dir", args.output_dir, "run directory: best.pt, latest.pt, episodes.csv, steps.csv", true, "DIR")
       .flag("--resume", args.resume, "continue from DIR/latest.pt")
-      .text("--terrain", args.run.terrain, "terrain name in terrains.yaml (default " + args.run.terrain + ")")
-      .text("--config-dir", args.run.config_dir, "directory of the config files")
-      .text("--overrides", args.overrides, "YAML file of sections merged over the config files")
+      .text("--terrain", args.run.terrain, "terrain name in terrains.yaml (default " + args.run.terrain + ")", false, "NAME")
+      .text("--config-dir", args.run.config_dir, "directory of the config files", false, "DIR")
+      .text("--overrides", args.overrides, "YAML file of sections merged over the config files", false, "FILE")
       .integer("--report-every", args.report_every, 1, std::numeric_limits<long long>::max(),
                "print resident memory and open file descriptors every N episodes");
   cli.parse(argc, argv);

@@ -20,8 +20,10 @@ public:
   /// `summary` is printed under the option list (what the program does, its exit status).
   CommandLine(std::string program, std::string summary);
 
-  /// --flag VALUE, any non-empty text (`required`: parse() fails when it is absent).
-  CommandLine& text(const std::string& flag, std::string& value, const std::string& help, bool required = false);
+  /// --flag VALUE, any non-empty text (`required`: parse() fails when it is absent); `value_name` shows in the
+  /// usage (NAME, FILE, DIR...).
+  CommandLine& text(const std::string& flag, std::string& value, const std::string& help, bool required = false,
+                    const std::string& value_name = "VALUE");
   /// --flag VALUE, one of `choices`.
   CommandLine& choice(const std::string& flag, std::string& value, const std::vector<std::string>& choices,
                       const std::string& help, bool required = false);
