@@ -47,6 +47,7 @@ catkin_package(
 # snake_ddqn_common: YAML config reading, CSV logs, seeded generators, the stop request. No ROS, no torch.
 add_library(snake_ddqn_common
   src/common/config_reader.cpp
+  src/common/cli.cpp
   src/common/csv_log.cpp
   src/common/atomic_file.cpp
   src/common/random_utils.cpp
@@ -72,6 +73,8 @@ target_compile_options(snake_ddqn_sim PRIVATE ${SNAKE_DDQN_WARNINGS})
 # Table I config. Torch-free, so that the physics and its tests build fast.
 add_library(snake_ddqn_rl
   src/rl/state_encoding.cpp
+  src/rl/task_config.cpp
+  src/rl/run_config.cpp
   src/rl/snake_task.cpp
   src/rl/replay_memory.cpp
   src/rl/epsilon_schedule.cpp
@@ -218,7 +221,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_snake_world PRIVATE ${SNAKE_DDQN_TEST_DEFS})
 
   foreach(core_test test_state_encoding test_replay_memory test_agent_config test_snake_task test_run_directory
-          test_training_log)
+          test_training_log test_run_config test_cli)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
     target_link_libraries(${core_test} snake_ddqn_rl GTest::gtest_main)
     target_compile_definitions(${core_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})
