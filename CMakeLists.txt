@@ -70,6 +70,7 @@ target_compile_options(snake_ddqn_sim PRIVATE ${SNAKE_DDQN_WARNINGS})
 # snake_ddqn_rl: the paper's task (state, reward), replay, exploration, evaluation and baselines, the
 # Table I config. Torch-free, so that the physics and its tests build fast.
 add_library(snake_ddqn_rl
+  src/rl/observation.cpp
   src/rl/state_encoding.cpp
   src/rl/snake_task.cpp
   src/rl/replay_memory.cpp
@@ -87,6 +88,7 @@ add_library(snake_ddqn_agent
   src/agent/q_network.cpp
   src/agent/ddqn_agent.cpp
   src/agent/checkpoint.cpp
+  src/agent/replay_archive.cpp
   src/agent/torch_threads.cpp
   src/agent/greedy_policy.cpp
   src/agent/trainer.cpp

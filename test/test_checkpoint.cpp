@@ -167,7 +167,7 @@ TEST_F(CheckpointTest, ResumeContinuesLikeAnUninterruptedRun)
   }
   EXPECT_EQ(full.bestReward(), resumed.bestReward());
   for (int bin = 0; bin < kStateBins; ++bin)
-    EXPECT_EQ(full.greedyAction(bin), resumed.greedyAction(bin));
+    EXPECT_EQ(full.greedyAction(Observation(bin)), resumed.greedyAction(Observation(bin)));
   // Both runs end in the same state.
   const CheckpointInfo end_full = readCheckpointInfo(dir_.file("full/latest.pt"));
   const CheckpointInfo end_resumed = readCheckpointInfo(dir_.file("resumed/latest.pt"));
@@ -419,21 +419,25 @@ TEST_F(CheckpointTest, GreedyPolicyOfACheckpoint)
   TinyEnvironment env;
   Trainer trainer(test::smallAgent(), test::smallTraining(dir_.file("other"), 6), env);
   trainer.resume(checkpoint_);
-  const GreedyPolicy policy = GreedyPolicy::load(checkpoint_);
-  EXPECT_EQ(policy.stateCount(), 121);
+  GreedyPolicy policy = GreedyPolicy::load(checkpoint_);
+  EXPECT_EQ(policy.encoder().rowReplicatedCodes(), 121);  // the table of the paper's 121 beta bins
   EXPECT_EQ(policy.actionCount(), 3);
   EXPECT_EQ(policy.info().episode, 6);
   EXPECT_EQ(policy.info().shape.flattenSize(), 5760);
   for (int bin = 0; bin < kStateBins; ++bin)
   {
-    EXPECT_EQ(policy.act(bin), trainer.greedyAction(bin)) << "bin " << bin;
-    const std::vector<double> q = policy.qValues(bin);
+    EXPECT_EQ(policy.act(Observation(bin)), trainer.greedyAction(Observation(bin))) << "bin " << bin;
+    const std::vector<double> q = policy.qValues(Observation(bin));
     ASSERT_EQ(q.size(), 3u);
-    EXPECT_EQ(std::max_element(q.begin(), q.end()) - q.begin(), policy.act(bin));
+    EXPECT_EQ(std::max_element(q.begin(), q.end()) - q.begin(), policy.act(Observation(bin)));
+    EXPECT_EQ(policy.selectAction(Observation(bin), EnvironmentInfo{}), policy.act(Observation(bin)));
   }
-  EXPECT_THROW(policy.act(121), std::out_of_range);
-  EXPECT_THROW(policy.act(-1), std::out_of_range);
-  const EvaluationEpisode e = runGreedyEpisode(env, policy, 11, 20);
+  EXPECT_THROW(policy.act(Observation(121)), std::out_of_range);
+  EXPECT_THROW(policy.act(Observation(-1)), std::out_of_range);
+  EXPECT_THROW(policy.act(Observation{ 1, 2 }), std::out_of_range);
+  EvaluationConfig evaluation;
+  evaluation.max_episode_steps = 20;
+  const EpisodeOutcome e = Evaluator(env, policy, evaluation).runSeededEpisode(11);
   EXPECT_GE(e.steps, 1);
   EXPECT_LE(e.steps, 20);
 }

@@ -22,10 +22,10 @@ protected:
 Transition transition(int s, int a, float r, int next, std::uint8_t flags)
 {
   Transition t;
-  t.state = static_cast<std::int16_t>(s);
+  t.state = Observation(s);
   t.action = static_cast<std::int8_t>(a);
   t.reward = r;
-  t.next_state = static_cast<std::int16_t>(next);
+  t.next_state = Observation(next);
   t.flags = flags;
   return t;
 }
@@ -252,20 +252,21 @@ TEST_F(DdqnAgentTest, EpsilonGreedyActing)
   for (int bin = 0; bin < 121; bin += 10)
   {
     double max_q = 0.0;
-    EXPECT_EQ(agent.act(bin, 0.0, rng, &max_q), agent.greedyAction(bin));
+    EXPECT_EQ(agent.act(Observation(bin), 0.0, rng, &max_q), agent.greedyAction(Observation(bin)));
     std::vector<float> values;
-    agent.qValues(bin, values);
+    agent.qValues(Observation(bin), values);
     EXPECT_FLOAT_EQ(static_cast<float>(max_q), *std::max_element(values.begin(), values.end()));
   }
   std::array<int, 3> counts{};
   for (int i = 0; i < 3000; ++i)
-    ++counts[agent.act(60, 1.0, rng)];
+    ++counts[agent.act(Observation(60), 1.0, rng)];
   for (int a = 0; a < 3; ++a)
   {
     EXPECT_GT(counts[a], 900) << "action " << a;
     EXPECT_LT(counts[a], 1100) << "action " << a;
   }
-  EXPECT_THROW(agent.greedyAction(121), std::out_of_range);
+  EXPECT_THROW(agent.greedyAction(Observation(121)), std::out_of_range);
+  EXPECT_THROW(agent.greedyAction(Observation{ 1, 2 }), std::out_of_range);  // the paper's task has one code
 }
 
 TEST_F(DdqnAgentTest, UpdateMatchesAPlainLibtorchImplementation)
@@ -296,8 +297,8 @@ TEST_F(DdqnAgentTest, UpdateMatchesAPlainLibtorchImplementation)
     torch::Tensor d = torch::empty({ 24 });
     for (int i = 0; i < 24; ++i)
     {
-      x[i].copy_(input(batch[i].state)[0]);
-      xn[i].copy_(input(batch[i].next_state)[0]);
+      x[i].copy_(input(batch[i].state[0])[0]);
+      xn[i].copy_(input(batch[i].next_state[0])[0]);
       a[i][0] = batch[i].action;
       r[i] = batch[i].reward;
       d[i] = batch[i].terminated() ? 1.0f : 0.0f;
@@ -325,6 +326,174 @@ TEST_F(DdqnAgentTest, UpdateMatchesAPlainLibtorchImplementation)
     auto mine = agent.online().named_parameters();
     for (const auto& item : online->named_parameters())
       EXPECT_TRUE(torch::allclose(*mine.find(item.key()), item.value(), 1e-4, 2e-6)) << item.key();
+  }
+}
+
+/// The network of Fig. 6 from plain torch modules (Conv2d, Linear), with the weights of `net`.
+struct PlainFig6
+{
+  explicit PlainFig6(QNetworkImpl& net)
+    : conv(torch::nn::Conv2dOptions(1, net.shape().conv_channels, net.shape().kernel_size).stride(net.shape().stride))
+    , fc1(net.shape().flattenSize(), net.shape().hidden_units)
+    , fc2(net.shape().hidden_units, net.shape().actions)
+  {
+    torch::NoGradGuard no_grad;
+    conv->weight.copy_(net.conv->weight);
+    conv->bias.copy_(net.conv->bias);
+    fc1->weight.copy_(net.fc1->weight);
+    fc1->bias.copy_(net.fc1->bias);
+    fc2->weight.copy_(net.fc2->weight);
+    fc2->bias.copy_(net.fc2->bias);
+  }
+  torch::Tensor forward(const torch::Tensor& x)
+  {
+    return fc2->forward(torch::relu(fc1->forward(torch::relu(conv->forward(x)).flatten(1))));
+  }
+  std::vector<torch::Tensor> parameters() const
+  {
+    return { conv->weight, conv->bias, fc1->weight, fc1->bias, fc2->weight, fc2->bias };
+  }
+  torch::nn::Conv2d conv;
+  torch::nn::Linear fc1, fc2;
+};
+
+/// The input [1, 1, 6, 121] of an observation with one bin per row: row r is V^(codes[r]) (Eq. 11).
+torch::Tensor rowsInput(const Observation& o)
+{
+  torch::Tensor x = torch::zeros({ 1, 1, kStateRows, kStateBins });
+  for (int r = 0; r < kStateRows; ++r)
+    x[0][0][r].copy_(input(o[r])[0][0][0]);
+  return x;
+}
+
+TEST_F(DdqnAgentTest, GeneralPathMatchesAPlainConv2dNetwork)
+{
+  // Observations whose rows differ (one bin per row): the agent encodes them and runs the Fig. 6 forward;
+  // the reference is torch::nn::Conv2d + Linear with the same weights, a textbook Double-DQN target, MSE
+  // and torch::optim::Adam.
+  const auto encoder = std::make_shared<BinRowsEncoder>(kStateRows);
+  AgentConfig config;
+  DdqnAgent agent(config, 3, encoder);
+  EXPECT_FALSE(agent.rowReplicated());
+  EXPECT_EQ(agent.shape().rows, 6);
+  EXPECT_EQ(agent.shape().bins, 121);
+  // Make the target net differ from the online net, so that Eq. 7 is observable.
+  std::vector<Transition> warm;
+  for (int i = 0; i < 6; ++i)
+  {
+    Transition t;
+    t.state = Observation{ 10 * i, 20, 30 + i, 40, 120 - i, 0 };
+    t.action = static_cast<std::int8_t>(i % 3);
+    t.reward = static_cast<float>(i) - 2.0f;
+    t.next_state = Observation{ 60, 10 * i, 5, 100, i, 118 };
+    warm.push_back(t);
+  }
+  for (int i = 0; i < 5; ++i)
+    agent.trainOn(warm);
+
+  PlainFig6 online(agent.online()), target(agent.target());
+  const std::vector<Observation> observations = { Observation{ 0, 30, 60, 90, 120, 1 },
+                                                  Observation{ 60, 60, 60, 60, 60, 60 },
+                                                  Observation{ 120, 119, 2, 2, 2, 57 } };
+  for (const Observation& o : observations)
+  {
+    std::vector<float> q;
+    agent.qValues(o, q);
+    torch::NoGradGuard no_grad;
+    const torch::Tensor reference = online.forward(rowsInput(o));
+    for (int a = 0; a < 3; ++a)
+      EXPECT_NEAR(q[a], reference[0][a].item<float>(), 1e-5) << "action " << a;
+    EXPECT_EQ(agent.greedyAction(o), reference.argmax(1).item<int64_t>());
+  }
+  EXPECT_THROW(agent.greedyAction(Observation(5)), std::out_of_range);                 // one code, not six
+  EXPECT_THROW(agent.greedyAction(Observation{ 0, 0, 0, 0, 0, 121 }), std::out_of_range);  // a code > 120
+
+  // One Double-DQN update on hand-made transitions, every flag kind.
+  std::vector<Transition> batch;
+  for (int i = 0; i < 8; ++i)
+  {
+    Transition t;
+    t.state = Observation{ (13 * i) % 121, 60, (7 * i) % 121, 120 - i, 3 * i, 0 };
+    t.action = static_cast<std::int8_t>(i % 3);
+    t.reward = 0.5f * static_cast<float>(i) - 1.0f;
+    t.next_state = Observation{ 60 + i, (29 * i) % 121, 0, 90, 45 - i, 2 * i };
+    t.flags = i % 3 == 0 ? kTerminated : (i % 3 == 1 ? kTruncated : 0);
+    batch.push_back(t);
+  }
+  torch::Tensor x = torch::empty({ 8, 1, kStateRows, kStateBins }), xn = torch::empty_like(x);
+  torch::Tensor a = torch::empty({ 8, 1 }, torch::kLong), r = torch::empty({ 8 }), d = torch::empty({ 8 });
+  for (int i = 0; i < 8; ++i)
+  {
+    x[i].copy_(rowsInput(batch[i].state)[0]);
+    xn[i].copy_(rowsInput(batch[i].next_state)[0]);
+    a[i][0] = batch[i].action;
+    r[i] = batch[i].reward;
+    d[i] = batch[i].terminated() ? 1.0f : 0.0f;
+  }
+  torch::Tensor y;
+  {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor best = online.forward(xn).argmax(1, true);
+    y = r + config.gamma * (1 - d) * target.forward(xn).gather(1, best).squeeze(1);
+  }
+  const torch::Tensor agent_y = agent.targets(batch);
+  EXPECT_TRUE(torch::allclose(agent_y, y, 1e-5, 1e-5));
+  // One step from a fresh agent against a fresh torch::optim::Adam (the agent above holds Adam moments).
+  torch::manual_seed(5);
+  DdqnAgent fresh(config, 3, encoder);
+  PlainFig6 fresh_online(fresh.online()), fresh_target(fresh.target());
+  torch::optim::Adam adam(fresh_online.parameters(), torch::optim::AdamOptions(config.learning_rate)
+                                                         .betas(std::make_tuple(config.adam_beta1, config.adam_beta2))
+                                                         .eps(config.adam_epsilon));
+  const double loss = fresh.trainOn(batch);
+  torch::Tensor fresh_y;
+  {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor best = fresh_online.forward(xn).argmax(1, true);
+    fresh_y = r + config.gamma * (1 - d) * fresh_target.forward(xn).gather(1, best).squeeze(1);
+  }
+  const torch::Tensor reference_loss = torch::mse_loss(fresh_online.forward(x).gather(1, a).squeeze(1), fresh_y);
+  adam.zero_grad();
+  reference_loss.backward();
+  adam.step();
+  EXPECT_NEAR(loss, reference_loss.item<double>(), 1e-4 * std::abs(loss) + 1e-6);
+  const std::vector<torch::Tensor> mine = { fresh.online().conv->weight, fresh.online().conv->bias,
+                                            fresh.online().fc1->weight,  fresh.online().fc1->bias,
+                                            fresh.online().fc2->weight,  fresh.online().fc2->bias };
+  const std::vector<torch::Tensor> theirs = fresh_online.parameters();
+  for (std::size_t i = 0; i < mine.size(); ++i)
+    EXPECT_TRUE(torch::allclose(mine[i], theirs[i], 1e-4, 2e-6)) << "parameter " << i;
+  EXPECT_FALSE(torch::equal(fresh.online().fc1->weight, fresh.target().fc1->weight)) << "the update moved fc1";
+}
+
+TEST_F(DdqnAgentTest, GeneralPathOnEqualRowsIsTheFastPath)
+{
+  // With every row's code equal, the general path's input is the paper's: the same Q-values and the same
+  // update as the fast path (row-replicated forward, cached target table), up to float rounding.
+  torch::manual_seed(9);
+  DdqnAgent fast(AgentConfig(), 3);
+  torch::manual_seed(9);
+  DdqnAgent general(AgentConfig(), 3, std::make_shared<BinRowsEncoder>(kStateRows));
+  EXPECT_TRUE(fast.rowReplicated());
+  std::vector<Transition> fast_batch, general_batch;
+  for (int i = 0; i < 16; ++i)
+  {
+    fast_batch.push_back(transition((i * 17) % 121, i % 3, static_cast<float>(i % 4) - 1.5f, (i * 23) % 121,
+                                    i % 5 == 0 ? kTerminated : 0));
+    Transition t = fast_batch.back();
+    t.state = Observation(std::vector<ObservationCode>(kStateRows, t.state[0]));
+    t.next_state = Observation(std::vector<ObservationCode>(kStateRows, t.next_state[0]));
+    general_batch.push_back(t);
+  }
+  for (int step = 0; step < 3; ++step)
+    EXPECT_NEAR(fast.trainOn(fast_batch), general.trainOn(general_batch), 1e-4) << "step " << step;
+  std::vector<float> qf, qg;
+  for (int bin = 0; bin < kStateBins; bin += 12)
+  {
+    fast.qValues(Observation(bin), qf);
+    general.qValues(Observation(std::vector<ObservationCode>(kStateRows, static_cast<ObservationCode>(bin))), qg);
+    for (int a = 0; a < 3; ++a)
+      EXPECT_NEAR(qf[a], qg[a], 1e-4) << "bin " << bin;
   }
 }
 

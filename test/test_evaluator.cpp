@@ -14,9 +14,10 @@
 
 #include "snake_ddqn/common/config_reader.h"
 #include "snake_ddqn/rl/evaluator.h"
+#include "snake_ddqn/rl/state_encoding.h"
 #include "snake_ddqn/sim/gait_generator.h"
 
-using snake_ddqn::EnvironmentProbes;
+using snake_ddqn::EnvironmentInfo;
 using snake_ddqn::EpisodeOutcome;
 using snake_ddqn::EvaluationConfig;
 using snake_ddqn::Evaluator;
@@ -35,7 +36,7 @@ constexpr int kStraight = static_cast<int>(snake_ddqn::Gait::RECTILINEAR);
 class ToyTask : public snake_ddqn::Environment
 {
 public:
-  int reset(std::uint64_t seed) override
+  Observation reset(std::uint64_t seed) override
   {
     beta_ = (seed % 2 == 0) ? 60.0 : -60.0;
     distance_ = 5.0;
@@ -58,12 +59,27 @@ public:
     result.terminated = distance_ < 1.5;
     result.reward = result.terminated ? 100.0 : -1.0;
     result.failed = fail_on_step_ > 0 && ++steps_ >= fail_on_step_;
-    result.next_state = observe();
+    result.next_observation = observe();
     return result;
   }
-  int observe() const override { return static_cast<int>(std::floor(beta_ / 3.0 + 60.0)); }
-  int stateCount() const override { return 121; }
+  Observation observe() const override { return Observation(static_cast<int>(std::floor(beta_ / 3.0 + 60.0))); }
+  std::shared_ptr<const snake_ddqn::ObservationEncoder> encoder() const override
+  {
+    return snake_ddqn::betaBinEncoder();
+  }
   int actionCount() const override { return 3; }
+  /// beta, the clock and the distance, unless report_info_ is false.
+  EnvironmentInfo info() const override
+  {
+    EnvironmentInfo info;
+    if (report_info_)
+    {
+      info.beta_deg = beta_;
+      info.sim_time = time_;
+      info.goal_distance = distance_;
+    }
+    return info;
+  }
 
   double beta_ = 0.0;
   double distance_ = 0.0;
@@ -72,25 +88,24 @@ public:
   int fail_on_step_ = 0;
   int steps_ = 0;
   std::uint64_t last_seed_ = 0;
+  bool report_info_ = true;
 };
 
-EnvironmentProbes probesOf(const ToyTask& task)
+EnvironmentInfo withBeta(double beta_deg)
 {
-  EnvironmentProbes probes;
-  probes.beta_deg = [&task] { return task.beta_; };
-  probes.sim_time = [&task] { return task.time_; };
-  probes.goal_distance = [&task] { return task.distance_; };
-  return probes;
+  EnvironmentInfo info;
+  info.beta_deg = beta_deg;
+  return info;
 }
 }  // namespace
 
 TEST(HeuristicPolicy, TurnsTowardsTheGoalOutsideTheDeadBand)
 {
   snake_ddqn::HeuristicPolicy policy(10.0);
-  EXPECT_EQ(policy.selectAction(Observation{ 0, 10.5 }), kLeft);
-  EXPECT_EQ(policy.selectAction(Observation{ 0, -10.5 }), kRight);
-  EXPECT_EQ(policy.selectAction(Observation{ 0, 10.0 }), kStraight);
-  EXPECT_EQ(policy.selectAction(Observation{ 0, -3.0 }), kStraight);
+  EXPECT_EQ(policy.selectAction(Observation(0), withBeta(10.5)), kLeft);
+  EXPECT_EQ(policy.selectAction(Observation(0), withBeta(-10.5)), kRight);
+  EXPECT_EQ(policy.selectAction(Observation(0), withBeta(10.0)), kStraight);
+  EXPECT_EQ(policy.selectAction(Observation(0), withBeta(-3.0)), kStraight);
   EXPECT_EQ(policy.name(), "heuristic");
   EXPECT_THROW(snake_ddqn::HeuristicPolicy(-1.0), snake_ddqn::ConfigError);
 }
@@ -104,8 +119,8 @@ TEST(RandomPolicy, IsReproduciblePerEpisodeSeedAndCoversAllActions)
   int counts[3] = { 0, 0, 0 };
   for (int i = 0; i < 300; ++i)
   {
-    const int action = a.selectAction(Observation{});
-    ASSERT_EQ(action, b.selectAction(Observation{}));
+    const int action = a.selectAction(Observation{}, EnvironmentInfo{});
+    ASSERT_EQ(action, b.selectAction(Observation{}, EnvironmentInfo{}));
     ASSERT_GE(action, 0);
     ASSERT_LT(action, 3);
     ++counts[action];
@@ -128,7 +143,7 @@ TEST(Evaluator, HeuristicReachesTheToyGoalInTheHandComputedSteps)
   EvaluationConfig config;
   config.episodes = 4;
   config.max_episode_steps = 20;
-  Evaluator evaluator(task, policy, config, probesOf(task));
+  Evaluator evaluator(task, policy, config);
   std::vector<int> seen;
   const auto outcomes = evaluator.run([&seen](const EpisodeOutcome& o) { seen.push_back(o.episode); });
   ASSERT_EQ(outcomes.size(), 4u);
@@ -155,31 +170,72 @@ TEST(Evaluator, HeuristicReachesTheToyGoalInTheHandComputedSteps)
   EXPECT_DOUBLE_EQ(summary.total_sim_time, 24.0);
 }
 
-TEST(Evaluator, WithoutABetaProbeThePolicySeesTheBinCentre)
+TEST(Evaluator, ThePolicySeesTheObservationAndTheEnvironmentInfo)
 {
   ToyTask task;
-  double seen_beta = 1000.0;
-  snake_ddqn::FunctionPolicy policy("spy", [&seen_beta](const Observation& o) {
-    seen_beta = o.beta_deg;
-    return kStraight;
+  std::vector<Observation> seen;
+  std::vector<double> seen_beta;
+  snake_ddqn::FunctionPolicy policy("spy", [&](const Observation& o, const EnvironmentInfo& info) {
+    seen.push_back(o);
+    seen_beta.push_back(info.beta_deg.value_or(1000.0));
+    return kLeft;
   });
   EvaluationConfig config;
   config.episodes = 1;
-  config.max_episode_steps = 1;
+  config.max_episode_steps = 2;
   Evaluator evaluator(task, policy, config);
   evaluator.runEpisode(1);
-  // beta = +-60 lies in bin 80 ([60, 63)) or 40 ([-60, -57)): centres 61.5 and -58.5.
-  EXPECT_TRUE(seen_beta == 61.5 || seen_beta == -58.5) << seen_beta;
+  // beta = +-60 lies in bin 80 ([60, 63)) or 40 ([-60, -57)); a left turn lowers beta by 30 (bin -10).
+  ASSERT_EQ(seen.size(), 2u);
+  const bool plus = seen_beta[0] == 60.0;
+  EXPECT_TRUE(plus || seen_beta[0] == -60.0) << seen_beta[0];
+  EXPECT_EQ(seen[0], Observation(plus ? 80 : 40));
+  EXPECT_EQ(seen[1], Observation(plus ? 70 : 30));
+  EXPECT_EQ(seen_beta[1], seen_beta[0] - 30.0);
+}
+
+TEST(Evaluator, WithoutEnvironmentInfoTheHeuristicSteersByTheBinCentre)
+{
+  // beta = 60 lies in bin 80 ([60, 63)), centre 61.5; bin 40 ([-60, -57)) has centre -58.5.
+  snake_ddqn::HeuristicPolicy policy(60.0);
+  EXPECT_EQ(policy.selectAction(Observation(80), withBeta(60.0)), kStraight);
+  EXPECT_EQ(policy.selectAction(Observation(80), EnvironmentInfo{}), kLeft);
+  EXPECT_EQ(policy.selectAction(Observation(40), EnvironmentInfo{}), kStraight);
+  EXPECT_EQ(snake_ddqn::HeuristicPolicy(58.0).selectAction(Observation(40), EnvironmentInfo{}), kRight);
+  // Neither the clock nor the distance: simulated time 0 and final distance NaN.
+  ToyTask task;
+  task.report_info_ = false;
+  EvaluationConfig config;
+  config.episodes = 1;
+  config.max_episode_steps = 3;
+  const EpisodeOutcome outcome = Evaluator(task, policy, config).runEpisode(1);
+  EXPECT_EQ(outcome.steps, 3);
+  EXPECT_EQ(outcome.sim_time, 0.0);
+  EXPECT_TRUE(std::isnan(outcome.final_distance));
+}
+
+TEST(Evaluator, ASeededEpisodeStartsFromThatSeed)
+{
+  ToyTask task;
+  snake_ddqn::HeuristicPolicy policy(10.0);
+  EvaluationConfig config;
+  Evaluator evaluator(task, policy, config);
+  const EpisodeOutcome outcome = evaluator.runSeededEpisode(12345);
+  EXPECT_EQ(task.last_seed_, 12345u);
+  EXPECT_EQ(outcome.seed, 12345u);
+  EXPECT_EQ(outcome.episode, 0);
+  EXPECT_TRUE(outcome.reached_goal);
+  EXPECT_EQ(outcome.steps, 6);
 }
 
 TEST(Evaluator, TruncatesAtTheStepLimitAndCountsItAsAFailureToReach)
 {
   ToyTask task;
-  snake_ddqn::FunctionPolicy policy("always_left", [](const Observation&) { return kLeft; });
+  snake_ddqn::FunctionPolicy policy("always_left", [](const Observation&, const EnvironmentInfo&) { return kLeft; });
   EvaluationConfig config;
   config.episodes = 2;
   config.max_episode_steps = 7;
-  Evaluator evaluator(task, policy, config, probesOf(task));
+  Evaluator evaluator(task, policy, config);
   const auto outcomes = evaluator.run();
   const auto summary = snake_ddqn::summarize(outcomes);
   EXPECT_EQ(summary.successes, 0);
@@ -196,7 +252,7 @@ TEST(Evaluator, APhysicsBlowUpEndsTheEpisodeAsFailed)
   snake_ddqn::HeuristicPolicy policy(10.0);
   EvaluationConfig config;
   config.episodes = 1;
-  Evaluator evaluator(task, policy, config, probesOf(task));
+  Evaluator evaluator(task, policy, config);
   const auto outcome = evaluator.runEpisode(1);
   EXPECT_TRUE(outcome.failed);
   EXPECT_FALSE(outcome.reached_goal);
@@ -210,7 +266,7 @@ TEST(Evaluator, StopsBetweenEpisodesWhenAsked)
   snake_ddqn::HeuristicPolicy policy(10.0);
   EvaluationConfig config;
   config.episodes = 10;
-  Evaluator evaluator(task, policy, config, probesOf(task));
+  Evaluator evaluator(task, policy, config);
   int done = 0;
   const auto outcomes =
       evaluator.run([&done](const EpisodeOutcome&) { ++done; }, [&done] { return done >= 3; });
@@ -221,11 +277,11 @@ TEST(Evaluator, StopsBetweenEpisodesWhenAsked)
 TEST(Evaluator, AStopWithinAnEpisodeDropsThatEpisode)
 {
   ToyTask task;
-  snake_ddqn::FunctionPolicy policy("always_left", [](const Observation&) { return kLeft; });
+  snake_ddqn::FunctionPolicy policy("always_left", [](const Observation&, const EnvironmentInfo&) { return kLeft; });
   EvaluationConfig config;
   config.episodes = 5;
   config.max_episode_steps = 10;
-  Evaluator evaluator(task, policy, config, probesOf(task));
+  Evaluator evaluator(task, policy, config);
   int checks = 0;
   // 10 steps per episode: the 15th check falls in the middle of episode 2 (1 check before each episode).
   const auto outcomes = evaluator.run({}, [&checks] { return ++checks >= 15; });
@@ -244,15 +300,15 @@ TEST(Evaluator, SameSeedSameEpisodesForEveryPolicy)
   EvaluationConfig config;
   config.episodes = 3;
   config.seed = 99;
-  Evaluator(a, heuristic, config, probesOf(a)).runEpisode(3);
-  Evaluator(b, random, config, probesOf(b)).runEpisode(3);
+  Evaluator(a, heuristic, config).runEpisode(3);
+  Evaluator(b, random, config).runEpisode(3);
   EXPECT_EQ(a.last_seed_, b.last_seed_);
 }
 
 TEST(Evaluator, RejectsAnActionOutsideTheActionSpace)
 {
   ToyTask task;
-  snake_ddqn::FunctionPolicy policy("bad", [](const Observation&) { return 3; });
+  snake_ddqn::FunctionPolicy policy("bad", [](const Observation&, const EnvironmentInfo&) { return 3; });
   EvaluationConfig config;
   Evaluator evaluator(task, policy, config);
   EXPECT_THROW(evaluator.runEpisode(1), std::logic_error);

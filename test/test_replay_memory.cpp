@@ -15,17 +15,49 @@ namespace
 Transition numbered(int k)
 {
   Transition t;
-  t.state = static_cast<std::int16_t>(k % 121);
+  t.state = Observation(k % 121);
   t.action = static_cast<std::int8_t>(k % 3);
   t.reward = static_cast<float>(k);  // identifies the transition
-  t.next_state = static_cast<std::int16_t>((k + 1) % 121);
+  t.next_state = Observation((k + 1) % 121);
   t.flags = k % 7 == 0 ? kTerminated : 0;
   return t;
 }
 
 TEST(ReplayMemory, TransitionIsCompact)
 {
-  EXPECT_LE(sizeof(Transition), 12u);
+  // One code per observation (the paper's beta bin): two codes, the action, the flags and the reward.
+  EXPECT_LE(ReplayMemory(4).bytesPerTransition(), 12);
+  EXPECT_EQ(ReplayMemory(4, 6).bytesPerTransition(), ReplayMemory(4).bytesPerTransition() + 2 * 5 * 2);
+}
+
+TEST(ReplayMemory, StoresObservationsOfSeveralCodes)
+{
+  ReplayMemory memory(3, 2);
+  EXPECT_EQ(memory.codesPerObservation(), 2);
+  for (int k = 0; k < 4; ++k)
+  {
+    Transition t = numbered(k);
+    t.state = Observation{ k, 100 + k };
+    t.next_state = Observation{ 200 + k, -k };
+    memory.push(t);
+  }
+  // Capacity 3: 1, 2, 3 remain; each slot's codes stay with their transition.
+  for (int i = 0; i < 3; ++i)
+  {
+    const Transition t = memory.oldest(i);
+    EXPECT_EQ(t.reward, static_cast<float>(i + 1));
+    EXPECT_EQ(t.state, (Observation{ i + 1, 101 + i }));
+    EXPECT_EQ(t.next_state, (Observation{ 201 + i, -1 - i }));
+    const int slot = memory.oldestSlot(i);
+    EXPECT_EQ(memory.stateCodes(slot)[1], 101 + i);
+    EXPECT_EQ(memory.nextStateCodes(slot)[0], 201 + i);
+  }
+  ReplayMemory copy(3, 2);
+  copy.assign(memory.contents(), memory.nextSlot());
+  EXPECT_EQ(copy.contents(), memory.contents());
+  // An observation of another number of codes is refused.
+  EXPECT_THROW(memory.push(numbered(9)), std::invalid_argument);
+  EXPECT_THROW(ReplayMemory(3, 0), std::invalid_argument);
 }
 
 TEST(ReplayMemory, RingOverwritesTheOldest)

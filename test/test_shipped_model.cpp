@@ -17,8 +17,8 @@ const std::string kSourceDir = SNAKE_DDQN_SOURCE_DIR;
 std::string policyTable(const snake_ddqn::GreedyPolicy& policy)
 {
   std::ostringstream out;
-  for (int bin = 0; bin < policy.stateCount(); ++bin)
-    out << policy.act(bin);
+  for (int bin = 0; bin < policy.encoder().codeRange(); ++bin)
+    out << policy.act(snake_ddqn::Observation(bin));
   return out.str();
 }
 }  // namespace
@@ -26,7 +26,9 @@ std::string policyTable(const snake_ddqn::GreedyPolicy& policy)
 TEST(ShippedModel, LoadsWithThePaperNetwork)
 {
   const auto policy = snake_ddqn::GreedyPolicy::load(kSourceDir + "/models/best.pt");
-  EXPECT_EQ(policy.stateCount(), snake_ddqn::kStateBins);
+  EXPECT_EQ(policy.encoder().rowReplicatedCodes(), snake_ddqn::kStateBins);
+  EXPECT_EQ(policy.info().shape.rows, snake_ddqn::kStateRows);
+  EXPECT_EQ(policy.info().shape.bins, snake_ddqn::kStateBins);
   EXPECT_EQ(policy.actionCount(), 3);
 }
 
@@ -35,23 +37,26 @@ TEST(ShippedModel, TurnsTowardsTheGoal)
   const auto policy = snake_ddqn::GreedyPolicy::load(kSourceDir + "/models/best.pt");
   // beta = theta - yaw > 0: the goal lies to the left, so the left serpentine (action 1); < 0: right (2).
   for (const double beta : { 60.0, 90.0, 135.0, 170.0 })
-    EXPECT_EQ(policy.act(snake_ddqn::betaToBin(beta)), 1) << "beta " << beta << ", policy " << policyTable(policy);
+    EXPECT_EQ(policy.act(snake_ddqn::Observation(snake_ddqn::betaToBin(beta))), 1) << "beta " << beta << ", policy " << policyTable(policy);
   for (const double beta : { -60.0, -90.0, -135.0, -170.0 })
-    EXPECT_EQ(policy.act(snake_ddqn::betaToBin(beta)), 2) << "beta " << beta << ", policy " << policyTable(policy);
+    EXPECT_EQ(policy.act(snake_ddqn::Observation(snake_ddqn::betaToBin(beta))), 2) << "beta " << beta << ", policy " << policyTable(policy);
 }
 
 TEST(ShippedModel, ReachesTheGoalOnMud)
 {
-  const auto policy = snake_ddqn::GreedyPolicy::load(kSourceDir + "/models/best.pt");
+  auto policy = snake_ddqn::GreedyPolicy::load(kSourceDir + "/models/best.pt");
   const std::string config = kSourceDir + "/config";
   snake_ddqn::SnakeTask task(snake_ddqn::loadTaskConfig(config + "/task.yaml"),
                              snake_ddqn::loadSnakeConfig(config + "/snake.yaml"),
                              snake_ddqn::loadGaitConfig(config + "/gaits.yaml"),
                              snake_ddqn::TerrainLibrary::load(config + "/terrains.yaml").get("mud"));
+  snake_ddqn::EvaluationConfig evaluation;
+  evaluation.max_episode_steps = 100;
+  snake_ddqn::Evaluator evaluator(task, policy, evaluation);
   int reached = 0;
   for (std::uint64_t seed = 100; seed < 110; ++seed)
   {
-    const auto episode = snake_ddqn::runGreedyEpisode(task, policy, seed, 100);
+    const auto episode = evaluator.runSeededEpisode(seed);
     reached += episode.reached_goal;
     EXPECT_FALSE(episode.failed) << "seed " << seed;
   }

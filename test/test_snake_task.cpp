@@ -69,11 +69,15 @@ TEST_F(SnakeTaskTest, ResetPlacesStartAndGoalInsideTheArena)
 {
   const TaskConfig config;
   SnakeTask task(config, snake_, gaits_, terrain_);
-  EXPECT_EQ(task.stateCount(), 121);
+  EXPECT_EQ(task.encoder()->codeCount(), 1);  // the beta bin
+  EXPECT_EQ(task.encoder()->codeRange(), 121);
+  EXPECT_EQ(task.encoder()->rowReplicatedCodes(), 121);
   EXPECT_EQ(task.actionCount(), 3);
   for (std::uint64_t seed = 1; seed <= 30; ++seed)
   {
-    const int bin = task.reset(seed);
+    const Observation observation = task.reset(seed);
+    ASSERT_EQ(observation.size(), 1);
+    const int bin = observation[0];
     const SnakeWorld& w = task.simulator().world();
     EXPECT_LE(std::abs(w.headX()), 2.5 + 1e-6);
     EXPECT_LE(std::abs(w.headY()), 1.5 + 1e-6);
@@ -81,9 +85,13 @@ TEST_F(SnakeTaskTest, ResetPlacesStartAndGoalInsideTheArena)
     EXPECT_LE(std::abs(task.goalY()), 1.5);
     EXPECT_GE(task.distanceToGoal(), 2.0);
     EXPECT_EQ(bin, betaToBin(task.beta()));
-    EXPECT_EQ(task.observe(), bin);
+    EXPECT_EQ(task.observe(), observation);
     EXPECT_NEAR(task.beta(), computeBeta(w.headX(), w.headY(), w.headYaw(), task.goalX(), task.goalY()), 1e-12);
     EXPECT_DOUBLE_EQ(task.simTime(), 0.0);
+    const EnvironmentInfo info = task.info();
+    EXPECT_EQ(info.sim_time, 0.0);
+    EXPECT_EQ(info.beta_deg, task.beta());
+    EXPECT_EQ(info.goal_distance, task.distanceToGoal());
   }
 }
 
@@ -97,7 +105,7 @@ TEST_F(SnakeTaskTest, SameSeedSameEpisode)
   {
     const StepResult ra = a.step(action);
     const StepResult rb = b.step(action);
-    EXPECT_EQ(ra.next_state, rb.next_state);
+    EXPECT_EQ(ra.next_observation, rb.next_observation);
     EXPECT_EQ(ra.reward, rb.reward);
   }
   a.reset(78);
@@ -117,7 +125,7 @@ TEST_F(SnakeTaskTest, StepRewardIsEq12OfTheNewState)
       break;
     EXPECT_FALSE(r.truncated);  // the step limit is the trainer's
     EXPECT_NEAR(r.reward, -1.0 - std::abs(task.beta() / 20.0), 1e-12);
-    EXPECT_EQ(r.next_state, betaToBin(task.beta()));
+    EXPECT_EQ(r.next_observation, Observation(betaToBin(task.beta())));
     EXPECT_GT(r.reward, -10.0 - 1e-9);
   }
   EXPECT_NEAR(task.simTime(), 4 * gaits_.action_duration, 0.05);

@@ -202,7 +202,7 @@ TEST(Trainer, SameSeedReproducesTheRunExactly)
     ASSERT_EQ(ra.steps[i].max_q, rb.steps[i].max_q) << "step " << i;
   }
   for (int bin = 0; bin < kStateBins; ++bin)
-    EXPECT_EQ(a.greedyAction(bin), b.greedyAction(bin));
+    EXPECT_EQ(a.greedyAction(Observation(bin)), b.greedyAction(Observation(bin)));
   // Another seed gives another run (episode starts, exploration, initial weights).
   bool differs = ra.steps.size() != rc.steps.size();
   for (std::size_t i = 0; !differs && i < ra.steps.size(); ++i)
@@ -243,14 +243,22 @@ TEST(Trainer, StopConditions)
 
 TEST(Trainer, RejectsMismatchedEnvironmentsAndOutputDirs)
 {
-  class WrongStates : public TinyEnvironment
+  class WrongInput : public TinyEnvironment
   {
   public:
-    int stateCount() const override { return 50; }
+    // One row: the 2 x 2 kernel of Fig. 6 does not fit.
+    std::shared_ptr<const ObservationEncoder> encoder() const override { return std::make_shared<BinRowsEncoder>(1); }
   };
-  WrongStates wrong;
+  class NoEncoder : public TinyEnvironment
+  {
+  public:
+    std::shared_ptr<const ObservationEncoder> encoder() const override { return nullptr; }
+  };
+  WrongInput wrong;
+  NoEncoder none;
   TempDir dir("trainer_bad");
   EXPECT_THROW(Trainer(test::smallAgent(), test::smallTraining(dir.path()), wrong), ConfigError);
+  EXPECT_THROW(Trainer(test::smallAgent(), test::smallTraining(dir.path()), none), ConfigError);
   AgentConfig bad = test::smallAgent();
   bad.gamma = 2.0;
   TinyEnvironment env;
@@ -282,14 +290,17 @@ TEST(Trainer, LearnsTheTinyEnvironmentsOptimalPolicy)
   trainer.run();
   int wrong = 0;
   for (int bin = 0; bin < kStateBins; ++bin)
-    if (!TinyEnvironment::isGoal(bin) && trainer.greedyAction(bin) != TinyEnvironment::optimalAction(bin))
+    if (!TinyEnvironment::isGoal(bin) && trainer.greedyAction(Observation(bin)) != TinyEnvironment::optimalAction(bin))
       ++wrong;
   EXPECT_EQ(wrong, 0) << "non-optimal greedy actions after " << trainer.totalSteps() << " steps";
   // The best checkpoint's greedy policy reaches the goal from every start.
-  const GreedyPolicy policy = GreedyPolicy::load(dir.file("latest.pt"));
+  GreedyPolicy policy = GreedyPolicy::load(dir.file("latest.pt"));
+  EvaluationConfig evaluation;
+  evaluation.max_episode_steps = 100;
+  Evaluator evaluator(env, policy, evaluation);
   for (std::uint64_t seed = 1; seed <= 20; ++seed)
   {
-    const EvaluationEpisode e = runGreedyEpisode(env, policy, seed, 100);
+    const EpisodeOutcome e = evaluator.runSeededEpisode(seed);
     EXPECT_TRUE(e.reached_goal) << "seed " << seed;
     EXPECT_LE(e.steps, 8);  // at most 60 / 8 moves from any start
   }

@@ -73,7 +73,7 @@ public:
     : every_(every), reward_(reward), fail_(fail)
   {
   }
-  int reset(std::uint64_t seed) override
+  Observation reset(std::uint64_t seed) override
   {
     step_in_episode_ = 0;
     ++episode_;
@@ -246,8 +246,8 @@ TEST(TrainerFaults, TheAgentTakesNoStepOnANonFiniteLossAndSpotsNonFiniteWeights)
   std::vector<Transition> batch(4);
   for (std::size_t i = 0; i < batch.size(); ++i)
   {
-    batch[i].state = static_cast<std::int16_t>(10 * i);
-    batch[i].next_state = static_cast<std::int16_t>(10 * i + 1);
+    batch[i].state = Observation(static_cast<int>(10 * i));
+    batch[i].next_state = Observation(static_cast<int>(10 * i + 1));
     batch[i].action = static_cast<std::int8_t>(i % 3);
     batch[i].reward = 3e38f;
   }

@@ -25,14 +25,14 @@ public:
   static constexpr int kGoalHalfWidth = 4;
   static constexpr int kCentre = 60;
 
-  int reset(std::uint64_t seed) override
+  Observation reset(std::uint64_t seed) override
   {
     std::mt19937_64 rng(seed);
     do
       bin_ = static_cast<int>(rng() % kStateBins);
     while (isGoal(bin_));
     ++resets_;
-    return bin_;
+    return Observation(bin_);
   }
 
   StepResult step(int action) override
@@ -42,7 +42,7 @@ public:
     else if (action == 2)
       bin_ = std::min(kStateBins - 1, bin_ + kMove);
     StepResult r;
-    r.next_state = bin_;
+    r.next_observation = Observation(bin_);
     if (isGoal(bin_))
     {
       r.terminated = true;
@@ -56,8 +56,8 @@ public:
     return r;
   }
 
-  int observe() const override { return bin_; }
-  int stateCount() const override { return kStateBins; }
+  Observation observe() const override { return Observation(bin_); }
+  std::shared_ptr<const ObservationEncoder> encoder() const override { return betaBinEncoder(); }
   int actionCount() const override { return 3; }
 
   static bool isGoal(int bin) { return std::abs(bin - kCentre) <= kGoalHalfWidth; }

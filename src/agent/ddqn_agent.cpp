@@ -5,7 +5,6 @@
 #endif
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -120,12 +119,21 @@ torch::Tensor tdTargets(TargetType type, double gamma, const torch::Tensor& rewa
   return rewards + gamma * (1.0 - terminated) * next_value;
 }
 
-DdqnAgent::DdqnAgent(const AgentConfig& config, int actions) : config_(config)
+DdqnAgent::DdqnAgent(const AgentConfig& config, int actions, std::shared_ptr<const ObservationEncoder> encoder)
+  : config_(config), encoder_(std::move(encoder))
 {
   config_.validate();
+  if (!encoder_)
+    throw std::invalid_argument("DdqnAgent: no observation encoder");
   if (actions < 1 || actions > 127)
     throw ConfigError("DdqnAgent: " + std::to_string(actions) + " actions: expected 1..127");
-  shape_ = networkShapeOf(config_.network, actions);
+  replicated_codes_ = encoder_->rowReplicatedCodes();
+  if (encoder_->codeCount() < 1 || encoder_->codeRange() < 1 ||
+      (replicated_codes_ > 0 && (encoder_->codeCount() != 1 || encoder_->codeRange() != replicated_codes_)))
+    throw std::invalid_argument("DdqnAgent: an encoder of " + std::to_string(encoder_->codeCount()) + " codes in 0.." +
+                                std::to_string(encoder_->codeRange() - 1) + " with " +
+                                std::to_string(replicated_codes_) + " row-replicated codes");
+  shape_ = networkShapeOf(config_.network, actions, encoder_->rows(), encoder_->columns());
   if (shape_.flattenSize() < 1)
     throw ConfigError("agent: network: the kernel does not fit the input: " + shape_.describe());
   online_ = QNetwork(shape_);
@@ -138,45 +146,65 @@ DdqnAgent::DdqnAgent(const AgentConfig& config, int actions) : config_(config)
                                  .betas(std::make_tuple(config_.adam_beta1, config_.adam_beta2))
                                  .eps(config_.adam_epsilon));
 
-  encoded_ = torch::empty({ kStateBins, 1, kStateRows, kStateBins }, torch::kFloat32);
-  float* data = encoded_.data_ptr<float>();
-  for (int bin = 0; bin < kStateBins; ++bin)
+  single_input_ = torch::empty({ 1, 1, shape_.rows, shape_.bins }, torch::kFloat32);
+  if (rowReplicated())
   {
-    const auto state = encodeState(bin);
-    std::copy(state.begin(), state.end(), data + static_cast<std::size_t>(bin) * state.size());
+    encoded_ = torch::empty({ replicated_codes_, 1, shape_.rows, shape_.bins }, torch::kFloat32);
+    float* data = encoded_.data_ptr<float>();
+    const std::size_t size = static_cast<std::size_t>(shape_.rows) * shape_.bins;
+    for (int code = 0; code < replicated_codes_; ++code)
+    {
+      const ObservationCode c = static_cast<ObservationCode>(code);
+      encoder_->encode(&c, data + static_cast<std::size_t>(code) * size);
+    }
+    // Every encoded input has equal rows: the networks run on the first kernel_size rows only
+    // (QNetworkImpl::forwardRowReplicated).
+    encoded_rows_ = encoded_.narrow(2, 0, shape_.kernel_size).contiguous();
+    state_slot_.resize(static_cast<std::size_t>(replicated_codes_));
+    next_slot_.resize(static_cast<std::size_t>(replicated_codes_));
+    refreshTargetTable();
   }
-  // Every encoded state has 6 equal rows: the networks run on the first kernel_size rows only
-  // (QNetworkImpl::forwardRowReplicated).
-  encoded_rows_ = encoded_.narrow(2, 0, shape_.kernel_size).contiguous();
-  refreshTargetTable();
 
   allocateBatch(config_.batch_size);
   sample_.reserve(static_cast<std::size_t>(config_.batch_size));
-  batch_ptrs_.reserve(static_cast<std::size_t>(config_.batch_size));
+  batch_.reserve(static_cast<std::size_t>(config_.batch_size));
   q_scratch_.resize(static_cast<std::size_t>(actions));
 }
 
 void DdqnAgent::refreshTargetTable()
 {
+  if (!rowReplicated())
+    return;
   torch::NoGradGuard no_grad;
   target_table_ = target_->forwardRowReplicated(encoded_rows_).contiguous();
 }
 
-void DdqnAgent::qValues(int bin, std::vector<float>& q)
+torch::Tensor DdqnAgent::input(const Observation& observation)
 {
-  if (bin < 0 || bin >= kStateBins)
-    throw std::out_of_range("DdqnAgent: state bin " + std::to_string(bin) + " outside 0.." +
-                            std::to_string(kStateBins - 1));
+  if (!encoder_->valid(observation))
+    throw std::out_of_range("DdqnAgent: an observation of " + std::to_string(observation.size()) +
+                            " codes (first " + (observation.size() ? std::to_string(observation[0]) : "-") +
+                            "): expected " + std::to_string(encoder_->codeCount()) + " codes in 0.." +
+                            std::to_string(encoder_->codeRange() - 1));
+  if (rowReplicated())
+    return encoded_.narrow(0, observation[0], 1);
+  encoder_->encode(observation.data(), single_input_.data_ptr<float>());
+  return single_input_;
+}
+
+void DdqnAgent::qValues(const Observation& observation, std::vector<float>& q)
+{
+  const torch::Tensor x = input(observation);
   torch::NoGradGuard no_grad;
   // One state: the plain Fig. 6 forward (a 5760-long dot product per unit) is cheaper than folding fc1.
-  const torch::Tensor out = online_->forward(encoded_.narrow(0, bin, 1)).contiguous();
+  const torch::Tensor out = online_->forward(x).contiguous();
   const float* values = out.data_ptr<float>();
   q.assign(values, values + shape_.actions);
 }
 
-int DdqnAgent::greedyAction(int bin, double* max_q)
+int DdqnAgent::greedyAction(const Observation& observation, double* max_q)
 {
-  qValues(bin, q_scratch_);
+  qValues(observation, q_scratch_);
   int best = 0;
   for (int a = 1; a < shape_.actions; ++a)
     if (q_scratch_[a] > q_scratch_[best])
@@ -186,9 +214,9 @@ int DdqnAgent::greedyAction(int bin, double* max_q)
   return best;
 }
 
-int DdqnAgent::act(int bin, double epsilon, std::mt19937_64& rng, double* max_q)
+int DdqnAgent::act(const Observation& observation, double epsilon, std::mt19937_64& rng, double* max_q)
 {
-  const int greedy = greedyAction(bin, max_q);
+  const int greedy = greedyAction(observation, max_q);
   const int random_action = drawExploration(epsilon, rng);
   return random_action >= 0 ? random_action : greedy;
 }
@@ -202,7 +230,7 @@ int DdqnAgent::drawExploration(double epsilon, std::mt19937_64& rng) const
 
 void DdqnAgent::allocateBatch(int count)
 {
-  // Every per-transition or per-unique-bin tensor has `count` rows (at most `count` distinct bins).
+  // Every per-transition or per-unique-code tensor has `count` rows (at most `count` distinct codes).
   unique_state_idx_ = torch::empty({ count }, torch::kInt64);
   unique_next_idx_ = torch::empty({ count }, torch::kInt64);
   next_idx_ = torch::empty({ count }, torch::kInt64);
@@ -210,18 +238,29 @@ void DdqnAgent::allocateBatch(int count)
   state_action_idx_ = torch::empty({ count }, torch::kInt64);
   rewards_ = torch::empty({ count }, torch::kFloat32);
   terminated_ = torch::empty({ count }, torch::kFloat32);
-  states_ = torch::empty({ count, 1, shape_.kernel_size, kStateBins }, torch::kFloat32);
-  next_states_ = torch::empty({ count, 1, shape_.kernel_size, kStateBins }, torch::kFloat32);
+  const int rows = rowReplicated() ? shape_.kernel_size : shape_.rows;
+  states_ = torch::empty({ count, 1, rows, shape_.bins }, torch::kFloat32);
+  next_states_ = torch::empty({ count, 1, rows, shape_.bins }, torch::kFloat32);
 }
 
-void DdqnAgent::fillBatch(const Transition* const* transitions, int count)
+void DdqnAgent::gather(const std::vector<Transition>& transitions)
+{
+  batch_.clear();
+  for (const Transition& t : transitions)
+  {
+    if (t.state.size() != encoder_->codeCount() || t.next_state.size() != encoder_->codeCount())
+      throw std::out_of_range("DdqnAgent: a transition whose observations have another number of codes");
+    batch_.push_back({ t.state.data(), t.next_state.data(), t.action, t.reward, t.terminated() });
+  }
+}
+
+void DdqnAgent::fillBatch(int count)
 {
   if (count > next_idx_.size(0))
     allocateBatch(count);
-  // A batch of 64 from 121 possible bins repeats bins: each network runs once per distinct bin.
-  std::array<int, kStateBins> state_slot, next_slot;
-  state_slot.fill(-1);
-  next_slot.fill(-1);
+  // A batch of 64 from 121 possible codes repeats codes: each network runs once per distinct code.
+  std::fill(state_slot_.begin(), state_slot_.end(), -1);
+  std::fill(next_slot_.begin(), next_slot_.end(), -1);
   int64_t* unique_s = unique_state_idx_.data_ptr<int64_t>();
   int64_t* unique_n = unique_next_idx_.data_ptr<int64_t>();
   int64_t* next = next_idx_.data_ptr<int64_t>();
@@ -233,25 +272,26 @@ void DdqnAgent::fillBatch(const Transition* const* transitions, int count)
   unique_next_ = 0;
   for (int i = 0; i < count; ++i)
   {
-    const Transition& t = *transitions[i];
-    if (t.state < 0 || t.state >= kStateBins || t.next_state < 0 || t.next_state >= kStateBins || t.action < 0 ||
+    const BatchItem& t = batch_[i];
+    const int s = t.state[0], n = t.next_state[0];
+    if (s < 0 || s >= replicated_codes_ || n < 0 || n >= replicated_codes_ || t.action < 0 ||
         t.action >= shape_.actions)
       throw std::out_of_range("DdqnAgent: a transition with state, action or next state out of range");
-    if (state_slot[t.state] < 0)
+    if (state_slot_[s] < 0)
     {
-      state_slot[t.state] = unique_states_;
-      unique_s[unique_states_++] = t.state;
+      state_slot_[s] = unique_states_;
+      unique_s[unique_states_++] = s;
     }
-    if (next_slot[t.next_state] < 0)
+    if (next_slot_[n] < 0)
     {
-      next_slot[t.next_state] = unique_next_;
-      unique_n[unique_next_++] = t.next_state;
+      next_slot_[n] = unique_next_;
+      unique_n[unique_next_++] = n;
     }
-    sa[i] = static_cast<int64_t>(state_slot[t.state]) * shape_.actions + t.action;  // into Q(unique s, .)
-    next[i] = t.next_state;
-    next_inv[i] = next_slot[t.next_state];
+    sa[i] = static_cast<int64_t>(state_slot_[s]) * shape_.actions + t.action;  // into Q(unique s, .)
+    next[i] = n;
+    next_inv[i] = next_slot_[n];
     r[i] = t.reward;
-    d[i] = t.terminated() ? 1.0f : 0.0f;  // truncated transitions still bootstrap
+    d[i] = t.terminated ? 1.0f : 0.0f;  // truncated transitions still bootstrap
   }
   torch::NoGradGuard no_grad;
   torch::Tensor states = states_.narrow(0, 0, unique_states_);
@@ -277,7 +317,43 @@ void DdqnAgent::computeTargets(int count, const torch::Tensor& online_folded)
 double DdqnAgent::update(int count, const torch::Tensor& online_folded)
 {
   const torch::Tensor q_unique = online_->forwardFolded(states_.narrow(0, 0, unique_states_), online_folded);
-  const torch::Tensor q = q_unique.flatten().index_select(0, state_action_idx_.narrow(0, 0, count));  // Q(s, a)
+  return step(q_unique.flatten().index_select(0, state_action_idx_.narrow(0, 0, count)));  // Q(s, a)
+}
+
+void DdqnAgent::fillAndTargetGeneral(int count)
+{
+  if (count > next_idx_.size(0))
+    allocateBatch(count);
+  const std::size_t size = static_cast<std::size_t>(shape_.rows) * shape_.bins;
+  float* x = states_.data_ptr<float>();
+  float* xn = next_states_.data_ptr<float>();
+  int64_t* actions = next_idx_.data_ptr<int64_t>();
+  float* r = rewards_.data_ptr<float>();
+  float* d = terminated_.data_ptr<float>();
+  const int codes = encoder_->codeCount();
+  for (int i = 0; i < count; ++i)
+  {
+    const BatchItem& t = batch_[i];
+    if (!encoder_->valid(t.state, codes) || !encoder_->valid(t.next_state, codes) || t.action < 0 ||
+        t.action >= shape_.actions)
+      throw std::out_of_range("DdqnAgent: a transition with state, action or next state out of range");
+    encoder_->encode(t.state, x + i * size);
+    encoder_->encode(t.next_state, xn + i * size);
+    actions[i] = t.action;
+    r[i] = t.reward;
+    d[i] = t.terminated ? 1.0f : 0.0f;  // truncated transitions still bootstrap
+  }
+  torch::NoGradGuard no_grad;
+  const torch::Tensor next_states = next_states_.narrow(0, 0, count);
+  const torch::Tensor q_target_next = target_->forward(next_states);
+  const torch::Tensor q_online_next =
+      config_.target == TargetType::DOUBLE_DQN ? online_->forward(next_states) : q_target_next;  // Eq. 6 ignores it
+  targets_ = tdTargets(config_.target, config_.gamma, rewards_.narrow(0, 0, count), terminated_.narrow(0, 0, count),
+                       q_online_next, q_target_next);
+}
+
+double DdqnAgent::step(const torch::Tensor& q)
+{
   torch::Tensor loss;
   if (config_.loss == LossType::HUBER)
     loss = torch::huber_loss(q, targets_, at::Reduction::Mean, config_.huber_delta);
@@ -314,42 +390,57 @@ torch::Tensor DdqnAgent::targets(const std::vector<Transition>& batch)
 {
   if (batch.empty())
     throw std::invalid_argument("DdqnAgent::targets: empty batch");
-  batch_ptrs_.clear();
-  for (const Transition& t : batch)
-    batch_ptrs_.push_back(&t);
-  fillBatch(batch_ptrs_.data(), static_cast<int>(batch.size()));
-  torch::NoGradGuard no_grad;
-  computeTargets(static_cast<int>(batch.size()), online_->foldedFc1Weight());
+  gather(batch);
+  const int count = static_cast<int>(batch.size());
+  if (rowReplicated())
+  {
+    fillBatch(count);
+    torch::NoGradGuard no_grad;
+    computeTargets(count, online_->foldedFc1Weight());
+  }
+  else
+  {
+    fillAndTargetGeneral(count);
+  }
   return targets_.clone();
+}
+
+double DdqnAgent::trainOnBatch()
+{
+  const int count = static_cast<int>(batch_.size());
+  if (!rowReplicated())
+  {
+    fillAndTargetGeneral(count);
+    const torch::Tensor q_all = online_->forward(states_.narrow(0, 0, count));
+    return step(q_all.gather(1, next_idx_.narrow(0, 0, count).unsqueeze(1)).squeeze(1));  // Q(s, a)
+  }
+  fillBatch(count);
+  // fc1's folded weight once per update: detached for the targets, differentiable for the loss.
+  const torch::Tensor folded = online_->foldedFc1Weight();
+  computeTargets(count, folded.detach());
+  return update(count, folded);
 }
 
 double DdqnAgent::trainOn(const std::vector<Transition>& batch)
 {
   if (batch.empty())
     throw std::invalid_argument("DdqnAgent::trainOn: empty batch");
-  batch_ptrs_.clear();
-  for (const Transition& t : batch)
-    batch_ptrs_.push_back(&t);
-  const int count = static_cast<int>(batch.size());
-  fillBatch(batch_ptrs_.data(), count);
-  // fc1's folded weight once per update: detached for the targets, differentiable for the loss.
-  const torch::Tensor folded = online_->foldedFc1Weight();
-  computeTargets(count, folded.detach());
-  return update(count, folded);
+  gather(batch);
+  return trainOnBatch();
 }
 
 double DdqnAgent::trainStep(const ReplayMemory& memory, std::mt19937_64& rng)
 {
-  const int count = config_.batch_size;
-  memory.sample(rng, count, sample_);
-  batch_ptrs_.clear();
+  if (memory.codesPerObservation() != encoder_->codeCount())
+    throw std::invalid_argument("DdqnAgent::trainStep: a replay memory of " +
+                                std::to_string(memory.codesPerObservation()) + " codes per observation, expected " +
+                                std::to_string(encoder_->codeCount()));
+  memory.sample(rng, config_.batch_size, sample_);
+  batch_.clear();
   for (int index : sample_)
-    batch_ptrs_.push_back(&memory.at(index));
-  fillBatch(batch_ptrs_.data(), count);
-  // fc1's folded weight once per update: detached for the targets, differentiable for the loss.
-  const torch::Tensor folded = online_->foldedFc1Weight();
-  computeTargets(count, folded.detach());
-  return update(count, folded);
+    batch_.push_back({ memory.stateCodes(index), memory.nextStateCodes(index), memory.action(index),
+                       memory.reward(index), (memory.flags(index) & kTerminated) != 0 });
+  return trainOnBatch();
 }
 
 void DdqnAgent::syncTarget()

@@ -1,6 +1,5 @@
 #include "snake_ddqn/agent/greedy_policy.h"
 
-#include <chrono>
 #include <stdexcept>
 
 #include "snake_ddqn/agent/checkpoint_io.h"
@@ -12,10 +11,31 @@ namespace snake_ddqn
 struct GreedyPolicy::Impl
 {
   CheckpointInfo info;
-  int states = 0;
+  std::shared_ptr<const ObservationEncoder> encoder;
   int actions = 0;
-  std::vector<double> q;     ///< [states * actions]
-  std::vector<int> greedy;   ///< [states]
+  int codes = 0;             ///< fast path: the encoder's row-replicated codes; 0 for the general path
+  std::vector<double> q;     ///< fast path: [codes * actions]
+  std::vector<int> greedy;   ///< fast path: [codes]
+  QNetwork net{ nullptr };   ///< general path
+
+  /// Q(s, .) of an observation on the general path.
+  std::vector<double> evaluate(const Observation& observation)
+  {
+    const std::vector<float> x = encoder->input(observation);
+    torch::NoGradGuard no_grad;
+    const torch::Tensor in =
+        torch::from_blob(const_cast<float*>(x.data()), { 1, 1, encoder->rows(), encoder->columns() }, torch::kFloat32);
+    const torch::Tensor out = net->forward(in).to(torch::kFloat64).contiguous();
+    return std::vector<double>(out.data_ptr<double>(), out.data_ptr<double>() + actions);
+  }
+  void check(const Observation& observation) const
+  {
+    if (!encoder->valid(observation))
+      throw std::out_of_range("GreedyPolicy: an observation of " + std::to_string(observation.size()) +
+                              " codes (first " + (observation.size() ? std::to_string(observation[0]) : "-") +
+                              "): expected " + std::to_string(encoder->codeCount()) + " codes in 0.." +
+                              std::to_string(encoder->codeRange() - 1));
+  }
 };
 
 GreedyPolicy::GreedyPolicy() : impl_(std::make_unique<Impl>()) {}
@@ -23,17 +43,32 @@ GreedyPolicy::GreedyPolicy(GreedyPolicy&&) noexcept = default;
 GreedyPolicy& GreedyPolicy::operator=(GreedyPolicy&&) noexcept = default;
 GreedyPolicy::~GreedyPolicy() = default;
 
-GreedyPolicy GreedyPolicy::load(const std::string& checkpoint_path)
+namespace
 {
+int argmax(const double* q, int actions)
+{
+  int best = 0;
+  for (int a = 1; a < actions; ++a)
+    if (q[a] > q[best])
+      best = a;
+  return best;
+}
+}  // namespace
+
+GreedyPolicy GreedyPolicy::load(const std::string& checkpoint_path, std::shared_ptr<const ObservationEncoder> encoder)
+{
+  if (!encoder)
+    throw std::invalid_argument("GreedyPolicy::load: no observation encoder");
   GreedyPolicy policy;
   Impl& p = *policy.impl_;
+  p.encoder = std::move(encoder);
   torch::serialize::InputArchive archive;
   p.info = readCheckpointInfo(checkpoint_path, archive);
   const NetworkShape& shape = p.info.shape;
-  if (shape.rows != kStateRows || shape.bins != kStateBins)
+  if (shape.rows != p.encoder->rows() || shape.bins != p.encoder->columns())
     throw CheckpointError(checkpoint_path + ": the checkpoint's network input is " + std::to_string(shape.rows) + "x" +
-                          std::to_string(shape.bins) + ": expected " + std::to_string(kStateRows) + "x" +
-                          std::to_string(kStateBins) + " (the encoded state)");
+                          std::to_string(shape.bins) + ": expected " + std::to_string(p.encoder->rows()) + "x" +
+                          std::to_string(p.encoder->columns()) + " (the encoded observation)");
   if (shape.flattenSize() < 1 || shape.actions < 1 || shape.hidden_units < 1)
     throw CheckpointError(checkpoint_path + ": the checkpoint's network is invalid: " + shape.describe());
 
@@ -50,52 +85,55 @@ GreedyPolicy GreedyPolicy::load(const std::string& checkpoint_path)
   }
   loadParameters(*net, online, checkpoint_path);
   net->eval();
-
-  torch::Tensor inputs = torch::empty({ kStateBins, 1, kStateRows, kStateBins }, torch::kFloat32);
-  float* data = inputs.data_ptr<float>();
-  for (int bin = 0; bin < kStateBins; ++bin)
+  p.actions = shape.actions;
+  p.codes = p.encoder->rowReplicatedCodes();
+  if (p.codes == 0)
   {
-    const auto state = encodeState(bin);
-    std::copy(state.begin(), state.end(), data + static_cast<std::size_t>(bin) * state.size());
+    p.net = net;
+    return policy;
+  }
+
+  const std::size_t size = static_cast<std::size_t>(shape.rows) * shape.bins;
+  torch::Tensor inputs = torch::empty({ p.codes, 1, shape.rows, shape.bins }, torch::kFloat32);
+  float* data = inputs.data_ptr<float>();
+  for (int code = 0; code < p.codes; ++code)
+  {
+    const ObservationCode c = static_cast<ObservationCode>(code);
+    p.encoder->encode(&c, data + static_cast<std::size_t>(code) * size);
   }
   torch::Tensor q;
   {
     torch::NoGradGuard no_grad;
     q = net->forward(inputs).to(torch::kFloat64).contiguous();
   }
-  p.states = kStateBins;
-  p.actions = shape.actions;
   p.q.assign(q.data_ptr<double>(), q.data_ptr<double>() + q.numel());
-  p.greedy.resize(static_cast<std::size_t>(p.states));
-  for (int s = 0; s < p.states; ++s)
-  {
-    int best = 0;
-    for (int a = 1; a < p.actions; ++a)
-      if (p.q[s * p.actions + a] > p.q[s * p.actions + best])
-        best = a;
-    p.greedy[s] = best;
-  }
+  p.greedy.resize(static_cast<std::size_t>(p.codes));
+  for (int s = 0; s < p.codes; ++s)
+    p.greedy[s] = argmax(&p.q[static_cast<std::size_t>(s) * p.actions], p.actions);
   return policy;
 }
 
-int GreedyPolicy::act(int state_bin) const
+int GreedyPolicy::act(const Observation& observation) const
 {
-  if (state_bin < 0 || state_bin >= impl_->states)
-    throw std::out_of_range("GreedyPolicy::act: state bin " + std::to_string(state_bin) + " outside 0.." +
-                            std::to_string(impl_->states - 1));
-  return impl_->greedy[state_bin];
+  impl_->check(observation);
+  if (impl_->codes > 0)
+    return impl_->greedy[observation[0]];
+  const std::vector<double> q = impl_->evaluate(observation);
+  return argmax(q.data(), impl_->actions);
 }
 
-std::vector<double> GreedyPolicy::qValues(int state_bin) const
+std::vector<double> GreedyPolicy::qValues(const Observation& observation) const
 {
-  act(state_bin);  // range check
-  const auto begin = impl_->q.begin() + state_bin * impl_->actions;
+  impl_->check(observation);
+  if (impl_->codes == 0)
+    return impl_->evaluate(observation);
+  const auto begin = impl_->q.begin() + observation[0] * impl_->actions;
   return std::vector<double>(begin, begin + impl_->actions);
 }
 
-int GreedyPolicy::stateCount() const
+const ObservationEncoder& GreedyPolicy::encoder() const
 {
-  return impl_->states;
+  return *impl_->encoder;
 }
 
 int GreedyPolicy::actionCount() const
@@ -106,40 +144,6 @@ int GreedyPolicy::actionCount() const
 const CheckpointInfo& GreedyPolicy::info() const
 {
   return impl_->info;
-}
-
-EvaluationEpisode runGreedyEpisode(Environment& env, const GreedyPolicy& policy, std::uint64_t seed, int max_steps,
-                                   const std::function<void(int, int, const StepResult&)>& on_step)
-{
-  if (env.stateCount() != policy.stateCount() || env.actionCount() != policy.actionCount())
-    throw std::invalid_argument("runGreedyEpisode: the environment's states/actions differ from the policy's");
-  const auto start = std::chrono::steady_clock::now();
-  EvaluationEpisode episode;
-  int state = env.reset(seed);
-  for (int step = 1; step <= max_steps; ++step)
-  {
-    const int action = policy.act(state);
-    const StepResult result = env.step(action);
-    episode.steps = step;
-    episode.reward += result.reward;
-    if (on_step)
-      on_step(step, action, result);
-    if (result.failed)
-    {
-      episode.failed = true;
-      break;
-    }
-    if (result.terminated)
-    {
-      episode.reached_goal = true;
-      break;
-    }
-    if (result.truncated)
-      break;
-    state = result.next_state;
-  }
-  episode.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return episode;
 }
 
 }  // namespace snake_ddqn

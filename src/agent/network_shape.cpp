@@ -31,11 +31,11 @@ std::string NetworkShape::describe() const
   return out.str();
 }
 
-NetworkShape networkShapeOf(const NetworkConfig& network, int actions)
+NetworkShape networkShapeOf(const NetworkConfig& network, int actions, int rows, int columns)
 {
   NetworkShape s;
-  s.rows = kStateRows;
-  s.bins = kStateBins;
+  s.rows = rows;
+  s.bins = columns;
   s.conv_channels = network.conv_channels;
   s.kernel_size = network.kernel_size;
   s.stride = network.stride;

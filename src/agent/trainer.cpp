@@ -25,8 +25,8 @@
 #include "snake_ddqn/agent/ddqn_agent.h"
 #include "snake_ddqn/rl/epsilon_schedule.h"
 #include "snake_ddqn/common/random_utils.h"
+#include "snake_ddqn/agent/replay_archive.h"
 #include "snake_ddqn/rl/replay_memory.h"
-#include "snake_ddqn/rl/sim_clock.h"
 #include "snake_ddqn/rl/state_encoding.h"
 #include "snake_ddqn/agent/torch_threads.h"
 
@@ -223,14 +223,13 @@ struct Trainer::Impl
     , training(t)
     , env(e)
     , schedule(a.epsilon_initial, a.epsilon_final, a.epsilon_decay_steps, a.epsilon_update_every)
-    , memory(a.replay_capacity)
+    , memory(a.replay_capacity, e.encoder()->codeCount())
   {
   }
 
   AgentConfig agent_config;
   TrainingConfig training;
   Environment& env;
-  const SimClock* sim_clock = nullptr;
   EpsilonSchedule schedule;
   ReplayMemory memory;
   std::unique_ptr<DdqnAgent> agent;
@@ -435,27 +434,8 @@ void Trainer::Impl::save(const std::string& file)
   archive.write("rng", rng);
 
   // The replay memory, oldest first, as compact columns.
-  const int n = memory.size();
-  torch::Tensor states = torch::empty({ n }, torch::kInt16);
-  torch::Tensor actions = torch::empty({ n }, torch::kInt8);
-  torch::Tensor rewards = torch::empty({ n }, torch::kFloat32);
-  torch::Tensor flags = torch::empty({ n }, torch::kUInt8);
-  torch::Tensor next = torch::empty({ n }, torch::kInt16);
-  for (int i = 0; i < n; ++i)
-  {
-    const Transition& t = memory.oldest(i);
-    states.data_ptr<int16_t>()[i] = t.state;
-    actions.data_ptr<int8_t>()[i] = t.action;
-    rewards.data_ptr<float>()[i] = t.reward;
-    flags.data_ptr<uint8_t>()[i] = t.flags;
-    next.data_ptr<int16_t>()[i] = t.next_state;
-  }
   torch::serialize::OutputArchive replay;
-  replay.write("state", states, true);
-  replay.write("action", actions, true);
-  replay.write("reward", rewards, true);
-  replay.write("flags", flags, true);
-  replay.write("next_state", next, true);
+  writeReplay(memory, replay);
   archive.write("replay", replay);
 
   torch::serialize::OutputArchive stats;
@@ -474,7 +454,7 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
   const auto wall_start = std::chrono::steady_clock::now();
   const int this_episode = episode + 1;
   const std::uint64_t episode_seed = env_rng();
-  int state = env.reset(episode_seed);
+  Observation state = env.reset(episode_seed);
   EpisodeRecord rec;
   rec.episode = this_episode;
   double loss_sum = 0.0;
@@ -517,10 +497,10 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
     {
       // A blown-up simulation gives no meaningful next state: that transition is not learned from.
       Transition t;
-      t.state = static_cast<std::int16_t>(state);
+      t.state = state;
       t.action = static_cast<std::int8_t>(action);
       t.reward = static_cast<float>(result.reward);
-      t.next_state = static_cast<std::int16_t>(result.next_state);
+      t.next_state = result.next_observation;
       t.flags = static_cast<std::uint8_t>((result.terminated ? kTerminated : 0) | (truncated ? kTruncated : 0));
       memory.push(t);
     }
@@ -535,9 +515,8 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
       next_explore_rng = explore_rng;  // adopted only if the episode goes on, as the sequential loop draws
       next_random_action = agent->drawExploration(next_epsilon, next_explore_rng);
       speculative_action =
-          next_random_action >= 0 ? next_random_action : agent->greedyAction(result.next_state);
-      if (sim_clock)
-        sim_time_before_speculation = sim_clock->simTime();
+          next_random_action >= 0 ? next_random_action : agent->greedyAction(result.next_observation);
+      sim_time_before_speculation = env.info().sim_time.value_or(0.0);
       overlap->start(speculative_action);
       speculating = true;
       ++speculative_steps;
@@ -565,7 +544,7 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
     if (speculating)
     {
       // The choice the sequential loop makes here, with the weights after this step's gradient step.
-      const int greedy = agent->greedyAction(result.next_state, &next_max_q);
+      const int greedy = agent->greedyAction(result.next_observation, &next_max_q);
       next_action = next_random_action >= 0 ? next_random_action : greedy;
       next_result = overlap->wait();
       if (next_action != speculative_action)
@@ -612,7 +591,7 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
       rec.truncated = true;
       break;
     }
-    state = result.next_state;
+    state = result.next_observation;
     if (speculating)
     {
       explore_rng = next_explore_rng;
@@ -638,7 +617,7 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
   rec.mean_loss = loss_count ? loss_sum / loss_count : std::numeric_limits<double>::quiet_NaN();
   rec.mean_max_q = rec.steps ? max_q_sum / rec.steps : 0.0;
   // An interrupt after a speculative step: that step is not part of the episode.
-  rec.sim_time = !sim_clock ? 0.0 : (interrupted && overlap ? sim_time_before_speculation : sim_clock->simTime());
+  rec.sim_time = interrupted && overlap ? sim_time_before_speculation : env.info().sim_time.value_or(0.0);
   last_episode_reward = rec.reward;
 
   if (episode % agent_config.target_update_episodes == 0)
@@ -724,21 +703,19 @@ Trainer::Trainer(const AgentConfig& agent, const TrainingConfig& training, Envir
 {
   agent.validate();
   training.validate();
-  if (env.stateCount() != kStateBins)
-    throw ConfigError("Trainer: the environment has " + std::to_string(env.stateCount()) +
-                      " states: expected " + std::to_string(kStateBins) + " (the encoded bins of Eq. 10)");
+  if (!env.encoder())
+    throw ConfigError("Trainer: the environment has no observation encoder");
   if (env.actionCount() < 1 || env.actionCount() > 127)
     throw ConfigError("Trainer: the environment has " + std::to_string(env.actionCount()) +
                       " actions: expected 1..127");
   impl_ = std::make_unique<Impl>(agent, training, env);
   Impl& m = *impl_;
-  m.sim_clock = dynamic_cast<const SimClock*>(&env);
   configureTorchThreads(training.threads, training.interop_threads);
   m.env_rng.seed(streamSeed(training.seed, kEnvStream));
   m.explore_rng.seed(streamSeed(training.seed, kExploreStream));
   m.replay_rng.seed(streamSeed(training.seed, kReplayStream));
   torch::manual_seed(streamSeed(training.seed, kTorchStream));
-  m.agent = std::make_unique<DdqnAgent>(agent, env.actionCount());
+  m.agent = std::make_unique<DdqnAgent>(agent, env.actionCount(), env.encoder());
 }
 
 Trainer::~Trainer() = default;
@@ -763,7 +740,7 @@ void Trainer::resume(const std::string& checkpoint_path)
   checkShape(checkpoint_path, stored, m.agent->shape());
 
   // Everything is read into temporaries first, so a bad file leaves the trainer unchanged.
-  auto agent = std::make_unique<DdqnAgent>(m.agent_config, m.agent->actions());
+  auto agent = std::make_unique<DdqnAgent>(m.agent_config, m.agent->actions(), m.env.encoder());
   agent->load(archive, checkpoint_path);
   try
   {
@@ -802,31 +779,11 @@ void Trainer::resume(const std::string& checkpoint_path)
     }
     const torch::Tensor torch_state = checkpointTensor(rng, "torch", checkpoint_path, torch::kUInt8);
 
-    const torch::Tensor states = checkpointTensor(replay, "state", checkpoint_path, torch::kInt16);
-    const torch::Tensor actions = checkpointTensor(replay, "action", checkpoint_path, torch::kInt8);
-    const torch::Tensor rewards = checkpointTensor(replay, "reward", checkpoint_path, torch::kFloat32);
-    const torch::Tensor flags = checkpointTensor(replay, "flags", checkpoint_path, torch::kUInt8);
-    const torch::Tensor next = checkpointTensor(replay, "next_state", checkpoint_path, torch::kInt16);
-    const int64_t n = states.numel();
-    if (actions.numel() != n || rewards.numel() != n || flags.numel() != n || next.numel() != n)
-      throw CheckpointError(checkpoint_path + ": the replay memory columns differ in length");
-    // A smaller configured capacity keeps the newest transitions.
-    const int64_t first = std::max<int64_t>(0, n - m.agent_config.replay_capacity);
-    std::vector<Transition> transitions;
-    transitions.reserve(static_cast<std::size_t>(n - first));
-    for (int64_t i = first; i < n; ++i)
-    {
-      Transition t;
-      t.state = states.data_ptr<int16_t>()[i];
-      t.action = actions.data_ptr<int8_t>()[i];
-      t.reward = rewards.data_ptr<float>()[i];
-      t.flags = flags.data_ptr<uint8_t>()[i];
-      t.next_state = next.data_ptr<int16_t>()[i];
-      if (t.state < 0 || t.state >= kStateBins || t.next_state < 0 || t.next_state >= kStateBins || t.action < 0 ||
-          t.action >= agent->actions())
-        throw CheckpointError(checkpoint_path + ": the replay memory holds an invalid transition");
-      transitions.push_back(t);
-    }
+    const StoredReplay stored =
+        readReplay(replay, checkpoint_path, agent->encoder(), agent->actions(), m.agent_config.replay_capacity);
+    const std::vector<Transition>& transitions = stored.transitions;
+    const long long n = stored.stored;
+    const bool dropped = n > m.agent_config.replay_capacity;  // the oldest did not fit
     const torch::Tensor recent_r = checkpointTensor(stats, "recent_rewards", checkpoint_path, torch::kFloat64);
     const torch::Tensor recent_s = checkpointTensor(stats, "recent_steps", checkpoint_path, torch::kFloat64);
     if (recent_r.numel() != recent_s.numel())
@@ -851,7 +808,7 @@ void Trainer::resume(const std::string& checkpoint_path)
     m.replay_rng = replay_rng;
     setTorchGeneratorState(torch_state);
     // The ring's slot layout too (checkpoints before it was stored: oldest first), when it fits this ring.
-    if (replay_next >= 0 && replay_next < m.agent_config.replay_capacity && first == 0 &&
+    if (replay_next >= 0 && replay_next < m.agent_config.replay_capacity && !dropped &&
         (n == m.agent_config.replay_capacity || replay_next == n % m.agent_config.replay_capacity))
       m.memory.assign(transitions, static_cast<int>(replay_next));
     else
@@ -970,9 +927,9 @@ const TrainingConfig& Trainer::trainingConfig() const
   return impl_->training;
 }
 
-int Trainer::greedyAction(int state_bin) const
+int Trainer::greedyAction(const Observation& observation) const
 {
-  return impl_->agent->greedyAction(state_bin);
+  return impl_->agent->greedyAction(observation);
 }
 
 }  // namespace snake_ddqn

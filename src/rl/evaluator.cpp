@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "snake_ddqn/common/config_reader.h"
+#include "snake_ddqn/rl/state_encoding.h"
 #include "snake_ddqn/sim/gait_generator.h"
 
 namespace snake_ddqn
@@ -25,11 +26,14 @@ HeuristicPolicy::HeuristicPolicy(double threshold_deg) : threshold_deg_(threshol
                       " [deg] is invalid: expected a number in [0, 180]");
 }
 
-int HeuristicPolicy::selectAction(const Observation& observation)
+int HeuristicPolicy::selectAction(const Observation& observation, const EnvironmentInfo& info)
 {
-  if (observation.beta_deg > threshold_deg_)
+  if (!info.beta_deg && observation.size() < 1)
+    throw std::invalid_argument("heuristic policy: no beta and no beta bin to steer by");
+  const double beta_deg = info.beta_deg ? *info.beta_deg : binCentreDegrees(observation[0]);
+  if (beta_deg > threshold_deg_)
     return static_cast<int>(Gait::LEFT_SERPENTINE);
-  if (observation.beta_deg < -threshold_deg_)
+  if (beta_deg < -threshold_deg_)
     return static_cast<int>(Gait::RIGHT_SERPENTINE);
   return static_cast<int>(Gait::RECTILINEAR);
 }
@@ -46,12 +50,12 @@ void RandomPolicy::beginEpisode(std::uint64_t episode_seed)
   generator_.seed(episode_seed ^ 0x5bd1e9955bd1e995ULL);
 }
 
-int RandomPolicy::selectAction(const Observation& /*observation*/)
+int RandomPolicy::selectAction(const Observation& /*observation*/, const EnvironmentInfo& /*info*/)
 {
   return std::uniform_int_distribution<int>(0, action_count_ - 1)(generator_);
 }
 
-FunctionPolicy::FunctionPolicy(std::string name, std::function<int(const Observation&)> select)
+FunctionPolicy::FunctionPolicy(std::string name, Select select)
   : name_(std::move(name)), select_(std::move(select))
 {
   if (!select_)
@@ -96,9 +100,8 @@ EvaluationSummary summarize(const std::vector<EpisodeOutcome>& outcomes)
   return summary;
 }
 
-Evaluator::Evaluator(Environment& environment, Policy& policy, const EvaluationConfig& config,
-                     EnvironmentProbes probes)
-  : environment_(environment), policy_(policy), config_(config), probes_(std::move(probes))
+Evaluator::Evaluator(Environment& environment, Policy& policy, const EvaluationConfig& config)
+  : environment_(environment), policy_(policy), config_(config)
 {
   if (config_.episodes < 1)
     throw ConfigError("evaluation: episodes " + std::to_string(config_.episodes) + " is invalid: expected >= 1");
@@ -107,35 +110,33 @@ Evaluator::Evaluator(Environment& environment, Policy& policy, const EvaluationC
                       " is invalid: expected >= 1");
 }
 
-double Evaluator::currentBeta(int state) const
+EpisodeOutcome Evaluator::runEpisode(int episode, const StopPredicate& should_stop)
 {
-  if (probes_.beta_deg)
-    return probes_.beta_deg();
-  // Centre of bin i of Eq. 10 (i = floor(beta / 3 + 60)), clamped to the beta range.
-  return std::max(-180.0, std::min(180.0, 3.0 * (state - 60) + 1.5));
+  EpisodeOutcome outcome = runSeededEpisode(episodeSeed(config_.seed, episode - 1), should_stop);
+  outcome.episode = episode;
+  return outcome;
 }
 
-EpisodeOutcome Evaluator::runEpisode(int episode, const StopPredicate& should_stop)
+EpisodeOutcome Evaluator::runSeededEpisode(std::uint64_t seed, const StopPredicate& should_stop)
 {
   using Clock = std::chrono::steady_clock;
   EpisodeOutcome outcome;
-  outcome.episode = episode;
-  outcome.seed = episodeSeed(config_.seed, episode - 1);
+  outcome.seed = seed;
 
   const auto wall_start = Clock::now();
   policy_.beginEpisode(outcome.seed);
-  int state = environment_.reset(outcome.seed);
-  const double sim_start = probes_.sim_time ? probes_.sim_time() : 0.0;
+  Observation observation = environment_.reset(outcome.seed);
+  const std::optional<double> sim_start = environment_.info().sim_time;
   while (outcome.steps < config_.max_episode_steps)
   {
-    const int action = policy_.selectAction(Observation{ state, currentBeta(state) });
+    const int action = policy_.selectAction(observation, environment_.info());
     if (action < 0 || action >= environment_.actionCount())
       throw std::logic_error("policy '" + policy_.name() + "' chose action " + std::to_string(action) +
                              " outside [0, " + std::to_string(environment_.actionCount()) + ")");
-    const StepResult result = environment_.step(action);
+    StepResult result = environment_.step(action);
     ++outcome.steps;
     outcome.reward += result.reward;
-    state = result.next_state;
+    observation = std::move(result.next_observation);
     if (result.failed)
     {
       outcome.failed = true;
@@ -154,9 +155,9 @@ EpisodeOutcome Evaluator::runEpisode(int episode, const StopPredicate& should_st
       break;
     }
   }
-  outcome.sim_time = probes_.sim_time ? probes_.sim_time() - sim_start : 0.0;
-  outcome.final_distance =
-      probes_.goal_distance ? probes_.goal_distance() : std::numeric_limits<double>::quiet_NaN();
+  const EnvironmentInfo end = environment_.info();
+  outcome.sim_time = sim_start && end.sim_time ? *end.sim_time - *sim_start : 0.0;
+  outcome.final_distance = end.goal_distance.value_or(std::numeric_limits<double>::quiet_NaN());
   outcome.wall_time = std::chrono::duration<double>(Clock::now() - wall_start).count();
   return outcome;
 }

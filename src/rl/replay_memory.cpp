@@ -8,16 +8,53 @@
 
 namespace snake_ddqn
 {
-ReplayMemory::ReplayMemory(int capacity)
+ReplayMemory::ReplayMemory(int capacity, int codes) : stride_(codes)
 {
   if (capacity < 1)
     throw std::invalid_argument("ReplayMemory: capacity " + std::to_string(capacity) + " < 1");
-  slots_.resize(static_cast<std::size_t>(capacity));
+  if (codes < 1)
+    throw std::invalid_argument("ReplayMemory: " + std::to_string(codes) + " codes per observation < 1");
+  const auto n = static_cast<std::size_t>(capacity);
+  codes_.resize(n * 2 * static_cast<std::size_t>(codes));
+  actions_.resize(n);
+  flags_.resize(n);
+  rewards_.resize(n);
+}
+
+int ReplayMemory::bytesPerTransition() const
+{
+  return static_cast<int>(2 * stride_ * sizeof(ObservationCode) + sizeof(std::int8_t) + sizeof(std::uint8_t) +
+                          sizeof(float));
+}
+
+void ReplayMemory::write(int index, const Transition& t)
+{
+  ObservationCode* codes = &codes_[static_cast<std::size_t>(index) * 2 * stride_];
+  std::copy(t.state.data(), t.state.data() + stride_, codes);
+  std::copy(t.next_state.data(), t.next_state.data() + stride_, codes + stride_);
+  actions_[index] = t.action;
+  flags_[index] = t.flags;
+  rewards_[index] = t.reward;
+}
+
+Transition ReplayMemory::at(int index) const
+{
+  Transition t;
+  t.state = Observation(stateCodes(index), stride_);
+  t.action = actions_[index];
+  t.flags = flags_[index];
+  t.reward = rewards_[index];
+  t.next_state = Observation(nextStateCodes(index), stride_);
+  return t;
 }
 
 void ReplayMemory::push(const Transition& transition)
 {
-  slots_[next_] = transition;
+  if (transition.state.size() != stride_ || transition.next_state.size() != stride_)
+    throw std::invalid_argument("ReplayMemory::push: observations of " + std::to_string(transition.state.size()) +
+                                " and " + std::to_string(transition.next_state.size()) + " codes, expected " +
+                                std::to_string(stride_));
+  write(next_, transition);
   next_ = (next_ + 1) % capacity();
   size_ = std::min(size_ + 1, capacity());
 }
@@ -43,13 +80,18 @@ void ReplayMemory::sample(std::mt19937_64& rng, int batch, std::vector<int>& ind
   }
 }
 
-const Transition& ReplayMemory::oldest(int i) const
+Transition ReplayMemory::oldest(int i) const
+{
+  return at(oldestSlot(i));
+}
+
+int ReplayMemory::oldestSlot(int i) const
 {
   if (i < 0 || i >= size_)
     throw std::out_of_range("ReplayMemory::oldest: " + std::to_string(i) + " outside 0.." +
                             std::to_string(size_ - 1));
   const int start = size_ < capacity() ? 0 : next_;
-  return slots_[(start + i) % capacity()];
+  return (start + i) % capacity();
 }
 
 void ReplayMemory::clear()
@@ -60,7 +102,7 @@ void ReplayMemory::clear()
 
 void ReplayMemory::assign(const std::vector<Transition>& transitions_oldest_first)
 {
-  if (transitions_oldest_first.size() > slots_.size())
+  if (transitions_oldest_first.size() > static_cast<std::size_t>(capacity()))
     throw std::invalid_argument("ReplayMemory::assign: " + std::to_string(transitions_oldest_first.size()) +
                                 " transitions exceed the capacity " + std::to_string(capacity()));
   clear();
@@ -78,7 +120,7 @@ void ReplayMemory::assign(const std::vector<Transition>& transitions_oldest_firs
   if (count < capacity())
     return;
   for (int i = 0; i < count; ++i)
-    slots_[(next_slot + i) % count] = transitions_oldest_first[i];
+    write((next_slot + i) % count, transitions_oldest_first[i]);
   next_ = next_slot;
 }
 

@@ -56,7 +56,7 @@ SnakeTask::SnakeTask(const TaskConfig& task, const SnakeConfig& snake, const Gai
                       " gaits: expected " + std::to_string(kGaitCount) + " (the action space)");
 }
 
-int SnakeTask::reset(std::uint64_t seed)
+Observation SnakeTask::reset(std::uint64_t seed)
 {
   std::mt19937_64 rng(seed);
   const double half_x = config_.arena_length / 2.0 - config_.start_margin;
@@ -80,7 +80,7 @@ int SnakeTask::reset(std::uint64_t seed)
   }
   last_beta_ = beta();
   last_bin_ = betaToBin(last_beta_);
-  return last_bin_;
+  return Observation(last_bin_);
 }
 
 StepResult SnakeTask::step(int action)
@@ -96,13 +96,13 @@ StepResult SnakeTask::step(int action)
     // The state is meaningless after a blow-up: report the last valid state; the trainer ends the episode
     // and does not store this transition.
     result.failed = true;
-    result.next_state = last_bin_;
+    result.next_observation = Observation(last_bin_);
     result.reward = stepReward(last_beta_, config_.beta_penalty_scale);
     return result;
   }
   last_beta_ = b;
   last_bin_ = betaToBin(b);
-  result.next_state = last_bin_;
+  result.next_observation = Observation(last_bin_);
   if (distanceToGoal() <= config_.goal_radius)
   {
     result.terminated = true;
@@ -115,9 +115,18 @@ StepResult SnakeTask::step(int action)
   return result;
 }
 
-int SnakeTask::observe() const
+Observation SnakeTask::observe() const
 {
-  return last_bin_;
+  return Observation(last_bin_);
+}
+
+EnvironmentInfo SnakeTask::info() const
+{
+  EnvironmentInfo info;
+  info.sim_time = simTime();
+  info.beta_deg = beta();
+  info.goal_distance = distanceToGoal();
+  return info;
 }
 
 double SnakeTask::beta() const

@@ -1,5 +1,6 @@
 #include "snake_ddqn/rl/state_encoding.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -59,6 +60,39 @@ std::array<float, kStateRows * kStateBins> encodeState(int bin)
     for (int j = 0; j < kStateBins; ++j)
       state[r * kStateBins + j] = v[j];
   return state;
+}
+
+double binCentreDegrees(int bin)
+{
+  // Centre of bin i of Eq. 10 (i = floor(beta / 3 + 60)), clamped to the beta range.
+  return std::max(-180.0, std::min(180.0, 3.0 * (bin - 60) + 1.5));
+}
+
+void BetaBinEncoder::encode(const ObservationCode* codes, float* out) const
+{
+  const auto state = encodeState(codes[0]);
+  std::copy(state.begin(), state.end(), out);
+}
+
+std::shared_ptr<const ObservationEncoder> betaBinEncoder()
+{
+  static const std::shared_ptr<const ObservationEncoder> encoder = std::make_shared<BetaBinEncoder>();
+  return encoder;
+}
+
+BinRowsEncoder::BinRowsEncoder(int rows) : rows_(rows)
+{
+  if (rows < 1)
+    throw std::invalid_argument("BinRowsEncoder: " + std::to_string(rows) + " rows < 1");
+}
+
+void BinRowsEncoder::encode(const ObservationCode* codes, float* out) const
+{
+  for (int r = 0; r < rows_; ++r)
+  {
+    const auto v = encodeBin(codes[r]);
+    std::copy(v.begin(), v.end(), out + static_cast<std::size_t>(r) * kStateBins);
+  }
 }
 
 double stepReward(double beta_deg, double scale)

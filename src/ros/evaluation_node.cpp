@@ -14,26 +14,24 @@ EvaluationNode::EvaluationNode(const ros::NodeHandle& nh, const EvaluateNodePara
   task_ = std::make_unique<SnakeTask>(params_.task, params_.snake, params_.gaits, params_.terrain);
   if (params_.policy == "checkpoint")
   {
+    std::unique_ptr<GreedyPolicy> greedy;
     try
     {
-      greedy_.emplace(GreedyPolicy::load(params_.checkpoint));
+      // The load checks that the network's input is the task's encoded observation.
+      greedy = std::make_unique<GreedyPolicy>(GreedyPolicy::load(params_.checkpoint, task_->encoder()));
     }
     catch (const ConfigError& e)
     {
       throw ConfigError("rosparam " + ros::names::resolve("~checkpoint") + ": " + e.what());
     }
-    if (greedy_->stateCount() != task_->stateCount() || greedy_->actionCount() != task_->actionCount())
+    if (greedy->actionCount() != task_->actionCount())
       throw ConfigError("rosparam " + ros::names::resolve("~checkpoint") + ": '" + params_.checkpoint +
-                        "' has a network for " +
-                        std::to_string(greedy_->stateCount()) + " states and " +
-                        std::to_string(greedy_->actionCount()) + " actions: expected " +
-                        std::to_string(task_->stateCount()) + " and " + std::to_string(task_->actionCount()));
-    const CheckpointInfo& info = greedy_->info();
+                        "' has a network for " + std::to_string(greedy->actionCount()) + " actions: expected " +
+                        std::to_string(task_->actionCount()));
+    const CheckpointInfo& info = greedy->info();
     ROS_INFO("checkpoint %s: %s, written after %d episodes / %lld steps, best episode reward %.2f",
              info.path.c_str(), info.shape.describe().c_str(), info.episode, info.total_steps, info.best_reward);
-    const GreedyPolicy* greedy = &*greedy_;
-    policy_ = std::make_unique<FunctionPolicy>("checkpoint",
-                                               [greedy](const Observation& o) { return greedy->act(o.state); });
+    policy_ = std::move(greedy);
   }
   else
   {
@@ -70,7 +68,7 @@ EvaluationSummary EvaluationNode::run(const std::function<bool()>& should_stop)
   config.episodes = params_.episodes;
   config.seed = params_.seed;
   config.max_episode_steps = params_.training.max_episode_steps;
-  Evaluator evaluator(*task_, *policy_, config, probesOf(*task_));
+  Evaluator evaluator(*task_, *policy_, config);
   if (params_.wait_for_subscribers > 0.0 && !waitForSubscriber(episode_pub_, params_.wait_for_subscribers))
     ROS_WARN("no subscriber to %s after %.1f s: starting anyway", episode_pub_.getTopic().c_str(),
              params_.wait_for_subscribers);

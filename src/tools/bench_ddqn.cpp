@@ -7,7 +7,9 @@
 //           scripts/bench_ddqn_torch.py does): Fig. 6 forward on the full 6 x 121 inputs of s (online) and s'
 //           (online and target), MSE loss, backward, torch's Adam. Same library as the Python script, so
 //           agent / plain separates the algorithmic shortcuts from the language.
-// Also times DdqnAgent::act (one greedy forward, what every environment step costs the actor).
+// Also times DdqnAgent::act (one greedy forward, what every environment step costs the actor), and with
+// --impl agent the agent's general path (an encoder whose rows differ: one random bin per row, so each
+// input is encoded and both networks run the plain Fig. 6 forward on the batch): agent_..._general_*.
 //
 //   bench_ddqn --impl agent|plain [--threads N] [--blas-threads M] [--updates K] [--reps R]
 // --threads sets torch's intra-op threads and OpenBLAS's (configureTorchThreads, as training does);
@@ -70,12 +72,12 @@ public:
     torch::Tensor r = torch::empty({ batch }), done = torch::empty({ batch });
     for (int i = 0; i < batch; ++i)
     {
-      const Transition& t = memory.at(sample_[static_cast<std::size_t>(i)]);
-      s_idx.data_ptr<int64_t>()[i] = t.state;
-      n_idx.data_ptr<int64_t>()[i] = t.next_state;
-      a_idx.data_ptr<int64_t>()[i] = t.action;
-      r.data_ptr<float>()[i] = t.reward;
-      done.data_ptr<float>()[i] = t.terminated() ? 1.0f : 0.0f;
+      const int slot = sample_[static_cast<std::size_t>(i)];
+      s_idx.data_ptr<int64_t>()[i] = memory.stateCodes(slot)[0];
+      n_idx.data_ptr<int64_t>()[i] = memory.nextStateCodes(slot)[0];
+      a_idx.data_ptr<int64_t>()[i] = memory.action(slot);
+      r.data_ptr<float>()[i] = memory.reward(slot);
+      done.data_ptr<float>()[i] = (memory.flags(slot) & kTerminated) != 0 ? 1.0f : 0.0f;
     }
     const torch::Tensor states = table_.index_select(0, s_idx);
     const torch::Tensor next = table_.index_select(0, n_idx);
@@ -101,6 +103,52 @@ private:
   torch::Tensor table_;
   std::vector<int> sample_;
 };
+
+/// A replay memory filled to `capacity` with random transitions of `codes` bins per observation.
+ReplayMemory randomMemory(int capacity, int codes, int actions)
+{
+  ReplayMemory memory(capacity, codes);
+  std::mt19937_64 fill(42);
+  std::vector<ObservationCode> s(static_cast<std::size_t>(codes)), n(s.size());
+  for (int i = 0; i < capacity; ++i)
+  {
+    Transition t;
+    for (auto& c : s)
+      c = static_cast<ObservationCode>(fill() % kStateBins);
+    t.state = Observation(s);
+    t.action = static_cast<std::int8_t>(fill() % actions);
+    for (auto& c : n)
+      c = static_cast<ObservationCode>(fill() % kStateBins);
+    t.next_state = Observation(n);
+    const bool terminal = fill() % 50 == 0;
+    t.flags = terminal ? kTerminated : 0;
+    t.reward = terminal ? 100.0f : static_cast<float>(-1.0 - 9.0 * static_cast<double>(fill() % 1000) / 1000.0);
+    memory.push(t);
+  }
+  return memory;
+}
+
+/// Median updates/s of `update` over `reps` runs of `updates` calls, after a warm-up (allocator, OpenBLAS
+/// buffers, Adam state); `cpu_rates` gets the per-CPU-second rates if non-null.
+template <typename Update>
+double updateRate(Update&& update, int updates, int reps, double& loss_sum, std::vector<double>* cpu_rates = nullptr)
+{
+  for (int i = 0; i < 30; ++i)
+    update();
+  std::vector<double> rates;
+  for (int r = 0; r < reps; ++r)
+  {
+    const double w0 = bench::wallSeconds();
+    const double c0 = bench::processCpuSeconds();
+    for (int i = 0; i < updates; ++i)
+      loss_sum += update();
+    const double wall = bench::wallSeconds() - w0;
+    rates.push_back(updates / wall);
+    if (cpu_rates)
+      cpu_rates->push_back(updates / (bench::processCpuSeconds() - c0));
+  }
+  return bench::median(rates);
+}
 
 void usage()
 {
@@ -147,19 +195,7 @@ int main(int argc, char** argv)
   const AgentConfig config;  // the paper's Table I
   const int actions = 3;
 
-  ReplayMemory memory(config.replay_capacity);
-  std::mt19937_64 fill(42);
-  for (int i = 0; i < config.replay_capacity; ++i)
-  {
-    Transition t;
-    t.state = static_cast<std::int16_t>(fill() % kStateBins);
-    t.action = static_cast<std::int8_t>(fill() % actions);
-    t.next_state = static_cast<std::int16_t>(fill() % kStateBins);
-    const bool terminal = fill() % 50 == 0;
-    t.flags = terminal ? kTerminated : 0;
-    t.reward = terminal ? 100.0f : static_cast<float>(-1.0 - 9.0 * static_cast<double>(fill() % 1000) / 1000.0);
-    memory.push(t);
-  }
+  const ReplayMemory memory = randomMemory(config.replay_capacity, 1, actions);
 
   std::mt19937_64 rng(3);
   DdqnAgent agent(config, actions);
@@ -168,24 +204,12 @@ int main(int argc, char** argv)
     plain = std::make_unique<PlainUpdate>(config, agent.shape());
   auto update = [&]() { return plain ? plain->step(memory, rng) : agent.trainStep(memory, rng); };
 
-  for (int i = 0; i < 30; ++i)  // warm-up: allocator, OpenBLAS buffers, Adam state
-    update();
-  std::vector<double> rates, cpu_rates;
+  std::vector<double> cpu_rates;
   double loss_sum = 0.0;
-  for (int r = 0; r < reps; ++r)
-  {
-    const double w0 = bench::wallSeconds();
-    const double c0 = bench::processCpuSeconds();
-    for (int i = 0; i < updates; ++i)
-      loss_sum += update();
-    const double wall = bench::wallSeconds() - w0;
-    rates.push_back(updates / wall);
-    cpu_rates.push_back(updates / (bench::processCpuSeconds() - c0));
-  }
+  const double ups = updateRate(update, updates, reps, loss_sum, &cpu_rates);
   const std::string p =
       impl + "_t" + std::to_string(threads) + (blas_threads > 0 ? "b" + std::to_string(blas_threads) : "") + "_";
   const double nominal_flop = 5.0 * config.batch_size * 2.0 * (23040.0 + 368640.0 + 192.0);
-  const double ups = bench::median(rates);
   bench::printResult(p + "updates_per_s", ups, "updates/s");
   bench::printResult(p + "update_ms", 1e3 / ups, "ms");
   bench::printResult(p + "cpu_updates_per_s", bench::median(cpu_rates), "updates/s(cpu)");
@@ -204,10 +228,10 @@ int main(int argc, char** argv)
       std::vector<bool> seen_s(kStateBins), seen_n(kStateBins);
       for (int i : idx)
       {
-        distinct_s += !seen_s[memory.at(i).state];
-        seen_s[memory.at(i).state] = true;
-        distinct_n += !seen_n[memory.at(i).next_state];
-        seen_n[memory.at(i).next_state] = true;
+        distinct_s += !seen_s[memory.stateCodes(i)[0]];
+        seen_s[memory.stateCodes(i)[0]] = true;
+        distinct_n += !seen_n[memory.nextStateCodes(i)[0]];
+        seen_n[memory.nextStateCodes(i)[0]] = true;
       }
     }
     distinct_s /= probes;
@@ -227,10 +251,20 @@ int main(int argc, char** argv)
     {
       const double w0 = bench::wallSeconds();
       for (int i = 0; i < 2000; ++i)
-        sink += agent.act(i % kStateBins, 0.0, rng, &max_q);
+        sink += agent.act(Observation(i % kStateBins), 0.0, rng, &max_q);
       act_rates.push_back(2000.0 / (bench::wallSeconds() - w0));
     }
     bench::printResult(p + "act_per_s", bench::median(act_rates) + 0.0 * static_cast<double>(sink), "calls/s");
+
+    // The general path (rows that differ, here one random bin per row): every input encoded, the plain
+    // Fig. 6 forward on the whole batch, no target cache.
+    const ReplayMemory rows_memory = randomMemory(config.replay_capacity, kStateRows, actions);
+    DdqnAgent general(config, actions, std::make_shared<BinRowsEncoder>(kStateRows));
+    double general_loss = 0.0;
+    const double general_ups =
+        updateRate([&]() { return general.trainStep(rows_memory, rng); }, updates, reps, general_loss);
+    bench::printResult(p + "general_updates_per_s", general_ups, "updates/s");
+    bench::printResult(p + "general_update_ms", 1e3 / general_ups, "ms");
   }
   bench::printResult(p + "nominal_mflop", nominal_flop * 1e-6, "MFLOP");
   return 0;

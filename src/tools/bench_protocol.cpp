@@ -43,14 +43,14 @@ namespace
 using namespace snake_ddqn;
 
 /// Forwards to a SnakeTask and accounts the time spent in it [s]; remembers when the last step ended.
-class TimedTask : public Environment, public SimClock
+class TimedTask : public Environment
 {
 public:
   explicit TimedTask(SnakeTask& task) : task_(task) {}
-  int reset(std::uint64_t seed) override
+  Observation reset(std::uint64_t seed) override
   {
     const double t0 = bench::wallSeconds();
-    const int s = task_.reset(seed);
+    Observation s = task_.reset(seed);
     reset_time += bench::wallSeconds() - t0;
     return s;
   }
@@ -66,11 +66,11 @@ public:
     in_episode = true;
     return r;
   }
-  int observe() const override { return task_.observe(); }
-  int stateCount() const override { return task_.stateCount(); }
+  Observation observe() const override { return task_.observe(); }
+  std::shared_ptr<const ObservationEncoder> encoder() const override { return task_.encoder(); }
   int actionCount() const override { return task_.actionCount(); }
   bool deterministicReplay() const override { return task_.deterministicReplay(); }
-  double simTime() const override { return task_.simTime(); }
+  EnvironmentInfo info() const override { return task_.info(); }
 
   double step_time = 0.0, reset_time = 0.0, act_time = 0.0;
   double step_end = 0.0, last_callback_end = 0.0;
@@ -182,7 +182,7 @@ int runProtocol(const Configs& c, int episodes, int eval_episodes, int eval_thre
   }
 
   // Evaluation of the paper's selection (best.pt) on every terrain, each with the same 50 episode seeds.
-  const GreedyPolicy policy = GreedyPolicy::load(training.output_dir + "/best.pt");
+  const std::string best = training.output_dir + "/best.pt";
   const std::vector<std::string> names = c.terrains.names();
   std::vector<EvaluationSummary> summaries(names.size());
   std::vector<double> eval_physics(names.size(), 0.0);
@@ -192,11 +192,11 @@ int runProtocol(const Configs& c, int episodes, int eval_episodes, int eval_thre
     {
       SnakeTask eval_task(c.task, c.snake, c.gaits, c.terrains.get(names[i]));
       TimedTask eval_env(eval_task);
-      FunctionPolicy greedy("checkpoint", [&policy](const Observation& o) { return policy.act(o.state); });
+      GreedyPolicy greedy = GreedyPolicy::load(best, eval_task.encoder());
       EvaluationConfig config;
       config.episodes = eval_episodes;
       config.max_episode_steps = training.max_episode_steps;
-      Evaluator evaluator(eval_env, greedy, config, probesOf(eval_task));
+      Evaluator evaluator(eval_env, greedy, config);
       summaries[i] = summarize(evaluator.run());
       eval_physics[i] = eval_env.step_time + eval_env.reset_time;
     }

@@ -19,6 +19,7 @@
 
 #include "snake_ddqn/rl/agent_config.h"
 #include "snake_ddqn/common/config_reader.h"
+#include "snake_ddqn/rl/state_encoding.h"
 
 namespace snake_ddqn
 {
@@ -51,8 +52,10 @@ struct NetworkShape
   int flattenSize() const;
 };
 
-/// NetworkShape of a config for an environment with `actions` actions.
-NetworkShape networkShapeOf(const NetworkConfig& network, int actions);
+/// NetworkShape of a config for an environment with `actions` actions and an input of rows x columns
+/// (ObservationEncoder::rows(), columns(); by default the paper's 6 x 121).
+NetworkShape networkShapeOf(const NetworkConfig& network, int actions, int rows = kStateRows,
+                            int columns = kStateBins);
 
 /// What a checkpoint says about the run that wrote it.
 struct CheckpointInfo

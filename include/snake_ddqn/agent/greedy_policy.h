@@ -1,38 +1,46 @@
-// The learned greedy policy, loaded from a training checkpoint, for evaluation. Torch-free header: the ROS
-// evaluation node includes it; link snake_ddqn_agent.
+// The learned greedy policy, loaded from a training checkpoint, as a Policy the Evaluator runs. Torch-free
+// header: the ROS evaluation node includes it; link snake_ddqn_agent.
 #ifndef SNAKE_DDQN_AGENT_GREEDY_POLICY_H
 #define SNAKE_DDQN_AGENT_GREEDY_POLICY_H
 
-#include <cstdint>
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "snake_ddqn/agent/checkpoint.h"
-#include "snake_ddqn/rl/environment.h"
+#include "snake_ddqn/rl/evaluator.h"
+#include "snake_ddqn/rl/observation.h"
+#include "snake_ddqn/rl/state_encoding.h"
 
 namespace snake_ddqn
 {
-/// argmax_a Q(s, a) of a checkpoint's online network. The state space has only 121 bins, so load()
-/// evaluates the network once for every bin; act() is then a table lookup (no torch, thread-safe).
-class GreedyPolicy
+/// argmax_a Q(s, a) of a checkpoint's online network. With a row-replicated encoder (the paper's task: 121
+/// beta bins) load() evaluates the network once for every code and act() is a table lookup (no torch,
+/// thread-safe); otherwise act() encodes the observation and evaluates the network.
+class GreedyPolicy : public Policy
 {
 public:
-  /// Loads the online network of a checkpoint (best.pt or latest.pt). Throws CheckpointError for a missing,
-  /// corrupt or truncated file, or one whose network has a different input size than the 121 encoded bins.
-  static GreedyPolicy load(const std::string& checkpoint_path);
+  /// Loads the online network of a checkpoint (best.pt or latest.pt) for observations of `encoder`. Throws
+  /// CheckpointError for a missing, corrupt or truncated file, or one whose network input is not the
+  /// encoder's rows x columns.
+  static GreedyPolicy load(const std::string& checkpoint_path,
+                           std::shared_ptr<const ObservationEncoder> encoder = betaBinEncoder());
 
   GreedyPolicy(GreedyPolicy&&) noexcept;
   GreedyPolicy& operator=(GreedyPolicy&&) noexcept;
-  ~GreedyPolicy();
+  ~GreedyPolicy() override;
 
-  /// Greedy action for a state bin in 0..stateCount()-1 (ties: the lowest action index). Throws
-  /// std::out_of_range for a bin outside that range.
-  int act(int state_bin) const;
-  /// Q(s, a) for every action of a state bin.
-  std::vector<double> qValues(int state_bin) const;
-  int stateCount() const;
+  /// Greedy action for an observation (ties: the lowest action index). Throws std::out_of_range for an
+  /// observation the encoder does not accept.
+  int act(const Observation& observation) const;
+  /// Q(s, a) for every action of an observation.
+  std::vector<double> qValues(const Observation& observation) const;
+  int selectAction(const Observation& observation, const EnvironmentInfo& /*info*/) override
+  {
+    return act(observation);
+  }
+  std::string name() const override { return "checkpoint"; }
+  const ObservationEncoder& encoder() const;
   int actionCount() const;
   const CheckpointInfo& info() const;
 
@@ -41,21 +49,6 @@ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-/// Outcome of one evaluation episode.
-struct EvaluationEpisode
-{
-  bool reached_goal = false;  ///< ended terminated
-  bool failed = false;        ///< simulation blew up
-  int steps = 0;
-  double reward = 0.0;        ///< sum of rewards
-  double wall_time = 0.0;     ///< [s]
-};
-
-/// Runs one greedy episode of at most `max_steps` steps from env.reset(seed). `on_step`, if set, is called
-/// after every step with (step index 1-based, action, result). Torch-free; works with any policy table.
-EvaluationEpisode runGreedyEpisode(Environment& env, const GreedyPolicy& policy, std::uint64_t seed, int max_steps,
-                                   const std::function<void(int, int, const StepResult&)>& on_step = {});
 
 }  // namespace snake_ddqn
 

@@ -43,7 +43,7 @@ struct EpisodeRecord
   double mean_loss = 0.0;       ///< mean TD loss of this episode's gradient steps; NaN if none ran
   double mean_max_q = 0.0;      ///< mean over the episode's steps of max_a Q(s, a) of the online net
   double wall_time = 0.0;       ///< wall-clock time of this episode [s]
-  double sim_time = 0.0;        ///< simulated time of this episode (envs implementing SimClock, else 0) [s]
+  double sim_time = 0.0;        ///< simulated time of this episode (EnvironmentInfo::sim_time, else 0) [s]
   double total_wall_time = 0.0; ///< wall-clock time of training so far, over resumes [s]
   double total_sim_time = 0.0;  ///< simulated time of training so far, over resumes [s]
   double rolling_mean_reward = 0.0;  ///< over the last `rolling_window` episodes (fewer at the start)
@@ -88,8 +88,8 @@ enum class StopReason : int
 /// After each episode its CSV rows are flushed first, then best.pt and latest.pt are written, so a process
 /// killed at any moment leaves CSV files that hold at least the episodes of latest.pt; resuming drops the
 /// rows written after the checkpoint (those episodes are run again, the same way with one thread).
-/// The environment must outlive the trainer; its stateCount() must be 121 (the encoded bins) and its
-/// actionCount() gives the network's outputs.
+/// The environment must outlive the trainer; its encoder() gives the network's input and its
+/// actionCount() the network's outputs.
 ///
 /// Per environment step: epsilon = schedule(steps taken so far); epsilon-greedy action; env.step; the
 /// transition (s, a, r, s', terminated, truncated) is stored (not when the simulation failed: its s' is
@@ -168,8 +168,8 @@ public:
   const AgentConfig& agentConfig() const;
   const TrainingConfig& trainingConfig() const;
 
-  /// The greedy action of the online net for `state_bin` (no exploration, no side effects).
-  int greedyAction(int state_bin) const;
+  /// The greedy action of the online net for `observation` (no exploration, no side effects).
+  int greedyAction(const Observation& observation) const;
 
 private:
   struct Impl;

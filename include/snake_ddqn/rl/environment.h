@@ -3,30 +3,46 @@
 #define SNAKE_DDQN_RL_ENVIRONMENT_H
 
 #include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "snake_ddqn/rl/observation.h"
 
 namespace snake_ddqn
 {
-/// The state of this task is one of a finite set of bins (the paper's i in 0..120); the agent encodes a
-/// bin into its network input, so transitions are stored as bins.
+/// Observations are the task's codes (observation.h); the agent encodes them into its network input, so
+/// transitions are stored as codes.
 struct StepResult
 {
-  int next_state = 0;       ///< bin of the observed next state
+  Observation next_observation;  ///< the observed next state
   double reward = 0.0;
   bool terminated = false;  ///< reached a terminal state: no bootstrap in the target
   bool truncated = false;   ///< stopped by the step limit: the target still bootstraps
   bool failed = false;      ///< the simulation blew up; the episode ends and is reported
 };
 
+/// What an environment can tell beyond its observation, for reports and baseline policies; each field is
+/// empty when the environment does not know it.
+struct EnvironmentInfo
+{
+  std::optional<double> sim_time;       ///< simulated time since the last reset [s]
+  std::optional<double> beta_deg;       ///< the goal's bearing beta = theta - yaw [deg] in [-180, 180]
+  std::optional<double> goal_distance;  ///< head to goal [m]
+};
+
 class Environment
 {
 public:
   virtual ~Environment() = default;
-  /// Starts an episode whose randomness comes from `seed`; returns the first state bin.
-  virtual int reset(std::uint64_t seed) = 0;
+  /// Starts an episode whose randomness comes from `seed`; returns the first observation.
+  virtual Observation reset(std::uint64_t seed) = 0;
   virtual StepResult step(int action) = 0;
-  virtual int observe() const = 0;
-  virtual int stateCount() const = 0;
+  virtual Observation observe() const = 0;
+  /// The encoder of this environment's observations (the network input's shape comes from it).
+  virtual std::shared_ptr<const ObservationEncoder> encoder() const = 0;
   virtual int actionCount() const = 0;
+  /// Optional information about the current state (nothing by default).
+  virtual EnvironmentInfo info() const { return {}; }
   /// True if reset(seed) followed by the same actions reproduces the same step results bit for bit, whatever
   /// ran before. The trainer's overlapped loop needs it to redo a step it started with a speculative action.
   virtual bool deterministicReplay() const { return false; }

@@ -11,18 +11,11 @@
 #include <vector>
 
 #include "snake_ddqn/rl/environment.h"
-#include "snake_ddqn/rl/snake_task.h"
 
 namespace snake_ddqn
 {
-/// What a policy sees before each action.
-struct Observation
-{
-  int state = 0;          ///< state bin of the environment (0..120 for the snake task)
-  double beta_deg = 0.0;  ///< the respective angle beta [deg] in [-180, 180]
-};
-
-/// Chooses an action from an observation. Not copyable (policies may hold a network or a generator).
+/// Chooses an action from the environment's observation and information (Environment::info(), e.g. beta
+/// for the heuristic). Not copyable (policies may hold a network or a generator).
 class Policy
 {
 public:
@@ -35,20 +28,25 @@ public:
   /// episode is reproducible on its own).
   virtual void beginEpisode(std::uint64_t /*episode_seed*/) {}
   /// An action index in [0, action_count).
-  virtual int selectAction(const Observation& observation) = 0;
+  virtual int selectAction(const Observation& observation, const EnvironmentInfo& info) = 0;
   /// Short name for logs and CSV files, e.g. "heuristic".
   virtual std::string name() const = 0;
+
+protected:
+  Policy(Policy&&) = default;  ///< for policies returned by value (GreedyPolicy::load)
+  Policy& operator=(Policy&&) = default;
 };
 
 /// The goal-seeking baseline: steer towards the goal by beta alone. beta > +threshold: left serpentine,
 /// beta < -threshold: right serpentine, else rectilinear (beta = theta - yaw is positive when the goal
-/// lies to the left of the heading).
+/// lies to the left of the heading). Without info.beta_deg it steers by the centre of the observation's
+/// beta bin (its first code, Eq. 10 inverted).
 class HeuristicPolicy : public Policy
 {
 public:
   /// \param threshold_deg dead band around beta = 0 in which the snake goes straight [deg], >= 0
   explicit HeuristicPolicy(double threshold_deg);
-  int selectAction(const Observation& observation) override;
+  int selectAction(const Observation& observation, const EnvironmentInfo& info) override;
   std::string name() const override { return "heuristic"; }
   double thresholdDeg() const { return threshold_deg_; }
 
@@ -62,7 +60,7 @@ class RandomPolicy : public Policy
 public:
   explicit RandomPolicy(int action_count);
   void beginEpisode(std::uint64_t episode_seed) override;
-  int selectAction(const Observation& observation) override;
+  int selectAction(const Observation& observation, const EnvironmentInfo& info) override;
   std::string name() const override { return "random"; }
 
 private:
@@ -70,36 +68,22 @@ private:
   std::mt19937_64 generator_;
 };
 
-/// Wraps any function of the observation, e.g. the greedy action of a loaded checkpoint.
+/// Wraps any function of the observation and information (tests, tools).
 class FunctionPolicy : public Policy
 {
 public:
-  FunctionPolicy(std::string name, std::function<int(const Observation&)> select);
-  int selectAction(const Observation& observation) override { return select_(observation); }
+  using Select = std::function<int(const Observation&, const EnvironmentInfo&)>;
+  FunctionPolicy(std::string name, Select select);
+  int selectAction(const Observation& observation, const EnvironmentInfo& info) override
+  {
+    return select_(observation, info);
+  }
   std::string name() const override { return name_; }
 
 private:
   std::string name_;
-  std::function<int(const Observation&)> select_;
+  Select select_;
 };
-
-/// What the evaluator reads from the environment beyond the Environment interface. Absent functions fall
-/// back to: beta = centre of the state bin (Eq. 10 inverted), simulated time = 0.
-struct EnvironmentProbes
-{
-  std::function<double()> beta_deg;      ///< current beta [deg]
-  std::function<double()> sim_time;      ///< simulated time since the episode's reset [s]
-  std::function<double()> goal_distance; ///< head to goal [m] (reported, not used to decide success)
-};
-/// Probes of the snake task: its beta, its world clock and its distance to the goal. `task` must outlive them.
-inline EnvironmentProbes probesOf(const SnakeTask& task)
-{
-  EnvironmentProbes probes;
-  probes.beta_deg = [&task] { return task.beta(); };
-  probes.sim_time = [&task] { return task.simTime(); };
-  probes.goal_distance = [&task] { return task.distanceToGoal(); };
-  return probes;
-}
 
 struct EvaluationConfig
 {
@@ -117,9 +101,9 @@ struct EpisodeOutcome
   bool failed = false;         ///< the physics blew up; counts as not reached
   int steps = 0;               ///< actions taken
   double reward = 0.0;         ///< sum of rewards
-  double sim_time = 0.0;       ///< simulated time of the episode [s]
+  double sim_time = 0.0;       ///< simulated time of the episode [s] (0 without EnvironmentInfo::sim_time)
   double wall_time = 0.0;      ///< wall time of the episode [s]
-  double final_distance = 0.0; ///< head to goal at the end [m] (NaN without a goal_distance probe)
+  double final_distance = 0.0; ///< head to goal at the end [m] (NaN without EnvironmentInfo::goal_distance)
   bool interrupted = false;    ///< cut short by a stop request: not a complete evaluation episode
 };
 
@@ -144,7 +128,9 @@ std::uint64_t episodeSeed(std::uint64_t seed, int index);
 /// Summary of any list of outcomes (all zero when empty).
 EvaluationSummary summarize(const std::vector<EpisodeOutcome>& outcomes);
 
-/// Runs episodes of one policy on one environment. Not thread-safe; owns neither.
+/// Runs episodes of one policy on one environment: the one greedy-evaluation loop (the learned policy is a
+/// GreedyPolicy). Simulated time and final distance come from Environment::info(). Not thread-safe; owns
+/// neither.
 class Evaluator
 {
 public:
@@ -154,11 +140,13 @@ public:
   using StopPredicate = std::function<bool()>;
 
   /// Throws ConfigError when `config` is out of range.
-  Evaluator(Environment& environment, Policy& policy, const EvaluationConfig& config, EnvironmentProbes probes = {});
+  Evaluator(Environment& environment, Policy& policy, const EvaluationConfig& config);
 
   /// Runs one episode (1-based `episode`, seed episodeSeed(config.seed, episode - 1)). `should_stop` is
   /// asked after every step; when it returns true the episode ends at once, marked `interrupted`.
   EpisodeOutcome runEpisode(int episode, const StopPredicate& should_stop = {});
+  /// The same from environment.reset(seed), e.g. a seed of a test; the outcome's episode is 0.
+  EpisodeOutcome runSeededEpisode(std::uint64_t seed, const StopPredicate& should_stop = {});
   /// Runs config.episodes episodes in order, calling `on_episode` after each; stops early when
   /// `should_stop` returns true (between episodes, or within one, which is then dropped). Returns the
   /// outcomes of the complete episodes.
@@ -167,12 +155,9 @@ public:
   const EvaluationConfig& config() const { return config_; }
 
 private:
-  double currentBeta(int state) const;
-
   Environment& environment_;
   Policy& policy_;
   EvaluationConfig config_;
-  EnvironmentProbes probes_;
 };
 
 /// Makes the baseline or random policy by name ("heuristic" | "random"); throws ConfigError otherwise.

@@ -1,10 +1,12 @@
-// The experience replay memory: a fixed-capacity ring of compact transitions (state bins, not tensors).
+// The experience replay memory: a fixed-capacity ring of compact transitions (observation codes, not tensors).
 #ifndef SNAKE_DDQN_RL_REPLAY_MEMORY_H
 #define SNAKE_DDQN_RL_REPLAY_MEMORY_H
 
 #include <cstdint>
 #include <random>
 #include <vector>
+
+#include "snake_ddqn/rl/observation.h"
 
 namespace snake_ddqn
 {
@@ -15,14 +17,14 @@ enum TransitionFlag : std::uint8_t
   kTruncated = 2    ///< the episode was cut after this step (time limit): the target still bootstraps
 };
 
-/// One transition (s, a, r, s', flags) in 12 bytes: states are encoded bins (0..120), not 6 x 121 floats.
+/// One transition (s, a, r, s', flags) as values; the memory stores it compactly (ReplayMemory).
 struct Transition
 {
-  std::int16_t state = 0;
+  Observation state;
   std::int8_t action = 0;
   std::uint8_t flags = 0;
   float reward = 0.0f;
-  std::int16_t next_state = 0;
+  Observation next_state;
 
   bool terminated() const { return (flags & kTerminated) != 0; }
   bool truncated() const { return (flags & kTruncated) != 0; }
@@ -34,13 +36,17 @@ struct Transition
 };
 
 /// Ring buffer: push() overwrites the oldest transition once full; sample() draws uniformly among the
-/// filled slots only.
+/// filled slots only. Observations are kept in one flat pool of codes, `codes` per observation (s then s'
+/// of each slot), beside columns of actions, flags and rewards: for the paper's task (one code, the beta
+/// bin) 10 bytes per transition instead of two 6 x 121 float inputs.
 class ReplayMemory
 {
 public:
-  /// Throws std::invalid_argument for capacity < 1.
-  explicit ReplayMemory(int capacity);
+  /// `codes` per observation (ObservationEncoder::codeCount()). Throws std::invalid_argument for
+  /// capacity < 1 or codes < 1.
+  explicit ReplayMemory(int capacity, int codes = 1);
 
+  /// Throws std::invalid_argument when an observation has another number of codes than codesPerObservation().
   void push(const Transition& transition);
   /// Fills `indices` with `batch` distinct slot indices, uniform over the filled slots (sampling without
   /// replacement, as random.sample in the paper's Python set-up). Throws std::invalid_argument when
@@ -48,13 +54,24 @@ public:
   void sample(std::mt19937_64& rng, int batch, std::vector<int>& indices) const;
 
   int size() const { return size_; }
-  int capacity() const { return static_cast<int>(slots_.size()); }
+  int capacity() const { return static_cast<int>(actions_.size()); }
+  int codesPerObservation() const { return stride_; }
+  /// Bytes stored per transition.
+  int bytesPerTransition() const;
   /// Slot the next push writes to (the oldest transition once full).
   int nextSlot() const { return next_; }
   /// Transition in slot `index` (0 <= index < size()).
-  const Transition& at(int index) const { return slots_[index]; }
+  Transition at(int index) const;
   /// The i-th oldest stored transition (0 = oldest).
-  const Transition& oldest(int i) const;
+  Transition oldest(int i) const;
+  /// The slot of the i-th oldest transition (std::out_of_range outside 0..size()-1).
+  int oldestSlot(int i) const;
+  // Slot `index` in place (0 <= index < size(), unchecked), for the agent's batches.
+  const ObservationCode* stateCodes(int index) const { return &codes_[static_cast<std::size_t>(index) * 2 * stride_]; }
+  const ObservationCode* nextStateCodes(int index) const { return stateCodes(index) + stride_; }
+  int action(int index) const { return actions_[index]; }
+  std::uint8_t flags(int index) const { return flags_[index]; }
+  float reward(int index) const { return rewards_[index]; }
   void clear();
 
   /// Replaces the contents with `transitions` given oldest first (at most capacity(); throws
@@ -70,7 +87,13 @@ public:
   std::vector<Transition> contents() const;
 
 private:
-  std::vector<Transition> slots_;
+  void write(int index, const Transition& transition);
+
+  int stride_;                           ///< codes per observation
+  std::vector<ObservationCode> codes_;   ///< [capacity][2][stride_]: s, then s'
+  std::vector<std::int8_t> actions_;
+  std::vector<std::uint8_t> flags_;
+  std::vector<float> rewards_;
   int size_ = 0;
   int next_ = 0;
 };

@@ -9,7 +9,6 @@
 #include <string>
 
 #include "snake_ddqn/rl/environment.h"
-#include "snake_ddqn/rl/sim_clock.h"
 #include "snake_ddqn/sim/snake_simulator.h"
 #include "snake_ddqn/rl/state_encoding.h"
 
@@ -33,22 +32,25 @@ struct TaskConfig
 
 /// SnakeTask implements Environment on the Bullet snake: one step executes one gait for
 /// GaitConfig::action_duration. The step limit (truncation) is the trainer's, not the task's.
-class SnakeTask : public Environment, public SimClock
+class SnakeTask : public Environment
 {
 public:
   SnakeTask(const TaskConfig& task, const SnakeConfig& snake, const GaitConfig& gaits, const TerrainConfig& terrain);
 
   /// Start: uniform head position inside the arena (start_margin from the edges) and uniform heading;
   /// goal: uniform inside the arena at least min_goal_distance from the head (rejection sampling, all
-  /// draws from a std::mt19937_64 seeded with `seed`). Returns the first state bin.
-  int reset(std::uint64_t seed) override;
+  /// draws from a std::mt19937_64 seeded with `seed`). Returns the first observation: the beta bin.
+  Observation reset(std::uint64_t seed) override;
   /// Executes gait `action` (0..2, GaitConfig order). terminated: the head ended within goal_radius of the
   /// goal (reward goal_reward); otherwise reward -1 - |beta / beta_penalty_scale|; failed: the physics blew
   /// up (the episode must end; reward is the non-terminal one). Throws std::out_of_range for a bad action.
   StepResult step(int action) override;
-  int observe() const override;
-  int stateCount() const override { return kStateBins; }
+  Observation observe() const override;
+  /// One code per observation, the beta bin (Eq. 10), encoded as Eq. 11 in 6 equal rows.
+  std::shared_ptr<const ObservationEncoder> encoder() const override { return betaBinEncoder(); }
   int actionCount() const override { return kGaitCount; }
+  /// Simulated time, beta and distance to the goal.
+  EnvironmentInfo info() const override;
   /// reset() rebuilds the Bullet world from scratch: a replay repeats the physics bit for bit (tested).
   bool deterministicReplay() const override { return true; }
 
@@ -56,7 +58,7 @@ public:
   double goalX() const { return goal_x_; }  ///< [m]
   double goalY() const { return goal_y_; }  ///< [m]
   double distanceToGoal() const;            ///< head to goal [m]
-  double simTime() const override;          ///< simulated time since the last reset [s]
+  double simTime() const;                   ///< simulated time since the last reset [s]
   const SnakeSimulator& simulator() const { return simulator_; }
   const TaskConfig& config() const { return config_; }
   /// Called after every physics step of an action (display, throttled by the caller).

@@ -3,6 +3,9 @@
 #define SNAKE_DDQN_RL_STATE_ENCODING_H
 
 #include <array>
+#include <memory>
+
+#include "snake_ddqn/rl/observation.h"
 
 namespace snake_ddqn
 {
@@ -23,6 +26,43 @@ int betaToBin(double beta_deg);
 std::array<float, kStateBins> encodeBin(int bin);
 /// The network input of a bin: V^i replicated into kStateRows rows, row-major (6 x 121).
 std::array<float, kStateRows * kStateBins> encodeState(int bin);
+/// The centre of bin i's beta interval (Eq. 10 inverted) [deg], clamped to [-180, 180].
+double binCentreDegrees(int bin);
+
+/// The paper's observation (Eq. 10-11): one code, the beta bin i in 0..120, encoded as V^i in each of the
+/// 6 rows of the 6 x 121 input (encodeState). Every row is the same, so the agent's fast path applies.
+class BetaBinEncoder : public ObservationEncoder
+{
+public:
+  int codeCount() const override { return 1; }
+  int codeRange() const override { return kStateBins; }
+  int rows() const override { return kStateRows; }
+  int columns() const override { return kStateBins; }
+  void encode(const ObservationCode* codes, float* out) const override;
+  int rowReplicatedCodes() const override { return kStateBins; }
+};
+/// The one BetaBinEncoder, shared (it is stateless).
+std::shared_ptr<const ObservationEncoder> betaBinEncoder();
+
+/// An observation of one bin per row, rows that differ: `rows` codes in 0..120, row r encoded as V^(code r)
+/// (Eq. 11). E.g. the codes {57, 60, 60, 60, 60, 60}: row 0 as in the paper's input for beta = -6.5 deg,
+/// rows 1..5 peaked at column 60. The general path of the agent; with all codes equal it gives the
+/// paper's input.
+class BinRowsEncoder : public ObservationEncoder
+{
+public:
+  /// Throws std::invalid_argument for rows < 1.
+  explicit BinRowsEncoder(int rows);
+  int codeCount() const override { return rows_; }
+  int codeRange() const override { return kStateBins; }
+  int rows() const override { return rows_; }
+  int columns() const override { return kStateBins; }
+  void encode(const ObservationCode* codes, float* out) const override;
+
+private:
+  int rows_;
+};
+
 /// Eq. 12 for a non-terminal state: -1 - |beta / scale|, beta [deg].
 double stepReward(double beta_deg, double scale = 20.0);
 

@@ -6,7 +6,6 @@
 #include <ros/ros.h>
 
 #include <memory>
-#include <optional>
 #include <vector>
 
 #include "snake_ddqn/rl/evaluator.h"
@@ -41,7 +40,6 @@ private:
   ros::NodeHandle nh_;
   EvaluateNodeParams params_;
   std::unique_ptr<SnakeTask> task_;
-  std::optional<GreedyPolicy> greedy_;
   std::unique_ptr<Policy> policy_;
   std::unique_ptr<SnakeDisplay> display_;
   ros::Publisher episode_pub_;
