@@ -414,6 +414,80 @@ TEST_F(CheckpointTest, AtomicWrites)
   EXPECT_TRUE(test::readFile(dir_.file("a/b/c.pt")) == reference);
 }
 
+/// The tiny task seen through rows that differ (the agent's general path): rows 0, 2, 4 hold the bin,
+/// rows 1, 3 its mirror 120 - bin, row 5 the centre.
+class TinyRowsEnvironment : public TinyEnvironment
+{
+public:
+  Observation reset(std::uint64_t seed) override { return rows(TinyEnvironment::reset(seed)); }
+  StepResult step(int action) override
+  {
+    StepResult r = TinyEnvironment::step(action);
+    r.next_observation = rows(r.next_observation);
+    return r;
+  }
+  Observation observe() const override { return rows(TinyEnvironment::observe()); }
+  std::shared_ptr<const ObservationEncoder> encoder() const override { return encoder_; }
+  static Observation rows(const Observation& bin)
+  {
+    const int b = bin[0];
+    return Observation{ b, 120 - b, b, 120 - b, b, 60 };
+  }
+
+private:
+  std::shared_ptr<const ObservationEncoder> encoder_ = std::make_shared<BinRowsEncoder>(kStateRows);
+};
+
+TEST(CheckpointOfRows, ObservationsOfSeveralCodesAreStoredAsCodesAndResumeExactly)
+{
+  TempDir dir("checkpoint_rows");
+  TinyRowsEnvironment env;
+  Trainer trainer(test::smallAgent(), test::smallTraining(dir.file("run"), 6), env);
+  trainer.run();
+  const std::string latest = dir.file("run/latest.pt");
+  // The replay holds 6 codes per observation, flat.
+  torch::serialize::InputArchive archive;
+  readCheckpointFile(latest, archive);
+  torch::serialize::InputArchive replay = checkpointSection(archive, "replay", latest);
+  c10::IValue codes;
+  ASSERT_TRUE(replay.try_read("codes", codes));
+  EXPECT_EQ(codes.toInt(), 6);
+  const CheckpointInfo info = readCheckpointInfo(latest);
+  EXPECT_EQ(checkpointTensor(replay, "state", latest, torch::kInt16).numel(), 6 * info.replay_size);
+  // Bit-exact round trip, and a resumed run continues like an uninterrupted one.
+  TinyRowsEnvironment env_again, env_full, env_resumed;
+  Trainer restored(test::smallAgent(), test::smallTraining(dir.file("run"), 6), env_again);
+  restored.resume(latest);
+  restored.saveCheckpoint(dir.file("again.pt"));
+  EXPECT_TRUE(test::readFile(dir.file("again.pt")) == test::readFile(latest));
+  Trainer full(test::smallAgent(), test::smallTraining(dir.file("full"), 12), env_full);
+  const std::vector<StepRecord> all = steps(full);
+  Trainer resumed(test::smallAgent(), test::smallTraining(dir.file("resumed"), 12), env_resumed);
+  resumed.resume(latest);
+  const std::vector<StepRecord> rest = steps(resumed);
+  ASSERT_EQ(static_cast<long long>(all.size()), info.total_steps + static_cast<long long>(rest.size()));
+  for (std::size_t i = 0; i < rest.size(); ++i)
+  {
+    ASSERT_EQ(all[info.total_steps + i].action, rest[i].action) << "step " << rest[i].step;
+    ASSERT_EQ(all[info.total_steps + i].loss, rest[i].loss) << "step " << rest[i].step;
+  }
+  // The greedy policy of the checkpoint evaluates the network on the encoded rows.
+  GreedyPolicy policy = GreedyPolicy::load(latest, env.encoder());
+  for (int bin = 0; bin < kStateBins; bin += 7)
+  {
+    const Observation o = TinyRowsEnvironment::rows(Observation(bin));
+    EXPECT_EQ(policy.act(o), trainer.greedyAction(o)) << "bin " << bin;
+    const std::vector<double> q = policy.qValues(o);
+    EXPECT_EQ(std::max_element(q.begin(), q.end()) - q.begin(), policy.act(o));
+  }
+  EXPECT_THROW(policy.act(Observation(3)), std::out_of_range);
+  // The paper's task (one code per observation) refuses this replay.
+  TinyEnvironment paper;
+  Trainer other(test::smallAgent(), test::smallTraining(dir.file("other"), 6), paper);
+  const std::string e = errorOf([&] { other.resume(latest); });
+  EXPECT_TRUE(contains(e, "6 codes per observation")) << e;
+}
+
 TEST_F(CheckpointTest, GreedyPolicyOfACheckpoint)
 {
   TinyEnvironment env;
