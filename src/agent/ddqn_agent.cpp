@@ -149,14 +149,7 @@ DdqnAgent::DdqnAgent(const AgentConfig& config, int actions, std::shared_ptr<con
   single_input_ = torch::empty({ 1, 1, shape_.rows, shape_.bins }, torch::kFloat32);
   if (rowReplicated())
   {
-    encoded_ = torch::empty({ replicated_codes_, 1, shape_.rows, shape_.bins }, torch::kFloat32);
-    float* data = encoded_.data_ptr<float>();
-    const std::size_t size = static_cast<std::size_t>(shape_.rows) * shape_.bins;
-    for (int code = 0; code < replicated_codes_; ++code)
-    {
-      const ObservationCode c = static_cast<ObservationCode>(code);
-      encoder_->encode(&c, data + static_cast<std::size_t>(code) * size);
-    }
+    encoded_ = encodeEveryCode(*encoder_);
     // Every encoded input has equal rows: the networks run on the first kernel_size rows only
     // (QNetworkImpl::forwardRowReplicated).
     encoded_rows_ = encoded_.narrow(2, 0, shape_.kernel_size).contiguous();
@@ -236,6 +229,7 @@ void DdqnAgent::allocateBatch(int count)
   next_idx_ = torch::empty({ count }, torch::kInt64);
   next_inverse_ = torch::empty({ count }, torch::kInt64);
   state_action_idx_ = torch::empty({ count }, torch::kInt64);
+  action_idx_ = torch::empty({ count, 1 }, torch::kInt64);
   rewards_ = torch::empty({ count }, torch::kFloat32);
   terminated_ = torch::empty({ count }, torch::kFloat32);
   const int rows = rowReplicated() ? shape_.kernel_size : shape_.rows;
@@ -327,7 +321,7 @@ void DdqnAgent::fillAndTargetGeneral(int count)
   const std::size_t size = static_cast<std::size_t>(shape_.rows) * shape_.bins;
   float* x = states_.data_ptr<float>();
   float* xn = next_states_.data_ptr<float>();
-  int64_t* actions = next_idx_.data_ptr<int64_t>();
+  int64_t* actions = action_idx_.data_ptr<int64_t>();
   float* r = rewards_.data_ptr<float>();
   float* d = terminated_.data_ptr<float>();
   const int codes = encoder_->codeCount();
@@ -412,7 +406,7 @@ double DdqnAgent::trainOnBatch()
   {
     fillAndTargetGeneral(count);
     const torch::Tensor q_all = online_->forward(states_.narrow(0, 0, count));
-    return step(q_all.gather(1, next_idx_.narrow(0, 0, count).unsqueeze(1)).squeeze(1));  // Q(s, a)
+    return step(q_all.gather(1, action_idx_.narrow(0, 0, count)).squeeze(1));  // Q(s, a)
   }
   fillBatch(count);
   // fc1's folded weight once per update: detached for the targets, differentiable for the loss.

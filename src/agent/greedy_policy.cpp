@@ -93,18 +93,10 @@ GreedyPolicy GreedyPolicy::load(const std::string& checkpoint_path, std::shared_
     return policy;
   }
 
-  const std::size_t size = static_cast<std::size_t>(shape.rows) * shape.bins;
-  torch::Tensor inputs = torch::empty({ p.codes, 1, shape.rows, shape.bins }, torch::kFloat32);
-  float* data = inputs.data_ptr<float>();
-  for (int code = 0; code < p.codes; ++code)
-  {
-    const ObservationCode c = static_cast<ObservationCode>(code);
-    p.encoder->encode(&c, data + static_cast<std::size_t>(code) * size);
-  }
   torch::Tensor q;
   {
     torch::NoGradGuard no_grad;
-    q = net->forward(inputs).to(torch::kFloat64).contiguous();
+    q = net->forward(encodeEveryCode(*p.encoder)).to(torch::kFloat64).contiguous();
   }
   p.q.assign(q.data_ptr<double>(), q.data_ptr<double>() + q.numel());
   p.greedy.resize(static_cast<std::size_t>(p.codes));

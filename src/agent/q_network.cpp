@@ -127,6 +127,20 @@ torch::Tensor QNetworkImpl::forwardRowReplicated(const torch::Tensor& x_rows)
   return forwardFolded(x_rows, foldedFc1Weight());
 }
 
+torch::Tensor encodeEveryCode(const ObservationEncoder& encoder)
+{
+  const int codes = encoder.rowReplicatedCodes();
+  torch::Tensor inputs = torch::empty({ codes, 1, encoder.rows(), encoder.columns() }, torch::kFloat32);
+  float* data = inputs.data_ptr<float>();
+  const std::size_t size = static_cast<std::size_t>(encoder.rows()) * encoder.columns();
+  for (int code = 0; code < codes; ++code)
+  {
+    const ObservationCode c = static_cast<ObservationCode>(code);
+    encoder.encode(&c, data + static_cast<std::size_t>(code) * size);
+  }
+  return inputs;
+}
+
 void copyParameters(QNetworkImpl& from, QNetworkImpl& to)
 {
   torch::NoGradGuard no_grad;

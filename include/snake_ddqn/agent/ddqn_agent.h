@@ -127,9 +127,10 @@ private:
   // networks run on the distinct codes of a batch: states_ holds unique_states_ inputs, next_states_
   // unique_next_ inputs; on the general path they hold every transition's input.
   torch::Tensor unique_state_idx_, unique_next_idx_;  ///< the distinct codes
-  torch::Tensor next_idx_;          ///< s' code of each transition (general path: the action of each)
+  torch::Tensor next_idx_;          ///< s' code of each transition
   torch::Tensor next_inverse_;      ///< row of each transition's s' in next_states_
   torch::Tensor state_action_idx_;  ///< row * actions + a of each transition's Q(s, a) in the flat Q(unique s, .)
+  torch::Tensor action_idx_;        ///< general path: a of each transition [count, 1]
   torch::Tensor rewards_, terminated_;
   torch::Tensor states_, next_states_, targets_;
   int unique_states_ = 0;

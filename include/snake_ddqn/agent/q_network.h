@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "snake_ddqn/agent/checkpoint.h"
+#include "snake_ddqn/rl/observation.h"
 
 namespace snake_ddqn
 {
@@ -49,6 +50,10 @@ private:
   NetworkShape shape_;
 };
 TORCH_MODULE(QNetwork);
+
+/// The inputs of every code of a row-replicated encoder (rowReplicatedCodes() = N > 0):
+/// [N, 1, rows, columns], row i = code i.
+torch::Tensor encodeEveryCode(const ObservationEncoder& encoder);
 
 /// Copies every parameter of `from` into `to` in place (copy_ under NoGradGuard): the target-net sync.
 void copyParameters(QNetworkImpl& from, QNetworkImpl& to);
