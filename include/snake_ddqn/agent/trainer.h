@@ -10,49 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "snake_ddqn/agent/stepper.h"
 #include "snake_ddqn/rl/agent_config.h"
 #include "snake_ddqn/rl/environment.h"
+#include "snake_ddqn/rl/run_directory.h"
+#include "snake_ddqn/rl/training_log.h"
 
 namespace snake_ddqn
 {
-/// One environment step of training (also one row of steps.csv).
-struct StepRecord
-{
-  long long step = 0;     ///< environment steps so far, including this one (1-based)
-  int episode = 0;        ///< the episode this step belongs to (1-based)
-  int action = 0;         ///< gait index taken
-  double reward = 0.0;    ///< reward of this step (Eq. 12)
-  double epsilon = 0.0;   ///< exploration rate used to pick this action
-  double loss = 0.0;      ///< TD loss of this step's gradient step; NaN when no gradient step ran (warm-up)
-  double max_q = 0.0;     ///< max_a Q(s, a) of the online net at the state the action was taken in
-};
-
-/// One finished training episode (also one row of episodes.csv).
-struct EpisodeRecord
-{
-  int episode = 0;              ///< episodes finished so far, including this one (1-based)
-  long long total_steps = 0;    ///< environment steps so far
-  double epsilon = 0.0;         ///< exploration rate after this episode (for the next step)
-  double reward = 0.0;          ///< sum of the rewards of this episode
-  int steps = 0;                ///< steps of this episode
-  bool reached_goal = false;    ///< ended "terminated" (head within goal_radius of the goal)
-  bool truncated = false;       ///< ended by the step limit (or by a stop request, see `interrupted`)
-  bool failed = false;          ///< ended because the simulation blew up (or gave a non-finite reward)
-  int failed_episodes = 0;      ///< episodes so far, over resumes, that ended `failed`
-  bool interrupted = false;     ///< cut short by the should_stop callback of Trainer::run
-  double mean_loss = 0.0;       ///< mean TD loss of this episode's gradient steps; NaN if none ran
-  double mean_max_q = 0.0;      ///< mean over the episode's steps of max_a Q(s, a) of the online net
-  double wall_time = 0.0;       ///< wall-clock time of this episode [s]
-  double sim_time = 0.0;        ///< simulated time of this episode (EnvironmentInfo::sim_time, else 0) [s]
-  double total_wall_time = 0.0; ///< wall-clock time of training so far, over resumes [s]
-  double total_sim_time = 0.0;  ///< simulated time of training so far, over resumes [s]
-  double rolling_mean_reward = 0.0;  ///< over the last `rolling_window` episodes (fewer at the start)
-  double rolling_mean_steps = 0.0;   ///< over the last `rolling_window` episodes
-  int rolling_window = 0;            ///< episodes in the rolling means
-  bool new_best = false;        ///< this episode's reward is the highest so far: best.pt was written
-  bool target_synced = false;   ///< the target net was copied from the online net after this episode
-};
-
 /// Learning produced a NaN or infinite loss, weight or Adam moment. Trainer::run stops at once and writes no
 /// checkpoint of that state, so latest.pt and best.pt stay the last good ones; the message names the step,
 /// the episode and those checkpoints.
@@ -60,14 +25,6 @@ class TrainingDivergedError : public std::runtime_error
 {
 public:
   using std::runtime_error::runtime_error;
-};
-
-/// What Trainer::openOutputDir found and repaired in the run directory.
-struct OutputDirReport
-{
-  std::vector<std::string> removed_temporaries;  ///< half-written checkpoint copies of a killed process
-  int episode_rows_dropped = 0;    ///< episodes.csv rows after the resumed checkpoint (or cut off mid-line)
-  long long step_rows_dropped = 0; ///< steps.csv rows after the resumed checkpoint (or cut off mid-line)
 };
 
 /// Why Trainer::run returned.
@@ -103,12 +60,9 @@ enum class StopReason : int
 /// of the squared TD error of the taken action; weights start Glorot-uniform with zero biases (Keras).
 /// One thread (TrainingConfig::threads = 1) and one seed reproduce a run exactly.
 ///
-/// With TrainingConfig::overlap_physics and an environment with deterministicReplay() (SnakeTask), the
-/// physics of step t+1 runs on a second thread during the gradient step of step t: its action is chosen
-/// speculatively with the weights before that gradient step (the exploration draws do not depend on the
-/// weights), then chosen again after it; when the two differ the step is redone after replaying the episode
-/// from its reset seed. Every record, weight and checkpoint is the same as in the sequential loop, bit for
-/// bit (tested); only wall time changes. The environment is then stepped from two threads, never at once.
+/// How the steps are taken is the Stepper's (stepper.h): with TrainingConfig::overlap_physics and an
+/// environment with deterministicReplay() the next step's physics overlaps this step's gradient steps, with
+/// the same records, weights and checkpoints bit for bit; only wall time changes.
 class Trainer
 {
 public:
@@ -118,8 +72,8 @@ public:
   Trainer(const Trainer&) = delete;
   Trainer& operator=(const Trainer&) = delete;
 
-  /// Called after every environment step (from the thread that calls run()). With overlapped physics the
-  /// environment may already have taken the next step: read the record, not the environment.
+  /// Called after every environment step (from the thread that calls run()). The environment may already
+  /// have taken the next step (overlapped physics): read the record, not the environment.
   void setStepCallback(std::function<void(const StepRecord&)> callback);
   /// Called after every finished episode (after its checkpoints were written).
   void setEpisodeCallback(std::function<void(const EpisodeRecord&)> callback);
@@ -159,11 +113,8 @@ public:
   double bestReward() const;     ///< highest episode reward so far (-inf before the first episode)
   int failedEpisodes() const;    ///< episodes ended by a physics blow-up (or a non-finite reward), over resumes
   long long gradientSteps() const;  ///< gradient steps taken
-  /// Steps this process started on the physics thread before their action was final (0 when sequential).
-  long long speculativeSteps() const;
-  /// Of those, the steps whose action changed with the gradient step: the episode was replayed and the
-  /// step redone (the wall-time cost of the overlap).
-  long long redoneSteps() const;
+  /// Environment work beyond the steps taken, in this process (all zero before run() and when sequential).
+  const StepperStats& stepperStats() const;
   const std::string& outputDir() const;
   const AgentConfig& agentConfig() const;
   const TrainingConfig& trainingConfig() const;
