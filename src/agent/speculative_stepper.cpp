@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "snake_ddqn/agent/ddqn_agent.h"
-#include "snake_ddqn/rl/sim_clock.h"
 
 namespace snake_ddqn
 {
@@ -128,12 +127,12 @@ class SpeculativeStepper : public Stepper
 {
 public:
   SpeculativeStepper(Environment& env, DdqnAgent& agent, std::mt19937_64& explore_rng)
-    : env_(env), clock_(dynamic_cast<const SimClock*>(&env)), agent_(agent), explore_rng_(explore_rng)
+    : env_(env), agent_(agent), explore_rng_(explore_rng)
     , step_thread_(env)
   {
   }
 
-  int reset(std::uint64_t seed) override
+  Observation reset(std::uint64_t seed) override
   {
     pending_ = false;  // a step an interrupt left unused is not part of any episode
     episode_seed_ = seed;
@@ -141,7 +140,7 @@ public:
     return env_.reset(seed);
   }
 
-  ActionChoice choose(int state, double epsilon) override
+  ActionChoice choose(const Observation& state, double epsilon) override
   {
     if (pending_)
     {
@@ -163,7 +162,8 @@ public:
     return next_result_;
   }
 
-  void learn(const std::function<void()>& learn, bool episode_goes_on, int next_state, double next_epsilon) override
+  void learn(const std::function<void()>& learn, bool episode_goes_on, const Observation& next_state,
+             double next_epsilon) override
   {
     if (!episode_goes_on)
     {
@@ -174,7 +174,7 @@ public:
     next_explore_rng_ = explore_rng_;
     const int random_action = agent_.drawExploration(next_epsilon, next_explore_rng_);
     const int speculative_action = random_action >= 0 ? random_action : agent_.greedyAction(next_state);
-    sim_time_before_speculation_ = clock_ ? clock_->simTime() : 0.0;
+    sim_time_before_speculation_ = env_.info().sim_time.value_or(0.0);
     {
       const StepThreadDrain drain{ step_thread_ };
       step_thread_.start(speculative_action);
@@ -201,12 +201,11 @@ public:
   {
     if (pending_)
       return sim_time_before_speculation_;  // the next step ran already: it is not part of the episode yet
-    return clock_ ? clock_->simTime() : 0.0;
+    return env_.info().sim_time.value_or(0.0);
   }
 
 private:
   Environment& env_;
-  const SimClock* clock_;
   DdqnAgent& agent_;
   std::mt19937_64& explore_rng_;
   std::uint64_t episode_seed_ = 0;

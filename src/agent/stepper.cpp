@@ -2,7 +2,6 @@
 
 #include "snake_ddqn/agent/ddqn_agent.h"
 #include "snake_ddqn/agent/speculative_stepper.h"
-#include "snake_ddqn/rl/sim_clock.h"
 
 namespace snake_ddqn
 {
@@ -13,11 +12,11 @@ class SequentialStepper : public Stepper
 {
 public:
   SequentialStepper(Environment& env, DdqnAgent& agent, std::mt19937_64& explore_rng)
-    : env_(env), clock_(dynamic_cast<const SimClock*>(&env)), agent_(agent), explore_rng_(explore_rng)
+    : env_(env), agent_(agent), explore_rng_(explore_rng)
   {
   }
-  int reset(std::uint64_t seed) override { return env_.reset(seed); }
-  ActionChoice choose(int state, double epsilon) override
+  Observation reset(std::uint64_t seed) override { return env_.reset(seed); }
+  ActionChoice choose(const Observation& state, double epsilon) override
   {
     ActionChoice c;
     c.epsilon = epsilon;
@@ -25,12 +24,11 @@ public:
     return c;
   }
   StepResult step(int action) override { return env_.step(action); }
-  void learn(const std::function<void()>& learn, bool, int, double) override { learn(); }
-  double simTime() const override { return clock_ ? clock_->simTime() : 0.0; }
+  void learn(const std::function<void()>& learn, bool, const Observation&, double) override { learn(); }
+  double simTime() const override { return env_.info().sim_time.value_or(0.0); }
 
 private:
   Environment& env_;
-  const SimClock* clock_;
   DdqnAgent& agent_;
   std::mt19937_64& explore_rng_;
 };

@@ -9,7 +9,6 @@
 
 #include "snake_ddqn/agent/torch_threads.h"
 #include "snake_ddqn/common/random_utils.h"
-#include "snake_ddqn/rl/state_encoding.h"
 #include "trainer_impl.h"
 
 namespace snake_ddqn
@@ -30,13 +29,13 @@ double seconds(std::chrono::steady_clock::duration d)
 }
 
 /// The replay memory's record of the step from `state` with `action`.
-Transition transitionOf(int state, int action, const StepResult& result, bool truncated)
+Transition transitionOf(const Observation& state, int action, const StepResult& result, bool truncated)
 {
   Transition t;
-  t.state = static_cast<std::int16_t>(state);
+  t.state = state;
   t.action = static_cast<std::int8_t>(action);
   t.reward = static_cast<float>(result.reward);
-  t.next_state = static_cast<std::int16_t>(result.next_state);
+  t.next_state = result.next_observation;
   t.flags = static_cast<std::uint8_t>((result.terminated ? kTerminated : 0) | (truncated ? kTruncated : 0));
   return t;
 }
@@ -51,7 +50,7 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
   int loss_count = 0;
 
   // Observe the first state s_1 (the episode's randomness from the environment stream).
-  int state = stepper->reset(env_rng());
+  Observation state = stepper->reset(env_rng());
   for (;;)
   {
     // a_t: with probability epsilon a uniform action, else argmax_a Q(s_t, a).
@@ -71,7 +70,7 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
       memory.push(transitionOf(state, choice.action, result, truncated));
     // Learn from uniform minibatches (the stepper may take the next step meanwhile).
     double loss = kNoLoss;
-    stepper->learn([&] { loss = learn(); }, !episode_ends, result.next_state, epsilonNow());
+    stepper->learn([&] { loss = learn(); }, !episode_ends, result.next_observation, epsilonNow());
     if (!std::isnan(loss))
     {
       loss_sum += loss;
@@ -105,7 +104,7 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
       rec.truncated = true;
       break;
     }
-    state = result.next_state;
+    state = result.next_observation;
   }
   rec.mean_loss = loss_count ? loss_sum / loss_count : kNoLoss;
   rec.mean_max_q = rec.steps ? max_q_sum / rec.steps : 0.0;
@@ -220,9 +219,8 @@ Trainer::Trainer(const AgentConfig& agent, const TrainingConfig& training, Envir
 {
   agent.validate();
   training.validate();
-  if (env.stateCount() != kStateBins)
-    throw ConfigError("Trainer: the environment has " + std::to_string(env.stateCount()) +
-                      " states: expected " + std::to_string(kStateBins) + " (the encoded bins of Eq. 10)");
+  if (!env.encoder())
+    throw ConfigError("Trainer: the environment has no observation encoder");
   if (env.actionCount() < 1 || env.actionCount() > 127)
     throw ConfigError("Trainer: the environment has " + std::to_string(env.actionCount()) +
                       " actions: expected 1..127");
@@ -233,7 +231,7 @@ Trainer::Trainer(const AgentConfig& agent, const TrainingConfig& training, Envir
   m.explore_rng.seed(streamSeed(training.seed, kExploreStream));
   m.replay_rng.seed(streamSeed(training.seed, kReplayStream));
   torch::manual_seed(streamSeed(training.seed, kTorchStream));
-  m.agent = std::make_unique<DdqnAgent>(agent, env.actionCount());
+  m.agent = std::make_unique<DdqnAgent>(agent, env.actionCount(), env.encoder());
 }
 
 Trainer::~Trainer() = default;
@@ -346,9 +344,9 @@ const TrainingConfig& Trainer::trainingConfig() const
   return impl_->training;
 }
 
-int Trainer::greedyAction(int state_bin) const
+int Trainer::greedyAction(const Observation& observation) const
 {
-  return impl_->agent->greedyAction(state_bin);
+  return impl_->agent->greedyAction(observation);
 }
 
 }  // namespace snake_ddqn

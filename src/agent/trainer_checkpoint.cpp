@@ -10,7 +10,7 @@
 
 #include "snake_ddqn/agent/checkpoint_io.h"
 #include "snake_ddqn/common/random_utils.h"
-#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/agent/replay_archive.h"
 #include "trainer_impl.h"
 
 namespace snake_ddqn
@@ -63,27 +63,8 @@ void Trainer::Impl::save(const std::string& file)
   archive.write("rng", rng);
 
   // The replay memory, oldest first, as compact columns.
-  const int n = memory.size();
-  torch::Tensor states = torch::empty({ n }, torch::kInt16);
-  torch::Tensor actions = torch::empty({ n }, torch::kInt8);
-  torch::Tensor rewards = torch::empty({ n }, torch::kFloat32);
-  torch::Tensor flags = torch::empty({ n }, torch::kUInt8);
-  torch::Tensor next = torch::empty({ n }, torch::kInt16);
-  for (int i = 0; i < n; ++i)
-  {
-    const Transition& t = memory.oldest(i);
-    states.data_ptr<int16_t>()[i] = t.state;
-    actions.data_ptr<int8_t>()[i] = t.action;
-    rewards.data_ptr<float>()[i] = t.reward;
-    flags.data_ptr<uint8_t>()[i] = t.flags;
-    next.data_ptr<int16_t>()[i] = t.next_state;
-  }
   torch::serialize::OutputArchive replay;
-  replay.write("state", states, true);
-  replay.write("action", actions, true);
-  replay.write("reward", rewards, true);
-  replay.write("flags", flags, true);
-  replay.write("next_state", next, true);
+  writeReplay(memory, replay);
   archive.write("replay", replay);
 
   torch::serialize::OutputArchive stats;
@@ -103,7 +84,7 @@ void Trainer::Impl::resume(const std::string& checkpoint_path)
   checkShape(checkpoint_path, stored, agent->shape());
 
   // Everything is read into temporaries first, so a bad file leaves the trainer unchanged.
-  auto loaded = std::make_unique<DdqnAgent>(agent_config, agent->actions());
+  auto loaded = std::make_unique<DdqnAgent>(agent_config, agent->actions(), env.encoder());
   loaded->load(archive, checkpoint_path);
   try
   {
@@ -127,31 +108,11 @@ void Trainer::Impl::resume(const std::string& checkpoint_path)
     }
     const torch::Tensor torch_state = checkpointTensor(rng, "torch", checkpoint_path, torch::kUInt8);
 
-    const torch::Tensor states = checkpointTensor(replay, "state", checkpoint_path, torch::kInt16);
-    const torch::Tensor actions = checkpointTensor(replay, "action", checkpoint_path, torch::kInt8);
-    const torch::Tensor rewards = checkpointTensor(replay, "reward", checkpoint_path, torch::kFloat32);
-    const torch::Tensor flags = checkpointTensor(replay, "flags", checkpoint_path, torch::kUInt8);
-    const torch::Tensor next = checkpointTensor(replay, "next_state", checkpoint_path, torch::kInt16);
-    const int64_t n = states.numel();
-    if (actions.numel() != n || rewards.numel() != n || flags.numel() != n || next.numel() != n)
-      throw CheckpointError(checkpoint_path + ": the replay memory columns differ in length");
-    // A smaller configured capacity keeps the newest transitions.
-    const int64_t first = std::max<int64_t>(0, n - agent_config.replay_capacity);
-    std::vector<Transition> transitions;
-    transitions.reserve(static_cast<std::size_t>(n - first));
-    for (int64_t i = first; i < n; ++i)
-    {
-      Transition t;
-      t.state = states.data_ptr<int16_t>()[i];
-      t.action = actions.data_ptr<int8_t>()[i];
-      t.reward = rewards.data_ptr<float>()[i];
-      t.flags = flags.data_ptr<uint8_t>()[i];
-      t.next_state = next.data_ptr<int16_t>()[i];
-      if (t.state < 0 || t.state >= kStateBins || t.next_state < 0 || t.next_state >= kStateBins || t.action < 0 ||
-          t.action >= loaded->actions())
-        throw CheckpointError(checkpoint_path + ": the replay memory holds an invalid transition");
-      transitions.push_back(t);
-    }
+    const StoredReplay stored =
+        readReplay(replay, checkpoint_path, loaded->encoder(), loaded->actions(), agent_config.replay_capacity);
+    const std::vector<Transition>& transitions = stored.transitions;
+    const long long n = stored.stored;
+    const bool dropped = n > agent_config.replay_capacity;  // the oldest did not fit
     const torch::Tensor recent_r = checkpointTensor(stats, "recent_rewards", checkpoint_path, torch::kFloat64);
     const torch::Tensor recent_s = checkpointTensor(stats, "recent_steps", checkpoint_path, torch::kFloat64);
     if (recent_r.numel() != recent_s.numel())
@@ -170,7 +131,7 @@ void Trainer::Impl::resume(const std::string& checkpoint_path)
     setTorchGeneratorState(torch_state);
     // The ring's slot layout too (checkpoints before it was stored: oldest first), when it fits this ring.
     const long long replay_next = state.replay_next_slot;
-    if (replay_next >= 0 && replay_next < agent_config.replay_capacity && first == 0 &&
+    if (replay_next >= 0 && replay_next < agent_config.replay_capacity && !dropped &&
         (n == agent_config.replay_capacity || replay_next == n % agent_config.replay_capacity))
       memory.assign(transitions, static_cast<int>(replay_next));
     else

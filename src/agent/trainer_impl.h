@@ -27,7 +27,7 @@ struct Trainer::Impl
     , training(t)
     , env(e)
     , schedule(a.epsilon_initial, a.epsilon_final, a.epsilon_decay_steps, a.epsilon_update_every)
-    , memory(a.replay_capacity)
+    , memory(a.replay_capacity, e.encoder()->codeCount())
     , run_dir(t.output_dir)
   {
   }

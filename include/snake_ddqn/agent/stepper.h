@@ -36,17 +36,17 @@ class Stepper
 {
 public:
   virtual ~Stepper() = default;
-  /// Starts an episode whose randomness comes from `seed`; returns the first state bin.
-  virtual int reset(std::uint64_t seed) = 0;
+  /// Starts an episode whose randomness comes from `seed`; returns the first observation.
+  virtual Observation reset(std::uint64_t seed) = 0;
   /// The epsilon-greedy action in `state` with the weights as they are now.
-  virtual ActionChoice choose(int state, double epsilon) = 0;
+  virtual ActionChoice choose(const Observation& state, double epsilon) = 0;
   /// Takes `action` (the one choose() returned last).
   virtual StepResult step(int action) = 0;
   /// Runs `learn`, the gradient steps after the step just taken. When `episode_goes_on`, the next step is
   /// taken in `next_state` with `next_epsilon` (a stepper may start it meanwhile).
-  virtual void learn(const std::function<void()>& learn, bool episode_goes_on, int next_state,
+  virtual void learn(const std::function<void()>& learn, bool episode_goes_on, const Observation& next_state,
                      double next_epsilon) = 0;
-  /// Simulated time of the episode up to the last step taken (0 for environments without SimClock) [s].
+  /// Simulated time of the episode up to the last step taken (EnvironmentInfo::sim_time, else 0) [s].
   virtual double simTime() const = 0;
   const StepperStats& stats() const { return stats_; }
 

@@ -45,8 +45,8 @@ enum class StopReason : int
 /// After each episode its CSV rows are flushed first, then best.pt and latest.pt are written, so a process
 /// killed at any moment leaves CSV files that hold at least the episodes of latest.pt; resuming drops the
 /// rows written after the checkpoint (those episodes are run again, the same way with one thread).
-/// The environment must outlive the trainer; its stateCount() must be 121 (the encoded bins) and its
-/// actionCount() gives the network's outputs.
+/// The environment must outlive the trainer; its encoder() gives the network's input and its
+/// actionCount() the network's outputs.
 ///
 /// Per environment step: epsilon = schedule(steps taken so far); epsilon-greedy action; env.step; the
 /// transition (s, a, r, s', terminated, truncated) is stored (not when the simulation failed: its s' is
@@ -119,8 +119,8 @@ public:
   const AgentConfig& agentConfig() const;
   const TrainingConfig& trainingConfig() const;
 
-  /// The greedy action of the online net for `state_bin` (no exploration, no side effects).
-  int greedyAction(int state_bin) const;
+  /// The greedy action of the online net for `observation` (no exploration, no side effects).
+  int greedyAction(const Observation& observation) const;
 
 private:
   struct Impl;
