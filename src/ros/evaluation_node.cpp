@@ -4,9 +4,7 @@
 
 #include "snake_ddqn/EpisodeResult.h"
 #include "snake_ddqn/agent/checkpoint.h"
-#include "snake_ddqn/common/exit_codes.h"
-#include "snake_ddqn/ros/private_params.h"
-#include "snake_ddqn/ros/stop_signal.h"
+#include "snake_ddqn/ros/node_main.h"
 
 namespace snake_ddqn
 {
@@ -106,42 +104,14 @@ void EvaluationNode::publishEpisode(const EpisodeOutcome& o)
 
 int runEvaluateNode()
 {
-  installStopSignalHandlers();
-  ros::NodeHandle private_nh("~");
-  std::unique_ptr<EvaluationNode> node;
-  try
-  {
-    const EvaluateNodeParams params =
-        evaluateNodeParamsFromYaml(readPrivateParams(private_nh), private_nh.getNamespace(), packageDefaults());
-    ROS_INFO("evaluate_node parameters in effect:\n%s", params.describe().c_str());
-    node = std::make_unique<EvaluationNode>(ros::NodeHandle(), params);
-  }
-  catch (const ConfigError& e)
-  {
-    ROS_FATAL("%s", e.what());
-    return kExitBadInput;
-  }
-  catch (const std::exception& e)
-  {
-    ROS_FATAL("evaluate_node could not start: %s", e.what());
-    return kExitRuntimeFailure;
-  }
-
-  try
-  {
-    const EvaluationSummary s = node->run(nodeShouldStop);
+  return runNode<EvaluationNode, EvaluateNodeParams>("evaluate_node", evaluateNodeParamsFromYaml, [](EvaluationNode& node) {
+    const EvaluationSummary s = node.run(nodeShouldStop);
     ROS_INFO("%s policy on %s: %d episodes, efficiency %.0f %% (%d reached the goal, %d physics failures), "
              "mean reward %.2f, mean steps %.1f, total %.1f s simulated / %.1f s wall%s",
-             node->policyName().c_str(), node->csvStem().c_str(), s.episodes, 100.0 * s.efficiency, s.successes,
+             node.policyName().c_str(), node.csvStem().c_str(), s.episodes, 100.0 * s.efficiency, s.successes,
              s.failures, s.mean_reward, s.mean_steps, s.total_sim_time, s.total_wall_time,
              stopSignalReceived() ? " (stopped on request: fewer episodes than asked)" : "");
-  }
-  catch (const std::exception& e)
-  {
-    ROS_FATAL("evaluation failed: %s", e.what());
-    return kExitRuntimeFailure;
-  }
-  return kExitSuccess;
+  });
 }
 
 }  // namespace snake_ddqn

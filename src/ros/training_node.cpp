@@ -5,9 +5,7 @@
 
 #include "snake_ddqn/TrainingProgress.h"
 #include "snake_ddqn/agent/checkpoint.h"
-#include "snake_ddqn/common/exit_codes.h"
-#include "snake_ddqn/ros/private_params.h"
-#include "snake_ddqn/ros/stop_signal.h"
+#include "snake_ddqn/ros/node_main.h"
 
 namespace snake_ddqn
 {
@@ -110,48 +108,14 @@ void TrainingNode::publishProgress(const EpisodeRecord& r)
 
 int runTrainNode()
 {
-  installStopSignalHandlers();
-  ros::NodeHandle private_nh("~");
-  std::unique_ptr<TrainingNode> node;
-  try
-  {
-    const TrainNodeParams params =
-        trainNodeParamsFromYaml(readPrivateParams(private_nh), private_nh.getNamespace(), packageDefaults());
-    ROS_INFO("train_node parameters in effect:\n%s", params.describe().c_str());
-    // Topics are relative to the node's namespace (a launch file's ns moves them), not its private one.
-    node = std::make_unique<TrainingNode>(ros::NodeHandle(), params);
-  }
-  catch (const ConfigError& e)
-  {
-    ROS_FATAL("%s", e.what());
-    return kExitBadInput;
-  }
-  catch (const std::exception& e)
-  {
-    ROS_FATAL("train_node could not start: %s", e.what());
-    return kExitRuntimeFailure;
-  }
-
-  try
-  {
-    const StopReason reason = node->run(nodeShouldStop);
-    const Trainer& trainer = node->trainer();
+  return runNode<TrainingNode, TrainNodeParams>("train_node", trainNodeParamsFromYaml, [](TrainingNode& node) {
+    const StopReason reason = node.run(nodeShouldStop);
+    const Trainer& trainer = node.trainer();
     ROS_INFO("training %s after %d episodes (%d ended by a physics blow-up) and %lld steps; best episode reward "
              "%.2f; latest.pt written in %s",
              reason == StopReason::REQUESTED ? "stopped on request" : "finished", trainer.episode(),
              trainer.failedEpisodes(), trainer.totalSteps(), trainer.bestReward(), trainer.outputDir().c_str());
-  }
-  catch (const TrainingDivergedError& e)
-  {
-    ROS_FATAL("%s", e.what());
-    return kExitRuntimeFailure;
-  }
-  catch (const std::exception& e)
-  {
-    ROS_FATAL("training failed: %s", e.what());
-    return kExitRuntimeFailure;
-  }
-  return kExitSuccess;
+  });
 }
 
 }  // namespace snake_ddqn

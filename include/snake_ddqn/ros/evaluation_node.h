@@ -45,8 +45,8 @@ private:
   ros::Publisher episode_pub_;
 };
 
-/// The whole of evaluate_node's main after ros::init (with NoSigintHandler); returns the exit code
-/// (0 done or stopped cleanly, 1 bad parameter, 2 runtime error).
+/// The whole of evaluate_node's main after ros::init (with NoSigintHandler); returns the exit code of
+/// common/exit_codes.h (see runNode).
 int runEvaluateNode();
 
 }  // namespace snake_ddqn

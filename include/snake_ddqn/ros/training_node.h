@@ -43,8 +43,7 @@ private:
 };
 
 /// The whole of train_node's main after ros::init (with NoSigintHandler): reads ~ parameters, logs them,
-/// trains, and returns the process exit code (0 done or stopped cleanly by SIGINT/SIGTERM, 1 bad parameter
-/// or unusable output directory, 2 runtime error: learning diverged, a checkpoint could not be written...).
+/// trains; returns the exit code of common/exit_codes.h (see runNode).
 int runTrainNode();
 
 }  // namespace snake_ddqn
