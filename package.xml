@@ -9,6 +9,7 @@
   </description>
   <maintainer email="snake_ddqn@example.org">snake_ddqn developers</maintainer>
   <license>BSD-3-Clause</license>
+  <url type="website">https://example.org/snake_ddqn</url>
 
   <buildtool_depend>catkin</buildtool_depend>
 
@@ -18,6 +19,7 @@
 
   <depend>roscpp</depend>
   <depend>roslib</depend>
+  <depend>xmlrpcpp</depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
@@ -25,6 +27,7 @@
   <depend>bullet</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <!-- not in rosdistro: rosdep/snake_ddqn.yaml defines it (README: ROS users) -->
   <depend>libtorch-dev</depend>
 
   <exec_depend>roslaunch</exec_depend>
@@ -33,6 +36,7 @@
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
 
+  <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostopic</test_depend>
