@@ -18,6 +18,8 @@ endif()
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp
+  roslib
+  xmlrpcpp
   std_msgs
   geometry_msgs
   visualization_msgs
@@ -35,11 +37,14 @@ add_message_files(FILES
 )
 generate_messages(DEPENDENCIES std_msgs)
 
+# The exported headers include yaml-cpp (common), Bullet and Eigen (sim) and torch (agent): a package that
+# uses them gets their include directories and libraries through these DEPENDS (<NAME>_INCLUDE_DIRS and
+# <NAME>_LIBRARIES of the find_package calls above).
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent snake_ddqn_ros
-  CATKIN_DEPENDS roscpp std_msgs geometry_msgs visualization_msgs tf2_ros message_runtime
-  DEPENDS BULLET
+  CATKIN_DEPENDS roscpp roslib xmlrpcpp std_msgs geometry_msgs visualization_msgs tf2_ros message_runtime
+  DEPENDS BULLET EIGEN3 YAML_CPP TORCH
 )
 
 # ---------------------------------------------------------------------------------------------------------
@@ -125,7 +130,6 @@ target_compile_definitions(gait_tuner PRIVATE SNAKE_DDQN_SOURCE_DIR="${CMAKE_CUR
 # snake_ddqn_ros: rosparam -> YAML -> the core's config structs, the display publishers and the two node
 # classes; each node's main is a few lines. It needs the agent library (the Trainer, the greedy policy).
 if(TARGET snake_ddqn_agent)
-  find_package(roslib REQUIRED)  # ros::package::getPath: the shipped config/ and models/
   add_library(snake_ddqn_ros
     src/ros/xmlrpc_yaml.cpp
     src/ros/node_params.cpp
@@ -139,8 +143,8 @@ if(TARGET snake_ddqn_agent)
   )
   add_dependencies(snake_ddqn_ros ${PROJECT_NAME}_generate_messages_cpp)
   target_include_directories(snake_ddqn_ros PUBLIC include ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION}
-    ${catkin_INCLUDE_DIRS} ${roslib_INCLUDE_DIRS})
-  target_link_libraries(snake_ddqn_ros PUBLIC snake_ddqn_agent ${catkin_LIBRARIES} ${roslib_LIBRARIES})
+    ${catkin_INCLUDE_DIRS})
+  target_link_libraries(snake_ddqn_ros PUBLIC snake_ddqn_agent ${catkin_LIBRARIES})
   target_compile_definitions(snake_ddqn_ros PRIVATE SNAKE_DDQN_PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_options(snake_ddqn_ros PRIVATE ${SNAKE_DDQN_WARNINGS})
 
@@ -197,7 +201,8 @@ install(TARGETS snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent 
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# What the launch files and nodes read: the config, the launch files, the shipped policy (models/best.pt).
+install(DIRECTORY config launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ---------------------------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
@@ -259,6 +264,13 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/train_node.test DEPENDENCIES train_node)
     add_rostest(test/ros/evaluate_node.test DEPENDENCIES train_node evaluate_node)
     add_rostest(test/ros/bad_params.test DEPENDENCIES train_node evaluate_node)
+    # The shipped train.launch and evaluate.launch themselves, run by roslaunch.
+    add_rostest(test/ros/launch_files.test DEPENDENCIES train_node evaluate_node)
+    # Every launch file parses, and its nodes and included files exist, with its defaults.
+    find_package(roslaunch REQUIRED)
+    foreach(launch_file train evaluate evaluate_all view)
+      roslaunch_add_file_check(launch/${launch_file}.launch DEPENDENCIES train_node evaluate_node)
+    endforeach()
   endif()
 
   # snake_probe run as a process: exit status and the one message of every kind of bad input.

@@ -13,6 +13,7 @@
 #include "snake_ddqn/rl/run_config.h"
 #include "snake_ddqn/sim/gait_generator.h"
 #include "snake_ddqn/sim/snake_simulator.h"
+#include "package_config_dir.h"
 
 namespace
 {
@@ -27,7 +28,7 @@ struct ProbeArgs
 ProbeArgs parseArgs(int argc, char** argv)
 {
   ProbeArgs args;
-  args.run.config_dir = SNAKE_DDQN_CONFIG_DIR;
+  args.run.config_dir = snake_ddqn::packageConfigDir(SNAKE_DDQN_CONFIG_DIR);
   std::string snake_file, gaits_file;
   snake_ddqn::CommandLine cli(
       "snake_probe",
