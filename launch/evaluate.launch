@@ -11,7 +11,7 @@
   <arg name="checkpoint" default="" doc="used with policy checkpoint; empty: the package's models/best.pt"/>
   <arg name="episodes" default="" doc="episodes to run; empty: the node's default (Table II's 50)"/>
   <arg name="policy" default="checkpoint" doc="checkpoint (greedy) | heuristic | random; also names output_dir's default"/>
-  <arg name="output_dir" default="$(find snake_ddqn)/results/eval/$(arg policy)" doc="where the CSV files go: &lt;terrain&gt;_episodes.csv, &lt;terrain&gt;_summary.csv"/>
+  <arg name="output_dir" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/snake_ddqn/eval/' + arg('policy'))" doc="where the CSV files go: &lt;terrain&gt;_episodes.csv, &lt;terrain&gt;_summary.csv; default $ROS_HOME/snake_ddqn/eval/&lt;policy&gt; ($ROS_HOME: ~/.ros unless set)"/>
   <arg name="terrains_file" default="" doc="terrain definitions by name; empty: the package's config/terrains.yaml"/>
   <arg name="seed" default="" doc="episode i starts from a reset seeded by (seed, i): same starts for every policy; empty: the node's default"/>
   <arg name="config" default="$(find snake_ddqn)/config/ddqn.yaml" doc="training: max_episode_steps is the step limit"/>

@@ -10,11 +10,11 @@
   <arg name="checkpoint" default="" doc="used with policy checkpoint; empty: the package's models/best.pt"/>
   <arg name="episodes" default="" doc="episodes per terrain; empty: the node's default (Table II's 50)"/>
   <arg name="policy" default="checkpoint" doc="checkpoint (greedy) | heuristic | random"/>
-  <arg name="output_dir" default="$(find snake_ddqn)/results/eval/$(arg policy)"/>
+  <arg name="output_dir" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/snake_ddqn/eval/' + arg('policy'))" doc="the CSV files of every terrain and table.txt; default $ROS_HOME/snake_ddqn/eval/&lt;policy&gt; ($ROS_HOME: ~/.ros unless set)"/>
   <arg name="terrains_file" default="" doc="terrain definitions by name; empty: the package's config/terrains.yaml"/>
   <arg name="seed" default="" doc="episode seeds, the same for every policy; empty: the node's default"/>
-  <arg name="config" default="$(find snake_ddqn)/config/ddqn.yaml"/>
-  <arg name="overrides" default=""/>
+  <arg name="config" default="$(find snake_ddqn)/config/ddqn.yaml" doc="training: max_episode_steps is the step limit"/>
+  <arg name="overrides" default="" doc="optional YAML of further parameters (snake, gaits, task, training...), for every terrain"/>
   <arg name="heuristic_threshold" default="" doc="dead band of the heuristic policy [deg]; empty: the node's default"/>
   <arg name="publish_rate" default="2.0" doc="per terrain; low, five simulations share the CPU"/>
   <arg name="timeout" default="0" doc="give up on the table after this long [s]; 0 = wait for every terrain"/>

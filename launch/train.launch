@@ -9,7 +9,7 @@
   <!-- An argument left empty leaves its parameter unset: the node's default applies (the config structs'
        defaults, printed with every value in effect when the node starts). -->
   <arg name="terrain" default="" doc="terrain name in terrains_file; empty: the node's default (the paper's mud)"/>
-  <arg name="output_dir" default="$(find snake_ddqn)/results/train" doc="best.pt, latest.pt, episodes.csv, steps.csv"/>
+  <arg name="output_dir" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/snake_ddqn/train')" doc="best.pt, latest.pt, episodes.csv, steps.csv; default $ROS_HOME/snake_ddqn/train ($ROS_HOME: ~/.ros unless set)"/>
   <arg name="config" default="$(find snake_ddqn)/config/ddqn.yaml" doc="hyper-parameters (agent:, training:)"/>
   <arg name="overrides" default="" doc="optional YAML of further parameters (agent, training, snake, gaits, task...), loaded after config"/>
   <arg name="terrains_file" default="" doc="terrain definitions by name; empty: the package's config/terrains.yaml"/>

@@ -3,7 +3,7 @@
      Start it next to train.launch or evaluate.launch (use real_time_factor:=1.0 there to watch in real time).
        roslaunch snake_ddqn view.launch -->
 <launch>
-  <arg name="rviz_config" default="$(find snake_ddqn)/config/snake_ddqn.rviz"/>
+  <arg name="rviz_config" default="$(find snake_ddqn)/config/snake_ddqn.rviz" doc="RViz display configuration"/>
   <!-- ROS 1 has no authentication: by default the node is reachable from this machine only (it advertises
        localhost and accepts topic connections on the loopback interface). Set ROS_HOSTNAME or ROS_IP, or this
        argument, to another address only on a trusted network (README: Security). -->
