@@ -44,14 +44,14 @@ class Collector(object):
         self._sub.unregister()
 
 
-class NodeProcess(object):
-    """A snake_ddqn node started with `__name:=name` (its private parameters must be set already)."""
+class ChildProcess(object):
+    """A program run with `args` (environment: this one updated with `env`), its output collected."""
 
-    def __init__(self, node_type, name, extra_args=()):
-        self.name = name
-        args = [node_executable(node_type), '__name:=' + name] + list(extra_args)
+    def __init__(self, args, env=None):
+        environment = dict(os.environ)
+        environment.update(env or {})
         self.process = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                        universal_newlines=True, env=dict(os.environ))
+                                        universal_newlines=True, env=environment)
         self.output = ''
         self._reader = threading.Thread(target=self._read)
         self._reader.daemon = True
@@ -77,6 +77,14 @@ class NodeProcess(object):
 
     def terminate(self):
         self.process.send_signal(signal.SIGTERM)
+
+
+class NodeProcess(ChildProcess):
+    """A snake_ddqn node started with `__name:=name` (its private parameters must be set already)."""
+
+    def __init__(self, node_type, name, extra_args=()):
+        self.name = name
+        ChildProcess.__init__(self, [node_executable(node_type), '__name:=' + name] + list(extra_args))
 
 
 def set_private_params(name, params):

@@ -1,0 +1,66 @@
+#!/usr/bin/env python3
+"""rostest checker of the shipped launch files: runs `roslaunch snake_ddqn <file>.launch` itself (after
+subscribing; the tiny overrides make the node wait for that subscriber) against the test's master."""
+import os
+import shutil
+import sys
+import tempfile
+import unittest
+
+import rospy
+import rostest
+
+from snake_ddqn.msg import EpisodeResult, TrainingProgress
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from node_runner import ChildProcess, Collector  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+# evaluate.launch keeps the shipped network (models/best.pt): only short episodes.
+EVALUATE_OVERRIDES = 'wait_for_subscribers: 20.0\ntraining: {max_episode_steps: 4}\n'
+
+
+class LaunchFilesTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix='snake_ddqn_launch_test_')
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def roslaunch(self, launch_file, args, env=None):
+        launch = ChildProcess(['roslaunch', 'snake_ddqn', launch_file] + args, env)
+        code = launch.wait(timeout=200)
+        self.assertEqual(code, 0, 'roslaunch %s exit code %s; output:\n%s' % (launch_file, code, launch.output))
+        # roslaunch itself ends with 0 when a required node dies: the node's own exit is in its report.
+        self.assertIn('process has finished cleanly', launch.output, launch.output)
+        return launch
+
+    def test_train_launch(self):
+        output_dir = os.path.join(self.tmp, 'train')
+        progress = Collector('/training/progress', TrainingProgress)
+        self.roslaunch('train.launch', ['output_dir:=' + output_dir, 'overrides:=' + os.path.join(HERE, 'tiny.yaml')])
+        progress.wait_for(3, 5.0)
+        self.assertEqual([m.episode for m in progress.snapshot()], [1, 2, 3])  # tiny.yaml: 3 episodes
+        for name in ('best.pt', 'latest.pt', 'episodes.csv'):
+            self.assertTrue(os.path.isfile(os.path.join(output_dir, name)), name)
+        progress.close()
+
+    def test_evaluate_launch_defaults(self):
+        ros_home = os.path.join(self.tmp, 'ros_home')
+        overrides = os.path.join(self.tmp, 'evaluate.yaml')
+        with open(overrides, 'w') as f:
+            f.write(EVALUATE_OVERRIDES)
+        episodes = Collector('/evaluation/episode', EpisodeResult)
+        self.roslaunch('evaluate.launch', ['episodes:=2', 'overrides:=' + overrides], {'ROS_HOME': ros_home})
+        episodes.wait_for(2, 5.0)
+        self.assertEqual([m.episode for m in episodes.snapshot()], [1, 2])
+        # The defaults: the shipped policy on mud, the CSV files under $ROS_HOME/snake_ddqn.
+        output_dir = os.path.join(ros_home, 'snake_ddqn', 'eval', 'checkpoint')
+        for name in ('mud_episodes.csv', 'mud_summary.csv'):
+            self.assertTrue(os.path.isfile(os.path.join(output_dir, name)), name)
+        episodes.close()
+
+
+if __name__ == '__main__':
+    rospy.init_node('launch_files_test', anonymous=True)
+    rostest.rosrun('snake_ddqn', 'launch_files', LaunchFilesTest, sys.argv)
