@@ -4,6 +4,8 @@
 #   scripts/setup.sh            install + build
 #   SNAKE_DDQN_SKIP_APT=1 ...   build only (packages known to be there)
 #   SNAKE_DDQN_SANITIZE=1 ...   build the sanitizer variant in .catkin_ws_asan/
+#   SNAKE_DDQN_INSTALL=1 ...    build and install (catkin_make install, no tests) in .catkin_ws_install/,
+#                               the install space in .catkin_ws_install/install/
 set -euo pipefail
 
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -47,6 +49,12 @@ if [[ "${SNAKE_DDQN_SANITIZE:-0}" == "1" ]]; then
   WS_NAME=".catkin_ws_asan"
   EXTRA_CMAKE+=(-DSNAKE_DDQN_SANITIZE=ON)
 fi
+TARGET="all"
+if [[ "${SNAKE_DDQN_INSTALL:-0}" == "1" ]]; then
+  WS_NAME=".catkin_ws_install"
+  TARGET="install"
+  EXTRA_CMAKE+=(-DCATKIN_ENABLE_TESTING=OFF)
+fi
 WS="$REPO/$WS_NAME"
 # The package in the workspace is a directory of links to the repository's top-level entries, not one link
 # to the repository itself: that would put the workspace inside its own package, and every rosrun (which
@@ -64,5 +72,5 @@ cd "$WS"
 JOBS="${SNAKE_DDQN_JOBS:-$(nproc)}"
 echo "[setup] building in $WS (Release, $JOBS jobs)"
 catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON \
-  "${EXTRA_CMAKE[@]}" -j"$JOBS" all
+  "${EXTRA_CMAKE[@]}" -j"$JOBS" "$TARGET"
 echo "[setup] done: source $WS/devel/setup.bash"
