@@ -39,12 +39,17 @@ generate_messages(DEPENDENCIES std_msgs)
 
 # The exported headers include yaml-cpp (common), Bullet and Eigen (sim) and torch (agent): a package that
 # uses them gets their include directories and libraries through these DEPENDS (<NAME>_INCLUDE_DIRS and
-# <NAME>_LIBRARIES of the find_package calls above).
+# <NAME>_LIBRARIES). TORCH_LIBRARIES holds an imported target and generator expressions, which catkin's
+# exported config cannot carry: LIBTORCH_* name libtorch's directories and library files instead.
+find_library(LIBTORCH_CPU_LIBRARY torch_cpu)
+find_library(LIBTORCH_C10_LIBRARY c10)
+set(LIBTORCH_INCLUDE_DIRS ${TORCH_INCLUDE_DIRS})
+set(LIBTORCH_LIBRARIES ${TORCH_LIBRARY} ${LIBTORCH_CPU_LIBRARY} ${LIBTORCH_C10_LIBRARY})
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent snake_ddqn_ros
   CATKIN_DEPENDS roscpp roslib xmlrpcpp std_msgs geometry_msgs visualization_msgs tf2_ros message_runtime
-  DEPENDS BULLET EIGEN3 YAML_CPP TORCH
+  DEPENDS BULLET EIGEN3 YAML_CPP LIBTORCH
 )
 
 # ---------------------------------------------------------------------------------------------------------
