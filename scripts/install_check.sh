@@ -58,7 +58,10 @@ printf 'training: {episodes: 3, max_episode_steps: 4, checkpoint_every: 1}\ngait
   > "$TMP/train.yaml"
 check train_launch bash -c "$(declare -f launch_ok); TMP='$TMP'; launch_ok train.launch terrain:=default \
   overrides:='$TMP/train.yaml' && test -s '$ROS_HOME/snake_ddqn/train/best.pt'"
-check probe_config "$WS/install/lib/snake_ddqn/snake_probe" --terrain mud --gait rectilinear --actions 1
+# snake_probe reads the config installed beside it: an unknown terrain names the installed terrains.yaml.
+check probe_config bash -c "'$WS/install/lib/snake_ddqn/snake_probe' --terrain mud --gait rectilinear --actions 1 &&
+  { '$WS/install/lib/snake_ddqn/snake_probe' --terrain no_such --gait rectilinear --actions 1 2>&1 || true; } |
+  grep -F '$SHARE/config/terrains.yaml'"
 check nothing_in_share nothing_in_share
 echo "${passed} passed, ${failed} failed"
 ((failed == 0))
