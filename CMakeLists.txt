@@ -207,7 +207,10 @@ install(TARGETS snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent 
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 # What the launch files and nodes read: the config, the launch files, the shipped policy (models/best.pt).
-install(DIRECTORY config launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The trailing slashes copy the files even when config/ ... are links (a package linked into src/).
+foreach(share_dir config launch models)
+  install(DIRECTORY ${share_dir}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${share_dir})
+endforeach()
 
 # ---------------------------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)

@@ -64,9 +64,19 @@ mkdir -p "$WS/src"
 [[ -L "$PKG" ]] && rm "$PKG"  # the earlier layout: one link to the repository
 mkdir -p "$PKG"
 find "$PKG" -mindepth 1 -maxdepth 1 -type l ! -exec test -e {} \; -delete  # entries gone from the repository
-for entry in "$REPO"/*; do
-  ln -sfn "$entry" "$PKG/$(basename "$entry")"
-done
+if [[ "$TARGET" == "install" ]]; then
+  # The install check builds from a copy (times kept, so rebuilds stay incremental): an install space must
+  # not point back into the repository.
+  # results/ (run outputs) stays out.
+  rm -rf "${PKG:?}"/*
+  for entry in "$REPO"/*; do
+    [[ "$(basename "$entry")" == "results" ]] || cp -a "$entry" "$PKG/"
+  done
+else
+  for entry in "$REPO"/*; do
+    ln -sfn "$entry" "$PKG/$(basename "$entry")"
+  done
+fi
 
 cd "$WS"
 JOBS="${SNAKE_DDQN_JOBS:-$(nproc)}"
