@@ -8,6 +8,7 @@ set -uo pipefail
 
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 WS="$REPO/.catkin_ws_install"
+rm -rf "$WS/install"  # a fresh install space: nothing left from an earlier layout or build
 SNAKE_DDQN_INSTALL=1 "$REPO/scripts/setup.sh" > "$REPO/.catkin_ws_install.log" 2>&1 ||
   { echo "[install] building the install space failed (see $REPO/.catkin_ws_install.log)"; echo "0 passed, 1 failed"; exit 1; }
 
@@ -41,9 +42,24 @@ check() {  # name, then the command; passes if the command exits 0
     tail -40 "$TMP/$name.log"
   fi
 }
-# roslaunch ends with 0 when a required node dies: the node's own report says how it ended.
+# roslaunch ends with 0 when a required node dies: the node's own report (on stderr) says how it ended.
 launch_ok() {  # launch file, then its arguments
-  roslaunch snake_ddqn "$@" | tee "$TMP/last_launch.log" && grep -q "process has finished cleanly" "$TMP/last_launch.log"
+  roslaunch snake_ddqn "$@" 2>&1 | tee "$TMP/last_launch.log" && grep -q "process has finished cleanly" "$TMP/last_launch.log"
+}
+evaluate_launch() {  # the defaults: models/best.pt on mud, the CSV files under $ROS_HOME
+  printf 'training: {max_episode_steps: 4}\n' > "$TMP/evaluate.yaml"
+  launch_ok evaluate.launch episodes:=2 overrides:="$TMP/evaluate.yaml" &&
+    test -s "$ROS_HOME/snake_ddqn/eval/checkpoint/mud_summary.csv"
+}
+train_launch() {
+  printf 'training: {episodes: 3, max_episode_steps: 4, checkpoint_every: 1}\ngaits: {action_duration: 0.25, transition_time: 0.1}\n' \
+    > "$TMP/train.yaml"
+  launch_ok train.launch terrain:=default overrides:="$TMP/train.yaml" && test -s "$ROS_HOME/snake_ddqn/train/best.pt"
+}
+probe_config() {  # snake_probe reads the config installed beside it: an unknown terrain names that terrains.yaml
+  local probe="$WS/install/lib/snake_ddqn/snake_probe"
+  "$probe" --terrain mud --gait rectilinear --actions 1 &&
+    { "$probe" --terrain no_such --gait rectilinear --actions 1 2>&1 || true; } | grep -F "$SHARE/config/terrains.yaml"
 }
 nothing_in_share() {
   local written
@@ -51,17 +67,9 @@ nothing_in_share() {
   [[ -z "$written" ]] || { echo "written into share/: $written"; return 1; }
 }
 
-printf 'training: {max_episode_steps: 4}\n' > "$TMP/evaluate.yaml"
-check evaluate_launch bash -c "$(declare -f launch_ok); TMP='$TMP'; launch_ok evaluate.launch episodes:=2 \
-  overrides:='$TMP/evaluate.yaml' && test -s '$ROS_HOME/snake_ddqn/eval/checkpoint/mud_summary.csv'"
-printf 'training: {episodes: 3, max_episode_steps: 4, checkpoint_every: 1}\ngaits: {action_duration: 0.25, transition_time: 0.1}\n' \
-  > "$TMP/train.yaml"
-check train_launch bash -c "$(declare -f launch_ok); TMP='$TMP'; launch_ok train.launch terrain:=default \
-  overrides:='$TMP/train.yaml' && test -s '$ROS_HOME/snake_ddqn/train/best.pt'"
-# snake_probe reads the config installed beside it: an unknown terrain names the installed terrains.yaml.
-check probe_config bash -c "'$WS/install/lib/snake_ddqn/snake_probe' --terrain mud --gait rectilinear --actions 1 &&
-  { '$WS/install/lib/snake_ddqn/snake_probe' --terrain no_such --gait rectilinear --actions 1 2>&1 || true; } |
-  grep -F '$SHARE/config/terrains.yaml'"
+check evaluate_launch evaluate_launch
+check train_launch train_launch
+check probe_config probe_config
 check nothing_in_share nothing_in_share
 echo "${passed} passed, ${failed} failed"
 ((failed == 0))
