@@ -38,4 +38,5 @@ training:
   step_log: true                # write steps.csv (one row per environment step)
   threads: 1                    # torch intra-op threads (1 reproduces a run exactly)
   interop_threads: 1            # torch inter-op threads (set once per process)
-  overlap_physics: true         # next step's physics on a 2nd core during the gradient step; same results as false
+  overlap_physics: false        # true: next step's physics on a 2nd core during the gradient step, same results;
+                                # 4% faster for one training alone, 3% slower for the main job's three

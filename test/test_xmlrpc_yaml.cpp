@@ -325,6 +325,21 @@ TEST(TrainNodeParams, BadParametersAreErrorsNamingTheParameter)
   e = error("{resume: true, output_dir: " + dir.path.string() + "}");
   expectContains(e, "resume");
   expectContains(e, "latest.pt");
+  // Pacing with the overlapped loop would replay an episode whenever a step is redone: a contradiction.
+  e = error("{real_time_factor: 1.5, training: {overlap_physics: true}}");
+  expectContains(e, "real_time_factor");
+  expectContains(e, "1.5");
+  expectContains(e, "overlap_physics");
+}
+
+TEST(TrainNodeParams, TheSequentialLoopIsTheDefaultAndMayBePaced)
+{
+  const auto p = snake_ddqn::trainNodeParamsFromYaml(YAML::Load("{real_time_factor: 1.0}"), "/train_node", defaults());
+  EXPECT_FALSE(p.training.overlap_physics);
+  EXPECT_DOUBLE_EQ(p.real_time_factor, 1.0);
+  const auto unpaced = snake_ddqn::trainNodeParamsFromYaml(YAML::Load("{training: {overlap_physics: true}}"),
+                                                           "/train_node", defaults());
+  EXPECT_TRUE(unpaced.training.overlap_physics);
 }
 
 TEST(TrainNodeParams, ResumeFindsLatestInTheOutputDir)

@@ -3,6 +3,7 @@
 #include <climits>
 #include <filesystem>
 #include <map>
+#include <sstream>
 #include <vector>
 
 #include "snake_ddqn/common/config_fields.h"
@@ -130,6 +131,16 @@ TrainNodeParams trainNodeParamsFromYaml(const YAML::Node& ns, const std::string&
     failKey(context, "output_dir", "value '' is invalid: expected a directory path");
   p.output_dir = absolutePath(output_dir);
   p.training.output_dir = p.output_dir;  // the trainer writes where the node says
+  // A step redone by the overlapped loop replays its episode, which pacing would show on screen at its pace.
+  if (p.real_time_factor > 0.0 && p.training.overlap_physics)
+  {
+    std::ostringstream value;
+    value << p.real_time_factor;
+    failKey(context, "real_time_factor",
+            "value '" + value.str() +
+                "' is invalid: expected 0 while training/overlap_physics is true (a paced run replays an episode "
+                "whenever the overlapped loop redoes a step); set one of them");
+  }
   if (p.resume)
   {
     p.resume_checkpoint = p.output_dir + "/latest.pt";

@@ -12,10 +12,7 @@ namespace snake_ddqn
 TrainingNode::TrainingNode(const ros::NodeHandle& nh, const TrainNodeParams& params) : nh_(nh), params_(params)
 {
   task_ = std::make_unique<SnakeTask>(params_.task, params_.snake, params_.gaits, params_.terrain);
-  TrainingConfig training = params_.training;
-  // Paced, the wall clock bounds the speed anyway, and a redone step would replay its episode on screen.
-  training.overlap_physics = training.overlap_physics && params_.real_time_factor <= 0.0;
-  trainer_ = std::make_unique<Trainer>(params_.agent, training, *task_);
+  trainer_ = std::make_unique<Trainer>(params_.agent, params_.training, *task_);
   if (params_.resume)
   {
     try

@@ -77,8 +77,9 @@ struct TrainingConfig
   int threads = 1;                   ///< torch intra-op threads (1 = reproducible)
   int interop_threads = 1;           ///< torch inter-op threads
   /// Step the physics of the next action on a second thread during this step's gradient step (environments
-  /// with Environment::deterministicReplay only). Results are bit-identical to false (see Trainer).
-  bool overlap_physics = true;
+  /// with Environment::deterministicReplay only). Results are bit-identical to false (see Trainer). Off by
+  /// default: on the main job (three trainings sharing two cores) it was 3% slower (README: Performance).
+  bool overlap_physics = false;
 
   void validate() const;
 };
