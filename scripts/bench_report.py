@@ -176,7 +176,7 @@ def main():
     # 4. protocol
     w("## 4. The paper's protocol (662 training episodes on mud, then 5 terrains x 50 greedy episodes)")
     w("")
-    w("Each run twice: with the Trainer's overlapped loop (`training.overlap_physics: true`, the default: the "
+    w("Each run twice: with the Trainer's overlapped loop (`training.overlap_physics: true`, an option: the "
       "physics of step t+1 on a second thread during the gradient step of step t, the action chosen again "
       "after it and the step redone when it changed) and with the sequential loop, which also gives the split "
       "of the training time. Equal record hashes mean the two runs took the same actions with the same "
