@@ -14,26 +14,16 @@
 
 #include "snake_ddqn/common/config_reader.h"
 
+#include "config_test_util.h"
+
 using snake_ddqn::ConfigError;
 using snake_ddqn::ConfigReader;
 using snake_ddqn::parseYamlText;
 
 namespace
 {
+using snake_ddqn::test::errorOf;
 // The message of the ConfigError that `f` throws, or "" if it throws none.
-template <typename F>
-std::string errorOf(F f)
-{
-  try
-  {
-    f();
-  }
-  catch (const ConfigError& e)
-  {
-    return e.what();
-  }
-  return "";
-}
 }  // namespace
 
 TEST(ConfigReader, ReadsValuesAndAcceptsIntegersForDoubles)

@@ -14,31 +14,17 @@
 #include "snake_ddqn/sim/snake_config.h"
 #include "snake_ddqn/sim/terrain.h"
 
+#include "config_test_util.h"
+
 using snake_ddqn::ConfigError;
 using snake_ddqn::parseYamlText;
 
 namespace
 {
+using snake_ddqn::test::errorOf;
+using snake_ddqn::test::expectContains;
 const std::string kConfigDir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
 
-template <typename F>
-std::string errorOf(F f)
-{
-  try
-  {
-    f();
-  }
-  catch (const ConfigError& e)
-  {
-    return e.what();
-  }
-  return "";
-}
-
-void expectContains(const std::string& text, const std::string& part)
-{
-  EXPECT_NE(text.find(part), std::string::npos) << "'" << part << "' not in: " << text;
-}
 }  // namespace
 
 // Every YAML file shipped in config/ is loaded by its own loader: a new file without a loader fails here.

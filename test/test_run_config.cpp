@@ -10,30 +10,15 @@
 
 #include "snake_ddqn/rl/run_config.h"
 
+#include "config_test_util.h"
+
 namespace snake_ddqn
 {
 namespace
 {
+using snake_ddqn::test::errorOf;
+using snake_ddqn::test::expectContains;
 const std::string kConfigDir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
-
-template <typename F>
-std::string errorOf(F f)
-{
-  try
-  {
-    f();
-  }
-  catch (const ConfigError& e)
-  {
-    return e.what();
-  }
-  return "";
-}
-
-void expectContains(const std::string& text, const std::string& part)
-{
-  EXPECT_NE(text.find(part), std::string::npos) << "'" << part << "' not in: " << text;
-}
 
 class RunConfigTest : public ::testing::Test
 {

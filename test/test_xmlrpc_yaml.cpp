@@ -13,6 +13,8 @@
 #include "snake_ddqn/ros/node_params.h"
 #include "snake_ddqn/ros/xmlrpc_yaml.h"
 
+#include "config_test_util.h"
+
 using snake_ddqn::ConfigError;
 using snake_ddqn::ConfigReader;
 using snake_ddqn::xmlRpcToYaml;
@@ -20,6 +22,8 @@ using XmlRpc::XmlRpcValue;
 
 namespace
 {
+using snake_ddqn::test::errorOf;
+using snake_ddqn::test::expectContains;
 const std::string kConfigDir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
 
 snake_ddqn::NodeDefaults defaults()
@@ -28,25 +32,6 @@ snake_ddqn::NodeDefaults defaults()
   d.config_dir = kConfigDir;
   d.default_checkpoint = "/nonexistent/snake_ddqn/models/best.pt";
   return d;
-}
-
-template <typename F>
-std::string errorOf(F f)
-{
-  try
-  {
-    f();
-  }
-  catch (const ConfigError& e)
-  {
-    return e.what();
-  }
-  return "";
-}
-
-void expectContains(const std::string& text, const std::string& part)
-{
-  EXPECT_NE(text.find(part), std::string::npos) << "'" << part << "' not in: '" << text << "'";
 }
 
 /// A fresh empty directory under /tmp, removed at the end of the test.
