@@ -90,26 +90,26 @@ TEST(Layers, NoLayerIncludesAHigherOne)
   }
 }
 
-TEST(Layers, RosOnlyInTheRosLayer)
+/// Expects no file outside `allowed_layer` to include a header that `is_forbidden` recognises.
+void expectOnlyIn(const std::string& allowed_layer, bool (*is_forbidden)(const std::string&), const std::string& what)
 {
   for (const SourceFile& file : layeredFiles())
   {
-    if (file.layer == "ros")
+    if (file.layer == allowed_layer)
       continue;
     for (const std::string& header : includes(file.path))
-      EXPECT_FALSE(isRosHeader(header)) << file.path << " includes the ROS header " << header;
+      EXPECT_FALSE(is_forbidden(header)) << file.path << " includes the " << what << " header " << header;
   }
+}
+
+TEST(Layers, RosOnlyInTheRosLayer)
+{
+  expectOnlyIn("ros", isRosHeader, "ROS");
 }
 
 TEST(Layers, TorchOnlyInTheAgentLayer)
 {
-  for (const SourceFile& file : layeredFiles())
-  {
-    if (file.layer == "agent")
-      continue;
-    for (const std::string& header : includes(file.path))
-      EXPECT_FALSE(isTorchHeader(header)) << file.path << " includes the libtorch header " << header;
-  }
+  expectOnlyIn("agent", isTorchHeader, "libtorch");
 }
 
 // The checks above must be able to fail: a hand-made violation of each rule is recognised.
