@@ -29,16 +29,17 @@ gaits:
     pitch: {amplitude: 0.9, offset: 0.0, phase_lag: 1.2566}
     yaw: {amplitude: 0.0, offset: 0.0, phase_lag: -0.8}
   # Lateral undulation with a constant bend: 0.6 rad, a wave about 1.6 m long (longer than the 1.1 m
-  # body, phase_lag -0.8), travelling head to tail. The offset curves the path: +0.25 rad turns left
-  # (counter-clockwise, yaw grows). Shorter waves (phase_lag -1.26 .. -2) turned erratically or not at all
+  # body, phase_lag -0.8), travelling head to tail. The offset curves the path: +0.22 rad turns left
+  # (counter-clockwise, yaw grows); 0.25 with the 240 Hz model (config/models/box_240hz.yaml), lowered
+  # for 120 Hz, where the serpentines turn faster on the high-friction floors. Shorter waves (phase_lag -1.26 .. -2) turned erratically or not at all
   # at the higher along-body friction of mud.
   # right_serpentine is the exact mirror image: amplitude and offset negated (a negative amplitude is the
-  # wave shifted by half a period). With +0.6 / -0.25 instead, the head would end every action swung
+  # wave shifted by half a period). With +0.6 / -0.22 instead, the head would end every action swung
   # ~65 deg to the right of the body's heading (left: ~5 deg), so the yaw the agent sees after a right
   # turn would be off by 60 deg more than after a left turn.
   left_serpentine:
     pitch: {amplitude: 0.0, offset: 0.0, phase_lag: 1.2566}
-    yaw: {amplitude: 0.6, offset: 0.25, phase_lag: -0.8}
+    yaw: {amplitude: 0.6, offset: 0.22, phase_lag: -0.8}
   right_serpentine:
     pitch: {amplitude: 0.0, offset: 0.0, phase_lag: 1.2566}
-    yaw: {amplitude: -0.6, offset: -0.25, phase_lag: -0.8}
+    yaw: {amplitude: -0.6, offset: -0.22, phase_lag: -0.8}

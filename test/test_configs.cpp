@@ -67,7 +67,8 @@ TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)
   const auto config = snake_ddqn::loadSnakeConfig(kConfigDir + "/snake.yaml");
   EXPECT_EQ(config.body.link_count, 11);
   EXPECT_EQ(config.jointCount(), 10);
-  EXPECT_NEAR(config.physics.time_step, 1.0 / 240.0, 1e-12);
+  EXPECT_NEAR(config.physics.time_step, 1.0 / 120.0, 1e-12);
+  EXPECT_TRUE(config.physics.momentum_correction);
 }
 
 TEST(ShippedConfig, GaitsYamlHasTheThreeGaitsInActionOrder)

@@ -14,7 +14,7 @@ namespace snake_ddqn
 namespace
 {
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kDt = 1.0 / 240.0;  // the physics step the simulator samples the command at [s]
+constexpr double kDt = 1.0 / 240.0;  // sample interval of the continuity checks (the 240 Hz model's physics step) [s]
 constexpr int kJoints = 10;
 
 GaitConfig shippedGaits()

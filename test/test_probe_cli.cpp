@@ -116,7 +116,7 @@ TEST_F(ProbeCliTest, MalformedEmptyMissingAndDirectoryFiles)
 
 TEST_F(ProbeCliTest, WrongTypesUnknownKeysRangesAndContradictions)
 {
-  std::string path = edited("snake.yaml", "time_step: 0.004166666666666667", "time_step: fast");
+  std::string path = edited("snake.yaml", "time_step: 0.008333333333333333", "time_step: fast");
   expectBadInput(with(kRun, "--snake", path), { path, "'time_step'", "'fast'", "a number in" });
   path = edited("snake.yaml", "gravity:", "gravty:");
   expectBadInput(with(kRun, "--snake", path), { path, "unknown key 'gravty'", "did you mean 'gravity'" });

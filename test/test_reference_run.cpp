@@ -1,5 +1,5 @@
 // The paper's training, pinned: seed 1 on mud with the shipped config writes, step for step, the steps.csv
-// that the code before the layered architecture wrote (commit 9ae858c; test/data/). It covers the physics,
+// recorded in test/data/ (the default physics model; the previous one as recorded at 9ae858c). It covers the physics,
 // the task, exploration, the replay warm-up and 200 gradient steps, so a refactoring that changes any
 // action, reward, epsilon, loss or Q-value fails here. A deliberate model change regenerates the file.
 #include <gtest/gtest.h>
@@ -25,11 +25,14 @@ std::string fileText(const std::string& path)
   return text.str();
 }
 
-TEST(ReferenceRun, SevenEpisodesOfSeedOneOnMudAreTheRecordedOnes)
+/// Trains seed 1 on mud for 7 episodes with the shipped config and physics model `model` ("" = the default)
+/// and compares its steps.csv byte for byte with test/data/`recorded`.
+void expectRecordedRun(const std::string& model, const std::string& recorded)
 {
   test::TempDir dir("reference_run");
   RunSources sources;
   sources.config_dir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
+  sources.model = model;
   sources.overrides = YAML::Load("{training: {episodes: 7, seed: 1, output_dir: '" + dir.path() + "'}}");
   sources.overrides_source = "test";
   const RunConfig run = loadRunConfig(sources);
@@ -42,10 +45,21 @@ TEST(ReferenceRun, SevenEpisodesOfSeedOneOnMudAreTheRecordedOnes)
   EXPECT_EQ(trainer.totalSteps(), 700);
   EXPECT_GT(trainer.gradientSteps(), 0);
 
-  const std::string expected = fileText(std::string(SNAKE_DDQN_SOURCE_DIR) + "/test/data/steps_seed1_mud_7_episodes.csv");
+  const std::string expected = fileText(std::string(SNAKE_DDQN_SOURCE_DIR) + "/test/data/" + recorded);
   ASSERT_FALSE(expected.empty());
   // Byte for byte: the same numbers printed the same way.
-  EXPECT_TRUE(fileText(dir.file("steps.csv")) == expected) << "steps.csv differs from the recorded run";
+  EXPECT_TRUE(fileText(dir.file("steps.csv")) == expected) << "steps.csv differs from " << recorded;
+}
+
+TEST(ReferenceRun, SevenEpisodesOfSeedOneOnMudAreTheRecordedOnes)
+{
+  expectRecordedRun("", "steps_seed1_mud_7_episodes.csv");
+}
+
+TEST(ReferenceRun, ThePreviousModelStillGivesTheRunRecordedBeforeTheModelChange)
+{
+  // Recorded at 9ae858c with the 240 Hz model, the default then: selecting it must reproduce that run exactly.
+  expectRecordedRun("box_240hz", "steps_seed1_mud_7_episodes_box_240hz.csv");
 }
 
 }  // namespace

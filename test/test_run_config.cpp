@@ -108,6 +108,66 @@ TEST_F(RunConfigTest, ErrorsNameTheFileAndTheOverride)
   expectContains(e, "wooden");
 }
 
+TEST_F(RunConfigTest, ThePreviousPhysicsModelIsSelectedByName)
+{
+  const RunConfig now = loadRunConfig(shipped());
+  EXPECT_EQ(now.model_file, "");
+  EXPECT_NEAR(now.snake.physics.time_step, 1.0 / 120.0, 1e-15);
+  EXPECT_TRUE(now.snake.physics.momentum_correction);
+  EXPECT_DOUBLE_EQ(now.snake.body.motor_position_gain, 1.0);
+  EXPECT_DOUBLE_EQ(now.gaits.gaits[1].yaw.offset, 0.22);
+  EXPECT_DOUBLE_EQ(now.gaits.gaits[2].yaw.offset, -0.22);
+
+  RunSources sources = shipped();
+  sources.model = "box_240hz";
+  const RunConfig previous = loadRunConfig(sources);
+  EXPECT_EQ(previous.model_file, kConfigDir + "/models/box_240hz.yaml");
+  EXPECT_NEAR(previous.snake.physics.time_step, 1.0 / 240.0, 1e-15);
+  EXPECT_FALSE(previous.snake.physics.momentum_correction);
+  EXPECT_DOUBLE_EQ(previous.snake.body.motor_position_gain, 0.5);
+  EXPECT_DOUBLE_EQ(previous.gaits.gaits[1].yaw.offset, 0.25);
+  EXPECT_DOUBLE_EQ(previous.gaits.gaits[2].yaw.offset, -0.25);
+  // Everything the model does not name comes from the base files.
+  EXPECT_DOUBLE_EQ(previous.gaits.gaits[1].yaw.amplitude, 0.6);
+  EXPECT_DOUBLE_EQ(previous.gaits.gaits[0].pitch.amplitude, 0.9);
+  EXPECT_EQ(previous.snake.physics.solver_iterations, now.snake.physics.solver_iterations);
+  EXPECT_DOUBLE_EQ(previous.snake.body.motor_torque_limit, now.snake.body.motor_torque_limit);
+  EXPECT_EQ(previous.effective()["model_file"].as<std::string>(), previous.model_file);
+
+  // The default model's file changes nothing; an override file still goes over the model.
+  sources.model = "box_120hz";
+  EXPECT_DOUBLE_EQ(loadRunConfig(sources).gaits.gaits[1].yaw.offset, 0.22);
+  sources.model = kConfigDir + "/models/box_240hz.yaml";
+  sources.override_files = { file("over.yaml", "snake: {physics: {time_step: 0.002}}\n") };
+  const RunConfig overridden = loadRunConfig(sources);
+  EXPECT_DOUBLE_EQ(overridden.snake.physics.time_step, 0.002);
+  EXPECT_DOUBLE_EQ(overridden.snake.body.motor_position_gain, 0.5);
+}
+
+TEST_F(RunConfigTest, AnUnknownOrBadModelIsAnErrorSayingWhatIsExpected)
+{
+  RunSources sources = shipped();
+  sources.model = "box_240";
+  std::string e = errorOf([&] { loadRunConfig(sources); });
+  expectContains(e, "unknown model 'box_240'");
+  expectContains(e, "box_120hz, box_240hz");
+  sources.model = (dir_ / "missing.yaml").string();
+  e = errorOf([&] { loadRunConfig(sources); });
+  expectContains(e, "missing.yaml' does not exist");
+  // A model holds the physics (snake, gaits), not the task or the training.
+  sources.model = file("model.yaml", "snake: {physics: {solver_iterations: 10}}\ntask: {goal_radius: 2.0}\n");
+  e = errorOf([&] { loadRunConfig(sources); });
+  expectContains(e, "model.yaml (a physics model: sections snake and gaits)");
+  expectContains(e, "unknown key 'task'");
+  sources.model = file("bad.yaml", "snake: {physics: {time_step: -1}}\n");
+  e = errorOf([&] { loadRunConfig(sources); });
+  expectContains(e, "bad.yaml");
+  expectContains(e, "time_step");
+  sources.model = "box_24";
+  sources.model_context = "rosparam /train_node: key 'model'";
+  expectContains(errorOf([&] { loadRunConfig(sources); }), "rosparam /train_node: key 'model': unknown model");
+}
+
 TEST_F(RunConfigTest, ABaseFileCanBeReplacedAndNoTerrainSelected)
 {
   RunSources sources = shipped();

@@ -153,7 +153,8 @@ TEST_F(SnakeWorldTest, AtRestWithStraightTargetsTheSnakeStaysPut)
   SnakeWorld world(snake_, terrains_.get("metallic"));
   world.reset(0.3, 0.2, 0.5);
   world.setJointTargets(std::vector<double>(10, 0.0));
-  for (int i = 0; i < 480; ++i)
+  const long steps = std::lround(2.0 / snake_.physics.time_step);
+  for (long i = 0; i < steps; ++i)
     world.step();
   EXPECT_NEAR(world.time(), 2.0, 1e-9);
   EXPECT_NEAR(world.headX(), 0.3, 0.002);
@@ -170,13 +171,15 @@ TEST_F(SnakeWorldTest, ServosFollowTheirTargets)
   target[4] = -0.3;  // a pitch joint
   target[7] = 5.0;   // beyond the joint limit: clamped to 1.2
   world.setJointTargets(target);
-  for (int i = 0; i < 240; ++i)
+  while (world.time() < 1.0 - 1e-9)
     world.step();
   const auto q = world.jointAngles();
-  EXPECT_NEAR(q[1], 0.4, 0.02);
-  EXPECT_NEAR(q[4], -0.3, 0.02);
-  EXPECT_NEAR(q[7], snake_.body.joint_limit, 0.02);
-  EXPECT_NEAR(q[0], 0.0, 0.02);
+  EXPECT_NEAR(q[1], 0.4, 0.005);
+  // The pitch joint holds part of the body up against gravity and the ground contacts, which the 5 solver
+  // iterations do not fully converge: 0.021 rad short at 120 Hz, 0.011 at 240 Hz, 0.003 with 20 iterations.
+  EXPECT_NEAR(q[4], -0.3, 0.025);
+  EXPECT_NEAR(q[7], snake_.body.joint_limit, 0.01);
+  EXPECT_NEAR(q[0], 0.0, 0.005);
   EXPECT_THROW(world.setJointTargets(std::vector<double>(3, 0.0)), std::invalid_argument);
 }
 
@@ -248,11 +251,11 @@ TEST_F(SnakeWorldTest, WithoutFrictionTheSnakeDoesNotAdvance)
       for (int i = 0; i < 4; ++i)
         ASSERT_TRUE(sim.executeAction(static_cast<Gait>(g)));
       const Com end = centreOfMass(sim.world());
-      // Not exactly 0: Bullet's first-order integration lets a fast-moving chain creep a few mm.
+      // Rounding only: the momentum correction removes what Bullet's first-order integration adds.
       const double moved = std::hypot(end.x - start.x, end.y - start.y);
       std::printf("%-9s %-16s without friction: centre of mass moved %.4f m in 4 actions\n", name.c_str(),
                   gaitName(static_cast<Gait>(g)), moved);
-      EXPECT_LT(moved, 0.02) << gaitName(static_cast<Gait>(g));
+      EXPECT_LT(moved, 0.001) << gaitName(static_cast<Gait>(g));
     }
   }
   // ... while with friction the same gaits move it by decimetres.
@@ -263,6 +266,90 @@ TEST_F(SnakeWorldTest, WithoutFrictionTheSnakeDoesNotAdvance)
     sim.executeAction(Gait::RECTILINEAR);
   const Com end = centreOfMass(sim.world());
   EXPECT_GT(std::hypot(end.x - start.x, end.y - start.y), 0.3);
+}
+
+/// Drift of a gait on a frictionless copy of `default` (every friction value 0), between the ends of actions
+/// 10 and 40, so that the body's change of shape over the first actions does not count.
+struct FrictionlessDrift
+{
+  double com_speed = 0.0;   ///< centre-of-mass displacement / 30 s [m/s]
+  double head_speed = 0.0;  ///< head displacement / 30 s [m/s]
+  double turn_rate = 0.0;   ///< head heading change / 30 s [deg/s]
+};
+
+FrictionlessDrift frictionlessDrift(const SnakeConfig& snake, const GaitConfig& gaits, const TerrainConfig& base,
+                                    Gait gait)
+{
+  TerrainConfig terrain = base;
+  terrain.friction = 0.0;
+  terrain.rolling_friction = 0.0;
+  terrain.spinning_friction = 0.0;
+  SnakeSimulator sim(snake, gaits, terrain);
+  sim.reset(0, 0, 0);
+  Com com10;
+  double head_x10 = 0.0, head_y10 = 0.0, yaw = 0.0, turned = 0.0;
+  for (int i = 1; i <= 40; ++i)
+  {
+    EXPECT_TRUE(sim.executeAction(gait));
+    if (i > 10)
+      turned += wrap(sim.world().headYaw() - yaw);
+    yaw = sim.world().headYaw();
+    if (i == 10)
+    {
+      com10 = centreOfMass(sim.world());
+      head_x10 = sim.world().headX();
+      head_y10 = sim.world().headY();
+    }
+  }
+  const double seconds = 30.0 * gaits.action_duration;
+  const Com com40 = centreOfMass(sim.world());
+  FrictionlessDrift d;
+  d.com_speed = std::hypot(com40.x - com10.x, com40.y - com10.y) / seconds;
+  d.head_speed = std::hypot(sim.world().headX() - head_x10, sim.world().headY() - head_y10) / seconds;
+  d.turn_rate = turned * 180.0 / kPi / seconds;
+  return d;
+}
+
+TEST_F(SnakeWorldTest, WithoutFrictionMomentumDoesNotComeFromNowhere)
+{
+  // No friction: no horizontal external force and no torque about the vertical, so the centre of mass must
+  // stay put (linear momentum 0) under every gait. Rectilinear does not bend sideways, so its head stays put
+  // as well. A serpentine's curved body does turn in place with zero angular momentum (like a falling cat),
+  // at a rate that must not depend on the physics step: the same at 120 and 480 Hz.
+  const TerrainConfig& base = terrains_.get("default");
+  const double limit = 0.003;  // [m/s]
+  for (int g = 0; g < kGaitCount; ++g)
+  {
+    const Gait gait = static_cast<Gait>(g);
+    const FrictionlessDrift d = frictionlessDrift(snake_, gaits_, base, gait);
+    std::printf("%-16s frictionless, actions 10 -> 40: COM %.4f cm/s, head %.4f cm/s, turning %+.2f deg/s\n",
+                gaitName(gait), 100 * d.com_speed, 100 * d.head_speed, d.turn_rate);
+    EXPECT_LT(d.com_speed, limit) << gaitName(gait);
+    if (gait == Gait::RECTILINEAR)
+    {
+      EXPECT_LT(d.head_speed, limit);
+      EXPECT_LT(std::abs(d.turn_rate), 0.2);
+    }
+    else
+    {
+      SnakeConfig fine = snake_;
+      fine.physics.time_step /= 4;
+      fine.body.motor_position_gain /= 4;  // the same servo time constant
+      const FrictionlessDrift converged = frictionlessDrift(fine, gaits_, base, gait);
+      std::printf("%-16s the same at 4x the physics rate: turning %+.2f deg/s\n", gaitName(gait), converged.turn_rate);
+      EXPECT_GT(std::abs(d.turn_rate), 1.0);  // it does turn ...
+      EXPECT_NEAR(d.turn_rate, converged.turn_rate, 0.1 * std::abs(converged.turn_rate));  // ... and converged
+      EXPECT_GT(d.turn_rate * (gait == Gait::LEFT_SERPENTINE ? 1 : -1), 0.0);
+    }
+  }
+  // Without the momentum correction, Bullet's first-order integration makes the same rectilinear snake creep
+  // (the check above can fail).
+  SnakeConfig uncorrected = snake_;
+  uncorrected.physics.momentum_correction = false;
+  const FrictionlessDrift creeping = frictionlessDrift(uncorrected, gaits_, base, Gait::RECTILINEAR);
+  std::printf("rectilinear      without the correction: COM %.4f cm/s, head %.4f cm/s\n", 100 * creeping.com_speed,
+              100 * creeping.head_speed);
+  EXPECT_GT(creeping.head_speed, limit);
 }
 
 TEST_F(SnakeWorldTest, TerrainsDiffer)

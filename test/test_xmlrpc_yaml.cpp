@@ -258,7 +258,7 @@ TEST(TrainNodeParams, RosparamValuesOverrideTheShippedFilesKeyByKey)
   EXPECT_EQ(p.output_dir, dir.path.string());
   EXPECT_EQ(p.training.output_dir, dir.path.string());
   EXPECT_EQ(p.snake.physics.solver_iterations, 20);
-  EXPECT_NEAR(p.snake.physics.time_step, 1.0 / 240.0, 1e-12);  // the rest of snake.yaml still applies
+  EXPECT_NEAR(p.snake.physics.time_step, 1.0 / 120.0, 1e-12);  // the rest of snake.yaml still applies
   EXPECT_EQ(p.snake.body.link_count, 11);
   EXPECT_DOUBLE_EQ(p.gaits.action_duration, 0.5);
   EXPECT_EQ(p.gaits.gaits.size(), 3u);

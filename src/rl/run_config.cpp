@@ -1,5 +1,6 @@
 #include "snake_ddqn/rl/run_config.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "snake_ddqn/common/config_reader.h"
@@ -65,6 +66,34 @@ std::string baseFile(const RunSources& sources, const std::string& config_dir, c
   return it != sources.files.end() ? it->second : config_dir + "/" + name;
 }
 
+/// The file of a physics model given by name (a file of <config_dir>/models/) or by path ("" = none).
+std::string modelFile(const std::string& config_dir, const std::string& model)
+{
+  if (model.empty())
+    return "";
+  namespace fs = std::filesystem;
+  const bool is_path = model.find('/') != std::string::npos || fs::path(model).extension() == ".yaml";
+  if (is_path)
+  {
+    if (!fs::is_regular_file(model))
+      throw ConfigError("model file '" + model + "' does not exist: expected a YAML file with sections snake and "
+                        "gaits, or the name of a model in " + config_dir + "/models/");
+    return absolutePath(model);
+  }
+  const std::string file = config_dir + "/models/" + model + ".yaml";
+  if (fs::is_regular_file(file))
+    return file;
+  std::vector<std::string> names;
+  std::error_code ignored;
+  for (const auto& entry : fs::directory_iterator(config_dir + "/models", ignored))
+    if (entry.path().extension() == ".yaml")
+      names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  const std::string near = closestMatch(model, names);
+  throw ConfigError("unknown model '" + model + "': expected one of " + describeChoices(names) + " (files in " +
+                    config_dir + "/models/) or a YAML file" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+}
+
 /// Rethrows a ConfigError with `context` in front of it (when there is one).
 template <class F>
 auto withContext(const std::string& context, F f) -> decltype(f())
@@ -93,8 +122,17 @@ RunConfig loadRunConfig(const RunSources& sources)
       absolutePath(sources.terrains_file.empty() ? run.config_dir + "/terrains.yaml" : sources.terrains_file);
   run.terrain_name = sources.terrain;
 
-  // The overrides, each checked for unknown sections before anything is merged.
+  // The model, then the overrides, each checked for unknown sections before anything is merged.
   std::vector<OverrideLayer> layers;
+  run.model_file = withContext(sources.model_context, [&] { return modelFile(run.config_dir, sources.model); });
+  if (!run.model_file.empty())
+  {
+    layers.push_back({ loadYamlFile(run.model_file), run.model_file, true });
+    ConfigReader known(layers.back().root, run.model_file + " (a physics model: sections snake and gaits)");
+    known.child("snake");
+    known.child("gaits");
+    known.finish();
+  }
   for (const std::string& file : sources.override_files)
     layers.push_back({ loadYamlFile(file), file, true });
   if (sources.overrides.IsDefined() && !sources.overrides.IsNull())
@@ -132,6 +170,7 @@ YAML::Node RunConfig::effective() const
   YAML::Node node(YAML::NodeType::Map);
   node["config_dir"] = config_dir;
   node["terrains_file"] = terrains_file;
+  node["model_file"] = model_file;
   node["terrain"] = terrain_name;
   node["snake"] = snakeConfigToYaml(snake);
   node["gaits"] = gaitConfigToYaml(gaits);

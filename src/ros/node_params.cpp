@@ -86,6 +86,7 @@ void readCommon(ConfigReader& reader, const YAML::Node& ns, const std::string& n
   RunSources sources;
   sources.config_dir = reader.getString("config_dir", defaults.config_dir);
   sources.terrains_file = reader.getString("terrains_file", sources.terrains_file);
+  sources.model = reader.getString("model", sources.model);
   sources.terrain = reader.getString("terrain", sources.terrain);
   sources.overrides = YAML::Node(YAML::NodeType::Map);
   for (const std::string& section : kRunSections)
@@ -97,6 +98,7 @@ void readCommon(ConfigReader& reader, const YAML::Node& ns, const std::string& n
   }
   sources.overrides_source = "rosparam " + ns_name;
   sources.terrains_file_context = context + ": key 'terrains_file'";
+  sources.model_context = context + ": key 'model'";
   sources.terrain_context = context + ": key 'terrain'";
   readFields(reader, commonFields(), p);
   static_cast<RunConfig&>(p) = loadRunConfig(sources);

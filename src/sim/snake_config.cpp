@@ -17,6 +17,7 @@ const FieldTable<PhysicsConfig>& physicsFields()
     field("solver_iterations", &P::solver_iterations, 1, 1000, "", "constraint solver iterations per step"),
     field("gravity", &P::gravity, 0.0, 100.0, "m/s^2", "magnitude of gravity"),
     field("max_link_speed", &P::max_link_speed, 0.1, 1000.0, "m/s", "faster means the simulation blew up"),
+    field("momentum_correction", &P::momentum_correction, "remove the momentum the integration adds"),
   };
   return table;
 }

@@ -53,6 +53,7 @@ int main(int argc, char** argv)
   CommandLine cli("bench_physics", "  Prints RESULT lines; exit status: 0 done, 2 bad arguments or configuration, 1 any other error");
   cli.text("--config", sources.config_dir, "config directory", true, "DIR")
       .choice("--mode", mode, { "world", "simulator", "task" }, "what to time", true)
+      .text("--model", sources.model, kModelOptionHelp, false, "NAME|FILE")
       .text("--terrain", sources.terrain, "terrain name", false, "NAME")
       .integer("--actions", actions, 1, 100000000, "actions per repetition")
       .integer("--reps", reps, 1, 100000, "repetitions (the median is printed)")

@@ -262,6 +262,7 @@ int main(int argc, char** argv)
   CommandLine cli("bench_protocol", "  Prints RESULT lines; exit status: 0 done, 2 bad arguments or configuration, 1 any other error");
   cli.text("--config", sources.config_dir, "config directory", true, "DIR")
       .choice("--mode", mode, { "protocol", "soak" }, "what to run", true)
+      .text("--model", sources.model, kModelOptionHelp, false, "NAME|FILE")
       .integer("--episodes", episodes, 1, 100000000, "protocol: training episodes (default: as in ddqn.yaml)")
       .integer("--eval-episodes", eval_episodes, 1, 100000000, "protocol: evaluation episodes per terrain")
       .integer("--eval-threads", eval_threads, 1, 64, "protocol: threads evaluating the terrains")

@@ -112,6 +112,7 @@ int main(int argc, char** argv)
   std::vector<std::string> sets;
   CommandLine cli("gait_tuner", "  exit status: 0 done, 2 bad arguments or configuration, 1 any other error");
   cli.text("--config", sources.config_dir, "config directory", false, "DIR")
+      .text("--model", sources.model, kModelOptionHelp, false, "NAME|FILE")
       .text("--terrain", terrain_sel, "terrain name, or all", false, "NAME")
       .text("--gait", gait_sel, "gait name, or all", false, "NAME")
       .integer("--actions", actions, 1, 1000000, "measured actions per gait")

@@ -40,6 +40,7 @@ ProbeArgs parseArgs(int argc, char** argv)
       .text("--gait", args.gait, "gait to run", true, "NAME")
       .integer("--actions", args.actions, 0, std::numeric_limits<long long>::max(), "actions to run", true)
       .integer("--seed", args.seed, 0, std::numeric_limits<long long>::max(), "seed of the start heading")
+      .text("--model", args.run.model, snake_ddqn::kModelOptionHelp, false, "NAME|FILE")
       .text("--terrains", args.run.terrains_file, "terrains file (default config/terrains.yaml)", false, "FILE")
       .text("--snake", snake_file, "snake file (default config/snake.yaml)", false, "FILE")
       .text("--gaits", gaits_file, "gaits file (default config/gaits.yaml)", false, "FILE");

@@ -44,6 +44,7 @@ Args parseArgs(int argc, char** argv)
   cli.text("--output-dir", args.output_dir, "run directory: best.pt, latest.pt, episodes.csv, steps.csv", true, "DIR")
       .flag("--resume", args.resume, "continue from DIR/latest.pt")
       .text("--terrain", args.run.terrain, "terrain name in terrains.yaml (default " + args.run.terrain + ")", false, "NAME")
+      .text("--model", args.run.model, snake_ddqn::kModelOptionHelp, false, "NAME|FILE")
       .text("--config-dir", args.run.config_dir, "directory of the config files", false, "DIR")
       .text("--overrides", args.overrides, "YAML file of sections merged over the config files", false, "FILE")
       .integer("--report-every", args.report_every, 1, std::numeric_limits<long long>::max(),

@@ -22,6 +22,10 @@ namespace snake_ddqn
 /// mapping of terrain names to contact parameters, merged over the terrains file's `terrains:`).
 extern const std::vector<std::string> kRunSections;
 
+/// The help text of every program's --model option (RunSources::model).
+inline constexpr const char* kModelOptionHelp =
+    "physics model: a name in config/models/ (box_120hz, the default; box_240hz, the previous one) or a file";
+
 /// Where a run's configuration comes from. Merge order: the base files, each override file in turn, then
 /// `overrides`.
 struct RunSources
@@ -32,6 +36,11 @@ struct RunSources
   /// "ddqn.yaml"); e.g. snake_probe --snake FILE.
   std::map<std::string, std::string> files;
   std::string terrains_file;  ///< "" = <config_dir>/terrains.yaml
+  /// The physics model: a name of <config_dir>/models/ (e.g. "box_240hz", the previous model) or a YAML file
+  /// holding some of the sections snake and gaits, merged over the base files before the override files;
+  /// "" = the base files as they are.
+  std::string model;
+  std::string model_context;  ///< prefixes an error about `model`, like terrains_file_context
   std::string terrain = "mud";  ///< the terrain of the run (the paper trains on mud); "" = none selected
   std::vector<std::string> override_files;  ///< YAML files holding some of kRunSections
   YAML::Node overrides;           ///< a mapping holding some of kRunSections (a node's rosparam), merged last
@@ -47,6 +56,7 @@ struct RunConfig
 {
   std::string config_dir;     ///< absolute
   std::string terrains_file;  ///< absolute
+  std::string model_file;     ///< absolute; "" when no model was selected
   std::string terrain_name;   ///< "" when none was selected
   SnakeConfig snake;
   GaitConfig gaits;
@@ -56,7 +66,7 @@ struct RunConfig
   TerrainLibrary terrains;  ///< every terrain of terrains_file, with the overrides' terrains section
   TerrainConfig terrain;    ///< terrains.get(terrain_name) when a terrain was selected
 
-  /// The values in effect: config_dir, terrains_file, terrain, then each section as read (every field, the
+  /// The values in effect: config_dir, terrains_file, model_file, terrain, then each section as read (every field, the
   /// defaults included) and terrain_definition.
   YAML::Node effective() const;
   /// effective() as YAML text, for the one log message of the values in effect.

@@ -12,10 +12,13 @@ namespace snake_ddqn
 /// Fixed physics settings of the world.
 struct PhysicsConfig
 {
-  double time_step = 1.0 / 240.0;  ///< fixed physics step [s]
+  double time_step = 1.0 / 120.0;  ///< fixed physics step [s]
   int solver_iterations = 5;       ///< constraint solver iterations per step
   double gravity = 9.81;           ///< magnitude of gravity [m/s^2]
   double max_link_speed = 20.0;    ///< a link faster than this [m/s] means the simulation blew up
+  /// After each step, remove the horizontal momentum, the vertical angular momentum and the COM displacement
+  /// that Bullet's first-order integration adds when contacts change velocities within a step (SnakeWorld).
+  bool momentum_correction = true;
 };
 
 /// The robot's body: 11 box links joined by 10 revolute joints, alternating pitch and yaw.
@@ -28,7 +31,7 @@ struct SnakeBodyConfig
   double link_mass = 0.2;           ///< [kg]
   double joint_limit = 1.2;         ///< |angle| limit of every joint [rad]
   double motor_torque_limit = 2.5;  ///< [N m]
-  double motor_position_gain = 0.5; ///< Bullet joint motor position gain (kp) [1]
+  double motor_position_gain = 1.0; ///< Bullet joint motor position gain (kp): error share corrected per step [1]
   double motor_velocity_gain = 1.0; ///< Bullet joint motor velocity gain (kd) [1]
   double motor_max_velocity = 6.0;  ///< [rad/s]
   bool first_joint_is_pitch = true; ///< joint 0 (head side) pitch, then alternating yaw, pitch, ...

@@ -38,7 +38,10 @@ public:
   /// + kd * (velocity - qdot), with kp = motor_position_gain, kd = motor_velocity_gain, clamped to
   /// +-motor_max_velocity, using at most motor_torque_limit.
   void setJointTargets(const std::vector<double>& angles, const std::vector<double>& velocities);
-  /// Advances by one physics step of PhysicsConfig::time_step.
+  /// Advances by one physics step of PhysicsConfig::time_step. With PhysicsConfig::momentum_correction, the
+  /// horizontal momentum, the vertical angular momentum and the COM displacement that Bullet's first-order
+  /// integration added beyond the medium's drag are then removed as a rigid motion of the whole body (the
+  /// constraint solve, which applies contacts, friction and the motors, conserves them already).
   void step();
 
   double headX() const;    ///< [m]
