@@ -13,6 +13,7 @@
   <arg name="policy" default="checkpoint" doc="checkpoint (greedy) | heuristic | random; also names output_dir's default"/>
   <arg name="output_dir" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/snake_ddqn/eval/' + arg('policy'))" doc="where the CSV files go: &lt;terrain&gt;_episodes.csv, &lt;terrain&gt;_summary.csv; default $ROS_HOME/snake_ddqn/eval/&lt;policy&gt; ($ROS_HOME: ~/.ros unless set)"/>
   <arg name="terrains_file" default="" doc="terrain definitions by name; empty: the package's config/terrains.yaml"/>
+  <arg name="model" default="" doc="physics model: a name in config/models/ (box_240hz: the previous 240 Hz model) or a YAML file; empty: the default model (config/snake.yaml, config/gaits.yaml)"/>
   <arg name="seed" default="" doc="episode i starts from a reset seeded by (seed, i): same starts for every policy; empty: the node's default"/>
   <arg name="config" default="$(find snake_ddqn)/config/ddqn.yaml" doc="training: max_episode_steps is the step limit"/>
   <arg name="overrides" default="" doc="optional YAML of further parameters (snake, gaits, task, training...)"/>
@@ -38,6 +39,7 @@
     <param if="$(eval arg('checkpoint') != '')" name="checkpoint" type="str" value="$(arg checkpoint)"/>
     <param if="$(eval arg('episodes') != '')" name="episodes" type="int" value="$(arg episodes)"/>
     <param if="$(eval arg('terrains_file') != '')" name="terrains_file" type="str" value="$(arg terrains_file)"/>
+    <param if="$(eval arg('model') != '')" name="model" type="str" value="$(arg model)"/>
     <param if="$(eval arg('seed') != '')" name="seed" type="int" value="$(arg seed)"/>
     <param if="$(eval arg('heuristic_threshold') != '')" name="heuristic_threshold" type="double" value="$(arg heuristic_threshold)"/>
     <param if="$(eval arg('publish_rate') != '')" name="publish_rate" type="double" value="$(arg publish_rate)"/>

@@ -12,6 +12,7 @@
   <arg name="policy" default="checkpoint" doc="checkpoint (greedy) | heuristic | random"/>
   <arg name="output_dir" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/snake_ddqn/eval/' + arg('policy'))" doc="the CSV files of every terrain and table.txt; default $ROS_HOME/snake_ddqn/eval/&lt;policy&gt; ($ROS_HOME: ~/.ros unless set)"/>
   <arg name="terrains_file" default="" doc="terrain definitions by name; empty: the package's config/terrains.yaml"/>
+  <arg name="model" default="" doc="physics model: a name in config/models/ (box_240hz: the previous 240 Hz model) or a YAML file; empty: the default model (config/snake.yaml, config/gaits.yaml)"/>
   <arg name="seed" default="" doc="episode seeds, the same for every policy; empty: the node's default"/>
   <arg name="config" default="$(find snake_ddqn)/config/ddqn.yaml" doc="training: max_episode_steps is the step limit"/>
   <arg name="overrides" default="" doc="optional YAML of further parameters (snake, gaits, task, training...), for every terrain"/>

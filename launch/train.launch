@@ -13,6 +13,7 @@
   <arg name="config" default="$(find snake_ddqn)/config/ddqn.yaml" doc="hyper-parameters (agent:, training:)"/>
   <arg name="overrides" default="" doc="optional YAML of further parameters (agent, training, snake, gaits, task...), loaded after config"/>
   <arg name="terrains_file" default="" doc="terrain definitions by name; empty: the package's config/terrains.yaml"/>
+  <arg name="model" default="" doc="physics model: a name in config/models/ (box_240hz: the previous 240 Hz model) or a YAML file; empty: the default model (config/snake.yaml, config/gaits.yaml)"/>
   <arg name="resume" default="" doc="true: continue from output_dir/latest.pt; empty: the node's default (a new run)"/>
   <arg name="publish_rate" default="" doc="pose, markers and TF at most this often [Hz wall]; 0 = never; empty: the node's default"/>
   <arg name="real_time_factor" default="" doc="simulated / wall time; 0 = as fast as possible, 1 = real time; empty: the node's default"/>
@@ -31,6 +32,7 @@
     <param name="output_dir" type="str" value="$(arg output_dir)"/>
     <param if="$(eval arg('terrain') != '')" name="terrain" type="str" value="$(arg terrain)"/>
     <param if="$(eval arg('terrains_file') != '')" name="terrains_file" type="str" value="$(arg terrains_file)"/>
+    <param if="$(eval arg('model') != '')" name="model" type="str" value="$(arg model)"/>
     <param if="$(eval arg('resume') != '')" name="resume" type="bool" value="$(arg resume)"/>
     <param if="$(eval arg('publish_rate') != '')" name="publish_rate" type="double" value="$(arg publish_rate)"/>
     <param if="$(eval arg('real_time_factor') != '')" name="real_time_factor" type="double" value="$(arg real_time_factor)"/>

@@ -171,8 +171,20 @@ TEST_F(SnakeWorldTest, ServosFollowTheirTargets)
   target[4] = -0.3;  // a pitch joint
   target[7] = 5.0;   // beyond the joint limit: clamped to 1.2
   world.setJointTargets(target);
+  // The first step pushes each joint hard towards its target, and never past the torque limit.
+  world.step();
+  const double limit = snake_.body.motor_torque_limit;
+  EXPECT_GT(world.jointTorques()[7], 0.5 * limit);
+  EXPECT_LT(world.jointTorques()[4], -0.5 * limit);
+  double worst = 0.0;
   while (world.time() < 1.0 - 1e-9)
+  {
     world.step();
+    for (double torque : world.jointTorques())
+      worst = std::max(worst, std::abs(torque));
+  }
+  EXPECT_LE(worst, limit * (1 + 1e-6));
+  EXPECT_GT(std::abs(world.jointTorques()[4]), 0.05) << "holding part of the body up takes torque";
   const auto q = world.jointAngles();
   EXPECT_NEAR(q[1], 0.4, 0.005);
   // The pitch joint holds part of the body up against gravity and the ground contacts, which the 5 solver

@@ -520,6 +520,15 @@ std::vector<double> SnakeWorld::jointAngles() const
   return q;
 }
 
+std::vector<double> SnakeWorld::jointTorques() const
+{
+  std::vector<double> torques;
+  torques.reserve(impl_->motors.size());
+  for (const auto& motor : impl_->motors)
+    torques.push_back(static_cast<double>(motor->getAppliedImpulse(0)) / impl_->snake.physics.time_step);
+  return torques;
+}
+
 std::vector<LinkPose> SnakeWorld::linkPoses() const
 {
   std::vector<LinkPose> poses;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <ctime>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -252,23 +253,38 @@ int main(int argc, char** argv)
       {
         SnakeSimulator sim(snake, gaits, terrains[tn]);
         const std::clock_t t0 = std::clock();
+        int terrain_failures = 0;
+        std::uint64_t hash = 1469598103934665603ULL;  // FNV-1a over the link poses at every reset and the end
+        auto hashPoses = [&hash](const std::vector<LinkPose>& poses) {
+          const auto* bytes = reinterpret_cast<const unsigned char*>(poses.data());
+          for (std::size_t k = 0; k < poses.size() * sizeof(LinkPose); ++k)
+            hash = (hash ^ bytes[k]) * 1099511628211ULL;
+        };
         for (int i = 0; i < bench; ++i)
         {
           if (i % 40 == 0)
+          {
+            hashPoses(sim.world().linkPoses());
             sim.reset(0, 0, 0);
+          }
           if (!sim.executeAction(static_cast<Gait>(pick(rng))))
-            ++failures;
+            ++terrain_failures;
           total_steps += sim.stepsPerAction();
         }
+        hashPoses(sim.world().linkPoses());
         total_seconds += static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
+        failures += terrain_failures;
+        std::printf("bench %-10s %d actions (%.0f simulated s): %d blow-ups, state hash %016llx\n", tn.c_str(), bench,
+                    bench * gaits.action_duration, terrain_failures, static_cast<unsigned long long>(hash));
       }
       std::printf("bench: %lld steps in %.2f s CPU = %.0f steps/s, real-time factor %.0f, %d blow-ups\n", total_steps,
                   total_seconds, total_steps / total_seconds, total_steps * snake.physics.time_step / total_seconds,
                   failures);
       return kExitSuccess;
     }
-    std::printf("%-10s %-17s %9s %9s %9s %9s | per action: %-15s %-15s %s | %s %s %s\n", "terrain", "gait", "fwd[m/s]",
-                "path[m/s]", "turn[d/s]", "lat[m]", "turn min..max", "step min..max", "turn rms", "track[rad]", "sink[mm]", "roll[deg]");
+    std::printf("%-10s %-17s %9s %9s %9s %9s | per action: %-15s %-15s %s | %s %s %s | %s %s %s\n", "terrain", "gait",
+                "fwd[m/s]", "path[m/s]", "turn[d/s]", "lat[m]", "turn min..max", "step min..max", "turn rms", "track[rad]",
+                "sink[mm]", "roll[deg]", "torque_rms[Nm]", "torque_peak[Nm]", "at_limit[%]");
     for (const auto& tn : terrain_names)
     {
       for (int g = 0; g < kGaitCount; ++g)
@@ -284,7 +300,8 @@ int main(int argc, char** argv)
         double x0 = sim.world().headX(), y0 = sim.world().headY(), yaw0 = sim.world().headYaw();
         double yaw_prev = yaw0, turned = 0.0, path = 0.0, px = x0, py = y0;
         double err_sq = 0.0, z_min = 1e9, tilt_max = 0.0;
-        long long err_n = 0;
+        double torque_sq = 0.0, torque_peak = 0.0;  // [N m^2], [N m]
+        long long err_n = 0, at_limit = 0;
         double turn_min = 1e9, turn_max = -1e9, turn_sq = 0.0, step_min = 1e9, step_max = -1e9;
         bool ok = true;
         for (int i = 0; i < actions && ok; ++i)
@@ -301,6 +318,12 @@ int main(int argc, char** argv)
               const double e = std::max(-lim, std::min(lim, cmd[k])) - q[k];
               err_sq += e * e;
               ++err_n;
+            }
+            for (double torque : w.jointTorques())
+            {
+              torque_sq += torque * torque;
+              torque_peak = std::max(torque_peak, std::abs(torque));
+              at_limit += std::abs(torque) >= 0.99 * snake.body.motor_torque_limit;
             }
             for (const auto& p : w.linkPoses())
             {
@@ -354,11 +377,13 @@ int main(int argc, char** argv)
         r.path_speed = path / T;
         r.turn_rate = turned / T * 180 / kPi;
         r.blown_up = !ok;
-        std::printf("%-10s %-17s %9.3f %9.3f %9.1f %9.3f | %6.1f..%6.1f  %5.3f..%5.3f  %5.1f | %6.3f %6.1f %5.0f%s\n", tn.c_str(),
-                    gaitName(gait), r.forward_speed, r.path_speed, r.turn_rate, r.lateral, turn_min, turn_max, step_min,
-                    step_max, std::sqrt(turn_sq / std::max(1, actions)),
+        std::printf("%-10s %-17s %9.3f %9.3f %9.1f %9.3f | %6.1f..%6.1f  %5.3f..%5.3f  %5.1f | %6.3f %6.1f %5.0f | %6.3f %6.3f %6.2f%s\n",
+                    tn.c_str(), gaitName(gait), r.forward_speed, r.path_speed, r.turn_rate, r.lateral, turn_min, turn_max,
+                    step_min, step_max, std::sqrt(turn_sq / std::max(1, actions)),
                     std::sqrt(err_sq / std::max<long long>(1, err_n)), (snake.body.link_height / 2 - z_min) * 1000,
-                    tilt_max, r.blown_up ? "  BLOWN UP" : "");
+                    tilt_max, std::sqrt(torque_sq / std::max<long long>(1, err_n)), torque_peak,
+                    100.0 * static_cast<double>(at_limit) / static_cast<double>(std::max<long long>(1, err_n)),
+                    r.blown_up ? "  BLOWN UP" : "");
       }
     }
     std::printf("physics: %lld steps in %.2f s CPU = %.0f steps/s, real-time factor %.0f\n", total_steps, total_seconds,

@@ -51,6 +51,9 @@ public:
   /// link's y axis (pitch joints: head side nose-down) or z axis (yaw joints: the body bends to the left,
   /// head side counter-clockwise seen from above).
   std::vector<double> jointAngles() const;
+  /// Torque [N m] each joint's servo applied in the last step (its impulse / time_step), joint 0 next to the
+  /// head; the sign of jointAngles(); |torque| <= motor_torque_limit.
+  std::vector<double> jointTorques() const;
   std::vector<LinkPose> linkPoses() const;
   double time() const;  ///< simulated time since reset [s]
   /// True once any state went NaN/Inf or a link exceeded PhysicsConfig::max_link_speed.
