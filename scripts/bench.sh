@@ -66,6 +66,7 @@ for b in bench_bare_bullet bench_physics bench_ddqn bench_protocol; do
   [[ -x "$BIN/$b" ]] || { echo "bench.sh: $BIN/$b is missing (build failed?)" >&2; exit 1; }
 done
 CFG="$REPO/config"
+UNCORRECTED="$REPO/bench/model_uncorrected.yaml"  # what the bare Bullet loop builds
 OUT_DIR="$(mktemp -d /tmp/snake_ddqn_bench.XXXXXX)"
 LOG="$OUT_DIR/results.log"
 trap 'rm -rf "$OUT_DIR"' EXIT
@@ -94,6 +95,7 @@ section "physics: $REPS x $ACTIONS actions each of bare Bullet, SnakeWorld, Snak
 for ((r = 0; r < REPS; ++r)); do
   run "" "$BIN/bench_bare_bullet" --config "$CFG" --actions "$ACTIONS" --reps 1
   run "" "$BIN/bench_physics" --config "$CFG" --mode world --actions "$ACTIONS" --reps 1
+  run "uncorrected_" "$BIN/bench_physics" --config "$CFG" --model "$UNCORRECTED" --mode world --actions "$ACTIONS" --reps 1
   run "" "$BIN/bench_physics" --config "$CFG" --mode simulator --actions "$ACTIONS" --reps 1
   run "" env PYTHONPATH="$BENCH_PY" "$PY" "$REPO/scripts/bench_pybullet.py" --config "$CFG" --actions "$ACTIONS" --reps 1
 done
@@ -101,17 +103,24 @@ done
 for g in 0 1 2; do
   run "fid_g${g}_" "$BIN/bench_bare_bullet" --config "$CFG" --actions 10 --reps 1 --gait "$g"
   run "fid_g${g}_" "$BIN/bench_physics" --config "$CFG" --mode world --actions 10 --reps 1 --gait "$g"
+  run "fid_g${g}_uncorrected_" "$BIN/bench_physics" --config "$CFG" --model "$UNCORRECTED" --mode world --actions 10 \
+    --reps 1 --gait "$g"
   run "fid_g${g}_" "$BIN/bench_physics" --config "$CFG" --mode simulator --actions 10 --reps 1 --gait "$g"
   run "fid_g${g}_" env PYTHONPATH="$BENCH_PY" "$PY" "$REPO/scripts/bench_pybullet.py" --config "$CFG" --actions 10 \
     --reps 1 --gait "$g"
 done
 
-# 2. Environment steps of SnakeTask (random actions) on the default terrain and on mud (training's terrain).
-section "environment: $REPS x $ENV_ACTIONS SnakeTask steps on default and mud" env
+# 2. Environment steps of SnakeTask (random actions) on the default terrain and on mud (training's terrain), with
+# the default physics model and the previous one (config/models/box_240hz.yaml) in the same rounds.
+section "environment: $REPS x $ENV_ACTIONS SnakeTask steps on default and mud, both physics models" env
 for ((r = 0; r < REPS; ++r)); do
-  run "default_" "$BIN/bench_physics" --config "$CFG" --mode task --terrain default --actions "$ENV_ACTIONS" --reps 1
-  run "mud_" "$BIN/bench_physics" --config "$CFG" --mode task --terrain mud --actions "$ENV_ACTIONS" --reps 1
+  for t in default mud; do
+    run "${t}_" "$BIN/bench_physics" --config "$CFG" --mode task --terrain "$t" --actions "$ENV_ACTIONS" --reps 1
+    run "previous_${t}_" "$BIN/bench_physics" --config "$CFG" --model box_240hz --mode task --terrain "$t" \
+      --actions "$ENV_ACTIONS" --reps 1
+  done
 done
+"$PY" "$REPO/scripts/bench_report.py" --model-ratios "$LOG" | tee -a "$LOG"
 
 # 3. Double-DQN updates: the agent, the textbook libtorch update, PyTorch; 1 and 2 threads.
 section "DDQN updates: $REPS x $UPDATES updates per configuration" ddqn

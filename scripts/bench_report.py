@@ -2,6 +2,7 @@
 """Turns the log of scripts/bench.sh into bench/results.md (and prints it).
 
   bench_report.py LOG REPORT
+  bench_report.py --model-ratios LOG     prints the RESULT lines of the new physics model against the previous one
 
 LOG holds "RESULT key value unit" lines (a key repeated once per repetition: the report gives the median) and
 "META key value" lines (machine, load, mode).
@@ -55,7 +56,21 @@ def fmt(x, digits=0):
     return f"{x:,.{digits}f}"
 
 
+def model_ratio(results, terrain):
+    """Environment steps per CPU-second of the default physics model over the previous one's on `terrain`: the
+    median of the ratios of the rounds (each round runs both models back to back, so load affects both)."""
+    new = results.get(f"{terrain}_env_cpu_steps_per_s", [])
+    old = results.get(f"previous_{terrain}_env_cpu_steps_per_s", [])
+    ratios = [a / b for a, b in zip(new, old) if b > 0]
+    return statistics.median(ratios) if ratios else float("nan")
+
+
 def main():
+    if len(sys.argv) == 3 and sys.argv[1] == "--model-ratios":
+        results = load(sys.argv[2])[0]
+        for terrain in ("mud", "default"):
+            print(f"RESULT env_steps_per_s_ratio_vs_previous_model_{terrain} {model_ratio(results, terrain):.3f} x")
+        return
     log, out = sys.argv[1], sys.argv[2]
     results, units, meta = load(log)
     f = Figures(results)
@@ -81,24 +96,29 @@ def main():
     world = f.med("world_steps_per_s")
     sim = f.med("simulator_steps_per_s")
     pyb = f.med("pybullet_steps_per_s")
-    w("## 1. Physics: steps per second on the default terrain (240 Hz, 5 solver iterations)")
+    w("## 1. Physics: steps per second on the default terrain (the default model: 120 Hz, 5 solver iterations)")
     w("")
     w("The snake of config/snake.yaml driven through a fixed pseudo-random sequence of the three gaits (one per "
-      "second of simulated time), from rest at the origin.")
+      "second of simulated time), from rest at the origin. The bare Bullet loop has no momentum correction, so it "
+      "is compared with SnakeWorld without it (`bench/model_uncorrected.yaml`).")
     w("")
     w("| implementation | steps/s (wall) | spread | steps/s (CPU time) | real-time factor | relative to bare Bullet |")
     w("|---|---:|---:|---:|---:|---:|")
     for name, key in (("bare Bullet loop (`bench_bare_bullet`, no project code)", "bare"),
                       ("`SnakeWorld` (same targets: `bench_physics --mode world`)", "world"),
+                      ("`SnakeWorld` without the momentum correction", "uncorrected_world"),
                       ("`SnakeSimulator::executeAction` (project gait generator)", "simulator"),
                       ("pybullet 3.2.7 (`scripts/bench_pybullet.py`)", "pybullet")):
         v = f.med(f"{key}_steps_per_s")
         w(f"| {name} | {fmt(v)} | {f.spread(key + '_steps_per_s')} | {fmt(f.med(key + '_cpu_steps_per_s'))} | "
           f"{fmt(f.med(key + '_rtf'))} | {fmt(v / bare, 2)} |")
     w("")
-    cpu_ratio = f.med("bare_cpu_steps_per_s") / f.med("world_cpu_steps_per_s")
-    w(f"- Simulator overhead over bare Bullet: SnakeWorld {fmt(100.0 * (bare / world - 1.0), 1)} % (wall), "
-      f"{fmt(100.0 * (cpu_ratio - 1.0), 1)} % (CPU time); SnakeSimulator {fmt(100.0 * (bare / sim - 1.0), 1)} % "
+    uncorrected = f.med("uncorrected_world_steps_per_s")
+    cpu_ratio = f.med("bare_cpu_steps_per_s") / f.med("uncorrected_world_cpu_steps_per_s")
+    correction = f.med("uncorrected_world_cpu_steps_per_s") / f.med("world_cpu_steps_per_s")
+    w(f"- Simulator overhead over bare Bullet: SnakeWorld without the correction {fmt(100.0 * (bare / uncorrected - 1.0), 1)} % "
+      f"(wall), {fmt(100.0 * (cpu_ratio - 1.0), 1)} % (CPU time); the momentum correction costs "
+      f"{fmt(100.0 * (correction - 1.0), 1)} % more (CPU time); SnakeSimulator {fmt(100.0 * (bare / sim - 1.0), 1)} % "
       "(its gait blending gives a slightly different trajectory, hence different contacts).")
     w(f"- Against pybullet: SnakeWorld is {fmt(world / pyb, 2)}x, bare Bullet {fmt(bare / pyb, 2)}x as fast. Both "
       "run the same Bullet algorithms; the remaining gap is pybullet's command layer and its compound collision "
@@ -106,21 +126,25 @@ def main():
     w("")
     w("Same physics? Head position [m] after 10 actions of one gait from the same start:")
     w("")
-    w("| gait | bare Bullet | SnakeWorld | SnakeSimulator | pybullet |")
-    w("|---|---|---|---|---|")
+    w("| gait | bare Bullet | SnakeWorld without the correction | SnakeWorld | SnakeSimulator | pybullet |")
+    w("|---|---|---|---|---|---|")
     same = True
     for g, name in enumerate(("rectilinear", "left_serpentine", "right_serpentine")):
         cells = []
-        for key in ("bare", "world", "simulator", "pybullet"):
+        for key in ("bare", "uncorrected_world", "world", "simulator", "pybullet"):
             x, y = f.med(f"fid_g{g}_{key}_head_x"), f.med(f"fid_g{g}_{key}_head_y")
             cells.append(f"({fmt(x, 3)}, {fmt(y, 3)})")
         if (f.med(f"fid_g{g}_bare_head_x"), f.med(f"fid_g{g}_bare_head_y")) != (
-                f.med(f"fid_g{g}_world_head_x"), f.med(f"fid_g{g}_world_head_y")):
+                f.med(f"fid_g{g}_uncorrected_world_head_x"), f.med(f"fid_g{g}_uncorrected_world_head_y")):
             same = False
         w(f"| {name} | " + " | ".join(cells) + " |")
     w("")
-    w("- bare Bullet and SnakeWorld: " + ("**identical** (the same world, bit for bit)." if same else
-                                          "**differ**: the bare loop no longer builds SnakeWorld's world."))
+    w("- bare Bullet and SnakeWorld without the correction: " + (
+        "**identical** (the same world, bit for bit)." if same else
+        "**differ**: the bare loop no longer builds SnakeWorld's world."))
+    w("- SnakeWorld with the correction takes another path: it removes the momentum that Bullet's integration "
+      "adds at every step (the frictionless drift of bench/physics_exploration.md), and small differences grow "
+      "over 10 actions into the gaits' start-to-start scatter.")
     w("- SnakeSimulator blends gaits with the project's smoothstep schedule (the bare loop blends linearly), and "
       "pybullet differs in contact details (compound shapes, box margin 1 mm instead of 3 mm), so their paths "
       "differ within the gaits' scatter.")
@@ -129,11 +153,22 @@ def main():
     # 2. environment
     w("## 2. Environment steps (`SnakeTask::step`: one action, all physics sub-steps, beta, state bin, reward)")
     w("")
-    w("| terrain | env steps/s | spread | physics steps/s inside | world rebuild at reset [ms] |")
-    w("|---|---:|---:|---:|---:|")
+    w("Both physics models in the same rounds: the default (120 Hz, momentum correction) and the previous one "
+      "(`config/models/box_240hz.yaml`: 240 Hz, no correction).")
+    w("")
+    w("| terrain | model | env steps/s | spread | env steps per CPU-second | physics steps per action | "
+      "physics steps/s inside | world rebuild at reset [ms] | ratio to the previous model (CPU time) |")
+    w("|---|---|---:|---:|---:|---:|---:|---:|---:|")
     for t in ("default", "mud"):
-        w(f"| {t} | {fmt(f.med(t + '_env_steps_per_s'), 1)} | {f.spread(t + '_env_steps_per_s')} | "
-          f"{fmt(f.med(t + '_env_physics_steps_per_s'))} | {fmt(f.med(t + '_env_reset_ms'), 2)} |")
+        for label, p in (("default (box_120hz)", ""), ("previous (box_240hz)", "previous_")):
+            k = p + t
+            ratio = fmt(model_ratio(f.r, t), 2) + "x" if not p else ""
+            w(f"| {t} | {label} | {fmt(f.med(k + '_env_steps_per_s'), 1)} | {f.spread(k + '_env_steps_per_s')} | "
+              f"{fmt(f.med(k + '_env_cpu_steps_per_s'), 1)} | {fmt(f.med(k + '_env_physics_steps_per_action'))} | "
+              f"{fmt(f.med(k + '_env_physics_steps_per_s'))} | {fmt(f.med(k + '_env_reset_ms'), 2)} | {ratio} |")
+    w("")
+    w("- The ratio is the median over the rounds of (default / previous) environment steps per CPU-second; the "
+      "issue's target is at least 1.8x on both terrains (`RESULT env_steps_per_s_ratio_vs_previous_model_*`).")
     w("")
 
     # 3. DDQN
@@ -259,16 +294,21 @@ def main():
     w(f"| >= 400 DDQN updates/s on one thread | {fmt(a1)} wall, {fmt(a1c)} per CPU-second (load "
       f"{meta.get('load_ddqn', '?')}) | {'yes' if a1 >= 400 else ('on CPU time' if a1c >= 400 else 'no')} |")
     w(f"| several times the Python version | {fmt(a1 / py1, 2)}x PyTorch | {'yes' if a1 / py1 >= 2.5 else 'no'} |")
-    ov = 100.0 * (bare / world - 1.0)
-    w(f"| simulator overhead <= 10 % over bare Bullet | {fmt(ov, 1)} % (wall), "
+    ov = 100.0 * (bare / uncorrected - 1.0)
+    w(f"| simulator overhead <= 10 % over bare Bullet (both without the momentum correction) | {fmt(ov, 1)} % (wall), "
       f"{fmt(100.0 * (cpu_ratio - 1.0), 1)} % (CPU) | {'yes' if ov <= 10 else 'no'} |")
+    for t in ("mud", "default"):
+        r = model_ratio(f.r, t)
+        w(f"| environment steps/s on {t} >= 1.8x the previous physics model's | {fmt(r, 2)}x (CPU time, same rounds) | "
+          f"{'yes' if r >= 1.8 else 'no'} |")
     w(f"| same physics >= 5x faster than pybullet | {fmt(world / pyb, 2)}x | {'yes' if world / pyb >= 5 else 'no'} |")
-    if f.has("full_protocol_wall_s"):
-        pw = f.med("full_protocol_wall_s")
-        w(f"| full protocol <= 5 min wall | {fmt(pw / 60.0, 1)} min (load {meta.get('load_protocol_full', '?')}) | "
-          f"{'yes' if pw <= 300 else 'no'} |")
+    if f.has("full_seq_protocol_wall_s") or f.has("full_protocol_wall_s"):
+        # the default loop (sequential) when it was run, else the overlapped one
+        pw = f.med("full_seq_protocol_wall_s" if f.has("full_seq_protocol_wall_s") else "full_protocol_wall_s")
+        w(f"| full protocol of one seed <= 3 min wall | {fmt(pw / 60.0, 1)} min (load {meta.get('load_protocol_full', '?')}) | "
+          f"{'yes' if pw <= 180 else 'no'} |")
     else:
-        w("| full protocol <= 5 min wall | not run (`--full`) | - |")
+        w("| full protocol of one seed <= 3 min wall | not run (`--full`) | - |")
     growth = f.med("soak_rss_growth_mb_per_10k")
     if growth == growth:
         w(f"| resident memory flat | {fmt(growth, 2)} MB / 10k steps after the replay is full | "
