@@ -3,17 +3,19 @@
 # Angles [rad]. Joints alternate pitch, yaw, pitch, ... so successive joints of a group are 2 links
 # (0.2 m) apart. Signs: a positive yaw angle bends the body to the left (head side counter-clockwise);
 # phase_lag > 0 makes the wave travel from the tail to the head, < 0 from the head to the tail.
-# Values tuned with gait_tuner (src/tools/gait_tuner.cpp) on all five terrains of terrains.yaml. Measured
-# from the origin, 1 warm-up action then 10 actions of each gait (`rosrun snake_ddqn gait_tuner`):
+# Values tuned with gait_tuner (src/tools/gait_tuner.cpp) on all five terrains of terrains.yaml, for the
+# default physics model (120 Hz). Measured from the origin, 1 warm-up action then 10 actions of each gait
+# (`rosrun snake_ddqn gait_tuner --actions 10`):
 #   terrain    rectilinear        left_serpentine       right_serpentine
 #              [m/s]  [deg/s]     [deg/s]  path [m/s]   [deg/s]  path [m/s]
-#   concrete   0.22   -3.8        +26.0    0.33         -29.4    0.34
-#   default    0.28    0.0        +43.6    0.52         -44.8    0.52
-#   metallic   0.25   +0.9        +35.0    0.42         -34.7    0.43
-#   mud        0.16   +2.5        +20.6    0.26         -20.2    0.26
-#   wooden     0.28   +0.4        +30.8    0.40         -34.8    0.42
+#   concrete   0.24   -0.1        +30.1    0.37         -29.2    0.35
+#   default    0.25   +0.8        +42.5    0.54         -42.3    0.54
+#   metallic   0.23   -0.2        +33.3    0.44         -33.5    0.45
+#   mud        0.16   +1.5        +19.4    0.28         -19.5    0.28
+#   wooden     0.26   -0.1        +34.1    0.45         -31.8    0.43
 # i.e. a half turn takes 4-9 actions; a heading policy (turn while |beta| > 20 deg, else rectilinear)
-# reaches goals of the paper's task on every terrain in 9-15 actions on average (gait_tuner --policy).
+# reaches 49-50 of 50 goals of the paper's task on every terrain in 9-15 actions on average
+# (gait_tuner --policy 50).
 frequency: 1.0         # temporal frequency of every gait [Hz]; one action = one full period
 action_duration: 1.0   # one action runs its gait this long [s]; a whole number of periods, so the head
                        # yaw (which swings with the wave) is read at the same phase after every action
