@@ -348,6 +348,22 @@ TEST(TrainNodeParams, AUsersOwnTerrainsFileWorksByName)
   EXPECT_DOUBLE_EQ(p.terrain.friction, 0.05);
 }
 
+TEST(TrainNodeParams, ThePhysicsModelIsAParameter)
+{
+  const auto p = snake_ddqn::trainNodeParamsFromYaml(YAML::Load("{model: box_240hz}"), "/train_node", defaults());
+  EXPECT_NEAR(p.snake.physics.time_step, 1.0 / 240.0, 1e-15);
+  EXPECT_FALSE(p.snake.physics.momentum_correction);
+  // The rosparam sections still go over the model.
+  const auto q = snake_ddqn::trainNodeParamsFromYaml(
+      YAML::Load("{model: box_240hz, snake: {physics: {momentum_correction: true}}}"), "/train_node", defaults());
+  EXPECT_TRUE(q.snake.physics.momentum_correction);
+  EXPECT_NEAR(q.snake.physics.time_step, 1.0 / 240.0, 1e-15);
+  const std::string e = errorOf(
+      [&] { snake_ddqn::trainNodeParamsFromYaml(YAML::Load("{model: box_99hz}"), "/train_node", defaults()); });
+  expectContains(e, "rosparam /train_node: key 'model': unknown model 'box_99hz'");
+  expectContains(e, "box_240hz");
+}
+
 // ---- evaluate_node parameters ---------------------------------------------------------------------------------
 
 TEST(EvaluateNodeParams, Defaults)
