@@ -63,7 +63,10 @@ phase() {  # prints how long the previous phase took, then names the next one
 }
 
 echo "[run] set-up"
-if [[ $SKIP_SETUP -eq 0 ]]; then "$REPO/scripts/setup.sh"; fi
+# Only what the main job runs is built here (scripts/test.sh builds the rest: tests, tools, benchmarks).
+if [[ $SKIP_SETUP -eq 0 ]]; then
+  SNAKE_DDQN_TARGETS="train_node evaluate_node snake_probe snake_ddqn_generate_messages" "$REPO/scripts/setup.sh"
+fi
 export PATH="/usr/bin:$PATH"
 # ROS setup files read unset variables: source them without -u.
 set +u

@@ -6,6 +6,8 @@
 #   SNAKE_DDQN_SANITIZE=1 ...   build the sanitizer variant in .catkin_ws_asan/
 #   SNAKE_DDQN_INSTALL=1 ...    build and install (catkin_make install, no tests) in .catkin_ws_install/,
 #                               the install space in .catkin_ws_install/install/
+#   SNAKE_DDQN_TARGETS="a b"    build only these make targets (scripts/run.sh builds just what the main job
+#                               runs: the nodes, snake_probe, the messages); default: everything
 set -euo pipefail
 
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -81,6 +83,8 @@ fi
 cd "$WS"
 JOBS="${SNAKE_DDQN_JOBS:-$(nproc)}"
 echo "[setup] building in $WS (Release, $JOBS jobs)"
+TARGETS=("$TARGET")
+if [[ -n "${SNAKE_DDQN_TARGETS:-}" && "$TARGET" != "install" ]]; then read -r -a TARGETS <<<"$SNAKE_DDQN_TARGETS"; fi
 catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON \
-  "${EXTRA_CMAKE[@]}" -j"$JOBS" "$TARGET"
+  "${EXTRA_CMAKE[@]}" -j"$JOBS" "${TARGETS[@]}"
 echo "[setup] done: source $WS/devel/setup.bash"
