@@ -23,6 +23,9 @@ find_package(catkin REQUIRED COMPONENTS
   std_msgs
   geometry_msgs
   visualization_msgs
+  sensor_msgs
+  rosgraph_msgs
+  std_srvs
   tf2_ros
   message_generation
 )
@@ -34,8 +37,9 @@ find_package(Torch REQUIRED)
 add_message_files(FILES
   TrainingProgress.msg
   EpisodeResult.msg
+  SnakeState.msg
 )
-generate_messages(DEPENDENCIES std_msgs)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 # The exported headers include yaml-cpp (common), Bullet and Eigen (sim) and torch (agent): a package that
 # uses them gets their include directories and libraries through these DEPENDS (<NAME>_INCLUDE_DIRS and
@@ -48,7 +52,8 @@ set(LIBTORCH_LIBRARIES ${TORCH_LIBRARY} ${LIBTORCH_CPU_LIBRARY} ${LIBTORCH_C10_L
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent snake_ddqn_ros
-  CATKIN_DEPENDS roscpp roslib xmlrpcpp std_msgs geometry_msgs visualization_msgs tf2_ros message_runtime
+  CATKIN_DEPENDS roscpp roslib xmlrpcpp std_msgs geometry_msgs visualization_msgs sensor_msgs rosgraph_msgs std_srvs
+    tf2_ros message_runtime
   DEPENDS BULLET EIGEN3 YAML_CPP LIBTORCH
 )
 
@@ -144,6 +149,8 @@ if(TARGET snake_ddqn_agent)
     src/ros/wall_throttle.cpp
     src/ros/real_time_pacer.cpp
     src/ros/stop_signal.cpp
+    src/ros/sim_clock.cpp
+    src/ros/snake_urdf.cpp
     src/ros/snake_display.cpp
     src/ros/training_node.cpp
     src/ros/evaluation_node.cpp
@@ -163,7 +170,12 @@ if(TARGET snake_ddqn_agent)
   target_link_libraries(evaluate_node snake_ddqn_ros)
   target_compile_options(evaluate_node PRIVATE ${SNAKE_DDQN_WARNINGS})
 
-  install(TARGETS snake_ddqn_ros train_node evaluate_node
+  # Prints the snake's URDF for robot_description (the launch files run it).
+  add_executable(snake_urdf src/ros/snake_urdf_main.cpp)
+  target_link_libraries(snake_urdf snake_ddqn_ros)
+  target_compile_options(snake_urdf PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+  install(TARGETS snake_ddqn_ros train_node evaluate_node snake_urdf
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -266,6 +278,10 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(test_xmlrpc_yaml PRIVATE ${SNAKE_DDQN_TEST_DEFS})
     target_compile_options(test_xmlrpc_yaml PRIVATE ${SNAKE_DDQN_WARNINGS})
 
+    catkin_add_gtest(test_snake_urdf test/ros/test_snake_urdf.cpp)
+    target_link_libraries(test_snake_urdf snake_ddqn_ros GTest::gtest_main)
+    target_compile_options(test_snake_urdf PRIVATE ${SNAKE_DDQN_WARNINGS})
+
     catkin_add_gtest(test_display_timing test/ros/test_display_timing.cpp)
     target_link_libraries(test_display_timing snake_ddqn_ros GTest::gtest_main)
     target_compile_options(test_display_timing PRIVATE ${SNAKE_DDQN_WARNINGS})
@@ -276,11 +292,11 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/evaluate_node.test DEPENDENCIES train_node evaluate_node)
     add_rostest(test/ros/bad_params.test DEPENDENCIES train_node evaluate_node)
     # The shipped train.launch and evaluate.launch themselves, run by roslaunch.
-    add_rostest(test/ros/launch_files.test DEPENDENCIES train_node evaluate_node)
+    add_rostest(test/ros/launch_files.test DEPENDENCIES train_node evaluate_node snake_urdf)
     # Every launch file parses, and its nodes and included files exist, with its defaults.
     find_package(roslaunch REQUIRED)
     foreach(launch_file train evaluate evaluate_all view)
-      roslaunch_add_file_check(launch/${launch_file}.launch DEPENDENCIES train_node evaluate_node)
+      roslaunch_add_file_check(launch/${launch_file}.launch DEPENDENCIES train_node evaluate_node snake_urdf)
     endforeach()
   endif()
 

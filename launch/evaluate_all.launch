@@ -17,6 +17,8 @@
   <arg name="overrides" default="" doc="optional YAML of further parameters (snake, gaits, task, training...), for every terrain"/>
   <arg name="heuristic_threshold" default="" doc="dead band of the heuristic policy [deg]; empty: the node's default"/>
   <arg name="publish_rate" default="2.0" doc="per terrain; low, five simulations share the CPU"/>
+  <arg name="use_sim_time" default="false" doc="true: set /use_sim_time; the node of clock_terrain publishes /clock"/>
+  <arg name="clock_terrain" default="mud" doc="with use_sim_time: the one terrain whose node is the clock source"/>
   <arg name="timeout" default="0" doc="give up on the table after this long [s]; 0 = wait for every terrain"/>
 
   <!-- ROS 1 has no authentication: by default every node here is reachable from this machine only (README:
@@ -28,6 +30,10 @@
   <group ns="concrete">
     <include file="$(find snake_ddqn)/launch/evaluate.launch" pass_all_args="true">
       <arg name="terrain" value="concrete"/>
+      <!-- Its own TF tree: concrete/odom -> concrete/base_link -> concrete/link_1 ... -->
+      <arg name="world_frame" value="concrete/odom"/>
+      <arg name="base_frame" value="concrete/base_link"/>
+      <arg name="publish_clock" value="$(eval arg('use_sim_time') and arg('clock_terrain') == 'concrete')"/>
       <arg name="required" value="false"/>
       <arg name="output" value="log"/>
     </include>
@@ -35,6 +41,10 @@
   <group ns="default">
     <include file="$(find snake_ddqn)/launch/evaluate.launch" pass_all_args="true">
       <arg name="terrain" value="default"/>
+      <!-- Its own TF tree: default/odom -> default/base_link -> default/link_1 ... -->
+      <arg name="world_frame" value="default/odom"/>
+      <arg name="base_frame" value="default/base_link"/>
+      <arg name="publish_clock" value="$(eval arg('use_sim_time') and arg('clock_terrain') == 'default')"/>
       <arg name="required" value="false"/>
       <arg name="output" value="log"/>
     </include>
@@ -42,6 +52,10 @@
   <group ns="metallic">
     <include file="$(find snake_ddqn)/launch/evaluate.launch" pass_all_args="true">
       <arg name="terrain" value="metallic"/>
+      <!-- Its own TF tree: metallic/odom -> metallic/base_link -> metallic/link_1 ... -->
+      <arg name="world_frame" value="metallic/odom"/>
+      <arg name="base_frame" value="metallic/base_link"/>
+      <arg name="publish_clock" value="$(eval arg('use_sim_time') and arg('clock_terrain') == 'metallic')"/>
       <arg name="required" value="false"/>
       <arg name="output" value="log"/>
     </include>
@@ -49,6 +63,10 @@
   <group ns="mud">
     <include file="$(find snake_ddqn)/launch/evaluate.launch" pass_all_args="true">
       <arg name="terrain" value="mud"/>
+      <!-- Its own TF tree: mud/odom -> mud/base_link -> mud/link_1 ... -->
+      <arg name="world_frame" value="mud/odom"/>
+      <arg name="base_frame" value="mud/base_link"/>
+      <arg name="publish_clock" value="$(eval arg('use_sim_time') and arg('clock_terrain') == 'mud')"/>
       <arg name="required" value="false"/>
       <arg name="output" value="log"/>
     </include>
@@ -56,6 +74,10 @@
   <group ns="wooden">
     <include file="$(find snake_ddqn)/launch/evaluate.launch" pass_all_args="true">
       <arg name="terrain" value="wooden"/>
+      <!-- Its own TF tree: wooden/odom -> wooden/base_link -> wooden/link_1 ... -->
+      <arg name="world_frame" value="wooden/odom"/>
+      <arg name="base_frame" value="wooden/base_link"/>
+      <arg name="publish_clock" value="$(eval arg('use_sim_time') and arg('clock_terrain') == 'wooden')"/>
       <arg name="required" value="false"/>
       <arg name="output" value="log"/>
     </include>

@@ -16,6 +16,10 @@
   <arg name="resume" default="" doc="true: continue from output_dir/latest.pt; empty: the node's default (a new run)"/>
   <arg name="publish_rate" default="" doc="pose, markers and TF at most this often [Hz wall]; 0 = never; empty: the node's default"/>
   <arg name="real_time_factor" default="" doc="simulated / wall time; 0 = as fast as possible, 1 = real time; empty: the node's default"/>
+  <arg name="world_frame" default="odom" doc="fixed frame of the snake's poses, markers and TF (REP 105)"/>
+  <arg name="base_frame" default="base_link" doc="frame of the head link; the other links are &lt;prefix&gt;link_1.. where &lt;prefix&gt; is base_frame up to its last '/'"/>
+  <arg name="use_sim_time" default="false" doc="true: set /use_sim_time and let this training publish /clock, the simulated time summed over episodes"/>
+  <arg name="publish_clock" default="$(arg use_sim_time)" doc="the node publishes /clock (one clock source per ROS master)"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
 
   <!-- ROS 1 has no authentication: by default the node is reachable from this machine only (it advertises
@@ -25,10 +29,19 @@
        doc="address the node advertises to its peers; localhost (the default when neither ROS_HOSTNAME nor ROS_IP is set) keeps it on this machine"/>
   <env name="ROS_HOSTNAME" value="$(arg ros_hostname)"/>
 
+  <!-- The body of the node's own configuration, for robot_state_publisher (the links' TF from joint_states)
+       and RViz's RobotModel. -->
+  <param unless="$(eval arg('overrides') != '')" name="robot_description" command="rosrun snake_ddqn snake_urdf --config-dir $(find snake_ddqn)/config --base-frame $(arg base_frame) --overrides $(arg config)"/>
+  <param if="$(eval arg('overrides') != '')" name="robot_description" command="rosrun snake_ddqn snake_urdf --config-dir $(find snake_ddqn)/config --base-frame $(arg base_frame) --overrides $(arg config) --overrides $(arg overrides)"/>
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" output="log"/>
+  <param if="$(arg use_sim_time)" name="/use_sim_time" type="bool" value="true"/>
   <node pkg="snake_ddqn" type="train_node" name="train_node" output="$(arg output)" required="true">
     <rosparam file="$(arg config)" command="load"/>
     <rosparam if="$(eval arg('overrides') != '')" file="$(arg overrides)" command="load"/>
     <param name="output_dir" type="str" value="$(arg output_dir)"/>
+    <param name="world_frame" type="str" value="$(arg world_frame)"/>
+    <param name="base_frame" type="str" value="$(arg base_frame)"/>
+    <param name="publish_clock" type="bool" value="$(arg publish_clock)"/>
     <param if="$(eval arg('terrain') != '')" name="terrain" type="str" value="$(arg terrain)"/>
     <param if="$(eval arg('terrains_file') != '')" name="terrains_file" type="str" value="$(arg terrains_file)"/>
     <param if="$(eval arg('resume') != '')" name="resume" type="bool" value="$(arg resume)"/>

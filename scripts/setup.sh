@@ -15,10 +15,11 @@ PACKAGES=(
   build-essential cmake g++ pkg-config
   catkin python3-catkin-pkg python3-rospkg python3-empy
   ros-core-dev libroscpp-dev rosbash rospack-tools python3-roslaunch python3-rosparam python3-rostest
-  python3-rostopic python3-rosnode python3-rospy rviz
+  python3-rostopic python3-rosnode python3-rospy rviz ros-robot-state-publisher
   python3-std-msgs python3-geometry-msgs python3-visualization-msgs
   librostest-dev ros-message-generation ros-message-runtime
   ros-std-msgs ros-geometry-msgs ros-visualization-msgs ros-tf2-msgs libtf2-ros-dev
+  ros-sensor-msgs libsensor-msgs-dev python3-sensor-msgs libstd-srvs-dev python3-std-srvs libros-rosgraph-msgs-dev python3-tf2-msgs
   libbullet-dev libtorch-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
   python3-matplotlib python3-numpy
 )

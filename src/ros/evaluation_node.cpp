@@ -44,8 +44,7 @@ EvaluationNode::EvaluationNode(const ros::NodeHandle& nh, const EvaluateNodePara
   {
     throw ConfigError("rosparam " + ros::names::resolve("~output_dir") + ": " + e.what());
   }
-  display_ = std::make_unique<SnakeDisplay>(nh_, params_.task, params_.snake.body, params_.publish_rate,
-                                            params_.real_time_factor);
+  display_ = std::make_unique<SnakeDisplay>(nh_, params_);
   display_->attach(*task_);
   episode_pub_ = nh_.advertise<snake_ddqn::EpisodeResult>("evaluation/episode", 100);
 }
@@ -83,7 +82,7 @@ EvaluationSummary EvaluationNode::run(const std::function<bool()>& should_stop)
 void EvaluationNode::publishEpisode(const EpisodeOutcome& o)
 {
   snake_ddqn::EpisodeResult msg;
-  msg.header.stamp = ros::Time::now();
+  msg.header.stamp = display_->stamp();
   msg.terrain = params_.terrain_name;
   msg.policy = params_.policy;
   msg.episode = static_cast<uint32_t>(o.episode);

@@ -49,6 +49,9 @@ const FieldTable<CommonNodeParams>& commonFields()
     field("publish_rate", &C::publish_rate, 0.0, 1000.0, "Hz", "pose, markers and TF at most this often"),
     field("real_time_factor", &C::real_time_factor, 0.0, 1000.0, "", "simulated / wall time; 0 = unpaced"),
     field("wait_for_subscribers", &C::wait_for_subscribers, 0.0, 3600.0, "s", "for the main topic's first one"),
+    field("world_frame", &C::world_frame, "fixed frame of poses, markers and TF"),
+    field("base_frame", &C::base_frame, "frame of the head link; its prefix names the other links"),
+    field("publish_clock", &C::publish_clock, "publish /clock with the simulated time"),
   };
   return table;
 }
@@ -99,6 +102,15 @@ void readCommon(ConfigReader& reader, const YAML::Node& ns, const std::string& n
   sources.terrains_file_context = context + ": key 'terrains_file'";
   sources.terrain_context = context + ": key 'terrain'";
   readFields(reader, commonFields(), p);
+  // tf2 refuses a frame id that is empty or starts with '/'.
+  const auto check_frame = [&context](const std::string& key, const std::string& frame) {
+    if (frame.empty() || frame.front() == '/')
+      failKey(context, key, "value '" + frame + "' is invalid: expected a tf2 frame id (not empty, no leading '/')");
+  };
+  check_frame("world_frame", p.world_frame);
+  check_frame("base_frame", p.base_frame);
+  if (p.base_frame == p.world_frame)
+    failKey(context, "base_frame", "value '" + p.base_frame + "' is invalid: expected a frame other than ~world_frame");
   static_cast<RunConfig&>(p) = loadRunConfig(sources);
   addAll(p.node_values, fieldsToYaml(commonFields(), p));
 }

@@ -3,6 +3,7 @@
 #include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
+#include <sensor_msgs/JointState.h>
 #include <std_msgs/Float64.h>
 
 #include <chrono>
@@ -10,7 +11,9 @@
 #include <limits>
 #include <thread>
 
+#include "snake_ddqn/SnakeState.h"
 #include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/ros/snake_urdf.h"
 
 namespace snake_ddqn
 {
@@ -44,10 +47,11 @@ geometry_msgs::Point point(double x, double y, double z)
   return p;
 }
 
-visualization_msgs::Marker baseMarker(const std::string& ns, int id, int type, const ros::Time& stamp)
+visualization_msgs::Marker baseMarker(const std::string& frame, const std::string& ns, int id, int type,
+                                      const ros::Time& stamp)
 {
   visualization_msgs::Marker m;
-  m.header.frame_id = kWorldFrame;
+  m.header.frame_id = frame;
   m.header.stamp = stamp;
   m.ns = ns;
   m.id = id;
@@ -58,17 +62,23 @@ visualization_msgs::Marker baseMarker(const std::string& ns, int id, int type, c
 }
 }  // namespace
 
-SnakeDisplay::SnakeDisplay(ros::NodeHandle& nh, const TaskConfig& task, const SnakeBodyConfig& body,
-                           double publish_rate_hz, double real_time_factor)
-  : task_config_(task)
-  , body_(body)
-  , throttle_(publish_rate_hz)
-  , pacer_(real_time_factor)
+SnakeDisplay::SnakeDisplay(ros::NodeHandle& nh, const CommonNodeParams& params)
+  : task_config_(params.task)
+  , body_(params.snake.body)
+  , world_frame_(params.world_frame)
+  , base_frame_(params.base_frame)
+  , clock_(params.publish_clock)
+  , throttle_(params.publish_rate)
+  , pacer_(params.real_time_factor)
   , last_goal_x_(std::numeric_limits<double>::quiet_NaN())
   , last_goal_y_(std::numeric_limits<double>::quiet_NaN())
 {
   pose_pub_ = nh.advertise<geometry_msgs::PoseStamped>("snake/pose", 10);
   beta_pub_ = nh.advertise<std_msgs::Float64>("snake/beta", 10);
+  state_pub_ = nh.advertise<snake_ddqn::SnakeState>("snake/state", 10);
+  joint_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
+  for (int joint = 0; joint < params.snake.jointCount(); ++joint)
+    joint_names_.push_back(jointName(joint));
   goal_pub_ = nh.advertise<geometry_msgs::PointStamped>("snake/goal", 1, /*latch=*/true);
   markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("snake/markers", 2);
 }
@@ -90,6 +100,7 @@ void SnakeDisplay::onPhysicsStep(const SnakeTask& task, const SnakeWorld& world)
   // A clock that went back means a reset: that step advanced from 0.
   const double sim_dt = sim_time >= last_sim_time_ ? sim_time - last_sim_time_ : sim_time;
   last_sim_time_ = sim_time;
+  clock_.advance(sim_dt);
   const double wait_s = pacer_.advance(sim_dt, wallNow());
   if (wait_s > 0.0)
     std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));
@@ -111,7 +122,7 @@ void SnakeDisplay::publishNow(const SnakeTask& task)
 
 void SnakeDisplay::publish(const SnakeTask& task, const SnakeWorld& world)
 {
-  const ros::Time stamp = ros::Time::now();
+  const ros::Time stamp = clock_.stamp();
   const double x = world.headX();
   const double y = world.headY();
   const double yaw = world.headYaw();
@@ -119,25 +130,50 @@ void SnakeDisplay::publish(const SnakeTask& task, const SnakeWorld& world)
   const double z = links.empty() ? 0.0 : links.front().z;
 
   geometry_msgs::PoseStamped pose;
-  pose.header.frame_id = kWorldFrame;
+  pose.header.frame_id = world_frame_;
   pose.header.stamp = stamp;
   pose.pose.position = point(x, y, z);
   pose.pose.orientation.z = std::sin(0.5 * yaw);
   pose.pose.orientation.w = std::cos(0.5 * yaw);
   pose_pub_.publish(pose);
 
-  geometry_msgs::TransformStamped transform;
-  transform.header = pose.header;
-  transform.child_frame_id = kHeadFrame;
-  transform.transform.translation.x = x;
-  transform.transform.translation.y = y;
-  transform.transform.translation.z = z;
-  transform.transform.rotation = pose.pose.orientation;
-  tf_broadcaster_.sendTransform(transform);
+  // The head link's full pose, so that the links robot_state_publisher hangs off it sit on the body.
+  if (!links.empty())
+  {
+    const LinkPose& head = links.front();
+    geometry_msgs::TransformStamped transform;
+    transform.header = pose.header;
+    transform.child_frame_id = base_frame_;
+    transform.transform.translation.x = head.x;
+    transform.transform.translation.y = head.y;
+    transform.transform.translation.z = head.z;
+    transform.transform.rotation.x = head.qx;
+    transform.transform.rotation.y = head.qy;
+    transform.transform.rotation.z = head.qz;
+    transform.transform.rotation.w = head.qw;
+    tf_broadcaster_.sendTransform(transform);
+  }
 
+  sensor_msgs::JointState joints;
+  joints.header.stamp = stamp;
+  joints.name = joint_names_;
+  joints.position = world.jointAngles();
+  joint_pub_.publish(joints);
+
+  const double beta_deg = computeBeta(x, y, yaw, task.goalX(), task.goalY());
   std_msgs::Float64 beta;
-  beta.data = computeBeta(x, y, yaw, task.goalX(), task.goalY());
+  beta.data = beta_deg;
   beta_pub_.publish(beta);
+
+  snake_ddqn::SnakeState state;
+  state.header = pose.header;
+  state.beta = beta_deg * M_PI / 180.0;
+  state.head_yaw = yaw;
+  state.goal = point(task.goalX(), task.goalY(), 0.0);
+  state.distance_to_goal = task.distanceToGoal();
+  state.state_bin = static_cast<uint8_t>(betaToBin(beta_deg));
+  state.last_action = static_cast<uint8_t>(task.simulator().gaitGenerator().currentGait());
+  state_pub_.publish(state);
 
   if (task.goalX() != last_goal_x_ || task.goalY() != last_goal_y_)
   {
@@ -160,7 +196,7 @@ visualization_msgs::MarkerArray SnakeDisplay::makeMarkers(const SnakeWorld& worl
   const std::vector<LinkPose> links = world.linkPoses();
   for (std::size_t i = 0; i < links.size(); ++i)
   {
-    auto m = baseMarker("links", static_cast<int>(i), visualization_msgs::Marker::CUBE, stamp);
+    auto m = baseMarker(world_frame_, "links", static_cast<int>(i), visualization_msgs::Marker::CUBE, stamp);
     const LinkPose& l = links[i];
     m.pose.position = point(l.x, l.y, l.z);
     m.pose.orientation.x = l.qx;
@@ -174,13 +210,13 @@ visualization_msgs::MarkerArray SnakeDisplay::makeMarkers(const SnakeWorld& worl
     array.markers.push_back(m);
   }
 
-  auto goal = baseMarker("goal", 0, visualization_msgs::Marker::SPHERE, stamp);
+  auto goal = baseMarker(world_frame_, "goal", 0, visualization_msgs::Marker::SPHERE, stamp);
   goal.pose.position = point(goal_x, goal_y, 0.5 * kGoalDiameter);
   goal.scale.x = goal.scale.y = goal.scale.z = kGoalDiameter;
   goal.color = color(0.1f, 0.8f, 0.2f);
   array.markers.push_back(goal);
 
-  auto circle = baseMarker("goal_circle", 0, visualization_msgs::Marker::LINE_STRIP, stamp);
+  auto circle = baseMarker(world_frame_, "goal_circle", 0, visualization_msgs::Marker::LINE_STRIP, stamp);
   circle.scale.x = kLineWidth;
   circle.color = color(0.1f, 0.8f, 0.2f, 0.8f);
   for (int k = 0; k <= kCircleSegments; ++k)
@@ -191,7 +227,7 @@ visualization_msgs::MarkerArray SnakeDisplay::makeMarkers(const SnakeWorld& worl
   }
   array.markers.push_back(circle);
 
-  auto arena = baseMarker("arena", 0, visualization_msgs::Marker::LINE_STRIP, stamp);
+  auto arena = baseMarker(world_frame_, "arena", 0, visualization_msgs::Marker::LINE_STRIP, stamp);
   arena.scale.x = kLineWidth;
   arena.color = color(0.6f, 0.6f, 0.6f);
   const double hx = 0.5 * task_config_.arena_length;

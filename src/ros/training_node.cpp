@@ -45,8 +45,7 @@ TrainingNode::TrainingNode(const ros::NodeHandle& nh, const TrainNodeParams& par
              "run again from the checkpoint",
              report.episode_rows_dropped, report.step_rows_dropped);
   // Everything that can fail on bad input has run: now the node shows itself.
-  display_ = std::make_unique<SnakeDisplay>(nh_, params_.task, params_.snake.body, params_.publish_rate,
-                                            params_.real_time_factor);
+  display_ = std::make_unique<SnakeDisplay>(nh_, params_);
   display_->attach(*task_);
   progress_pub_ = nh_.advertise<snake_ddqn::TrainingProgress>("training/progress", 100);
   trainer_->setEpisodeCallback([this](const EpisodeRecord& record) { publishProgress(record); });
@@ -69,7 +68,7 @@ StopReason TrainingNode::run(const std::function<bool()>& should_stop)
 void TrainingNode::publishProgress(const EpisodeRecord& r)
 {
   snake_ddqn::TrainingProgress msg;
-  msg.header.stamp = ros::Time::now();
+  msg.header.stamp = display_->stamp();
   msg.terrain = params_.terrain_name;
   msg.episode = static_cast<uint32_t>(r.episode);
   msg.total_steps = static_cast<uint64_t>(r.total_steps);

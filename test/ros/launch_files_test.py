@@ -10,7 +10,10 @@ import unittest
 import rospy
 import rostest
 
-from snake_ddqn.msg import EpisodeResult, TrainingProgress
+from sensor_msgs.msg import JointState
+from tf2_msgs.msg import TFMessage
+
+from snake_ddqn.msg import EpisodeResult, SnakeState, TrainingProgress
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from node_runner import ChildProcess, Collector  # noqa: E402
@@ -59,6 +62,43 @@ class LaunchFilesTest(unittest.TestCase):
         for name in ('mud_episodes.csv', 'mud_summary.csv'):
             self.assertTrue(os.path.isfile(os.path.join(output_dir, name)), name)
         episodes.close()
+
+    def test_evaluate_all_frames(self):
+        """Five snakes, five TF trees: <terrain>/odom -> <terrain>/base_link -> <terrain>/link_1..10 (the links
+        from robot_state_publisher), 10 joints on each joint_states, a stamped state in radians."""
+        terrains = ['concrete', 'default', 'metallic', 'mud', 'wooden']
+        overrides = os.path.join(self.tmp, 'evaluate_all.yaml')
+        with open(overrides, 'w') as f:
+            f.write('training: {max_episode_steps: 2}\n')
+        tf = Collector('/tf', TFMessage)
+        joints = Collector('/mud/joint_states', JointState)
+        state = Collector('/mud/snake/state', SnakeState)
+        self.roslaunch('evaluate_all.launch', ['policy:=heuristic', 'episodes:=1', 'publish_rate:=20.0', 'real_time_factor:=1.0',
+                                               'overrides:=' + overrides, 'output_dir:=' + os.path.join(self.tmp, 'all')])
+        pairs = set()
+        for msg in tf.snapshot():
+            for t in msg.transforms:
+                pairs.add((t.header.frame_id, t.child_frame_id))
+        for terrain in terrains:
+            self.assertIn((terrain + '/odom', terrain + '/base_link'), pairs, sorted(pairs))
+            for k in range(1, 11):
+                parent = terrain + ('/base_link' if k == 1 else '/link_%d' % (k - 1))
+                self.assertIn((parent, terrain + '/link_%d' % k), pairs, sorted(pairs))
+        self.assertFalse(any(p in ('odom', 'world') for p, _ in pairs), sorted(pairs))
+        self.assertGreater(len(joints.snapshot()), 0, 'no /mud/joint_states')
+        for msg in joints.snapshot():
+            self.assertEqual(msg.name, ['joint_%d' % k for k in range(1, 11)])
+            self.assertEqual(len(msg.position), 10)
+            self.assertTrue(all(abs(q) <= 1.2 + 0.05 for q in msg.position), msg.position)
+        self.assertGreater(len(state.snapshot()), 0, 'no /mud/snake/state')
+        for msg in state.snapshot():
+            self.assertEqual(msg.header.frame_id, 'mud/odom')
+            self.assertLessEqual(abs(msg.beta), 3.14159266)
+            self.assertLessEqual(msg.state_bin, 120)
+            self.assertLessEqual(msg.last_action, 2)
+            self.assertGreaterEqual(msg.distance_to_goal, 0.0)
+        for collector in (tf, joints, state):
+            collector.close()
 
 
 if __name__ == '__main__':

@@ -69,7 +69,7 @@ class TrainNodeTest(unittest.TestCase):
         poses = self.collectors['pose'].snapshot()
         self.assertGreater(len(poses), 0, 'no snake/pose')
         for pose in poses:
-            self.assertEqual(pose.header.frame_id, 'world')
+            self.assertEqual(pose.header.frame_id, 'odom')
             p = pose.pose.position
             self.assertLessEqual(abs(p.x), ARENA_HALF_LENGTH + MARGIN, p)
             self.assertLessEqual(abs(p.y), ARENA_HALF_WIDTH + MARGIN, p)
@@ -84,7 +84,7 @@ class TrainNodeTest(unittest.TestCase):
         goals = self.collectors['goal'].snapshot()
         self.assertGreater(len(goals), 0, 'no snake/goal')
         for goal in goals:
-            self.assertEqual(goal.header.frame_id, 'world')
+            self.assertEqual(goal.header.frame_id, 'odom')
             self.assertLessEqual(abs(goal.point.x), ARENA_HALF_LENGTH)
             self.assertLessEqual(abs(goal.point.y), ARENA_HALF_WIDTH)
 

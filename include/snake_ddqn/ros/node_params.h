@@ -34,6 +34,13 @@ struct CommonNodeParams : RunConfig
   /// node's main topic (training/progress or evaluation/episode), so that none of its messages is lost;
   /// 0 = start at once.
   double wait_for_subscribers = 0.0;
+  /// ~world_frame: the fixed frame of every pose, marker and TF (REP 105's odom: the snake's start is not
+  /// a map); ~base_frame: the head link, parent of the other links' frames (see linkFrame()).
+  std::string world_frame = "odom";
+  std::string base_frame = "base_link";
+  /// ~publish_clock: publish /clock with the simulated time summed over episodes (SimClock) and stamp every
+  /// message with it; one node only (use_sim_time:=true in the launch files).
+  bool publish_clock = false;
 
   /// The node-specific values in effect (the run's are RunConfig::effective()).
   YAML::Node node_values{ YAML::NodeType::Map };

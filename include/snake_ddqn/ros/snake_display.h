@@ -1,5 +1,5 @@
-// Publishes the snake, its goal and the arena (pose, beta, goal, markers, TF), throttled to wall time and
-// optionally paced to a real-time factor.
+// Publishes the snake, its goal and the arena (pose, beta, state, goal, markers, joint states, TF), throttled
+// to wall time and optionally paced to a real-time factor; keeps the simulated clock.
 #ifndef SNAKE_DDQN_ROS_SNAKE_DISPLAY_H
 #define SNAKE_DDQN_ROS_SNAKE_DISPLAY_H
 
@@ -8,31 +8,32 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <string>
+#include <vector>
 
+#include "snake_ddqn/ros/node_params.h"
 #include "snake_ddqn/ros/real_time_pacer.h"
+#include "snake_ddqn/ros/sim_clock.h"
 #include "snake_ddqn/ros/wall_throttle.h"
 #include "snake_ddqn/sim/snake_config.h"
 #include "snake_ddqn/rl/snake_task.h"
 
 namespace snake_ddqn
 {
-/// Frame of every published pose, point and marker.
-constexpr const char* kWorldFrame = "world";
-/// Child frame of the TF world -> head.
-constexpr const char* kHeadFrame = "snake_head";
-
 /// Wires a SnakeTask's physics steps to the display topics (relative to `nh`): snake/pose
 /// (geometry_msgs/PoseStamped, the planar head pose the task's beta uses: head position, yaw-only
-/// orientation), snake/beta (std_msgs/Float64 [deg]), snake/goal (geometry_msgs/PointStamped, latched),
-/// snake/markers (visualization_msgs/MarkerArray: every link as a box, the goal, the goal circle, the arena
-/// outline) and the TF world -> snake_head. Stamps are wall time (ros::Time::now()).
+/// orientation), snake/beta (std_msgs/Float64 [deg], kept for existing users), snake/state
+/// (snake_ddqn/SnakeState, REP 103 units), snake/goal (geometry_msgs/PointStamped, latched), snake/markers
+/// (visualization_msgs/MarkerArray: every link as a box, the goal, the goal circle, the arena outline),
+/// joint_states (sensor_msgs/JointState of the joints joint_1..joint_n [rad]) and the TF world_frame ->
+/// base_frame (the head link's full pose; robot_state_publisher adds the other links from joint_states).
+/// Every message is in world_frame and stamped with the node's SimClock.
 class SnakeDisplay
 {
 public:
-  /// \param publish_rate_hz display messages at most this often [Hz wall], 0 = never
-  /// \param real_time_factor simulated / wall time, 0 = as fast as possible
-  SnakeDisplay(ros::NodeHandle& nh, const TaskConfig& task, const SnakeBodyConfig& body, double publish_rate_hz,
-               double real_time_factor);
+  /// Uses the params' task, snake body, publish_rate [Hz wall] (0 = never), real_time_factor (0 = as fast
+  /// as possible), world_frame, base_frame and publish_clock (SimClock: throws ConfigError if /clock has
+  /// another source).
+  SnakeDisplay(ros::NodeHandle& nh, const CommonNodeParams& params);
   SnakeDisplay(const SnakeDisplay&) = delete;
   SnakeDisplay& operator=(const SnakeDisplay&) = delete;
 
@@ -47,6 +48,8 @@ public:
   void publishNow(const SnakeTask& task);
   /// Restart the real-time pacing (after a pause in the simulation, e.g. a checkpoint write).
   void restartPacing() { pacer_.restart(); }
+  /// The stamp of a message about the simulation now (SimClock::stamp()).
+  ros::Time stamp() const { return clock_.stamp(); }
 
   /// The marker array of `world` and the goal at (goal_x, goal_y) [m] (exposed for tests).
   visualization_msgs::MarkerArray makeMarkers(const SnakeWorld& world, double goal_x, double goal_y,
@@ -57,8 +60,14 @@ private:
 
   TaskConfig task_config_;
   SnakeBodyConfig body_;
+  std::string world_frame_;
+  std::string base_frame_;
+  std::vector<std::string> joint_names_;
+  SimClock clock_;
   ros::Publisher pose_pub_;
   ros::Publisher beta_pub_;
+  ros::Publisher state_pub_;
+  ros::Publisher joint_pub_;
   ros::Publisher goal_pub_;
   ros::Publisher markers_pub_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;

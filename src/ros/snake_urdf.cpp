@@ -1,0 +1,75 @@
+#include "snake_ddqn/ros/snake_urdf.h"
+
+#include <sstream>
+
+namespace snake_ddqn
+{
+std::string linkFrame(const std::string& base_frame, int link)
+{
+  if (link == 0)
+    return base_frame;
+  const std::size_t slash = base_frame.rfind('/');
+  const std::string prefix = slash == std::string::npos ? "" : base_frame.substr(0, slash + 1);
+  return prefix + "link_" + std::to_string(link);
+}
+
+std::string jointName(int joint)
+{
+  return "joint_" + std::to_string(joint + 1);
+}
+
+std::string snakeUrdf(const SnakeConfig& snake, const std::string& base_frame)
+{
+  const SnakeBodyConfig& b = snake.body;
+  std::ostringstream out;
+  out.precision(15);  // 0.1 prints as 0.1; a millimetre of a metre keeps 12 digits
+  out << "<?xml version=\"1.0\"?>\n"
+      << "<!-- Generated from the snake configuration by snake_ddqn's snake_urdf: do not edit. -->\n"
+      << "<robot name=\"snake\">\n"
+      << "  <material name=\"head\"><color rgba=\"0.85 0.15 0.1 1\"/></material>\n"
+      << "  <material name=\"body\"><color rgba=\"0.95 0.6 0.1 1\"/></material>\n";
+  const double half = 0.5 * b.link_length;
+  // Box inertia about the centre [kg m^2].
+  const double m = b.link_mass;
+  const double ixx = m * (b.link_width * b.link_width + b.link_height * b.link_height) / 12.0;
+  const double iyy = m * (b.link_length * b.link_length + b.link_height * b.link_height) / 12.0;
+  const double izz = m * (b.link_length * b.link_length + b.link_width * b.link_width) / 12.0;
+  for (int link = 0; link < b.link_count; ++link)
+  {
+    // The head's frame is at its centre; the others' at their head-side joint, the box behind it.
+    const double cx = link == 0 ? 0.0 : -half;
+    out << "  <link name=\"" << linkFrame(base_frame, link) << "\">\n"
+        << "    <visual>\n"
+        << "      <origin xyz=\"" << cx << " 0 0\" rpy=\"0 0 0\"/>\n"
+        << "      <geometry><box size=\"" << b.link_length << ' ' << b.link_width << ' ' << b.link_height
+        << "\"/></geometry>\n"
+        << "      <material name=\"" << (link == 0 ? "head" : "body") << "\"/>\n"
+        << "    </visual>\n"
+        << "    <inertial>\n"
+        << "      <origin xyz=\"" << cx << " 0 0\" rpy=\"0 0 0\"/>\n"
+        << "      <mass value=\"" << m << "\"/>\n"
+        << "      <inertia ixx=\"" << ixx << "\" ixy=\"0\" ixz=\"0\" iyy=\"" << iyy << "\" iyz=\"0\" izz=\"" << izz
+        << "\"/>\n"
+        << "    </inertial>\n"
+        << "  </link>\n";
+  }
+  for (int joint = 0; joint < snake.jointCount(); ++joint)
+  {
+    const bool is_pitch = ((joint % 2) == 0) == b.first_joint_is_pitch;
+    // From the parent's frame to the joint: half a link behind the head's centre, a whole link behind a
+    // joint-framed link's joint.
+    const double x = joint == 0 ? -half : -b.link_length;
+    out << "  <joint name=\"" << jointName(joint) << "\" type=\"revolute\">\n"
+        << "    <parent link=\"" << linkFrame(base_frame, joint) << "\"/>\n"
+        << "    <child link=\"" << linkFrame(base_frame, joint + 1) << "\"/>\n"
+        << "    <origin xyz=\"" << x << " 0 0\" rpy=\"0 0 0\"/>\n"
+        << "    <axis xyz=\"" << (is_pitch ? "0 -1 0" : "0 0 -1") << "\"/>\n"
+        << "    <limit lower=\"" << -b.joint_limit << "\" upper=\"" << b.joint_limit << "\" effort=\""
+        << b.motor_torque_limit << "\" velocity=\"" << b.motor_max_velocity << "\"/>\n"
+        << "  </joint>\n";
+  }
+  out << "</robot>\n";
+  return out.str();
+}
+
+}  // namespace snake_ddqn
