@@ -293,6 +293,8 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/bad_params.test DEPENDENCIES train_node evaluate_node)
     # The shipped train.launch and evaluate.launch themselves, run by roslaunch.
     add_rostest(test/ros/launch_files.test DEPENDENCIES train_node evaluate_node snake_urdf)
+    # /clock from the simulation (use_sim_time:=true), one clock source only.
+    add_rostest(test/ros/sim_clock.test DEPENDENCIES evaluate_node snake_urdf)
     # Every launch file parses, and its nodes and included files exist, with its defaults.
     find_package(roslaunch REQUIRED)
     foreach(launch_file train evaluate evaluate_all view)

@@ -16,7 +16,7 @@
   <arg name="seed" default="" doc="episode i starts from a reset seeded by (seed, i): same starts for every policy; empty: the node's default"/>
   <arg name="config" default="$(find snake_ddqn)/config/ddqn.yaml" doc="training: max_episode_steps is the step limit"/>
   <arg name="overrides" default="" doc="optional YAML of further parameters (snake, gaits, task, training...)"/>
-  <arg name="heuristic_threshold" default="" doc="dead band of the heuristic policy [deg]; empty: the node's default"/>
+  <arg name="heuristic_threshold_deg" default="" doc="dead band of the heuristic policy [deg]; empty: the node's default"/>
   <arg name="publish_rate" default="" doc="pose, markers and TF at most this often [Hz wall]; 0 = never; empty: the node's default"/>
   <arg name="real_time_factor" default="" doc="simulated / wall time; 0 = as fast as possible, 1 = real time; empty: the node's default"/>
   <arg name="required" default="true" doc="end the launch when the evaluation ends"/>
@@ -52,7 +52,7 @@
     <param if="$(eval arg('episodes') != '')" name="episodes" type="int" value="$(arg episodes)"/>
     <param if="$(eval arg('terrains_file') != '')" name="terrains_file" type="str" value="$(arg terrains_file)"/>
     <param if="$(eval arg('seed') != '')" name="seed" type="int" value="$(arg seed)"/>
-    <param if="$(eval arg('heuristic_threshold') != '')" name="heuristic_threshold" type="double" value="$(arg heuristic_threshold)"/>
+    <param if="$(eval arg('heuristic_threshold_deg') != '')" name="heuristic_threshold_deg" type="double" value="$(arg heuristic_threshold_deg)"/>
     <param if="$(eval arg('publish_rate') != '')" name="publish_rate" type="double" value="$(arg publish_rate)"/>
     <param if="$(eval arg('real_time_factor') != '')" name="real_time_factor" type="double" value="$(arg real_time_factor)"/>
   </node>

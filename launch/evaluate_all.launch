@@ -15,7 +15,7 @@
   <arg name="seed" default="" doc="episode seeds, the same for every policy; empty: the node's default"/>
   <arg name="config" default="$(find snake_ddqn)/config/ddqn.yaml" doc="training: max_episode_steps is the step limit"/>
   <arg name="overrides" default="" doc="optional YAML of further parameters (snake, gaits, task, training...), for every terrain"/>
-  <arg name="heuristic_threshold" default="" doc="dead band of the heuristic policy [deg]; empty: the node's default"/>
+  <arg name="heuristic_threshold_deg" default="" doc="dead band of the heuristic policy [deg]; empty: the node's default"/>
   <arg name="publish_rate" default="2.0" doc="per terrain; low, five simulations share the CPU"/>
   <arg name="use_sim_time" default="false" doc="true: set /use_sim_time; the node of clock_terrain publishes /clock"/>
   <arg name="clock_terrain" default="mud" doc="with use_sim_time: the one terrain whose node is the clock source"/>

@@ -403,7 +403,8 @@ TEST(EvaluateNodeParams, BadParametersAreErrorsNamingTheParameter)
   e = error("{policy: heuristc}");
   expectContains(e, "policy");
   expectContains(e, "did you mean 'heuristic'");
-  expectContains(error("{policy: heuristic, heuristic_threshold: 200}"), "heuristic_threshold");
+  expectContains(error("{policy: heuristic, heuristic_threshold_deg: 200}"), "heuristic_threshold_deg");
+  expectContains(error("{policy: heuristic, heuristic_threshold: 15}"), "renamed heuristic_threshold_deg");
   e = error("{policy: heuristic, resume: true}");
   expectContains(e, "resume");
   expectContains(e, "train_node");

@@ -21,7 +21,11 @@ const std::map<std::string, std::string> kEvaluateOnlyHints = {
   { "seed", "is an evaluate_node parameter: train_node reads ~training/seed" },
   { "policy", "is an evaluate_node parameter" },
   { "checkpoint", "is an evaluate_node parameter (to continue training set ~resume: true)" },
-  { "heuristic_threshold", "is an evaluate_node parameter" },
+  { "heuristic_threshold_deg", "is an evaluate_node parameter" },
+};
+/// Parameters renamed to say their unit.
+const std::map<std::string, std::string> kRenamedHints = {
+  { "heuristic_threshold", "was renamed heuristic_threshold_deg (the dead band is in degrees)" },
 };
 
 std::string absolutePath(const std::string& path)
@@ -65,7 +69,7 @@ const FieldTable<EvaluateNodeParams>& evaluateFields()
       field("seed", &E::seed, 0, LLONG_MAX, "", "episode i resets with episodeSeed(seed, i)"),
       field("policy", &E::policy, "checkpoint | heuristic | random"),
       field("checkpoint", &E::checkpoint, "with policy checkpoint"),
-      field("heuristic_threshold", &E::heuristic_threshold, 0.0, 180.0, "deg", "dead band of the heuristic"),
+      field("heuristic_threshold_deg", &E::heuristic_threshold, 0.0, 180.0, "deg", "dead band of the heuristic"),
     };
     t[2].choices = { "checkpoint", "heuristic", "random" };
     return t;
@@ -175,6 +179,7 @@ EvaluateNodeParams evaluateNodeParamsFromYaml(const YAML::Node& ns, const std::s
   if (ns.IsDefined() && !ns.IsNull() && !ns.IsMap())
     throw ConfigError(context + ": the private namespace holds a single value: expected parameters under it");
   rejectKeysOfTheOtherNode(ns, context, kTrainOnlyHints);
+  rejectKeysOfTheOtherNode(ns, context, kRenamedHints);
   ConfigReader reader(ns, context);
   EvaluateNodeParams p;
   readCommon(reader, ns, ns_name, defaults, p);
