@@ -38,6 +38,7 @@ add_message_files(FILES
   TrainingProgress.msg
   EpisodeResult.msg
   SnakeState.msg
+  EvaluationReport.msg
 )
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
@@ -150,6 +151,7 @@ if(TARGET snake_ddqn_agent)
     src/ros/real_time_pacer.cpp
     src/ros/stop_signal.cpp
     src/ros/sim_clock.cpp
+    src/ros/run_control.cpp
     src/ros/snake_urdf.cpp
     src/ros/snake_display.cpp
     src/ros/training_node.cpp
@@ -295,6 +297,8 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/launch_files.test DEPENDENCIES train_node evaluate_node snake_urdf)
     # /clock from the simulation (use_sim_time:=true), one clock source only.
     add_rostest(test/ros/sim_clock.test DEPENDENCIES evaluate_node snake_urdf)
+    # ~pause, ~save_checkpoint and the latched evaluation/summary.
+    add_rostest(test/ros/run_control.test DEPENDENCIES train_node evaluate_node)
     # Every launch file parses, and its nodes and included files exist, with its defaults.
     find_package(roslaunch REQUIRED)
     foreach(launch_file train evaluate evaluate_all view)

@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """Prints the paper's Table II for one policy over several terrains.
 
-Waits until every evaluate_node of evaluate_all.launch has written its summary CSV
-(<output_dir>/<terrain>_summary.csv, newer than this node's start), then prints one table,
-writes it to <output_dir>/table.txt (and the summary rows to <output_dir>/table.csv) and
-exits: 0 when every terrain finished, 1 when one failed (its node ended without a summary).
+Subscribes to /<terrain>/evaluation/summary (snake_ddqn/EvaluationReport, latched) of every
+evaluate_node of evaluate_all.launch and waits for each one's summary, then prints one table,
+writes it to <output_dir>/table.txt (and the summary rows, as in <terrain>_summary.csv, to
+<output_dir>/table.csv) and exits: 0 when every terrain finished, 1 when one failed (its node
+ended without a summary).
 
 Private parameters:
-  ~output_dir  directory of the summary CSVs (one policy)
+  ~output_dir  where table.txt and table.csv go (the nodes' output_dir)
   ~policy      checkpoint | heuristic | random (for the title and the output file names)
   ~terrains    list of terrain names; the node of terrain t is /<t>/evaluate_node
   ~timeout     give up after this long [s]; 0 = wait as long as the nodes run
@@ -15,22 +16,31 @@ Private parameters:
 import csv
 import os
 import sys
+import threading
 import time
 
 import rosnode
 import rospy
 
+from snake_ddqn.msg import EvaluationReport
+
 # A node that has not registered with the master this long after the start is taken as failed [s].
 NEVER_STARTED_S = 60.0
+# A node gone this long without its summary having arrived has failed (the message may trail the node) [s].
+GONE_GRACE_S = 3.0
 POLL_S = 0.5
+# The columns of <terrain>_summary.csv, numbers as evaluate_node writes them (%.6g, nan).
+SUMMARY_COLUMNS = ('terrain', 'policy', 'episodes', 'successes', 'failures', 'efficiency', 'mean_reward',
+                   'mean_steps', 'mean_success_steps', 'total_sim_time', 'total_wall_time')
 
 
-def read_summary(path):
-    with open(path, newline='') as f:
-        rows = list(csv.DictReader(f))
-    if len(rows) != 1:
-        raise ValueError('%s: expected one summary row, found %d' % (path, len(rows)))
-    return rows[0]
+def summary_row(msg):
+    """The <terrain>_summary.csv row of an EvaluationReport, as a dict of strings."""
+    row = {}
+    for column in SUMMARY_COLUMNS:
+        value = getattr(msg, column)
+        row[column] = ('%.6g' % value if value == value else 'nan') if isinstance(value, float) else str(value)
+    return row
 
 
 def format_table(policy, rows, failed):
@@ -61,34 +71,50 @@ def main():
     start = time.time()
 
     summaries = {}
+    lock = threading.Lock()
+
+    def on_summary(msg, terrain):
+        with lock:
+            if terrain not in summaries:
+                summaries[terrain] = summary_row(msg)
+                rospy.loginfo('%s: done', terrain)
+
+    subscribers = [rospy.Subscriber('/%s/evaluation/summary' % t, EvaluationReport, on_summary, t)
+                   for t in terrains]
     failed = set()
     seen = set()
-    while not rospy.is_shutdown() and len(summaries) + len(failed) < len(terrains):
+    gone_since = {}
+    while not rospy.is_shutdown():
+        with lock:
+            done = set(summaries)
+        if len(done) + len(failed) >= len(terrains):
+            break
         try:
             alive = set(rosnode.get_node_names())
         except rosnode.ROSNodeIOException:
             alive = set()
+        now = time.time()
         for terrain in terrains:
-            if terrain in summaries or terrain in failed:
-                continue
-            path = os.path.join(output_dir, '%s_summary.csv' % terrain)
-            if os.path.exists(path) and os.path.getmtime(path) >= start:
-                summaries[terrain] = read_summary(path)
-                rospy.loginfo('%s: done', terrain)
+            if terrain in done or terrain in failed:
                 continue
             node = '/%s/evaluate_node' % terrain
             if node in alive:
                 seen.add(terrain)
-            elif terrain in seen or time.time() - start > NEVER_STARTED_S:
-                # Ended (or never came up) without a fresh summary; look once more in case it just landed.
-                if not (os.path.exists(path) and os.path.getmtime(path) >= start):
-                    rospy.logerr('%s: %s ended without writing %s (see its log)', terrain, node, path)
+                gone_since.pop(terrain, None)
+            elif terrain in seen or now - start > NEVER_STARTED_S:
+                gone_since.setdefault(terrain, now)
+                if now - gone_since[terrain] > GONE_GRACE_S:
+                    rospy.logerr('%s: %s ended without publishing its evaluation/summary (see its log)', terrain, node)
                     failed.add(terrain)
-        if timeout > 0.0 and time.time() - start > timeout:
+        if timeout > 0.0 and now - start > timeout:
             rospy.logerr('timeout after %.0f s', timeout)
             break
         time.sleep(POLL_S)
+    for subscriber in subscribers:
+        subscriber.unregister()
 
+    with lock:
+        summaries = dict(summaries)
     rows = [(t, summaries.get(t)) for t in terrains]
     table = format_table(policy, rows, failed)
     print(table, flush=True)

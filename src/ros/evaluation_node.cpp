@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "snake_ddqn/EpisodeResult.h"
+#include "snake_ddqn/EvaluationReport.h"
 #include "snake_ddqn/agent/checkpoint.h"
 #include "snake_ddqn/ros/node_main.h"
 
@@ -47,6 +48,9 @@ EvaluationNode::EvaluationNode(const ros::NodeHandle& nh, const EvaluateNodePara
   display_ = std::make_unique<SnakeDisplay>(nh_, params_);
   display_->attach(*task_);
   episode_pub_ = nh_.advertise<snake_ddqn::EpisodeResult>("evaluation/episode", 100);
+  summary_pub_ = nh_.advertise<snake_ddqn::EvaluationReport>("evaluation/summary", 1, /*latch=*/true);
+  ros::NodeHandle private_nh("~");
+  control_ = std::make_unique<RunControl>(private_nh, RunControl::SaveFunction(), [this] { display_->restartPacing(); });
 }
 
 EvaluationNode::~EvaluationNode()
@@ -71,12 +75,38 @@ EvaluationSummary EvaluationNode::run(const std::function<bool()>& should_stop)
     ROS_WARN("no subscriber to %s after %.1f s: starting anyway", episode_pub_.getTopic().c_str(),
              params_.wait_for_subscribers);
   const std::vector<EpisodeOutcome> outcomes =
-      evaluator.run([this](const EpisodeOutcome& outcome) { publishEpisode(outcome); }, should_stop);
+      evaluator.run([this](const EpisodeOutcome& outcome) { publishEpisode(outcome); },
+                    [this, &should_stop] { return control_->betweenSteps(should_stop); });
   const EvaluationSummary summary = summarize(outcomes);
   writeEvaluationCsv(params_.output_dir, csvStem(), params_.terrain_name, params_.policy, outcomes, summary);
   ROS_INFO("wrote %s/%s_episodes.csv and %s_summary.csv", params_.output_dir.c_str(), csvStem().c_str(),
            csvStem().c_str());
+  publishSummary(summary);
   return summary;
+}
+
+void EvaluationNode::publishSummary(const EvaluationSummary& s)
+{
+  snake_ddqn::EvaluationReport msg;
+  msg.header.stamp = display_->stamp();
+  msg.terrain = params_.terrain_name;
+  msg.policy = params_.policy;
+  msg.episodes = static_cast<uint32_t>(s.episodes);
+  msg.episodes_requested = static_cast<uint32_t>(params_.episodes);
+  msg.successes = static_cast<uint32_t>(s.successes);
+  msg.failures = static_cast<uint32_t>(s.failures);
+  msg.efficiency = s.efficiency;
+  msg.mean_reward = s.mean_reward;
+  msg.mean_steps = s.mean_steps;
+  msg.mean_success_steps = s.mean_success_steps;
+  msg.total_sim_time = s.total_sim_time;
+  msg.total_wall_time = s.total_wall_time;
+  msg.summary_file = params_.output_dir + "/" + csvStem() + "_summary.csv";
+  summary_pub_.publish(msg);
+  // The node ends right after: give connected subscribers a second to receive it before the publisher goes.
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(1.0);
+  while (summary_pub_.getNumSubscribers() > 0 && ros::WallTime::now() < deadline && !nodeShouldStop())
+    ros::WallDuration(0.05).sleep();
 }
 
 void EvaluationNode::publishEpisode(const EpisodeOutcome& o)

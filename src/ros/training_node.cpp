@@ -49,6 +49,15 @@ TrainingNode::TrainingNode(const ros::NodeHandle& nh, const TrainNodeParams& par
   display_->attach(*task_);
   progress_pub_ = nh_.advertise<snake_ddqn::TrainingProgress>("training/progress", 100);
   trainer_->setEpisodeCallback([this](const EpisodeRecord& record) { publishProgress(record); });
+  ros::NodeHandle private_nh("~");
+  control_ = std::make_unique<RunControl>(
+      private_nh,
+      [this] {
+        const std::string path = trainer_->outputDir() + "/latest.pt";
+        trainer_->saveCheckpoint(path);
+        return path;
+      },
+      [this] { display_->restartPacing(); });
 }
 
 TrainingNode::~TrainingNode()
@@ -62,7 +71,13 @@ StopReason TrainingNode::run(const std::function<bool()>& should_stop)
   if (params_.wait_for_subscribers > 0.0 && !waitForSubscriber(progress_pub_, params_.wait_for_subscribers))
     ROS_WARN("no subscriber to %s after %.1f s: starting anyway", progress_pub_.getTopic().c_str(),
              params_.wait_for_subscribers);
-  return trainer_->run(should_stop);
+  // However the run ends, a waiting ~save_checkpoint call is answered.
+  struct Closer
+  {
+    RunControl& control;
+    ~Closer() { control.close(); }
+  } closer{ *control_ };
+  return trainer_->run([this, &should_stop] { return control_->betweenSteps(should_stop); });
 }
 
 void TrainingNode::publishProgress(const EpisodeRecord& r)

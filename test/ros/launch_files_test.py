@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """rostest checker of the shipped launch files: runs `roslaunch snake_ddqn <file>.launch` itself (after
 subscribing; the tiny overrides make the node wait for that subscriber) against the test's master."""
+import csv
 import os
 import shutil
 import sys
@@ -99,6 +100,14 @@ class LaunchFilesTest(unittest.TestCase):
             self.assertGreaterEqual(msg.distance_to_goal, 0.0)
         for collector in (tf, joints, state):
             collector.close()
+        # The table node took each terrain's row from its latched evaluation/summary: the CSV rows again.
+        output_dir = os.path.join(self.tmp, 'all')
+        with open(os.path.join(output_dir, 'table.csv'), newline='') as f:
+            table = list(csv.DictReader(f))
+        self.assertEqual([row['terrain'] for row in table], terrains)
+        for row in table:
+            with open(os.path.join(output_dir, '%s_summary.csv' % row['terrain']), newline='') as f:
+                self.assertEqual(row, list(csv.DictReader(f))[0])
 
 
 if __name__ == '__main__':

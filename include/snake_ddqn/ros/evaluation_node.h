@@ -11,12 +11,14 @@
 #include "snake_ddqn/rl/evaluator.h"
 #include "snake_ddqn/agent/greedy_policy.h"
 #include "snake_ddqn/ros/node_params.h"
+#include "snake_ddqn/ros/run_control.h"
 #include "snake_ddqn/ros/snake_display.h"
 #include "snake_ddqn/rl/snake_task.h"
 
 namespace snake_ddqn
 {
-/// Runs ~episodes of ~policy on ~terrain and reports each episode and the Table II summary.
+/// Runs ~episodes of ~policy on ~terrain and reports each episode (evaluation/episode) and the Table II
+/// summary (evaluation/summary, latched, and the CSV files); serves ~pause.
 class EvaluationNode
 {
 public:
@@ -27,8 +29,8 @@ public:
   EvaluationNode(const EvaluationNode&) = delete;
   EvaluationNode& operator=(const EvaluationNode&) = delete;
 
-  /// Runs the episodes (stopping between episodes when `should_stop` says so), writes
-  /// <output_dir>/<terrain>_{episodes,summary}.csv and returns the summary.
+  /// Runs the episodes (stopping when `should_stop` says so, pausing on ~pause), writes
+  /// <output_dir>/<terrain>_{episodes,summary}.csv, publishes evaluation/summary and returns the summary.
   EvaluationSummary run(const std::function<bool()>& should_stop);
   /// "<terrain>": the stem of the CSV files (the policy is in their rows and, by convention, in output_dir).
   std::string csvStem() const;
@@ -36,6 +38,7 @@ public:
 
 private:
   void publishEpisode(const EpisodeOutcome& outcome);
+  void publishSummary(const EvaluationSummary& summary);
 
   ros::NodeHandle nh_;
   EvaluateNodeParams params_;
@@ -43,6 +46,8 @@ private:
   std::unique_ptr<Policy> policy_;
   std::unique_ptr<SnakeDisplay> display_;
   ros::Publisher episode_pub_;
+  ros::Publisher summary_pub_;
+  std::unique_ptr<RunControl> control_;
 };
 
 /// The whole of evaluate_node's main after ros::init (with NoSigintHandler); returns the exit code of

@@ -23,7 +23,8 @@ namespace snake_ddqn
 /// `read_params`, logs the values in effect once, constructs `Node(ros::NodeHandle(), params)` (topics are
 /// relative to the node's namespace, so a launch file's ns moves them) and calls `run(node)`, which runs it
 /// and logs its outcome. Returns kExitBadInput for a ConfigError before the node runs, kExitRuntimeFailure
-/// for any other error, kExitSuccess otherwise (also after a SIGINT/SIGTERM stop).
+/// for any other error, kExitSuccess otherwise (also after a SIGINT/SIGTERM stop). An async spinner serves the
+/// node's services (RunControl) while `run` runs in this thread; it stops before the node is destroyed.
 template <class Node, class Params>
 int runNode(const std::string& node_name,
             Params (*read_params)(const YAML::Node&, const std::string&, const NodeDefaults&),
@@ -48,6 +49,8 @@ int runNode(const std::string& node_name,
     ROS_FATAL("%s could not start: %s", node_name.c_str(), e.what());
     return kExitRuntimeFailure;
   }
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
   try
   {
     run(*node);
@@ -55,8 +58,10 @@ int runNode(const std::string& node_name,
   catch (const std::exception& e)
   {
     ROS_FATAL("%s failed: %s", node_name.c_str(), e.what());
+    spinner.stop();
     return kExitRuntimeFailure;
   }
+  spinner.stop();
   return kExitSuccess;
 }
 

@@ -7,13 +7,15 @@
 #include <memory>
 
 #include "snake_ddqn/ros/node_params.h"
+#include "snake_ddqn/ros/run_control.h"
 #include "snake_ddqn/ros/snake_display.h"
 #include "snake_ddqn/rl/snake_task.h"
 #include "snake_ddqn/agent/trainer.h"
 
 namespace snake_ddqn
 {
-/// Trains on ~terrain and publishes training/progress once per episode plus the SnakeDisplay topics.
+/// Trains on ~terrain and publishes training/progress once per episode plus the SnakeDisplay topics; serves
+/// ~pause and ~save_checkpoint (latest.pt now, through Trainer::saveCheckpoint).
 class TrainingNode
 {
 public:
@@ -27,7 +29,8 @@ public:
   TrainingNode& operator=(const TrainingNode&) = delete;
 
   /// Trains until the configured episodes or steps are done or `should_stop` returns true (checked after
-  /// every environment step); the trainer writes latest.pt before this returns.
+  /// every environment step, where ~pause and ~save_checkpoint requests are carried out too); the trainer
+  /// writes latest.pt before this returns.
   StopReason run(const std::function<bool()>& should_stop);
   const Trainer& trainer() const { return *trainer_; }
 
@@ -40,6 +43,7 @@ private:
   std::unique_ptr<Trainer> trainer_;
   std::unique_ptr<SnakeDisplay> display_;
   ros::Publisher progress_pub_;
+  std::unique_ptr<RunControl> control_;
 };
 
 /// The whole of train_node's main after ros::init (with NoSigintHandler): reads ~ parameters, logs them,
