@@ -22,6 +22,7 @@ PACKAGES=(
   ros-sensor-msgs libsensor-msgs-dev python3-sensor-msgs libstd-srvs-dev python3-std-srvs libros-rosgraph-msgs-dev python3-tf2-msgs
   libbullet-dev libtorch-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
   python3-matplotlib python3-numpy
+  xvfb imagemagick python3-pil
 )
 
 if [[ "${SNAKE_DDQN_SKIP_APT:-0}" != "1" ]]; then

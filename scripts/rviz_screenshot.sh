@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Shows a short evaluation in RViz under a virtual X server (Xvfb), takes a screenshot (ImageMagick's import)
+# and checks that it is not blank: the snake's links (orange) and the goal (green) must be drawn.
+#   scripts/rviz_screenshot.sh [OUT.png]      default docs/rviz_evaluate.png
+# Needs the built workspace (scripts/setup.sh) and the Debian packages xvfb and imagemagick (setup.sh installs
+# them). Runs its own ROS master on SNAKE_DDQN_TEST_PORT (default 11411) on this machine only.
+# Exit status: 0 when the screenshot shows the snake and the goal, 1 otherwise.
+set -euo pipefail
+
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+OUT="$(realpath -m "${1:-$REPO/docs/rviz_evaluate.png}")"
+export PATH="/usr/bin:$PATH"
+set +u  # the catkin setup files read unset variables
+# shellcheck disable=SC1091
+source "$REPO/.catkin_ws/devel/setup.bash"
+set -u
+export ROS_MASTER_URI="http://localhost:${SNAKE_DDQN_TEST_PORT:-11411}"
+export ROS_HOSTNAME=localhost
+WORK="$(mktemp -d /tmp/snake_ddqn_rviz.XXXXXX)"
+export ROS_HOME="$WORK/ros_home"
+PIDS=()
+cleanup() {
+  for pid in "${PIDS[@]}"; do kill "$pid" 2>/dev/null || true; done
+  for pid in "${PIDS[@]}"; do wait "$pid" 2>/dev/null || true; done
+  rm -rf "$WORK"
+}
+trap cleanup EXIT
+
+# A display number nobody uses.
+display=90
+while [[ -e "/tmp/.X11-unix/X$display" || -e "/tmp/.X$display-lock" ]]; do display=$((display + 1)); done
+export DISPLAY=":$display"
+Xvfb "$DISPLAY" -screen 0 1280x880x24 -nolisten tcp >"$WORK/xvfb.log" 2>&1 &
+PIDS+=($!)
+roscore -p "${SNAKE_DDQN_TEST_PORT:-11411}" >"$WORK/roscore.log" 2>&1 &
+PIDS+=($!)
+for _ in $(seq 100); do rostopic list >/dev/null 2>&1 && break; sleep 0.2; done
+
+# RViz first (it takes a few seconds to come up), then an evaluation at real time so that it is seen moving.
+roslaunch snake_ddqn view.launch >"$WORK/view.log" 2>&1 &
+PIDS+=($!)
+roslaunch snake_ddqn evaluate.launch policy:=heuristic episodes:=3 real_time_factor:=1.0 publish_rate:=30.0 \
+  output_dir:="$WORK/eval" >"$WORK/evaluate.log" 2>&1 &
+PIDS+=($!)
+sleep "${SNAKE_DDQN_RVIZ_WAIT:-20}"
+
+mkdir -p "$(dirname "$OUT")"
+import -window root "$OUT"
+python3 - "$OUT" <<'PY'
+import sys
+from PIL import Image
+
+image = Image.open(sys.argv[1]).convert('RGB')
+# The markers' colours under RViz's lighting: link boxes orange (0.95, 0.6, 0.1), the head red, the goal green.
+orange = green = 0
+for r, g, b in image.getdata():
+    if r > 150 and 70 < g < 190 and b < 80 and r > g + 40:
+        orange += 1
+    elif g > 120 and r < 110 and b < 120 and g > r + 50:
+        green += 1
+print('%s: %dx%d, %d orange (snake) and %d green (goal) pixels' % ((sys.argv[1],) + image.size + (orange, green)))
+sys.exit(0 if orange >= 50 and green >= 20 else 1)
+PY
