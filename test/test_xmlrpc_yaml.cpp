@@ -225,6 +225,9 @@ TEST(TrainNodeParams, AnEmptyNamespaceGivesTheShippedConfigAndTheDocumentedDefau
   EXPECT_DOUBLE_EQ(p.publish_rate, 10.0);
   EXPECT_DOUBLE_EQ(p.real_time_factor, 0.0);
   EXPECT_FALSE(p.resume);
+  EXPECT_EQ(p.world_frame, "odom");  // REP 105
+  EXPECT_EQ(p.base_frame, "base_link");
+  EXPECT_FALSE(p.publish_clock);
   EXPECT_EQ(p.training.episodes, 662);
   EXPECT_EQ(p.agent.batch_size, 64);
   EXPECT_EQ(p.snake.body.link_count, 11);
@@ -287,6 +290,11 @@ TEST(TrainNodeParams, BadParametersAreErrorsNamingTheParameter)
   expectContains(error("{resume: 3}"), "resume");
   expectContains(error("{training: {episodes: 2.5}}"), "episodes");
   expectContains(error("{snake: 3}"), "snake");
+  expectContains(error("{publish_clock: maybe}"), "publish_clock");
+  // Frames tf2 would refuse, or one frame for both.
+  expectContains(error("{world_frame: ''}"), "world_frame");
+  expectContains(error("{base_frame: /base_link}"), "no leading '/'");
+  expectContains(error("{world_frame: mud/odom, base_frame: mud/odom}"), "other than ~world_frame");
   // Unknown keys, with a near-miss suggestion.
   e = error("{terain: mud}");
   expectContains(e, "terain");
