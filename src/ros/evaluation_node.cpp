@@ -9,6 +9,20 @@
 
 namespace snake_ddqn
 {
+namespace
+{
+/// The fields that EpisodeResult and EvaluationReport share: when, which terrain, which policy.
+template <class Msg>
+Msg evaluationMessage(const ros::Time& stamp, const std::string& terrain, const std::string& policy)
+{
+  Msg msg;
+  msg.header.stamp = stamp;
+  msg.terrain = terrain;
+  msg.policy = policy;
+  return msg;
+}
+}  // namespace
+
 EvaluationNode::EvaluationNode(const ros::NodeHandle& nh, const EvaluateNodeParams& params) : nh_(nh), params_(params)
 {
   task_ = std::make_unique<SnakeTask>(params_.task, params_.snake, params_.gaits, params_.terrain);
@@ -87,10 +101,7 @@ EvaluationSummary EvaluationNode::run(const std::function<bool()>& should_stop)
 
 void EvaluationNode::publishSummary(const EvaluationSummary& s)
 {
-  snake_ddqn::EvaluationReport msg;
-  msg.header.stamp = display_->stamp();
-  msg.terrain = params_.terrain_name;
-  msg.policy = params_.policy;
+  auto msg = evaluationMessage<snake_ddqn::EvaluationReport>(display_->stamp(), params_.terrain_name, params_.policy);
   msg.episodes = static_cast<uint32_t>(s.episodes);
   msg.episodes_requested = static_cast<uint32_t>(params_.episodes);
   msg.successes = static_cast<uint32_t>(s.successes);
@@ -111,10 +122,7 @@ void EvaluationNode::publishSummary(const EvaluationSummary& s)
 
 void EvaluationNode::publishEpisode(const EpisodeOutcome& o)
 {
-  snake_ddqn::EpisodeResult msg;
-  msg.header.stamp = display_->stamp();
-  msg.terrain = params_.terrain_name;
-  msg.policy = params_.policy;
+  auto msg = evaluationMessage<snake_ddqn::EpisodeResult>(display_->stamp(), params_.terrain_name, params_.policy);
   msg.episode = static_cast<uint32_t>(o.episode);
   msg.seed = o.seed;
   msg.reached_goal = o.reached_goal;

@@ -32,6 +32,14 @@ class RunControlTest(unittest.TestCase):
         rospy.wait_for_service(name, timeout=60.0)
         return rospy.ServiceProxy(name, srv_type)
 
+    def stop(self, node, *collectors):
+        """Ctrl-C: the node ends cleanly."""
+        node.interrupt()
+        code = node.wait(timeout=60)
+        self.assertEqual(code, 0, node.output)
+        for collector in collectors:
+            collector.close()
+
     def check_pause(self, node_name, collector, state):
         """~pause true: no new messages on `collector` or snake/state; ~pause false: they come again."""
         pause = self.service('/%s/pause' % node_name, SetBool)
@@ -46,47 +54,39 @@ class RunControlTest(unittest.TestCase):
         self.assertTrue(collector.wait_for(held + 2, 60.0), 'no messages after resuming')
         return pause
 
-    def test_training_pauses_resumes_and_saves_latest_now(self):
-        progress = Collector('/training/progress', TrainingProgress)
+    def start(self, node_type, name, topic, msg_type):
+        """Starts `name` and waits for two messages on its main `topic`; returns it and the collectors."""
+        main = Collector(topic, msg_type)
         state = Collector('/snake/state', SnakeState)
-        set_private_params('control_train', {'output_dir': self.output_dir})
-        node = NodeProcess('train_node', 'control_train')
-        self.assertTrue(progress.wait_for(2, 120.0), node.output)
+        set_private_params(name, {'output_dir': self.output_dir})
+        node = NodeProcess(node_type, name)
+        self.assertTrue(main.wait_for(2, 120.0), node.output)
+        return node, main, state
+
+    def test_training_pauses_resumes_and_saves_latest_now(self):
+        node, progress, state = self.start('train_node', 'control_train', '/training/progress', TrainingProgress)
         pause = self.check_pause('control_train', progress, state)
 
         latest = os.path.join(self.output_dir, 'latest.pt')
         self.assertFalse(os.path.exists(latest), 'checkpoint_every is 100000: no latest.pt yet')
         save = self.service('/control_train/save_checkpoint', Trigger)
-        self.assertTrue(pause(True).success)
-        answer = save()
+        answer = save()  # while training
         self.assertTrue(answer.success, answer.message)
         self.assertIn(latest, answer.message)
         self.assertTrue(os.path.isfile(latest))
         first = os.path.getmtime(latest)
         time.sleep(0.05)
-        answer = save()  # while paused too
+        self.assertTrue(pause(True).success)
+        answer = save()  # while paused
         self.assertTrue(answer.success, answer.message)
         self.assertGreaterEqual(os.path.getmtime(latest), first)
         self.assertTrue(pause(False).success)
-
-        node.interrupt()
-        code = node.wait(timeout=60)
-        self.assertEqual(code, 0, node.output)
-        progress.close()
-        state.close()
+        self.stop(node, progress, state)
 
     def test_evaluation_pauses_and_resumes(self):
-        episodes = Collector('/evaluation/episode', EpisodeResult)
-        state = Collector('/snake/state', SnakeState)
-        set_private_params('control_eval', {'output_dir': self.output_dir})
-        node = NodeProcess('evaluate_node', 'control_eval')
-        self.assertTrue(episodes.wait_for(2, 120.0), node.output)
+        node, episodes, state = self.start('evaluate_node', 'control_eval', '/evaluation/episode', EpisodeResult)
         self.check_pause('control_eval', episodes, state)
-        node.interrupt()
-        code = node.wait(timeout=60)
-        self.assertEqual(code, 0, node.output)
-        episodes.close()
-        state.close()
+        self.stop(node, episodes, state)
 
     def test_latched_summary_is_the_summary_csv_row(self):
         set_private_params('summary_eval', {'output_dir': self.output_dir})
