@@ -2,9 +2,14 @@
 // configured limits, pitch and yaw alternating, every frame carrying the base frame's prefix.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
+#include <regex>
 #include <string>
+#include <vector>
 
 #include "snake_ddqn/ros/snake_urdf.h"
+#include "snake_ddqn/sim/snake_world.h"
 
 namespace snake_ddqn
 {
@@ -48,6 +53,68 @@ TEST(SnakeUrdf, OneLinkPerBodyLinkAndOneLimitedJointPerJoint)
   const std::size_t joint_1 = urdf.find("<joint name=\"joint_1\"");
   ASSERT_NE(joint_1, std::string::npos);
   EXPECT_LT(urdf.find("0 -1 0", joint_1), urdf.find("0 0 -1", joint_1));
+}
+
+/// A joint of the URDF as robot_state_publisher reads it: origin in the parent's frame, axis.
+struct UrdfJoint
+{
+  Eigen::Vector3d origin;
+  Eigen::Vector3d axis;
+};
+
+std::vector<UrdfJoint> parseJoints(const std::string& urdf)
+{
+  const std::regex joint_re("<joint name=\"joint_[0-9]+\" type=\"revolute\">[^]*?<origin xyz=\"([^ ]+) ([^ ]+) "
+                            "([^\"]+)\"[^]*?<axis xyz=\"([^ ]+) ([^ ]+) ([^\"]+)\"");
+  std::vector<UrdfJoint> joints;
+  for (auto it = std::sregex_iterator(urdf.begin(), urdf.end(), joint_re); it != std::sregex_iterator(); ++it)
+  {
+    const std::smatch& m = *it;
+    joints.push_back({ Eigen::Vector3d(std::stod(m[1]), std::stod(m[2]), std::stod(m[3])),
+                       Eigen::Vector3d(std::stod(m[4]), std::stod(m[5]), std::stod(m[6])) });
+  }
+  return joints;
+}
+
+Eigen::Isometry3d poseOf(const LinkPose& p)
+{
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translate(Eigen::Vector3d(p.x, p.y, p.z));
+  t.rotate(Eigen::Quaterniond(p.qw, p.qx, p.qy, p.qz));
+  return t;
+}
+
+// The URDF's chain, driven by jointAngles() from the head link's pose (what robot_state_publisher does with
+// joint_states and our TF), puts every link where the simulation has it.
+TEST(SnakeUrdf, ItsKinematicsFromJointAnglesMatchTheSimulatedLinks)
+{
+  SnakeConfig snake;
+  SnakeWorld world(snake, TerrainConfig());
+  world.reset(0.0, 0.0, 0.3);
+  std::vector<double> targets;
+  for (int j = 0; j < snake.jointCount(); ++j)
+    targets.push_back(j % 3 == 0 ? 0.5 : (j % 3 == 1 ? -0.35 : 0.2));
+  world.setJointTargets(targets);
+  for (int k = 0; k < 240; ++k)
+    world.step();
+  const std::vector<double> q = world.jointAngles();
+  const std::vector<LinkPose> links = world.linkPoses();
+  ASSERT_EQ(static_cast<int>(links.size()), snake.body.link_count);
+  ASSERT_GT(std::abs(q[0]), 0.2);  // the body is bent, so a wrong sign or axis shows
+
+  const std::vector<UrdfJoint> joints = parseJoints(snakeUrdf(snake, "base_link"));
+  ASSERT_EQ(static_cast<int>(joints.size()), snake.jointCount());
+  Eigen::Isometry3d frame = poseOf(links[0]);  // the TF world -> base_link
+  for (int j = 0; j < snake.jointCount(); ++j)
+  {
+    frame = frame * Eigen::Translation3d(joints[j].origin) * Eigen::AngleAxisd(q[j], joints[j].axis);
+    // Every link but the head has its frame at its head-side joint, the box centre half a link behind.
+    const Eigen::Isometry3d centre = frame * Eigen::Translation3d(-0.5 * snake.body.link_length, 0.0, 0.0);
+    const Eigen::Isometry3d simulated = poseOf(links[j + 1]);
+    EXPECT_LT((centre.translation() - simulated.translation()).norm(), 2e-3) << "link " << j + 1;
+    const Eigen::AngleAxisd error(centre.rotation().transpose() * simulated.rotation());
+    EXPECT_LT(std::abs(error.angle()), 0.02) << "link " << j + 1;
+  }
 }
 
 }  // namespace
