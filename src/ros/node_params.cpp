@@ -21,7 +21,11 @@ const std::map<std::string, std::string> kEvaluateOnlyHints = {
   { "seed", "is an evaluate_node parameter: train_node reads ~training/seed" },
   { "policy", "is an evaluate_node parameter" },
   { "checkpoint", "is an evaluate_node parameter (to continue training set ~resume: true)" },
-  { "heuristic_threshold", "is an evaluate_node parameter" },
+  { "heuristic_threshold_deg", "is an evaluate_node parameter" },
+};
+/// Parameters renamed to say their unit.
+const std::map<std::string, std::string> kRenamedHints = {
+  { "heuristic_threshold", "was renamed heuristic_threshold_deg (the dead band is in degrees)" },
 };
 
 std::string absolutePath(const std::string& path)
@@ -49,6 +53,9 @@ const FieldTable<CommonNodeParams>& commonFields()
     field("publish_rate", &C::publish_rate, 0.0, 1000.0, "Hz", "pose, markers and TF at most this often"),
     field("real_time_factor", &C::real_time_factor, 0.0, 1000.0, "", "simulated / wall time; 0 = unpaced"),
     field("wait_for_subscribers", &C::wait_for_subscribers, 0.0, 3600.0, "s", "for the main topic's first one"),
+    field("world_frame", &C::world_frame, "fixed frame of poses, markers and TF"),
+    field("base_frame", &C::base_frame, "frame of the head link; its prefix names the other links"),
+    field("publish_clock", &C::publish_clock, "publish /clock with the simulated time"),
   };
   return table;
 }
@@ -62,7 +69,7 @@ const FieldTable<EvaluateNodeParams>& evaluateFields()
       field("seed", &E::seed, 0, LLONG_MAX, "", "episode i resets with episodeSeed(seed, i)"),
       field("policy", &E::policy, "checkpoint | heuristic | random"),
       field("checkpoint", &E::checkpoint, "with policy checkpoint"),
-      field("heuristic_threshold", &E::heuristic_threshold, 0.0, 180.0, "deg", "dead band of the heuristic"),
+      field("heuristic_threshold_deg", &E::heuristic_threshold, 0.0, 180.0, "deg", "dead band of the heuristic"),
     };
     t[2].choices = { "checkpoint", "heuristic", "random" };
     return t;
@@ -101,6 +108,15 @@ void readCommon(ConfigReader& reader, const YAML::Node& ns, const std::string& n
   sources.model_context = context + ": key 'model'";
   sources.terrain_context = context + ": key 'terrain'";
   readFields(reader, commonFields(), p);
+  // tf2 refuses a frame id that is empty or starts with '/'.
+  const auto check_frame = [&context](const std::string& key, const std::string& frame) {
+    if (frame.empty() || frame.front() == '/')
+      failKey(context, key, "value '" + frame + "' is invalid: expected a tf2 frame id (not empty, no leading '/')");
+  };
+  check_frame("world_frame", p.world_frame);
+  check_frame("base_frame", p.base_frame);
+  if (p.base_frame == p.world_frame)
+    failKey(context, "base_frame", "value '" + p.base_frame + "' is invalid: expected a frame other than ~world_frame");
   static_cast<RunConfig&>(p) = loadRunConfig(sources);
   addAll(p.node_values, fieldsToYaml(commonFields(), p));
 }
@@ -165,6 +181,7 @@ EvaluateNodeParams evaluateNodeParamsFromYaml(const YAML::Node& ns, const std::s
   if (ns.IsDefined() && !ns.IsNull() && !ns.IsMap())
     throw ConfigError(context + ": the private namespace holds a single value: expected parameters under it");
   rejectKeysOfTheOtherNode(ns, context, kTrainOnlyHints);
+  rejectKeysOfTheOtherNode(ns, context, kRenamedHints);
   ConfigReader reader(ns, context);
   EvaluateNodeParams p;
   readCommon(reader, ns, ns_name, defaults, p);
