@@ -36,8 +36,7 @@
 
   <!-- The body of the node's own configuration, for robot_state_publisher (the links' TF from joint_states)
        and RViz's RobotModel. -->
-  <param unless="$(eval arg('overrides') != '')" name="robot_description" command="rosrun snake_ddqn snake_urdf --config-dir $(find snake_ddqn)/config --base-frame $(arg base_frame) --overrides $(arg config)"/>
-  <param if="$(eval arg('overrides') != '')" name="robot_description" command="rosrun snake_ddqn snake_urdf --config-dir $(find snake_ddqn)/config --base-frame $(arg base_frame) --overrides $(arg config) --overrides $(arg overrides)"/>
+  <param name="robot_description" command="$(eval 'rosrun snake_ddqn snake_urdf --config-dir ' + find('snake_ddqn') + '/config --base-frame ' + arg('base_frame') + (' --model ' + arg('model') if arg('model') else '') + ' --overrides ' + arg('config') + (' --overrides ' + arg('overrides') if arg('overrides') else ''))"/>
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" output="log"/>
   <param if="$(arg use_sim_time)" name="/use_sim_time" type="bool" value="true"/>
   <node pkg="snake_ddqn" type="evaluate_node" name="evaluate_node" output="$(arg output)" required="$(arg required)">

@@ -14,13 +14,15 @@ int main(int argc, char** argv)
 {
   std::string config_dir;
   std::string base_frame = "base_link";
+  std::string model;
   std::vector<std::string> override_files;
-  snake_ddqn::CommandLine cli("snake_urdf", "Prints the URDF of the snake of <config-dir>/snake.yaml with the snake "
-                                            "sections of the --overrides files merged over it (the body a node of "
+  snake_ddqn::CommandLine cli("snake_urdf", "Prints the URDF of the snake of <config-dir>/snake.yaml with the physics "
+                                            "model and the snake sections of the --overrides files merged over it (the body a node of "
                                             "the same files simulates). Exit status 0, or 2 for bad input.");
   cli.text("--config-dir", config_dir, "the run's config directory (snake.yaml)", true, "DIR")
       .text("--base-frame", base_frame, "frame of the head link; its prefix up to the last '/' prefixes the others",
             false, "NAME")
+      .text("--model", model, snake_ddqn::kModelOptionHelp, false, "NAME|FILE")
       .list("--overrides", override_files, "a YAML file whose 'snake' section (if any) overrides snake.yaml; "
                                            "repeatable, later files win; other sections are ignored");
   cli.parse(argc, argv);
@@ -29,6 +31,7 @@ int main(int argc, char** argv)
     snake_ddqn::RunSources sources;
     sources.config_dir = config_dir;
     sources.terrain = "";
+    sources.model = model;
     YAML::Node snake(YAML::NodeType::Map);
     for (const std::string& file : override_files)
     {
