@@ -63,9 +63,10 @@ phase() {  # prints how long the previous phase took, then names the next one
 }
 
 echo "[run] set-up"
-# Only what the main job runs is built here (scripts/test.sh builds the rest: tests, tools, benchmarks).
+# Only what the main job runs is built here (the nodes, the URDF generator of their launch files, snake_probe,
+# the messages); scripts/test.sh builds the rest: tests, tools, benchmarks.
 if [[ $SKIP_SETUP -eq 0 ]]; then
-  SNAKE_DDQN_TARGETS="train_node evaluate_node snake_probe snake_ddqn_generate_messages" "$REPO/scripts/setup.sh"
+  SNAKE_DDQN_TARGETS="train_node evaluate_node snake_urdf snake_probe snake_ddqn_generate_messages" "$REPO/scripts/setup.sh"
 fi
 export PATH="/usr/bin:$PATH"
 # ROS setup files read unset variables: source them without -u.
