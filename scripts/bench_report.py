@@ -229,7 +229,7 @@ def main():
         w("| loop | protocol wall [s] | training wall [s] | training CPU [s] | env steps | physics work [s] | "
           "evaluation wall [s] (threads) | record hash |")
         w("|---|---:|---:|---:|---:|---:|---:|---|")
-        for p, name in ((ovl, "overlapped (default)"), (seq, "sequential")):
+        for p, name in ((ovl, "overlapped"), (seq, "sequential (default)")):
             if not f.has(p + "train_wall_s"):
                 continue
             w(f"| {name} | {fmt(f.med(p + 'protocol_wall_s'), 1)} | {fmt(f.med(p + 'train_wall_s'), 1)} | "
