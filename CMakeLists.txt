@@ -99,6 +99,7 @@ add_library(snake_ddqn_rl
   src/rl/evaluator.cpp
   src/rl/training_log.cpp
   src/rl/run_directory.cpp
+  src/rl/terrain_sweep.cpp
 )
 target_link_libraries(snake_ddqn_rl PUBLIC snake_ddqn_sim)
 target_compile_options(snake_ddqn_rl PRIVATE ${SNAKE_DDQN_WARNINGS})
@@ -214,6 +215,12 @@ target_link_libraries(bench_protocol snake_ddqn_agent)
 target_compile_options(bench_protocol PRIVATE ${SNAKE_DDQN_WARNINGS})
 
 # ---------------------------------------------------------------------------------------------------------
+# terrain_sweep: policies on a grid of terrains (scripts/terrain_sweep.sh).
+add_executable(terrain_sweep src/tools/terrain_sweep.cpp)
+target_link_libraries(terrain_sweep snake_ddqn_agent)
+target_compile_definitions(terrain_sweep PRIVATE SNAKE_DDQN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_options(terrain_sweep PRIVATE ${SNAKE_DDQN_WARNINGS})
+
 # snake_train: train_node's training without ROS (crash/kill tests, soak runs).
 add_executable(snake_train src/tools/snake_train.cpp)
 target_link_libraries(snake_train snake_ddqn_agent)
@@ -221,7 +228,7 @@ target_compile_definitions(snake_train PRIVATE SNAKE_DDQN_CONFIG_DIR="${CMAKE_CU
 target_compile_options(snake_train PRIVATE ${SNAKE_DDQN_WARNINGS})
 
 # ---------------------------------------------------------------------------------------------------------
-install(TARGETS snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent snake_probe
+install(TARGETS snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent snake_probe terrain_sweep
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -255,7 +262,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_snake_world PRIVATE ${SNAKE_DDQN_TEST_DEFS})
 
   foreach(core_test test_state_encoding test_replay_memory test_agent_config test_snake_task test_run_directory
-          test_training_log test_run_config test_cli)
+          test_training_log test_run_config test_cli test_terrain_sweep)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
     target_link_libraries(${core_test} snake_ddqn_rl GTest::gtest_main)
     target_compile_definitions(${core_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})
@@ -318,6 +325,13 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_probe_cli PRIVATE ${SNAKE_DDQN_TEST_DEFS}
     SNAKE_PROBE_EXECUTABLE="$<TARGET_FILE:snake_probe>")
   target_compile_options(test_probe_cli PRIVATE ${SNAKE_DDQN_WARNINGS})
+  # The terrain sweep tool and its plot script end to end on a small grid.
+  catkin_add_gtest(test_terrain_sweep_cli test/test_terrain_sweep_cli.cpp)
+  target_link_libraries(test_terrain_sweep_cli GTest::gtest_main)
+  add_dependencies(test_terrain_sweep_cli terrain_sweep)
+  target_compile_definitions(test_terrain_sweep_cli PRIVATE ${SNAKE_DDQN_TEST_DEFS}
+    TERRAIN_SWEEP_EXECUTABLE="$<TARGET_FILE:terrain_sweep>")
+  target_compile_options(test_terrain_sweep_cli PRIVATE ${SNAKE_DDQN_WARNINGS})
   # The main job's Table II script: mean and spread over seeds, a missing evaluation fails.
   catkin_add_gtest(test_table2_script test/test_table2_script.cpp)
   target_link_libraries(test_table2_script GTest::gtest_main)

@@ -11,6 +11,7 @@
 #include "snake_ddqn/rl/agent_config.h"
 #include "snake_ddqn/sim/gait_generator.h"
 #include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/rl/terrain_sweep.h"
 #include "snake_ddqn/sim/snake_config.h"
 #include "snake_ddqn/sim/terrain.h"
 
@@ -54,12 +55,14 @@ TEST(ShippedConfig, EveryYamlFileLoads)
       snake_ddqn::TrainingConfig training;
       EXPECT_NO_THROW(snake_ddqn::loadDdqnConfig(path, agent, training));
     }
+    else if (name == "sweep.yaml")
+      EXPECT_NO_THROW(snake_ddqn::loadSweepConfig(path));
     else
       ADD_FAILURE() << "no loader test for shipped config file " << name;
     ++loaded;
   }
   closedir(dir);
-  EXPECT_EQ(loaded, 5);
+  EXPECT_EQ(loaded, 6);
 }
 
 TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)

@@ -44,6 +44,8 @@ protected:
 class HeuristicPolicy : public Policy
 {
 public:
+  /// The dead band of Table II's baseline [deg]: the 15-degree heuristic.
+  static constexpr double kDefaultThresholdDeg = 15.0;
   /// \param threshold_deg dead band around beta = 0 in which the snake goes straight [deg], >= 0
   explicit HeuristicPolicy(double threshold_deg);
   int selectAction(const Observation& observation, const EnvironmentInfo& info) override;

@@ -65,7 +65,7 @@ struct EvaluateNodeParams : CommonNodeParams
   std::string policy = "checkpoint";    ///< ~policy: checkpoint | heuristic | random
   std::string checkpoint;               ///< ~checkpoint (default NodeDefaults::default_checkpoint; checked to
                                         ///< exist when policy is checkpoint)
-  double heuristic_threshold = 15.0;    ///< ~heuristic_threshold_deg: dead band of the heuristic [deg]
+  double heuristic_threshold = HeuristicPolicy::kDefaultThresholdDeg;  ///< ~heuristic_threshold_deg: dead band [deg]
 };
 
 /// Reads and validates train_node's private namespace `ns` (a mapping, or null when empty). `ns_name`

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The terrain sweep: a policy (default the shipped models/best.pt) and the heuristic on every cell of the
+# grid of config/sweep.yaml, 50 episodes per cell, the same starts and goals for both, on every core; then
+# the table and the heat maps (scripts/plot_sweep.py).
+#
+# usage: scripts/terrain_sweep.sh [--checkpoint FILE] [--sweep FILE] [--episodes N] [--random] [--model NAME|FILE]
+#                                 [--out DIR] [--skip-setup]
+#   --random adds the random policy; --out defaults to results/sweep_<date>.
+# Writes DIR/sweep.csv, DIR/sweep_config.yaml (the values in effect), DIR/sweep.md, DIR/sweep_success.png
+# and DIR/sweep_steps.png.
+set -euo pipefail
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+ARGS=(--policy checkpoint --policy heuristic)
+OUT="$REPO/results/sweep_$(date +%Y%m%d-%H%M%S)"
+SKIP_SETUP=0
+while (($#)); do
+  case "$1" in
+    --checkpoint|--sweep|--episodes|--model) ARGS+=("$1" "$2"); shift 2 ;;
+    --random) ARGS+=(--policy random); shift ;;
+    --out) OUT="$2"; shift 2 ;;
+    --skip-setup) SKIP_SETUP=1; shift ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    *) echo "terrain_sweep.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+if [[ $SKIP_SETUP -eq 0 ]]; then SNAKE_DDQN_TARGETS="terrain_sweep" "$REPO/scripts/setup.sh"; fi
+start=$SECONDS
+"$REPO/.catkin_ws/devel/lib/snake_ddqn/terrain_sweep" --out "$OUT" "${ARGS[@]}"
+/usr/bin/python3 "$REPO/scripts/plot_sweep.py" --csv "$OUT/sweep.csv" --terrains "$REPO/config/terrains.yaml"
+echo "[sweep] $((SECONDS - start)) s; results: $OUT"
