@@ -128,6 +128,7 @@ def heat_maps(axes, cells, policy, baseline, marks, metric, out):
                 ax.plot(px, py, marker="o", markerfacecolor="none", markeredgecolor="black", markersize=12)
                 ax.annotate(name, (px, py), textcoords="offset points", xytext=(0, 9), ha="center", fontsize=8)
     fig.suptitle(title)
+    fig.subplots_adjust(wspace=0.35)  # room for each panel's y label
     fig.colorbar(image, ax=axs[0].tolist(), shrink=0.85)
     fig.savefig(out, dpi=110)
     plt.close(fig)
