@@ -12,7 +12,8 @@ set -euo pipefail
 
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
-# Debian packages: ROS 1 (it lives in /usr on Debian), Bullet, libtorch, Eigen, yaml-cpp, gtest, matplotlib.
+# Debian packages: ROS 1 (it lives in /usr on Debian), Bullet, libtorch, Eigen, yaml-cpp, gtest, matplotlib,
+# PyYAML (scripts/plot_sweep.py reads terrains.yaml), Xvfb and ImageMagick (scripts/rviz_screenshot.sh).
 PACKAGES=(
   build-essential cmake g++ pkg-config
   catkin python3-catkin-pkg python3-rospkg python3-empy
@@ -23,7 +24,7 @@ PACKAGES=(
   ros-std-msgs ros-geometry-msgs ros-visualization-msgs ros-tf2-msgs libtf2-ros-dev
   ros-sensor-msgs libsensor-msgs-dev python3-sensor-msgs libstd-srvs-dev python3-std-srvs libros-rosgraph-msgs-dev python3-tf2-msgs
   libbullet-dev libtorch-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
-  python3-matplotlib python3-numpy
+  python3-matplotlib python3-numpy python3-yaml
   xvfb imagemagick python3-pil
 )
 
