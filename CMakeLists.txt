@@ -99,6 +99,7 @@ add_library(snake_ddqn_rl
   src/rl/evaluator.cpp
   src/rl/training_log.cpp
   src/rl/run_directory.cpp
+  src/rl/terrain_randomisation.cpp
   src/rl/terrain_sweep.cpp
 )
 target_link_libraries(snake_ddqn_rl PUBLIC snake_ddqn_sim)

@@ -137,6 +137,9 @@ void Trainer::Impl::endEpisode(EpisodeRecord& rec, std::chrono::steady_clock::ti
   rec.total_steps = progress.total_steps;
   rec.epsilon = epsilonNow();
   rec.sim_time = stepper->simTime();
+  // The ground does not change within an episode (a stepper's early step never starts the next episode).
+  if (const std::optional<TerrainConfig> terrain = env.info().terrain)
+    rec.terrain_parameters = terrainParameterValues(*terrain);
   progress.last_episode_reward = rec.reward;
 
   // Every target_update_episodes episodes the target net becomes a copy of the online net.

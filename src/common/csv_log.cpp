@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 
 namespace snake_ddqn
@@ -12,16 +13,23 @@ namespace snake_ddqn
 CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns)
   : path_(path), columns_(columns.size())
 {
+  std::string header;
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    header += (i ? "," : "") + columns[i];
+  // Rows appended to a file of other columns would be misread: refuse it (a run of another version).
+  {
+    std::ifstream existing(path);
+    std::string first_line;
+    if (existing && std::getline(existing, first_line) && first_line != header)
+      throw std::runtime_error(path + ": its columns are '" + first_line + "': expected '" + header +
+                               "' (a log written by another version of snake_ddqn: start a new run)");
+  }
   file_ = std::fopen(path.c_str(), "a");
   if (!file_)
     throw std::runtime_error(path + ": cannot open for writing: " + std::strerror(errno));
   std::fseek(file_, 0, SEEK_END);
   if (std::ftell(file_) == 0)
-  {
-    for (std::size_t i = 0; i < columns.size(); ++i)
-      std::fprintf(file_, "%s%s", i ? "," : "", columns[i].c_str());
-    std::fprintf(file_, "\n");
-  }
+    std::fprintf(file_, "%s\n", header.c_str());
 }
 
 CsvLog::~CsvLog()

@@ -7,7 +7,8 @@
 
 namespace snake_ddqn
 {
-const std::vector<std::string> kRunSections = { "snake", "gaits", "task", "agent", "training", "terrains" };
+const std::vector<std::string> kRunSections = { "snake",    "gaits",    "task", "agent",
+                                                "training", "terrains", "terrain_randomisation" };
 
 namespace
 {
@@ -57,6 +58,23 @@ YAML::Node layered(const std::string& path, const std::vector<std::string>& sect
       merged = mergeYaml(merged, over);
   }
   source = path + (over_names.empty() ? "" : " with " + over_names + " over it");
+  return merged;
+}
+
+/// Section `section` of every layer merged in order, without a base file (undefined when no layer has it);
+/// `source` receives the layers' names.
+YAML::Node layeredWithoutBase(const std::string& section, const std::vector<OverrideLayer>& layers,
+                              std::string& source)
+{
+  YAML::Node merged;
+  for (const OverrideLayer& layer : layers)
+  {
+    const YAML::Node value = yamlMember(layer.root, section);
+    if (!value.IsDefined())
+      continue;
+    merged = merged.IsDefined() ? mergeYaml(merged, value) : YAML::Clone(value);
+    source += (source.empty() ? "" : ", then ") + layer.sectionName(section);
+  }
   return merged;
 }
 
@@ -162,6 +180,12 @@ RunConfig loadRunConfig(const RunSources& sources)
   });
   if (!run.terrain_name.empty())
     run.terrain = withContext(sources.terrain_context, [&] { return run.terrains.get(run.terrain_name); });
+
+  std::string randomisation_source;
+  const YAML::Node randomisation = layeredWithoutBase("terrain_randomisation", layers, randomisation_source);
+  run.terrain_randomisation = terrainRandomisationFromYaml(randomisation, randomisation_source);
+  if (run.terrain_randomisation.enabled() && !run.terrain_name.empty())
+    checkTerrainRandomisation(run.terrain_randomisation, run.terrain, randomisation_source);
   return run;
 }
 
@@ -178,9 +202,19 @@ YAML::Node RunConfig::effective() const
   const YAML::Node ddqn = YAML::Load(ddqnConfigToYaml(agent, training));
   node["agent"] = ddqn["agent"];
   node["training"] = ddqn["training"];
+  node["terrain_randomisation"] = terrainRandomisationToYaml(terrain_randomisation);
   if (!terrain_name.empty())
     node["terrain_definition"] = terrainToYaml(terrain);
   return node;
+}
+
+void requireFixedTerrain(const RunConfig& run, const std::string& context)
+{
+  if (run.terrain_randomisation.enabled())
+    throw ConfigError(context + ": key 'terrain_randomisation': " +
+                      std::to_string(run.terrain_randomisation.ranges.size()) +
+                      " ranges given: expected none (terrain randomisation is a training option; this program "
+                      "evaluates on the terrains it is given)");
 }
 
 std::string RunConfig::describe() const

@@ -11,7 +11,7 @@ namespace snake_ddqn
 {
 SnakeTask::SnakeTask(const TaskConfig& task, const SnakeConfig& snake, const GaitConfig& gaits,
                      const TerrainConfig& terrain)
-  : config_(task), simulator_(snake, gaits, terrain)
+  : config_(task), simulator_(snake, gaits, terrain), base_terrain_(terrain)
 {
   config_.validate();
   if (static_cast<int>(gaits.gaits.size()) != kGaitCount)
@@ -19,8 +19,18 @@ SnakeTask::SnakeTask(const TaskConfig& task, const SnakeConfig& snake, const Gai
                       " gaits: expected " + std::to_string(kGaitCount) + " (the action space)");
 }
 
+void SnakeTask::setTerrainRandomisation(const TerrainRandomisation& randomisation)
+{
+  checkTerrainRandomisation(randomisation, base_terrain_, "terrain_randomisation");
+  randomisation_ = randomisation;
+  if (!randomisation_.enabled())
+    simulator_.world().setTerrain(base_terrain_);
+}
+
 Observation SnakeTask::reset(std::uint64_t seed)
 {
+  if (randomisation_.enabled())
+    simulator_.world().setTerrain(drawTerrain(randomisation_, base_terrain_, seed));
   std::mt19937_64 rng(seed);
   const double half_x = config_.arena_length / 2.0 - config_.start_margin;
   const double half_y = config_.arena_width / 2.0 - config_.start_margin;
@@ -89,6 +99,7 @@ EnvironmentInfo SnakeTask::info() const
   info.sim_time = simTime();
   info.beta_deg = beta();
   info.goal_distance = distanceToGoal();
+  info.terrain = simulator_.world().terrainConfig();
   return info;
 }
 
@@ -107,6 +118,13 @@ double SnakeTask::distanceToGoal() const
 double SnakeTask::simTime() const
 {
   return simulator_.world().time();
+}
+
+std::unique_ptr<SnakeTask> makeTrainingTask(const RunConfig& run)
+{
+  auto task = std::make_unique<SnakeTask>(run.task, run.snake, run.gaits, run.terrain);
+  task->setTerrainRandomisation(run.terrain_randomisation);
+  return task;
 }
 
 }  // namespace snake_ddqn

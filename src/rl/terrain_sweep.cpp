@@ -29,17 +29,6 @@ const FieldTable<SweepConfig>& sweepFields()
   return table;
 }
 
-/// The terrain parameters an axis may name: the keys of terrains.yaml's entries.
-std::vector<std::string> terrainParameters()
-{
-  std::vector<std::string> names;
-  const YAML::Node fields = terrainToYaml(TerrainConfig());
-  for (auto it = fields.begin(); it != fields.end(); ++it)
-    if (it->first.Scalar() != "name")
-      names.push_back(it->first.Scalar());
-  return names;
-}
-
 std::string number(double value)
 {
   std::ostringstream out;
@@ -54,16 +43,10 @@ SweepConfig sweepConfigFromYaml(const YAML::Node& root, const std::string& sourc
   ConfigReader top(root, source);
   readFields(top, sweepFields(), config);
   ConfigReader axes = top.child("axes");
-  const std::vector<std::string> parameters = terrainParameters();
   std::size_t cells = 1;
   for (const std::string& parameter : axes.keys())
   {
-    if (std::find(parameters.begin(), parameters.end(), parameter) == parameters.end())
-    {
-      const std::string near = closestMatch(parameter, parameters);
-      throw ConfigError(axes.context() + ": unknown terrain parameter '" + parameter + "': expected one of " +
-                        describeChoices(parameters) + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
-    }
+    requireTerrainParameter(parameter, axes.context());
     SweepAxis axis{ parameter, axes.getDoubleList(parameter, {}, -1e12, 1e12) };
     if (axis.values.empty())
       axes.fail(parameter, "[]", "a list of at least one value");
@@ -111,8 +94,6 @@ std::vector<SweepCell> sweepCells(const SweepConfig& config, const TerrainConfig
     count *= axis.values.size();
   std::vector<SweepCell> cells;
   cells.reserve(count);
-  YAML::Node base_yaml = terrainToYaml(base);
-  base_yaml.remove("name");
   for (std::size_t index = 0; index < count; ++index)
   {
     SweepCell cell;
@@ -124,20 +105,17 @@ std::vector<SweepCell> sweepCells(const SweepConfig& config, const TerrainConfig
       cell.values[a] = config.axes[a].values[rest % config.axes[a].values.size()];
       rest /= config.axes[a].values.size();
     }
-    // The cell's terrain through the terrains file's own reader: the same ranges and checks.
-    YAML::Node terrain = YAML::Clone(base_yaml);
+    cell.terrain = base;
+    cell.terrain.name = "cell_" + std::to_string(index);
     std::string description;
     for (std::size_t a = 0; a < config.axes.size(); ++a)
     {
-      terrain[config.axes[a].parameter] = doubleToYamlText(cell.values[a]);
+      setTerrainParameter(cell.terrain, config.axes[a].parameter, cell.values[a]);
       description += (a ? ", " : "") + config.axes[a].parameter + " " + number(cell.values[a]);
     }
-    const std::string name = "cell_" + std::to_string(index);
-    YAML::Node root;
-    root["terrains"][name] = terrain;
-    cell.terrain = TerrainLibrary::fromYaml(root, "sweep cell " + std::to_string(index) + " (" + description +
-                                                      ", the rest from terrain '" + base.name + "')")
-                       .get(name);
+    // The same ranges and checks as a terrains file's entry.
+    validateTerrain(cell.terrain, "sweep cell " + std::to_string(index) + " (" + description + ", the rest from terrain '" +
+                                      base.name + "')");
     cells.push_back(std::move(cell));
   }
   return cells;

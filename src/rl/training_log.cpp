@@ -1,6 +1,10 @@
 #include "snake_ddqn/rl/training_log.h"
 
 #include <filesystem>
+#include <limits>
+#include <stdexcept>
+
+#include "snake_ddqn/sim/terrain.h"
 
 namespace snake_ddqn
 {
@@ -12,7 +16,7 @@ double count(long long n)
 }
 
 /// The largest column count of a log (a row is built on the stack).
-constexpr std::size_t kMaxColumns = 16;
+constexpr std::size_t kMaxColumns = 32;
 
 template <class Record>
 void writeRow(CsvLog& log, const std::vector<LogColumn<Record>>& columns, const Record& record)
@@ -21,6 +25,34 @@ void writeRow(CsvLog& log, const std::vector<LogColumn<Record>>& columns, const 
   for (std::size_t i = 0; i < columns.size(); ++i)
     row[i] = columns[i].value(record);
   log.row(row, columns.size());
+}
+
+std::vector<LogColumn<EpisodeRecord>> makeEpisodeLogColumns()
+{
+  using R = EpisodeRecord;
+  std::vector<LogColumn<R>> columns = {
+    { "episode", [](const R& r) { return count(r.episode); } },
+    { "total_steps", [](const R& r) { return count(r.total_steps); } },
+    { "epsilon", [](const R& r) { return r.epsilon; } },
+    { "reward", [](const R& r) { return r.reward; } },
+    { "steps", [](const R& r) { return count(r.steps); } },
+    { "reached_goal", [](const R& r) { return count(r.reached_goal); } },
+    { "truncated", [](const R& r) { return count(r.truncated); } },
+    { "failed", [](const R& r) { return count(r.failed); } },
+    { "mean_loss", [](const R& r) { return r.mean_loss; } },
+    { "mean_max_q", [](const R& r) { return r.mean_max_q; } },
+    { "wall_time", [](const R& r) { return r.wall_time; } },
+    { "sim_time", [](const R& r) { return r.sim_time; } },
+  };
+  const std::vector<std::string>& parameters = terrainParameterNames();
+  for (std::size_t i = 0; i < parameters.size(); ++i)
+    columns.push_back({ "terrain_" + parameters[i], [i](const R& r) {
+                         return i < r.terrain_parameters.size() ? r.terrain_parameters[i]
+                                                                : std::numeric_limits<double>::quiet_NaN();
+                       } });
+  if (columns.size() > kMaxColumns)
+    throw std::logic_error("episodes.csv: more columns than kMaxColumns");
+  return columns;
 }
 }  // namespace
 
@@ -41,21 +73,7 @@ const std::vector<LogColumn<StepRecord>>& stepLogColumns()
 
 const std::vector<LogColumn<EpisodeRecord>>& episodeLogColumns()
 {
-  using R = EpisodeRecord;
-  static const std::vector<LogColumn<R>> columns = {
-    { "episode", [](const R& r) { return count(r.episode); } },
-    { "total_steps", [](const R& r) { return count(r.total_steps); } },
-    { "epsilon", [](const R& r) { return r.epsilon; } },
-    { "reward", [](const R& r) { return r.reward; } },
-    { "steps", [](const R& r) { return count(r.steps); } },
-    { "reached_goal", [](const R& r) { return count(r.reached_goal); } },
-    { "truncated", [](const R& r) { return count(r.truncated); } },
-    { "failed", [](const R& r) { return count(r.failed); } },
-    { "mean_loss", [](const R& r) { return r.mean_loss; } },
-    { "mean_max_q", [](const R& r) { return r.mean_max_q; } },
-    { "wall_time", [](const R& r) { return r.wall_time; } },
-    { "sim_time", [](const R& r) { return r.sim_time; } },
-  };
+  static const std::vector<LogColumn<EpisodeRecord>> columns = makeEpisodeLogColumns();
   return columns;
 }
 

@@ -11,7 +11,7 @@ namespace snake_ddqn
 {
 TrainingNode::TrainingNode(const ros::NodeHandle& nh, const TrainNodeParams& params) : nh_(nh), params_(params)
 {
-  task_ = std::make_unique<SnakeTask>(params_.task, params_.snake, params_.gaits, params_.terrain);
+  task_ = makeTrainingTask(params_);
   trainer_ = std::make_unique<Trainer>(params_.agent, params_.training, *task_);
   if (params_.resume)
   {

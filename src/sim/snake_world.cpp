@@ -452,6 +452,12 @@ void SnakeWorld::reset(double x, double y, double yaw)
   impl_->build(x, y, yaw);
 }
 
+void SnakeWorld::setTerrain(const TerrainConfig& terrain)
+{
+  validateTerrain(terrain, "SnakeWorld::setTerrain: terrain '" + terrain.name + "'");
+  impl_->terrain = terrain;
+}
+
 void SnakeWorld::setJointTargets(const std::vector<double>& angles)
 {
   static const std::vector<double> kNoVelocities;

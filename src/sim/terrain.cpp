@@ -1,5 +1,7 @@
 #include "snake_ddqn/sim/terrain.h"
 
+#include <algorithm>
+
 #include "snake_ddqn/common/config_fields.h"
 
 namespace snake_ddqn
@@ -24,18 +26,76 @@ const FieldTable<TerrainConfig>& terrainFields()
   return table;
 }
 
+const char* const kSoftContactRule = "a positive value exactly when contact_stiffness is positive (both 0 = rigid ground)";
+
 TerrainConfig terrainFromYaml(ConfigReader reader, const std::string& name)
 {
   TerrainConfig t;
   t.name = name;
   readFields(reader, terrainFields(), t);
   if ((t.contact_stiffness > 0.0) != (t.contact_damping > 0.0))
-    reader.fail("contact_damping", std::to_string(t.contact_damping),
-                "a positive value exactly when contact_stiffness is positive (both 0 = rigid ground)");
+    reader.fail("contact_damping", doubleToYamlText(t.contact_damping), kSoftContactRule);
   reader.finish();
   return t;
 }
+
+/// The table's member of parameter `name` (every row is a double).
+double TerrainConfig::*terrainMember(const std::string& name)
+{
+  for (const ConfigField<TerrainConfig>& f : terrainFields())
+    if (f.key == name)
+      return std::get<double TerrainConfig::*>(f.member);
+  requireTerrainParameter(name, "terrain");
+  return nullptr;  // not reached: requireTerrainParameter threw
+}
 }  // namespace
+
+const std::vector<std::string>& terrainParameterNames()
+{
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> keys;
+    for (const ConfigField<TerrainConfig>& f : terrainFields())
+      keys.push_back(f.key);
+    return keys;
+  }();
+  return names;
+}
+
+void requireTerrainParameter(const std::string& name, const std::string& context)
+{
+  const std::vector<std::string>& names = terrainParameterNames();
+  if (std::find(names.begin(), names.end(), name) != names.end())
+    return;
+  const std::string near = closestMatch(name, names);
+  throw ConfigError(context + ": unknown terrain parameter '" + name + "': expected one of " + describeChoices(names) +
+                    (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+}
+
+double terrainParameter(const TerrainConfig& terrain, const std::string& name)
+{
+  return terrain.*terrainMember(name);
+}
+
+void setTerrainParameter(TerrainConfig& terrain, const std::string& name, double value)
+{
+  terrain.*terrainMember(name) = value;
+}
+
+std::vector<double> terrainParameterValues(const TerrainConfig& terrain)
+{
+  std::vector<double> values;
+  for (const ConfigField<TerrainConfig>& f : terrainFields())
+    values.push_back(terrain.*std::get<double TerrainConfig::*>(f.member));
+  return values;
+}
+
+void validateTerrain(const TerrainConfig& terrain, const std::string& context)
+{
+  checkFields(context, terrainFields(), terrain);
+  if ((terrain.contact_stiffness > 0.0) != (terrain.contact_damping > 0.0))
+    throw ConfigError(context + ": key 'contact_damping': value '" + doubleToYamlText(terrain.contact_damping) +
+                      "' is invalid: expected " + kSoftContactRule);
+}
 
 YAML::Node terrainToYaml(const TerrainConfig& terrain)
 {

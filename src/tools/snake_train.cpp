@@ -93,7 +93,7 @@ int main(int argc, char** argv)
   {
     RunConfig run = loadRunConfig(args.run);
     run.training.output_dir = args.output_dir;
-    task = std::make_unique<SnakeTask>(run.task, run.snake, run.gaits, run.terrain);
+    task = makeTrainingTask(run);
     trainer = std::make_unique<Trainer>(run.agent, run.training, *task);
     if (args.resume)
     {

@@ -106,6 +106,7 @@ int main(int argc, char** argv)
   try
   {
     const RunConfig run = loadRunConfig(args.run);
+    requireFixedTerrain(run, "terrain_sweep");
     SweepConfig sweep = loadSweepConfig(args.sweep_file);
     if (args.episodes > 0)
       sweep.episodes = static_cast<int>(args.episodes);

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "snake_ddqn/rl/observation.h"
+#include "snake_ddqn/sim/terrain.h"
 
 namespace snake_ddqn
 {
@@ -28,6 +29,7 @@ struct EnvironmentInfo
   std::optional<double> sim_time;       ///< simulated time since the last reset [s]
   std::optional<double> beta_deg;       ///< the goal's bearing beta = theta - yaw [deg] in [-180, 180]
   std::optional<double> goal_distance;  ///< head to goal [m]
+  std::optional<TerrainConfig> terrain; ///< the ground of the running episode
 };
 
 class Environment

@@ -12,14 +12,16 @@
 
 #include "snake_ddqn/rl/agent_config.h"
 #include "snake_ddqn/rl/task_config.h"
+#include "snake_ddqn/rl/terrain_randomisation.h"
 #include "snake_ddqn/sim/snake_config.h"
 #include "snake_ddqn/sim/terrain.h"
 
 namespace snake_ddqn
 {
 /// The sections an override (a file or the `overrides` mapping) may hold: snake, gaits, task (merged over
-/// snake.yaml, gaits.yaml, task.yaml), agent, training (over the two sections of ddqn.yaml) and terrains (a
-/// mapping of terrain names to contact parameters, merged over the terrains file's `terrains:`).
+/// snake.yaml, gaits.yaml, task.yaml), agent, training (over the two sections of ddqn.yaml), terrains (a
+/// mapping of terrain names to contact parameters, merged over the terrains file's `terrains:`) and
+/// terrain_randomisation (no base file: off unless an override gives ranges; config/randomised.yaml).
 extern const std::vector<std::string> kRunSections;
 
 /// The help text of every program's --model option (RunSources::model).
@@ -65,9 +67,12 @@ struct RunConfig
   TrainingConfig training;
   TerrainLibrary terrains;  ///< every terrain of terrains_file, with the overrides' terrains section
   TerrainConfig terrain;    ///< terrains.get(terrain_name) when a terrain was selected
+  /// Training episodes' terrains drawn around `terrain` (checked against it when a terrain was selected);
+  /// no ranges = every episode on `terrain`, the paper's protocol.
+  TerrainRandomisation terrain_randomisation;
 
   /// The values in effect: config_dir, terrains_file, model_file, terrain, then each section as read (every field, the
-  /// defaults included) and terrain_definition.
+  /// defaults included), terrain_randomisation and terrain_definition.
   YAML::Node effective() const;
   /// effective() as YAML text, for the one log message of the values in effect.
   std::string describe() const;
@@ -77,6 +82,10 @@ struct RunConfig
 /// override) and the key for the first bad value, an unknown section or key, a missing file, an unknown
 /// terrain.
 RunConfig loadRunConfig(const RunSources& sources);
+
+/// For programs that evaluate on the terrains they are given: throws ConfigError "<context>: key
+/// 'terrain_randomisation': ..." when `run` has ranges (a training option; never silently ignored).
+void requireFixedTerrain(const RunConfig& run, const std::string& context);
 
 }  // namespace snake_ddqn
 

@@ -5,13 +5,16 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <random>
 #include <string>
 
 #include "snake_ddqn/rl/environment.h"
+#include "snake_ddqn/rl/run_config.h"
 #include "snake_ddqn/sim/snake_simulator.h"
 #include "snake_ddqn/rl/state_encoding.h"
 #include "snake_ddqn/rl/task_config.h"
+#include "snake_ddqn/rl/terrain_randomisation.h"
 
 namespace snake_ddqn
 {
@@ -24,8 +27,14 @@ public:
 
   /// Start: uniform head position inside the arena (start_margin from the edges) and uniform heading;
   /// goal: uniform inside the arena at least min_goal_distance from the head (rejection sampling, all
-  /// draws from a std::mt19937_64 seeded with `seed`). Returns the first observation: the beta bin.
+  /// draws from a std::mt19937_64 seeded with `seed`). With a terrain randomisation, the episode's ground is
+  /// drawTerrain(randomisation, the constructor's terrain, seed); the start and goal stay the same.
+  /// Returns the first observation: the beta bin.
   Observation reset(std::uint64_t seed) override;
+  /// Draws every episode's ground from `randomisation` around the constructor's terrain from the next
+  /// reset() on (no ranges: that terrain). Throws ConfigError (checkTerrainRandomisation) for ranges that can
+  /// give an invalid terrain.
+  void setTerrainRandomisation(const TerrainRandomisation& randomisation);
   /// Executes gait `action` (0..2, GaitConfig order). terminated: the head ended within goal_radius of the
   /// goal (reward goal_reward); otherwise reward -1 - |beta / beta_penalty_scale|; failed: the physics blew
   /// up (the episode must end; reward is the non-terminal one). Throws std::out_of_range for a bad action.
@@ -34,7 +43,7 @@ public:
   /// One code per observation, the beta bin (Eq. 10), encoded as Eq. 11 in 6 equal rows.
   std::shared_ptr<const ObservationEncoder> encoder() const override { return betaBinEncoder(); }
   int actionCount() const override { return kGaitCount; }
-  /// Simulated time, beta and distance to the goal.
+  /// Simulated time, beta, distance to the goal and the episode's terrain.
   EnvironmentInfo info() const override;
   /// reset() rebuilds the Bullet world from scratch: a replay repeats the physics bit for bit (tested).
   bool deterministicReplay() const override { return true; }
@@ -52,12 +61,18 @@ public:
 private:
   TaskConfig config_;
   SnakeSimulator simulator_;
+  TerrainConfig base_terrain_;
+  TerrainRandomisation randomisation_;
   double goal_x_ = 0.0;
   double goal_y_ = 0.0;
   int last_bin_ = kStateBins / 2;  ///< bin of the last finite beta (kept when the physics blows up)
   double last_beta_ = 0.0;         ///< [deg]
   std::function<void(const SnakeWorld&)> observer_;
 };
+
+/// The training environment of `run`: its task on its terrain, each episode's ground drawn from its
+/// terrain_randomisation (none: the terrain itself).
+std::unique_ptr<SnakeTask> makeTrainingTask(const RunConfig& run);
 
 }  // namespace snake_ddqn
 

@@ -3,6 +3,7 @@
 #ifndef SNAKE_DDQN_RL_TRAINING_LOG_H
 #define SNAKE_DDQN_RL_TRAINING_LOG_H
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,17 +48,21 @@ struct EpisodeRecord
   int rolling_window = 0;            ///< episodes in the rolling means
   bool new_best = false;        ///< this episode's reward is the highest so far: best.pt was written
   bool target_synced = false;   ///< the target net was copied from the online net after this episode
+  /// The episode's ground (EnvironmentInfo::terrain): terrainParameterValues(), empty when the environment
+  /// has none. Drawn per episode with a terrain randomisation.
+  std::vector<double> terrain_parameters;
 };
 
 /// One CSV column of a record type: its name and how a record gives its value.
 template <class Record>
 struct LogColumn
 {
-  const char* name;
-  double (*value)(const Record&);
+  std::string name;
+  std::function<double(const Record&)> value;
 };
 
-/// The columns of steps.csv and episodes.csv, in file order.
+/// The columns of steps.csv and episodes.csv, in file order. episodes.csv ends with one column per terrain
+/// parameter, terrain_<parameter> (terrainParameterNames(); NaN without a terrain).
 const std::vector<LogColumn<StepRecord>>& stepLogColumns();
 const std::vector<LogColumn<EpisodeRecord>>& episodeLogColumns();
 

@@ -30,6 +30,9 @@ public:
 
   /// Puts the snake at rest, straight, with its head at (x, y) [m] heading `yaw` [rad]; time back to 0.
   void reset(double x, double y, double yaw);
+  /// The ground of every reset() from now on (the running episode keeps its ground). Throws ConfigError for
+  /// a terrain that validateTerrain refuses.
+  void setTerrain(const TerrainConfig& terrain);
   /// Sets the target angle [rad] of every joint's position motor (clamped to +-joint_limit), with zero
   /// target velocity. Throws std::invalid_argument for a wrong count or a non-finite value.
   void setJointTargets(const std::vector<double>& angles);

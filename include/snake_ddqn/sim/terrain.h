@@ -29,6 +29,22 @@ struct TerrainConfig
 /// `terrain` as YAML: its name and every contact parameter (the values in effect).
 YAML::Node terrainToYaml(const TerrainConfig& terrain);
 
+/// The contact parameters by name (terrains.yaml's keys), in file order.
+const std::vector<std::string>& terrainParameterNames();
+/// Throws ConfigError "<context>: unknown terrain parameter '<name>': expected one of ..." unless `name` is
+/// one of terrainParameterNames().
+void requireTerrainParameter(const std::string& name, const std::string& context);
+/// The value of parameter `name` (requireTerrainParameter first).
+double terrainParameter(const TerrainConfig& terrain, const std::string& name);
+/// Sets parameter `name` (requireTerrainParameter first); validateTerrain checks the result.
+void setTerrainParameter(TerrainConfig& terrain, const std::string& name, double value);
+/// Every parameter's value, in terrainParameterNames() order.
+std::vector<double> terrainParameterValues(const TerrainConfig& terrain);
+/// The checks of a terrains file's entry, for a terrain a program made: throws ConfigError "<context>: key
+/// '<parameter>': value '<v>' is invalid: expected ..." for a value out of its range, or contact damping
+/// without contact stiffness (or the reverse).
+void validateTerrain(const TerrainConfig& terrain, const std::string& context);
+
 /// All terrains known by name.
 class TerrainLibrary
 {

@@ -1,0 +1,94 @@
+#include "snake_ddqn/rl/terrain_randomisation.h"
+
+#include <random>
+
+#include "snake_ddqn/common/random_utils.h"
+
+namespace snake_ddqn
+{
+namespace
+{
+/// The generator stream of an episode seed that draws the terrain (the task's own draws use the seed itself).
+constexpr std::uint64_t kTerrainStream = 1;
+/// At most this many ranges (every terrain parameter once; the corners to check are 2^ranges).
+constexpr std::size_t kMaxRanges = 16;
+}  // namespace
+
+TerrainRandomisation terrainRandomisationFromYaml(const YAML::Node& section, const std::string& source)
+{
+  TerrainRandomisation randomisation;
+  if (!section.IsDefined() || section.IsNull())
+    return randomisation;
+  ConfigReader top(section, source);
+  ConfigReader ranges = top.child("ranges");
+  for (const std::string& parameter : ranges.keys())
+  {
+    requireTerrainParameter(parameter, ranges.context());
+    for (const TerrainRange& seen : randomisation.ranges)
+      if (seen.parameter == parameter)
+        ranges.fail(parameter, "a second range", "each parameter once");
+    const std::vector<double> bounds = ranges.getDoubleList(parameter, {}, -1e12, 1e12, 2);
+    if (bounds.size() != 2)
+      ranges.fail(parameter, "[]", "[min, max]");
+    if (!(bounds[0] <= bounds[1]))
+      ranges.fail(parameter, "[" + doubleToYamlText(bounds[0]) + ", " + doubleToYamlText(bounds[1]) + "]",
+                  "[min, max] with min <= max");
+    randomisation.ranges.push_back({ parameter, bounds[0], bounds[1] });
+  }
+  if (randomisation.ranges.size() > kMaxRanges)
+    throw ConfigError(ranges.context() + ": " + std::to_string(randomisation.ranges.size()) +
+                      " ranges: expected at most " + std::to_string(kMaxRanges));
+  top.finish();
+  return randomisation;
+}
+
+YAML::Node terrainRandomisationToYaml(const TerrainRandomisation& randomisation)
+{
+  YAML::Node ranges(YAML::NodeType::Map);
+  for (const TerrainRange& range : randomisation.ranges)
+  {
+    YAML::Node bounds(YAML::NodeType::Sequence);
+    bounds.push_back(doubleToYamlText(range.min));
+    bounds.push_back(doubleToYamlText(range.max));
+    bounds.SetStyle(YAML::EmitterStyle::Flow);
+    ranges[range.parameter] = bounds;
+  }
+  YAML::Node node(YAML::NodeType::Map);
+  node["ranges"] = ranges;
+  return node;
+}
+
+void checkTerrainRandomisation(const TerrainRandomisation& randomisation, const TerrainConfig& base,
+                               const std::string& context)
+{
+  const std::size_t n = randomisation.ranges.size();
+  for (std::size_t corner = 0; corner < (std::size_t{ 1 } << n); ++corner)
+  {
+    TerrainConfig terrain = base;
+    std::string description;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const TerrainRange& range = randomisation.ranges[i];
+      const double value = (corner >> i) & 1 ? range.max : range.min;
+      setTerrainParameter(terrain, range.parameter, value);
+      description += (i ? ", " : "") + range.parameter + " " + doubleToYamlText(value);
+    }
+    validateTerrain(terrain, context + ": the terrain with " + description + " (the rest from terrain '" +
+                                 base.name + "')");
+  }
+}
+
+TerrainConfig drawTerrain(const TerrainRandomisation& randomisation, const TerrainConfig& base,
+                          std::uint64_t episode_seed)
+{
+  if (!randomisation.enabled())
+    return base;
+  std::mt19937_64 rng(streamSeed(episode_seed, kTerrainStream));
+  TerrainConfig terrain = base;
+  terrain.name = base.name + " randomised";
+  for (const TerrainRange& range : randomisation.ranges)
+    setTerrainParameter(terrain, range.parameter, uniformReal(rng, range.min, range.max));
+  return terrain;
+}
+
+}  // namespace snake_ddqn
