@@ -4,8 +4,9 @@
 # the table and the heat maps (scripts/plot_sweep.py).
 #
 # usage: scripts/terrain_sweep.sh [--checkpoint FILE] [--sweep FILE] [--episodes N] [--random] [--model NAME|FILE]
-#                                 [--out DIR] [--skip-setup]
-#   --random adds the random policy; --out defaults to results/sweep_<date>.
+#                                 [--overrides FILE] [--out DIR] [--skip-setup]
+#   --random adds the random policy; --out defaults to results/sweep_<date>; --overrides (repeatable) merges run
+#   sections over the config, e.g. task: {observation: history} for a policy trained on that observation.
 # Writes DIR/sweep.csv, DIR/sweep_config.yaml (the values in effect), DIR/sweep.md, DIR/sweep_success.png
 # and DIR/sweep_steps.png.
 set -euo pipefail
@@ -15,7 +16,7 @@ OUT="$REPO/results/sweep_$(date +%Y%m%d-%H%M%S)"
 SKIP_SETUP=0
 while (($#)); do
   case "$1" in
-    --checkpoint|--sweep|--episodes|--model) ARGS+=("$1" "$2"); shift 2 ;;
+    --checkpoint|--sweep|--episodes|--model|--overrides) ARGS+=("$1" "$2"); shift 2 ;;
     --random) ARGS+=(--policy random); shift ;;
     --out) OUT="$2"; shift 2 ;;
     --skip-setup) SKIP_SETUP=1; shift ;;

@@ -481,11 +481,16 @@ TEST(CheckpointOfRows, ObservationsOfSeveralCodesAreStoredAsCodesAndResumeExactl
     EXPECT_EQ(std::max_element(q.begin(), q.end()) - q.begin(), policy.act(o));
   }
   EXPECT_THROW(policy.act(Observation(3)), std::out_of_range);
-  // The paper's task (one code per observation) refuses this replay.
+  // Another observation of the same shape (codes that mean something else) is refused, not misread.
+  EXPECT_EQ(info.observation, "bin_rows");
+  const auto history = std::make_shared<BinRowsEncoder>(kStateRows, "history");
+  const std::string wrong = errorOf([&] { GreedyPolicy::load(latest, history); });
+  EXPECT_TRUE(contains(wrong, "trained on the observation 'bin_rows': expected 'history'")) << wrong;
+  // The paper's task refuses to resume this run: another observation (and 6 codes per observation).
   TinyEnvironment paper;
   Trainer other(test::smallAgent(), test::smallTraining(dir.file("other"), 6), paper);
   const std::string e = errorOf([&] { other.resume(latest); });
-  EXPECT_TRUE(contains(e, "6 codes per observation")) << e;
+  EXPECT_TRUE(contains(e, "trained on the observation 'bin_rows': expected 'paper'")) << e;
 }
 
 TEST_F(CheckpointTest, GreedyPolicyOfACheckpoint)

@@ -57,12 +57,20 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     }
     else if (name == "sweep.yaml")
       EXPECT_NO_THROW(snake_ddqn::loadSweepConfig(path));
+    else if (name == "randomised.yaml")  // an override file of the run config
+    {
+      snake_ddqn::RunSources sources;
+      sources.config_dir = kConfigDir;
+      sources.terrain = "default";
+      sources.override_files = { path };
+      EXPECT_TRUE(snake_ddqn::loadRunConfig(sources).terrain_randomisation.enabled());
+    }
     else
       ADD_FAILURE() << "no loader test for shipped config file " << name;
     ++loaded;
   }
   closedir(dir);
-  EXPECT_EQ(loaded, 6);
+  EXPECT_EQ(loaded, 7);
 }
 
 TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)

@@ -1,6 +1,7 @@
 // The paper's task on the Bullet snake: config/task.yaml, random starts and goals, Eq. 12 rewards, terminal.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -143,6 +144,55 @@ TEST_F(SnakeTaskTest, WithinGoalRadiusIsTerminalWithTheGoalReward)
   EXPECT_TRUE(r.terminated);
   EXPECT_FALSE(r.truncated);
   EXPECT_DOUBLE_EQ(r.reward, 100.0);
+}
+
+TEST_F(SnakeTaskTest, TheHistoryObservationShowsWhatTheLastActionDid)
+{
+  TaskConfig config;
+  config.observation = TaskObservation::HISTORY;
+  SnakeTask task(config, snake_, gaits_, terrain_);
+  SnakeTask paper(TaskConfig(), snake_, gaits_, terrain_);
+  EXPECT_EQ(task.encoder()->name(), "history");
+  EXPECT_EQ(paper.encoder()->name(), "paper");
+  EXPECT_EQ(task.encoder()->codeCount(), 6);
+  EXPECT_EQ(task.encoder()->rowReplicatedCodes(), 0);  // rows differ: the agent's general path
+
+  const Observation first = task.reset(5);
+  paper.reset(5);
+  const int bin = betaToBin(task.beta());
+  // Before the first step: no advance (60), no action (0), no turn (60).
+  EXPECT_EQ(first, Observation({ bin, bin, bin, 60, 0, 60 }));
+  for (int action : { 0, 1, 2 })
+  {
+    const double beta_before = task.beta();
+    const double distance_before = task.distanceToGoal();
+    const StepResult r = task.step(action);
+    const StepResult r_paper = paper.step(action);
+    ASSERT_FALSE(r.failed);
+    // The same physics and reward as the paper's task; only the observation differs.
+    EXPECT_EQ(r.reward, r_paper.reward);
+    const int b = betaToBin(task.beta());
+    const double advance_columns = (distance_before - task.distanceToGoal()) / 0.005;
+    const double turn_columns = wrapDegrees(task.beta() - beta_before) / 1.0;
+    const auto clamp = [](double code) { return std::max(0, std::min(120, static_cast<int>(std::lround(code)))); };
+    const int action_codes[] = { 20, 60, 100 };
+    EXPECT_EQ(r.next_observation,
+              Observation({ b, b, b, clamp(60 + advance_columns), action_codes[action], clamp(60 + turn_columns) }))
+        << "action " << action;
+    EXPECT_EQ(task.observe(), r.next_observation);
+    if (r.terminated)
+      break;
+  }
+}
+
+TEST(TaskConfig, TheObservationIsNamed)
+{
+  EXPECT_EQ(taskConfigFromYaml(parseYamlText("observation: history", "t"), "t").observation,
+            TaskObservation::HISTORY);
+  EXPECT_EQ(TaskConfig().observation, TaskObservation::PAPER);
+  const std::string e = errorOf("observation: histroy");
+  EXPECT_NE(e.find("'observation'"), std::string::npos) << e;
+  EXPECT_NE(e.find("history"), std::string::npos) << e;
 }
 
 }  // namespace

@@ -65,7 +65,10 @@ TEST(Trainer, WritesCheckpointsAndLogs)
   const auto episodes = fileLines(dir.file("episodes.csv"));
   ASSERT_EQ(episodes.size(), 11u);
   EXPECT_EQ(episodes[0],
-            "episode,total_steps,epsilon,reward,steps,reached_goal,truncated,failed,mean_loss,mean_max_q,wall_time,sim_time");
+            "episode,total_steps,epsilon,reward,steps,reached_goal,truncated,failed,mean_loss,mean_max_q,wall_time,sim_time,"
+            "terrain_friction,terrain_anisotropy_along,terrain_anisotropy_side,terrain_rolling_friction,"
+            "terrain_spinning_friction,terrain_restitution,terrain_linear_damping,terrain_angular_damping,"
+            "terrain_contact_stiffness,terrain_contact_damping");
   const auto steps = fileLines(dir.file("steps.csv"));
   ASSERT_EQ(steps.size(), run.steps.size() + 1);
   EXPECT_EQ(steps[0], "step,episode,action,reward,epsilon,loss,max_q");
@@ -339,6 +342,59 @@ TEST(Trainer, ShortRunOnTheSnakeTask)
     EXPECT_TRUE(s.reward == 100.0 || s.reward <= -1.0) << s.reward;
   const GreedyPolicy policy = GreedyPolicy::load(dir.file("best.pt"));
   EXPECT_EQ(policy.actionCount(), 3);
+}
+
+TEST(Trainer, EachEpisodesRandomisedTerrainIsLogged)
+{
+  RunSources sources;
+  sources.config_dir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
+  sources.terrain = "default";
+  sources.override_files = { sources.config_dir + "/randomised.yaml" };
+  RunConfig run = loadRunConfig(sources);
+  run.training.episodes = 4;
+  run.training.max_episode_steps = 2;
+  run.agent.min_replay_size = 4;
+  run.agent.batch_size = 4;
+  auto records = [&](const std::string& name) {
+    TempDir dir(name);
+    run.training.output_dir = dir.path();
+    const std::unique_ptr<SnakeTask> task = makeTrainingTask(run);
+    Trainer trainer(run.agent, run.training, *task);
+    std::vector<EpisodeRecord> episodes = record(trainer).episodes;
+    // episodes.csv holds what the records hold: 10 terrain columns after sim_time.
+    const std::vector<std::string> lines = fileLines(dir.file("episodes.csv"));
+    EXPECT_NE(lines.at(0).find("sim_time,terrain_friction,terrain_anisotropy_along"), std::string::npos);
+    EXPECT_EQ(lines.size(), episodes.size() + 1);
+    return episodes;
+  };
+  const std::vector<EpisodeRecord> episodes = records("trainer_randomised");
+  ASSERT_EQ(episodes.size(), 4u);
+  const std::vector<std::string>& names = terrainParameterNames();
+  const std::vector<double> base = terrainParameterValues(run.terrain);
+  for (const EpisodeRecord& e : episodes)
+  {
+    ASSERT_EQ(e.terrain_parameters.size(), names.size());
+    for (std::size_t i = 0; i < names.size(); ++i)
+    {
+      bool ranged = false;
+      for (const TerrainRange& range : run.terrain_randomisation.ranges)
+        if (range.parameter == names[i])
+        {
+          ranged = true;
+          EXPECT_GE(e.terrain_parameters[i], range.min) << names[i];
+          EXPECT_LE(e.terrain_parameters[i], range.max) << names[i];
+        }
+      if (!ranged)
+      {
+        EXPECT_EQ(e.terrain_parameters[i], base[i]) << names[i];
+      }
+    }
+  }
+  EXPECT_NE(episodes[0].terrain_parameters, episodes[1].terrain_parameters);
+  // The same run again: the same terrains, episode by episode.
+  const std::vector<EpisodeRecord> again = records("trainer_randomised_again");
+  for (std::size_t i = 0; i < episodes.size(); ++i)
+    EXPECT_EQ(again[i].terrain_parameters, episodes[i].terrain_parameters) << "episode " << i + 1;
 }
 
 }  // namespace

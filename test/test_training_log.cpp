@@ -27,6 +27,12 @@ std::string read(const std::string& path)
   return out.str();
 }
 
+/// The episode's terrain, one column per parameter of terrains.yaml, in its order.
+const std::string kTerrainColumns =
+    "terrain_friction,terrain_anisotropy_along,terrain_anisotropy_side,terrain_rolling_friction,"
+    "terrain_spinning_friction,terrain_restitution,terrain_linear_damping,terrain_angular_damping,"
+    "terrain_contact_stiffness,terrain_contact_damping";
+
 std::string join(const std::vector<std::string>& names)
 {
   std::string out;
@@ -54,7 +60,7 @@ TEST(TrainingLog, ColumnsAreTheFilesColumnsInOrder)
   EXPECT_EQ(join(columnNames(stepLogColumns())), "step,episode,action,reward,epsilon,loss,max_q");
   EXPECT_EQ(join(columnNames(episodeLogColumns())),
             "episode,total_steps,epsilon,reward,steps,reached_goal,truncated,failed,mean_loss,mean_max_q,wall_time,"
-            "sim_time");
+            "sim_time," + kTerrainColumns);
 }
 
 TEST(TrainingLog, EachColumnReadsItsOwnField)
@@ -78,10 +84,16 @@ TEST(TrainingLog, EachColumnReadsItsOwnField)
   e.mean_max_q = -2.5;
   e.wall_time = 1.5;
   e.sim_time = 60.0;
-  const double episode_values[] = { 3, 300, 0.75, -42.5, 100, 0, 1, 0, 0.25, -2.5, 1.5, 60.0 };
-  ASSERT_EQ(episodeLogColumns().size(), 12u);
-  for (std::size_t i = 0; i < 12; ++i)
+  e.terrain_parameters = { 0.5, 0.15, 1.0, 0.01, 0.02, 0.03, 1.0, 2.0, 3000.0, 100.0 };
+  const double episode_values[] = { 3,   300,  0.75, -42.5, 100,  0,    1,   0,   0.25,   -2.5, 1.5,
+                                    60., 0.5,  0.15, 1.0,   0.01, 0.02, 0.03, 1.0, 2.0, 3000.0, 100.0 };
+  ASSERT_EQ(episodeLogColumns().size(), 22u);
+  for (std::size_t i = 0; i < 22; ++i)
     EXPECT_EQ(episodeLogColumns()[i].value(e), episode_values[i]) << episodeLogColumns()[i].name;
+  // An environment without a terrain: NaN in every terrain column.
+  e.terrain_parameters.clear();
+  for (std::size_t i = 12; i < 22; ++i)
+    EXPECT_TRUE(std::isnan(episodeLogColumns()[i].value(e))) << episodeLogColumns()[i].name;
 }
 
 TEST(TrainingLog, RowsKeepTheNumberFormat)
@@ -107,7 +119,40 @@ TEST(TrainingLog, RowsKeepTheNumberFormat)
             "step,episode,action,reward,epsilon,loss,max_q\n1,1,2,-1.1,0.999955,nan,0.0123456789\n");
   EXPECT_EQ(read((dir / "episodes.csv").string()),
             "episode,total_steps,epsilon,reward,steps,reached_goal,truncated,failed,mean_loss,mean_max_q,wall_time,"
-            "sim_time\n1,100,0,0,0,1,0,0,nan,0,0.5,0\n");
+            "sim_time," + kTerrainColumns + "\n1,100,0,0,0,1,0,0,nan,0,0.5,0,nan,nan,nan,nan,nan,nan,nan,nan,nan,nan\n");
+  fs::remove_all(dir);
+}
+
+TEST(TrainingLog, ALogOfOtherColumnsIsNotAppendedTo)
+{
+  const fs::path dir = fs::temp_directory_path() / ("snake_ddqn_training_log_old_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // episodes.csv of a version without the terrain columns.
+  const std::string old = "episode,total_steps,epsilon,reward,steps,reached_goal,truncated,failed,mean_loss,"
+                          "mean_max_q,wall_time,sim_time\n1,100,0,0,0,1,0,0,nan,0,0.5,0\n";
+  std::ofstream((dir / "episodes.csv").string()) << old;
+  try
+  {
+    TrainingLog log(dir.string(), false);
+    ADD_FAILURE() << "appended to a log of other columns";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("episodes.csv: its columns are 'episode,total_steps"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("start a new run"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read((dir / "episodes.csv").string()), old);  // untouched
+  // The same columns: appended to.
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    TrainingLog log(dir.string(), false);
+    log.write(EpisodeRecord());
+    log.flush(false);
+  }
+  EXPECT_NO_THROW(TrainingLog(dir.string(), false));
   fs::remove_all(dir);
 }
 

@@ -244,6 +244,13 @@ void checkShape(const std::string& path, const NetworkShape& stored, const Netwo
                           ") differs from the configured one (" + expected.describe() + ")");
 }
 
+void checkObservation(const std::string& path, const std::string& stored, const ObservationEncoder& encoder)
+{
+  if (stored != encoder.name())
+    throw CheckpointError(path + ": the checkpoint was trained on the observation '" + stored + "': expected '" +
+                          encoder.name() + "' (task: observation)");
+}
+
 CheckpointInfo readCheckpointInfo(const std::string& path)
 {
   torch::serialize::InputArchive archive;

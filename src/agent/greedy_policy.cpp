@@ -69,6 +69,7 @@ GreedyPolicy GreedyPolicy::load(const std::string& checkpoint_path, std::shared_
     throw CheckpointError(checkpoint_path + ": the checkpoint's network input is " + std::to_string(shape.rows) + "x" +
                           std::to_string(shape.bins) + ": expected " + std::to_string(p.encoder->rows()) + "x" +
                           std::to_string(p.encoder->columns()) + " (the encoded observation)");
+  checkObservation(checkpoint_path, p.info.observation, *p.encoder);
   if (shape.flattenSize() < 1 || shape.actions < 1 || shape.hidden_units < 1)
     throw CheckpointError(checkpoint_path + ": the checkpoint's network is invalid: " + shape.describe());
 

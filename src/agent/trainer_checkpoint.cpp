@@ -51,6 +51,7 @@ void Trainer::Impl::save(const std::string& file)
   state.replay_size = memory.size();
   state.replay_next_slot = memory.nextSlot();
   state.config_yaml = ddqnConfigToYaml(agent_config, training);
+  state.observation = env.encoder()->name();
   torch::serialize::OutputArchive meta;
   writeTrainingState(state, meta);
   archive.write("meta", meta);
@@ -94,6 +95,7 @@ void Trainer::Impl::resume(const std::string& checkpoint_path)
     torch::serialize::InputArchive stats = checkpointSection(archive, "stats", checkpoint_path);
 
     const TrainingState state = readTrainingState(meta, checkpoint_path);
+    checkObservation(checkpoint_path, state.observation, *env.encoder());
 
     std::mt19937_64 env_gen, explore_gen, replay_gen;
     try

@@ -33,6 +33,7 @@ void forEachKey(State& s, Visit&& visit)
   visit("failed_episodes", s.failed_episodes, OPTIONAL);    // absent in checkpoints written before it was counted
   visit("replay_next_slot", s.replay_next_slot, OPTIONAL);  // absent before the slot layout was stored
   visit("config_yaml", s.config_yaml, REQUIRED);
+  visit("observation", s.observation, OPTIONAL);  // absent before other observations than the paper's
 }
 
 c10::IValue toValue(int v)
@@ -74,10 +75,18 @@ void readKey(torch::serialize::InputArchive& meta, const char* key, double& out,
 {
   out = checkpointDouble(meta, key, path);
 }
-void readKey(torch::serialize::InputArchive& meta, const char* key, std::string& out, Presence,
+void readKey(torch::serialize::InputArchive& meta, const char* key, std::string& out, Presence presence,
              const std::string& path)
 {
-  out = checkpointString(meta, key, path);
+  c10::IValue v;
+  if (presence == REQUIRED)
+    out = checkpointString(meta, key, path);
+  else if (meta.try_read(key, v))
+  {
+    if (!v.isString())
+      throw CheckpointError(path + ": the checkpoint's '" + key + "' is not a string");
+    out = v.toStringRef();
+  }
 }
 }  // namespace
 

@@ -1,5 +1,6 @@
 #include "snake_ddqn/rl/snake_task.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -9,6 +10,30 @@
 
 namespace snake_ddqn
 {
+namespace
+{
+constexpr double kAdvancePerColumn = 0.005;  ///< observation history, row 3 [m]
+constexpr double kTurnPerColumn = 1.0;       ///< observation history, row 5 [deg]
+constexpr int kNoAction = 0;                 ///< observation history, row 4 before the first step
+
+int centredCode(double value, double per_column)
+{
+  const double code = std::round(kStateBins / 2 + value / per_column);
+  return static_cast<int>(std::max(0.0, std::min(static_cast<double>(kStateBins - 1), code)));
+}
+
+int actionCode(int action)
+{
+  return kStateBins / 2 + 40 * (action - 1);  // 20, 60, 100
+}
+
+Observation historyObservation(int beta_bin, double advance, int action_code, double beta_change)
+{
+  return Observation({ beta_bin, beta_bin, beta_bin, centredCode(advance, kAdvancePerColumn), action_code,
+                       centredCode(beta_change, kTurnPerColumn) });
+}
+}  // namespace
+
 SnakeTask::SnakeTask(const TaskConfig& task, const SnakeConfig& snake, const GaitConfig& gaits,
                      const TerrainConfig& terrain)
   : config_(task), simulator_(snake, gaits, terrain), base_terrain_(terrain)
@@ -53,7 +78,21 @@ Observation SnakeTask::reset(std::uint64_t seed)
   }
   last_beta_ = beta();
   last_bin_ = betaToBin(last_beta_);
-  return Observation(last_bin_);
+  last_distance_ = distanceToGoal();
+  history_ = historyObservation(last_bin_, 0.0, kNoAction, 0.0);
+  return observe();
+}
+
+std::shared_ptr<const ObservationEncoder> SnakeTask::encoder() const
+{
+  return observationEncoder(config_);
+}
+
+std::shared_ptr<const ObservationEncoder> observationEncoder(const TaskConfig& task)
+{
+  static const std::shared_ptr<const ObservationEncoder> history =
+      std::make_shared<BinRowsEncoder>(kStateRows, taskObservationName(TaskObservation::HISTORY));
+  return task.observation == TaskObservation::HISTORY ? history : betaBinEncoder();
 }
 
 StepResult SnakeTask::step(int action)
@@ -69,13 +108,17 @@ StepResult SnakeTask::step(int action)
     // The state is meaningless after a blow-up: report the last valid state; the trainer ends the episode
     // and does not store this transition.
     result.failed = true;
-    result.next_observation = Observation(last_bin_);
+    result.next_observation = observe();
     result.reward = stepReward(last_beta_, config_.beta_penalty_scale);
     return result;
   }
+  const double distance = distanceToGoal();
+  history_ = historyObservation(betaToBin(b), last_distance_ - distance, actionCode(action),
+                                wrapDegrees(b - last_beta_));
   last_beta_ = b;
   last_bin_ = betaToBin(b);
-  result.next_observation = Observation(last_bin_);
+  last_distance_ = distance;
+  result.next_observation = observe();
   if (distanceToGoal() <= config_.goal_radius)
   {
     result.terminated = true;
@@ -90,7 +133,7 @@ StepResult SnakeTask::step(int action)
 
 Observation SnakeTask::observe() const
 {
-  return Observation(last_bin_);
+  return config_.observation == TaskObservation::HISTORY ? history_ : Observation(last_bin_);
 }
 
 EnvironmentInfo SnakeTask::info() const

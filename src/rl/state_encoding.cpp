@@ -80,7 +80,7 @@ std::shared_ptr<const ObservationEncoder> betaBinEncoder()
   return encoder;
 }
 
-BinRowsEncoder::BinRowsEncoder(int rows) : rows_(rows)
+BinRowsEncoder::BinRowsEncoder(int rows, std::string name) : rows_(rows), name_(std::move(name))
 {
   if (rows < 1)
     throw std::invalid_argument("BinRowsEncoder: " + std::to_string(rows) + " rows < 1");

@@ -45,8 +45,15 @@ void TaskConfig::validate() const
     failTask("goal_reward", goal_reward, "a finite reward");
 }
 
+const char* taskObservationName(TaskObservation observation)
+{
+  return observation == TaskObservation::HISTORY ? "history" : "paper";
+}
+
 namespace
 {
+const std::vector<std::string> kObservationNames = { "paper", "history" };
+
 const FieldTable<TaskConfig>& taskFields()
 {
   using T = TaskConfig;
@@ -58,6 +65,12 @@ const FieldTable<TaskConfig>& taskFields()
     field("start_margin", &T::start_margin, 0.0, 100.0, "m", "start and goal this far inside the edge"),
     field("goal_reward", &T::goal_reward, -1e6, 1e6, "", "Eq. 12, terminal"),
     field("beta_penalty_scale", &T::beta_penalty_scale, 1e-6, 1e6, "deg", "Eq. 12: -1 - |beta / scale|"),
+    field("observation",
+          NamedMember<T>{ [](const T& t) { return std::string(taskObservationName(t.observation)); },
+                          [](T& t, const std::string& v) {
+                            t.observation = v == "history" ? TaskObservation::HISTORY : TaskObservation::PAPER;
+                          } },
+          kObservationNames, "paper (Eq. 10-11) or history (also the last step's advance, action, turn)"),
   };
   return table;
 }

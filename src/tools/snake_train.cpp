@@ -25,7 +25,6 @@ struct Args
 {
   snake_ddqn::RunSources run;
   std::string output_dir;
-  std::string overrides;
   bool resume = false;
   long long report_every = 0;
 };
@@ -37,8 +36,9 @@ Args parseArgs(int argc, char** argv)
   snake_ddqn::CommandLine cli(
       "snake_train",
       "  Trains on TERRAIN with DIR/{snake,gaits,task,ddqn,terrains}.yaml of --config-dir (default the package's\n"
-      "  config/); --overrides is a YAML file of sections snake, gaits, task, agent, training, terrains merged\n"
-      "  over them. --resume continues from DIR/latest.pt; without it a DIR holding a run is refused.\n"
+      "  config/); --overrides is a YAML file of sections snake, gaits, task, agent, training, terrains,\n"
+      "  terrain_randomisation merged over them in order (config/randomised.yaml: terrain randomisation).\n"
+      "  --resume continues from DIR/latest.pt; without it a DIR holding a run is refused.\n"
       "  exit status: 0 done or stopped by SIGINT/SIGTERM, 2 bad arguments or configuration, 1 runtime error\n"
       "  (learning diverged, a checkpoint or log could not be written)");
   cli.text("--output-dir", args.output_dir, "run directory: best.pt, latest.pt, episodes.csv, steps.csv", true, "DIR")
@@ -46,12 +46,11 @@ Args parseArgs(int argc, char** argv)
       .text("--terrain", args.run.terrain, "terrain name in terrains.yaml (default " + args.run.terrain + ")", false, "NAME")
       .text("--model", args.run.model, snake_ddqn::kModelOptionHelp, false, "NAME|FILE")
       .text("--config-dir", args.run.config_dir, "directory of the config files", false, "DIR")
-      .text("--overrides", args.overrides, "YAML file of sections merged over the config files", false, "FILE")
+      .list("--overrides", args.run.override_files, "YAML file of sections merged over the config files (repeatable: "
+                                                    "merged in order)")
       .integer("--report-every", args.report_every, 1, std::numeric_limits<long long>::max(),
                "print resident memory and open file descriptors every N episodes");
   cli.parse(argc, argv);
-  if (!args.overrides.empty())
-    args.run.override_files.push_back(args.overrides);
   return args;
 }
 

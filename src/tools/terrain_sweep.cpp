@@ -17,6 +17,7 @@
 #include "snake_ddqn/common/exit_codes.h"
 #include "snake_ddqn/rl/evaluator.h"
 #include "snake_ddqn/rl/run_config.h"
+#include "snake_ddqn/rl/snake_task.h"
 #include "snake_ddqn/rl/terrain_sweep.h"
 #include "snake_ddqn/sim/gait_generator.h"
 
@@ -53,7 +54,10 @@ Args parseArgs(int argc, char** argv)
       .integer("--threads", args.threads, 1, 256, "worker threads (default: every core)")
       .text("--model", args.run.model, kModelOptionHelp, false, "NAME|FILE")
       .text("--terrains", args.run.terrains_file, "terrains file holding the base terrain", false, "FILE")
-      .text("--config", args.run.config_dir, "config directory", false, "DIR");
+      .text("--config", args.run.config_dir, "config directory", false, "DIR")
+      .list("--overrides", args.run.override_files,
+            "YAML file of run sections merged over the config files, e.g. task: {observation: history} for a "
+            "policy trained on it (repeatable)");
   cli.parse(argc, argv);
   if (args.sweep_file.empty())
     args.sweep_file = args.run.config_dir + "/sweep.yaml";
@@ -65,7 +69,7 @@ Args parseArgs(int argc, char** argv)
 }
 
 /// The policies by name; the checkpoint's greedy policy is loaded once and shared (its act() is const).
-std::vector<SweepPolicy> makePolicies(const Args& args, int action_count)
+std::vector<SweepPolicy> makePolicies(const Args& args, int action_count, const TaskConfig& task)
 {
   std::vector<SweepPolicy> policies;
   std::shared_ptr<const GreedyPolicy> greedy;
@@ -76,7 +80,7 @@ std::vector<SweepPolicy> makePolicies(const Args& args, int action_count)
         throw ConfigError("--policy '" + name + "' is given twice");
     if (name == "checkpoint")
     {
-      greedy = std::make_shared<const GreedyPolicy>(GreedyPolicy::load(args.checkpoint));
+      greedy = std::make_shared<const GreedyPolicy>(GreedyPolicy::load(args.checkpoint, observationEncoder(task)));
       if (greedy->actionCount() != action_count)
         throw ConfigError(args.checkpoint + ": a policy of " + std::to_string(greedy->actionCount()) +
                           " actions: expected " + std::to_string(action_count) + " (one per gait)");
@@ -112,7 +116,7 @@ int main(int argc, char** argv)
       sweep.episodes = static_cast<int>(args.episodes);
     const TerrainConfig& base = run.terrains.get(sweep.base_terrain);
     const std::vector<SweepCell> cells = sweepCells(sweep, base);
-    const std::vector<SweepPolicy> policies = makePolicies(args, kGaitCount);
+    const std::vector<SweepPolicy> policies = makePolicies(args, kGaitCount, run.task);
     std::filesystem::create_directories(args.out);
     const int threads =
         args.threads > 0 ? static_cast<int>(args.threads) : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

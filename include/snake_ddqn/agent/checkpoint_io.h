@@ -9,6 +9,7 @@
 #include <string>
 
 #include "snake_ddqn/agent/checkpoint.h"
+#include "snake_ddqn/rl/observation.h"
 
 namespace snake_ddqn
 {
@@ -48,6 +49,8 @@ CheckpointInfo readCheckpointInfo(const std::string& path, torch::serialize::Inp
 
 /// Throws CheckpointError unless `stored` equals `expected`, naming both shapes.
 void checkShape(const std::string& path, const NetworkShape& stored, const NetworkShape& expected);
+/// Throws CheckpointError unless the checkpoint's observation (TrainingState::observation) is `encoder`'s.
+void checkObservation(const std::string& path, const std::string& stored, const ObservationEncoder& encoder);
 
 }  // namespace snake_ddqn
 

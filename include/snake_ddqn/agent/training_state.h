@@ -33,13 +33,15 @@ struct TrainingState
   int failed_episodes = 0;        ///< episodes ended by a physics blow-up (0 in checkpoints that predate it)
   long long replay_next_slot = -1;  ///< the ring's next slot; -1 in checkpoints that predate it
   std::string config_yaml;        ///< the agent: and training: sections in effect (ddqnConfigToYaml)
+  /// ObservationEncoder::name() of the environment trained on; "paper" in checkpoints that predate it.
+  std::string observation = "paper";
 };
 
 /// Writes every key of `state` into `meta`.
 void writeTrainingState(const TrainingState& state, torch::serialize::OutputArchive& meta);
 
 /// Reads `meta` of checkpoint `path`. Throws CheckpointError naming the file when a key is missing or of
-/// another type (failed_episodes and replay_next_slot may be absent) or the counters are invalid.
+/// another type (failed_episodes, replay_next_slot and observation may be absent) or the counters are invalid.
 TrainingState readTrainingState(torch::serialize::InputArchive& meta, const std::string& path);
 
 }  // namespace snake_ddqn

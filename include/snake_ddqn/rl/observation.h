@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <initializer_list>
+#include <string>
 #include <vector>
 
 namespace snake_ddqn
@@ -62,6 +63,9 @@ public:
   /// N > 0 when codeCount() is 1, codeRange() is N and every row of encode() is the same: the agent's fast
   /// path (one convolution row, Q-values cached per code). 0 when rows differ.
   virtual int rowReplicatedCodes() const { return 0; }
+  /// What the codes mean, e.g. "paper" (TaskConfig::observation). Stored in checkpoints: a policy is only
+  /// loaded for the observation it was trained on (the input's shape alone cannot tell them apart).
+  virtual std::string name() const = 0;
 
   /// True when `count` codes at `codes` are codeCount() codes in 0..codeRange()-1.
   bool valid(const ObservationCode* codes, int count) const;

@@ -40,8 +40,14 @@ public:
   /// up (the episode must end; reward is the non-terminal one). Throws std::out_of_range for a bad action.
   StepResult step(int action) override;
   Observation observe() const override;
-  /// One code per observation, the beta bin (Eq. 10), encoded as Eq. 11 in 6 equal rows.
-  std::shared_ptr<const ObservationEncoder> encoder() const override { return betaBinEncoder(); }
+  /// observation paper: one code, the beta bin (Eq. 10), encoded as Eq. 11 in 6 equal rows.
+  /// observation history: six codes, each row encoded as Eq. 11 (BinRowsEncoder): rows 0-2 the beta bin;
+  /// row 3 the head's advance towards the goal in the last step, 60 + round(advance / 5 mm); row 4 the
+  /// last action, 20, 60 or 100 for gait 0, 1, 2 (0 before the first); row 5 the change of beta in the
+  /// last step, 60 + round(change / 1 deg). Codes clamped to 0..120. Worked example: beta -6.5 deg (bin 57)
+  /// after gait 1 advanced the head 4.2 cm towards the goal and turned beta from -10.1 to -6.5 deg:
+  /// {57, 57, 57, 68, 60, 64}.
+  std::shared_ptr<const ObservationEncoder> encoder() const override;
   int actionCount() const override { return kGaitCount; }
   /// Simulated time, beta, distance to the goal and the episode's terrain.
   EnvironmentInfo info() const override;
@@ -67,8 +73,13 @@ private:
   double goal_y_ = 0.0;
   int last_bin_ = kStateBins / 2;  ///< bin of the last finite beta (kept when the physics blows up)
   double last_beta_ = 0.0;         ///< [deg]
+  double last_distance_ = 0.0;     ///< head to goal after the last step [m]
+  Observation history_;            ///< observation history: the codes after the last valid step
   std::function<void(const SnakeWorld&)> observer_;
 };
+
+/// The encoder of `task`'s observation (SnakeTask::encoder): what a policy of that task is loaded with.
+std::shared_ptr<const ObservationEncoder> observationEncoder(const TaskConfig& task);
 
 /// The training environment of `run`: its task on its terrain, each episode's ground drawn from its
 /// terrain_randomisation (none: the terrain itself).

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <memory>
+#include <string>
 
 #include "snake_ddqn/rl/observation.h"
 
@@ -40,6 +41,7 @@ public:
   int columns() const override { return kStateBins; }
   void encode(const ObservationCode* codes, float* out) const override;
   int rowReplicatedCodes() const override { return kStateBins; }
+  std::string name() const override { return "paper"; }
 };
 /// The one BetaBinEncoder, shared (it is stateless).
 std::shared_ptr<const ObservationEncoder> betaBinEncoder();
@@ -51,16 +53,18 @@ std::shared_ptr<const ObservationEncoder> betaBinEncoder();
 class BinRowsEncoder : public ObservationEncoder
 {
 public:
-  /// Throws std::invalid_argument for rows < 1.
-  explicit BinRowsEncoder(int rows);
+  /// `name`: what the codes mean (ObservationEncoder::name). Throws std::invalid_argument for rows < 1.
+  explicit BinRowsEncoder(int rows, std::string name = "bin_rows");
   int codeCount() const override { return rows_; }
   int codeRange() const override { return kStateBins; }
   int rows() const override { return rows_; }
   int columns() const override { return kStateBins; }
   void encode(const ObservationCode* codes, float* out) const override;
+  std::string name() const override { return name_; }
 
 private:
   int rows_;
+  std::string name_;
 };
 
 /// Eq. 12 for a non-terminal state: -1 - |beta / scale|, beta [deg].

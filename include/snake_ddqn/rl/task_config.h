@@ -8,6 +8,15 @@
 
 namespace snake_ddqn
 {
+/// What the agent observes (TaskConfig::observation).
+enum class TaskObservation
+{
+  PAPER,    ///< Eq. 10-11: the beta bin in all 6 rows
+  HISTORY,  ///< the beta bin in rows 0-2; the last step's advance, action and change of beta in rows 3-5
+};
+/// "paper", "history"
+const char* taskObservationName(TaskObservation observation);
+
 /// config/task.yaml (or the `task` section of the node parameters).
 struct TaskConfig
 {
@@ -18,6 +27,9 @@ struct TaskConfig
   double start_margin = 0.5;         ///< start and goal kept this far inside the arena edge [m]
   double goal_reward = 100.0;        ///< Eq. 12, terminal
   double beta_penalty_scale = 20.0;  ///< Eq. 12: -1 - |beta / scale| with beta [deg]
+  /// The paper's state, or one that also shows what the last action did (snake_task.h), which lets a policy
+  /// tell the terrain's gait speeds apart.
+  TaskObservation observation = TaskObservation::PAPER;
 
   /// Throws ConfigError when the goal cannot be placed (min_goal_distance longer than the usable arena's
   /// diagonal, margins wider than the arena).
