@@ -2,7 +2,7 @@
 """The table and heat maps of a terrain sweep (terrain_sweep's sweep.csv).
 
   plot_sweep.py --csv DIR/sweep.csv [--terrains config/terrains.yaml] [--policy checkpoint] [--baseline heuristic]
-                [--out DIR]
+                [--training-ranges config/randomised.yaml] [--out DIR]
 
 Writes, next to the CSV unless --out says otherwise:
   sweep.md           per cell: the axes' values, each policy's success rate and mean steps, and the policy's
@@ -11,6 +11,10 @@ Writes, next to the CSV unless --out says otherwise:
   sweep_steps.png    mean steps per episode of the policy over the baseline's (truncated episodes count 100).
 The first axis runs along x, the second along y, one panel per value of the others; the paper's five terrains
 (from --terrains) are marked where they fall on the grid (on the panel nearest to their other parameters).
+With --training-ranges (a file with terrain_randomisation: ranges:, the policy's training terrains), cells outside
+the ranges are held out: hatched on the maps and marked in the table. Ends with the issue's targets per cell
+(where the baseline reaches at least 98%: the policy at least 98%, mean steps at most 1.1 times the baseline's)
+as lines "RESULT <name> <value>".
 Run it with Debian's /usr/bin/python3 (matplotlib, PyYAML).
 """
 import argparse
@@ -56,11 +60,45 @@ def relative(cell, policy, baseline):
     return success, steps
 
 
-def table(axes, cells, policy, baseline):
+def training_ranges(path):
+    """{parameter: (min, max)} of a terrain randomisation file (an override file of the run config)."""
+    if not path:
+        return {}
+    with open(path) as f:
+        ranges = ((yaml.safe_load(f) or {}).get("terrain_randomisation") or {}).get("ranges") or {}
+    if not ranges:
+        sys.exit(f"plot_sweep.py: {path}: no terrain_randomisation: ranges:")
+    return {name: (float(lo), float(hi)) for name, (lo, hi) in ranges.items()}
+
+
+def held_out(axes, values, ranges):
+    """True when a cell lies outside the training ranges of any of its axes."""
+    return any(a in ranges and not ranges[a][0] <= v <= ranges[a][1] for a, v in zip(axes, values))
+
+
+def targets(axes, cells, policy, baseline, ranges):
+    """The issue's targets over the cells where the baseline reaches at least 98%."""
+    eligible = [c for c in cells.values() if baseline in c["policies"] and policy in c["policies"]
+                and c["policies"][baseline]["efficiency"] >= 0.98]
+    result = {"cells_baseline_at_least_98": len(eligible)}
+    for label, group in (("", eligible), ("held_out_", [c for c in eligible if held_out(axes, c["values"], ranges)])):
+        if label and not ranges:
+            continue
+        result[f"{label}cells"] = len(group)
+        result[f"{label}cells_success_at_least_98"] = sum(c["policies"][policy]["efficiency"] >= 0.98 for c in group)
+        ratios = [relative(c, policy, baseline)[1] for c in group]
+        result[f"{label}cells_steps_at_most_1.1"] = sum(r <= 1.1 for r in ratios)
+        result[f"{label}worst_steps_ratio"] = round(max(ratios), 3) if ratios else math.nan
+        result[f"{label}worst_success"] = min(c["policies"][policy]["efficiency"] for c in group) if group else math.nan
+    return result
+
+
+def table(axes, cells, policy, baseline, ranges):
     policies = sorted({name for c in cells.values() for name in c["policies"]},
                       key=lambda n: (n != policy, n != baseline, n))
     head = axes + [f"{p} success" for p in policies] + [f"{p} mean steps" for p in policies] + [
-        f"{policy} - {baseline} success [points]", f"{policy} / {baseline} mean steps"]
+        f"{policy} - {baseline} success [points]", f"{policy} / {baseline} mean steps"] + (
+        ["held out"] if ranges else [])
     lines = ["| " + " | ".join(head) + " |", "|" + "---:|" * len(head)]
     for index in sorted(cells):
         c = cells[index]
@@ -70,6 +108,8 @@ def table(axes, cells, policy, baseline):
         cols += [f"{c['policies'][p]['mean_steps']:.1f}" if p in c["policies"] else "" for p in policies]
         flag = lambda text, bad: f"**{text}**" if bad else text  # noqa: E731
         cols += [flag(f"{success:+.0f}", success < -2), flag(f"{steps:.2f}", steps > 1.1)]
+        if ranges:
+            cols.append("yes" if held_out(axes, c["values"], ranges) else "")
         lines.append("| " + " | ".join(cols) + " |")
     return "\n".join(lines) + "\n"
 
@@ -82,7 +122,7 @@ def paper_terrains(path, axes):
     return {name: tuple(float(t.get(a, math.nan)) for a in axes) for name, t in terrains.items()}
 
 
-def heat_maps(axes, cells, policy, baseline, marks, metric, out):
+def heat_maps(axes, cells, policy, baseline, marks, metric, out, ranges):
     xs = sorted({c["values"][0] for c in cells.values()})
     ys = sorted({c["values"][1] for c in cells.values()}) if len(axes) > 1 else [None]
     rest = [sorted({c["values"][i] for c in cells.values()}) for i in range(2, len(axes))]
@@ -107,6 +147,9 @@ def heat_maps(axes, cells, policy, baseline, marks, metric, out):
                 if not math.isnan(value):
                     ax.text(xs.index(x), ys.index(y), f"{value:+.0f}" if metric == "success" else f"{value:.2f}",
                             ha="center", va="center", fontsize=8)
+                if cell and held_out(axes, values, ranges):
+                    ax.add_patch(plt.Rectangle((xs.index(x) - 0.5, (ys.index(y) if y is not None else 0) - 0.5),
+                                               1, 1, fill=False, hatch="//", edgecolor="grey", linewidth=0))
             grid.append(row)
         image = ax.imshow(grid, origin="lower", cmap=cmap, vmin=vmin, vmax=vmax, aspect="auto")
         ax.set_xticks(range(len(xs)), [f"{x:g}" for x in xs])
@@ -127,7 +170,7 @@ def heat_maps(axes, cells, policy, baseline, marks, metric, out):
             if px is not None and py is not None:
                 ax.plot(px, py, marker="o", markerfacecolor="none", markeredgecolor="black", markersize=12)
                 ax.annotate(name, (px, py), textcoords="offset points", xytext=(0, 9), ha="center", fontsize=8)
-    fig.suptitle(title)
+    fig.suptitle(title + ("  (hatched: held out, outside the training ranges)" if ranges else ""))
     fig.subplots_adjust(wspace=0.35)  # room for each panel's y label
     fig.colorbar(image, ax=axs[0].tolist(), shrink=0.85)
     fig.savefig(out, dpi=110)
@@ -152,6 +195,7 @@ def main():
     parser.add_argument("--terrains", help="terrains file whose terrains are marked on the grid")
     parser.add_argument("--policy", default="checkpoint")
     parser.add_argument("--baseline", default="heuristic")
+    parser.add_argument("--training-ranges", help="the policy's terrain randomisation file: cells outside are held out")
     parser.add_argument("--out", help="output directory (default: the CSV's)")
     args = parser.parse_args()
     axes, cells = read(args.csv)
@@ -161,11 +205,14 @@ def main():
     for needed in (args.policy, args.baseline):
         if needed not in names:
             sys.exit(f"plot_sweep.py: {args.csv}: no policy '{needed}' (it has {', '.join(sorted(names))})")
-    text = table(axes, cells, args.policy, args.baseline)
+    ranges = training_ranges(args.training_ranges)
+    text = table(axes, cells, args.policy, args.baseline, ranges)
+    summary = targets(axes, cells, args.policy, args.baseline, ranges)
+    text += "\n" + "".join(f"RESULT {k} {v}\n" for k, v in summary.items())
     (out / "sweep.md").write_text(text)
     marks = paper_terrains(args.terrains, axes)
-    heat_maps(axes, cells, args.policy, args.baseline, marks, "success", out / "sweep_success.png")
-    heat_maps(axes, cells, args.policy, args.baseline, marks, "steps", out / "sweep_steps.png")
+    heat_maps(axes, cells, args.policy, args.baseline, marks, "success", out / "sweep_success.png", ranges)
+    heat_maps(axes, cells, args.policy, args.baseline, marks, "steps", out / "sweep_steps.png", ranges)
     sys.stdout.write(text)
 
 

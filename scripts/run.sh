@@ -9,9 +9,12 @@
 #
 # usage: scripts/run.sh [--seeds "1 2 3"] [--episodes 662] [--eval-episodes 50] [--run NAME] [--jobs N]
 #                       [--target double_dqn|dqn] [--overlap on|off] [--model NAME|FILE] [--no-baselines]
-#                       [--skip-setup]
+#                       [--train-terrain NAME] [--randomise FILE] [--overrides FILE] [--skip-setup]
 # --model selects the physics model (config/models/; default: config/snake.yaml and gaits.yaml, the 120 Hz model;
 # box_240hz: the previous one) for the trainings, the evaluations and the baselines alike.
+# --train-terrain trains on another terrain than mud; --randomise FILE draws every training episode's terrain
+# around it (a terrain_randomisation file, e.g. config/randomised.yaml with --train-terrain default);
+# --overrides FILE merges run sections over the config of the trainings and evaluations (e.g. task: observation).
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
@@ -25,6 +28,9 @@ TARGET=double_dqn
 OVERLAP=""
 MODEL=""
 BASELINES=1
+TRAIN_TERRAIN=mud
+RANDOMISE=""
+OVERRIDES=""
 while (($#)); do
   case "$1" in
     --seeds) SEEDS="$2"; shift 2 ;;
@@ -37,7 +43,10 @@ while (($#)); do
     --overlap) OVERLAP="$2"; shift 2 ;;
     --model) MODEL="$2"; shift 2 ;;
     --no-baselines) BASELINES=0; shift ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    --train-terrain) TRAIN_TERRAIN="$2"; shift 2 ;;
+    --randomise) RANDOMISE="$2"; shift 2 ;;
+    --overrides) OVERRIDES="$2"; shift 2 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -48,6 +57,11 @@ done
 for seed in $SEEDS; do
   [[ "$seed" =~ ^[0-9]+$ ]] || { echo "run.sh: --seeds: '$seed' is not a non-negative integer" >&2; exit 2; }
 done
+for file in "$RANDOMISE" "$OVERRIDES"; do
+  [[ -z "$file" || -f "$file" ]] || { echo "run.sh: '$file' is not a file (--randomise / --overrides)" >&2; exit 2; }
+done
+[[ -z "$RANDOMISE" ]] || RANDOMISE="$(realpath "$RANDOMISE")"
+[[ -z "$OVERRIDES" ]] || OVERRIDES="$(realpath "$OVERRIDES")"
 if [[ -z "$JOBS" ]]; then
   # All trainings at once, plus one slot for the baselines: with 3 seeds on 2 cores no core idles while the
   # last training runs alone (measured: 2 jobs left one seed training by itself for 5 minutes).
@@ -79,6 +93,10 @@ if [[ -n "$MODEL" ]]; then  # a bad model name fails here, with the loader's mes
   "$REPO/.catkin_ws/devel/lib/snake_ddqn/snake_probe" --model "$MODEL" --terrain mud --gait rectilinear --actions 0 \
     >/dev/null || { echo "run.sh: --model '$MODEL' (see above)" >&2; exit 2; }
 fi
+# The trainings' extra sections, merged in this order by each training (the run config's own merge).
+train_files=()
+[[ -z "$OVERRIDES" ]] || train_files+=("$OVERRIDES")
+[[ -z "$RANDOMISE" ]] || train_files+=("$RANDOMISE")
 
 OUT="$REPO/results/$RUN_NAME"
 if [[ -e "$OUT" ]]; then
@@ -111,18 +129,20 @@ launch_cmd() {  # launch_cmd <port> <log> <launch file> <args...>: a roslaunch w
     dir="$OUT/seed_$seed"
     overrides="$dir/overrides.yaml"
     mkdir -p "$dir"
-    printf 'agent:\n  target: %s\ntraining:\n  seed: %s\n  episodes: %s\n' "$TARGET" "$seed" "$EPISODES" > "$overrides"
+    printf 'agent:\n  target: %s\ntraining:\n  seed: %s\n  episodes: %s\n' "$TARGET" "$seed" "$EPISODES" > "$dir/run.yaml"
     # training.overlap_physics: absent keeps config/ddqn.yaml's value.
-    [[ -z "$OVERLAP" ]] || printf '  overlap_physics: %s\n' "$([[ $OVERLAP == on ]] && echo true || echo false)" >> "$overrides"
+    [[ -z "$OVERLAP" ]] || printf '  overlap_physics: %s\n' "$([[ $OVERLAP == on ]] && echo true || echo false)" >> "$dir/run.yaml"
+    # One overrides file per training: --overrides, --randomise, then this seed's settings, merged.
+    /usr/bin/python3 "$REPO/scripts/merge_yaml.py" "${train_files[@]}" "$dir/run.yaml" > "$overrides"
     echo "$dir/train/latest.pt:"
     port=$((port + 1))
     echo "	$(launch_cmd $port "$OUT/logs/train_seed_$seed.log" train.launch output:=log publish_rate:=0 \
-      output_dir:="$dir/train" overrides:="$overrides"); touch $dir/done.train; test -f $dir/train/latest.pt"
+      output_dir:="$dir/train" overrides:="$overrides" terrain:="$TRAIN_TERRAIN"); touch $dir/done.train; test -f $dir/train/latest.pt"
     train_targets+=" $dir/train/latest.pt"
     echo "$dir/eval/checkpoint/table.csv: $dir/train/latest.pt"
     port=$((port + 1))
     echo "	$(launch_cmd $port "$OUT/logs/eval_seed_$seed.log" evaluate_all.launch policy:=checkpoint \
-      checkpoint:="$dir/train/best.pt" episodes:="$EVAL_EPISODES" publish_rate:=0 output_dir:="$dir/eval/checkpoint") && $(summaries_exist "$dir/eval/checkpoint")"
+      checkpoint:="$dir/train/best.pt" episodes:="$EVAL_EPISODES" publish_rate:=0 output_dir:="$dir/eval/checkpoint"${OVERRIDES:+ overrides:=$OVERRIDES}) && $(summaries_exist "$dir/eval/checkpoint")"
     eval_targets+=" $dir/eval/checkpoint/table.csv"
   done
   # The baselines do not depend on training: evaluated once, on the same episodes.
@@ -132,14 +152,14 @@ launch_cmd() {  # launch_cmd <port> <log> <launch file> <args...>: a roslaunch w
     echo "$OUT/baselines/eval/$policy/table.csv:"
     port=$((port + 1))
     echo "	$(launch_cmd $port "$OUT/logs/eval_$policy.log" evaluate_all.launch policy:=$policy \
-      episodes:="$EVAL_EPISODES" publish_rate:=0 output_dir:="$OUT/baselines/eval/$policy") && $(summaries_exist "$OUT/baselines/eval/$policy")"
+      episodes:="$EVAL_EPISODES" publish_rate:=0 output_dir:="$OUT/baselines/eval/$policy"${OVERRIDES:+ overrides:=$OVERRIDES}) && $(summaries_exist "$OUT/baselines/eval/$policy")"
     eval_targets+=" $OUT/baselines/eval/$policy/table.csv"
   done
   echo "train:$train_targets"
   echo "all: train$eval_targets"
 } > "$MK"
 
-phase "training ($TARGET) on mud (seeds: $SEEDS; $EPISODES episodes each) and evaluation (${EVAL_EPISODES} episodes per terrain), $JOBS jobs in parallel"
+phase "training ($TARGET) on $TRAIN_TERRAIN${RANDOMISE:+ randomised by $RANDOMISE} (seeds: $SEEDS; $EPISODES episodes each) and evaluation (${EVAL_EPISODES} episodes per terrain), $JOBS jobs in parallel"
 train_dirs=()
 for seed in $SEEDS; do train_dirs+=("$OUT/seed_$seed/train"); done
 /usr/bin/python3 "$REPO/scripts/progress.py" --episodes "$EPISODES" --interval 20 "${train_dirs[@]}" &

@@ -57,20 +57,22 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     }
     else if (name == "sweep.yaml")
       EXPECT_NO_THROW(snake_ddqn::loadSweepConfig(path));
-    else if (name == "randomised.yaml")  // an override file of the run config
+    else if (name == "randomised.yaml" || name == "observation_history.yaml")  // override files of a run
     {
       snake_ddqn::RunSources sources;
       sources.config_dir = kConfigDir;
       sources.terrain = "default";
       sources.override_files = { path };
-      EXPECT_TRUE(snake_ddqn::loadRunConfig(sources).terrain_randomisation.enabled());
+      const snake_ddqn::RunConfig run = snake_ddqn::loadRunConfig(sources);
+      EXPECT_TRUE(name == "randomised.yaml" ? run.terrain_randomisation.enabled()
+                                            : run.task.observation == snake_ddqn::TaskObservation::HISTORY);
     }
     else
       ADD_FAILURE() << "no loader test for shipped config file " << name;
     ++loaded;
   }
   closedir(dir);
-  EXPECT_EQ(loaded, 7);
+  EXPECT_EQ(loaded, 8);
 }
 
 TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)

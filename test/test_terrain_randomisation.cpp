@@ -30,14 +30,19 @@ TerrainConfig defaultTerrain()
   return TerrainLibrary::load(kConfigDir + "/terrains.yaml").get("default");
 }
 
-TEST(TerrainRandomisation, RangesAreReadInFileOrder)
+TEST(TerrainRandomisation, RangesAreInTheTerrainParametersOrderWhateverTheFilesOrder)
 {
+  // The ROS parameter server sorts a mapping's keys: the draws must not depend on the order in the file.
   const TerrainRandomisation r = parse("ranges:\n  anisotropy_side: [0.5, 1.0]\n  friction: [0.3, 0.8]\n");
   ASSERT_EQ(r.ranges.size(), 2u);
-  EXPECT_EQ(r.ranges[0].parameter, "anisotropy_side");
-  EXPECT_EQ(r.ranges[0].min, 0.5);
-  EXPECT_EQ(r.ranges[0].max, 1.0);
-  EXPECT_EQ(r.ranges[1].parameter, "friction");
+  EXPECT_EQ(r.ranges[0].parameter, "friction");
+  EXPECT_EQ(r.ranges[1].parameter, "anisotropy_side");
+  EXPECT_EQ(r.ranges[1].min, 0.5);
+  EXPECT_EQ(r.ranges[1].max, 1.0);
+  const TerrainRandomisation swapped = parse("ranges:\n  friction: [0.3, 0.8]\n  anisotropy_side: [0.5, 1.0]\n");
+  for (std::uint64_t seed : { 1u, 2u, 3u })
+    EXPECT_EQ(terrainParameterValues(drawTerrain(r, defaultTerrain(), seed)),
+              terrainParameterValues(drawTerrain(swapped, defaultTerrain(), seed)));
   EXPECT_TRUE(r.enabled());
   EXPECT_FALSE(terrainRandomisationFromYaml(YAML::Node(), "none").enabled());
   EXPECT_FALSE(parse("ranges: {}\n").enabled());
@@ -169,6 +174,7 @@ TEST_F(RandomisedTaskTest, TheRunConfigSectionComesFromAnOverrideAndIsCheckedAga
   const RunConfig run = loadRunConfig(sources);
   ASSERT_TRUE(run.terrain_randomisation.enabled());
   EXPECT_EQ(run.terrain_randomisation.ranges[0].parameter, "friction");
+  EXPECT_EQ(run.terrain_randomisation.ranges[4].parameter, "angular_damping");
   EXPECT_EQ(run.effective()["terrain_randomisation"]["ranges"]["anisotropy_side"][0].as<double>(), 0.5);
   // Programs that evaluate on given terrains refuse it rather than ignore it.
   expectContains(errorOf([&] { requireFixedTerrain(run, "terrain_sweep"); }),

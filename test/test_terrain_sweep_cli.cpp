@@ -72,15 +72,25 @@ TEST_F(TerrainSweepCli, ASmallSweepWritesItsCsvTableAndHeatMaps)
   EXPECT_NE(effective.find("base_terrain_definition"), std::string::npos);
   EXPECT_NE(effective.find("models/best.pt"), std::string::npos);
 
+  // Trained on friction 0.3-0.5 only: the two cells of friction 0.8 are held out.
+  const std::string ranges = file("ranges.yaml", "terrain_randomisation:\n  ranges:\n    friction: [0.3, 0.5]\n");
   const auto plot = snake_ddqn::test::runProcess(
       { "/usr/bin/python3", kSource + "/scripts/plot_sweep.py", "--csv", out + "/sweep.csv", "--terrains",
-        kSource + "/config/terrains.yaml" },
+        kSource + "/config/terrains.yaml", "--training-ranges", ranges },
       120.0);
   ASSERT_EQ(plot.exit_code, 0) << plot.err;
   const std::string table = read(fs::path(out) / "sweep.md");
   EXPECT_NE(table.find("| friction | anisotropy_along | checkpoint success | heuristic success |"), std::string::npos)
       << table;
-  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 6) << table;  // header, rule, 4 cells
+  const std::string rows_text = table.substr(0, table.find("\n\n"));
+  EXPECT_EQ(std::count(rows_text.begin(), rows_text.end(), '\n'), 5) << table;  // header, rule, 4 cells
+  EXPECT_NE(table.find("| held out |"), std::string::npos) << table;
+  int held_out = 0;
+  for (std::size_t at = rows_text.find("| yes |"); at != std::string::npos; at = rows_text.find("| yes |", at + 1))
+    ++held_out;
+  EXPECT_EQ(held_out, 2) << table;  // the two rows of friction 0.8
+  EXPECT_NE(table.find("RESULT held_out_cells "), std::string::npos) << table;
+  EXPECT_NE(table.find("RESULT cells_steps_at_most_1.1 "), std::string::npos) << table;
   for (const char* png : { "sweep_success.png", "sweep_steps.png" })
     EXPECT_GT(fs::file_size(fs::path(out) / png), 10000u) << png;
 }
@@ -100,6 +110,16 @@ TEST_F(TerrainSweepCli, BadInputExitsTwoNamingIt)
   r = sweep({ "--out", out, "--sweep", (dir_ / "ok.yaml").string(), "--policy", "heuristic", "--policy", "heuristic" });
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("twice"), std::string::npos) << r.err;
+  // Training ranges are not a sweep's: refused, not ignored.
+  r = sweep({ "--out", out, "--sweep", (dir_ / "ok.yaml").string(), "--policy", "heuristic", "--overrides",
+              kSource + "/config/randomised.yaml" });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("terrain_randomisation"), std::string::npos) << r.err;
+  // A policy of another observation than the task's is refused naming both.
+  r = sweep({ "--out", out, "--sweep", (dir_ / "ok.yaml").string(), "--policy", "checkpoint", "--checkpoint",
+              kSource + "/models/best.pt", "--overrides", file("history.yaml", "task: {observation: history}\n") });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("trained on the observation 'paper': expected 'history'"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(fs::path(out) / "sweep.csv"));
 }
 

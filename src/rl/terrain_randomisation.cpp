@@ -1,5 +1,6 @@
 #include "snake_ddqn/rl/terrain_randomisation.h"
 
+#include <algorithm>
 #include <random>
 
 #include "snake_ddqn/common/random_utils.h"
@@ -35,6 +36,12 @@ TerrainRandomisation terrainRandomisationFromYaml(const YAML::Node& section, con
                   "[min, max] with min <= max");
     randomisation.ranges.push_back({ parameter, bounds[0], bounds[1] });
   }
+  // Drawn in the terrain parameters' order, not the file's: a mapping's order does not survive the ROS parameter
+  // server (it sorts keys), and the same ranges must give the same terrains in every program.
+  const std::vector<std::string>& order = terrainParameterNames();
+  const auto rank = [&order](const TerrainRange& r) { return std::find(order.begin(), order.end(), r.parameter); };
+  std::sort(randomisation.ranges.begin(), randomisation.ranges.end(),
+            [&rank](const TerrainRange& a, const TerrainRange& b) { return rank(a) < rank(b); });
   if (randomisation.ranges.size() > kMaxRanges)
     throw ConfigError(ranges.context() + ": " + std::to_string(randomisation.ranges.size()) +
                       " ranges: expected at most " + std::to_string(kMaxRanges));

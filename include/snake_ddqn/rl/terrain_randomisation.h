@@ -23,7 +23,7 @@ struct TerrainRange
 /// The run's `terrain_randomisation` section. No ranges (the default): every episode on the run's terrain.
 struct TerrainRandomisation
 {
-  std::vector<TerrainRange> ranges;  ///< in file order: the order of the draws
+  std::vector<TerrainRange> ranges;  ///< in terrainParameterNames() order (whatever the file's): the draws' order
 
   bool enabled() const { return !ranges.empty(); }
 };
