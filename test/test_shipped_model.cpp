@@ -1,5 +1,6 @@
-// The checkpoint shipped in models/best.pt still loads with the current code, steers by beta as a learned
-// policy should, and reaches the goal on the paper's task (so evaluate.launch works right after set-up).
+// The checkpoints shipped in models/ still load with the current code: best.pt steers by beta as a learned
+// policy should and reaches the goal on the paper's task (so evaluate.launch works right after set-up);
+// randomised.pt loads for its history observation only and reaches the goal off the paper's terrains.
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -65,4 +66,31 @@ TEST(ShippedModel, ReachesTheGoalOnMud)
     EXPECT_FALSE(episode.failed) << "seed " << seed;
   }
   EXPECT_GE(reached, 9) << "policy " << policyTable(policy);
+}
+
+TEST(ShippedModel, TheRandomisedModelLoadsForTheHistoryObservationOnlyAndReachesTheGoalOffThePapersTerrains)
+{
+  const std::string config = kSourceDir + "/config";
+  snake_ddqn::TaskConfig task_config = snake_ddqn::loadTaskConfig(config + "/task.yaml");
+  // Trained on the history observation: the paper's is refused (same input shape, other meaning).
+  EXPECT_THROW(snake_ddqn::GreedyPolicy::load(kSourceDir + "/models/randomised.pt"), snake_ddqn::CheckpointError);
+  task_config.observation = snake_ddqn::TaskObservation::HISTORY;
+  auto policy =
+      snake_ddqn::GreedyPolicy::load(kSourceDir + "/models/randomised.pt", snake_ddqn::observationEncoder(task_config));
+  EXPECT_EQ(policy.info().observation, "history");
+  // A floor with little sideways grip and much along-body drag, where the mud-trained model needed twice the
+  // heuristic's steps (the sweep's cell friction 0.5, anisotropy_along 0.3, anisotropy_side 0.5).
+  snake_ddqn::TerrainConfig terrain = snake_ddqn::TerrainLibrary::load(config + "/terrains.yaml").get("default");
+  terrain.friction = 0.5;
+  terrain.anisotropy_along = 0.3;
+  terrain.anisotropy_side = 0.5;
+  snake_ddqn::SnakeTask task(task_config, snake_ddqn::loadSnakeConfig(config + "/snake.yaml"),
+                             snake_ddqn::loadGaitConfig(config + "/gaits.yaml"), terrain);
+  snake_ddqn::EvaluationConfig evaluation;
+  evaluation.max_episode_steps = 100;
+  snake_ddqn::Evaluator evaluator(task, policy, evaluation);
+  int reached = 0;
+  for (std::uint64_t seed = 100; seed < 106; ++seed)
+    reached += evaluator.runSeededEpisode(seed).reached_goal;
+  EXPECT_GE(reached, 5);
 }
