@@ -38,7 +38,7 @@ protected:
   }
   /// Directory `name` holding `files` (name, contents); returns its path.
   std::string withFiles(const std::string& name,
-                        std::initializer_list<std::pair<const char*, const char*>> files) const
+                        std::initializer_list<std::pair<std::string, std::string>> files) const
   {
     fs::create_directories(dir(name));
     for (const auto& f : files)
@@ -125,9 +125,19 @@ TEST_F(RunDirectoryTest, ASecondUserOfTheDirectoryIsRefusedUntilTheFirstIsGone)
   EXPECT_NO_THROW(third.open(&point, true, probe(probed)));
 }
 
+/// The header line of a log of these columns (a log of other columns is refused on resume).
+template <class Record>
+std::string header(const std::vector<LogColumn<Record>>& columns)
+{
+  std::string line;
+  for (const std::string& name : columnNames(columns))
+    line += (line.empty() ? "" : ",") + name;
+  return line + "\n";
+}
+
 TEST_F(RunDirectoryTest, ADirectoryHoldingARunIsRefusedUnlessResumedAndTheLockIsReleased)
 {
-  withFiles("old", { { "best.pt", "x" }, { "episodes.csv", "episode\n" } });
+  withFiles("old", { { "best.pt", "x" }, { "episodes.csv", header(episodeLogColumns()) } });
   std::string probed;
   RunDirectory run(dir("old"));
   const std::string message = messageOf([&] { run.open(nullptr, true, probe(probed)); });
@@ -180,24 +190,26 @@ TEST_F(RunDirectoryTest, AnUncreatableDirectoryIsRefused)
 
 TEST_F(RunDirectoryTest, ResumingTrimsTheLogsToTheCheckpoint)
 {
+  const std::string episodes = header(episodeLogColumns());
+  const std::string steps = header(stepLogColumns());
   withFiles("resumed", { { "latest.pt", "x" },
-                         { "episodes.csv", "episode,total_steps\n1,10\n2,20\n3,30\n4,40\n5,5" },  // 5: cut off
-                         { "steps.csv", "step,episode\n19,2\n20,2\n21,3\n22,3\n" } });
+                         { "episodes.csv", episodes + "1,10\n2,20\n3,30\n4,40\n5,5" },  // 5: cut off
+                         { "steps.csv", steps + "19,2\n20,2\n21,3\n22,3\n" } });
   RunDirectory run(dir("resumed"));
   const ResumePoint point{ 2, 20 };
   std::string probed;
   const OutputDirReport report = run.open(&point, true, probe(probed));
   EXPECT_EQ(report.episode_rows_dropped, 3);
   EXPECT_EQ(report.step_rows_dropped, 2);
-  EXPECT_EQ(read(dir("resumed") + "/episodes.csv"), "episode,total_steps\n1,10\n2,20\n");
-  EXPECT_EQ(read(dir("resumed") + "/steps.csv"), "step,episode\n19,2\n20,2\n");
+  EXPECT_EQ(read(dir("resumed") + "/episodes.csv"), episodes + "1,10\n2,20\n");
+  EXPECT_EQ(read(dir("resumed") + "/steps.csv"), steps + "19,2\n20,2\n");
   // The logs continue after the kept rows, without a second header.
   StepRecord step;
   step.step = 21;
   step.episode = 3;
   run.log().write(step);
   run.log().flush(false);
-  EXPECT_EQ(read(dir("resumed") + "/steps.csv"), "step,episode\n19,2\n20,2\n21,3,0,0,0,0,0\n");
+  EXPECT_EQ(read(dir("resumed") + "/steps.csv"), steps + "19,2\n20,2\n21,3,0,0,0,0,0\n");
 }
 
 TEST(TrimCsv, KeepsAFileWithNothingToDropAsItIs)
