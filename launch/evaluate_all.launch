@@ -21,6 +21,7 @@
   <arg name="use_sim_time" default="false" doc="true: set /use_sim_time; the node of clock_terrain publishes /clock"/>
   <arg name="clock_terrain" default="mud" doc="with use_sim_time: the one terrain whose node is the clock source"/>
   <arg name="timeout" default="0" doc="give up on the table after this long [s]; 0 = wait for every terrain"/>
+  <arg name="machine" default="" doc="roslaunch &lt;machine&gt; to run this launch file's nodes on (declared in another launch file given on the same command line, as scripts/run.sh --machines does); empty: this machine"/>
 
   <!-- ROS 1 has no authentication: by default every node here is reachable from this machine only (README:
        Security); passed on to each evaluate.launch. -->
@@ -84,7 +85,7 @@
     </include>
   </group>
 
-  <node pkg="snake_ddqn" type="evaluation_table.py" name="evaluation_table" output="screen" required="true">
+  <node pkg="snake_ddqn" type="evaluation_table.py" name="evaluation_table" machine="$(arg machine)" output="screen" required="true">
     <param name="output_dir" type="str" value="$(arg output_dir)"/>
     <param name="policy" type="str" value="$(arg policy)"/>
     <rosparam param="terrains">[concrete, default, metallic, mud, wooden]</rosparam>

@@ -22,6 +22,7 @@
   <arg name="use_sim_time" default="false" doc="true: set /use_sim_time and let this training publish /clock, the simulated time summed over episodes"/>
   <arg name="publish_clock" default="$(arg use_sim_time)" doc="the node publishes /clock (one clock source per ROS master)"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
+  <arg name="machine" default="" doc="roslaunch &lt;machine&gt; to run this launch file's nodes on (declared in another launch file given on the same command line, as scripts/run.sh --machines does); empty: this machine"/>
 
   <!-- ROS 1 has no authentication: by default the node is reachable from this machine only (it advertises
        localhost and accepts topic connections on the loopback interface). Set ROS_HOSTNAME or ROS_IP, or this
@@ -33,9 +34,9 @@
   <!-- The body of the node's own configuration, for robot_state_publisher (the links' TF from joint_states)
        and RViz's RobotModel. -->
   <param name="robot_description" command="$(eval 'rosrun snake_ddqn snake_urdf --config-dir ' + find('snake_ddqn') + '/config --base-frame ' + arg('base_frame') + (' --model ' + arg('model') if arg('model') else '') + ' --overrides ' + arg('config') + (' --overrides ' + arg('overrides') if arg('overrides') else ''))"/>
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" output="log"/>
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" machine="$(arg machine)" output="log"/>
   <param if="$(arg use_sim_time)" name="/use_sim_time" type="bool" value="true"/>
-  <node pkg="snake_ddqn" type="train_node" name="train_node" output="$(arg output)" required="true">
+  <node pkg="snake_ddqn" type="train_node" name="train_node" machine="$(arg machine)" output="$(arg output)" required="true">
     <rosparam file="$(arg config)" command="load"/>
     <rosparam if="$(eval arg('overrides') != '')" file="$(arg overrides)" command="load"/>
     <param name="output_dir" type="str" value="$(arg output_dir)"/>

@@ -9,9 +9,12 @@
 #
 # usage: scripts/run.sh [--seeds "1 2 3"] [--episodes 662] [--eval-episodes 50] [--run NAME] [--jobs N]
 #                       [--target double_dqn|dqn] [--overlap on|off] [--model NAME|FILE] [--no-baselines]
-#                       [--skip-setup]
+#                       [--skip-setup] [--machines FILE] [--first-port N]
 # --model selects the physics model (config/models/; default: config/snake.yaml and gaits.yaml, the 120 Hz model;
 # box_240hz: the previous one) for the trainings, the evaluations and the baselines alike.
+# --machines spreads the jobs over the machines of FILE (config/machines.example.yaml; README: Several machines):
+# each job's nodes run on a machine through roslaunch <machine> (scripts/machine_job.sh), its outputs are copied
+# back here, a failed job is re-run; default: every job on this machine. --first-port: the masters' ports follow it.
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
@@ -19,12 +22,14 @@ SEEDS="1 2 3"
 EPISODES=662
 EVAL_EPISODES=50
 RUN_NAME="$(date +%Y%m%d-%H%M%S)"
-JOBS=""  # default: every training and baseline at once (see below)
+JOBS=""  # default: every training and baseline at once (see below); with --machines: every slot
 SKIP_SETUP=0
 TARGET=double_dqn
 OVERLAP=""
 MODEL=""
 BASELINES=1
+MACHINES_FILE=""
+FIRST_PORT=11900
 while (($#)); do
   case "$1" in
     --seeds) SEEDS="$2"; shift 2 ;;
@@ -37,7 +42,9 @@ while (($#)); do
     --overlap) OVERLAP="$2"; shift 2 ;;
     --model) MODEL="$2"; shift 2 ;;
     --no-baselines) BASELINES=0; shift ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    --machines) MACHINES_FILE="$2"; shift 2 ;;
+    --first-port) FIRST_PORT="$2"; shift 2 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -48,6 +55,7 @@ done
 for seed in $SEEDS; do
   [[ "$seed" =~ ^[0-9]+$ ]] || { echo "run.sh: --seeds: '$seed' is not a non-negative integer" >&2; exit 2; }
 done
+JOBS_GIVEN="$JOBS"
 if [[ -z "$JOBS" ]]; then
   # All trainings at once, plus one slot for the baselines: with 3 seeds on 2 cores no core idles while the
   # last training runs alone (measured: 2 jobs left one seed training by itself for 5 minutes).
@@ -55,6 +63,15 @@ if [[ -z "$JOBS" ]]; then
   (( JOBS >= $(nproc) )) || JOBS=$(nproc)
 fi
 [[ "$JOBS" =~ ^[1-9][0-9]*$ ]] || { echo "run.sh: --jobs '$JOBS': expected a positive integer" >&2; exit 2; }
+[[ "$FIRST_PORT" =~ ^[1-9][0-9]*$ ]] && ((FIRST_PORT <= 65000)) ||
+  { echo "run.sh: --first-port '$FIRST_PORT': expected an integer in [1, 65000]" >&2; exit 2; }
+if [[ -n "$MACHINES_FILE" ]]; then
+  # shellcheck source=scripts/machines_ssh.sh
+  source "$REPO/scripts/machines_ssh.sh"
+  MACHINES_DIR="$(mktemp -d)"  # moved into the run directory once it exists
+  /usr/bin/python3 "$REPO/scripts/machines.py" "$MACHINES_FILE" "$MACHINES_DIR" || exit 2
+  read_machines "$MACHINES_DIR/machines.tsv"
+fi
 
 phase_start=$SECONDS
 phase() {  # prints how long the previous phase took, then names the next one
@@ -75,6 +92,34 @@ set +u
 source "$REPO/.catkin_ws/devel/setup.bash"
 set -u
 export ROS_HOSTNAME=localhost  # every master and node of the run on this machine only
+if [[ -n "$MACHINES_FILE" ]]; then
+  # The machines' nodes must reach this machine's masters and roslaunch, and these their nodes: every address
+  # advertised is one the others can connect to (the nodes' from their env loaders).
+  slots=0
+  for i in "${!M_NAME[@]}"; do
+    rc=0
+    host="$(check_machine "$i")" || rc=$?
+    ((rc == 0)) || exit "$rc"
+    echo "$host" > "$MACHINES_DIR/${M_NAME[i]}.ros_hostname"
+    if [[ -z "$FILE_MASTER_ADDRESS" ]]; then  # the address this machine reaches the first machine from
+      ip_address="$(getent ahostsv4 "${M_ADDRESS[i]}" | head -1 | cut -d' ' -f1)"
+      FILE_MASTER_ADDRESS="$(ip -o route get "$ip_address" 2>/dev/null | sed -n 's/.* src \([^ ]*\).*/\1/p')"
+      [[ -n "$FILE_MASTER_ADDRESS" ]] ||
+        { echo "run.sh: no route to machine ${M_NAME[i]} (${M_ADDRESS[i]}): set master_address in $MACHINES_FILE" >&2; exit 2; }
+    fi
+    if is_loopback "$FILE_MASTER_ADDRESS" && ! is_loopback "$host"; then
+      echo "run.sh: master_address '$FILE_MASTER_ADDRESS' is a loopback address, which the nodes of machine ${M_NAME[i]} ($host) cannot reach: expected this machine's address on their network" >&2
+      exit 2
+    elif ! is_loopback "$FILE_MASTER_ADDRESS" && is_loopback "$host"; then
+      echo "run.sh: machine ${M_NAME[i]}: its env loader sets ROS_HOSTNAME/ROS_IP '$host', which the master at $FILE_MASTER_ADDRESS cannot reach: expected the host's network address" >&2
+      exit 2
+    fi
+    slots=$((slots + M_JOBS[i]))
+  done
+  export MASTER_ADDRESS="$FILE_MASTER_ADDRESS" ROS_HOSTNAME="$FILE_MASTER_ADDRESS" ATTEMPTS RUN_NAME
+  [[ -n "$JOBS_GIVEN" ]] || JOBS=$slots
+  echo "[run] machines: ${M_NAME[*]} ($slots jobs at once); masters on $MASTER_ADDRESS; at most $ATTEMPTS attempts per job"
+fi
 if [[ -n "$MODEL" ]]; then  # a bad model name fails here, with the loader's message, not in every node
   "$REPO/.catkin_ws/devel/lib/snake_ddqn/snake_probe" --model "$MODEL" --terrain mud --gait rectilinear --actions 0 \
     >/dev/null || { echo "run.sh: --model '$MODEL' (see above)" >&2; exit 2; }
@@ -87,10 +132,15 @@ if [[ -e "$OUT" ]]; then
 fi
 mkdir -p "$OUT/logs"
 export ROS_HOME="$OUT/ros_home"
+if [[ -n "$MACHINES_FILE" ]]; then
+  mv "$MACHINES_DIR" "$OUT/machines"
+  export OUT MACHINES_DIR="$OUT/machines"
+  LAUNCH_DIR="$(rospack find snake_ddqn)/launch"
+fi
 
 # One make target per job; each roslaunch gets a master of its own on a port of its own.
 MK="$OUT/jobs.mk"
-port=11900
+port=$FIRST_PORT
 # An evaluation job succeeds only if every terrain wrote its summary (evaluation_table.py writes table.csv
 # with a FAILED row when a node died).
 summaries_exist() {  # summaries_exist <dir>: the shell test of the five summaries
@@ -101,6 +151,17 @@ summaries_exist() {  # summaries_exist <dir>: the shell test of the five summari
 launch_cmd() {  # launch_cmd <port> <log> <launch file> <args...>: a roslaunch with its own master
   local port="$1" log="$2"; shift 2
   echo "ROS_MASTER_URI=http://localhost:$port roslaunch -p $port snake_ddqn $*${MODEL:+ model:=$MODEL} > $log 2>&1"
+}
+# machine_cmd <job> <output dir> <input|-> <check> <port> <launch file> <args...>: the job on the machines
+# (scripts/machine_job.sh; @RUN@ in the arguments is the run directory on the machine), for the Makefile.
+machine_cmd() {
+  local job="$1" rel_dir="$2" input="$3" check="$4" port="$5" launch="$6"
+  shift 6
+  echo "$REPO/scripts/machine_job.sh $job $rel_dir $input '${check//\$/\$\$}' $port $LAUNCH_DIR/$launch $*${MODEL:+ model:=$MODEL}"
+}
+# A remote job is checked where a local one only looks for its last file: every file and every episode.
+training_complete() {  # training_complete <dir>
+  echo "test -f $1/latest.pt && test -f $1/best.pt && test \$((\$(wc -l < $1/episodes.csv) - 1)) -ge $EPISODES"
 }
 {
   echo "# Generated by scripts/run.sh: the jobs of run $RUN_NAME."
@@ -116,13 +177,25 @@ launch_cmd() {  # launch_cmd <port> <log> <launch file> <args...>: a roslaunch w
     [[ -z "$OVERLAP" ]] || printf '  overlap_physics: %s\n' "$([[ $OVERLAP == on ]] && echo true || echo false)" >> "$overrides"
     echo "$dir/train/latest.pt:"
     port=$((port + 1))
-    echo "	$(launch_cmd $port "$OUT/logs/train_seed_$seed.log" train.launch output:=log publish_rate:=0 \
-      output_dir:="$dir/train" overrides:="$overrides"); touch $dir/done.train; test -f $dir/train/latest.pt"
+    if [[ -z "$MACHINES_FILE" ]]; then
+      echo "	$(launch_cmd $port "$OUT/logs/train_seed_$seed.log" train.launch output:=log publish_rate:=0 \
+        output_dir:="$dir/train" overrides:="$overrides"); touch $dir/done.train; test -f $dir/train/latest.pt"
+    else
+      echo "	$(machine_cmd train_seed_$seed seed_$seed/train - "$(training_complete "$dir/train")" $port train.launch \
+        output:=log publish_rate:=0 output_dir:=@RUN@/seed_$seed/train overrides:="$overrides") && touch $dir/done.train"
+    fi
     train_targets+=" $dir/train/latest.pt"
     echo "$dir/eval/checkpoint/table.csv: $dir/train/latest.pt"
     port=$((port + 1))
-    echo "	$(launch_cmd $port "$OUT/logs/eval_seed_$seed.log" evaluate_all.launch policy:=checkpoint \
-      checkpoint:="$dir/train/best.pt" episodes:="$EVAL_EPISODES" publish_rate:=0 output_dir:="$dir/eval/checkpoint") && $(summaries_exist "$dir/eval/checkpoint")"
+    if [[ -z "$MACHINES_FILE" ]]; then
+      echo "	$(launch_cmd $port "$OUT/logs/eval_seed_$seed.log" evaluate_all.launch policy:=checkpoint \
+        checkpoint:="$dir/train/best.pt" episodes:="$EVAL_EPISODES" publish_rate:=0 output_dir:="$dir/eval/checkpoint") && $(summaries_exist "$dir/eval/checkpoint")"
+    else
+      echo "	$(machine_cmd eval_seed_$seed seed_$seed/eval/checkpoint seed_$seed/train/best.pt \
+        "test -f $dir/eval/checkpoint/table.csv && $(summaries_exist "$dir/eval/checkpoint")" $port evaluate_all.launch \
+        policy:=checkpoint checkpoint:=@RUN@/seed_$seed/train/best.pt episodes:="$EVAL_EPISODES" publish_rate:=0 \
+        output_dir:=@RUN@/seed_$seed/eval/checkpoint)"
+    fi
     eval_targets+=" $dir/eval/checkpoint/table.csv"
   done
   # The baselines do not depend on training: evaluated once, on the same episodes.
@@ -131,8 +204,14 @@ launch_cmd() {  # launch_cmd <port> <log> <launch file> <args...>: a roslaunch w
   for policy in $baseline_policies; do
     echo "$OUT/baselines/eval/$policy/table.csv:"
     port=$((port + 1))
-    echo "	$(launch_cmd $port "$OUT/logs/eval_$policy.log" evaluate_all.launch policy:=$policy \
-      episodes:="$EVAL_EPISODES" publish_rate:=0 output_dir:="$OUT/baselines/eval/$policy") && $(summaries_exist "$OUT/baselines/eval/$policy")"
+    if [[ -z "$MACHINES_FILE" ]]; then
+      echo "	$(launch_cmd $port "$OUT/logs/eval_$policy.log" evaluate_all.launch policy:=$policy \
+        episodes:="$EVAL_EPISODES" publish_rate:=0 output_dir:="$OUT/baselines/eval/$policy") && $(summaries_exist "$OUT/baselines/eval/$policy")"
+    else
+      echo "	$(machine_cmd eval_$policy baselines/eval/$policy - \
+        "test -f $OUT/baselines/eval/$policy/table.csv && $(summaries_exist "$OUT/baselines/eval/$policy")" $port \
+        evaluate_all.launch policy:=$policy episodes:="$EVAL_EPISODES" publish_rate:=0 output_dir:=@RUN@/baselines/eval/$policy)"
+    fi
     eval_targets+=" $OUT/baselines/eval/$policy/table.csv"
   done
   echo "train:$train_targets"
@@ -145,7 +224,8 @@ for seed in $SEEDS; do train_dirs+=("$OUT/seed_$seed/train"); done
 /usr/bin/python3 "$REPO/scripts/progress.py" --episodes "$EPISODES" --interval 20 "${train_dirs[@]}" &
 progress_pid=$!
 train_start=$SECONDS
-if ! make -f "$MK" -j"$JOBS" -k all > "$OUT/logs/make.log" 2>&1; then
+# File descriptor 3: machine_job.sh's messages on the console (make's own output goes to make.log).
+if ! make -f "$MK" -j"$JOBS" -k all 3>&1 > "$OUT/logs/make.log" 2>&1; then
   kill "$progress_pid" 2>/dev/null || true
   echo "[run] a job failed; the end of its log:" >&2
   grep -h "FATAL\|Error\|error" "$OUT"/logs/*.log | tail -20 >&2 || true

@@ -13,7 +13,8 @@ set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 # Debian packages: ROS 1 (it lives in /usr on Debian), Bullet, libtorch, Eigen, yaml-cpp, gtest, matplotlib,
-# PyYAML (scripts/plot_sweep.py reads terrains.yaml), Xvfb and ImageMagick (scripts/rviz_screenshot.sh).
+# PyYAML (scripts/plot_sweep.py reads terrains.yaml), Xvfb and ImageMagick (scripts/rviz_screenshot.sh), SSH,
+# rsync and paramiko (roslaunch's SSH) for scripts/run.sh --machines and its test.
 PACKAGES=(
   build-essential cmake g++ pkg-config
   catkin python3-catkin-pkg python3-rospkg python3-empy
@@ -26,6 +27,7 @@ PACKAGES=(
   libbullet-dev libtorch-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
   python3-matplotlib python3-numpy python3-yaml
   xvfb imagemagick python3-pil
+  openssh-client openssh-server rsync python3-paramiko
 )
 
 if [[ "${SNAKE_DDQN_SKIP_APT:-0}" != "1" ]]; then

@@ -57,6 +57,8 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     }
     else if (name == "sweep.yaml")
       EXPECT_NO_THROW(snake_ddqn::loadSweepConfig(path));
+    else if (name == "machines.example.yaml")
+      continue;  // scripts/machines.py reads it; test_run_machines loads it
     else
       ADD_FAILURE() << "no loader test for shipped config file " << name;
     ++loaded;
