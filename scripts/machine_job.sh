@@ -74,6 +74,10 @@ failure_reason() {  # failure_reason <log> <launch exit status>: why the attempt
   # "REQUIRED process [train_node-2] has died!" and "process has died [pid 7, exit code -9, cmd ...]", or one line
   line="$(sed 's/\x1b\[[0-9;]*m//g' "$log" | grep -m1 -B1 -E "process has died \[pid [0-9]+, exit code -?[1-9]" |
     tr '\n' ' ' | sed 's/, cmd .*/]/')" && { echo "node died: $line"; return; }
+  local part
+  while read -r part; do  # the first test of CHECK that fails
+    bash -c "$part" > /dev/null 2>&1 || { echo "outputs missing or incomplete after the launch: '$part' failed (roslaunch exit status $rc)"; return; }
+  done <<<"${CHECK// && /$'\n'}"
   echo "outputs missing or incomplete after the launch (roslaunch exit status $rc)"
 }
 
@@ -105,6 +109,7 @@ for ((attempt = 1; attempt <= ATTEMPTS; attempt++)); do
     # A required node ends the machine's roslaunch, not this one, which keeps its master up: stop it then.
     while kill -0 "$launch_pid" 2> /dev/null; do
       if grep -q "\] process has died" "$log"; then
+        sleep 2  # the machine's last messages, relayed over XML-RPC, may still be on their way
         kill -TERM "$launch_pid"
         break
       fi
@@ -123,6 +128,7 @@ for ((attempt = 1; attempt <= ATTEMPTS; attempt++)); do
   fi
   exec {slot_fd}>&-
   if [[ -z "$reason" ]]; then
+    machine_ssh "$machine" rm -rf "$remote_run/$REL_DIR" >> "$log" 2>&1  # copied: the machine's disk stays clean
     echo "[run] $JOB: done on $name" >&3
     exit 0
   fi

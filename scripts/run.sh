@@ -221,8 +221,11 @@ training_complete() {  # training_complete <dir>
 phase "training ($TARGET) on mud (seeds: $SEEDS; $EPISODES episodes each) and evaluation (${EVAL_EPISODES} episodes per terrain), $JOBS jobs in parallel"
 train_dirs=()
 for seed in $SEEDS; do train_dirs+=("$OUT/seed_$seed/train"); done
-/usr/bin/python3 "$REPO/scripts/progress.py" --episodes "$EPISODES" --interval 20 "${train_dirs[@]}" &
-progress_pid=$!
+progress_pid=""
+if [[ -z "$MACHINES_FILE" ]]; then  # on machines the trainings' files arrive at the end: machine_job.sh reports
+  /usr/bin/python3 "$REPO/scripts/progress.py" --episodes "$EPISODES" --interval 20 "${train_dirs[@]}" &
+  progress_pid=$!
+fi
 train_start=$SECONDS
 # File descriptor 3: machine_job.sh's messages on the console (make's own output goes to make.log).
 if ! make -f "$MK" -j"$JOBS" -k all 3>&1 > "$OUT/logs/make.log" 2>&1; then

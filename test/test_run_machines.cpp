@@ -167,18 +167,21 @@ protected:
     writeMachines(ssh_port_);
   }
 
+  // Two machines, loop_a and loop_b, one job at once each: both this machine over the same sshd.
   void writeMachines(int ssh_port)
   {
-    writeFile(dir_ / "machines.yaml", "master_address: 127.0.0.1\nattempts: 2\nmachines:\n  - name: loopback\n"
-                                      "    address: 127.0.0.1\n    user: root\n    ssh_port: " + std::to_string(ssh_port) +
-                                          "\n    env_loader: " + (dir_ / "env_loader.sh").string() +
-                                          "\n    jobs: 2\n    work_dir: " + (dir_ / "work").string() + "\n");
+    std::string text = "master_address: 127.0.0.1\nattempts: 2\nmachines:\n";
+    for (const std::string name : { "loop_a", "loop_b" })
+      text += "  - name: " + name + "\n    address: 127.0.0.1\n    user: root\n    ssh_port: " + std::to_string(ssh_port) +
+              "\n    env_loader: " + (dir_ / "env_loader.sh").string() + "\n    jobs: 1\n    work_dir: " +
+              (dir_ / ("work_" + name)).string() + "\n";
+    writeFile(dir_ / "machines.yaml", text);
   }
 
   // The tiny main job, scripts/run.sh with the test's HOME and login name, `environment` (NAME=VALUE) and
   // --machines dir_/machines.yaml if `on_machines`.
   ProcessResult run(const std::string& name, int first_port, bool on_machines,
-                    const std::vector<std::string>& environment = {}, double timeout = 300.0)
+                    const std::vector<std::string>& environment = {}, double timeout = 600.0)
   {
     runs_.push_back(name);
     std::vector<std::string> args = { "/usr/bin/env", "-u", "SSH_AUTH_SOCK", "HOME=" + (dir_ / "home").string(),
@@ -212,10 +215,33 @@ TEST_F(RunMachines, LoopbackMachineGivesALocalRunsResultsAndReRunsAKilledJob)
       run("test_machines_remote_" + tag, test_port_ + 1, true, { "SNAKE_DDQN_FAULT_KILL=train_seed_2:/train_node" });
   ASSERT_EQ(remote.exit_code, 0) << remote.out << remote.err;
   const fs::path remote_dir = fs::path(kRepo) / "results" / runs_.back();
-  const std::string killed = "job train_seed_2 failed on machine loopback (attempt 1 of 2): node died";
-  EXPECT_NE(remote.out.find(killed), std::string::npos) << remote.out;
-  EXPECT_NE(remote.out.find("re-running it"), std::string::npos) << remote.out;
-  EXPECT_NE(readFile(remote_dir / "logs/jobs.log").find(killed), std::string::npos);
+  // Reported with machine and reason, and re-run on the other machine.
+  const std::string failed = "job train_seed_2 failed on machine ";
+  const auto at = remote.out.find(failed);
+  ASSERT_NE(at, std::string::npos) << remote.out;
+  const std::string machine = remote.out.substr(at + failed.size(), 6);
+  const std::string killed = failed + machine + " (attempt 1 of 2): ";
+  const std::string report = remote.out.substr(at, remote.out.find('\n', at) - at);
+  EXPECT_EQ(report.rfind(killed, 0), 0u) << report;
+  // The reason: roslaunch's report of the death when it arrived before the machine's roslaunch ended, else the
+  // check that failed.
+  EXPECT_TRUE((report.find("node died: ") != std::string::npos && report.find("exit code -9]") != std::string::npos) ||
+              report.find("outputs missing or incomplete after the launch: 'test -f") != std::string::npos)
+      << report;
+  EXPECT_NE(report.find("; re-running it"), std::string::npos) << report;
+  EXPECT_NE(readFile(remote_dir / "logs/jobs.log").find(report), std::string::npos) << report;
+  const std::string other = machine == "loop_a" ? "loop_b" : "loop_a";
+  EXPECT_NE(remote.out.find("train_seed_2: attempt 2 of 2 on " + other), std::string::npos) << remote.out;
+  EXPECT_NE(remote.out.find("train_seed_2: done on " + other), std::string::npos) << remote.out;
+  // The machines keep nothing of a job once copied back, only the inputs and the failed attempt's files.
+  for (const std::string work : { "work_loop_a", "work_loop_b" })
+  {
+    for (const auto& entry : fs::recursive_directory_iterator(dir_ / work))
+    {
+      const bool failed_attempt = work == "work_" + machine && entry.path().string().find("/seed_2/train/") != std::string::npos;
+      EXPECT_FALSE(entry.is_regular_file() && entry.path().filename() != "best.pt" && !failed_attempt) << entry.path();
+    }
+  }
 
   const auto local = run("test_machines_local_" + tag, test_port_ + 11, false);
   ASSERT_EQ(local.exit_code, 0) << local.out << local.err;
@@ -248,7 +274,7 @@ TEST_F(RunMachines, AnUnreachableMachineFailsTheRunBeforeAnyJob)
   writeFile(dir_ / "env_loader.sh", "#!/bin/sh\nexec \"$@\"\n");
   const auto r = run("test_machines_unreachable_" + std::to_string(::getpid()), test_port_ + 1, true, {}, 60.0);
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE(r.err.find("machine loopback (root@127.0.0.1, SSH port"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("machine loop_a (root@127.0.0.1, SSH port"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("unreachable over SSH"), std::string::npos) << r.err;
 }
 
