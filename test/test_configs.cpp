@@ -57,6 +57,16 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     }
     else if (name == "sweep.yaml")
       EXPECT_NO_THROW(snake_ddqn::loadSweepConfig(path));
+    else if (name == "randomised.yaml" || name == "observation_history.yaml")  // override files of a run
+    {
+      snake_ddqn::RunSources sources;
+      sources.config_dir = kConfigDir;
+      sources.terrain = "default";
+      sources.override_files = { path };
+      const snake_ddqn::RunConfig run = snake_ddqn::loadRunConfig(sources);
+      EXPECT_TRUE(name == "randomised.yaml" ? run.terrain_randomisation.enabled()
+                                            : run.task.observation == snake_ddqn::TaskObservation::HISTORY);
+    }
     else if (name == "machines.example.yaml")
       continue;  // scripts/machines.py reads it; test_run_machines loads it
     else
@@ -64,7 +74,7 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     ++loaded;
   }
   closedir(dir);
-  EXPECT_EQ(loaded, 6);
+  EXPECT_EQ(loaded, 8);
 }
 
 TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)
