@@ -339,13 +339,16 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_table2_script PRIVATE ${SNAKE_DDQN_TEST_DEFS})
   target_compile_options(test_table2_script PRIVATE ${SNAKE_DDQN_WARNINGS})
   # scripts/run.sh --machines: this machine as a remote <machine> over a throw-away sshd on the loopback address,
-  # compared with a local run; a node killed there is re-run. And the machines file's validation.
-  catkin_add_gtest(test_run_machines test/test_run_machines.cpp)
-  target_link_libraries(test_run_machines GTest::gtest_main)
-  add_dependencies(test_run_machines train_node evaluate_node snake_urdf snake_probe)
-  target_compile_definitions(test_run_machines PRIVATE ${SNAKE_DDQN_TEST_DEFS}
-    SNAKE_DDQN_DEVEL_DIR="${CATKIN_DEVEL_PREFIX}")
-  target_compile_options(test_run_machines PRIVATE ${SNAKE_DDQN_WARNINGS})
+  # compared with a local run; a node killed there is re-run. And the machines file's validation. Not in the
+  # sanitizer build: it tests scripts, and run.sh runs the nodes of the normal workspace.
+  if(NOT SNAKE_DDQN_SANITIZE)
+    catkin_add_gtest(test_run_machines test/test_run_machines.cpp)
+    target_link_libraries(test_run_machines GTest::gtest_main)
+    add_dependencies(test_run_machines train_node evaluate_node snake_urdf snake_probe)
+    target_compile_definitions(test_run_machines PRIVATE ${SNAKE_DDQN_TEST_DEFS}
+      SNAKE_DDQN_DEVEL_DIR="${CATKIN_DEVEL_PREFIX}")
+    target_compile_options(test_run_machines PRIVATE ${SNAKE_DDQN_WARNINGS})
+  endif()
   # The trainer under faults: blow-ups, divergence, existing/locked/unwritable/full run directories, resume.
   catkin_add_gtest(test_trainer_faults test/test_trainer_faults.cpp)
   target_link_libraries(test_trainer_faults snake_ddqn_agent GTest::gtest_main)
