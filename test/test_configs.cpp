@@ -67,6 +67,8 @@ TEST(ShippedConfig, EveryYamlFileLoads)
       EXPECT_TRUE(name == "randomised.yaml" ? run.terrain_randomisation.enabled()
                                             : run.task.observation == snake_ddqn::TaskObservation::HISTORY);
     }
+    else if (name == "machines.example.yaml")
+      continue;  // scripts/machines.py reads it; test_run_machines loads it
     else
       ADD_FAILURE() << "no loader test for shipped config file " << name;
     ++loaded;
