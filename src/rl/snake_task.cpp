@@ -113,13 +113,13 @@ StepResult SnakeTask::step(int action)
     return result;
   }
   const double distance = distanceToGoal();
-  history_ = historyObservation(betaToBin(b), last_distance_ - distance, actionCode(action),
-                                wrapDegrees(b - last_beta_));
+  const int bin = betaToBin(b);
+  history_ = historyObservation(bin, last_distance_ - distance, actionCode(action), wrapDegrees(b - last_beta_));
   last_beta_ = b;
-  last_bin_ = betaToBin(b);
+  last_bin_ = bin;
   last_distance_ = distance;
   result.next_observation = observe();
-  if (distanceToGoal() <= config_.goal_radius)
+  if (distance <= config_.goal_radius)
   {
     result.terminated = true;
     result.reward = config_.goal_reward;
