@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -16,13 +17,19 @@ CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns)
   std::string header;
   for (std::size_t i = 0; i < columns.size(); ++i)
     header += (i ? "," : "") + columns[i];
-  // Rows appended to a file of other columns would be misread: refuse it (a run of another version).
+  // Rows appended to a file of other columns would be misread: refuse it (a run of another version). Only a
+  // regular file holds a header, and only as many bytes as ours are read (a device such as /dev/full reads
+  // zeros without end).
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) > 0 && !ec)
   {
-    std::ifstream existing(path);
-    std::string first_line;
-    if (existing && std::getline(existing, first_line) && first_line != header)
-      throw std::runtime_error(path + ": its columns are '" + first_line + "': expected '" + header +
-                               "' (a log written by another version of snake_ddqn: start a new run)");
+    std::ifstream existing(path, std::ios::binary);
+    std::string first(header.size() + 1, '\0');
+    existing.read(&first[0], static_cast<std::streamsize>(first.size()));
+    first.resize(static_cast<std::size_t>(existing.gcount()));
+    if (first != header + "\n")
+      throw std::runtime_error(path + ": its columns are '" + first.substr(0, first.find('\n')) + "': expected '" +
+                               header + "' (a log written by another version of snake_ddqn: start a new run)");
   }
   file_ = std::fopen(path.c_str(), "a");
   if (!file_)
