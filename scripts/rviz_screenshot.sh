@@ -36,17 +36,20 @@ roscore -p "${SNAKE_DDQN_TEST_PORT:-11411}" >"$WORK/roscore.log" 2>&1 &
 PIDS+=($!)
 for _ in $(seq 100); do rostopic list >/dev/null 2>&1 && break; sleep 0.2; done
 
-# RViz first (it takes a few seconds to come up), then an evaluation at real time so that it is seen moving.
+# RViz first, then an evaluation at real time so that it is seen moving (20 episodes: it outlasts the wait).
 roslaunch snake_ddqn view.launch >"$WORK/view.log" 2>&1 &
 PIDS+=($!)
-roslaunch snake_ddqn evaluate.launch policy:=heuristic episodes:=3 real_time_factor:=1.0 publish_rate:=30.0 \
+roslaunch snake_ddqn evaluate.launch policy:=heuristic episodes:=20 real_time_factor:=1.0 publish_rate:=30.0 \
   output_dir:="$WORK/eval" >"$WORK/evaluate.log" 2>&1 &
 PIDS+=($!)
-sleep "${SNAKE_DDQN_RVIZ_WAIT:-20}"
-
 mkdir -p "$(dirname "$OUT")"
-import -window root "$OUT"
-python3 - "$OUT" <<'PY'
+# RViz takes a few seconds to come up, longer on a loaded machine: a screenshot every 5 s from the 20th second
+# until one shows the snake and the goal, for at most SNAKE_DDQN_RVIZ_WAIT seconds (default 90).
+sleep 20
+deadline=$((SECONDS + ${SNAKE_DDQN_RVIZ_WAIT:-90} - 20))
+while true; do
+  import -window root "$OUT"
+  if python3 - "$OUT" <<'PY'
 import sys
 from PIL import Image
 
@@ -61,3 +64,9 @@ for r, g, b in image.getdata():
 print('%s: %dx%d, %d orange (snake) and %d green (goal) pixels' % ((sys.argv[1],) + image.size + (orange, green)))
 sys.exit(0 if orange >= 50 and green >= 20 else 1)
 PY
+  then
+    exit 0
+  fi
+  ((SECONDS < deadline)) || exit 1
+  sleep 5
+done
