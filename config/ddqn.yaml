@@ -40,3 +40,9 @@ training:
   interop_threads: 1            # torch inter-op threads (set once per process)
   overlap_physics: false        # true: next step's physics on a 2nd core during the gradient step, same results;
                                 # 4% faster for one training alone, 3% slower for the main job's three
+  model_selection: episode_reward  # best.pt: episode_reward (the paper: the highest training episode reward)
+                                # | validation (the highest mean reward of greedy validation episodes)
+  validation_every: 25          # with model_selection: validation, validate this often and after the last [episodes]
+  validation_episodes: 20       # greedy episodes per validation, the same ones every time [episodes]
+  validation_seed: 7            # their seeds (the evaluation's are 2021); with a terrain randomisation each
+                                # validation episode's terrain is drawn from its seed

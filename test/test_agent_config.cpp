@@ -60,6 +60,7 @@ TEST(AgentConfig, ShippedFileHoldsTableOne)
   EXPECT_EQ(t.max_episode_steps, 100);
   EXPECT_EQ(t.max_total_steps, 0);
   EXPECT_EQ(t.threads, 1);
+  EXPECT_EQ(t.model_selection, ModelSelection::EPISODE_REWARD);  // the paper's best.pt
 }
 
 TEST(AgentConfig, DefaultsAreThePapers)
@@ -86,6 +87,10 @@ TEST(AgentConfig, RoundTripThroughYaml)
   t.seed = 123456789012345ULL;
   t.output_dir = "a dir/with: colon";
   t.step_log = false;
+  t.model_selection = ModelSelection::VALIDATION;
+  t.validation_every = 10;
+  t.validation_episodes = 7;
+  t.validation_seed = 99;
   AgentConfig a2;
   TrainingConfig t2;
   parse(ddqnConfigToYaml(a, t), a2, t2);
@@ -96,6 +101,10 @@ TEST(AgentConfig, RoundTripThroughYaml)
   EXPECT_EQ(t2.seed, 123456789012345ULL);
   EXPECT_EQ(t2.output_dir, "a dir/with: colon");
   EXPECT_FALSE(t2.step_log);
+  EXPECT_EQ(t2.model_selection, ModelSelection::VALIDATION);
+  EXPECT_EQ(t2.validation_every, 10);
+  EXPECT_EQ(t2.validation_episodes, 7);
+  EXPECT_EQ(t2.validation_seed, 99u);
 }
 
 TEST(AgentConfig, IntegersAcceptedForDoubles)
@@ -132,7 +141,9 @@ TEST(AgentConfig, ErrorsNameKeyValueAndRange)
                            "training: {episodes: 0}", "training: {max_episode_steps: 0}",
                            "training: {checkpoint_every: 0}", "training: {threads: 0}", "training: {seed: -1}",
                            "agent: {network: {hidden_units: 0}}", "agent: {network: {kernel_size: 7}}",
-                           "agent: {grad_clip_norm: -1}", "agent: {gamma: abc}", "training: {step_log: 2}" })
+                           "agent: {grad_clip_norm: -1}", "agent: {gamma: abc}", "training: {step_log: 2}",
+                           "training: {validation_every: 0}", "training: {validation_episodes: 0}",
+                           "training: {validation_seed: -1}" })
     EXPECT_NE(errorOf(bad), "") << bad;
 }
 
@@ -143,6 +154,10 @@ TEST(AgentConfig, ChoicesAreChecked)
   EXPECT_NE(e.find("did you mean 'double_dqn'"), std::string::npos) << e;
   EXPECT_NE(errorOf("agent: {loss: l1}"), "");
   EXPECT_NE(errorOf("agent: {optimizer: sgd}"), "");
+  e = errorOf("training: {model_selection: validate}");
+  EXPECT_NE(e.find("'model_selection'"), std::string::npos) << e;
+  EXPECT_NE(e.find("'validate'"), std::string::npos) << e;
+  EXPECT_NE(e.find("one of episode_reward, validation"), std::string::npos) << e;
   EXPECT_NE(errorOf("agent: {network: {hidden_activation: tanh}}"), "");
   AgentConfig a;
   TrainingConfig t;

@@ -212,6 +212,29 @@ TEST_F(RunDirectoryTest, ResumingTrimsTheLogsToTheCheckpoint)
   EXPECT_EQ(read(dir("resumed") + "/steps.csv"), steps + "19,2\n20,2\n21,3,0,0,0,0,0\n");
 }
 
+TEST_F(RunDirectoryTest, TheValidationLogIsPartOfTheRun)
+{
+  const std::string validation = header(validationLogColumns());
+  EXPECT_EQ(validation, "episode,total_steps,episodes,successes,mean_reward,mean_steps,new_best,wall_time\n");
+  withFiles("validated", { { "validation.csv", validation + "25,900,20,20,80,11\n50,1800,20,19,70,12\n" } });
+  std::string probed;
+  {
+    RunDirectory fresh(dir("validated"));
+    const std::string message = messageOf([&] { fresh.open(nullptr, true, probe(probed), true); });
+    EXPECT_NE(message.find("already holds a run (validation.csv)"), std::string::npos) << message;
+  }
+  RunDirectory run(dir("validated"));
+  const ResumePoint point{ 40, 1500 };
+  const OutputDirReport report = run.open(&point, false, probe(probed), /*validation_log=*/true);
+  EXPECT_EQ(report.validation_rows_dropped, 1);
+  ValidationRecord v;
+  v.episode = 50;
+  v.successes = 3;
+  run.log().write(v);
+  run.log().flush(false);
+  EXPECT_EQ(read(dir("validated") + "/validation.csv"), validation + "25,900,20,20,80,11\n50,0,0,3,0,0,0,0\n");
+}
+
 TEST(TrimCsv, KeepsAFileWithNothingToDropAsItIs)
 {
   const std::string path =

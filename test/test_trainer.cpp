@@ -1,5 +1,6 @@
 // The Trainer: episodes, records, CSV logs, best/latest checkpoints, target sync every N episodes, stop
-// conditions, exact reproducibility from one seed, learning the tiny environment, a short SnakeTask run.
+// conditions, exact reproducibility from one seed, learning the tiny environment, a short SnakeTask run,
+// model selection by validation.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include "agent_test_util.h"
 #include "snake_ddqn/agent/checkpoint_io.h"
 #include "snake_ddqn/rl/epsilon_schedule.h"
+#include "snake_ddqn/rl/evaluator.h"
 #include "snake_ddqn/agent/greedy_policy.h"
 #include "snake_ddqn/agent/q_network.h"
 #include "snake_ddqn/rl/snake_task.h"
@@ -395,6 +397,139 @@ TEST(Trainer, EachEpisodesRandomisedTerrainIsLogged)
   const std::vector<EpisodeRecord> again = records("trainer_randomised_again");
   for (std::size_t i = 0; i < episodes.size(); ++i)
     EXPECT_EQ(again[i].terrain_parameters, episodes[i].terrain_parameters) << "episode " << i + 1;
+}
+
+TrainingConfig validatedTraining(const std::string& dir, int episodes)
+{
+  TrainingConfig t = test::smallTraining(dir, episodes);
+  t.model_selection = ModelSelection::VALIDATION;
+  t.validation_every = 4;
+  t.validation_episodes = 5;
+  t.validation_seed = 11;
+  return t;
+}
+
+/// The message of the ConfigError `f` throws ("" if none).
+std::string configErrorOf(const std::function<void()>& f)
+{
+  try
+  {
+    f();
+  }
+  catch (const ConfigError& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+/// validation.csv without its wall_time column (the last one).
+std::vector<std::string> validationRows(const std::string& path)
+{
+  std::vector<std::string> rows = fileLines(path);
+  for (std::string& row : rows)
+    row = row.substr(0, row.rfind(','));
+  return rows;
+}
+
+TEST(Trainer, ModelSelectionByValidation)
+{
+  TempDir paper_dir("trainer_paper_selection"), dir("trainer_validation"), resumed_dir("trainer_validation_resumed");
+  TinyEnvironment paper_env, env, validation_env;
+  Trainer paper(test::smallAgent(), test::smallTraining(paper_dir.path(), 10), paper_env);
+  Trainer validated(test::smallAgent(), validatedTraining(dir.path(), 10), env, &validation_env);
+  std::vector<ValidationRecord> validations;
+  validated.setValidationCallback([&](const ValidationRecord& v) { validations.push_back(v); });
+  const Recorded paper_run = record(paper);
+  const Recorded run = record(validated);
+
+  // Training is untouched by its validations: the same steps, episodes and latest.pt weights.
+  ASSERT_EQ(run.steps.size(), paper_run.steps.size());
+  for (std::size_t i = 0; i < run.steps.size(); ++i)
+  {
+    ASSERT_EQ(run.steps[i].action, paper_run.steps[i].action) << "step " << i;
+    ASSERT_EQ(run.steps[i].reward, paper_run.steps[i].reward) << "step " << i;
+    ASSERT_TRUE(sameDouble(run.steps[i].loss, paper_run.steps[i].loss)) << "step " << i;
+  }
+  EXPECT_TRUE(equalNets(storedNet(dir.file("latest.pt"), "online"), storedNet(paper_dir.file("latest.pt"), "online")));
+  EXPECT_FALSE(std::filesystem::exists(paper_dir.file("validation.csv")));
+
+  // Every validation_every episodes and after the last: episodes 4, 8 and 10, each of 5 greedy episodes.
+  ASSERT_EQ(validations.size(), 3u);
+  const int expected_episodes[] = { 4, 8, 10 };
+  double best = -1e300;
+  int best_episode = 0;
+  for (std::size_t i = 0; i < validations.size(); ++i)
+  {
+    const ValidationRecord& v = validations[i];
+    EXPECT_EQ(v.episode, expected_episodes[i]);
+    EXPECT_EQ(v.episodes, 5);
+    EXPECT_EQ(v.total_steps, run.episodes[v.episode - 1].total_steps);
+    EXPECT_EQ(v.new_best, v.mean_reward > best) << "validation after episode " << v.episode;
+    if (v.new_best)
+    {
+      best = v.mean_reward;
+      best_episode = v.episode;
+    }
+  }
+  // An episode is new_best exactly when best.pt was written after it: after a validation that improved.
+  for (const EpisodeRecord& e : run.episodes)
+  {
+    bool improved = false;
+    for (const ValidationRecord& v : validations)
+      improved = improved || (v.episode == e.episode && v.new_best);
+    EXPECT_EQ(e.new_best, improved) << "episode " << e.episode;
+  }
+  EXPECT_DOUBLE_EQ(validated.bestValidationReward(), best);
+  const CheckpointInfo best_info = readCheckpointInfo(dir.file("best.pt"));
+  EXPECT_EQ(best_info.episode, best_episode);
+  EXPECT_EQ(best_info.best_validation_episode, best_episode);
+  EXPECT_DOUBLE_EQ(best_info.best_validation_reward, best);
+
+  // best.pt's greedy policy, evaluated on the validation episodes, earns the mean reward it was chosen by.
+  TinyEnvironment fresh;
+  GreedyPolicy policy = GreedyPolicy::load(dir.file("best.pt"));
+  EvaluationConfig episodes;
+  episodes.episodes = 5;
+  episodes.seed = 11;
+  episodes.max_episode_steps = 20;
+  Evaluator evaluator(fresh, policy, episodes);
+  EXPECT_DOUBLE_EQ(summarize(evaluator.run()).mean_reward, best);
+
+  const std::vector<std::string> rows = validationRows(dir.file("validation.csv"));
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0], "episode,total_steps,episodes,successes,mean_reward,mean_steps,new_best");
+  EXPECT_EQ(rows[1].substr(0, 2), "4,");
+
+  // Resumed after episode 8 (a validation and a latest.pt), the run goes on as if never stopped.
+  {
+    TinyEnvironment first_env, first_validation;
+    Trainer first(test::smallAgent(), validatedTraining(resumed_dir.path(), 8), first_env, &first_validation);
+    record(first);
+  }
+  TinyEnvironment resumed_env, resumed_validation;
+  Trainer resumed(test::smallAgent(), validatedTraining(resumed_dir.path(), 10), resumed_env, &resumed_validation);
+  resumed.resume(resumed_dir.file("latest.pt"));
+  EXPECT_DOUBLE_EQ(resumed.bestValidationReward(), std::max(validations[0].mean_reward, validations[1].mean_reward));
+  record(resumed);
+  EXPECT_EQ(validationRows(resumed_dir.file("validation.csv")), rows);
+  EXPECT_DOUBLE_EQ(resumed.bestValidationReward(), best);
+  EXPECT_EQ(readCheckpointInfo(resumed_dir.file("best.pt")).episode, best_episode);
+}
+
+TEST(Trainer, ModelSelectionByValidationNeedsItsOwnEnvironment)
+{
+  TempDir dir("trainer_validation_env");
+  TinyEnvironment env;
+  const std::string missing = configErrorOf([&] { Trainer t(test::smallAgent(), validatedTraining(dir.path(), 4), env); });
+  EXPECT_NE(missing.find("'model_selection'"), std::string::npos) << missing;
+  EXPECT_NE(configErrorOf([&] { Trainer t(test::smallAgent(), validatedTraining(dir.path(), 4), env, &env); }), "");
+  // With the paper's selection a validation environment is not used, and nothing is validated.
+  TinyEnvironment unused;
+  Trainer paper(test::smallAgent(), test::smallTraining(dir.path(), 4), env, &unused);
+  record(paper);
+  EXPECT_EQ(unused.resets_, 0);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("validation.csv")));
 }
 
 }  // namespace

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "snake_ddqn/agent/torch_threads.h"
 #include "snake_ddqn/common/random_utils.h"
+#include "snake_ddqn/rl/evaluator.h"
 #include "trainer_impl.h"
 
 namespace snake_ddqn
@@ -171,15 +173,27 @@ void Trainer::Impl::endEpisode(EpisodeRecord& rec, std::chrono::steady_clock::ti
   rec.total_wall_time = progress.total_wall_time;
   rec.total_sim_time = progress.total_sim_time;
 
-  // The paper's model selection: the highest episodic reward so far. A cut-short episode does not count.
-  rec.new_best = !rec.interrupted && rec.reward > progress.best_reward;
-  const bool checkpoint = progress.episode % training.checkpoint_every == 0;
-  if (rec.new_best)
+  // The highest episodic reward so far (a cut-short episode does not count) is the paper's model selection;
+  // with model selection by validation, best.pt follows the validations instead.
+  const bool highest_reward = !rec.interrupted && rec.reward > progress.best_reward;
+  if (highest_reward)
     progress.best_reward = rec.reward;
+  std::optional<ValidationRecord> validation;
+  if (training.model_selection == ModelSelection::VALIDATION)
+  {
+    if (validatesAfter(rec))
+      validation = validate();
+    rec.new_best = validation && validation->new_best;
+  }
+  else
+    rec.new_best = highest_reward;
+  const bool checkpoint = progress.episode % training.checkpoint_every == 0;
 
   // The episode's rows reach the files before any checkpoint that counts it: after a kill the logs hold at
   // least what latest.pt holds, and resuming drops the rest.
   run_dir.log().write(rec);
+  if (validation)
+    run_dir.log().write(*validation);
   run_dir.log().flush(/*durable=*/rec.new_best || checkpoint);
   if (rec.new_best)
   {
@@ -191,8 +205,46 @@ void Trainer::Impl::endEpisode(EpisodeRecord& rec, std::chrono::steady_clock::ti
     save(run_dir.path("latest.pt"));
     latest_episode = progress.episode;
   }
+  if (validation && validation_callback)
+    validation_callback(*validation);
   if (episode_callback)
     episode_callback(rec);
+}
+
+bool Trainer::Impl::validatesAfter(const EpisodeRecord& rec) const
+{
+  return !rec.interrupted &&
+         (rec.episode % training.validation_every == 0 || rec.episode == training.episodes);
+}
+
+ValidationRecord Trainer::Impl::validate()
+{
+  const auto wall_start = std::chrono::steady_clock::now();
+  FunctionPolicy online("online", [this](const Observation& observation, const EnvironmentInfo&) {
+    return agent->greedyAction(observation);
+  });
+  EvaluationConfig config;
+  config.episodes = training.validation_episodes;
+  config.seed = training.validation_seed;
+  config.max_episode_steps = training.max_episode_steps;
+  Evaluator evaluator(*validation_env, online, config);
+  const EvaluationSummary summary = summarize(evaluator.run());
+
+  ValidationRecord v;
+  v.episode = progress.episode;
+  v.total_steps = progress.total_steps;
+  v.episodes = summary.episodes;
+  v.successes = summary.successes;
+  v.mean_reward = summary.mean_reward;
+  v.mean_steps = summary.mean_steps;
+  v.new_best = v.mean_reward > progress.best_validation_reward;
+  if (v.new_best)
+  {
+    progress.best_validation_reward = v.mean_reward;
+    progress.best_validation_episode = progress.episode;
+  }
+  v.wall_time = seconds(std::chrono::steady_clock::now() - wall_start);
+  return v;
 }
 
 void Trainer::Impl::diverge(const std::string& what)
@@ -215,10 +267,13 @@ void Trainer::Impl::diverge(const std::string& what)
 OutputDirReport Trainer::Impl::openOutputDir()
 {
   const ResumePoint point{ progress.episode, progress.total_steps };
-  return run_dir.open(resumed ? &point : nullptr, training.step_log, [this](const std::string& probe) { save(probe); });
+  return run_dir.open(
+      resumed ? &point : nullptr, training.step_log, [this](const std::string& probe) { save(probe); },
+      /*validation_log=*/training.model_selection == ModelSelection::VALIDATION);
 }
 
-Trainer::Trainer(const AgentConfig& agent, const TrainingConfig& training, Environment& env)
+Trainer::Trainer(const AgentConfig& agent, const TrainingConfig& training, Environment& env,
+                 Environment* validation_env)
 {
   agent.validate();
   training.validate();
@@ -227,7 +282,21 @@ Trainer::Trainer(const AgentConfig& agent, const TrainingConfig& training, Envir
   if (env.actionCount() < 1 || env.actionCount() > 127)
     throw ConfigError("Trainer: the environment has " + std::to_string(env.actionCount()) +
                       " actions: expected 1..127");
-  impl_ = std::make_unique<Impl>(agent, training, env);
+  if (training.model_selection == ModelSelection::VALIDATION)
+  {
+    if (!validation_env)
+      throw ConfigError("Trainer: training: key 'model_selection': value 'validation' needs a validation "
+                        "environment");
+    if (validation_env == &env)
+      throw ConfigError("Trainer: the validation environment must be another one than the training's");
+    if (!validation_env->encoder() || validation_env->encoder()->name() != env.encoder()->name() ||
+        validation_env->encoder()->codeCount() != env.encoder()->codeCount() ||
+        validation_env->actionCount() != env.actionCount())
+      throw ConfigError("Trainer: the validation environment's observation or actions differ from the training's");
+  }
+  else
+    validation_env = nullptr;
+  impl_ = std::make_unique<Impl>(agent, training, env, validation_env);
   Impl& m = *impl_;
   configureTorchThreads(training.threads, training.interop_threads);
   m.env_rng.seed(streamSeed(training.seed, kEnvStream));
@@ -247,6 +316,11 @@ void Trainer::setStepCallback(std::function<void(const StepRecord&)> callback)
 void Trainer::setEpisodeCallback(std::function<void(const EpisodeRecord&)> callback)
 {
   impl_->episode_callback = std::move(callback);
+}
+
+void Trainer::setValidationCallback(std::function<void(const ValidationRecord&)> callback)
+{
+  impl_->validation_callback = std::move(callback);
 }
 
 void Trainer::resume(const std::string& checkpoint_path)
@@ -314,6 +388,11 @@ double Trainer::epsilon() const
 double Trainer::bestReward() const
 {
   return impl_->progress.best_reward;
+}
+
+double Trainer::bestValidationReward() const
+{
+  return impl_->progress.best_validation_reward;
 }
 
 int Trainer::failedEpisodes() const

@@ -22,10 +22,11 @@ namespace snake_ddqn
 {
 struct Trainer::Impl
 {
-  Impl(const AgentConfig& a, const TrainingConfig& t, Environment& e)
+  Impl(const AgentConfig& a, const TrainingConfig& t, Environment& e, Environment* v)
     : agent_config(a)
     , training(t)
     , env(e)
+    , validation_env(v)
     , schedule(a.epsilon_initial, a.epsilon_final, a.epsilon_decay_steps, a.epsilon_update_every)
     , memory(a.replay_capacity, e.encoder()->codeCount())
     , run_dir(t.output_dir)
@@ -35,6 +36,7 @@ struct Trainer::Impl
   AgentConfig agent_config;
   TrainingConfig training;
   Environment& env;
+  Environment* validation_env;  ///< with model_selection VALIDATION, else null
   EpsilonSchedule schedule;
   ReplayMemory memory;
   std::unique_ptr<DdqnAgent> agent;
@@ -52,6 +54,7 @@ struct Trainer::Impl
 
   std::function<void(const StepRecord&)> step_callback;
   std::function<void(const EpisodeRecord&)> episode_callback;
+  std::function<void(const ValidationRecord&)> validation_callback;
 
   double epsilonNow() const { return schedule.value(progress.total_steps); }
 
@@ -64,6 +67,10 @@ struct Trainer::Impl
   double learn();
   /// After an episode: counters, target sync, rolling means, the logs, best.pt and latest.pt, the callback.
   void endEpisode(EpisodeRecord& rec, std::chrono::steady_clock::time_point wall_start);
+  /// Whether the episode just finished is followed by a validation (model_selection VALIDATION).
+  bool validatesAfter(const EpisodeRecord& rec) const;
+  /// Greedy episodes of the online net on validation_env; updates the best validation reward.
+  ValidationRecord validate();
   /// Stops learning: throws TrainingDivergedError naming the step and the checkpoints kept.
   [[noreturn]] void diverge(const std::string& what);
 

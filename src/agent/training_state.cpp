@@ -34,6 +34,8 @@ void forEachKey(State& s, Visit&& visit)
   visit("replay_next_slot", s.replay_next_slot, OPTIONAL);  // absent before the slot layout was stored
   visit("config_yaml", s.config_yaml, REQUIRED);
   visit("observation", s.observation, OPTIONAL);  // absent before other observations than the paper's
+  visit("best_validation_reward", s.best_validation_reward, OPTIONAL);  // absent before model selection by validation
+  visit("best_validation_episode", s.best_validation_episode, OPTIONAL);
 }
 
 c10::IValue toValue(int v)
@@ -71,9 +73,18 @@ void readKey(torch::serialize::InputArchive& meta, const char* key, int& out, Pr
     throw CheckpointError(path + ": the checkpoint's counters are invalid");
   out = static_cast<int>(wide);
 }
-void readKey(torch::serialize::InputArchive& meta, const char* key, double& out, Presence, const std::string& path)
+void readKey(torch::serialize::InputArchive& meta, const char* key, double& out, Presence presence,
+             const std::string& path)
 {
-  out = checkpointDouble(meta, key, path);
+  c10::IValue v;
+  if (presence == REQUIRED)
+    out = checkpointDouble(meta, key, path);
+  else if (meta.try_read(key, v))
+  {
+    if (!v.isDouble())
+      throw CheckpointError(path + ": the checkpoint's '" + key + "' is not a number");
+    out = v.toDouble();
+  }
 }
 void readKey(torch::serialize::InputArchive& meta, const char* key, std::string& out, Presence presence,
              const std::string& path)
@@ -100,7 +111,8 @@ TrainingState readTrainingState(torch::serialize::InputArchive& meta, const std:
   TrainingState state;
   forEachKey(state, [&](const char* key, auto& value, Presence presence) { readKey(meta, key, value, presence, path); });
   if (state.episode < 0 || state.total_steps < 0 || state.gradient_steps < 0 || state.failed_episodes < 0 ||
-      state.failed_episodes > state.episode)
+      state.failed_episodes > state.episode || state.best_validation_episode < 0 ||
+      state.best_validation_episode > state.episode)
     throw CheckpointError(path + ": the checkpoint's counters are invalid");
   return state;
 }

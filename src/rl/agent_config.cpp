@@ -14,6 +14,7 @@ constexpr int kMaxCount = 100000000;
 constexpr long long kMaxSteps = 1000000000000LL;
 const std::vector<std::string> kTargetNames = { "double_dqn", "dqn" };
 const std::vector<std::string> kLossNames = { "mse", "huber" };
+const std::vector<std::string> kSelectionNames = { "episode_reward", "validation" };
 
 /// A constant of Table I that is part of the architecture: only the paper's choice is implemented.
 template <class S, const char* kName>
@@ -89,6 +90,17 @@ const FieldTable<TrainingConfig>& trainingFields()
     field("overlap_physics", &T::overlap_physics, "next action's physics during the gradient step"),
     field("threads", &T::threads, 1, 256, "threads", "torch intra-op"),
     field("interop_threads", &T::interop_threads, 1, 256, "threads", "torch inter-op"),
+    field("model_selection",
+          NamedMember<T>{ [](const T& t) { return std::string(modelSelectionName(t.model_selection)); },
+                          [](T& t, const std::string& v) {
+                            t.model_selection = v == "validation" ? ModelSelection::VALIDATION
+                                                                  : ModelSelection::EPISODE_REWARD;
+                          } },
+          kSelectionNames, "what best.pt holds"),
+    field("validation_every", &T::validation_every, 1, kMaxCount, "episodes", "a validation this often"),
+    field("validation_episodes", &T::validation_episodes, 1, kMaxCount, "episodes", "greedy episodes per validation"),
+    field("validation_seed", &T::validation_seed, 0, std::numeric_limits<long long>::max(), "",
+          "seeds the validation episodes"),
   };
   return table;
 }
@@ -108,6 +120,11 @@ const char* targetTypeName(TargetType type)
 const char* lossTypeName(LossType type)
 {
   return type == LossType::HUBER ? "huber" : "mse";
+}
+
+const char* modelSelectionName(ModelSelection selection)
+{
+  return selection == ModelSelection::VALIDATION ? "validation" : "episode_reward";
 }
 
 void AgentConfig::validate() const

@@ -19,7 +19,7 @@ namespace snake_ddqn
 namespace
 {
 /// The files that make a directory "hold a run".
-const char* const kRunFiles[] = { "latest.pt", "best.pt", "episodes.csv", "steps.csv" };
+const char* const kRunFiles[] = { "latest.pt", "best.pt", "episodes.csv", "steps.csv", "validation.csv" };
 }  // namespace
 
 long long trimCsv(const std::string& path, double limit)
@@ -75,7 +75,8 @@ std::string RunDirectory::path(const std::string& name) const
   return (std::filesystem::path(dir_) / name).string();
 }
 
-OutputDirReport RunDirectory::open(const ResumePoint* resume, bool step_log, const ProbeWriter& write_probe)
+OutputDirReport RunDirectory::open(const ResumePoint* resume, bool step_log, const ProbeWriter& write_probe,
+                                   bool validation_log)
 {
   if (isOpen())
     return report_;
@@ -99,7 +100,7 @@ OutputDirReport RunDirectory::open(const ResumePoint* resume, bool step_log, con
   }
   try
   {
-    prepareLocked(resume, step_log, write_probe);
+    prepareLocked(resume, step_log, write_probe, validation_log);
   }
   catch (...)
   {
@@ -110,7 +111,8 @@ OutputDirReport RunDirectory::open(const ResumePoint* resume, bool step_log, con
   return report_;
 }
 
-void RunDirectory::prepareLocked(const ResumePoint* resume, bool step_log, const ProbeWriter& write_probe)
+void RunDirectory::prepareLocked(const ResumePoint* resume, bool step_log, const ProbeWriter& write_probe,
+                                 bool validation_log)
 {
   namespace fs = std::filesystem;
   const std::string where = "training: key 'output_dir': value '" + dir_ + "' is invalid: expected ";
@@ -153,6 +155,7 @@ void RunDirectory::prepareLocked(const ResumePoint* resume, bool step_log, const
     {
       report_.episode_rows_dropped = static_cast<int>(trimCsv(path("episodes.csv"), resume->episode));
       report_.step_rows_dropped = trimCsv(path("steps.csv"), static_cast<double>(resume->total_steps));
+      report_.validation_rows_dropped = static_cast<int>(trimCsv(path("validation.csv"), resume->episode));
     }
     catch (const std::runtime_error& e)
     {
@@ -161,7 +164,7 @@ void RunDirectory::prepareLocked(const ResumePoint* resume, bool step_log, const
   }
   try
   {
-    log_ = std::make_unique<TrainingLog>(dir_, step_log);
+    log_ = std::make_unique<TrainingLog>(dir_, step_log, validation_log);
   }
   catch (const std::runtime_error& e)
   {

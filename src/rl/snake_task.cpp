@@ -170,4 +170,11 @@ std::unique_ptr<SnakeTask> makeTrainingTask(const RunConfig& run)
   return task;
 }
 
+std::unique_ptr<SnakeTask> makeValidationTask(const RunConfig& run)
+{
+  if (run.training.model_selection != ModelSelection::VALIDATION)
+    return nullptr;
+  return makeTrainingTask(run);
+}
+
 }  // namespace snake_ddqn

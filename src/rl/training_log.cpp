@@ -77,12 +77,30 @@ const std::vector<LogColumn<EpisodeRecord>>& episodeLogColumns()
   return columns;
 }
 
-TrainingLog::TrainingLog(const std::string& dir, bool step_log)
+const std::vector<LogColumn<ValidationRecord>>& validationLogColumns()
+{
+  using R = ValidationRecord;
+  static const std::vector<LogColumn<R>> columns = {
+    { "episode", [](const R& r) { return count(r.episode); } },
+    { "total_steps", [](const R& r) { return count(r.total_steps); } },
+    { "episodes", [](const R& r) { return count(r.episodes); } },
+    { "successes", [](const R& r) { return count(r.successes); } },
+    { "mean_reward", [](const R& r) { return r.mean_reward; } },
+    { "mean_steps", [](const R& r) { return r.mean_steps; } },
+    { "new_best", [](const R& r) { return count(r.new_best); } },
+    { "wall_time", [](const R& r) { return r.wall_time; } },
+  };
+  return columns;
+}
+
+TrainingLog::TrainingLog(const std::string& dir, bool step_log, bool validation_log)
 {
   const std::filesystem::path d(dir);
   episodes_ = std::make_unique<CsvLog>((d / "episodes.csv").string(), columnNames(episodeLogColumns()));
   if (step_log)
     steps_ = std::make_unique<CsvLog>((d / "steps.csv").string(), columnNames(stepLogColumns()));
+  if (validation_log)
+    validation_ = std::make_unique<CsvLog>((d / "validation.csv").string(), columnNames(validationLogColumns()));
 }
 
 void TrainingLog::write(const StepRecord& record)
@@ -96,9 +114,15 @@ void TrainingLog::write(const EpisodeRecord& record)
   writeRow(*episodes_, episodeLogColumns(), record);
 }
 
+void TrainingLog::write(const ValidationRecord& record)
+{
+  if (validation_)
+    writeRow(*validation_, validationLogColumns(), record);
+}
+
 void TrainingLog::flush(bool durable)
 {
-  for (CsvLog* log : { episodes_.get(), steps_.get() })
+  for (CsvLog* log : { episodes_.get(), steps_.get(), validation_.get() })
   {
     if (!log)
       continue;

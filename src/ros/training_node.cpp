@@ -12,7 +12,8 @@ namespace snake_ddqn
 TrainingNode::TrainingNode(const ros::NodeHandle& nh, const TrainNodeParams& params) : nh_(nh), params_(params)
 {
   task_ = makeTrainingTask(params_);
-  trainer_ = std::make_unique<Trainer>(params_.agent, params_.training, *task_);
+  validation_task_ = makeValidationTask(params_);
+  trainer_ = std::make_unique<Trainer>(params_.agent, params_.training, *task_, validation_task_.get());
   if (params_.resume)
   {
     try
@@ -40,15 +41,20 @@ TrainingNode::TrainingNode(const ros::NodeHandle& nh, const TrainNodeParams& par
   for (const std::string& name : report.removed_temporaries)
     ROS_WARN("removed %s/%s, a checkpoint copy left half-written by a killed process", params_.output_dir.c_str(),
              name.c_str());
-  if (report.episode_rows_dropped > 0 || report.step_rows_dropped > 0)
-    ROS_WARN("dropped %d rows of episodes.csv and %lld of steps.csv written after the checkpoint: those episodes "
-             "run again from the checkpoint",
-             report.episode_rows_dropped, report.step_rows_dropped);
+  if (report.episode_rows_dropped > 0 || report.step_rows_dropped > 0 || report.validation_rows_dropped > 0)
+    ROS_WARN("dropped %d rows of episodes.csv, %lld of steps.csv and %d of validation.csv written after the "
+             "checkpoint: those episodes run again from the checkpoint",
+             report.episode_rows_dropped, report.step_rows_dropped, report.validation_rows_dropped);
   // Everything that can fail on bad input has run: now the node shows itself.
   display_ = std::make_unique<SnakeDisplay>(nh_, params_);
   display_->attach(*task_);
   progress_pub_ = nh_.advertise<snake_ddqn::TrainingProgress>("training/progress", 100);
   trainer_->setEpisodeCallback([this](const EpisodeRecord& record) { publishProgress(record); });
+  trainer_->setValidationCallback([](const ValidationRecord& v) {
+    ROS_INFO("validation after episode %d: %d of %d greedy episodes reached the goal, mean reward %.2f, mean "
+             "steps %.1f%s",
+             v.episode, v.successes, v.episodes, v.mean_reward, v.mean_steps, v.new_best ? ", new best: best.pt" : "");
+  });
   ros::NodeHandle private_nh("~");
   control_ = std::make_unique<RunControl>(
       private_nh,

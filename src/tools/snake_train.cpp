@@ -86,14 +86,15 @@ int main(int argc, char** argv)
   const Args args = parseArgs(argc, argv);
   installStopSignalHandlers();
 
-  std::unique_ptr<SnakeTask> task;
+  std::unique_ptr<SnakeTask> task, validation_task;
   std::unique_ptr<Trainer> trainer;
   try
   {
     RunConfig run = loadRunConfig(args.run);
     run.training.output_dir = args.output_dir;
     task = makeTrainingTask(run);
-    trainer = std::make_unique<Trainer>(run.agent, run.training, *task);
+    validation_task = makeValidationTask(run);
+    trainer = std::make_unique<Trainer>(run.agent, run.training, *task, validation_task.get());
     if (args.resume)
     {
       trainer->resume(args.output_dir + "/latest.pt");
@@ -105,9 +106,9 @@ int main(int argc, char** argv)
     const OutputDirReport report = trainer->openOutputDir();
     for (const auto& name : report.removed_temporaries)
       std::printf("removed %s\n", name.c_str());
-    if (report.episode_rows_dropped || report.step_rows_dropped)
-      std::printf("dropped %d episode rows and %lld step rows written after the checkpoint\n",
-                  report.episode_rows_dropped, report.step_rows_dropped);
+    if (report.episode_rows_dropped || report.step_rows_dropped || report.validation_rows_dropped)
+      std::printf("dropped %d episode rows, %lld step rows and %d validation rows written after the checkpoint\n",
+                  report.episode_rows_dropped, report.step_rows_dropped, report.validation_rows_dropped);
   }
   catch (const ConfigError& e)
   {
@@ -127,6 +128,10 @@ int main(int argc, char** argv)
       std::printf("resources episode %d steps %lld rss_kb %lld fds %d\n", r.episode, r.total_steps, residentKb(),
                   openFds());
     std::fflush(stdout);
+  });
+  trainer->setValidationCallback([](const ValidationRecord& v) {
+    std::printf("validation episode %d successes %d/%d mean_reward %.6g mean_steps %.4g%s\n", v.episode,
+                v.successes, v.episodes, v.mean_reward, v.mean_steps, v.new_best ? " best" : "");
   });
   try
   {

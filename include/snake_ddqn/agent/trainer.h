@@ -37,7 +37,10 @@ enum class StopReason : int
 
 /// Trains the Double-DQN agent on an environment. Sets up torch threads (once per process), seeds every
 /// generator from TrainingConfig::seed, owns the agent, replay memory and run directory:
-///   <output_dir>/best.pt       whenever an episode's reward is the highest so far (the paper's selection)
+///   <output_dir>/best.pt       whenever an episode's reward is the highest so far (the paper's selection), or
+///                              with TrainingConfig::model_selection VALIDATION whenever a validation's mean
+///                              reward is
+///   <output_dir>/validation.csv  one ValidationRecord per row (model_selection VALIDATION)
 ///   <output_dir>/latest.pt     every checkpoint_every episodes and when run() returns
 ///   <output_dir>/episodes.csv  one EpisodeRecord per row
 ///   <output_dir>/steps.csv     one StepRecord per row (if TrainingConfig::step_log)
@@ -46,7 +49,8 @@ enum class StopReason : int
 /// killed at any moment leaves CSV files that hold at least the episodes of latest.pt; resuming drops the
 /// rows written after the checkpoint (those episodes are run again, the same way with one thread).
 /// The environment must outlive the trainer; its encoder() gives the network's input and its
-/// actionCount() the network's outputs.
+/// actionCount() the network's outputs. Model selection by validation runs its greedy episodes on a second
+/// environment (the same task, so the training environment's episodes are untouched).
 ///
 /// Per environment step: epsilon = schedule(steps taken so far); epsilon-greedy action; env.step; the
 /// transition (s, a, r, s', terminated, truncated) is stored (not when the simulation failed: its s' is
@@ -54,7 +58,8 @@ enum class StopReason : int
 /// gradient_steps_per_env_step updates on uniform batches (a NaN or infinite loss stops learning:
 /// TrainingDivergedError). An episode ends terminated, failed, or truncated at max_episode_steps (also when
 /// max_total_steps is reached). After each episode: every target_update_episodes episodes the target net is
-/// copied from the online net; best.pt if the reward is the highest so far; latest.pt every
+/// copied from the online net; a validation (model_selection VALIDATION) every validation_every episodes and
+/// after the last; best.pt if the reward (or the validation's) is the highest so far; latest.pt every
 /// checkpoint_every episodes. Choices where the paper is silent: epsilon decays from the first step (also
 /// during the replay warm-up); batches are drawn without replacement; the loss is the mean over the batch
 /// of the squared TD error of the taken action; weights start Glorot-uniform with zero biases (Keras).
@@ -66,8 +71,11 @@ enum class StopReason : int
 class Trainer
 {
 public:
-  /// Throws ConfigError on an invalid config or an environment that does not match the network.
-  Trainer(const AgentConfig& agent, const TrainingConfig& training, Environment& env);
+  /// Throws ConfigError on an invalid config or an environment that does not match the network, and with
+  /// training.model_selection VALIDATION when `validation_env` is null, is `env` or differs from it in
+  /// observation or actions (it must outlive the trainer; ignored with the paper's selection).
+  Trainer(const AgentConfig& agent, const TrainingConfig& training, Environment& env,
+          Environment* validation_env = nullptr);
   ~Trainer();
   Trainer(const Trainer&) = delete;
   Trainer& operator=(const Trainer&) = delete;
@@ -77,6 +85,8 @@ public:
   void setStepCallback(std::function<void(const StepRecord&)> callback);
   /// Called after every finished episode (after its checkpoints were written).
   void setEpisodeCallback(std::function<void(const EpisodeRecord&)> callback);
+  /// Called after every validation (model_selection VALIDATION), before the episode callback of its episode.
+  void setValidationCallback(std::function<void(const ValidationRecord&)> callback);
 
   /// Continues a run from a checkpoint written by saveCheckpoint (usually <run>/latest.pt): weights,
   /// optimizer, counters, epsilon, RNG states, replay memory, best reward and failure count. The checkpoint's
@@ -111,6 +121,7 @@ public:
   long long totalSteps() const;  ///< environment steps taken
   double epsilon() const;        ///< exploration rate for the next step
   double bestReward() const;     ///< highest episode reward so far (-inf before the first episode)
+  double bestValidationReward() const;  ///< highest mean reward of a validation so far (-inf before one)
   int failedEpisodes() const;    ///< episodes ended by a physics blow-up (or a non-finite reward), over resumes
   long long gradientSteps() const;  ///< gradient steps taken
   /// Environment work beyond the steps taken, in this process (all zero before run() and when sequential).

@@ -35,13 +35,17 @@ struct TrainingState
   std::string config_yaml;        ///< the agent: and training: sections in effect (ddqnConfigToYaml)
   /// ObservationEncoder::name() of the environment trained on; "paper" in checkpoints that predate it.
   std::string observation = "paper";
+  /// Highest mean reward of a validation so far (TrainingConfig::model_selection VALIDATION); -inf before
+  /// the first one and in checkpoints that predate it.
+  double best_validation_reward = -std::numeric_limits<double>::infinity();
+  int best_validation_episode = 0;  ///< the episode after which it was measured (best.pt); 0 none
 };
 
 /// Writes every key of `state` into `meta`.
 void writeTrainingState(const TrainingState& state, torch::serialize::OutputArchive& meta);
 
 /// Reads `meta` of checkpoint `path`. Throws CheckpointError naming the file when a key is missing or of
-/// another type (failed_episodes, replay_next_slot and observation may be absent) or the counters are invalid.
+/// another type (failed_episodes, replay_next_slot, observation and the best validation may be absent) or the counters are invalid.
 TrainingState readTrainingState(torch::serialize::InputArchive& meta, const std::string& path);
 
 }  // namespace snake_ddqn

@@ -21,8 +21,15 @@ enum class LossType : int
   MSE = 0,   ///< mean squared TD error (the default; Keras "mse" as in the paper's set-up)
   HUBER = 1  ///< Huber loss with AgentConfig::huber_delta
 };
+/// Which checkpoint best.pt holds.
+enum class ModelSelection : int
+{
+  EPISODE_REWARD = 0,  ///< the highest training episode reward so far (the paper's selection)
+  VALIDATION = 1       ///< the highest mean reward of greedy validation episodes (TrainingConfig::validation_*)
+};
 const char* targetTypeName(TargetType type);  ///< "double_dqn" | "dqn"
 const char* lossTypeName(LossType type);      ///< "mse" | "huber"
+const char* modelSelectionName(ModelSelection selection);  ///< "episode_reward" | "validation"
 
 /// The network of Fig. 6: input 1@rows x bins, Conv2d(1, conv_channels, kernel, stride) + ReLU, flatten,
 /// Linear(hidden_units) + ReLU, Linear(actions) (linear output). Defaults give 32@3x60, 5760, 64, 3.
@@ -80,6 +87,15 @@ struct TrainingConfig
   /// with Environment::deterministicReplay only). Results are bit-identical to false (see Trainer). Off by
   /// default: on the main job (three trainings sharing two cores) it was 3% slower (README: Performance).
   bool overlap_physics = false;
+  /// What best.pt is. With VALIDATION, every validation_every episodes (and after the last) the online net
+  /// runs validation_episodes greedy episodes on a validation environment of its own (the training task,
+  /// episode i from episodeSeed(validation_seed, i): the same episodes every time, and with a terrain
+  /// randomisation each on a terrain drawn from its seed); best.pt is written when their mean reward is the
+  /// highest so far. Training itself (its records, weights and latest.pt) is the same with either selection.
+  ModelSelection model_selection = ModelSelection::EPISODE_REWARD;
+  int validation_every = 25;          ///< with model_selection VALIDATION [episodes]
+  int validation_episodes = 20;       ///< greedy episodes per validation [episodes]
+  std::uint64_t validation_seed = 7;  ///< the validation episodes' seeds (unlike the evaluation's 2021)
 
   void validate() const;
 };

@@ -18,6 +18,7 @@ struct OutputDirReport
   std::vector<std::string> removed_temporaries;  ///< half-written checkpoint copies of a killed process
   int episode_rows_dropped = 0;    ///< episodes.csv rows after the resumed checkpoint (or cut off mid-line)
   long long step_rows_dropped = 0; ///< steps.csv rows after the resumed checkpoint (or cut off mid-line)
+  int validation_rows_dropped = 0; ///< validation.csv rows after the resumed checkpoint (or cut off mid-line)
 };
 
 /// Where a resumed run continues: the rows of the logs beyond it are dropped.
@@ -27,7 +28,8 @@ struct ResumePoint
   long long total_steps = 0;  ///< environment steps taken in the checkpoint
 };
 
-/// <dir>/latest.pt, best.pt, episodes.csv, steps.csv and .lock (flock, held while this object is open).
+/// <dir>/latest.pt, best.pt, episodes.csv, steps.csv, validation.csv and .lock (flock, held while this object
+/// is open).
 class RunDirectory
 {
 public:
@@ -40,12 +42,13 @@ public:
   RunDirectory& operator=(const RunDirectory&) = delete;
 
   /// Creates the directory and locks it (a second trainer on it is refused); refuses one that already holds
-  /// a run (latest.pt, best.pt, episodes.csv or steps.csv) unless `resume` is given; removes temporaries of a
-  /// killed writer; writes a probe checkpoint with `write_probe` and removes it (an unwritable directory or a
-  /// full disk fails here); trims the logs of a resumed run to `resume`; opens the logs (steps.csv if
-  /// `step_log`). Throws ConfigError naming the directory (the lock is then released). Later calls return
-  /// the first report.
-  OutputDirReport open(const ResumePoint* resume, bool step_log, const ProbeWriter& write_probe);
+  /// a run (latest.pt, best.pt, episodes.csv, steps.csv or validation.csv) unless `resume` is given; removes
+  /// temporaries of a killed writer; writes a probe checkpoint with `write_probe` and removes it (an
+  /// unwritable directory or a full disk fails here); trims the logs of a resumed run to `resume`; opens the
+  /// logs (steps.csv if `step_log`, validation.csv if `validation_log`). Throws ConfigError naming the
+  /// directory (the lock is then released). Later calls return the first report.
+  OutputDirReport open(const ResumePoint* resume, bool step_log, const ProbeWriter& write_probe,
+                       bool validation_log = false);
   bool isOpen() const { return log_ != nullptr; }
   /// The logs (open() first).
   TrainingLog& log() { return *log_; }
@@ -55,7 +58,7 @@ public:
   std::string path(const std::string& name) const;
 
 private:
-  void prepareLocked(const ResumePoint* resume, bool step_log, const ProbeWriter& write_probe);
+  void prepareLocked(const ResumePoint* resume, bool step_log, const ProbeWriter& write_probe, bool validation_log);
 
   std::string dir_;
   int lock_fd_ = -1;

@@ -84,6 +84,9 @@ std::shared_ptr<const ObservationEncoder> observationEncoder(const TaskConfig& t
 /// The training environment of `run`: its task on its terrain, each episode's ground drawn from its
 /// terrain_randomisation (none: the terrain itself).
 std::unique_ptr<SnakeTask> makeTrainingTask(const RunConfig& run);
+/// The environment of its validations (TrainingConfig::model_selection VALIDATION): a second training task,
+/// so that validating leaves the training's episodes as they were. Null with the paper's selection.
+std::unique_ptr<SnakeTask> makeValidationTask(const RunConfig& run);
 
 }  // namespace snake_ddqn
 

@@ -53,6 +53,19 @@ struct EpisodeRecord
   std::vector<double> terrain_parameters;
 };
 
+/// One validation of the online net (TrainingConfig::model_selection VALIDATION; one row of validation.csv).
+struct ValidationRecord
+{
+  int episode = 0;              ///< training episodes finished when it ran
+  long long total_steps = 0;    ///< training environment steps so far
+  int episodes = 0;             ///< greedy validation episodes run
+  int successes = 0;            ///< of those, episodes that reached the goal
+  double mean_reward = 0.0;     ///< mean reward of the validation episodes (the selection's measure)
+  double mean_steps = 0.0;      ///< mean steps of the validation episodes
+  bool new_best = false;        ///< the highest mean reward so far: best.pt was written
+  double wall_time = 0.0;       ///< wall-clock time of the validation [s]
+};
+
 /// One CSV column of a record type: its name and how a record gives its value.
 template <class Record>
 struct LogColumn
@@ -65,6 +78,7 @@ struct LogColumn
 /// parameter, terrain_<parameter> (terrainParameterNames(); NaN without a terrain).
 const std::vector<LogColumn<StepRecord>>& stepLogColumns();
 const std::vector<LogColumn<EpisodeRecord>>& episodeLogColumns();
+const std::vector<LogColumn<ValidationRecord>>& validationLogColumns();
 
 /// The names of `columns`, in order (a CSV header).
 template <class Record>
@@ -76,24 +90,26 @@ std::vector<std::string> columnNames(const std::vector<LogColumn<Record>>& colum
   return names;
 }
 
-/// Appends records to <dir>/episodes.csv and, if `step_log`, <dir>/steps.csv (CsvLog: a header when new,
-/// full-precision numbers, NaN as "nan").
+/// Appends records to <dir>/episodes.csv, if `step_log` <dir>/steps.csv and if `validation_log`
+/// <dir>/validation.csv (CsvLog: a header when new, full-precision numbers, NaN as "nan").
 class TrainingLog
 {
 public:
   /// Throws std::runtime_error naming the file when one cannot be opened.
-  TrainingLog(const std::string& dir, bool step_log);
+  TrainingLog(const std::string& dir, bool step_log, bool validation_log = false);
 
   /// One steps.csv row (nothing without a step log).
   void write(const StepRecord& record);
   /// One episodes.csv row.
   void write(const EpisodeRecord& record);
+  /// One validation.csv row (nothing without a validation log).
+  void write(const ValidationRecord& record);
   /// Hands the rows to the kernel (they survive a kill); with `durable`, to the disk too (fsync). Throws
   /// std::runtime_error naming the file when a write failed.
   void flush(bool durable);
 
 private:
-  std::unique_ptr<CsvLog> episodes_, steps_;
+  std::unique_ptr<CsvLog> episodes_, steps_, validation_;
 };
 
 }  // namespace snake_ddqn

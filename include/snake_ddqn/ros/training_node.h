@@ -40,6 +40,7 @@ private:
   ros::NodeHandle nh_;
   TrainNodeParams params_;
   std::unique_ptr<SnakeTask> task_;
+  std::unique_ptr<SnakeTask> validation_task_;  ///< with model_selection validation (not displayed)
   std::unique_ptr<Trainer> trainer_;
   std::unique_ptr<SnakeDisplay> display_;
   ros::Publisher progress_pub_;
