@@ -77,6 +77,7 @@ target_compile_options(snake_ddqn_common PRIVATE ${SNAKE_DDQN_WARNINGS})
 add_library(snake_ddqn_sim
   src/sim/snake_config.cpp
   src/sim/terrain.cpp
+  src/sim/obstacle.cpp
   src/sim/gait_generator.cpp
   src/sim/snake_world.cpp
   src/sim/snake_simulator.cpp
