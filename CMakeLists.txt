@@ -78,6 +78,7 @@ add_library(snake_ddqn_sim
   src/sim/snake_config.cpp
   src/sim/terrain.cpp
   src/sim/obstacle.cpp
+  src/sim/obstacle_bodies.cpp
   src/sim/gait_generator.cpp
   src/sim/snake_world.cpp
   src/sim/snake_simulator.cpp
@@ -262,6 +263,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_snake_world test/test_snake_world.cpp)
   target_link_libraries(test_snake_world snake_ddqn_rl)
   target_compile_definitions(test_snake_world PRIVATE ${SNAKE_DDQN_TEST_DEFS})
+  catkin_add_gtest(test_obstacle_world test/test_obstacle_world.cpp)
+  target_link_libraries(test_obstacle_world snake_ddqn_sim GTest::gtest_main)
+  target_compile_definitions(test_obstacle_world PRIVATE ${SNAKE_DDQN_TEST_DEFS})
 
   foreach(core_test test_state_encoding test_replay_memory test_agent_config test_snake_task test_run_directory
           test_training_log test_run_config test_cli test_terrain_sweep test_terrain_randomisation)

@@ -122,4 +122,14 @@ void validateObstacle(const Obstacle& o, const std::string& context)
     fail(context, "speed", o.speed, "a finite speed >= 0 [m/s]");
 }
 
+void validateRangeSensor(const RangeSensorConfig& sensor, const std::string& context)
+{
+  if (sensor.rays < 2)
+    fail(context, "rays", sensor.rays, "an integer >= 2");
+  if (!(sensor.field_of_view > 0.0 && sensor.field_of_view <= 360.0))
+    fail(context, "field_of_view", sensor.field_of_view, "an angle in (0, 360] [deg]");
+  if (!(sensor.range_max > 0.0) || !std::isfinite(sensor.range_max))
+    fail(context, "range_max", sensor.range_max, "a positive finite distance [m]");
+}
+
 }  // namespace snake_ddqn

@@ -18,8 +18,11 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
+
+#include "obstacle_bodies.h"
 
 namespace snake_ddqn
 {
@@ -27,10 +30,15 @@ namespace
 {
 constexpr double kPi = 3.14159265358979323846;
 
-// Collision groups: the ground collides with the snake, the snake's links not with each other (self
-// collision is off in the multibody as well; adjacent links touch at their joints by construction).
-constexpr int kGroundGroup = 1;
-constexpr int kSnakeGroup = 2;
+// Collision groups (obstacle_bodies.h): the ground and the obstacles collide with the snake, the snake's
+// links not with each other (self collision is off in the multibody as well; adjacent links touch at their
+// joints by construction).
+
+// Coulomb friction of an obstacle's surface against a link [1] (times the link's anisotropy): a painted
+// wall or post.
+constexpr double kObstacleFriction = 0.5;
+// A link within this of an obstacle touches it [m] (Bullet keeps contact points up to a few cm apart).
+constexpr double kContactDistance = 0.001;
 
 // Hard joint stops at +-joint_limit besides the clamped servo targets: two more solver rows per joint,
 // about 10% of the step time, and not needed by the gaits (|command| <= joint_limit, and the servos
@@ -122,6 +130,8 @@ struct SnakeWorld::Impl
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  ///< [b] = body link b, [0] = head
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;       ///< one per joint
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  std::vector<Obstacle> obstacle_list;
+  std::unique_ptr<ObstacleBodies> obstacle_bodies;  ///< null without obstacles
 
   int base_body = 0;              ///< body link (0 = head) that is the multibody's base
   std::vector<int> mb_of_body;    ///< multibody link index of body link b (-1 for the base)
@@ -134,6 +144,7 @@ struct SnakeWorld::Impl
 
 void SnakeWorld::Impl::teardown()
 {
+  obstacle_bodies.reset();
   if (world)
   {
     for (auto it = limits.rbegin(); it != limits.rend(); ++it)
@@ -269,7 +280,7 @@ void SnakeWorld::Impl::build(double x, double y, double yaw)
   }
   body->setBaseVel(btVector3(0, 0, 0));
   body->setBaseOmega(btVector3(0, 0, 0));
-  world->addMultiBody(body.get(), kSnakeGroup, kGroundGroup);
+  world->addMultiBody(body.get(), kSnakeGroup, kGroundGroup | kObstacleGroup);
 
   btAlignedObjectArray<btQuaternion> world_to_local;
   btAlignedObjectArray<btVector3> local_origin;
@@ -291,7 +302,7 @@ void SnakeWorld::Impl::build(double x, double y, double yaw)
                                                static_cast<btScalar>(terrain.anisotropy_along)),
                                      btCollisionObject::CF_ANISOTROPIC_FRICTION);
     collider->setActivationState(DISABLE_DEACTIVATION);
-    world->addCollisionObject(collider.get(), kSnakeGroup, kGroundGroup);
+    world->addCollisionObject(collider.get(), kSnakeGroup, kGroundGroup | kObstacleGroup);
     if (link < 0)
       body->setBaseCollider(collider.get());
     else
@@ -323,6 +334,9 @@ void SnakeWorld::Impl::build(double x, double y, double yaw)
       limits.push_back(std::move(limit));
     }
   }
+
+  if (!obstacle_list.empty())
+    obstacle_bodies = std::make_unique<ObstacleBodies>(*world, obstacle_list, kObstacleFriction);
 
   steps = 0;
   blown_up = false;
@@ -458,6 +472,70 @@ void SnakeWorld::setTerrain(const TerrainConfig& terrain)
   impl_->terrain = terrain;
 }
 
+void SnakeWorld::setObstacles(const std::vector<Obstacle>& obstacles)
+{
+  for (std::size_t i = 0; i < obstacles.size(); ++i)
+    validateObstacle(obstacles[i], "SnakeWorld::setObstacles: obstacle " + std::to_string(i));
+  Impl& m = *impl_;
+  m.obstacle_bodies.reset();
+  m.obstacle_list = obstacles;
+  if (!obstacles.empty())
+  {
+    m.obstacle_bodies = std::make_unique<ObstacleBodies>(*m.world, obstacles, kObstacleFriction);
+    m.obstacle_bodies->moveTo(time());
+  }
+}
+
+const std::vector<Obstacle>& SnakeWorld::obstacles() const
+{
+  return impl_->obstacle_list;
+}
+
+std::vector<ObstaclePose> SnakeWorld::obstaclePoses() const
+{
+  return impl_->obstacle_bodies ? impl_->obstacle_bodies->poses() : std::vector<ObstaclePose>();
+}
+
+int SnakeWorld::obstacleContactLinks() const
+{
+  const Impl& m = *impl_;
+  if (!m.obstacle_bodies)
+    return 0;
+  std::vector<bool> touching(m.colliders.size(), false);
+  const int manifolds = m.dispatcher->getNumManifolds();
+  for (int i = 0; i < manifolds; ++i)
+  {
+    const btPersistentManifold* manifold = m.dispatcher->getManifoldByIndexInternal(i);
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* b = manifold->getBody1();
+    const btCollisionObject* link = m.obstacle_bodies->owns(a) ? b : (m.obstacle_bodies->owns(b) ? a : nullptr);
+    if (!link)
+      continue;
+    for (std::size_t k = 0; k < m.colliders.size(); ++k)
+      if (m.colliders[k].get() == link)
+        for (int c = 0; c < manifold->getNumContacts(); ++c)
+          if (manifold->getContactPoint(c).getDistance() <= kContactDistance)
+            touching[k] = true;
+  }
+  return static_cast<int>(std::count(touching.begin(), touching.end(), true));
+}
+
+std::vector<double> SnakeWorld::rangeScan(const RangeSensorConfig& sensor) const
+{
+  const Impl& m = *impl_;
+  const btTransform& head = m.colliders.front()->getWorldTransform();
+  const double yaw = headYaw();
+  // The nose: the head's front face, on its axis.
+  const double reach = m.snake.body.link_length / 2;
+  const double x = head.getOrigin().x() + reach * std::cos(yaw);
+  const double y = head.getOrigin().y() + reach * std::sin(yaw);
+  const double z = m.snake.body.link_height / 2;
+  validateRangeSensor(sensor, "SnakeWorld::rangeScan");
+  if (!m.obstacle_bodies)
+    return std::vector<double>(static_cast<std::size_t>(sensor.rays), std::numeric_limits<double>::infinity());
+  return m.obstacle_bodies->castRays(sensor, x, y, z, yaw);
+}
+
 void SnakeWorld::setJointTargets(const std::vector<double>& angles)
 {
   static const std::vector<double> kNoVelocities;
@@ -492,6 +570,8 @@ void SnakeWorld::step()
   if (m.blown_up)
     return;  // a broken state is never integrated further; reset() recovers
   const btScalar dt = static_cast<btScalar>(m.snake.physics.time_step);
+  if (m.obstacle_bodies)
+    m.obstacle_bodies->moveTo(static_cast<double>(m.steps + 1) * m.snake.physics.time_step);
   if (m.snake.physics.momentum_correction)
   {
     const Momenta before = m.momenta();

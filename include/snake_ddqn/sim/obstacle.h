@@ -50,6 +50,25 @@ struct PlanePoint
   double y = 0.0;  ///< [m]
 };
 
+/// An obstacle's pose at one instant (for display and tests).
+struct ObstaclePose
+{
+  double x = 0.0;    ///< centre [m]
+  double y = 0.0;    ///< [m]
+  double yaw = 0.0;  ///< [rad]
+};
+
+/// A range sensor on the head: a horizontal fan of `rays` rays over `field_of_view`, centred on the head's
+/// heading, from its nose at half the link height. Ray i points at yaw + angle_min + i * increment, with
+/// angle_min = -field_of_view / 2 and increment = field_of_view / (rays - 1) (sensor_msgs/LaserScan's order:
+/// counter-clockwise, seen from above). The default: 121 rays of 3 degrees all around, like the beta bins.
+struct RangeSensorConfig
+{
+  int rays = 121;                 ///< [1], >= 2
+  double field_of_view = 360.0;   ///< [deg], in (0, 360]
+  double range_max = 2.0;         ///< beyond this a ray sees nothing [m]
+};
+
 /// Where `obstacle`'s centre is at time `t` [s] after the episode's start (its path, at its speed).
 PlanePoint obstaclePositionAt(const Obstacle& obstacle, double t);
 /// Its velocity at time `t` [m/s] (zero at the turning points of a segment's path is not guaranteed: the
@@ -61,6 +80,10 @@ double obstacleBoundingRadius(const Obstacle& obstacle);
 /// Throws ConfigError "<context>: key '<field>': value '<v>' is invalid: expected ..." for a size that is not
 /// positive and finite, a negative or non-finite speed, or a non-finite position.
 void validateObstacle(const Obstacle& obstacle, const std::string& context);
+
+/// Throws ConfigError "<context>: key '<field>': value '<v>' is invalid: expected ..." for fewer than 2 rays,
+/// a field of view outside (0, 360] or a range_max that is not positive and finite.
+void validateRangeSensor(const RangeSensorConfig& sensor, const std::string& context);
 
 }  // namespace snake_ddqn
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "snake_ddqn/sim/obstacle.h"
 #include "snake_ddqn/sim/snake_config.h"
 #include "snake_ddqn/sim/terrain.h"
 
@@ -18,8 +19,8 @@ struct LinkPose
   double qx, qy, qz, qw;
 };
 
-/// Owns the Bullet world (ground plane + btMultiBody snake with position motors); steps it with a fixed dt.
-/// Locomotion only ever comes from motor torques and ground contact friction.
+/// Owns the Bullet world (ground plane + btMultiBody snake with position motors + obstacles); steps it with a
+/// fixed dt. Locomotion only ever comes from motor torques and contact friction (ground and obstacles).
 class SnakeWorld
 {
 public:
@@ -33,6 +34,19 @@ public:
   /// The ground of every reset() from now on (the running episode keeps its ground). Throws ConfigError for
   /// a terrain that validateTerrain refuses.
   void setTerrain(const TerrainConfig& terrain);
+  /// The obstacles from now on (replacing the previous ones at once, at their poses of time() on their
+  /// paths) and after every reset(); none by default. Moving ones follow their paths in simulated time; the
+  /// snake cannot move them. Throws ConfigError for an obstacle that validateObstacle refuses.
+  void setObstacles(const std::vector<Obstacle>& obstacles);
+  const std::vector<Obstacle>& obstacles() const;
+  /// Every obstacle's pose now, in obstacles() order.
+  std::vector<ObstaclePose> obstaclePoses() const;
+  /// Links in contact with an obstacle after the last step (penetrating or within 1 mm) [1].
+  int obstacleContactLinks() const;
+  /// The range sensor's reading now: per ray the distance from the head's nose to the first obstacle [m],
+  /// +infinity when none is within sensor.range_max (REP 117). Rays see obstacles only (not the ground, not
+  /// the snake). Throws ConfigError for a sensor that validateRangeSensor refuses.
+  std::vector<double> rangeScan(const RangeSensorConfig& sensor) const;
   /// Sets the target angle [rad] of every joint's position motor (clamped to +-joint_limit), with zero
   /// target velocity. Throws std::invalid_argument for a wrong count or a non-finite value.
   void setJointTargets(const std::vector<double>& angles);
