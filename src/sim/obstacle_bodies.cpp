@@ -8,6 +8,7 @@
 #include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 #pragma GCC diagnostic pop
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -94,6 +95,28 @@ bool ObstacleBodies::owns(const btCollisionObject* object) const
     if (b->body.get() == object)
       return true;
   return false;
+}
+
+int ObstacleBodies::linksTouching(btDispatcher& dispatcher, const std::vector<const btCollisionObject*>& links,
+                                  double distance) const
+{
+  std::vector<bool> touching(links.size(), false);
+  const int manifolds = dispatcher.getNumManifolds();
+  for (int i = 0; i < manifolds; ++i)
+  {
+    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(i);
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* b = manifold->getBody1();
+    const btCollisionObject* link = owns(a) ? b : (owns(b) ? a : nullptr);
+    if (!link)
+      continue;
+    for (std::size_t k = 0; k < links.size(); ++k)
+      if (links[k] == link)
+        for (int c = 0; c < manifold->getNumContacts(); ++c)
+          if (manifold->getContactPoint(c).getDistance() <= distance)
+            touching[k] = true;
+  }
+  return static_cast<int>(std::count(touching.begin(), touching.end(), true));
 }
 
 std::vector<double> ObstacleBodies::castRays(const RangeSensorConfig& sensor, double x, double y, double z,

@@ -13,6 +13,7 @@ class btCollisionObject;
 class btCollisionShape;
 class btDefaultMotionState;
 class btDiscreteDynamicsWorld;
+class btDispatcher;
 class btRigidBody;
 
 namespace snake_ddqn
@@ -36,8 +37,10 @@ public:
   /// Moves the kinematic obstacles to their poses at time `t` [s]; call before the step that ends at `t`
   /// (Bullet derives their velocity from the previous pose).
   void moveTo(double t);
-  /// True when `object` is one of these obstacles.
-  bool owns(const btCollisionObject* object) const;
+  /// How many of `links` have a contact point with an obstacle no farther than `distance` [m] in the
+  /// dispatcher's manifolds (those of the last step).
+  int linksTouching(btDispatcher& dispatcher, const std::vector<const btCollisionObject*>& links,
+                    double distance) const;
   /// Casts the fan of `sensor` (validateRangeSensor first) from (x, y, z) [m] with heading `yaw` [rad] against the obstacles only:
   /// the distance to the first obstacle per ray [m], +infinity when none is within range_max.
   std::vector<double> castRays(const RangeSensorConfig& sensor, double x, double y, double z, double yaw) const;
@@ -46,6 +49,7 @@ public:
 
 private:
   struct Body;
+  bool owns(const btCollisionObject* object) const;
   btDiscreteDynamicsWorld& world_;
   std::vector<std::unique_ptr<Body>> bodies_;
 };

@@ -501,23 +501,10 @@ int SnakeWorld::obstacleContactLinks() const
   const Impl& m = *impl_;
   if (!m.obstacle_bodies)
     return 0;
-  std::vector<bool> touching(m.colliders.size(), false);
-  const int manifolds = m.dispatcher->getNumManifolds();
-  for (int i = 0; i < manifolds; ++i)
-  {
-    const btPersistentManifold* manifold = m.dispatcher->getManifoldByIndexInternal(i);
-    const btCollisionObject* a = manifold->getBody0();
-    const btCollisionObject* b = manifold->getBody1();
-    const btCollisionObject* link = m.obstacle_bodies->owns(a) ? b : (m.obstacle_bodies->owns(b) ? a : nullptr);
-    if (!link)
-      continue;
-    for (std::size_t k = 0; k < m.colliders.size(); ++k)
-      if (m.colliders[k].get() == link)
-        for (int c = 0; c < manifold->getNumContacts(); ++c)
-          if (manifold->getContactPoint(c).getDistance() <= kContactDistance)
-            touching[k] = true;
-  }
-  return static_cast<int>(std::count(touching.begin(), touching.end(), true));
+  std::vector<const btCollisionObject*> links;
+  for (const auto& collider : m.colliders)
+    links.push_back(collider.get());
+  return m.obstacle_bodies->linksTouching(*m.dispatcher, links, kContactDistance);
 }
 
 std::vector<double> SnakeWorld::rangeScan(const RangeSensorConfig& sensor) const
