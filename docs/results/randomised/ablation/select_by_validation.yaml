@@ -1,0 +1,5 @@
+training:
+  step_log: false
+  model_selection: validation
+  validation_every: 25
+  validation_episodes: 30
