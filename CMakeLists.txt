@@ -92,6 +92,8 @@ target_compile_options(snake_ddqn_sim PRIVATE ${SNAKE_DDQN_WARNINGS})
 add_library(snake_ddqn_rl
   src/rl/observation.cpp
   src/rl/state_encoding.cpp
+  src/rl/obstacle_observation.cpp
+  src/rl/avoider_policy.cpp
   src/rl/task_config.cpp
   src/rl/run_config.cpp
   src/rl/snake_task.cpp
@@ -268,7 +270,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_obstacle_world PRIVATE ${SNAKE_DDQN_TEST_DEFS})
 
   foreach(core_test test_state_encoding test_replay_memory test_agent_config test_snake_task test_run_directory
-          test_training_log test_run_config test_cli test_terrain_sweep test_terrain_randomisation)
+          test_training_log test_run_config test_cli test_terrain_sweep test_terrain_randomisation
+          test_obstacle_observation)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
     target_link_libraries(${core_test} snake_ddqn_rl GTest::gtest_main)
     target_compile_definitions(${core_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})

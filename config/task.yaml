@@ -6,7 +6,21 @@ min_goal_distance: 2.0    # the goal is placed at least this far from the head a
 start_margin: 0.5         # start and goal at least this far inside the arena edge [m]
 goal_reward: 100.0        # Eq. 12, terminal reward
 beta_penalty_scale: 20.0  # Eq. 12: -1 - |beta / 20| otherwise, beta [deg]
-# What the agent observes: paper (Eq. 10-11: the beta bin in all 6 rows of the 6 x 121 input) or history
+# What the agent observes: paper (Eq. 10-11: the beta bin in all 6 rows of the 6 x 121 input), history
 # (rows 0-2 the beta bin; row 3 the head's advance towards the goal in the last step, 5 mm per column;
-# row 4 the last action; row 5 the change of beta in the last step, 1 deg per column; snake_task.h).
+# row 4 the last action; row 5 the change of beta in the last step, 1 deg per column; snake_task.h) or
+# obstacles (rows 0-2 the beta bin; rows 3-4 the range sensor's nearness by bearing, row 5 the last step's;
+# obstacle_observation.h).
 observation: paper
+
+# Obstacles (none: the paper's empty arena). A layout of config/obstacles.yaml (or the file given by the
+# obstacles_file parameter): random ones drawn from each episode's seed, or a named map with its own start
+# and goal.
+obstacles: none
+collision_penalty: 10.0      # subtracted from a step's reward when a link touched an obstacle in it (the worst
+                             # beta penalty of Eq. 12 is 10)
+terminate_on_contact: false  # true: such a step also ends the episode, as a failure
+range_sensor:                # on the head's nose, horizontal (observation obstacles, the avoider, snake/scan)
+  rays: 121                  # [1]: with 360 deg one ray per 3-degree bearing bin, like beta's
+  field_of_view: 360.0       # [deg], centred on the heading
+  range_max: 2.0             # a ray sees nothing beyond [m]

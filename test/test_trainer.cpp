@@ -68,7 +68,7 @@ TEST(Trainer, WritesCheckpointsAndLogs)
   ASSERT_EQ(episodes.size(), 11u);
   EXPECT_EQ(episodes[0],
             "episode,total_steps,epsilon,reward,steps,reached_goal,truncated,failed,mean_loss,mean_max_q,wall_time,sim_time,"
-            "terrain_friction,terrain_anisotropy_along,terrain_anisotropy_side,terrain_rolling_friction,"
+            "collision_steps,terrain_friction,terrain_anisotropy_along,terrain_anisotropy_side,terrain_rolling_friction,"
             "terrain_spinning_friction,terrain_restitution,terrain_linear_damping,terrain_angular_damping,"
             "terrain_contact_stiffness,terrain_contact_damping");
   const auto steps = fileLines(dir.file("steps.csv"));
@@ -363,9 +363,9 @@ TEST(Trainer, EachEpisodesRandomisedTerrainIsLogged)
     const std::unique_ptr<SnakeTask> task = makeTrainingTask(run);
     Trainer trainer(run.agent, run.training, *task);
     std::vector<EpisodeRecord> episodes = record(trainer).episodes;
-    // episodes.csv holds what the records hold: 10 terrain columns after sim_time.
+    // episodes.csv holds what the records hold: 10 terrain columns after collision_steps.
     const std::vector<std::string> lines = fileLines(dir.file("episodes.csv"));
-    EXPECT_NE(lines.at(0).find("sim_time,terrain_friction,terrain_anisotropy_along"), std::string::npos);
+    EXPECT_NE(lines.at(0).find("collision_steps,terrain_friction,terrain_anisotropy_along"), std::string::npos);
     EXPECT_EQ(lines.size(), episodes.size() + 1);
     return episodes;
   };

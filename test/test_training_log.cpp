@@ -60,7 +60,7 @@ TEST(TrainingLog, ColumnsAreTheFilesColumnsInOrder)
   EXPECT_EQ(join(columnNames(stepLogColumns())), "step,episode,action,reward,epsilon,loss,max_q");
   EXPECT_EQ(join(columnNames(episodeLogColumns())),
             "episode,total_steps,epsilon,reward,steps,reached_goal,truncated,failed,mean_loss,mean_max_q,wall_time,"
-            "sim_time," + kTerrainColumns);
+            "sim_time,collision_steps," + kTerrainColumns);
 }
 
 TEST(TrainingLog, EachColumnReadsItsOwnField)
@@ -84,15 +84,16 @@ TEST(TrainingLog, EachColumnReadsItsOwnField)
   e.mean_max_q = -2.5;
   e.wall_time = 1.5;
   e.sim_time = 60.0;
+  e.collision_steps = 4;
   e.terrain_parameters = { 0.5, 0.15, 1.0, 0.01, 0.02, 0.03, 1.0, 2.0, 3000.0, 100.0 };
-  const double episode_values[] = { 3,   300,  0.75, -42.5, 100,  0,    1,   0,   0.25,   -2.5, 1.5,
-                                    60., 0.5,  0.15, 1.0,   0.01, 0.02, 0.03, 1.0, 2.0, 3000.0, 100.0 };
-  ASSERT_EQ(episodeLogColumns().size(), 22u);
-  for (std::size_t i = 0; i < 22; ++i)
+  const double episode_values[] = { 3,   300, 0.75, -42.5, 100,  0,    1,    0,   0.25, -2.5,   1.5,
+                                    60., 4,   0.5,  0.15,  1.0,  0.01, 0.02, 0.03, 1.0, 2.0, 3000.0, 100.0 };
+  ASSERT_EQ(episodeLogColumns().size(), 23u);
+  for (std::size_t i = 0; i < 23; ++i)
     EXPECT_EQ(episodeLogColumns()[i].value(e), episode_values[i]) << episodeLogColumns()[i].name;
   // An environment without a terrain: NaN in every terrain column.
   e.terrain_parameters.clear();
-  for (std::size_t i = 12; i < 22; ++i)
+  for (std::size_t i = 13; i < 23; ++i)
     EXPECT_TRUE(std::isnan(episodeLogColumns()[i].value(e))) << episodeLogColumns()[i].name;
 }
 
@@ -119,7 +120,8 @@ TEST(TrainingLog, RowsKeepTheNumberFormat)
             "step,episode,action,reward,epsilon,loss,max_q\n1,1,2,-1.1,0.999955,nan,0.0123456789\n");
   EXPECT_EQ(read((dir / "episodes.csv").string()),
             "episode,total_steps,epsilon,reward,steps,reached_goal,truncated,failed,mean_loss,mean_max_q,wall_time,"
-            "sim_time," + kTerrainColumns + "\n1,100,0,0,0,1,0,0,nan,0,0.5,0,nan,nan,nan,nan,nan,nan,nan,nan,nan,nan\n");
+            "sim_time,collision_steps," + kTerrainColumns +
+                "\n1,100,0,0,0,1,0,0,nan,0,0.5,0,0,nan,nan,nan,nan,nan,nan,nan,nan,nan,nan\n");
   fs::remove_all(dir);
 }
 

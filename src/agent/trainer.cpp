@@ -79,6 +79,7 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
       ++loss_count;
     }
     rec.reward += result.reward;
+    rec.collision_steps += result.collided ? 1 : 0;
     max_q_sum += choice.max_q;
 
     StepRecord step;
@@ -95,7 +96,8 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
 
     if (episode_ends)
     {
-      rec.reached_goal = result.terminated;
+      rec.reached_goal = result.terminated && !result.ended_by_contact;
+      rec.ended_by_contact = result.ended_by_contact;
       rec.failed = result.failed;
       rec.truncated = truncated;
       break;

@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include "snake_ddqn/rl/avoider_policy.h"
 #include "snake_ddqn/common/config_reader.h"
 #include "snake_ddqn/rl/state_encoding.h"
 #include "snake_ddqn/sim/gait_generator.h"
@@ -81,8 +82,10 @@ EvaluationSummary summarize(const std::vector<EpisodeOutcome>& outcomes)
   double reward = 0.0;
   double steps = 0.0;
   double success_steps = 0.0;
+  double collision_steps = 0.0;
   for (const auto& outcome : outcomes)
   {
+    collision_steps += outcome.collision_steps;
     summary.successes += outcome.reached_goal ? 1 : 0;
     success_steps += outcome.reached_goal ? outcome.steps : 0;
     summary.failures += outcome.failed ? 1 : 0;
@@ -95,6 +98,7 @@ EvaluationSummary summarize(const std::vector<EpisodeOutcome>& outcomes)
   summary.efficiency = summary.successes / n;
   summary.mean_reward = reward / n;
   summary.mean_steps = steps / n;
+  summary.mean_collision_steps = collision_steps / n;
   summary.mean_success_steps =
       summary.successes ? success_steps / summary.successes : std::numeric_limits<double>::quiet_NaN();
   return summary;
@@ -136,6 +140,7 @@ EpisodeOutcome Evaluator::runSeededEpisode(std::uint64_t seed, const StopPredica
     StepResult result = environment_.step(action);
     ++outcome.steps;
     outcome.reward += result.reward;
+    outcome.collision_steps += result.collided ? 1 : 0;
     observation = std::move(result.next_observation);
     if (result.failed)
     {
@@ -144,7 +149,8 @@ EpisodeOutcome Evaluator::runSeededEpisode(std::uint64_t seed, const StopPredica
     }
     if (result.terminated)
     {
-      outcome.reached_goal = true;
+      outcome.ended_by_contact = result.ended_by_contact;
+      outcome.reached_goal = !result.ended_by_contact;
       break;
     }
     if (result.truncated)
@@ -185,7 +191,9 @@ std::unique_ptr<Policy> makeBaselinePolicy(const std::string& name, int action_c
     return std::make_unique<HeuristicPolicy>(heuristic_threshold_deg);
   if (name == "random")
     return std::make_unique<RandomPolicy>(action_count);
-  throw ConfigError("policy '" + name + "' is not a baseline: expected heuristic or random");
+  if (name == "avoider")
+    return std::make_unique<ReactiveAvoiderPolicy>(heuristic_threshold_deg);
+  throw ConfigError("policy '" + name + "' is not a baseline: expected heuristic, avoider or random");
 }
 
 namespace
@@ -220,7 +228,8 @@ void writeAtomically(const std::filesystem::path& path, const std::string& text)
 
 std::string episodeCsvHeader()
 {
-  return "terrain,policy,episode,seed,reached_goal,failed,steps,reward,sim_time,wall_time,final_distance";
+  return "terrain,policy,episode,seed,reached_goal,failed,steps,reward,sim_time,wall_time,final_distance,"
+         "collision_steps";
 }
 
 std::string episodeCsvRow(const std::string& terrain, const std::string& policy, const EpisodeOutcome& outcome)
@@ -229,14 +238,14 @@ std::string episodeCsvRow(const std::string& terrain, const std::string& policy,
   row << terrain << ',' << policy << ',' << outcome.episode << ',' << outcome.seed << ','
       << (outcome.reached_goal ? 1 : 0) << ',' << (outcome.failed ? 1 : 0) << ',' << outcome.steps << ','
       << number(outcome.reward) << ',' << number(outcome.sim_time) << ',' << number(outcome.wall_time) << ','
-      << number(outcome.final_distance);
+      << number(outcome.final_distance) << ',' << outcome.collision_steps;
   return row.str();
 }
 
 std::string summaryCsvHeader()
 {
   return "terrain,policy,episodes,successes,failures,efficiency,mean_reward,mean_steps,mean_success_steps,"
-         "total_sim_time,total_wall_time";
+         "total_sim_time,total_wall_time,mean_collision_steps";
 }
 
 std::string summaryCsvRow(const std::string& terrain, const std::string& policy, const EvaluationSummary& summary)
@@ -245,8 +254,8 @@ std::string summaryCsvRow(const std::string& terrain, const std::string& policy,
   row << terrain << ',' << policy << ',' << summary.episodes << ',' << summary.successes << ','
       << summary.failures << ',' << number(summary.efficiency) << ',' << number(summary.mean_reward) << ','
       << number(summary.mean_steps) << ',' << number(summary.mean_success_steps) << ','
-      << number(summary.total_sim_time) << ','
-      << number(summary.total_wall_time);
+      << number(summary.total_sim_time) << ',' << number(summary.total_wall_time) << ','
+      << number(summary.mean_collision_steps);
   return row.str();
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "snake_ddqn/common/random_utils.h"
+#include "snake_ddqn/rl/obstacle_observation.h"
 
 namespace snake_ddqn
 {
@@ -80,6 +81,8 @@ Observation SnakeTask::reset(std::uint64_t seed)
   last_bin_ = betaToBin(last_beta_);
   last_distance_ = distanceToGoal();
   history_ = historyObservation(last_bin_, 0.0, kNoAction, 0.0);
+  readRangeSensor();
+  previous_nearness_ = nearness_;
   return observe();
 }
 
@@ -92,7 +95,17 @@ std::shared_ptr<const ObservationEncoder> observationEncoder(const TaskConfig& t
 {
   static const std::shared_ptr<const ObservationEncoder> history =
       std::make_shared<BinRowsEncoder>(kStateRows, taskObservationName(TaskObservation::HISTORY));
-  return task.observation == TaskObservation::HISTORY ? history : betaBinEncoder();
+  static const std::shared_ptr<const ObservationEncoder> obstacles = std::make_shared<ObstacleScanEncoder>();
+  switch (task.observation)
+  {
+    case TaskObservation::HISTORY:
+      return history;
+    case TaskObservation::OBSTACLES:
+      return obstacles;
+    case TaskObservation::PAPER:
+      break;
+  }
+  return betaBinEncoder();
 }
 
 StepResult SnakeTask::step(int action)
@@ -101,7 +114,16 @@ StepResult SnakeTask::step(int action)
     throw std::out_of_range("SnakeTask::step: action " + std::to_string(action) + " outside 0.." +
                             std::to_string(kGaitCount - 1));
   StepResult result;
-  const bool ok = simulator_.executeAction(static_cast<Gait>(action), observer_);
+  bool touched = false;
+  const bool ok =
+      simulator_.world().obstacles().empty()
+          ? simulator_.executeAction(static_cast<Gait>(action), observer_)
+          : simulator_.executeAction(static_cast<Gait>(action), [this, &touched](const SnakeWorld& world) {
+              touched = touched || world.obstacleContactLinks() > 0;
+              if (observer_)
+                observer_(world);
+            });
+  result.collided = touched;
   const double b = beta();
   if (!ok || !std::isfinite(b) || !std::isfinite(distanceToGoal()))
   {
@@ -109,7 +131,7 @@ StepResult SnakeTask::step(int action)
     // and does not store this transition.
     result.failed = true;
     result.next_observation = observe();
-    result.reward = stepReward(last_beta_, config_.beta_penalty_scale);
+    result.reward = stepReward(last_beta_, config_.beta_penalty_scale) - (touched ? config_.collision_penalty : 0.0);
     return result;
   }
   const double distance = distanceToGoal();
@@ -118,6 +140,8 @@ StepResult SnakeTask::step(int action)
   last_beta_ = b;
   last_bin_ = bin;
   last_distance_ = distance;
+  previous_nearness_ = nearness_;
+  readRangeSensor();
   result.next_observation = observe();
   if (distance <= config_.goal_radius)
   {
@@ -127,13 +151,42 @@ StepResult SnakeTask::step(int action)
   else
   {
     result.reward = stepReward(b, config_.beta_penalty_scale);
+    if (touched && config_.terminate_on_contact)
+    {
+      result.terminated = true;
+      result.ended_by_contact = true;
+    }
   }
+  if (touched)
+    result.reward -= config_.collision_penalty;
   return result;
 }
 
 Observation SnakeTask::observe() const
 {
-  return config_.observation == TaskObservation::HISTORY ? history_ : Observation(last_bin_);
+  switch (config_.observation)
+  {
+    case TaskObservation::HISTORY:
+      return history_;
+    case TaskObservation::OBSTACLES:
+      return obstacleObservation(last_bin_, nearness_, previous_nearness_);
+    case TaskObservation::PAPER:
+      break;
+  }
+  return Observation(last_bin_);
+}
+
+bool SnakeTask::usesRangeSensor() const
+{
+  return config_.observation == TaskObservation::OBSTACLES || !simulator_.world().obstacles().empty();
+}
+
+void SnakeTask::readRangeSensor()
+{
+  if (!usesRangeSensor())
+    return;
+  ranges_ = simulator_.world().rangeScan(config_.range_sensor);
+  nearness_ = nearnessByBearing(ranges_, config_.range_sensor);
 }
 
 EnvironmentInfo SnakeTask::info() const
@@ -143,6 +196,8 @@ EnvironmentInfo SnakeTask::info() const
   info.beta_deg = beta();
   info.goal_distance = distanceToGoal();
   info.terrain = simulator_.world().terrainConfig();
+  if (usesRangeSensor())
+    info.ranges = RangeReading{ config_.range_sensor, ranges_ };
   return info;
 }
 

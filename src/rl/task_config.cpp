@@ -43,16 +43,41 @@ void TaskConfig::validate() const
     failTask("beta_penalty_scale", beta_penalty_scale, "a positive angle [deg]");
   if (!std::isfinite(goal_reward))
     failTask("goal_reward", goal_reward, "a finite reward");
+  if (!(collision_penalty >= 0.0) || !std::isfinite(collision_penalty))
+    failTask("collision_penalty", collision_penalty, "a finite reward >= 0");
+  validateRangeSensor(range_sensor, "task: range_sensor");
+  if (obstacles.empty())
+    throw ConfigError("task: key 'obstacles': value '' is invalid: expected a layout name or none");
 }
 
 const char* taskObservationName(TaskObservation observation)
 {
-  return observation == TaskObservation::HISTORY ? "history" : "paper";
+  switch (observation)
+  {
+    case TaskObservation::HISTORY:
+      return "history";
+    case TaskObservation::OBSTACLES:
+      return "obstacles";
+    case TaskObservation::PAPER:
+      break;
+  }
+  return "paper";
 }
 
 namespace
 {
-const std::vector<std::string> kObservationNames = { "paper", "history" };
+const std::vector<std::string> kObservationNames = { "paper", "history", "obstacles" };
+
+const FieldTable<RangeSensorConfig>& rangeSensorFields()
+{
+  using R = RangeSensorConfig;
+  static const FieldTable<R> table = {
+    field("rays", &R::rays, 2, 100000, "", "a fan of this many rays"),
+    field("field_of_view", &R::field_of_view, 1e-6, 360.0, "deg", "centred on the heading"),
+    field("range_max", &R::range_max, 1e-3, 1000.0, "m", "a ray sees nothing beyond"),
+  };
+  return table;
+}
 
 const FieldTable<TaskConfig>& taskFields()
 {
@@ -68,9 +93,15 @@ const FieldTable<TaskConfig>& taskFields()
     field("observation",
           NamedMember<T>{ [](const T& t) { return std::string(taskObservationName(t.observation)); },
                           [](T& t, const std::string& v) {
-                            t.observation = v == "history" ? TaskObservation::HISTORY : TaskObservation::PAPER;
+                            t.observation = v == "history"     ? TaskObservation::HISTORY
+                                            : v == "obstacles" ? TaskObservation::OBSTACLES
+                                                               : TaskObservation::PAPER;
                           } },
-          kObservationNames, "paper (Eq. 10-11) or history (also the last step's advance, action, turn)"),
+          kObservationNames,
+          "paper (Eq. 10-11), history (also the last step's advance, action, turn) or obstacles (also the ranges)"),
+    field("obstacles", &T::obstacles, "a layout of the obstacle layouts file, or none"),
+    field("collision_penalty", &T::collision_penalty, 0.0, 1e6, "", "per step with an obstacle contact"),
+    field("terminate_on_contact", &T::terminate_on_contact, "a contact ends the episode"),
   };
   return table;
 }
@@ -81,6 +112,9 @@ TaskConfig taskConfigFromYaml(const YAML::Node& root, const std::string& source)
   ConfigReader r(root, source);
   TaskConfig c;
   readFields(r, taskFields(), c);
+  ConfigReader sensor = r.child("range_sensor");
+  readFields(sensor, rangeSensorFields(), c.range_sensor);
+  sensor.finish();
   r.finish();
   validateFrom(source, c);
   return c;
@@ -88,7 +122,9 @@ TaskConfig taskConfigFromYaml(const YAML::Node& root, const std::string& source)
 
 YAML::Node taskConfigToYaml(const TaskConfig& config)
 {
-  return fieldsToYaml(taskFields(), config);
+  YAML::Node node = fieldsToYaml(taskFields(), config);
+  node["range_sensor"] = fieldsToYaml(rangeSensorFields(), config.range_sensor);
+  return node;
 }
 
 TaskConfig loadTaskConfig(const std::string& path)

@@ -43,6 +43,7 @@ std::vector<LogColumn<EpisodeRecord>> makeEpisodeLogColumns()
     { "mean_max_q", [](const R& r) { return r.mean_max_q; } },
     { "wall_time", [](const R& r) { return r.wall_time; } },
     { "sim_time", [](const R& r) { return r.sim_time; } },
+    { "collision_steps", [](const R& r) { return count(r.collision_steps); } },
   };
   const std::vector<std::string>& parameters = terrainParameterNames();
   for (std::size_t i = 0; i < parameters.size(); ++i)

@@ -5,8 +5,10 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "snake_ddqn/rl/observation.h"
+#include "snake_ddqn/sim/obstacle.h"
 #include "snake_ddqn/sim/terrain.h"
 
 namespace snake_ddqn
@@ -20,6 +22,15 @@ struct StepResult
   bool terminated = false;  ///< reached a terminal state: no bootstrap in the target
   bool truncated = false;   ///< stopped by the step limit: the target still bootstraps
   bool failed = false;      ///< the simulation blew up; the episode ends and is reported
+  bool collided = false;    ///< a link touched an obstacle during the step
+  bool ended_by_contact = false;  ///< terminated because of that contact (TaskConfig::terminate_on_contact): not the goal
+};
+
+/// A range sensor's reading (SnakeWorld::rangeScan) with the geometry of its rays.
+struct RangeReading
+{
+  RangeSensorConfig sensor;
+  std::vector<double> ranges;  ///< per ray [m], +infinity: nothing within sensor.range_max
 };
 
 /// What an environment can tell beyond its observation, for reports and baseline policies; each field is
@@ -30,6 +41,7 @@ struct EnvironmentInfo
   std::optional<double> beta_deg;       ///< the goal's bearing beta = theta - yaw [deg] in [-180, 180]
   std::optional<double> goal_distance;  ///< head to goal [m]
   std::optional<TerrainConfig> terrain; ///< the ground of the running episode
+  std::optional<RangeReading> ranges;   ///< the head's range sensor now (tasks with obstacles)
 };
 
 class Environment

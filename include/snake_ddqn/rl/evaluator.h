@@ -107,6 +107,8 @@ struct EpisodeOutcome
   double wall_time = 0.0;      ///< wall time of the episode [s]
   double final_distance = 0.0; ///< head to goal at the end [m] (NaN without EnvironmentInfo::goal_distance)
   bool interrupted = false;    ///< cut short by a stop request: not a complete evaluation episode
+  int collision_steps = 0;     ///< steps in which a link touched an obstacle
+  bool ended_by_contact = false;  ///< ended by a contact (TaskConfig::terminate_on_contact); not reached
 };
 
 /// The paper's Table II row of one terrain and policy.
@@ -119,6 +121,7 @@ struct EvaluationSummary
   double mean_reward = 0.0;
   double mean_steps = 0.0;
   double mean_success_steps = 0.0;  ///< mean steps of the episodes that reached the goal (NaN if none)
+  double mean_collision_steps = 0.0;  ///< steps with an obstacle contact per episode
   double total_sim_time = 0.0;   ///< [s]
   double total_wall_time = 0.0;  ///< [s]
 };
@@ -162,15 +165,16 @@ private:
   EvaluationConfig config_;
 };
 
-/// Makes the baseline or random policy by name ("heuristic" | "random"); throws ConfigError otherwise.
+/// Makes a baseline by name: "heuristic", "avoider" (ReactiveAvoiderPolicy, the same dead band) or "random";
+/// throws ConfigError otherwise.
 std::unique_ptr<Policy> makeBaselinePolicy(const std::string& name, int action_count, double heuristic_threshold_deg);
 
 /// Header of the per-episode CSV: terrain,policy,episode,seed,reached_goal,failed,steps,reward,sim_time,
-/// wall_time,final_distance.
+/// wall_time,final_distance,collision_steps.
 std::string episodeCsvHeader();
 std::string episodeCsvRow(const std::string& terrain, const std::string& policy, const EpisodeOutcome& outcome);
 /// Header of the summary CSV: terrain,policy,episodes,successes,failures,efficiency,mean_reward,mean_steps,
-/// mean_success_steps,total_sim_time,total_wall_time.
+/// mean_success_steps,total_sim_time,total_wall_time,mean_collision_steps.
 std::string summaryCsvHeader();
 std::string summaryCsvRow(const std::string& terrain, const std::string& policy, const EvaluationSummary& summary);
 

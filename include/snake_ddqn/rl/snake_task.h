@@ -65,6 +65,10 @@ public:
   void setPhysicsStepObserver(std::function<void(const SnakeWorld&)> observer) { observer_ = std::move(observer); }
 
 private:
+  /// The range sensor is read with observation obstacles or when the episode has obstacles.
+  bool usesRangeSensor() const;
+  void readRangeSensor();
+
   TaskConfig config_;
   SnakeSimulator simulator_;
   TerrainConfig base_terrain_;
@@ -75,6 +79,9 @@ private:
   double last_beta_ = 0.0;         ///< [deg]
   double last_distance_ = 0.0;     ///< head to goal after the last step [m]
   Observation history_;            ///< observation history: the codes after the last valid step
+  std::vector<double> ranges_;     ///< the range sensor after the last valid step [m] (usesRangeSensor)
+  std::vector<int> nearness_ = std::vector<int>(kStateBins, 0);           ///< nearnessByBearing(ranges_)
+  std::vector<int> previous_nearness_ = std::vector<int>(kStateBins, 0);  ///< ... of the step before
   std::function<void(const SnakeWorld&)> observer_;
 };
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "snake_ddqn/common/config_reader.h"
+#include "snake_ddqn/sim/obstacle.h"
 
 namespace snake_ddqn
 {
@@ -13,8 +14,10 @@ enum class TaskObservation
 {
   PAPER,    ///< Eq. 10-11: the beta bin in all 6 rows
   HISTORY,  ///< the beta bin in rows 0-2; the last step's advance, action and change of beta in rows 3-5
+  OBSTACLES,  ///< the beta bin in rows 0-2; the range sensor's nearness by bearing in rows 3-4, the last
+              ///< step's in row 5 (obstacle_observation.h)
 };
-/// "paper", "history"
+/// "paper", "history", "obstacles"
 const char* taskObservationName(TaskObservation observation);
 
 /// config/task.yaml (or the `task` section of the node parameters).
@@ -30,6 +33,14 @@ struct TaskConfig
   /// The paper's state, or one that also shows what the last action did (snake_task.h), which lets a policy
   /// tell the terrain's gait speeds apart.
   TaskObservation observation = TaskObservation::PAPER;
+  /// The obstacle layout of every episode: a name in the obstacle layouts file (config/obstacles.yaml), or
+  /// "none" (the paper's empty arena).
+  std::string obstacles = "none";
+  double collision_penalty = 10.0;    ///< reward of each step in which a link touched an obstacle, subtracted
+  bool terminate_on_contact = false;  ///< a step with a contact also ends the episode (a failure, not the goal)
+  RangeSensorConfig range_sensor;     ///< the head's range sensor (observation obstacles, the avoider, snake/scan)
+
+  bool hasObstacles() const { return obstacles != "none"; }
 
   /// Throws ConfigError when the goal cannot be placed (min_goal_distance longer than the usable arena's
   /// diagonal, margins wider than the arena).

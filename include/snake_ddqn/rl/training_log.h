@@ -48,6 +48,8 @@ struct EpisodeRecord
   int rolling_window = 0;            ///< episodes in the rolling means
   bool new_best = false;        ///< this episode's reward is the highest so far: best.pt was written
   bool target_synced = false;   ///< the target net was copied from the online net after this episode
+  int collision_steps = 0;      ///< steps in which a link touched an obstacle
+  bool ended_by_contact = false;  ///< ended by a contact (TaskConfig::terminate_on_contact), not the goal
   /// The episode's ground (EnvironmentInfo::terrain): terrainParameterValues(), empty when the environment
   /// has none. Drawn per episode with a terrain randomisation.
   std::vector<double> terrain_parameters;
