@@ -181,6 +181,14 @@ std::string describeChoices(const std::vector<std::string>& names)
   return out;
 }
 
+ConfigError unknownNameError(const std::string& context, const std::string& what, const std::string& name,
+                             const std::vector<std::string>& known)
+{
+  const std::string near = closestMatch(name, known);
+  return ConfigError(context + ": unknown " + what + " '" + name + "': expected one of " + describeChoices(known) +
+                     (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+}
+
 std::string doubleToYamlText(double value)
 {
   if (std::isnan(value))
@@ -359,6 +367,15 @@ bool ConfigReader::getBool(const std::string& key, bool default_value)
   fail(key, scalarText(value), "true or false");
 }
 
+void ConfigReader::requireChoice(const std::string& key, const std::string& text,
+                                 const std::vector<std::string>& allowed, const std::string& expected) const
+{
+  if (allowed.empty() || std::find(allowed.begin(), allowed.end(), text) != allowed.end())
+    return;
+  const std::string near = closestMatch(text, allowed);
+  fail(key, text, expected + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+}
+
 std::string ConfigReader::getString(const std::string& key, const std::string& default_value,
                                     const std::vector<std::string>& allowed)
 {
@@ -369,11 +386,7 @@ std::string ConfigReader::getString(const std::string& key, const std::string& d
   if (!value.IsScalar())
     fail(key, scalarText(value), expected);
   const std::string text = value.Scalar();
-  if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), text) == allowed.end())
-  {
-    const std::string near = closestMatch(text, allowed);
-    fail(key, text, expected + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
-  }
+  requireChoice(key, text, allowed, expected);
   return text;
 }
 
@@ -396,6 +409,48 @@ std::vector<double> ConfigReader::getDoubleList(const std::string& key, const st
     if (!parseDouble(item, parsed) || parsed < min_value || parsed > max_value)
       fail(key, scalarText(item), expected);
     out.push_back(parsed);
+  }
+  return out;
+}
+
+std::vector<std::string> ConfigReader::getStringList(const std::string& key,
+                                                    const std::vector<std::string>& default_value,
+                                                    const std::vector<std::string>& allowed)
+{
+  const YAML::Node value = lookup(key);
+  const std::string expected =
+      allowed.empty() ? "a list of strings" : "a list of names out of " + describeChoices(allowed);
+  if (!value.IsDefined())
+    return default_value;
+  if (!value.IsSequence())
+    fail(key, scalarText(value), expected);
+  std::vector<std::string> out;
+  for (const auto& item : value)
+  {
+    if (!item.IsScalar())
+      fail(key, scalarText(item), expected);
+    const std::string text = item.Scalar();
+    requireChoice(key, text, allowed, expected);
+    out.push_back(text);
+  }
+  return out;
+}
+
+std::vector<ConfigReader> ConfigReader::childList(const std::string& key)
+{
+  const YAML::Node value = lookup(key);
+  std::vector<ConfigReader> out;
+  if (!value.IsDefined() || value.IsNull())
+    return out;
+  if (!value.IsSequence())
+    fail(key, scalarText(value), "a list of mappings");
+  std::size_t i = 0;
+  for (const auto& item : value)
+  {
+    const std::string name = context_ + ": " + key + "[" + std::to_string(i++) + "]";
+    if (!item.IsMap())
+      throw ConfigError(name + ": value '" + scalarText(item) + "' is invalid: expected a mapping of keys to values");
+    out.emplace_back(item, name);
   }
   return out;
 }

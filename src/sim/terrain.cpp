@@ -66,9 +66,7 @@ void requireTerrainParameter(const std::string& name, const std::string& context
   const std::vector<std::string>& names = terrainParameterNames();
   if (std::find(names.begin(), names.end(), name) != names.end())
     return;
-  const std::string near = closestMatch(name, names);
-  throw ConfigError(context + ": unknown terrain parameter '" + name + "': expected one of " + describeChoices(names) +
-                    (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+  throw unknownNameError(context, "terrain parameter", name, names);
 }
 
 double terrainParameter(const TerrainConfig& terrain, const std::string& name)
@@ -137,9 +135,7 @@ const TerrainConfig& TerrainLibrary::get(const std::string& name) const
   const auto it = terrains_.find(name);
   if (it != terrains_.end())
     return it->second;
-  const std::string near = closestMatch(name, order_);
-  throw ConfigError(source_ + ": unknown terrain '" + name + "': expected one of " + describeChoices(order_) +
-                    (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+  throw unknownNameError(source_, "terrain", name, order_);
 }
 
 std::vector<std::string> TerrainLibrary::names() const

@@ -69,6 +69,10 @@ constexpr std::size_t kMaxListedNames = 30;
 /// "a, b, c" for at most kMaxListedNames names, then "... and N more": an error stays one readable line
 /// however many names a user's file defines.
 std::string describeChoices(const std::vector<std::string>& names);
+/// ConfigError "<context>: unknown <what> '<name>': expected one of <known> (did you mean '<nearest>'?)", the
+/// hint only for a near miss.
+ConfigError unknownNameError(const std::string& context, const std::string& what, const std::string& name,
+                             const std::vector<std::string>& known);
 
 /// Reads one YAML mapping and remembers which keys were read, so that finish() can reject unknown keys
 /// (with a "did you mean" for a near miss). Absent keys take the documented default passed by the caller.
@@ -90,6 +94,12 @@ public:
   std::vector<double> getDoubleList(const std::string& key, const std::vector<double>& default_value,
                                     double min_value, double max_value, std::size_t size = 0);
 
+  /// A list of strings, each one of `allowed` (empty: any string).
+  std::vector<std::string> getStringList(const std::string& key, const std::vector<std::string>& default_value,
+                                         const std::vector<std::string>& allowed = {});
+  /// A list of mappings, each read by its own reader named "<context>: <key>[i]"; absent gives none.
+  std::vector<ConfigReader> childList(const std::string& key);
+
   bool has(const std::string& key) const;
   /// A nested mapping; absent gives an empty mapping (all defaults). Marks the key as read.
   ConfigReader child(const std::string& key);
@@ -107,6 +117,9 @@ private:
   /// The value of `key` (marking it read), or an undefined node when absent.
   YAML::Node lookup(const std::string& key);
   std::string scalarText(const YAML::Node& value) const;
+  /// fail() with a "did you mean" unless `text` is one of `allowed` (or `allowed` is empty).
+  void requireChoice(const std::string& key, const std::string& text, const std::vector<std::string>& allowed,
+                     const std::string& expected) const;
 
   YAML::Node node_;
   std::string context_;
