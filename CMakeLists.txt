@@ -102,6 +102,8 @@ add_library(snake_ddqn_rl
   src/rl/run_directory.cpp
   src/rl/terrain_randomisation.cpp
   src/rl/terrain_sweep.cpp
+  src/rl/obstacle_layouts.cpp
+  src/rl/obstacle_reachability.cpp
 )
 target_link_libraries(snake_ddqn_rl PUBLIC snake_ddqn_sim)
 target_compile_options(snake_ddqn_rl PRIVATE ${SNAKE_DDQN_WARNINGS})
@@ -264,7 +266,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_snake_world PRIVATE ${SNAKE_DDQN_TEST_DEFS})
 
   foreach(core_test test_state_encoding test_replay_memory test_agent_config test_snake_task test_run_directory
-          test_training_log test_run_config test_cli test_terrain_sweep test_terrain_randomisation)
+          test_training_log test_run_config test_cli test_terrain_sweep test_terrain_randomisation
+          test_obstacle_layouts)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
     target_link_libraries(${core_test} snake_ddqn_rl GTest::gtest_main)
     target_compile_definitions(${core_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})

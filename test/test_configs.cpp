@@ -9,6 +9,7 @@
 #include <dirent.h>
 
 #include "snake_ddqn/rl/agent_config.h"
+#include "snake_ddqn/rl/obstacle_layouts.h"
 #include "snake_ddqn/sim/gait_generator.h"
 #include "snake_ddqn/rl/snake_task.h"
 #include "snake_ddqn/rl/terrain_sweep.h"
@@ -55,6 +56,8 @@ TEST(ShippedConfig, EveryYamlFileLoads)
       snake_ddqn::TrainingConfig training;
       EXPECT_NO_THROW(snake_ddqn::loadDdqnConfig(path, agent, training));
     }
+    else if (name == "obstacles.yaml")
+      EXPECT_NO_THROW(snake_ddqn::ObstacleLayoutLibrary::load(path));
     else if (name == "sweep.yaml")
       EXPECT_NO_THROW(snake_ddqn::loadSweepConfig(path));
     else if (name == "randomised.yaml" || name == "observation_history.yaml")  // override files of a run
@@ -74,7 +77,7 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     ++loaded;
   }
   closedir(dir);
-  EXPECT_EQ(loaded, 8);
+  EXPECT_EQ(loaded, 9);
 }
 
 TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)
