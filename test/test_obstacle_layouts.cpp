@@ -403,7 +403,7 @@ TEST(RandomLayoutDraw, AnImpossibleSpecFailsWithAClearError)
   EXPECT_NO_THROW(checkLayout(wide, kArena, kBody, ReachabilityGrid{}));  // some start and goal would allow it
   const std::string no_room = errorOf([&] { drawLayout(wide, kArena, start, goal, kBody, 3); });
   expectContains(no_room, "test.yaml: layouts: test: random: key 'clearance': value '3.0'");
-  expectContains(no_room, "no draw placed them all");
+  expectContains(no_room, "10 draws did not place them all (10 draws for the episode of seed 3");
 }
 
 // ---- bad input -------------------------------------------------------------------------------------------

@@ -386,25 +386,28 @@ std::vector<Obstacle> drawLayout(const ObstacleLayout& layout, const ArenaBox& a
   if (const FixedMap* map = layout.map())
     return map->obstacles;
   const RandomLayout& random = *layout.random();
-  int placed = 0;
-  for (int attempt = 0; attempt < kMaxLayoutAttempts; ++attempt)
+  int placed = 0, unplaced = 0, attempt = 0;
+  for (; attempt < kMaxLayoutAttempts && unplaced < kMaxUnplacedDraws; ++attempt)
   {
     const std::optional<std::vector<Obstacle>> drawn =
         drawRandomObstacles(random, arena, start, goal, body_length, layoutAttemptSeed(episode_seed, attempt));
     if (!drawn)
+    {
+      ++unplaced;
       continue;
+    }
     ++placed;
     if (goalReachable(*drawn, arena, start, goal, grid.goal_radius, grid.inflate, grid.cell))
       return *drawn;
   }
   const std::string context = layout.context + ": random";
-  const std::string episode = " (" + std::to_string(kMaxLayoutAttempts) + " draws for the episode of seed " +
+  const std::string episode = " (" + std::to_string(attempt) + " draws for the episode of seed " +
                               std::to_string(episode_seed) + ", start " + pointText(start.x, start.y) + ", goal " +
                               pointText(goal.x, goal.y) + ")";
-  if (placed == 0)
+  if (unplaced == kMaxUnplacedDraws)
     fail(context, "clearance", doubleToYamlText(random.clearance),
-         "a clearance [m] that leaves room for " + std::to_string(random.count) +
-             " obstacles inside the arena: no draw placed them all" + episode);
+         "a clearance [m] that leaves room for " + std::to_string(random.count) + " obstacles inside the arena: " +
+             std::to_string(unplaced) + " draws did not place them all" + episode);
   fail(context, "count", std::to_string(random.count),
        "fewer or smaller obstacles: each of " + std::to_string(placed) +
            " complete draws blocked every path to the goal" + episode);

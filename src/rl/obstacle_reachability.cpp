@@ -41,38 +41,61 @@ double segmentDistance(const PlanePoint& a0, const PlanePoint& a1, const PlanePo
                     pointSegmentDistance(b0, a0, a1), pointSegmentDistance(b1, a0, a1) });
 }
 
-/// `p` in the frame of a box centred on `centre` with its length along `yaw`.
-PlanePoint boxFrame(const PlanePoint& p, const PlanePoint& centre, double yaw)
+/// The footprint of an obstacle standing at `centre` (its heading's cosine and sine computed once: the grid
+/// asks it about many cells).
+class Footprint
 {
-  const double dx = p.x - centre.x, dy = p.y - centre.y;
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  return { c * dx + s * dy, -s * dx + c * dy };
-}
+public:
+  Footprint(const Obstacle& o, const PlanePoint& centre)
+    : centre_(centre)
+    , cylinder_(o.shape == ObstacleShape::CYLINDER)
+    , radius_(o.radius)
+    , half_length_(0.5 * o.length)
+    , half_width_(0.5 * o.width)
+    , cos_(std::cos(o.yaw))
+    , sin_(std::sin(o.yaw))
+  {
+  }
 
-/// Distance from `p` to the footprint of `o` centred on `centre`.
-double footprintDistanceAt(const Obstacle& o, const PlanePoint& centre, const PlanePoint& p)
-{
-  if (o.shape == ObstacleShape::CYLINDER)
-    return std::max(std::hypot(p.x - centre.x, p.y - centre.y) - o.radius, 0.0);
-  const PlanePoint local = boxFrame(p, centre, o.yaw);
-  return std::hypot(std::max(std::fabs(local.x) - 0.5 * o.length, 0.0),
-                    std::max(std::fabs(local.y) - 0.5 * o.width, 0.0));
-}
+  /// Distance from `p`; 0 inside.
+  double distance(const PlanePoint& p) const
+  {
+    if (cylinder_)
+      return std::max(std::hypot(p.x - centre_.x, p.y - centre_.y) - radius_, 0.0);
+    const PlanePoint q = local(p);
+    return std::hypot(std::max(std::fabs(q.x) - half_length_, 0.0), std::max(std::fabs(q.y) - half_width_, 0.0));
+  }
 
-/// Distance from the segment a-b to the footprint of a static box.
-double boxSegmentDistance(const Obstacle& o, const PlanePoint& a, const PlanePoint& b)
-{
-  const PlanePoint centre{ o.x, o.y };
-  if (footprintDistanceAt(o, centre, a) <= 0.0 || footprintDistanceAt(o, centre, b) <= 0.0)
-    return 0.0;
-  const PlanePoint la = boxFrame(a, centre, o.yaw), lb = boxFrame(b, centre, o.yaw);
-  const double hx = 0.5 * o.length, hy = 0.5 * o.width;
-  const PlanePoint corners[] = { { -hx, -hy }, { hx, -hy }, { hx, hy }, { -hx, hy } };
-  double best = segmentDistance(la, lb, corners[3], corners[0]);
-  for (int i = 0; i < 3; ++i)
-    best = std::min(best, segmentDistance(la, lb, corners[i], corners[i + 1]));
-  return best;
-}
+  /// Distance from the segment a-b; 0 where they overlap.
+  double distanceToSegment(const PlanePoint& a, const PlanePoint& b) const
+  {
+    if (cylinder_)
+      return std::max(pointSegmentDistance(centre_, a, b) - radius_, 0.0);
+    if (distance(a) <= 0.0 || distance(b) <= 0.0)
+      return 0.0;
+    // Outside with both ends: the closest points are on the box's edges (0 where a-b crosses one).
+    const PlanePoint la = local(a), lb = local(b);
+    const double hx = half_length_, hy = half_width_;
+    const PlanePoint corners[] = { { -hx, -hy }, { hx, -hy }, { hx, hy }, { -hx, hy } };
+    double best = segmentDistance(la, lb, corners[3], corners[0]);
+    for (int i = 0; i < 3; ++i)
+      best = std::min(best, segmentDistance(la, lb, corners[i], corners[i + 1]));
+    return best;
+  }
+
+private:
+  /// `p` in the box's frame: x along its length.
+  PlanePoint local(const PlanePoint& p) const
+  {
+    const double dx = p.x - centre_.x, dy = p.y - centre_.y;
+    return { cos_ * dx + sin_ * dy, -sin_ * dx + cos_ * dy };
+  }
+
+  PlanePoint centre_;
+  bool cylinder_;
+  double radius_, half_length_, half_width_;
+  double cos_, sin_;
+};
 
 /// Whether the box of half sides (ex, ey) about `centre` lies inside the arena.
 bool extentInside(const PlanePoint& centre, double ex, double ey, const ArenaBox& arena)
@@ -88,7 +111,7 @@ PlanePoint startTail(const StartPose& start, double body_length)
 
 double footprintDistance(const Obstacle& obstacle, double t, const PlanePoint& p)
 {
-  return footprintDistanceAt(obstacle, obstaclePositionAt(obstacle, t), p);
+  return Footprint(obstacle, obstaclePositionAt(obstacle, t)).distance(p);
 }
 
 double pathClearance(const Obstacle& o, const PlanePoint& a, const PlanePoint& b)
@@ -113,9 +136,7 @@ double pathClearance(const Obstacle& o, const PlanePoint& a, const PlanePoint& b
     case ObstacleMotion::STATIC:
       break;
   }
-  if (o.shape == ObstacleShape::CYLINDER)
-    return std::max(pointSegmentDistance({ o.x, o.y }, a, b) - o.radius, 0.0);
-  return boxSegmentDistance(o, a, b);
+  return Footprint(o, { o.x, o.y }).distanceToSegment(a, b);
 }
 
 bool insideArena(const Obstacle& o, const ArenaBox& arena)
@@ -160,6 +181,7 @@ bool goalReachable(const std::vector<Obstacle>& obstacles, const ArenaBox& arena
   {
     // Only the cells near its bounding circle can be within `inflate` of it.
     const PlanePoint at = obstaclePositionAt(o, 0.0);
+    const Footprint footprint(o, at);
     const double reach = obstacleBoundingRadius(o) + inflate;
     const int i0 = std::max(0, static_cast<int>(std::floor((at.x - reach + arena.half_x) / dx)));
     const int i1 = std::min(nx - 1, static_cast<int>(std::floor((at.x + reach + arena.half_x) / dx)));
@@ -167,7 +189,7 @@ bool goalReachable(const std::vector<Obstacle>& obstacles, const ArenaBox& arena
     const int j1 = std::min(ny - 1, static_cast<int>(std::floor((at.y + reach + arena.half_y) / dy)));
     for (int i = i0; i <= i1; ++i)
       for (int j = j0; j <= j1; ++j)
-        if (footprintDistanceAt(o, at, centre(i, j)) < inflate)
+        if (footprint.distance(centre(i, j)) < inflate)
           blocked[static_cast<std::size_t>(j) * nx + i] = 1;
   }
   if (std::fabs(start.x) > arena.half_x || std::fabs(start.y) > arena.half_y)

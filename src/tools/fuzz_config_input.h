@@ -10,6 +10,7 @@
 #include <string>
 
 #include "snake_ddqn/rl/agent_config.h"
+#include "snake_ddqn/rl/obstacle_layouts.h"
 #include "snake_ddqn/common/config_reader.h"
 #include "snake_ddqn/sim/snake_config.h"
 #include "snake_ddqn/rl/task_config.h"
@@ -18,7 +19,7 @@
 namespace snake_ddqn
 {
 /// Feeds `text` to parseYamlText and, if it parses, to every loader (snake, gaits, task, agent/training,
-/// terrains), a merge over itself and the emitters (each config's values in effect must read back equal). A config or a ConfigError is the only acceptable outcome:
+/// terrains, obstacle layouts: checked against the task's arena and drawn once), a merge over itself and the emitters (each config's values in effect must read back equal). A config or a ConfigError is the only acceptable outcome:
 /// anything else thrown (a yaml-cpp exception, std::out_of_range...) leaves this function, and a crash, a
 /// hang or a sanitizer report is a bug. A ddqn config that loads must read back equal from ddqnConfigToYaml
 /// (std::logic_error otherwise).
@@ -64,6 +65,14 @@ inline void fuzzConfigText(const std::string& text)
               [](const YAML::Node& n) { return taskConfigFromYaml(n, "round trip"); }, taskConfigToYaml);
   });
   attempt([&] { TerrainLibrary::fromYaml(root, "fuzz.yaml"); });
+  attempt([&] {
+    const ObstacleLayoutLibrary layouts = ObstacleLayoutLibrary::fromYaml(root, "fuzz.yaml");
+    for (const std::string& name : layouts.names())
+    {
+      checkLayout(layouts.get(name), ArenaBox{}, 1.1, ReachabilityGrid{});
+      drawLayout(layouts.get(name), ArenaBox{}, { -1.8, 0.0, 0.0 }, { 2.2, 0.0 }, 1.1, 1);
+    }
+  });
   attempt([&] {
     AgentConfig agent;
     TrainingConfig training;

@@ -119,14 +119,17 @@ void checkLayout(const ObstacleLayout& layout, const ArenaBox& arena, double bod
 /// `body_length` [m] behind the head) that must reach `goal`. A map: its obstacles (use its own start and
 /// goal). A random layout: drawn by drawRandomObstacles from layoutAttemptSeed(episode_seed, 0), 1, ...
 /// until a draw places every obstacle and leaves the goal reachable on `grid`; deterministic: the same
-/// arguments give the same obstacles. Throws ConfigError naming layout.context and key 'clearance' (no draw
-/// placed every obstacle) or 'count' (every draw blocked the goal) after kMaxLayoutAttempts draws.
+/// arguments give the same obstacles. Throws ConfigError naming layout.context and key 'clearance' after
+/// kMaxUnplacedDraws draws that did not place every obstacle, or 'count' when kMaxLayoutAttempts draws gave
+/// no reachable layout.
 std::vector<Obstacle> drawLayout(const ObstacleLayout& layout, const ArenaBox& arena, const StartPose& start,
                                  const PlanePoint& goal, double body_length, std::uint64_t episode_seed,
                                  const ReachabilityGrid& grid = {});
 
 /// Draws of a random layout drawLayout tries before it gives up.
 constexpr int kMaxLayoutAttempts = 100;
+/// Draws that do not place every obstacle before drawLayout gives up: the clearance leaves too little room.
+constexpr int kMaxUnplacedDraws = 10;
 /// Positions one obstacle of a draw tries before the draw fails.
 constexpr int kMaxPlacementTries = 500;
 
