@@ -20,6 +20,8 @@ obstacles: none
 collision_penalty: 10.0      # subtracted from a step's reward when a link touched an obstacle in it (the worst
                              # beta penalty of Eq. 12 is 10)
 terminate_on_contact: false  # true: such a step also ends the episode, as a failure
+map_start_jitter: 0.1        # a named map's start and goal move by up to this in x and y per episode [m]
+map_heading_jitter: 10.0     # ... and its start heading by up to this [deg] (drawn from the episode's seed)
 range_sensor:                # on the head's nose, horizontal (observation obstacles, the avoider, snake/scan)
   rays: 121                  # [1]: with 360 deg one ray per 3-degree bearing bin, like beta's
   field_of_view: 360.0       # [deg], centred on the heading

@@ -139,6 +139,8 @@ RunConfig loadRunConfig(const RunSources& sources)
   run.terrains_file =
       absolutePath(sources.terrains_file.empty() ? run.config_dir + "/terrains.yaml" : sources.terrains_file);
   run.terrain_name = sources.terrain;
+  run.obstacles_file =
+      absolutePath(sources.obstacles_file.empty() ? run.config_dir + "/obstacles.yaml" : sources.obstacles_file);
 
   // The model, then the overrides, each checked for unknown sections before anything is merged.
   std::vector<OverrideLayer> layers;
@@ -186,6 +188,15 @@ RunConfig loadRunConfig(const RunSources& sources)
   run.terrain_randomisation = terrainRandomisationFromYaml(randomisation, randomisation_source);
   if (run.terrain_randomisation.enabled() && !run.terrain_name.empty())
     checkTerrainRandomisation(run.terrain_randomisation, run.terrain, randomisation_source);
+
+  if (run.task.hasObstacles())
+    run.obstacle_layout = withContext(sources.obstacles_file_context, [&] {
+      ObstacleLayout layout = ObstacleLayoutLibrary::load(run.obstacles_file).get(run.task.obstacles);
+      ReachabilityGrid grid;
+      grid.goal_radius = run.task.goal_radius;
+      checkLayout(layout, run.task.arena(), run.snake.bodyLength(), grid);
+      return layout;
+    });
   return run;
 }
 
@@ -194,6 +205,7 @@ YAML::Node RunConfig::effective() const
   YAML::Node node(YAML::NodeType::Map);
   node["config_dir"] = config_dir;
   node["terrains_file"] = terrains_file;
+  node["obstacles_file"] = obstacles_file;
   node["model_file"] = model_file;
   node["terrain"] = terrain_name;
   node["snake"] = snakeConfigToYaml(snake);

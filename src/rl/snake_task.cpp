@@ -16,6 +16,8 @@ namespace
 constexpr double kAdvancePerColumn = 0.005;  ///< observation history, row 3 [m]
 constexpr double kTurnPerColumn = 1.0;       ///< observation history, row 5 [deg]
 constexpr int kNoAction = 0;                 ///< observation history, row 4 before the first step
+/// The generator stream of an episode seed that moves a map's start and goal (terrain: 1, layout: 2).
+constexpr std::uint64_t kMapJitterStream = 3;
 
 int centredCode(double value, double per_column)
 {
@@ -53,6 +55,19 @@ void SnakeTask::setTerrainRandomisation(const TerrainRandomisation& randomisatio
     simulator_.world().setTerrain(base_terrain_);
 }
 
+void SnakeTask::setObstacleLayout(const std::optional<ObstacleLayout>& layout)
+{
+  if (layout)
+  {
+    ReachabilityGrid grid;
+    grid.goal_radius = config_.goal_radius;
+    checkLayout(*layout, config_.arena(), simulator_.world().snakeConfig().bodyLength(), grid);
+  }
+  layout_ = layout;
+  if (!layout_)
+    simulator_.world().setObstacles({});
+}
+
 Observation SnakeTask::reset(std::uint64_t seed)
 {
   if (randomisation_.enabled())
@@ -60,22 +75,48 @@ Observation SnakeTask::reset(std::uint64_t seed)
   std::mt19937_64 rng(seed);
   const double half_x = config_.arena_length / 2.0 - config_.start_margin;
   const double half_y = config_.arena_width / 2.0 - config_.start_margin;
-  const double x = uniformReal(rng, -half_x, half_x);
-  const double y = uniformReal(rng, -half_y, half_y);
-  const double yaw = uniformReal(rng, -M_PI, M_PI);
+  double x = uniformReal(rng, -half_x, half_x);
+  double y = uniformReal(rng, -half_y, half_y);
+  double yaw = uniformReal(rng, -M_PI, M_PI);
+  const FixedMap* map = layout_ ? layout_->map() : nullptr;
+  std::mt19937_64 jitter(streamSeed(seed, kMapJitterStream));
+  auto jittered = [&](double value, double by) { return value + uniformReal(jitter, -by, by); };
+  if (map)
+  {
+    // A map's own start and goal, moved a little in every episode.
+    x = jittered(map->start.x, config_.map_start_jitter);
+    y = jittered(map->start.y, config_.map_start_jitter);
+    yaw = jittered(map->start.yaw, config_.map_heading_jitter * M_PI / 180.0);
+  }
   simulator_.reset(x, y, yaw);
   const double hx = simulator_.world().headX();
   const double hy = simulator_.world().headY();
-  // The goal (the paper's plant): uniform in the arena, at least min_goal_distance from the head.
-  constexpr int kMaxTries = 100000;
-  for (int attempt = 0;; ++attempt)
+  if (map)
   {
-    goal_x_ = uniformReal(rng, -half_x, half_x);
-    goal_y_ = uniformReal(rng, -half_y, half_y);
-    if (std::hypot(goal_x_ - hx, goal_y_ - hy) >= config_.min_goal_distance)
-      break;
-    if (attempt > kMaxTries)
-      throw std::runtime_error("SnakeTask::reset: no goal at least min_goal_distance from the start");
+    goal_x_ = jittered(map->goal.x, config_.map_start_jitter);
+    goal_y_ = jittered(map->goal.y, config_.map_start_jitter);
+  }
+  else
+  {
+    // The goal (the paper's plant): uniform in the arena, at least min_goal_distance from the head.
+    constexpr int kMaxTries = 100000;
+    for (int attempt = 0;; ++attempt)
+    {
+      goal_x_ = uniformReal(rng, -half_x, half_x);
+      goal_y_ = uniformReal(rng, -half_y, half_y);
+      if (std::hypot(goal_x_ - hx, goal_y_ - hy) >= config_.min_goal_distance)
+        break;
+      if (attempt > kMaxTries)
+        throw std::runtime_error("SnakeTask::reset: no goal at least min_goal_distance from the start");
+    }
+  }
+  if (layout_)
+  {
+    ReachabilityGrid grid;
+    grid.goal_radius = config_.goal_radius;
+    simulator_.world().setObstacles(drawLayout(*layout_, config_.arena(), StartPose{ x, y, yaw },
+                                               PlanePoint{ goal_x_, goal_y_ },
+                                               simulator_.world().snakeConfig().bodyLength(), seed, grid));
   }
   last_beta_ = beta();
   last_bin_ = betaToBin(last_beta_);
@@ -218,9 +259,16 @@ double SnakeTask::simTime() const
   return simulator_.world().time();
 }
 
-std::unique_ptr<SnakeTask> makeTrainingTask(const RunConfig& run)
+std::unique_ptr<SnakeTask> makeTask(const RunConfig& run)
 {
   auto task = std::make_unique<SnakeTask>(run.task, run.snake, run.gaits, run.terrain);
+  task->setObstacleLayout(run.obstacle_layout);
+  return task;
+}
+
+std::unique_ptr<SnakeTask> makeTrainingTask(const RunConfig& run)
+{
+  std::unique_ptr<SnakeTask> task = makeTask(run);
   task->setTerrainRandomisation(run.terrain_randomisation);
   return task;
 }

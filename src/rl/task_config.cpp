@@ -102,6 +102,8 @@ const FieldTable<TaskConfig>& taskFields()
     field("obstacles", &T::obstacles, "a layout of the obstacle layouts file, or none"),
     field("collision_penalty", &T::collision_penalty, 0.0, 1e6, "", "per step with an obstacle contact"),
     field("terminate_on_contact", &T::terminate_on_contact, "a contact ends the episode"),
+    field("map_start_jitter", &T::map_start_jitter, 0.0, 10.0, "m", "a map's start and goal move by up to"),
+    field("map_heading_jitter", &T::map_heading_jitter, 0.0, 180.0, "deg", "a map's start heading turns by up to"),
   };
   return table;
 }

@@ -26,7 +26,7 @@ Msg evaluationMessage(const ros::Time& stamp, const std::string& terrain, const 
 EvaluationNode::EvaluationNode(const ros::NodeHandle& nh, const EvaluateNodeParams& params) : nh_(nh), params_(params)
 {
   requireFixedTerrain(params_, "rosparam " + ros::names::resolve("~"));
-  task_ = std::make_unique<SnakeTask>(params_.task, params_.snake, params_.gaits, params_.terrain);
+  task_ = makeTask(params_);
   if (params_.policy == "checkpoint")
   {
     std::unique_ptr<GreedyPolicy> greedy;

@@ -111,6 +111,9 @@ int main(int argc, char** argv)
   {
     const RunConfig run = loadRunConfig(args.run);
     requireFixedTerrain(run, "terrain_sweep");
+    if (run.obstacle_layout)
+      throw ConfigError("terrain_sweep: task: key 'obstacles': value '" + run.task.obstacles +
+                        "' is invalid: expected none (the sweep measures the obstacle-free task)");
     SweepConfig sweep = loadSweepConfig(args.sweep_file);
     if (args.episodes > 0)
       sweep.episodes = static_cast<int>(args.episodes);

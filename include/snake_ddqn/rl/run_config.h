@@ -7,10 +7,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "snake_ddqn/rl/agent_config.h"
+#include "snake_ddqn/rl/obstacle_layouts.h"
 #include "snake_ddqn/rl/task_config.h"
 #include "snake_ddqn/rl/terrain_randomisation.h"
 #include "snake_ddqn/sim/snake_config.h"
@@ -38,6 +40,8 @@ struct RunSources
   /// "ddqn.yaml"); e.g. snake_probe --snake FILE.
   std::map<std::string, std::string> files;
   std::string terrains_file;  ///< "" = <config_dir>/terrains.yaml
+  std::string obstacles_file;  ///< the obstacle layouts; "" = <config_dir>/obstacles.yaml
+  std::string obstacles_file_context;  ///< prefixes an error about `obstacles_file` or task.obstacles
   /// The physics model: a name of <config_dir>/models/ (e.g. "box_240hz", the previous model) or a YAML file
   /// holding some of the sections snake and gaits, merged over the base files before the override files;
   /// "" = the base files as they are.
@@ -58,6 +62,7 @@ struct RunConfig
 {
   std::string config_dir;     ///< absolute
   std::string terrains_file;  ///< absolute
+  std::string obstacles_file;  ///< absolute; read only when task.obstacles is a layout
   std::string model_file;     ///< absolute; "" when no model was selected
   std::string terrain_name;   ///< "" when none was selected
   SnakeConfig snake;
@@ -70,9 +75,12 @@ struct RunConfig
   /// Training episodes' terrains drawn around `terrain` (checked against it when a terrain was selected);
   /// no ranges = every episode on `terrain`, the paper's protocol.
   TerrainRandomisation terrain_randomisation;
+  /// task.obstacles from obstacles_file, checked against the arena and the snake (checkLayout); none when
+  /// task.obstacles is "none".
+  std::optional<ObstacleLayout> obstacle_layout;
 
-  /// The values in effect: config_dir, terrains_file, model_file, terrain, then each section as read (every field, the
-  /// defaults included), terrain_randomisation and terrain_definition.
+  /// The values in effect: config_dir, terrains_file, obstacles_file, model_file, terrain, then each section as
+  /// read (every field, the defaults included), terrain_randomisation and terrain_definition.
   YAML::Node effective() const;
   /// effective() as YAML text, for the one log message of the values in effect.
   std::string describe() const;

@@ -1,15 +1,18 @@
 // The paper's task: reach a random goal in an obstacle-free 4 x 6 m arena, state from beta (Eq. 8-11),
-// reward Eq. 12.
+// reward Eq. 12; and the obstacle task: the same among the obstacles of a layout, seen by a range sensor.
 #ifndef SNAKE_DDQN_RL_SNAKE_TASK_H
 #define SNAKE_DDQN_RL_SNAKE_TASK_H
 
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "snake_ddqn/rl/environment.h"
+#include "snake_ddqn/rl/obstacle_layouts.h"
 #include "snake_ddqn/rl/run_config.h"
 #include "snake_ddqn/sim/snake_simulator.h"
 #include "snake_ddqn/rl/state_encoding.h"
@@ -29,15 +32,23 @@ public:
   /// goal: uniform inside the arena at least min_goal_distance from the head (rejection sampling, all
   /// draws from a std::mt19937_64 seeded with `seed`). With a terrain randomisation, the episode's ground is
   /// drawTerrain(randomisation, the constructor's terrain, seed); the start and goal stay the same.
-  /// Returns the first observation: the beta bin.
+  /// With an obstacle layout: a named map's start and goal instead, each moved by up to map_start_jitter
+  /// (the heading by map_heading_jitter) from the seed's own stream; then the episode's obstacles,
+  /// drawLayout(layout, seed) (a random layout clear of that start and goal). Returns the first observation.
   Observation reset(std::uint64_t seed) override;
+  /// The obstacles of every episode from the next reset() on (none: the paper's empty arena). Throws
+  /// ConfigError (checkLayout) for a layout that does not fit this task's arena and snake.
+  void setObstacleLayout(const std::optional<ObstacleLayout>& layout);
   /// Draws every episode's ground from `randomisation` around the constructor's terrain from the next
   /// reset() on (no ranges: that terrain). Throws ConfigError (checkTerrainRandomisation) for ranges that can
   /// give an invalid terrain.
   void setTerrainRandomisation(const TerrainRandomisation& randomisation);
   /// Executes gait `action` (0..2, GaitConfig order). terminated: the head ended within goal_radius of the
   /// goal (reward goal_reward); otherwise reward -1 - |beta / beta_penalty_scale|; failed: the physics blew
-  /// up (the episode must end; reward is the non-terminal one). Throws std::out_of_range for a bad action.
+  /// up (the episode must end; reward is the non-terminal one). collided: a link touched an obstacle after
+  /// one of the action's physics steps; the reward then loses collision_penalty, and with
+  /// terminate_on_contact the episode ends (terminated and ended_by_contact, unless the goal was reached).
+  /// Throws std::out_of_range for a bad action.
   StepResult step(int action) override;
   Observation observe() const override;
   /// observation paper: one code, the beta bin (Eq. 10), encoded as Eq. 11 in 6 equal rows.
@@ -47,9 +58,12 @@ public:
   /// last step, 60 + round(change / 1 deg). Codes clamped to 0..120. Worked example: beta -6.5 deg (bin 57)
   /// after gait 1 advanced the head 4.2 cm towards the goal and turned beta from -10.1 to -6.5 deg:
   /// {57, 57, 57, 68, 60, 64}.
+  /// observation obstacles: the beta bin and the range sensor's nearness now and one step before
+  /// (obstacle_observation.h, with its worked example).
   std::shared_ptr<const ObservationEncoder> encoder() const override;
   int actionCount() const override { return kGaitCount; }
-  /// Simulated time, beta, distance to the goal and the episode's terrain.
+  /// Simulated time, beta, distance to the goal, the episode's terrain and (with obstacles or observation
+  /// obstacles) the range sensor's reading.
   EnvironmentInfo info() const override;
   /// reset() rebuilds the Bullet world from scratch: a replay repeats the physics bit for bit (tested).
   bool deterministicReplay() const override { return true; }
@@ -73,6 +87,7 @@ private:
   SnakeSimulator simulator_;
   TerrainConfig base_terrain_;
   TerrainRandomisation randomisation_;
+  std::optional<ObstacleLayout> layout_;
   double goal_x_ = 0.0;
   double goal_y_ = 0.0;
   int last_bin_ = kStateBins / 2;  ///< bin of the last finite beta (kept when the physics blows up)
@@ -88,8 +103,10 @@ private:
 /// The encoder of `task`'s observation (SnakeTask::encoder): what a policy of that task is loaded with.
 std::shared_ptr<const ObservationEncoder> observationEncoder(const TaskConfig& task);
 
-/// The training environment of `run`: its task on its terrain, each episode's ground drawn from its
-/// terrain_randomisation (none: the terrain itself).
+/// The environment of `run`: its task on its terrain among its obstacle layout's obstacles.
+std::unique_ptr<SnakeTask> makeTask(const RunConfig& run);
+/// The training environment of `run`: makeTask, each episode's ground drawn from its terrain_randomisation
+/// (none: the terrain itself).
 std::unique_ptr<SnakeTask> makeTrainingTask(const RunConfig& run);
 /// The environment of its validations (TrainingConfig::model_selection VALIDATION): a second training task,
 /// so that validating leaves the training's episodes as they were. Null with the paper's selection.

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "snake_ddqn/common/config_reader.h"
+#include "snake_ddqn/rl/obstacle_layouts.h"
 #include "snake_ddqn/sim/obstacle.h"
 
 namespace snake_ddqn
@@ -39,8 +40,13 @@ struct TaskConfig
   double collision_penalty = 10.0;    ///< reward of each step in which a link touched an obstacle, subtracted
   bool terminate_on_contact = false;  ///< a step with a contact also ends the episode (a failure, not the goal)
   RangeSensorConfig range_sensor;     ///< the head's range sensor (observation obstacles, the avoider, snake/scan)
+  /// A named map's start and goal move by up to this along x and y in each episode, drawn from its seed
+  /// (the episodes of a map differ, as the paper's random ones do) [m].
+  double map_start_jitter = 0.1;
+  double map_heading_jitter = 10.0;  ///< ... and its start heading by up to this [deg]
 
   bool hasObstacles() const { return obstacles != "none"; }
+  ArenaBox arena() const { return { arena_length / 2.0, arena_width / 2.0 }; }
 
   /// Throws ConfigError when the goal cannot be placed (min_goal_distance longer than the usable arena's
   /// diagonal, margins wider than the arena).

@@ -44,6 +44,7 @@ struct SnakeConfig
   SnakeBodyConfig body;
 
   int jointCount() const { return body.link_count - 1; }
+  double bodyLength() const { return body.link_count * body.link_length; }  ///< head to tail, straight [m]
 };
 
 /// One gait of the compound serpenoid family (Tesch et al. 2009): joint k of a group (pitch or yaw)

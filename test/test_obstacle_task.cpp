@@ -1,0 +1,171 @@
+// The obstacle task on the Bullet snake: a layout's obstacles in every episode (a map's start and goal, a random
+// layout from the seed), the range sensor in the observation and the information, collisions detected,
+// penalised and counted, termination on contact, and nothing of it when obstacles are off.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "snake_ddqn/rl/avoider_policy.h"
+#include "snake_ddqn/rl/evaluator.h"
+#include "snake_ddqn/rl/obstacle_observation.h"
+#include "snake_ddqn/rl/snake_task.h"
+
+namespace snake_ddqn
+{
+namespace
+{
+const std::string kConfigDir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
+
+RunConfig runWith(const std::string& task_yaml)
+{
+  RunSources sources;
+  sources.config_dir = kConfigDir;
+  sources.terrain = "default";
+  sources.overrides = YAML::Load("task: " + task_yaml);
+  sources.overrides_source = "test";
+  return loadRunConfig(sources);
+}
+
+/// A map with one box `ahead` [m] in front of the nose of a snake at the origin heading +x, goal 2.5 m away.
+ObstacleLayout boxAhead(double ahead)
+{
+  FixedMap map;
+  map.start = StartPose{ -1.0, 0.0, 0.0 };
+  map.goal = PlanePoint{ 1.5, 0.0 };
+  Obstacle box;
+  box.x = -1.0 + 0.05 + ahead + 0.05;  // the box's near face `ahead` from the nose
+  box.length = 0.1;
+  box.width = 1.0;
+  map.obstacles = { box };
+  return ObstacleLayout{ "box_ahead", "test", map };
+}
+
+TEST(ObstacleTask, AMapGivesItsStartGoalAndObstaclesToEveryEpisode)
+{
+  RunConfig run = runWith("{obstacles: wall_gap, observation: obstacles}");
+  ASSERT_TRUE(run.obstacle_layout);
+  const FixedMap& map = *run.obstacle_layout->map();
+  std::unique_ptr<SnakeTask> task = makeTask(run);
+  for (std::uint64_t seed : { 1u, 2u, 3u })
+  {
+    const Observation first = task->reset(seed);
+    const SnakeWorld& world = task->simulator().world();
+    EXPECT_NEAR(world.headX(), map.start.x, 0.1 + 1e-3) << seed;
+    EXPECT_NEAR(world.headY(), map.start.y, 0.1 + 1e-3);
+    EXPECT_NEAR(task->goalX(), map.goal.x, 0.1 + 1e-9);
+    EXPECT_EQ(world.obstacles().size(), map.obstacles.size());
+    ASSERT_EQ(first.size(), kObstacleObservationCodes);
+    // The wall (x = 0, 1.8 m ahead of the nose) is within the sensor's 2 m straight ahead.
+    const EnvironmentInfo info = task->info();
+    ASSERT_TRUE(info.ranges);
+    EXPECT_NEAR(info.ranges->ranges[60], -0.05 - world.headX() - 0.05, 0.1) << "ray 60 sees the wall's near face";
+    EXPECT_GT(first[1 + 60], 0);
+  }
+  // The jitter comes from the seed: another seed, another start; the same seed, the same.
+  task->reset(1);
+  const double x1 = task->simulator().world().headX();
+  task->reset(2);
+  EXPECT_NE(task->simulator().world().headX(), x1);
+  task->reset(1);
+  EXPECT_EQ(task->simulator().world().headX(), x1);
+}
+
+TEST(ObstacleTask, ARandomLayoutIsTheSameForTheSameSeed)
+{
+  std::unique_ptr<SnakeTask> task = makeTask(runWith("{obstacles: random_static}"));
+  task->reset(7);
+  const std::vector<Obstacle> first = task->simulator().world().obstacles();
+  const double goal_x = task->goalX();
+  ASSERT_EQ(first.size(), 6u);
+  task->reset(8);
+  EXPECT_NE(task->simulator().world().obstacles()[0].x, first[0].x);
+  task->reset(7);
+  EXPECT_EQ(task->simulator().world().obstacles()[0].x, first[0].x);
+  EXPECT_EQ(task->goalX(), goal_x);
+  // The start and goal are those of the obstacle-free task with the same seed: obstacles only add.
+  std::unique_ptr<SnakeTask> free_task = makeTask(runWith("{obstacles: none}"));
+  free_task->reset(7);
+  EXPECT_EQ(free_task->goalX(), goal_x);
+  EXPECT_TRUE(free_task->simulator().world().obstacles().empty());
+  EXPECT_FALSE(free_task->info().ranges) << "no sensor without obstacles and with the paper's state";
+}
+
+TEST(ObstacleTask, ContactsArePenalisedAndCounted)
+{
+  RunConfig run = runWith("{obstacles: none, map_start_jitter: 0, map_heading_jitter: 0}");
+  std::unique_ptr<SnakeTask> task = makeTask(run);
+  task->setObstacleLayout(boxAhead(0.2));
+  const TaskConfig& config = task->config();
+  task->reset(1);
+  int collided = 0;
+  for (int i = 0; i < 4; ++i)
+  {
+    const StepResult r = task->step(static_cast<int>(Gait::RECTILINEAR));
+    ASSERT_FALSE(r.failed);
+    if (r.collided)
+    {
+      ++collided;
+      EXPECT_NEAR(r.reward, stepReward(task->beta(), config.beta_penalty_scale) - config.collision_penalty, 1e-9);
+    }
+    else
+    {
+      EXPECT_NEAR(r.reward, stepReward(task->beta(), config.beta_penalty_scale), 1e-9);
+    }
+    EXPECT_FALSE(r.terminated);
+  }
+  EXPECT_GE(collided, 1) << "rectilinear into a box 0.2 m ahead touches it within 4 actions";
+  // The evaluator counts them; a box 1.2 m away is not touched in one step.
+  HeuristicPolicy heuristic(15.0);
+  EvaluationConfig one;
+  one.episodes = 1;
+  one.max_episode_steps = 4;
+  Evaluator evaluator(*task, heuristic, one);
+  EXPECT_GE(evaluator.runSeededEpisode(1).collision_steps, 1);
+  task->setObstacleLayout(boxAhead(1.2));
+  task->reset(1);
+  EXPECT_FALSE(task->step(static_cast<int>(Gait::RECTILINEAR)).collided);
+}
+
+TEST(ObstacleTask, TerminationOnContactIsAFailureNotTheGoal)
+{
+  std::unique_ptr<SnakeTask> task =
+      makeTask(runWith("{obstacles: none, terminate_on_contact: true, map_start_jitter: 0, map_heading_jitter: 0}"));
+  task->setObstacleLayout(boxAhead(0.2));
+  HeuristicPolicy heuristic(15.0);
+  EvaluationConfig config;
+  config.episodes = 1;
+  config.max_episode_steps = 10;
+  Evaluator evaluator(*task, heuristic, config);
+  const EpisodeOutcome outcome = evaluator.runSeededEpisode(1);
+  EXPECT_TRUE(outcome.ended_by_contact);
+  EXPECT_FALSE(outcome.reached_goal);
+  EXPECT_EQ(outcome.collision_steps, 1);
+  EXPECT_LT(outcome.steps, 10);
+}
+
+TEST(ObstacleTask, UnknownLayoutsAndBadFilesAreClearErrors)
+{
+  try
+  {
+    runWith("{obstacles: wal_gap}");
+    FAIL() << "an unknown layout was accepted";
+  }
+  catch (const ConfigError& e)
+  {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("wal_gap"), std::string::npos) << what;
+    EXPECT_NE(what.find("wall_gap"), std::string::npos) << what;  // among the known ones
+  }
+  RunSources sources;
+  sources.config_dir = kConfigDir;
+  sources.obstacles_file = "/nonexistent/obstacles.yaml";
+  sources.overrides = YAML::Load("task: {obstacles: wall_gap}");
+  EXPECT_THROW(loadRunConfig(sources), ConfigError);
+  // Without obstacles the layouts file is not read at all.
+  sources.overrides = YAML::Load("task: {obstacles: none}");
+  EXPECT_NO_THROW(loadRunConfig(sources));
+}
+
+}  // namespace
+}  // namespace snake_ddqn
