@@ -228,6 +228,13 @@ target_link_libraries(terrain_sweep snake_ddqn_agent)
 target_compile_definitions(terrain_sweep PRIVATE SNAKE_DDQN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(terrain_sweep PRIVATE ${SNAKE_DDQN_WARNINGS})
 
+# snake_evaluate: evaluate_node's evaluation without ROS (many evaluations side by side).
+add_executable(snake_evaluate src/tools/snake_evaluate.cpp)
+target_link_libraries(snake_evaluate snake_ddqn_agent)
+target_compile_definitions(snake_evaluate PRIVATE SNAKE_DDQN_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"
+                                                  SNAKE_DDQN_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+target_compile_options(snake_evaluate PRIVATE ${SNAKE_DDQN_WARNINGS})
+
 # snake_train: train_node's training without ROS (crash/kill tests, soak runs).
 add_executable(snake_train src/tools/snake_train.cpp)
 target_link_libraries(snake_train snake_ddqn_agent)

@@ -3,15 +3,19 @@
      CSV files output_dir/<terrain>_{episodes,summary}.csv, the snake on /snake/* and TF.
        roslaunch snake_ddqn evaluate.launch terrain:=wooden
        roslaunch snake_ddqn evaluate.launch policy:=heuristic episodes:=10 real_time_factor:=1.0
+       roslaunch snake_ddqn evaluate.launch task:=obstacles map:=wall_gap real_time_factor:=1.0
      Included with a namespace by evaluate_all.launch (topics and the node move into it). -->
 <launch>
   <!-- An argument left empty leaves its parameter unset: the node's default applies (the config structs'
        defaults, printed with every value in effect when the node starts). -->
   <arg name="terrain" default="" doc="terrain name in terrains_file; empty: the node's default (the paper's mud)"/>
-  <arg name="checkpoint" default="" doc="used with policy checkpoint; empty: the package's models/best.pt"/>
+  <arg name="checkpoint" default="" doc="used with policy checkpoint; empty: the package's models/best.pt (task obstacles: models/obstacles.pt)"/>
   <arg name="episodes" default="" doc="episodes to run; empty: the node's default (Table II's 50)"/>
-  <arg name="policy" default="checkpoint" doc="checkpoint (greedy) | heuristic | random; also names output_dir's default"/>
+  <arg name="policy" default="checkpoint" doc="checkpoint (greedy) | heuristic | avoider (the heuristic steered around obstacles) | random; also names output_dir's default"/>
   <arg name="output_dir" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/snake_ddqn/eval/' + arg('policy'))" doc="where the CSV files go: &lt;terrain&gt;_episodes.csv, &lt;terrain&gt;_summary.csv; default $ROS_HOME/snake_ddqn/eval/&lt;policy&gt; ($ROS_HOME: ~/.ros unless set)"/>
+  <arg name="task" default="paper" doc="loads config/tasks/&lt;task&gt;.yaml over config: paper (the paper's obstacle-free task) or obstacles (the range sensor's state, random static obstacles)"/>
+  <arg name="map" default="" doc="an obstacle layout of obstacles_file (random_static, random_moving, wall_gap, pegboard, corridor_bend, crossing...); empty: the task's (none for paper, random_static for obstacles)"/>
+  <arg name="obstacles_file" default="" doc="obstacle layouts by name; empty: the package's config/obstacles.yaml"/>
   <arg name="terrains_file" default="" doc="terrain definitions by name; empty: the package's config/terrains.yaml"/>
   <arg name="model" default="" doc="physics model: a name in config/models/ (box_240hz: the previous 240 Hz model) or a YAML file; empty: the default model (config/snake.yaml, config/gaits.yaml)"/>
   <arg name="seed" default="" doc="episode i starts from a reset seeded by (seed, i): same starts for every policy; empty: the node's default"/>
@@ -42,6 +46,7 @@
   <param if="$(arg use_sim_time)" name="/use_sim_time" type="bool" value="true"/>
   <node pkg="snake_ddqn" type="evaluate_node" name="evaluate_node" machine="$(arg machine)" output="$(arg output)" required="$(arg required)">
     <rosparam file="$(arg config)" command="load"/>
+    <rosparam file="$(find snake_ddqn)/config/tasks/$(arg task).yaml" command="load"/>
     <rosparam if="$(eval arg('overrides') != '')" file="$(arg overrides)" command="load"/>
     <param name="policy" type="str" value="$(arg policy)"/>
     <param name="output_dir" type="str" value="$(arg output_dir)"/>
@@ -50,8 +55,11 @@
     <param name="publish_clock" type="bool" value="$(arg publish_clock)"/>
     <param if="$(eval arg('terrain') != '')" name="terrain" type="str" value="$(arg terrain)"/>
     <param if="$(eval arg('checkpoint') != '')" name="checkpoint" type="str" value="$(arg checkpoint)"/>
+    <param if="$(eval arg('checkpoint') == '' and arg('task') == 'obstacles')" name="checkpoint" type="str" value="$(find snake_ddqn)/models/obstacles.pt"/>
     <param if="$(eval arg('episodes') != '')" name="episodes" type="int" value="$(arg episodes)"/>
     <param if="$(eval arg('terrains_file') != '')" name="terrains_file" type="str" value="$(arg terrains_file)"/>
+    <param if="$(eval arg('map') != '')" name="task/obstacles" type="str" value="$(arg map)"/>
+    <param if="$(eval arg('obstacles_file') != '')" name="obstacles_file" type="str" value="$(arg obstacles_file)"/>
     <param if="$(eval arg('model') != '')" name="model" type="str" value="$(arg model)"/>
     <param if="$(eval arg('seed') != '')" name="seed" type="int" value="$(arg seed)"/>
     <param if="$(eval arg('heuristic_threshold_deg') != '')" name="heuristic_threshold_deg" type="double" value="$(arg heuristic_threshold_deg)"/>

@@ -12,6 +12,9 @@
   <arg name="output_dir" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/snake_ddqn/train')" doc="best.pt, latest.pt, episodes.csv, steps.csv; default $ROS_HOME/snake_ddqn/train ($ROS_HOME: ~/.ros unless set)"/>
   <arg name="config" default="$(find snake_ddqn)/config/ddqn.yaml" doc="hyper-parameters (agent:, training:)"/>
   <arg name="overrides" default="" doc="optional YAML of further parameters (agent, training, snake, gaits, task...), loaded after config"/>
+  <arg name="task" default="paper" doc="loads config/tasks/&lt;task&gt;.yaml over config: paper (the paper's obstacle-free task) or obstacles (the range sensor's state, random static obstacles)"/>
+  <arg name="map" default="" doc="an obstacle layout of obstacles_file (random_static, random_moving, wall_gap, pegboard, corridor_bend, crossing...); empty: the task's (none for paper, random_static for obstacles)"/>
+  <arg name="obstacles_file" default="" doc="obstacle layouts by name; empty: the package's config/obstacles.yaml"/>
   <arg name="terrains_file" default="" doc="terrain definitions by name; empty: the package's config/terrains.yaml"/>
   <arg name="model" default="" doc="physics model: a name in config/models/ (box_240hz: the previous 240 Hz model) or a YAML file; empty: the default model (config/snake.yaml, config/gaits.yaml)"/>
   <arg name="resume" default="" doc="true: continue from output_dir/latest.pt; empty: the node's default (a new run)"/>
@@ -38,6 +41,7 @@
   <param if="$(arg use_sim_time)" name="/use_sim_time" type="bool" value="true"/>
   <node pkg="snake_ddqn" type="train_node" name="train_node" machine="$(arg machine)" output="$(arg output)" required="true">
     <rosparam file="$(arg config)" command="load"/>
+    <rosparam file="$(find snake_ddqn)/config/tasks/$(arg task).yaml" command="load"/>
     <rosparam if="$(eval arg('overrides') != '')" file="$(arg overrides)" command="load"/>
     <param name="output_dir" type="str" value="$(arg output_dir)"/>
     <param name="world_frame" type="str" value="$(arg world_frame)"/>
@@ -45,6 +49,8 @@
     <param name="publish_clock" type="bool" value="$(arg publish_clock)"/>
     <param if="$(eval arg('terrain') != '')" name="terrain" type="str" value="$(arg terrain)"/>
     <param if="$(eval arg('terrains_file') != '')" name="terrains_file" type="str" value="$(arg terrains_file)"/>
+    <param if="$(eval arg('map') != '')" name="task/obstacles" type="str" value="$(arg map)"/>
+    <param if="$(eval arg('obstacles_file') != '')" name="obstacles_file" type="str" value="$(arg obstacles_file)"/>
     <param if="$(eval arg('model') != '')" name="model" type="str" value="$(arg model)"/>
     <param if="$(eval arg('resume') != '')" name="resume" type="bool" value="$(arg resume)"/>
     <param if="$(eval arg('publish_rate') != '')" name="publish_rate" type="double" value="$(arg publish_rate)"/>

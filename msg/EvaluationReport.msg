@@ -2,7 +2,7 @@
 # <output_dir>/<terrain>_summary.csv (the paper's Table II for one terrain).
 std_msgs/Header header
 string terrain
-string policy                # checkpoint | heuristic | random
+string policy                # checkpoint | heuristic | avoider | random
 uint32 episodes              # episodes run (fewer than asked when stopped early)
 uint32 episodes_requested    # ~episodes
 uint32 successes             # episodes that reached the goal
@@ -13,4 +13,5 @@ float64 mean_steps
 float64 mean_success_steps   # over the successful episodes; NaN when none
 float64 total_sim_time       # [s]
 float64 total_wall_time      # [s]
+float64 mean_collision_steps # steps with a link touching an obstacle, per episode
 string summary_file          # the CSV file of the same row

@@ -31,7 +31,7 @@ GONE_GRACE_S = 3.0
 POLL_S = 0.5
 # The columns of <terrain>_summary.csv, numbers as evaluate_node writes them (%.6g, nan).
 SUMMARY_COLUMNS = ('terrain', 'policy', 'episodes', 'successes', 'failures', 'efficiency', 'mean_reward',
-                   'mean_steps', 'mean_success_steps', 'total_sim_time', 'total_wall_time')
+                   'mean_steps', 'mean_success_steps', 'total_sim_time', 'total_wall_time', 'mean_collision_steps')
 
 
 def summary_row(msg):

@@ -144,6 +144,22 @@ TEST(ObstacleTask, TerminationOnContactIsAFailureNotTheGoal)
   EXPECT_LT(outcome.steps, 10);
 }
 
+TEST(ObstacleTask, TheShippedTaskFilesAreThePapersAndTheObstacleTask)
+{
+  // config/tasks/<name>.yaml: what the launch files' task:=<name> loads.
+  RunSources sources;
+  sources.config_dir = kConfigDir;
+  sources.override_files = { kConfigDir + "/tasks/paper.yaml" };
+  const RunConfig paper = loadRunConfig(sources);
+  EXPECT_FALSE(paper.obstacle_layout);
+  EXPECT_EQ(paper.task.observation, TaskObservation::PAPER);
+  sources.override_files = { kConfigDir + "/tasks/obstacles.yaml" };
+  const RunConfig obstacles = loadRunConfig(sources);
+  ASSERT_TRUE(obstacles.obstacle_layout);
+  EXPECT_EQ(obstacles.obstacle_layout->name, "random_static");
+  EXPECT_EQ(obstacles.task.observation, TaskObservation::OBSTACLES);
+}
+
 TEST(ObstacleTask, UnknownLayoutsAndBadFilesAreClearErrors)
 {
   try

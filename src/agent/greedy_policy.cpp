@@ -139,4 +139,14 @@ const CheckpointInfo& GreedyPolicy::info() const
   return impl_->info;
 }
 
+GreedyPolicy loadGreedyPolicy(const std::string& checkpoint_path, std::shared_ptr<const ObservationEncoder> encoder,
+                              int action_count)
+{
+  GreedyPolicy policy = GreedyPolicy::load(checkpoint_path, std::move(encoder));
+  if (policy.actionCount() != action_count)
+    throw CheckpointError(checkpoint_path + ": a network of " + std::to_string(policy.actionCount()) +
+                          " actions: expected " + std::to_string(action_count) + " (one per gait)");
+  return policy;
+}
+
 }  // namespace snake_ddqn

@@ -32,17 +32,13 @@ EvaluationNode::EvaluationNode(const ros::NodeHandle& nh, const EvaluateNodePara
     std::unique_ptr<GreedyPolicy> greedy;
     try
     {
-      // The load checks that the network's input is the task's encoded observation.
-      greedy = std::make_unique<GreedyPolicy>(GreedyPolicy::load(params_.checkpoint, task_->encoder()));
+      // The load checks that the network's input is the task's encoded observation and its outputs the gaits.
+      greedy = std::make_unique<GreedyPolicy>(loadGreedyPolicy(params_.checkpoint, task_->encoder(), task_->actionCount()));
     }
     catch (const ConfigError& e)
     {
       throw ConfigError("rosparam " + ros::names::resolve("~checkpoint") + ": " + e.what());
     }
-    if (greedy->actionCount() != task_->actionCount())
-      throw ConfigError("rosparam " + ros::names::resolve("~checkpoint") + ": '" + params_.checkpoint +
-                        "' has a network for " + std::to_string(greedy->actionCount()) + " actions: expected " +
-                        std::to_string(task_->actionCount()));
     const CheckpointInfo& info = greedy->info();
     ROS_INFO("checkpoint %s: %s, written after %d episodes / %lld steps, best episode reward %.2f",
              info.path.c_str(), info.shape.describe().c_str(), info.episode, info.total_steps, info.best_reward);
@@ -113,6 +109,7 @@ void EvaluationNode::publishSummary(const EvaluationSummary& s)
   msg.mean_success_steps = s.mean_success_steps;
   msg.total_sim_time = s.total_sim_time;
   msg.total_wall_time = s.total_wall_time;
+  msg.mean_collision_steps = s.mean_collision_steps;
   msg.summary_file = params_.output_dir + "/" + csvStem() + "_summary.csv";
   summary_pub_.publish(msg);
   // The node ends right after: give connected subscribers a second to receive it before the publisher goes.
@@ -133,6 +130,8 @@ void EvaluationNode::publishEpisode(const EpisodeOutcome& o)
   msg.sim_time = o.sim_time;
   msg.wall_time = o.wall_time;
   msg.final_distance = o.final_distance;
+  msg.collision_steps = static_cast<uint32_t>(o.collision_steps);
+  msg.ended_by_contact = o.ended_by_contact;
   episode_pub_.publish(msg);
   ROS_INFO("%s %s episode %d/%d: %s in %d steps, reward %.2f, %.1f s simulated, %.2f s wall",
            params_.terrain_name.c_str(), params_.policy.c_str(), o.episode, params_.episodes,

@@ -67,11 +67,11 @@ const FieldTable<EvaluateNodeParams>& evaluateFields()
     FieldTable<E> t = {
       field("episodes", &E::episodes, 1, 1000000, "episodes", "to run"),
       field("seed", &E::seed, 0, LLONG_MAX, "", "episode i resets with episodeSeed(seed, i)"),
-      field("policy", &E::policy, "checkpoint | heuristic | random"),
+      field("policy", &E::policy, "checkpoint | heuristic | avoider | random"),
       field("checkpoint", &E::checkpoint, "with policy checkpoint"),
       field("heuristic_threshold_deg", &E::heuristic_threshold, 0.0, 180.0, "deg", "dead band of the heuristic"),
     };
-    t[2].choices = { "checkpoint", "heuristic", "random" };
+    t[2].choices = { "checkpoint", "heuristic", "avoider", "random" };
     return t;
   }();
   return table;
@@ -93,6 +93,7 @@ void readCommon(ConfigReader& reader, const YAML::Node& ns, const std::string& n
   RunSources sources;
   sources.config_dir = reader.getString("config_dir", defaults.config_dir);
   sources.terrains_file = reader.getString("terrains_file", sources.terrains_file);
+  sources.obstacles_file = reader.getString("obstacles_file", sources.obstacles_file);
   sources.model = reader.getString("model", sources.model);
   sources.terrain = reader.getString("terrain", sources.terrain);
   sources.overrides = YAML::Node(YAML::NodeType::Map);
@@ -105,6 +106,7 @@ void readCommon(ConfigReader& reader, const YAML::Node& ns, const std::string& n
   }
   sources.overrides_source = "rosparam " + ns_name;
   sources.terrains_file_context = context + ": key 'terrains_file'";
+  sources.obstacles_file_context = context + ": key 'obstacles_file'";
   sources.model_context = context + ": key 'model'";
   sources.terrain_context = context + ": key 'terrain'";
   readFields(reader, commonFields(), p);

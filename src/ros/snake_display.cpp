@@ -4,6 +4,7 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <sensor_msgs/JointState.h>
+#include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Float64.h>
 
 #include <chrono>
@@ -67,6 +68,7 @@ SnakeDisplay::SnakeDisplay(ros::NodeHandle& nh, const CommonNodeParams& params)
   , body_(params.snake.body)
   , world_frame_(params.world_frame)
   , base_frame_(params.base_frame)
+  , scan_frame_(scanFrame(params.base_frame))
   , clock_(params.publish_clock)
   , throttle_(params.publish_rate)
   , pacer_(params.real_time_factor)
@@ -81,6 +83,7 @@ SnakeDisplay::SnakeDisplay(ros::NodeHandle& nh, const CommonNodeParams& params)
     joint_names_.push_back(jointName(joint));
   goal_pub_ = nh.advertise<geometry_msgs::PointStamped>("snake/goal", 1, /*latch=*/true);
   markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("snake/markers", 2);
+  scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("snake/scan", 10);
 }
 
 void SnakeDisplay::attach(SnakeTask& task)
@@ -187,6 +190,39 @@ void SnakeDisplay::publish(const SnakeTask& task, const SnakeWorld& world)
 
   if (markers_pub_.getNumSubscribers() > 0)
     markers_pub_.publish(makeMarkers(world, task.goalX(), task.goalY(), stamp));
+  if (task.usesRangeSensor())
+    publishScan(task, world, stamp);
+}
+
+void SnakeDisplay::publishScan(const SnakeTask& task, const SnakeWorld& world, const ros::Time& stamp)
+{
+  const RangeSensorConfig& sensor = task.config().range_sensor;
+  const double yaw = world.headYaw();
+  const double nose = 0.5 * body_.link_length;
+  geometry_msgs::TransformStamped transform;
+  transform.header.frame_id = world_frame_;
+  transform.header.stamp = stamp;
+  transform.child_frame_id = scan_frame_;
+  transform.transform.translation.x = world.headX() + nose * std::cos(yaw);
+  transform.transform.translation.y = world.headY() + nose * std::sin(yaw);
+  transform.transform.translation.z = 0.5 * body_.link_height;
+  transform.transform.rotation.z = std::sin(0.5 * yaw);
+  transform.transform.rotation.w = std::cos(0.5 * yaw);
+  tf_broadcaster_.sendTransform(transform);
+  if (scan_pub_.getNumSubscribers() == 0)
+    return;
+  sensor_msgs::LaserScan scan;
+  scan.header.frame_id = scan_frame_;
+  scan.header.stamp = stamp;
+  const double fov = sensor.field_of_view * M_PI / 180.0;
+  scan.angle_min = static_cast<float>(-0.5 * fov);
+  scan.angle_max = static_cast<float>(0.5 * fov);
+  scan.angle_increment = static_cast<float>(fov / (sensor.rays - 1));
+  scan.range_min = 0.0f;
+  scan.range_max = static_cast<float>(sensor.range_max);
+  for (double range : world.rangeScan(sensor))
+    scan.ranges.push_back(static_cast<float>(range));  // +Inf: nothing within range_max (REP 117)
+  scan_pub_.publish(scan);
 }
 
 visualization_msgs::MarkerArray SnakeDisplay::makeMarkers(const SnakeWorld& world, double goal_x, double goal_y,
@@ -209,6 +245,32 @@ visualization_msgs::MarkerArray SnakeDisplay::makeMarkers(const SnakeWorld& worl
     m.color = i == 0 ? color(0.85f, 0.15f, 0.1f) : color(0.95f, 0.6f, 0.1f);
     array.markers.push_back(m);
   }
+
+  const std::vector<Obstacle>& obstacles = world.obstacles();
+  const std::vector<ObstaclePose> poses = world.obstaclePoses();
+  for (std::size_t i = 0; i < obstacles.size(); ++i)
+  {
+    const Obstacle& o = obstacles[i];
+    const bool box = o.shape == ObstacleShape::BOX;
+    auto m = baseMarker(world_frame_, "obstacles", static_cast<int>(i),
+                        box ? visualization_msgs::Marker::CUBE : visualization_msgs::Marker::CYLINDER, stamp);
+    m.pose.position = point(poses[i].x, poses[i].y, 0.5 * o.height);
+    m.pose.orientation.z = std::sin(0.5 * poses[i].yaw);
+    m.pose.orientation.w = std::cos(0.5 * poses[i].yaw);
+    m.scale.x = box ? o.length : 2.0 * o.radius;
+    m.scale.y = box ? o.width : 2.0 * o.radius;
+    m.scale.z = o.height;
+    m.color = o.motion == ObstacleMotion::STATIC ? color(0.45f, 0.45f, 0.55f) : color(0.3f, 0.45f, 0.9f);
+    array.markers.push_back(m);
+  }
+  // The obstacles of an earlier episode that this one does not have.
+  for (std::size_t i = obstacles.size(); i < obstacle_markers_; ++i)
+  {
+    auto m = baseMarker(world_frame_, "obstacles", static_cast<int>(i), visualization_msgs::Marker::CUBE, stamp);
+    m.action = visualization_msgs::Marker::DELETE;
+    array.markers.push_back(m);
+  }
+  obstacle_markers_ = obstacles.size();
 
   auto goal = baseMarker(world_frame_, "goal", 0, visualization_msgs::Marker::SPHERE, stamp);
   goal.pose.position = point(goal_x, goal_y, 0.5 * kGoalDiameter);

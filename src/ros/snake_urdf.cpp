@@ -4,13 +4,25 @@
 
 namespace snake_ddqn
 {
+namespace
+{
+std::string framePrefix(const std::string& base_frame)
+{
+  const std::size_t slash = base_frame.rfind('/');
+  return slash == std::string::npos ? "" : base_frame.substr(0, slash + 1);
+}
+}  // namespace
+
 std::string linkFrame(const std::string& base_frame, int link)
 {
   if (link == 0)
     return base_frame;
-  const std::size_t slash = base_frame.rfind('/');
-  const std::string prefix = slash == std::string::npos ? "" : base_frame.substr(0, slash + 1);
-  return prefix + "link_" + std::to_string(link);
+  return framePrefix(base_frame) + "link_" + std::to_string(link);
+}
+
+std::string scanFrame(const std::string& base_frame)
+{
+  return framePrefix(base_frame) + "scan_link";
 }
 
 std::string jointName(int joint)

@@ -80,10 +80,8 @@ std::vector<SweepPolicy> makePolicies(const Args& args, int action_count, const 
         throw ConfigError("--policy '" + name + "' is given twice");
     if (name == "checkpoint")
     {
-      greedy = std::make_shared<const GreedyPolicy>(GreedyPolicy::load(args.checkpoint, observationEncoder(task)));
-      if (greedy->actionCount() != action_count)
-        throw ConfigError(args.checkpoint + ": a policy of " + std::to_string(greedy->actionCount()) +
-                          " actions: expected " + std::to_string(action_count) + " (one per gait)");
+      greedy = std::make_shared<const GreedyPolicy>(
+          loadGreedyPolicy(args.checkpoint, observationEncoder(task), action_count));
       policies.push_back({ name, [greedy] {
                             return std::make_unique<FunctionPolicy>(
                                 "checkpoint", [greedy](const Observation& o, const EnvironmentInfo&) {

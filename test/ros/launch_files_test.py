@@ -11,8 +11,9 @@ import unittest
 import rospy
 import rostest
 
-from sensor_msgs.msg import JointState
+from sensor_msgs.msg import JointState, LaserScan
 from tf2_msgs.msg import TFMessage
+from visualization_msgs.msg import MarkerArray
 
 from snake_ddqn.msg import EpisodeResult, SnakeState, TrainingProgress
 
@@ -63,6 +64,39 @@ class LaunchFilesTest(unittest.TestCase):
         for name in ('mud_episodes.csv', 'mud_summary.csv'):
             self.assertTrue(os.path.isfile(os.path.join(output_dir, name)), name)
         episodes.close()
+
+    def test_evaluate_launch_obstacles(self):
+        """task:=obstacles map:=wall_gap: the wall in RViz's markers, the head's range sensor on /snake/scan in
+        scan_link (the nose, horizontal) with the wall straight ahead, and the TF to that frame."""
+        overrides = os.path.join(self.tmp, 'obstacles.yaml')
+        with open(overrides, 'w') as f:
+            f.write('wait_for_subscribers: 20.0\ntraining: {max_episode_steps: 2}\n')
+        scans = Collector('/snake/scan', LaserScan)
+        markers = Collector('/snake/markers', MarkerArray)
+        tf = Collector('/tf', TFMessage)
+        episodes = Collector('/evaluation/episode', EpisodeResult)
+        self.roslaunch('evaluate.launch', ['task:=obstacles', 'map:=wall_gap', 'policy:=avoider', 'episodes:=1',
+                                           'publish_rate:=20.0', 'real_time_factor:=1.0', 'overrides:=' + overrides,
+                                           'output_dir:=' + os.path.join(self.tmp, 'obstacles')])
+        episodes.wait_for(1, 5.0)
+        self.assertGreater(len(scans.snapshot()), 0, 'no /snake/scan')
+        scan = scans.snapshot()[0]
+        self.assertEqual(scan.header.frame_id, 'scan_link')
+        self.assertEqual(len(scan.ranges), 121)  # config/task.yaml: 121 rays all around
+        self.assertAlmostEqual(scan.angle_min, -3.14159265, places=5)
+        self.assertAlmostEqual(scan.angle_increment, 3.14159265 / 60, places=5)
+        self.assertAlmostEqual(scan.range_max, 2.0, places=5)
+        # wall_gap: the snake starts 1.8 m before the wall (its nose 1.75 m), jittered by up to 0.1 m.
+        self.assertTrue(1.5 < scan.ranges[60] < 2.0, scan.ranges[60])
+        self.assertTrue(any(r == float('inf') for r in scan.ranges), 'behind the snake nothing is in range')
+        obstacle_markers = [m for msg in markers.snapshot() for m in msg.markers if m.ns == 'obstacles']
+        self.assertEqual(sorted(set(m.id for m in obstacle_markers)), [0, 1])  # the wall's two boxes
+        pairs = set((t.header.frame_id, t.child_frame_id) for msg in tf.snapshot() for t in msg.transforms)
+        self.assertIn(('odom', 'scan_link'), pairs, sorted(pairs))
+        with open(os.path.join(self.tmp, 'obstacles', 'mud_summary.csv'), newline='') as f:
+            self.assertIn('mean_collision_steps', list(csv.DictReader(f))[0])
+        for collector in (scans, markers, tf, episodes):
+            collector.close()
 
     def test_evaluate_all_frames(self):
         """Five snakes, five TF trees: <terrain>/odom -> <terrain>/base_link -> <terrain>/link_1..10 (the links

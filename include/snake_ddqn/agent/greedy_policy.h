@@ -50,6 +50,11 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
+/// GreedyPolicy::load of a policy that must choose among `action_count` actions: also throws CheckpointError
+/// naming the checkpoint when its network has another number of outputs.
+GreedyPolicy loadGreedyPolicy(const std::string& checkpoint_path, std::shared_ptr<const ObservationEncoder> encoder,
+                              int action_count);
+
 }  // namespace snake_ddqn
 
 #endif  // SNAKE_DDQN_AGENT_GREEDY_POLICY_H

@@ -78,9 +78,10 @@ public:
   /// Called after every physics step of an action (display, throttled by the caller).
   void setPhysicsStepObserver(std::function<void(const SnakeWorld&)> observer) { observer_ = std::move(observer); }
 
-private:
   /// The range sensor is read with observation obstacles or when the episode has obstacles.
   bool usesRangeSensor() const;
+
+private:
   void readRangeSensor();
 
   TaskConfig config_;

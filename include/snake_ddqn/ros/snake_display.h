@@ -26,7 +26,10 @@ namespace snake_ddqn
 /// (visualization_msgs/MarkerArray: every link as a box, the goal, the goal circle, the arena outline),
 /// joint_states (sensor_msgs/JointState of the joints joint_1..joint_n [rad]) and the TF world_frame ->
 /// base_frame (the head link's full pose; robot_state_publisher adds the other links from joint_states).
-/// Every message is in world_frame and stamped with the node's SimClock.
+/// With obstacles (or the obstacle observation) also snake/scan (sensor_msgs/LaserScan, the head's range
+/// sensor in scan_frame: the TF world_frame -> scan_frame at the head's nose, turned by the head's yaw only,
+/// as the fan is horizontal) and the obstacles in snake/markers. Every other message is in world_frame; all
+/// are stamped with the node's SimClock.
 class SnakeDisplay
 {
 public:
@@ -57,11 +60,13 @@ public:
 
 private:
   void publish(const SnakeTask& task, const SnakeWorld& world);
+  void publishScan(const SnakeTask& task, const SnakeWorld& world, const ros::Time& stamp);
 
   TaskConfig task_config_;
   SnakeBodyConfig body_;
   std::string world_frame_;
   std::string base_frame_;
+  std::string scan_frame_;
   std::vector<std::string> joint_names_;
   SimClock clock_;
   ros::Publisher pose_pub_;
@@ -70,12 +75,14 @@ private:
   ros::Publisher joint_pub_;
   ros::Publisher goal_pub_;
   ros::Publisher markers_pub_;
+  ros::Publisher scan_pub_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   WallThrottle throttle_;
   RealTimePacer pacer_;
   double last_goal_x_;
   double last_goal_y_;
   double last_sim_time_ = 0.0;  ///< world time at the previous physics step [s]
+  mutable std::size_t obstacle_markers_ = 0;  ///< obstacle markers shown: those beyond the current ones are deleted
 };
 
 }  // namespace snake_ddqn

@@ -12,6 +12,8 @@ namespace snake_ddqn
 /// "<prefix>link_<k>", where <prefix> is `base_frame` up to and including its last '/' (none for "base_link",
 /// "mud/" for "mud/base_link"), so that each snake's namespace prefix names all of its frames.
 std::string linkFrame(const std::string& base_frame, int link);
+/// The range sensor's frame (snake/scan), "<prefix>scan_link" with linkFrame's prefix.
+std::string scanFrame(const std::string& base_frame);
 /// Name of joint `joint` (0 = at the head): "joint_<joint + 1>", as in sensor_msgs/JointState and the URDF.
 std::string jointName(int joint);
 
