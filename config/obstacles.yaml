@@ -1,5 +1,5 @@
 # Obstacle layouts of the obstacle task (snake_ddqn::ObstacleLayoutLibrary): which obstacles an episode has.
-# Add your own in a file of the same layout. Each layout is one of
+# Add your own in a file of the same layout; scripts/plot_layout.py draws the maps. Each layout is one of
 #   random: obstacles drawn from the episode's seed around the task's random start and goal, so every policy
 #           and every terrain meets the same layouts. Keys (absent ones keep these defaults):
 #     count            obstacles [1]                                       (6)

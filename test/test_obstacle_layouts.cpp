@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <random>
 
@@ -11,6 +12,7 @@
 #include "snake_ddqn/rl/obstacle_layouts.h"
 
 #include "config_test_util.h"
+#include "process_util.h"
 
 using namespace snake_ddqn;
 using snake_ddqn::test::errorOf;
@@ -527,4 +529,20 @@ TEST(BadObstacleLayouts, AnUnknownLayoutNameListsTheKnownOnes)
   expectContains(error, kShippedFile + ": unknown obstacle layout 'wall_gapp': expected one of random_static, "
                                        "random_moving, wall_gap, pegboard, corridor_bend, crossing");
   expectContains(error, "(did you mean 'wall_gap'?)");
+}
+
+// ---- scripts/plot_layout.py --------------------------------------------------------------------------------
+
+TEST(PlotLayoutScript, DrawsEveryMapAndNamesTheMapsForARandomLayout)
+{
+  const std::string script = std::string(SNAKE_DDQN_SOURCE_DIR) + "/scripts/plot_layout.py";
+  const std::string png = testing::TempDir() + "obstacle_maps.png";
+  const auto plot = snake_ddqn::test::runProcess({ "/usr/bin/python3", script, "-o", png }, 120.0);
+  ASSERT_EQ(plot.exit_code, 0) << plot.err;
+  EXPECT_GT(std::filesystem::file_size(png), 20000u);  // four panels
+  std::remove(png.c_str());
+  const auto random = snake_ddqn::test::runProcess({ "/usr/bin/python3", script, "-o", png, "random_static" }, 120.0);
+  EXPECT_NE(random.exit_code, 0);
+  expectContains(random.err, "'random_static' is not a map of");
+  expectContains(random.err, "expected one of wall_gap, pegboard, corridor_bend, crossing");
 }
