@@ -237,11 +237,8 @@ void checkMap(const FixedMap& map, const std::string& context, const ArenaBox& a
   for (std::size_t i = 0; i < map.obstacles.size(); ++i)
   {
     const std::string entry = context + ": obstacles[" + std::to_string(i) + "]";
-    Obstacle at_start = map.obstacles[i];
-    const PlanePoint p = obstaclePositionAt(at_start, 0.0);
+    Obstacle at_start = map.obstacles[i];  // where it is at time 0: (x, y) whatever its motion
     at_start.motion = ObstacleMotion::STATIC;
-    at_start.x = p.x;
-    at_start.y = p.y;
     if (!insideArena(map.obstacles[i], arena))
       fail(entry, "x", doubleToYamlText(map.obstacles[i].x), "an obstacle inside the arena over its whole path");
     if (pathClearance(at_start, head, tail) <= 0.0)

@@ -148,8 +148,9 @@ std::optional<std::vector<Obstacle>> drawRandomObstacles(const RandomLayout& ran
 
 /// Whether the snake's head can get from `start` to within `goal_radius` of `goal`: a breadth-first search over
 /// the 4-neighbours of the arena's cells of side `cell` whose centres are at least `inflate` from every
-/// obstacle's footprint. Static obstacles where they stand, moving ones where they are at time 0 (they move
-/// on, so a gap they leave later is not counted; one that blocks at time 0 only fails the check). Sizes [m].
+/// obstacle's footprint. Static obstacles where they stand, moving ones where they are at time 0: one that
+/// sits in the only gap at time 0 fails the check although it moves on, one that closes a gap later passes
+/// it. Paths that leave the arena do not count. Sizes [m].
 bool goalReachable(const std::vector<Obstacle>& obstacles, const ArenaBox& arena, const StartPose& start,
                    const PlanePoint& goal, double goal_radius, double inflate, double cell);
 
