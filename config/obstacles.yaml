@@ -39,24 +39,24 @@ layouts:
   # Six static boxes and cylinders anywhere in the arena (the issue's first target: 6 random static).
   random_static:
     random:
-      count: 6
-      shapes: [box, cylinder]
+      count: 6                     # the issue's first target [1]
+      shapes: [box, cylinder]      # both kinds the ray sensor must tell apart
       box_side: [0.2, 0.5]         # 0.2-0.5 m: from a brick to a crate; the widest is half the snake long [m]
       cylinder_radius: [0.1, 0.25] # posts to barrels [m]
-      height: 0.3                  # [m]
-      moving: 0
+      height: 0.3                  # five times the links' 0.06 m height: the snake cannot climb them [m]
+      moving: 0                    # all static [1]
       clearance: 0.5               # room for the sway (0.15 m) and a first turn around the start body; an
                                    # obstacle may stand inside the goal's 1.0 m radius, not on the goal [m]
   # The same six plus two moving ones (the issue's second target: 2 moving added).
   random_moving:
     random:
-      count: 8
-      shapes: [box, cylinder]
+      count: 8                     # random_static's six plus two [1]
+      shapes: [box, cylinder]      # as random_static
       box_side: [0.2, 0.5]         # as random_static [m]
       cylinder_radius: [0.1, 0.25] # [m]
-      height: 0.3                  # [m]
-      moving: 2                    # the last two of the eight
-      motions: [segment, circle]
+      height: 0.3                  # as random_static [m]
+      moving: 2                    # the last two of the eight: the issue's second target [1]
+      motions: [segment, circle]   # back and forth, or round
       speed: [0.05, 0.15]          # below the snake's 0.16-0.54 m/s, so it can get out of the way [m/s]
       path_length: [0.5, 1.5]      # a segment 0.5-1.5 m long or a circle of that radius [m]
       clearance: 0.5               # [m], as random_static, over the whole path of a moving one
