@@ -280,6 +280,38 @@ TEST(ShippedObstacleLayouts, EveryMapIsReachableAndBlocksTheStraightLine)
   EXPECT_EQ(maps, 4);
 }
 
+TEST(ShippedObstacleLayouts, EveryLayoutReadsBackEqualFromItsValuesInEffect)
+{
+  const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
+  YAML::Node again(YAML::NodeType::Map);
+  for (const std::string& name : library.names())
+    again["layouts"][name] = obstacleLayoutToYaml(library.get(name));
+  YAML::Emitter text;
+  text << again;
+  const ObstacleLayoutLibrary read_back = libraryOf(text.c_str());
+  ASSERT_EQ(read_back.names(), library.names());
+  const PlanePoint goal{ 1.8, -0.7 };
+  for (const std::string& name : library.names())
+  {
+    SCOPED_TRACE(name);
+    const ObstacleLayout& a = library.get(name);
+    const ObstacleLayout& b = read_back.get(name);
+    EXPECT_EQ(a.random() != nullptr, b.random() != nullptr);
+    // The same obstacles for the same episode, and the same values in effect.
+    EXPECT_TRUE(sameLayout(drawLayout(a, kArena, { -1.5, 0.5, 0.3 }, goal, kBody, 5),
+                           drawLayout(b, kArena, { -1.5, 0.5, 0.3 }, goal, kBody, 5)));
+    YAML::Emitter first, second;
+    first << obstacleLayoutToYaml(a);
+    second << obstacleLayoutToYaml(b);
+    EXPECT_EQ(std::string(first.c_str()), std::string(second.c_str()));
+    if (a.map())
+    {
+      EXPECT_EQ(a.map()->start.yaw, b.map()->start.yaw);
+      EXPECT_EQ(a.map()->goal.x, b.map()->goal.x);
+    }
+  }
+}
+
 // ---- random draws ----------------------------------------------------------------------------------------
 
 TEST(RandomLayoutDraw, DeterministicFromTheSeedAndDifferentForAnother)

@@ -302,6 +302,54 @@ std::vector<std::string> ObstacleLayoutLibrary::names() const
   return order_;
 }
 
+YAML::Node obstacleLayoutToYaml(const ObstacleLayout& layout)
+{
+  YAML::Node entry(YAML::NodeType::Map);
+  const auto flow = [](std::vector<std::string> items) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (const std::string& item : items)
+      list.push_back(item);
+    list.SetStyle(YAML::EmitterStyle::Flow);
+    return list;
+  };
+  const auto range = [&flow](const ValueRange& r) {
+    return flow({ doubleToYamlText(r.min), doubleToYamlText(r.max) });
+  };
+  if (const RandomLayout* r = layout.random())
+  {
+    std::vector<std::string> shapes, motions;
+    for (const ObstacleShape shape : r->shapes)
+      shapes.push_back(obstacleShapeName(shape));
+    for (const ObstacleMotion motion : r->motions)
+      motions.push_back(obstacleMotionName(motion));
+    YAML::Node random(YAML::NodeType::Map);
+    random["count"] = r->count;
+    random["shapes"] = flow(shapes);
+    random["box_side"] = range(r->box_side);
+    random["cylinder_radius"] = range(r->cylinder_radius);
+    random["height"] = doubleToYamlText(r->height);
+    random["moving"] = r->moving;
+    random["motions"] = flow(motions);
+    random["speed"] = range(r->speed);
+    random["path_length"] = range(r->path_length);
+    random["clearance"] = doubleToYamlText(r->clearance);
+    entry["random"] = random;
+    return entry;
+  }
+  const FixedMap& m = *layout.map();
+  YAML::Node map(YAML::NodeType::Map);
+  map["start"]["x"] = doubleToYamlText(m.start.x);
+  map["start"]["y"] = doubleToYamlText(m.start.y);
+  map["start"]["yaw"] = doubleToYamlText(m.start.yaw);
+  map["goal"]["x"] = doubleToYamlText(m.goal.x);
+  map["goal"]["y"] = doubleToYamlText(m.goal.y);
+  map["obstacles"] = YAML::Node(YAML::NodeType::Sequence);
+  for (const Obstacle& o : m.obstacles)
+    map["obstacles"].push_back(fieldsToYaml(obstacleFields(), o));
+  entry["map"] = map;
+  return entry;
+}
+
 void checkLayout(const ObstacleLayout& layout, const ArenaBox& arena, double body_length,
                  const ReachabilityGrid& grid)
 {

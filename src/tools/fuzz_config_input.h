@@ -19,7 +19,7 @@
 namespace snake_ddqn
 {
 /// Feeds `text` to parseYamlText and, if it parses, to every loader (snake, gaits, task, agent/training,
-/// terrains, obstacle layouts: checked against the task's arena and drawn once), a merge over itself and the emitters (each config's values in effect must read back equal). A config or a ConfigError is the only acceptable outcome:
+/// terrains), a merge over itself and the emitters (each config's values in effect must read back equal). A config or a ConfigError is the only acceptable outcome:
 /// anything else thrown (a yaml-cpp exception, std::out_of_range...) leaves this function, and a crash, a
 /// hang or a sanitizer report is a bug. A ddqn config that loads must read back equal from ddqnConfigToYaml
 /// (std::logic_error otherwise).
@@ -65,10 +65,19 @@ inline void fuzzConfigText(const std::string& text)
               [](const YAML::Node& n) { return taskConfigFromYaml(n, "round trip"); }, taskConfigToYaml);
   });
   attempt([&] { TerrainLibrary::fromYaml(root, "fuzz.yaml"); });
+  // Obstacle layouts: read back equal, checked against the task's arena and drawn once.
   attempt([&] {
     const ObstacleLayoutLibrary layouts = ObstacleLayoutLibrary::fromYaml(root, "fuzz.yaml");
     for (const std::string& name : layouts.names())
     {
+      YAML::Node entry(YAML::NodeType::Map);
+      entry["layouts"]["again"] = obstacleLayoutToYaml(layouts.get(name));
+      roundTrip(entry, [](const YAML::Node& n) { return ObstacleLayoutLibrary::fromYaml(n, "round trip"); },
+                [](const ObstacleLayoutLibrary& again) {
+                  YAML::Node node(YAML::NodeType::Map);
+                  node["layouts"]["again"] = obstacleLayoutToYaml(again.get("again"));
+                  return node;
+                });
       checkLayout(layouts.get(name), ArenaBox{}, 1.1, ReachabilityGrid{});
       drawLayout(layouts.get(name), ArenaBox{}, { -1.8, 0.0, 0.0 }, { 2.2, 0.0 }, 1.1, 1);
     }

@@ -107,6 +107,10 @@ private:
   std::string source_;
 };
 
+/// A layout's entry in the layouts file's form ({random: {...}} or {map: {...}}), every value in effect: what
+/// ObstacleLayoutLibrary::fromYaml reads back to the same layout (a run's record of its obstacles).
+YAML::Node obstacleLayoutToYaml(const ObstacleLayout& layout);
+
 /// The checks that need the task's arena and snake, once before the layout is used; throws ConfigError
 /// (prefixed with layout.context) naming the key. A random layout: a clearance that no point of the arena
 /// can keep from the goal, an obstacle (at the largest sizes, with its path) that does not fit into the arena.
