@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <random>
 
@@ -11,6 +12,7 @@
 #include "snake_ddqn/rl/obstacle_layouts.h"
 
 #include "config_test_util.h"
+#include "process_util.h"
 
 using namespace snake_ddqn;
 using snake_ddqn::test::errorOf;
@@ -278,6 +280,38 @@ TEST(ShippedObstacleLayouts, EveryMapIsReachableAndBlocksTheStraightLine)
   EXPECT_EQ(maps, 4);
 }
 
+TEST(ShippedObstacleLayouts, EveryLayoutReadsBackEqualFromItsValuesInEffect)
+{
+  const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
+  YAML::Node again(YAML::NodeType::Map);
+  for (const std::string& name : library.names())
+    again["layouts"][name] = obstacleLayoutToYaml(library.get(name));
+  YAML::Emitter text;
+  text << again;
+  const ObstacleLayoutLibrary read_back = libraryOf(text.c_str());
+  ASSERT_EQ(read_back.names(), library.names());
+  const PlanePoint goal{ 1.8, -0.7 };
+  for (const std::string& name : library.names())
+  {
+    SCOPED_TRACE(name);
+    const ObstacleLayout& a = library.get(name);
+    const ObstacleLayout& b = read_back.get(name);
+    EXPECT_EQ(a.random() != nullptr, b.random() != nullptr);
+    // The same obstacles for the same episode, and the same values in effect.
+    EXPECT_TRUE(sameLayout(drawLayout(a, kArena, { -1.5, 0.5, 0.3 }, goal, kBody, 5),
+                           drawLayout(b, kArena, { -1.5, 0.5, 0.3 }, goal, kBody, 5)));
+    YAML::Emitter first, second;
+    first << obstacleLayoutToYaml(a);
+    second << obstacleLayoutToYaml(b);
+    EXPECT_EQ(std::string(first.c_str()), std::string(second.c_str()));
+    if (a.map())
+    {
+      EXPECT_EQ(a.map()->start.yaw, b.map()->start.yaw);
+      EXPECT_EQ(a.map()->goal.x, b.map()->goal.x);
+    }
+  }
+}
+
 // ---- random draws ----------------------------------------------------------------------------------------
 
 TEST(RandomLayoutDraw, DeterministicFromTheSeedAndDifferentForAnother)
@@ -527,4 +561,20 @@ TEST(BadObstacleLayouts, AnUnknownLayoutNameListsTheKnownOnes)
   expectContains(error, kShippedFile + ": unknown obstacle layout 'wall_gapp': expected one of random_static, "
                                        "random_moving, wall_gap, pegboard, corridor_bend, crossing");
   expectContains(error, "(did you mean 'wall_gap'?)");
+}
+
+// ---- scripts/plot_layout.py --------------------------------------------------------------------------------
+
+TEST(PlotLayoutScript, DrawsEveryMapAndNamesTheMapsForARandomLayout)
+{
+  const std::string script = std::string(SNAKE_DDQN_SOURCE_DIR) + "/scripts/plot_layout.py";
+  const std::string png = testing::TempDir() + "obstacle_maps.png";
+  const auto plot = snake_ddqn::test::runProcess({ "/usr/bin/python3", script, "-o", png }, 120.0);
+  ASSERT_EQ(plot.exit_code, 0) << plot.err;
+  EXPECT_GT(std::filesystem::file_size(png), 20000u);  // four panels
+  std::remove(png.c_str());
+  const auto random = snake_ddqn::test::runProcess({ "/usr/bin/python3", script, "-o", png, "random_static" }, 120.0);
+  EXPECT_NE(random.exit_code, 0);
+  expectContains(random.err, "'random_static' is not a map of");
+  expectContains(random.err, "expected one of wall_gap, pegboard, corridor_bend, crossing");
 }

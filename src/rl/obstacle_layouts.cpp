@@ -237,11 +237,8 @@ void checkMap(const FixedMap& map, const std::string& context, const ArenaBox& a
   for (std::size_t i = 0; i < map.obstacles.size(); ++i)
   {
     const std::string entry = context + ": obstacles[" + std::to_string(i) + "]";
-    Obstacle at_start = map.obstacles[i];
-    const PlanePoint p = obstaclePositionAt(at_start, 0.0);
+    Obstacle at_start = map.obstacles[i];  // where it is at time 0: (x, y) whatever its motion
     at_start.motion = ObstacleMotion::STATIC;
-    at_start.x = p.x;
-    at_start.y = p.y;
     if (!insideArena(map.obstacles[i], arena))
       fail(entry, "x", doubleToYamlText(map.obstacles[i].x), "an obstacle inside the arena over its whole path");
     if (pathClearance(at_start, head, tail) <= 0.0)
@@ -303,6 +300,54 @@ const ObstacleLayout& ObstacleLayoutLibrary::get(const std::string& name) const
 std::vector<std::string> ObstacleLayoutLibrary::names() const
 {
   return order_;
+}
+
+YAML::Node obstacleLayoutToYaml(const ObstacleLayout& layout)
+{
+  YAML::Node entry(YAML::NodeType::Map);
+  const auto flow = [](std::vector<std::string> items) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (const std::string& item : items)
+      list.push_back(item);
+    list.SetStyle(YAML::EmitterStyle::Flow);
+    return list;
+  };
+  const auto range = [&flow](const ValueRange& r) {
+    return flow({ doubleToYamlText(r.min), doubleToYamlText(r.max) });
+  };
+  if (const RandomLayout* r = layout.random())
+  {
+    std::vector<std::string> shapes, motions;
+    for (const ObstacleShape shape : r->shapes)
+      shapes.push_back(obstacleShapeName(shape));
+    for (const ObstacleMotion motion : r->motions)
+      motions.push_back(obstacleMotionName(motion));
+    YAML::Node random(YAML::NodeType::Map);
+    random["count"] = r->count;
+    random["shapes"] = flow(shapes);
+    random["box_side"] = range(r->box_side);
+    random["cylinder_radius"] = range(r->cylinder_radius);
+    random["height"] = doubleToYamlText(r->height);
+    random["moving"] = r->moving;
+    random["motions"] = flow(motions);
+    random["speed"] = range(r->speed);
+    random["path_length"] = range(r->path_length);
+    random["clearance"] = doubleToYamlText(r->clearance);
+    entry["random"] = random;
+    return entry;
+  }
+  const FixedMap& m = *layout.map();
+  YAML::Node map(YAML::NodeType::Map);
+  map["start"]["x"] = doubleToYamlText(m.start.x);
+  map["start"]["y"] = doubleToYamlText(m.start.y);
+  map["start"]["yaw"] = doubleToYamlText(m.start.yaw);
+  map["goal"]["x"] = doubleToYamlText(m.goal.x);
+  map["goal"]["y"] = doubleToYamlText(m.goal.y);
+  map["obstacles"] = YAML::Node(YAML::NodeType::Sequence);
+  for (const Obstacle& o : m.obstacles)
+    map["obstacles"].push_back(fieldsToYaml(obstacleFields(), o));
+  entry["map"] = map;
+  return entry;
 }
 
 void checkLayout(const ObstacleLayout& layout, const ArenaBox& arena, double body_length,
