@@ -122,6 +122,16 @@ for ((r = 0; r < REPS; ++r)); do
 done
 "$PY" "$REPO/scripts/bench_report.py" --model-ratios "$LOG" | tee -a "$LOG"
 
+# 2b. The obstacle task (6 random static obstacles, the range sensor's state) against the obstacle-free one on
+# mud, in the same rounds; and the share of a step its range scan costs.
+section "obstacles: $REPS x $ENV_ACTIONS SnakeTask steps on mud with and without 6 obstacles" obstacles
+for ((r = 0; r < REPS; ++r)); do
+  run "free_" "$BIN/bench_physics" --config "$CFG" --mode task --terrain mud --actions "$ENV_ACTIONS" --reps 1
+  run "obstacles_" "$BIN/bench_physics" --config "$CFG" --mode task --terrain mud --actions "$ENV_ACTIONS" --reps 1 \
+    --overrides "$CFG/tasks/obstacles.yaml"
+done
+"$PY" "$REPO/scripts/bench_report.py" --obstacle-ratio "$LOG" | tee -a "$LOG"
+
 # 3. Double-DQN updates: the agent, the textbook libtorch update, PyTorch; 1 and 2 threads.
 section "DDQN updates: $REPS x $UPDATES updates per configuration" ddqn
 for ((r = 0; r < REPS; ++r)); do

@@ -3,6 +3,7 @@
 
   bench_report.py LOG REPORT
   bench_report.py --model-ratios LOG     prints the RESULT lines of the new physics model against the previous one
+  bench_report.py --obstacle-ratio LOG   prints the RESULT lines of the obstacle task against the obstacle-free one
 
 LOG holds "RESULT key value unit" lines (a key repeated once per repetition: the report gives the median) and
 "META key value" lines (machine, load, mode).
@@ -65,7 +66,22 @@ def model_ratio(results, terrain):
     return statistics.median(ratios) if ratios else float("nan")
 
 
+def round_ratio(results, numerator, denominator):
+    """The median over the rounds of numerator / denominator (each round runs both back to back)."""
+    ratios = [a / b for a, b in zip(results.get(numerator, []), results.get(denominator, [])) if b > 0]
+    return statistics.median(ratios) if ratios else float("nan")
+
+
+def obstacle_ratio(results):
+    """Environment steps per CPU-second on mud with 6 random static obstacles over those without."""
+    return round_ratio(results, "obstacles_env_cpu_steps_per_s", "free_env_cpu_steps_per_s")
+
+
 def main():
+    if len(sys.argv) == 3 and sys.argv[1] == "--obstacle-ratio":
+        results = load(sys.argv[2])[0]
+        print(f"RESULT obstacle_env_steps_per_s_ratio {obstacle_ratio(results):.3f} x")
+        return
     if len(sys.argv) == 3 and sys.argv[1] == "--model-ratios":
         results = load(sys.argv[2])[0]
         for terrain in ("mud", "default"):
@@ -170,6 +186,21 @@ def main():
     w("- The ratio is the median over the rounds of (default / previous) environment steps per CPU-second; the "
       "issue's target is at least 1.8x on both terrains (`RESULT env_steps_per_s_ratio_vs_previous_model_*`).")
     w("")
+    if f.has("obstacles_env_cpu_steps_per_s"):
+        w("### Obstacles: 6 random static obstacles and the range sensor against the obstacle-free task (mud)")
+        w("")
+        w("| task | env steps/s | spread | env steps per CPU-second | range scan (121 rays) per step |")
+        w("|---|---:|---:|---:|---:|")
+        for label, p in (("obstacle-free", "free_"), ("6 obstacles (`config/tasks/obstacles.yaml`)", "obstacles_")):
+            share = f.med(p + "env_scan_share")
+            w(f"| {label} | {fmt(f.med(p + 'env_steps_per_s'), 1)} | {f.spread(p + 'env_steps_per_s')} | "
+              f"{fmt(f.med(p + 'env_cpu_steps_per_s'), 1)} | {fmt(100.0 * share, 2) + ' %' if share == share else ''} |")
+        w("")
+        w(f"- Steps per CPU-second with obstacles over without, median over the rounds: "
+          f"{fmt(obstacle_ratio(f.r), 3)} (the issue's target: within 15 %, i.e. at least 0.85; random actions, so "
+          "the two tasks run different episodes). The range scan's share is of a step's wall time (target: at most "
+          "5 %).")
+        w("")
 
     # 3. DDQN
     py1 = f.med("python_t1_updates_per_s")

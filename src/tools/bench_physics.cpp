@@ -4,13 +4,17 @@
 //              final head positions must agree: the same world);
 //   simulator  SnakeSimulator::executeAction (the project's GaitGenerator), the same gait sequence;
 //   task       SnakeTask::step (one action: all physics sub-steps, beta, state bin, reward) with random actions,
-//              episodes of at most 100 steps; SnakeTask::reset (the world is rebuilt) timed apart.
+//              episodes of at most 100 steps; SnakeTask::reset (the world is rebuilt) timed apart; with
+//              obstacles (--overrides config/tasks/obstacles.yaml) also one range scan after each step, timed
+//              apart, as the share of a step it costs (a step reads the sensor once).
 //
 //   bench_physics --config DIR --mode world|simulator|task [--terrain NAME] [--actions N] [--reps R] [--gait G]
+//                 [--overrides FILE]
 // (--gait 0..2: world and simulator run that gait only; default: the sequence bench::gaitOfAction).
 // Prints RESULT lines (see bench_common.h) with medians over the repetitions.
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -57,7 +61,8 @@ int main(int argc, char** argv)
       .text("--terrain", sources.terrain, "terrain name", false, "NAME")
       .integer("--actions", actions, 1, 100000000, "actions per repetition")
       .integer("--reps", reps, 1, 100000, "repetitions (the median is printed)")
-      .integer("--gait", only_gait, -1, 2, "world and simulator: only this gait; -1 = the benchmark sequence");
+      .integer("--gait", only_gait, -1, 2, "world and simulator: only this gait; -1 = the benchmark sequence")
+      .list("--overrides", sources.override_files, "YAML file of run sections merged over the config (repeatable)");
   cli.parse(argc, argv);
   RunConfig run;
   try
@@ -138,13 +143,14 @@ int main(int argc, char** argv)
   {
     // `actions` environment steps per repetition, random actions, an episode ends at the goal, on a blow-up or
     // after 100 steps; resets are timed apart from the steps.
-    SnakeTask task(run.task, snake, gaits, terrain);
+    const std::unique_ptr<SnakeTask> made = makeTask(run);
+    SnakeTask& task = *made;
     std::mt19937_64 rng(7);
-    std::vector<double> env_wall, env_cpu, reset_ms;
+    std::vector<double> env_wall, env_cpu, reset_ms, scan_share;
     std::uint64_t episode_seed = 1;
     for (int r = 0; r < reps; ++r)
     {
-      double step_wall = 0.0, step_cpu = 0.0, reset_wall = 0.0;
+      double step_wall = 0.0, step_cpu = 0.0, reset_wall = 0.0, scan_wall = 0.0;
       int resets = 0, in_episode = 0;
       bool need_reset = true;
       for (int s = 0; s < actions; ++s)
@@ -165,7 +171,14 @@ int main(int argc, char** argv)
         step_cpu += bench::threadCpuSeconds() - c0;
         step_wall += bench::wallSeconds() - w0;
         need_reset = res.terminated || res.failed || ++in_episode >= 100;
+        if (task.usesRangeSensor())
+        {
+          const double s0 = bench::wallSeconds();
+          task.simulator().world().rangeScan(run.task.range_sensor);
+          scan_wall += bench::wallSeconds() - s0;
+        }
       }
+      scan_share.push_back(scan_wall / step_wall);
       env_wall.push_back(actions / step_wall);
       env_cpu.push_back(actions / step_cpu);
       reset_ms.push_back(1e3 * reset_wall / resets);
@@ -176,6 +189,8 @@ int main(int argc, char** argv)
     bench::printResult("env_physics_steps_per_s", bench::median(env_wall) * steps_per_action, "steps/s");
     bench::printResult("env_reset_ms", bench::median(reset_ms), "ms");
     bench::printResult("env_physics_steps_per_action", steps_per_action, "steps");
+    if (task.usesRangeSensor())
+      bench::printResult("env_scan_share", bench::median(scan_share), "of a step");
     return kExitSuccess;
   }
   bench::printResult(p + "steps_per_s", bench::median(wall_rates), "steps/s");
