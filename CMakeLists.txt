@@ -355,6 +355,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_table2_script GTest::gtest_main)
   target_compile_definitions(test_table2_script PRIVATE ${SNAKE_DDQN_TEST_DEFS})
   target_compile_options(test_table2_script PRIVATE ${SNAKE_DDQN_WARNINGS})
+  catkin_add_gtest(test_obstacle_table_script test/test_obstacle_table_script.cpp)
+  target_link_libraries(test_obstacle_table_script GTest::gtest_main)
+  target_compile_definitions(test_obstacle_table_script PRIVATE ${SNAKE_DDQN_TEST_DEFS})
+  target_compile_options(test_obstacle_table_script PRIVATE ${SNAKE_DDQN_WARNINGS})
   # scripts/run.sh --machines: this machine as a remote <machine> over a throw-away sshd on the loopback address,
   # compared with a local run; a node killed there is re-run. And the machines file's validation. Not in the
   # sanitizer build: it tests scripts, and run.sh runs the nodes of the normal workspace.

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Makes the paper's Figures 7-10 (PNG) from the CSV logs of one training run and its evaluations.
 
-usage: plot_results.py --train RUN_DIR --eval EVAL_DIR --out OUT_DIR [--window N] [--epsilon-final 0.1]
+usage: plot_results.py --train RUN_DIR [--eval EVAL_DIR] --out OUT_DIR [--window N] [--epsilon-final 0.1]
+(without --eval only the learning curves, Figures 7 and 8)
 
 RUN_DIR holds the trainer's steps.csv and episodes.csv; EVAL_DIR holds the evaluate_node files
 <terrain>_episodes.csv of the learned policy. Run it with Debian's /usr/bin/python3 (matplotlib).
@@ -127,14 +128,15 @@ def figure10(eval_dir: Path, out: Path):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--train", type=Path, required=True)
-    parser.add_argument("--eval", type=Path, required=True)
+    parser.add_argument("--eval", type=Path)
     parser.add_argument("--out", type=Path, required=True)
     parser.add_argument("--window", type=int, default=50)
     parser.add_argument("--step-window", type=int, default=500)
     parser.add_argument("--epsilon-final", type=float, default=0.1)
     args = parser.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
-    for needed in (args.train / "steps.csv", args.train / "episodes.csv", args.eval / "mud_episodes.csv"):
+    needs = [args.train / "steps.csv", args.train / "episodes.csv"] + ([args.eval / "mud_episodes.csv"] if args.eval else [])
+    for needed in needs:
         if not needed.exists():
             print(f"plot_results.py: missing {needed}", file=sys.stderr)
             return 2
@@ -142,9 +144,10 @@ def main():
             args.epsilon_final)
     reward_and_steps(read_csv(args.train / "episodes.csv"), args.out / "fig8_training_episodes.png", args.window,
                      "Fig. 8: reward and steps per training episode (mud)", "training episode")
-    reward_and_steps(read_csv(args.eval / "mud_episodes.csv"), args.out / "fig9_test_mud.png", 5,
-                     "Fig. 9: learned policy tested on mud", "test episode")
-    figure10(args.eval, args.out / "fig10_steps_per_terrain.png")
+    if args.eval:
+        reward_and_steps(read_csv(args.eval / "mud_episodes.csv"), args.out / "fig9_test_mud.png", 5,
+                         "Fig. 9: learned policy tested on mud", "test episode")
+        figure10(args.eval, args.out / "fig10_steps_per_terrain.png")
     print(f"figures written to {args.out}")
     return 0
 

@@ -10,12 +10,17 @@
 # usage: scripts/run.sh [--seeds "1 2 3"] [--episodes 662] [--eval-episodes 50] [--run NAME] [--jobs N]
 #                       [--target double_dqn|dqn] [--overlap on|off] [--model NAME|FILE] [--no-baselines]
 #                       [--train-terrain NAME] [--randomise FILE] [--overrides FILE] [--skip-setup]
-#                       [--machines FILE] [--first-port N]
+#                       [--task paper|obstacles] [--machines FILE] [--first-port N]
 # --model selects the physics model (config/models/; default: config/snake.yaml and gaits.yaml, the 120 Hz model;
 # box_240hz: the previous one) for the trainings, the evaluations and the baselines alike.
 # --train-terrain trains on another terrain than mud; --randomise FILE draws every training episode's terrain
 # around it (a terrain_randomisation file, e.g. config/randomised.yaml with --train-terrain default);
 # --overrides FILE merges run sections over the config of the trainings and evaluations (e.g. task: observation).
+# --task obstacles: the obstacle task (config/tasks/obstacles.yaml: the range sensor's state, 6 random static
+# obstacles): trains on the training terrain among random static layouts, evaluates each seed's best.pt, the
+# heuristic and the reactive avoider on every terrain with random static and with moving obstacles
+# (random_static, random_moving) and on every named map (on the training terrain), and writes
+# results/<run>/obstacles.{md,csv} (scripts/make_obstacle_table.py) and the learning curves. Not with --machines.
 # --machines spreads the jobs over the machines of FILE (config/machines.example.yaml; README: Several machines):
 # each job's nodes run on a machine through roslaunch <machine> (scripts/machine_job.sh), its outputs are copied
 # back here, a failed job is re-run; default: every job on this machine. --first-port: the masters' ports follow it.
@@ -37,6 +42,10 @@ RANDOMISE=""
 OVERRIDES=""
 MACHINES_FILE=""
 FIRST_PORT=11900
+TASK=paper
+# The obstacle task's evaluation rows: layouts evaluated on every terrain, and named maps on the training terrain.
+OBSTACLE_LAYOUTS="random_static random_moving"
+OBSTACLE_MAPS="wall_gap pegboard corridor_bend crossing"
 while (($#)); do
   case "$1" in
     --seeds) SEEDS="$2"; shift 2 ;;
@@ -54,7 +63,8 @@ while (($#)); do
     --overrides) OVERRIDES="$2"; shift 2 ;;
     --machines) MACHINES_FILE="$2"; shift 2 ;;
     --first-port) FIRST_PORT="$2"; shift 2 ;;
-    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
+    --task) TASK="$2"; shift 2 ;;
+    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -62,6 +72,9 @@ done
 [[ "$EVAL_EPISODES" =~ ^[1-9][0-9]*$ ]] || { echo "run.sh: --eval-episodes '$EVAL_EPISODES': expected a positive integer" >&2; exit 2; }
 [[ "$TARGET" == double_dqn || "$TARGET" == dqn ]] || { echo "run.sh: --target '$TARGET': expected double_dqn or dqn" >&2; exit 2; }
 [[ -z "$OVERLAP" || "$OVERLAP" == on || "$OVERLAP" == off ]] || { echo "run.sh: --overlap '$OVERLAP': expected on or off" >&2; exit 2; }
+[[ "$TASK" == paper || "$TASK" == obstacles ]] || { echo "run.sh: --task '$TASK': expected paper or obstacles" >&2; exit 2; }
+[[ "$TASK" == paper || -z "$MACHINES_FILE" ]] ||
+  { echo "run.sh: --task obstacles runs on this machine only: expected no --machines" >&2; exit 2; }
 for seed in $SEEDS; do
   [[ "$seed" =~ ^[0-9]+$ ]] || { echo "run.sh: --seeds: '$seed' is not a non-negative integer" >&2; exit 2; }
 done
@@ -141,6 +154,7 @@ if [[ -n "$MODEL" ]]; then  # a bad model name fails here, with the loader's mes
 fi
 # The trainings' extra sections, merged in this order by each training (the run config's own merge).
 train_files=()
+[[ "$TASK" == paper ]] || train_files+=("$REPO/config/tasks/$TASK.yaml")
 [[ -z "$OVERRIDES" ]] || train_files+=("$OVERRIDES")
 [[ -z "$RANDOMISE" ]] || train_files+=("$RANDOMISE")
 
@@ -182,6 +196,32 @@ machine_cmd() {
 training_complete() {  # training_complete <dir>
   echo "test -f $1/latest.pt && test -f $1/best.pt && test \$((\$(wc -l < $1/episodes.csv) - 1)) -ge $EPISODES"
 }
+# obstacle_eval_jobs <policy> <eval dir> <prerequisite> [launch args...]: the obstacle task's evaluation jobs of one
+# policy, <eval dir>/<layout>/<policy>/<terrain>_summary.csv: each layout of OBSTACLE_LAYOUTS on every terrain
+# (evaluate_all.launch), each map of OBSTACLE_MAPS on the training terrain (evaluate.launch).
+obstacle_eval_jobs() {
+  local policy="$1" eval_dir="$2" prerequisite="$3" layout target
+  shift 3
+  for layout in $OBSTACLE_LAYOUTS; do
+    target="$eval_dir/$layout/$policy/table.csv"
+    echo "$target: $prerequisite"
+    port=$((port + 1))
+    echo "	$(launch_cmd $port "$OUT/logs/eval_$(basename "$(dirname "$eval_dir")")_${layout}_$policy.log" \
+      evaluate_all.launch task:=obstacles map:=$layout policy:=$policy "$@" episodes:="$EVAL_EPISODES" publish_rate:=0 \
+      output_dir:="$eval_dir/$layout/$policy"${OVERRIDES:+ overrides:=$OVERRIDES}) && $(summaries_exist "$eval_dir/$layout/$policy")"
+    eval_targets+=" $target"
+  done
+  for layout in $OBSTACLE_MAPS; do
+    target="$eval_dir/$layout/$policy/${TRAIN_TERRAIN}_summary.csv"
+    echo "$target: $prerequisite"
+    port=$((port + 1))
+    echo "	$(launch_cmd $port "$OUT/logs/eval_$(basename "$(dirname "$eval_dir")")_${layout}_$policy.log" \
+      evaluate.launch task:=obstacles map:=$layout terrain:=$TRAIN_TERRAIN policy:=$policy "$@" \
+      episodes:="$EVAL_EPISODES" publish_rate:=0 output:=log output_dir:="$eval_dir/$layout/$policy"${OVERRIDES:+ overrides:=$OVERRIDES}); test -f $target"
+    eval_targets+=" $target"
+  done
+}
+
 {
   echo "# Generated by scripts/run.sh: the jobs of run $RUN_NAME."
   echo ".PHONY: all train"
@@ -206,6 +246,10 @@ training_complete() {  # training_complete <dir>
         output:=log publish_rate:=0 output_dir:=@RUN@/seed_$seed/train overrides:="$overrides" terrain:="$TRAIN_TERRAIN") && touch $dir/done.train"
     fi
     train_targets+=" $dir/train/latest.pt"
+    if [[ "$TASK" == obstacles ]]; then
+      obstacle_eval_jobs checkpoint "$dir/eval" "$dir/train/latest.pt" checkpoint:="$dir/train/best.pt"
+      continue
+    fi
     echo "$dir/eval/checkpoint/table.csv: $dir/train/latest.pt"
     port=$((port + 1))
     if [[ -z "$MACHINES_FILE" ]]; then
@@ -221,8 +265,13 @@ training_complete() {  # training_complete <dir>
   done
   # The baselines do not depend on training: evaluated once, on the same episodes.
   baseline_policies="heuristic random"
+  [[ "$TASK" == paper ]] || baseline_policies="heuristic avoider"
   [[ $BASELINES -eq 1 ]] || baseline_policies=""
   for policy in $baseline_policies; do
+    if [[ "$TASK" == obstacles ]]; then
+      obstacle_eval_jobs "$policy" "$OUT/baselines/eval" ""
+      continue
+    fi
     echo "$OUT/baselines/eval/$policy/table.csv:"
     port=$((port + 1))
     if [[ -z "$MACHINES_FILE" ]]; then
@@ -261,9 +310,19 @@ kill "$progress_pid" 2>/dev/null || true
 wait "$progress_pid" 2>/dev/null || true
 echo "[run] training and evaluation took $((SECONDS - train_start)) s"
 
+first_seed="${SEEDS%% *}"
+if [[ "$TASK" == obstacles ]]; then
+  phase "the obstacle table and the learning curves"
+  /usr/bin/python3 "$REPO/scripts/make_obstacle_table.py" --results "$OUT" --terrain "$TRAIN_TERRAIN" \
+    --layouts "$OBSTACLE_LAYOUTS" --maps "$OBSTACLE_MAPS" --out-md "$OUT/obstacles.md" --out-csv "$OUT/obstacles.csv"
+  /usr/bin/python3 "$REPO/scripts/plot_results.py" --train "$OUT/seed_$first_seed/train" --out "$OUT"
+  phase "done"
+  echo "[run] total $SECONDS s"
+  echo "[run] results: $OUT"
+  exit 0
+fi
 phase "Table II and figures"
 /usr/bin/python3 "$REPO/scripts/make_table2.py" --results "$OUT" --out-md "$OUT/table2.md" --out-csv "$OUT/table2.csv"
-first_seed="${SEEDS%% *}"
 /usr/bin/python3 "$REPO/scripts/plot_results.py" --train "$OUT/seed_$first_seed/train" \
   --eval "$OUT/seed_$first_seed/eval/checkpoint" --out "$OUT"
 phase "done"

@@ -1,0 +1,100 @@
+#!/usr/bin/env python3
+"""The obstacle task's table: success, collision steps and steps per episode of the learned policy (mean and
+spread over the seeds) and of the baselines, per row (a layout on a terrain, or a named map).
+
+usage: make_obstacle_table.py --results RESULTS_DIR --terrain TRAIN_TERRAIN --layouts "random_static ..."
+                              --maps "wall_gap ..." [--out-md obstacles.md] [--out-csv obstacles.csv]
+
+RESULTS_DIR/seed_<S>/eval/<layout>/checkpoint/<terrain>_summary.csv and
+RESULTS_DIR/baselines/eval/<layout>/<policy>/<terrain>_summary.csv, as scripts/run.sh --task obstacles writes
+them: every layout of --layouts on every terrain, every map of --maps on --terrain. A row a seed or a baseline
+lacks is an error (exit 1), never averaged over fewer runs.
+"""
+import argparse
+import csv
+import statistics
+import sys
+from pathlib import Path
+
+TERRAINS = ["concrete", "default", "metallic", "mud", "wooden"]
+POLICY_ORDER = ["checkpoint", "heuristic", "avoider"]
+
+
+def read_summary(path):
+    with path.open(newline="") as handle:
+        return next(csv.DictReader(handle))
+
+
+def spread(values):
+    if len(values) < 2:
+        return ""
+    return f"{min(values):.0%}..{max(values):.0%}, std {100 * statistics.pstdev(values):.1f} pts"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--results", type=Path, required=True)
+    parser.add_argument("--terrain", required=True)
+    parser.add_argument("--layouts", default="")
+    parser.add_argument("--maps", default="")
+    parser.add_argument("--out-md", type=Path)
+    parser.add_argument("--out-csv", type=Path)
+    args = parser.parse_args()
+    rows = [(layout, terrain) for layout in args.layouts.split() for terrain in TERRAINS]
+    rows += [(layout, args.terrain) for layout in args.maps.split()]
+    seeds = sorted((p.name.split("_", 1)[1] for p in args.results.glob("seed_*")), key=lambda s: int(s))
+    baselines = sorted({p.name for p in args.results.glob("baselines/eval/*/*")},
+                       key=lambda p: (POLICY_ORDER.index(p) if p in POLICY_ORDER else 99, p))
+    if not seeds and not baselines:
+        print(f"make_obstacle_table.py: no seed_* or baselines under {args.results}", file=sys.stderr)
+        return 2
+
+    missing, csv_rows = [], []
+    header = ("| layout | terrain | policy | success (mean over seeds) | spread | per seed | collision steps / episode | "
+              "mean steps |")
+    lines = [header, "|---|---|---|---:|---|---|---:|---:|"]
+    for layout, terrain in rows:
+        runs = [("checkpoint", [(s, args.results / f"seed_{s}/eval/{layout}/checkpoint/{terrain}_summary.csv")
+                                for s in seeds])]
+        runs += [(p, [("-", args.results / f"baselines/eval/{layout}/{p}/{terrain}_summary.csv")]) for p in baselines]
+        for policy, paths in runs:
+            if not paths:
+                continue
+            summaries = []
+            for seed, path in paths:
+                if path.exists():
+                    summaries.append((seed, read_summary(path)))
+                else:
+                    missing.append(f"{policy} on {layout} / {terrain}" + (f" (seed {seed})" if seed != "-" else ""))
+            if len(summaries) != len(paths):
+                continue
+            success = [float(r["efficiency"]) for _, r in summaries]
+            collisions = statistics.mean(float(r["mean_collision_steps"]) for _, r in summaries)
+            steps = statistics.mean(float(r["mean_steps"]) for _, r in summaries)
+            per_seed = " / ".join(f"{v:.0%}" for v in success) if policy == "checkpoint" else ""
+            lines.append(f"| {layout} | {terrain} | {policy} | {statistics.mean(success):.0%} | {spread(success)} | "
+                         f"{per_seed} | {collisions:.2f} | {steps:.1f} |")
+            csv_rows.append({"layout": layout, "terrain": terrain, "policy": policy, "runs": len(summaries),
+                             "success_mean": f"{statistics.mean(success):.4f}",
+                             "success_min": f"{min(success):.4f}", "success_max": f"{max(success):.4f}",
+                             "collision_steps": f"{collisions:.4f}", "mean_steps": f"{steps:.4f}"})
+    if missing:
+        print("make_obstacle_table.py: missing evaluations (a node failed?): " + ", ".join(missing), file=sys.stderr)
+        return 1
+    text = "\n".join(["# The obstacle task (measured)", "",
+                      f"Learned policy: best.pt of seeds {', '.join(seeds) or '-'}; "
+                      "success = the share of episodes that reached the goal.", ""] + lines) + "\n"
+    print(text)
+    if args.out_md:
+        args.out_md.write_text(text)
+    if args.out_csv:
+        with args.out_csv.open("w", newline="") as handle:
+            writer = csv.DictWriter(handle, fieldnames=list(csv_rows[0].keys()) if csv_rows else ["layout"],
+                                    lineterminator="\n")
+            writer.writeheader()
+            writer.writerows(csv_rows)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

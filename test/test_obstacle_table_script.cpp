@@ -1,0 +1,104 @@
+// scripts/make_obstacle_table.py, the last step of scripts/run.sh --task obstacles: per row (a layout on a terrain,
+// a named map) the learned policy's success as mean and spread over seeds, collision steps and steps, the baselines
+// beside it; a row a seed did not evaluate fails naming it. And run.sh's refusals of a bad --task.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "process_util.h"
+
+namespace
+{
+const char* const kTerrains[] = { "concrete", "default", "metallic", "mud", "wooden" };
+
+class ObstacleTableScript : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    dir_ = std::filesystem::temp_directory_path() / ("snake_ddqn_test_obstacle_table_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  // One summary row as evaluate_node writes it, under <run>/eval/<layout>/<policy>/.
+  void writeSummary(const std::string& run, const std::string& layout, const std::string& policy,
+                    const std::string& terrain, int successes, double collision_steps, double steps)
+  {
+    const auto eval_dir = dir_ / run / "eval" / layout / policy;
+    std::filesystem::create_directories(eval_dir);
+    std::ofstream out(eval_dir / (terrain + "_summary.csv"));
+    out << "terrain,policy,episodes,successes,failures,efficiency,mean_reward,mean_steps,mean_success_steps,"
+           "total_sim_time,total_wall_time,mean_collision_steps\n"
+        << terrain << "," << policy << ",50," << successes << ",0," << successes / 50.0 << ",10," << steps << ","
+        << steps << ",600,20," << collision_steps << "\n";
+  }
+
+  void writeAll(bool skip_one)
+  {
+    for (const char* terrain : kTerrains)
+      for (const char* run : { "seed_1", "seed_2" })
+        if (!(skip_one && std::string(run) == "seed_2" && std::string(terrain) == "wooden"))
+          writeSummary(run, "random_static", "checkpoint", terrain, std::string(run) == "seed_1" ? 50 : 48, 0.5, 20);
+    for (const char* terrain : kTerrains)
+      for (const char* policy : { "heuristic", "avoider" })
+        writeSummary("baselines", "random_static", policy, terrain, 45, 2.25, 18);
+    for (const char* run : { "seed_1", "seed_2" })
+      writeSummary(run, "wall_gap", "checkpoint", "mud", 47, 1.0, 40);
+    for (const char* policy : { "heuristic", "avoider" })
+      writeSummary("baselines", "wall_gap", policy, "mud", 10, 30.0, 90);
+  }
+
+  snake_ddqn::test::ProcessResult run()
+  {
+    return snake_ddqn::test::runProcess({ "/usr/bin/python3",
+                                          std::string(SNAKE_DDQN_SOURCE_DIR) + "/scripts/make_obstacle_table.py",
+                                          "--results", dir_.string(), "--terrain", "mud", "--layouts",
+                                          "random_static", "--maps", "wall_gap", "--out-csv",
+                                          (dir_ / "obstacles.csv").string() });
+  }
+
+  std::filesystem::path dir_;
+};
+
+TEST_F(ObstacleTableScript, MeanAndSpreadOverSeedsBesideTheBaselines)
+{
+  writeAll(false);
+  const auto r = run();
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // (100% + 96%) / 2 = 98%, spread 96..100%, std 2 points.
+  EXPECT_NE(r.out.find("| random_static | wooden | checkpoint | 98% | 96%..100%, std 2.0 pts | 100% / 96% | 0.50 | 20.0 |"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("| random_static | wooden | avoider | 90% |  |  | 2.25 | 18.0 |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| wall_gap | mud | checkpoint | 94% |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| wall_gap | mud | heuristic | 20% |  |  | 30.00 | 90.0 |"), std::string::npos) << r.out;
+  std::ifstream csv(dir_ / "obstacles.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "layout,terrain,policy,runs,success_mean,success_min,success_max,collision_steps,mean_steps");
+}
+
+TEST_F(ObstacleTableScript, ARowMissingForOneSeedFailsAndIsNamed)
+{
+  writeAll(true);
+  const auto r = run();
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.err.find("checkpoint on random_static / wooden (seed 2)"), std::string::npos) << r.err;
+}
+
+TEST(RunScriptTask, ABadTaskIsRefusedBeforeSetUp)
+{
+  const std::string script = std::string(SNAKE_DDQN_SOURCE_DIR) + "/scripts/run.sh";
+  auto r = snake_ddqn::test::runProcess({ "/bin/bash", script, "--task", "obstacle" });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--task 'obstacle': expected paper or obstacles"), std::string::npos) << r.err;
+  r = snake_ddqn::test::runProcess(
+      { "/bin/bash", script, "--task", "obstacles", "--machines", std::string(SNAKE_DDQN_SOURCE_DIR) + "/config/machines.example.yaml" });
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("expected no --machines"), std::string::npos) << r.err;
+}
+
+}  // namespace
