@@ -3,7 +3,8 @@
 #   1. train on mud with Table I (662 episodes), one run per seed            (launch/train.launch)
 #   2. evaluate each run's best.pt for 50 episodes on concrete, default, metallic, mud and wooden, and the
 #      heuristic and random baselines on the same episodes                   (launch/evaluate_all.launch)
-#   3. print Table II, write results/<run>/table2.{md,csv} and Figures 7-10 (PNG)
+#   3. print Table II, write results/<run>/table2.{md,csv}, Figures 7-10 and the first seed's test paths on the
+#      training terrain (paths_checkpoint.png, scripts/plot_paths.py)
 # Jobs run in parallel (a generated Makefile orders them; --jobs defaults to every training plus one slot for
 # the baselines); each roslaunch has a master of its own on a local port. Prints progress while it trains and the time of every phase.
 #
@@ -111,7 +112,8 @@ echo "[run] set-up"
 # Only what the main job runs is built here (the nodes, the URDF generator of their launch files, snake_probe,
 # the messages); scripts/test.sh builds the rest: tests, tools, benchmarks.
 if [[ $SKIP_SETUP -eq 0 ]]; then
-  SNAKE_DDQN_TARGETS="train_node evaluate_node snake_urdf snake_probe snake_ddqn_generate_messages" "$REPO/scripts/setup.sh"
+  SNAKE_DDQN_TARGETS="train_node evaluate_node snake_urdf snake_probe snake_evaluate snake_ddqn_generate_messages" \
+    "$REPO/scripts/setup.sh"
 fi
 export PATH="/usr/bin:$PATH"
 # ROS setup files read unset variables: source them without -u.
@@ -311,11 +313,35 @@ wait "$progress_pid" 2>/dev/null || true
 echo "[run] training and evaluation took $((SECONDS - train_start)) s"
 
 first_seed="${SEEDS%% *}"
+PATH_EPISODES=10
+# paths_figure <png> <policy args> <layout>...: the first seed's (or a baseline's) test paths, one panel per
+# layout (snake_evaluate --paths on the training terrain, PATH_EPISODES episodes), drawn by plot_paths.py.
+paths_figure() {
+  local png="$1" policy="$2" layout files=()
+  shift 2
+  for layout in "$@"; do
+    local overrides=()
+    [[ "$TASK" == paper ]] || overrides=(--overrides "$REPO/config/tasks/$TASK.yaml" --overrides "$OUT/paths/$layout.yaml")
+    [[ -z "$OVERRIDES" ]] || overrides+=(--overrides "$OVERRIDES")
+    mkdir -p "$OUT/paths"
+    printf 'task: {obstacles: %s}\n' "$layout" > "$OUT/paths/$layout.yaml"
+    "$REPO/.catkin_ws/devel/lib/snake_ddqn/snake_evaluate" --out "$OUT/paths" --terrain "$TRAIN_TERRAIN" \
+      --stem "$layout" $policy --episodes "$PATH_EPISODES" --paths "${overrides[@]}" ${MODEL:+--model "$MODEL"} \
+      >> "$OUT/logs/paths.log"
+    files+=("$OUT/paths/$(sed 's/.*--policy \([^ ]*\).*/\1/' <<<"$policy")/${layout}_paths.yaml=$layout")
+  done
+  /usr/bin/python3 "$REPO/scripts/plot_paths.py" --out "$png" --episodes "$PATH_EPISODES" "${files[@]}"
+}
 if [[ "$TASK" == obstacles ]]; then
-  phase "the obstacle table and the learning curves"
+  phase "the obstacle table, the learning curves and the test paths"
   /usr/bin/python3 "$REPO/scripts/make_obstacle_table.py" --results "$OUT" --terrain "$TRAIN_TERRAIN" \
     --layouts "$OBSTACLE_LAYOUTS" --maps "$OBSTACLE_MAPS" --out-md "$OUT/obstacles.md" --out-csv "$OUT/obstacles.csv"
   /usr/bin/python3 "$REPO/scripts/plot_results.py" --train "$OUT/seed_$first_seed/train" --out "$OUT"
+  paths_figure "$OUT/paths_checkpoint.png" "--policy checkpoint --checkpoint $OUT/seed_$first_seed/train/best.pt" \
+    $OBSTACLE_MAPS random_static
+  for policy in $baseline_policies; do
+    paths_figure "$OUT/paths_$policy.png" "--policy $policy" $OBSTACLE_MAPS random_static
+  done
   phase "done"
   echo "[run] total $SECONDS s"
   echo "[run] results: $OUT"
@@ -325,6 +351,7 @@ phase "Table II and figures"
 /usr/bin/python3 "$REPO/scripts/make_table2.py" --results "$OUT" --out-md "$OUT/table2.md" --out-csv "$OUT/table2.csv"
 /usr/bin/python3 "$REPO/scripts/plot_results.py" --train "$OUT/seed_$first_seed/train" \
   --eval "$OUT/seed_$first_seed/eval/checkpoint" --out "$OUT"
+paths_figure "$OUT/paths_checkpoint.png" "--policy checkpoint --checkpoint $OUT/seed_$first_seed/train/best.pt" none
 phase "done"
 echo "[run] total $SECONDS s"
 echo "[run] results: $OUT"

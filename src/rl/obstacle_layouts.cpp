@@ -302,6 +302,11 @@ std::vector<std::string> ObstacleLayoutLibrary::names() const
   return order_;
 }
 
+YAML::Node obstacleToYaml(const Obstacle& obstacle)
+{
+  return fieldsToYaml(obstacleFields(), obstacle);
+}
+
 YAML::Node obstacleLayoutToYaml(const ObstacleLayout& layout)
 {
   YAML::Node entry(YAML::NodeType::Map);
@@ -345,7 +350,7 @@ YAML::Node obstacleLayoutToYaml(const ObstacleLayout& layout)
   map["goal"]["y"] = doubleToYamlText(m.goal.y);
   map["obstacles"] = YAML::Node(YAML::NodeType::Sequence);
   for (const Obstacle& o : m.obstacles)
-    map["obstacles"].push_back(fieldsToYaml(obstacleFields(), o));
+    map["obstacles"].push_back(obstacleToYaml(o));
   entry["map"] = map;
   return entry;
 }

@@ -217,6 +217,8 @@ YAML::Node RunConfig::effective() const
   node["terrain_randomisation"] = terrainRandomisationToYaml(terrain_randomisation);
   if (!terrain_name.empty())
     node["terrain_definition"] = terrainToYaml(terrain);
+  if (obstacle_layout)
+    node["obstacle_layout"] = obstacleLayoutToYaml(*obstacle_layout);
   return node;
 }
 

@@ -1,8 +1,14 @@
 // snake_evaluate: evaluate_node's evaluation without ROS (the same run config, task, policies, Evaluator and
-// CSV files), for scripts that run many evaluations side by side and for machines without a master.
+// CSV files), for scripts that run many evaluations side by side and for machines without a master; with
+// --paths also every episode's head path, start, goal and obstacles (scripts/plot_paths.py draws them).
+#include <yaml-cpp/yaml.h>
+
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -24,6 +30,7 @@ struct Args
   std::vector<std::string> policies;
   std::string checkpoint;
   double heuristic_threshold_deg = snake_ddqn::HeuristicPolicy::kDefaultThresholdDeg;
+  bool paths = false;
   snake_ddqn::EvaluationConfig evaluation;
 };
 
@@ -56,7 +63,9 @@ Args parseArgs(int argc, char** argv)
       .text("--obstacles-file", args.run.obstacles_file, "obstacle layouts (default config/obstacles.yaml)", false,
             "FILE")
       .list("--overrides", args.run.override_files,
-            "YAML file of run sections merged over the config files (repeatable: merged in order)");
+            "YAML file of run sections merged over the config files (repeatable: merged in order)")
+      .flag("--paths", args.paths, "also OUT/<policy>/<stem>_paths.yaml: each episode's head path (10 Hz), start, "
+                                   "goal and obstacles");
   cli.parse(argc, argv);
   args.evaluation.seed = static_cast<std::uint64_t>(seed);
   if (args.policies.empty())
@@ -65,6 +74,73 @@ Args parseArgs(int argc, char** argv)
     args.stem = args.run.terrain;
   return args;
 }
+/// Records the episodes' head paths from the task's physics steps (every kEvery-th, and each episode's first).
+class PathRecorder
+{
+public:
+  static constexpr int kEvery = 12;  ///< physics steps between two points: 10 Hz at 120 Hz physics
+
+  explicit PathRecorder(snake_ddqn::SnakeTask& task) : task_(task)
+  {
+    task_.setPhysicsStepObserver([this](const snake_ddqn::SnakeWorld& world) {
+      if (!episode_ || steps_++ % kEvery == 0)
+        point(world);
+    });
+  }
+  ~PathRecorder() { task_.setPhysicsStepObserver({}); }
+
+  /// Closes the episode just run (its outcome) and starts the next.
+  void endEpisode(const snake_ddqn::EpisodeOutcome& outcome)
+  {
+    if (!episode_)
+      return;
+    point(task_.simulator().world());
+    (*episode_)["episode"] = outcome.episode;
+    (*episode_)["reached_goal"] = outcome.reached_goal;
+    (*episode_)["steps"] = outcome.steps;
+    (*episode_)["collision_steps"] = outcome.collision_steps;
+    episodes_.push_back(*episode_);
+    episode_.reset();
+  }
+
+  void write(const std::string& path) const
+  {
+    YAML::Node root;
+    root["episodes"] = episodes_;
+    std::ofstream out(path);
+    out << root << "\n";
+    if (!out)
+      throw std::runtime_error(path + ": cannot be written");
+  }
+
+private:
+  void point(const snake_ddqn::SnakeWorld& world)
+  {
+    if (!episode_)
+    {
+      // The first physics step of an episode: its goal and obstacles (their paths hold them at any time).
+      episode_ = YAML::Node(YAML::NodeType::Map);
+      (*episode_)["goal"] = std::vector<double>{ task_.goalX(), task_.goalY() };
+      (*episode_)["goal_radius"] = task_.config().goal_radius;
+      (*episode_)["obstacles"] = YAML::Node(YAML::NodeType::Sequence);
+      for (const snake_ddqn::Obstacle& o : world.obstacles())
+        (*episode_)["obstacles"].push_back(snake_ddqn::obstacleToYaml(o));
+      (*episode_)["path"] = YAML::Node(YAML::NodeType::Sequence);
+      steps_ = 1;
+    }
+    YAML::Node p(YAML::NodeType::Sequence);
+    p.push_back(world.time());
+    p.push_back(world.headX());
+    p.push_back(world.headY());
+    p.SetStyle(YAML::EmitterStyle::Flow);
+    (*episode_)["path"].push_back(p);
+  }
+
+  snake_ddqn::SnakeTask& task_;
+  std::optional<YAML::Node> episode_;
+  YAML::Node episodes_{ YAML::NodeType::Sequence };
+  long long steps_ = 0;
+};
 }  // namespace
 
 int main(int argc, char** argv)
@@ -106,10 +182,20 @@ int main(int argc, char** argv)
     for (std::size_t p = 0; p < policies.size() && !stopSignalReceived(); ++p)
     {
       Evaluator evaluator(*task, *policies[p], evaluation);
-      const std::vector<EpisodeOutcome> outcomes = evaluator.run({}, stopSignalReceived);
+      std::optional<PathRecorder> recorder;
+      if (args.paths)
+        recorder.emplace(*task);
+      const std::vector<EpisodeOutcome> outcomes = evaluator.run(
+          [&recorder](const EpisodeOutcome& outcome) {
+            if (recorder)
+              recorder->endEpisode(outcome);
+          },
+          stopSignalReceived);
       const EvaluationSummary summary = summarize(outcomes);
       writeEvaluationCsv(args.out + "/" + args.policies[p], args.stem, args.run.terrain, args.policies[p], outcomes,
                          summary);
+      if (recorder)
+        recorder->write(args.out + "/" + args.policies[p] + "/" + args.stem + "_paths.yaml");
       std::printf("%s %s: %d/%d reached, mean steps %.2f, collision steps %.2f per episode, mean reward %.2f\n",
                   args.stem.c_str(), args.policies[p].c_str(), summary.successes, summary.episodes,
                   summary.mean_steps, summary.mean_collision_steps, summary.mean_reward);

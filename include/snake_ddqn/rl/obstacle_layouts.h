@@ -110,6 +110,8 @@ private:
 /// A layout's entry in the layouts file's form ({random: {...}} or {map: {...}}), every value in effect: what
 /// ObstacleLayoutLibrary::fromYaml reads back to the same layout (a run's record of its obstacles).
 YAML::Node obstacleLayoutToYaml(const ObstacleLayout& layout);
+/// One obstacle as a map's obstacles list holds it (every field by name).
+YAML::Node obstacleToYaml(const Obstacle& obstacle);
 
 /// The checks that need the task's arena and snake, once before the layout is used; throws ConfigError
 /// (prefixed with layout.context) naming the key. A random layout: a clearance that no point of the arena

@@ -80,7 +80,7 @@ struct RunConfig
   std::optional<ObstacleLayout> obstacle_layout;
 
   /// The values in effect: config_dir, terrains_file, obstacles_file, model_file, terrain, then each section as
-  /// read (every field, the defaults included), terrain_randomisation and terrain_definition.
+  /// read (every field, the defaults included), terrain_randomisation, terrain_definition and obstacle_layout.
   YAML::Node effective() const;
   /// effective() as YAML text, for the one log message of the values in effect.
   std::string describe() const;
