@@ -32,31 +32,41 @@ def box_corners(o):
             for dl, dw in ((-hl, -hw), (hl, -hw), (hl, hw), (-hl, hw))]
 
 
+def draw_obstacle(ax, entry, alpha=1.0, annotate=True):
+    """One obstacle where it stands at time 0; a moving one (red) also with its path, dashed, and, when
+    `annotate`, an arrow the way it starts and its speed. Used by plot_paths.py too."""
+    from matplotlib import patches
+
+    o = dict(OBSTACLE_DEFAULTS, **entry)
+    moving = o["motion"] != "static"
+    colour = "tab:red" if moving else "0.35"
+    if o["shape"] == "cylinder":
+        ax.add_patch(patches.Circle((o["x"], o["y"]), o["radius"], color=colour, alpha=alpha))
+    else:
+        ax.add_patch(patches.Polygon(box_corners(o), closed=True, color=colour, alpha=alpha))
+    if not annotate:
+        return
+    if o["motion"] == "segment":
+        ax.plot([o["x"], o["to_x"]], [o["y"], o["to_y"]], ls="--", lw=1, color=colour)
+        dx, dy = o["to_x"] - o["x"], o["to_y"] - o["y"]
+    elif o["motion"] == "circle":
+        r = math.hypot(o["x"] - o["centre_x"], o["y"] - o["centre_y"])
+        ax.add_patch(patches.Circle((o["centre_x"], o["centre_y"]), r, fill=False, ls="--", lw=1, ec=colour))
+        dx, dy = -(o["y"] - o["centre_y"]), o["x"] - o["centre_x"]  # counter-clockwise
+    if moving and math.hypot(dx, dy) > 0:
+        scale = 0.4 / math.hypot(dx, dy)
+        ax.annotate("", xy=(o["x"] + dx * scale, o["y"] + dy * scale), xytext=(o["x"], o["y"]),
+                    arrowprops={"arrowstyle": "->", "color": colour})
+        ax.text(o["x"], o["y"] - 0.3, "%.2g m/s" % o["speed"], ha="center", va="top", fontsize=7, color=colour)
+
+
 def draw_map(ax, name, layout, task, body):
     from matplotlib import patches
 
     half_x, half_y = 0.5 * task["arena_length"], 0.5 * task["arena_width"]
     ax.add_patch(patches.Rectangle((-half_x, -half_y), 2 * half_x, 2 * half_y, fill=False, lw=1.5, ec="0.3"))
     for entry in layout.get("obstacles") or []:
-        o = dict(OBSTACLE_DEFAULTS, **entry)
-        moving = o["motion"] != "static"
-        colour = "tab:red" if moving else "0.35"
-        if o["shape"] == "cylinder":
-            ax.add_patch(patches.Circle((o["x"], o["y"]), o["radius"], color=colour))
-        else:
-            ax.add_patch(patches.Polygon(box_corners(o), closed=True, color=colour))
-        if o["motion"] == "segment":
-            ax.plot([o["x"], o["to_x"]], [o["y"], o["to_y"]], ls="--", lw=1, color=colour)
-            dx, dy = o["to_x"] - o["x"], o["to_y"] - o["y"]
-        elif o["motion"] == "circle":
-            r = math.hypot(o["x"] - o["centre_x"], o["y"] - o["centre_y"])
-            ax.add_patch(patches.Circle((o["centre_x"], o["centre_y"]), r, fill=False, ls="--", lw=1, ec=colour))
-            dx, dy = -(o["y"] - o["centre_y"]), o["x"] - o["centre_x"]  # counter-clockwise
-        if moving and math.hypot(dx, dy) > 0:
-            scale = 0.4 / math.hypot(dx, dy)
-            ax.annotate("", xy=(o["x"] + dx * scale, o["y"] + dy * scale), xytext=(o["x"], o["y"]),
-                        arrowprops={"arrowstyle": "->", "color": colour})
-            ax.text(o["x"], o["y"] - 0.3, "%.2g m/s" % o["speed"], ha="center", va="top", fontsize=7, color=colour)
+        draw_obstacle(ax, entry)
     start, goal = layout["start"], layout["goal"]
     yaw = start.get("yaw", 0.0)
     ax.plot([start["x"], start["x"] - body * math.cos(yaw)], [start["y"], start["y"] - body * math.sin(yaw)],

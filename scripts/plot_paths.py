@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
 """Top-down plots of evaluation paths: one panel per paths file (snake_evaluate --paths), the arena, the obstacles
-(moving ones at their start, their path dashed), every episode's head path (green: reached the goal, red: not),
-its start (circle) and its goal (star, with the goal radius).
+(as plot_layout.py draws them: moving ones red, at their start, their path dashed), every episode's head path
+(green: reached the goal, red: not), its start (circle) and its goal (star, with the goal radius).
 
 usage: plot_paths.py --out PNG [--episodes N] [--arena-length 6] [--arena-width 4] FILE[=TITLE] ...
 """
 import argparse
 import math
+import os
 import sys
 
 import matplotlib
@@ -16,23 +17,8 @@ import matplotlib.patches as patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import yaml  # noqa: E402
 
-
-def obstacle_patch(o, alpha):
-    if o["shape"] == "cylinder":
-        return patches.Circle((o["x"], o["y"]), o["radius"], color="0.45", alpha=alpha)
-    # A box centred on (x, y), turned by yaw: its lower-left corner turned with it.
-    c, s = math.cos(o["yaw"]), math.sin(o["yaw"])
-    hx, hy = o["length"] / 2, o["width"] / 2
-    corner = (o["x"] - c * hx + s * hy, o["y"] - s * hx - c * hy)
-    return patches.Rectangle(corner, o["length"], o["width"], angle=math.degrees(o["yaw"]), color="0.45", alpha=alpha)
-
-
-def draw_obstacle_path(ax, o):
-    if o["motion"] == "segment":
-        ax.plot([o["x"], o["to_x"]], [o["y"], o["to_y"]], "--", color="tab:blue", lw=1)
-    elif o["motion"] == "circle":
-        r = math.hypot(o["x"] - o["centre_x"], o["y"] - o["centre_y"])
-        ax.add_patch(patches.Circle((o["centre_x"], o["centre_y"]), r, fill=False, ls="--", color="tab:blue", lw=1))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_layout import draw_obstacle  # noqa: E402
 
 
 def panel(ax, episodes, title, limit, length, width):
@@ -41,9 +27,7 @@ def panel(ax, episodes, title, limit, length, width):
     # The obstacles of the first episode (a map's are the same in every one; a random layout's differ: faint).
     for i, episode in enumerate(shown):
         for o in episode["obstacles"]:
-            ax.add_patch(obstacle_patch(o, 0.8 if i == 0 else 0.15))
-            if i == 0:
-                draw_obstacle_path(ax, o)
+            draw_obstacle(ax, o, alpha=0.8 if i == 0 else 0.15, annotate=i == 0)
     for episode in shown:
         xs = [p[1] for p in episode["path"]]
         ys = [p[2] for p in episode["path"]]
