@@ -22,6 +22,8 @@ collision_penalty: 10.0      # subtracted from a step's reward when a link touch
 terminate_on_contact: false  # true: such a step also ends the episode, as a failure
 map_start_jitter: 0.1        # a named map's start and goal move by up to this in x and y per episode [m]
 map_heading_jitter: 10.0     # ... and its start heading by up to this [deg] (drawn from the episode's seed)
+arena_walls: true            # with obstacles, four walls just outside the arena's edge (0.1 m thick, 0.3 m high):
+                             # without them a policy went around a map's wall outside the arena
 range_sensor:                # on the head's nose, horizontal (observation obstacles, the avoider, snake/scan)
   rays: 121                  # [1]: with 360 deg one ray per 3-degree bearing bin, like beta's
   field_of_view: 360.0       # [deg], centred on the heading

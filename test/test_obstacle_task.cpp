@@ -54,7 +54,7 @@ TEST(ObstacleTask, AMapGivesItsStartGoalAndObstaclesToEveryEpisode)
     EXPECT_NEAR(world.headX(), map.start.x, 0.1 + 1e-3) << seed;
     EXPECT_NEAR(world.headY(), map.start.y, 0.1 + 1e-3);
     EXPECT_NEAR(task->goalX(), map.goal.x, 0.1 + 1e-9);
-    EXPECT_EQ(world.obstacles().size(), map.obstacles.size());
+    EXPECT_EQ(world.obstacles().size(), map.obstacles.size() + 4) << "the map's and the arena's four walls";
     ASSERT_EQ(first.size(), kObstacleObservationCodes);
     // The wall (x = 0, 1.8 m ahead of the nose) is within the sensor's 2 m straight ahead.
     const EnvironmentInfo info = task->info();
@@ -77,7 +77,7 @@ TEST(ObstacleTask, ARandomLayoutIsTheSameForTheSameSeed)
   task->reset(7);
   const std::vector<Obstacle> first = task->simulator().world().obstacles();
   const double goal_x = task->goalX();
-  ASSERT_EQ(first.size(), 6u);
+  ASSERT_EQ(first.size(), 6u + 4u);  // six drawn, then the arena's walls
   task->reset(8);
   EXPECT_NE(task->simulator().world().obstacles()[0].x, first[0].x);
   task->reset(7);
@@ -158,6 +158,33 @@ TEST(ObstacleTask, TheShippedTaskFilesAreThePapersAndTheObstacleTask)
   ASSERT_TRUE(obstacles.obstacle_layout);
   EXPECT_EQ(obstacles.obstacle_layout->name, "random_static");
   EXPECT_EQ(obstacles.task.observation, TaskObservation::OBSTACLES);
+}
+
+TEST(ObstacleTask, TheArenaIsWalledWithObstaclesOnly)
+{
+  // A wall 0.1 m thick just outside each edge of the 6 x 4 m arena, meeting at the corners.
+  const std::vector<Obstacle> walls = arenaWalls(ArenaBox{ 3.0, 2.0 });
+  ASSERT_EQ(walls.size(), 4u);
+  EXPECT_DOUBLE_EQ(walls[0].x, -3.05);
+  EXPECT_DOUBLE_EQ(walls[0].width, 4.2);
+  EXPECT_DOUBLE_EQ(walls[1].y, -2.05);
+  EXPECT_DOUBLE_EQ(walls[1].length, 6.0);
+  EXPECT_DOUBLE_EQ(walls[2].x, 3.05);
+  EXPECT_DOUBLE_EQ(walls[3].y, 2.05);
+  // Straight ahead of a snake heading +x at x = 2.0 (its nose at 2.05) the sensor sees the wall's face (x = 3.0).
+  RunConfig run = runWith("{obstacles: none, map_start_jitter: 0, map_heading_jitter: 0}");
+  std::unique_ptr<SnakeTask> task = makeTask(run);
+  FixedMap map;
+  map.start = StartPose{ 2.0, 0.0, 0.0 };
+  map.goal = PlanePoint{ -1.0, 0.0 };
+  task->setObstacleLayout(ObstacleLayout{ "empty", "test", map });
+  task->reset(1);
+  EXPECT_NEAR(task->info().ranges->ranges[60], 0.95, 0.003);
+  run.task.arena_walls = false;
+  task = makeTask(run);
+  task->setObstacleLayout(ObstacleLayout{ "empty", "test", map });
+  task->reset(1);
+  EXPECT_TRUE(std::isinf(task->info().ranges->ranges[60]));
 }
 
 TEST(ObstacleTask, UnknownLayoutsAndBadFilesAreClearErrors)

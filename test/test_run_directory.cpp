@@ -13,6 +13,7 @@
 
 #include "snake_ddqn/common/config_reader.h"
 #include "snake_ddqn/rl/run_directory.h"
+#include "config_test_util.h"
 
 namespace snake_ddqn
 {
@@ -64,19 +65,6 @@ protected:
   fs::path root_;
 };
 
-std::string messageOf(const std::function<void()>& f)
-{
-  try
-  {
-    f();
-  }
-  catch (const ConfigError& e)
-  {
-    return e.what();
-  }
-  return "";
-}
-
 TEST_F(RunDirectoryTest, CreatesLocksProbesAndOpensTheLogs)
 {
   RunDirectory run(dir("a/b"));
@@ -116,7 +104,7 @@ TEST_F(RunDirectoryTest, ASecondUserOfTheDirectoryIsRefusedUntilTheFirstIsGone)
     RunDirectory first(dir("shared"));
     first.open(nullptr, true, probe(probed));
     RunDirectory second(dir("shared"));
-    const std::string message = messageOf([&] { second.open(nullptr, true, probe(probed)); });
+    const std::string message = test::errorOf([&] { second.open(nullptr, true, probe(probed)); });
     EXPECT_NE(message.find("a directory no other training process uses"), std::string::npos) << message;
     EXPECT_FALSE(second.isOpen());
   }
@@ -140,7 +128,7 @@ TEST_F(RunDirectoryTest, ADirectoryHoldingARunIsRefusedUnlessResumedAndTheLockIs
   withFiles("old", { { "best.pt", "x" }, { "episodes.csv", header(episodeLogColumns()) } });
   std::string probed;
   RunDirectory run(dir("old"));
-  const std::string message = messageOf([&] { run.open(nullptr, true, probe(probed)); });
+  const std::string message = test::errorOf([&] { run.open(nullptr, true, probe(probed)); });
   EXPECT_NE(message.find("already holds a run (best.pt, episodes.csv)"), std::string::npos) << message;
   EXPECT_TRUE(probed.empty());
   EXPECT_FALSE(run.isOpen());
@@ -166,7 +154,7 @@ TEST_F(RunDirectoryTest, RemovesTheTemporariesOfAKilledWriter)
 TEST_F(RunDirectoryTest, AFailedProbeNamesTheDirectoryAndLeavesItUnlocked)
 {
   RunDirectory run(dir("full"));
-  const std::string message = messageOf([&] {
+  const std::string message = test::errorOf([&] {
     run.open(nullptr, true, [](const std::string& path) { throw ConfigError(path + ": No space left on device"); });
   });
   EXPECT_NE(message.find("training: key 'output_dir': value '" + dir("full") + "' is invalid: expected a directory "
@@ -184,7 +172,7 @@ TEST_F(RunDirectoryTest, AnUncreatableDirectoryIsRefused)
   write(dir("a_file"), "x");
   RunDirectory run(dir("a_file") + "/run");
   std::string probed;
-  const std::string message = messageOf([&] { run.open(nullptr, true, probe(probed)); });
+  const std::string message = test::errorOf([&] { run.open(nullptr, true, probe(probed)); });
   EXPECT_NE(message.find("expected a directory that can be created"), std::string::npos) << message;
 }
 
@@ -220,7 +208,7 @@ TEST_F(RunDirectoryTest, TheValidationLogIsPartOfTheRun)
   std::string probed;
   {
     RunDirectory fresh(dir("validated"));
-    const std::string message = messageOf([&] { fresh.open(nullptr, true, probe(probed), true); });
+    const std::string message = test::errorOf([&] { fresh.open(nullptr, true, probe(probed), true); });
     EXPECT_NE(message.find("already holds a run (validation.csv)"), std::string::npos) << message;
   }
   RunDirectory run(dir("validated"));

@@ -1,11 +1,15 @@
 // The checkpoints shipped in models/ still load with the current code: best.pt steers by beta as a learned
 // policy should and reaches the goal on the paper's task (so evaluate.launch works right after set-up);
-// randomised.pt loads for its history observation only and reaches the goal off the paper's terrains.
+// randomised.pt loads for its history observation only and reaches the goal off the paper's terrains;
+// obstacles.pt loads for the obstacle observation only and steers around a box between start and goal.
 #include <gtest/gtest.h>
 
 #include <sstream>
 
+#include <cmath>
+
 #include "snake_ddqn/agent/greedy_policy.h"
+#include "snake_ddqn/rl/run_config.h"
 #include "snake_ddqn/sim/snake_config.h"
 #include "snake_ddqn/rl/snake_task.h"
 #include "snake_ddqn/rl/state_encoding.h"
@@ -93,4 +97,45 @@ TEST(ShippedModel, TheRandomisedModelLoadsForTheHistoryObservationOnlyAndReaches
   for (std::uint64_t seed = 100; seed < 106; ++seed)
     reached += evaluator.runSeededEpisode(seed).reached_goal;
   EXPECT_GE(reached, 5);
+}
+
+TEST(ShippedModel, TheObstacleModelSteersAroundABoxBetweenStartAndGoal)
+{
+  const std::string config = kSourceDir + "/config";
+  snake_ddqn::RunSources sources;
+  sources.config_dir = config;
+  sources.terrain = "default";
+  sources.override_files = { config + "/tasks/obstacles.yaml" };
+  const snake_ddqn::RunConfig run = snake_ddqn::loadRunConfig(sources);
+  std::unique_ptr<snake_ddqn::SnakeTask> task = snake_ddqn::makeTask(run);
+  EXPECT_THROW(snake_ddqn::GreedyPolicy::load(kSourceDir + "/models/obstacles.pt"), snake_ddqn::CheckpointError);
+  auto policy = snake_ddqn::loadGreedyPolicy(kSourceDir + "/models/obstacles.pt", task->encoder(), task->actionCount());
+  EXPECT_EQ(policy.info().observation, "obstacles");
+  // A box 0.4 m deep and 1.0 m wide halfway on the straight line from the start to a goal 3.6 m ahead.
+  snake_ddqn::FixedMap map;
+  map.start = snake_ddqn::StartPose{ -1.8, 0.0, 0.0 };
+  map.goal = snake_ddqn::PlanePoint{ 1.8, 0.0 };
+  snake_ddqn::Obstacle box;
+  box.x = 0.0;
+  box.length = 0.4;
+  box.width = 1.0;
+  map.obstacles = { box };
+  task->setObstacleLayout(snake_ddqn::ObstacleLayout{ "box_between", "test", map });
+  snake_ddqn::EvaluationConfig evaluation;
+  evaluation.max_episode_steps = 100;
+  snake_ddqn::Evaluator evaluator(*task, policy, evaluation);
+  snake_ddqn::HeuristicPolicy heuristic(snake_ddqn::HeuristicPolicy::kDefaultThresholdDeg);
+  snake_ddqn::Evaluator heuristic_evaluator(*task, heuristic, evaluation);
+  // The goal is reached only around the box (it cannot be pushed); the learned policy touches it less often
+  // than the heuristic, which heads straight into it, on the same episodes.
+  int reached = 0, collisions = 0, heuristic_collisions = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed)
+  {
+    const snake_ddqn::EpisodeOutcome learned = evaluator.runSeededEpisode(seed);
+    reached += learned.reached_goal;
+    collisions += learned.collision_steps;
+    heuristic_collisions += heuristic_evaluator.runSeededEpisode(seed).collision_steps;
+  }
+  EXPECT_GE(reached, 4);
+  EXPECT_LT(collisions, heuristic_collisions);
 }

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "agent_test_util.h"
+#include "config_test_util.h"
 #include "snake_ddqn/agent/checkpoint_io.h"
 #include "snake_ddqn/rl/epsilon_schedule.h"
 #include "snake_ddqn/rl/evaluator.h"
@@ -409,20 +410,6 @@ TrainingConfig validatedTraining(const std::string& dir, int episodes)
   return t;
 }
 
-/// The message of the ConfigError `f` throws ("" if none).
-std::string configErrorOf(const std::function<void()>& f)
-{
-  try
-  {
-    f();
-  }
-  catch (const ConfigError& e)
-  {
-    return e.what();
-  }
-  return "";
-}
-
 /// validation.csv without its wall_time column (the last one).
 std::vector<std::string> validationRows(const std::string& path)
 {
@@ -521,9 +508,9 @@ TEST(Trainer, ModelSelectionByValidationNeedsItsOwnEnvironment)
 {
   TempDir dir("trainer_validation_env");
   TinyEnvironment env;
-  const std::string missing = configErrorOf([&] { Trainer t(test::smallAgent(), validatedTraining(dir.path(), 4), env); });
+  const std::string missing = test::errorOf([&] { Trainer t(test::smallAgent(), validatedTraining(dir.path(), 4), env); });
   EXPECT_NE(missing.find("'model_selection'"), std::string::npos) << missing;
-  EXPECT_NE(configErrorOf([&] { Trainer t(test::smallAgent(), validatedTraining(dir.path(), 4), env, &env); }), "");
+  EXPECT_NE(test::errorOf([&] { Trainer t(test::smallAgent(), validatedTraining(dir.path(), 4), env, &env); }), "");
   // With the paper's selection a validation environment is not used, and nothing is validated.
   TinyEnvironment unused;
   Trainer paper(test::smallAgent(), test::smallTraining(dir.path(), 4), env, &unused);

@@ -302,6 +302,27 @@ std::vector<std::string> ObstacleLayoutLibrary::names() const
   return order_;
 }
 
+std::vector<Obstacle> arenaWalls(const ArenaBox& arena, double thickness, double height)
+{
+  std::vector<Obstacle> walls;
+  for (const int side : { -1, 1 })
+  {
+    Obstacle across;  // at x = +-(half_x + thickness / 2), over the whole width and the corners
+    across.x = side * (arena.half_x + thickness / 2);
+    across.length = thickness;
+    across.width = 2 * (arena.half_y + thickness);
+    across.height = height;
+    Obstacle along = across;  // at y = +-(half_y + thickness / 2), between the two others
+    along.x = 0.0;
+    along.y = side * (arena.half_y + thickness / 2);
+    along.length = 2 * arena.half_x;
+    along.width = thickness;
+    walls.push_back(across);
+    walls.push_back(along);
+  }
+  return walls;
+}
+
 YAML::Node obstacleToYaml(const Obstacle& obstacle)
 {
   return fieldsToYaml(obstacleFields(), obstacle);

@@ -114,9 +114,13 @@ Observation SnakeTask::reset(std::uint64_t seed)
   {
     ReachabilityGrid grid;
     grid.goal_radius = config_.goal_radius;
-    simulator_.world().setObstacles(drawLayout(*layout_, config_.arena(), StartPose{ x, y, yaw },
-                                               PlanePoint{ goal_x_, goal_y_ },
-                                               simulator_.world().snakeConfig().bodyLength(), seed, grid));
+    std::vector<Obstacle> obstacles =
+        drawLayout(*layout_, config_.arena(), StartPose{ x, y, yaw }, PlanePoint{ goal_x_, goal_y_ },
+                   simulator_.world().snakeConfig().bodyLength(), seed, grid);
+    if (config_.arena_walls)
+      for (const Obstacle& wall : arenaWalls(config_.arena()))
+        obstacles.push_back(wall);
+    simulator_.world().setObstacles(obstacles);
   }
   last_beta_ = beta();
   last_bin_ = betaToBin(last_beta_);

@@ -104,6 +104,7 @@ const FieldTable<TaskConfig>& taskFields()
     field("terminate_on_contact", &T::terminate_on_contact, "a contact ends the episode"),
     field("map_start_jitter", &T::map_start_jitter, 0.0, 10.0, "m", "a map's start and goal move by up to"),
     field("map_heading_jitter", &T::map_heading_jitter, 0.0, 180.0, "deg", "a map's start heading turns by up to"),
+    field("arena_walls", &T::arena_walls, "with obstacles, wall the arena's edge"),
   };
   return table;
 }

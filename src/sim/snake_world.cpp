@@ -1,20 +1,6 @@
 // The Bullet physics world of one snake robot on one terrain (btMultiBody, Featherstone).
 #include "snake_ddqn/sim/snake_world.h"
 
-// Bullet's headers are not warning-clean under -Wextra; they are not ours to fix.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#pragma GCC diagnostic ignored "-Wunused-variable"
-#pragma GCC diagnostic ignored "-Wreorder"
-#include <btBulletDynamicsCommon.h>
-#include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
-#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
-#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-#pragma GCC diagnostic pop
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -22,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "bullet.h"
 #include "obstacle_bodies.h"
 
 namespace snake_ddqn

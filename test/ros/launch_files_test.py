@@ -90,7 +90,7 @@ class LaunchFilesTest(unittest.TestCase):
         self.assertTrue(1.5 < scan.ranges[60] < 2.0, scan.ranges[60])
         self.assertTrue(any(r == float('inf') for r in scan.ranges), 'behind the snake nothing is in range')
         obstacle_markers = [m for msg in markers.snapshot() for m in msg.markers if m.ns == 'obstacles']
-        self.assertEqual(sorted(set(m.id for m in obstacle_markers)), [0, 1])  # the wall's two boxes
+        self.assertEqual(sorted(set(m.id for m in obstacle_markers)), list(range(6)))  # the wall's two boxes, the arena's four
         pairs = set((t.header.frame_id, t.child_frame_id) for msg in tf.snapshot() for t in msg.transforms)
         self.assertIn(('odom', 'scan_link'), pairs, sorted(pairs))
         with open(os.path.join(self.tmp, 'obstacles', 'mud_summary.csv'), newline='') as f:

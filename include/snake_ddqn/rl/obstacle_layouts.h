@@ -132,6 +132,10 @@ std::vector<Obstacle> drawLayout(const ObstacleLayout& layout, const ArenaBox& a
                                  const PlanePoint& goal, double body_length, std::uint64_t episode_seed,
                                  const ReachabilityGrid& grid = {});
 
+/// Four static walls just outside the arena's edge, `thickness` [m] thick and `height` [m] high, meeting at
+/// the corners: what keeps the snake of the obstacle task inside the arena.
+std::vector<Obstacle> arenaWalls(const ArenaBox& arena, double thickness = 0.1, double height = 0.3);
+
 /// Draws of a random layout drawLayout tries before it gives up.
 constexpr int kMaxLayoutAttempts = 100;
 /// Draws that do not place every obstacle before drawLayout gives up: the clearance leaves too little room.

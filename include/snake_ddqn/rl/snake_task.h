@@ -34,7 +34,8 @@ public:
   /// drawTerrain(randomisation, the constructor's terrain, seed); the start and goal stay the same.
   /// With an obstacle layout: a named map's start and goal instead, each moved by up to map_start_jitter
   /// (the heading by map_heading_jitter) from the seed's own stream; then the episode's obstacles,
-  /// drawLayout(layout, seed) (a random layout clear of that start and goal). Returns the first observation.
+  /// drawLayout(layout, seed) (a random layout clear of that start and goal) and, with arena_walls, the
+  /// arena's walls after them. Returns the first observation.
   Observation reset(std::uint64_t seed) override;
   /// The obstacles of every episode from the next reset() on (none: the paper's empty arena). Throws
   /// ConfigError (checkLayout) for a layout that does not fit this task's arena and snake.

@@ -44,6 +44,9 @@ struct TaskConfig
   /// (the episodes of a map differ, as the paper's random ones do) [m].
   double map_start_jitter = 0.1;
   double map_heading_jitter = 10.0;  ///< ... and its start heading by up to this [deg]
+  /// With obstacles, the arena's edge is walled (arenaWalls): without walls a policy went around a map's wall
+  /// outside the arena.
+  bool arena_walls = true;
 
   bool hasObstacles() const { return obstacles != "none"; }
   ArenaBox arena() const { return { arena_length / 2.0, arena_width / 2.0 }; }

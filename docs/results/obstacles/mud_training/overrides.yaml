@@ -1,0 +1,2 @@
+task: {obstacles: random_static, observation: obstacles}
+training: {step_log: false}
