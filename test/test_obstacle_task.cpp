@@ -172,18 +172,21 @@ TEST(ObstacleTask, TheArenaIsWalledWithObstaclesOnly)
   EXPECT_DOUBLE_EQ(walls[2].x, 3.05);
   EXPECT_DOUBLE_EQ(walls[3].y, 2.05);
   // Straight ahead of a snake heading +x at x = 2.0 (its nose at 2.05) the sensor sees the wall's face (x = 3.0).
-  RunConfig run = runWith("{obstacles: none, map_start_jitter: 0, map_heading_jitter: 0}");
+  // The obstacle observation reads the sensor even in an episode without obstacles.
+  RunConfig run = runWith("{obstacles: none, observation: obstacles, map_start_jitter: 0, map_heading_jitter: 0}");
   std::unique_ptr<SnakeTask> task = makeTask(run);
   FixedMap map;
   map.start = StartPose{ 2.0, 0.0, 0.0 };
   map.goal = PlanePoint{ -1.0, 0.0 };
   task->setObstacleLayout(ObstacleLayout{ "empty", "test", map });
   task->reset(1);
+  ASSERT_TRUE(task->info().ranges);
   EXPECT_NEAR(task->info().ranges->ranges[60], 0.95, 0.003);
   run.task.arena_walls = false;
   task = makeTask(run);
   task->setObstacleLayout(ObstacleLayout{ "empty", "test", map });
   task->reset(1);
+  ASSERT_TRUE(task->info().ranges);
   EXPECT_TRUE(std::isinf(task->info().ranges->ranges[60]));
 }
 
