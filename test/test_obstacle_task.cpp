@@ -83,12 +83,34 @@ TEST(ObstacleTask, ARandomLayoutIsTheSameForTheSameSeed)
   task->reset(7);
   EXPECT_EQ(task->simulator().world().obstacles()[0].x, first[0].x);
   EXPECT_EQ(task->goalX(), goal_x);
-  // The start and goal are those of the obstacle-free task with the same seed: obstacles only add.
   std::unique_ptr<SnakeTask> free_task = makeTask(runWith("{obstacles: none}"));
   free_task->reset(7);
-  EXPECT_EQ(free_task->goalX(), goal_x);
   EXPECT_TRUE(free_task->simulator().world().obstacles().empty());
   EXPECT_FALSE(free_task->info().ranges) << "no sensor without obstacles and with the paper's state";
+  // Inside the arena's walls every start has the whole body inside (the tail 0.1 m from the walls at least); a
+  // start that the obstacle-free task would take with the body sticking out is redrawn, the others are kept.
+  int kept = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed)
+  {
+    task->reset(seed);
+    free_task->reset(seed);
+    const std::vector<LinkPose> links = task->simulator().world().linkPoses();
+    EXPECT_LE(std::abs(links.back().x), 3.0 - 0.1 + 0.06) << seed;
+    EXPECT_LE(std::abs(links.back().y), 2.0 - 0.1 + 0.06) << seed;
+    // The point 1.1 m (the body's length) behind the head's centre, as the redraw judges it: one link beyond
+    // the last link's centre, along the straight body.
+    const std::vector<LinkPose> l = free_task->simulator().world().linkPoses();
+    const LinkPose& last = l.back();
+    const LinkPose& before = l[l.size() - 2];
+    const double end_x = 2 * last.x - before.x, end_y = 2 * last.y - before.y;
+    const bool free_inside = std::abs(end_x) <= 2.9 - 1e-6 && std::abs(end_y) <= 1.9 - 1e-6;
+    if (free_inside)
+    {
+      EXPECT_EQ(task->goalX(), free_task->goalX()) << seed;
+      ++kept;
+    }
+  }
+  EXPECT_GT(kept, 40);
 }
 
 TEST(ObstacleTask, ContactsArePenalisedAndCounted)

@@ -16,6 +16,8 @@ namespace
 constexpr double kAdvancePerColumn = 0.005;  ///< observation history, row 3 [m]
 constexpr double kTurnPerColumn = 1.0;       ///< observation history, row 5 [deg]
 constexpr int kNoAction = 0;                 ///< observation history, row 4 before the first step
+/// The tail keeps this far from the arena's walls at the start [m]: the body's half width and some room.
+constexpr double kWallClearance = 0.1;
 /// The generator stream of an episode seed that moves a map's start and goal (terrain: 1, layout: 2).
 constexpr std::uint64_t kMapJitterStream = 3;
 
@@ -75,10 +77,24 @@ Observation SnakeTask::reset(std::uint64_t seed)
   std::mt19937_64 rng(seed);
   const double half_x = config_.arena_length / 2.0 - config_.start_margin;
   const double half_y = config_.arena_width / 2.0 - config_.start_margin;
-  double x = uniformReal(rng, -half_x, half_x);
-  double y = uniformReal(rng, -half_y, half_y);
-  double yaw = uniformReal(rng, -M_PI, M_PI);
   const FixedMap* map = layout_ ? layout_->map() : nullptr;
+  // Inside walls the whole body must start inside the arena (else it starts stuck in a wall): such a start is
+  // redrawn. Without walls the first draw is taken, as in the paper's task.
+  const bool walled = layout_ && config_.arena_walls && !map;
+  const double body = simulator_.world().snakeConfig().bodyLength();
+  double x = 0.0, y = 0.0, yaw = 0.0;
+  for (int attempt = 0;; ++attempt)
+  {
+    x = uniformReal(rng, -half_x, half_x);
+    y = uniformReal(rng, -half_y, half_y);
+    yaw = uniformReal(rng, -M_PI, M_PI);
+    const double tail_x = x - body * std::cos(yaw), tail_y = y - body * std::sin(yaw);
+    if (!walled || (std::abs(tail_x) <= config_.arena_length / 2.0 - kWallClearance &&
+                    std::abs(tail_y) <= config_.arena_width / 2.0 - kWallClearance))
+      break;
+    if (attempt > 1000)
+      throw std::runtime_error("SnakeTask::reset: no start with the whole body inside the arena");
+  }
   std::mt19937_64 jitter(streamSeed(seed, kMapJitterStream));
   auto jittered = [&](double value, double by) { return value + uniformReal(jitter, -by, by); };
   if (map)

@@ -32,7 +32,8 @@ public:
   /// goal: uniform inside the arena at least min_goal_distance from the head (rejection sampling, all
   /// draws from a std::mt19937_64 seeded with `seed`). With a terrain randomisation, the episode's ground is
   /// drawTerrain(randomisation, the constructor's terrain, seed); the start and goal stay the same.
-  /// With an obstacle layout: a named map's start and goal instead, each moved by up to map_start_jitter
+  /// With a random obstacle layout and arena_walls, a start whose tail would lie within 0.1 m of the arena's
+  /// edge is redrawn (then the goal). With an obstacle layout: a named map's start and goal instead, each moved by up to map_start_jitter
   /// (the heading by map_heading_jitter) from the seed's own stream; then the episode's obstacles,
   /// drawLayout(layout, seed) (a random layout clear of that start and goal) and, with arena_walls, the
   /// arena's walls after them. Returns the first observation.
