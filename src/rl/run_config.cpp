@@ -192,9 +192,7 @@ RunConfig loadRunConfig(const RunSources& sources)
   if (run.task.hasObstacles())
     run.obstacle_layout = withContext(sources.obstacles_file_context, [&] {
       ObstacleLayout layout = ObstacleLayoutLibrary::load(run.obstacles_file).get(run.task.obstacles);
-      ReachabilityGrid grid;
-      grid.goal_radius = run.task.goal_radius;
-      checkLayout(layout, run.task.arena(), run.snake.bodyLength(), grid);
+      checkLayout(layout, run.task.arena(), run.snake.bodyLength(), run.task.reachabilityGrid());
       return layout;
     });
   return run;

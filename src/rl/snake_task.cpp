@@ -61,9 +61,7 @@ void SnakeTask::setObstacleLayout(const std::optional<ObstacleLayout>& layout)
 {
   if (layout)
   {
-    ReachabilityGrid grid;
-    grid.goal_radius = config_.goal_radius;
-    checkLayout(*layout, config_.arena(), simulator_.world().snakeConfig().bodyLength(), grid);
+    checkLayout(*layout, config_.arena(), simulator_.world().snakeConfig().bodyLength(), config_.reachabilityGrid());
   }
   layout_ = layout;
   if (!layout_)
@@ -128,11 +126,9 @@ Observation SnakeTask::reset(std::uint64_t seed)
   }
   if (layout_)
   {
-    ReachabilityGrid grid;
-    grid.goal_radius = config_.goal_radius;
     std::vector<Obstacle> obstacles =
         drawLayout(*layout_, config_.arena(), StartPose{ x, y, yaw }, PlanePoint{ goal_x_, goal_y_ },
-                   simulator_.world().snakeConfig().bodyLength(), seed, grid);
+                   simulator_.world().snakeConfig().bodyLength(), seed, config_.reachabilityGrid());
     if (config_.arena_walls)
       for (const Obstacle& wall : arenaWalls(config_.arena()))
         obstacles.push_back(wall);

@@ -50,6 +50,13 @@ struct TaskConfig
 
   bool hasObstacles() const { return obstacles != "none"; }
   ArenaBox arena() const { return { arena_length / 2.0, arena_width / 2.0 }; }
+  /// The grid that checks a layout leaves the goal reachable: reached within goal_radius.
+  ReachabilityGrid reachabilityGrid() const
+  {
+    ReachabilityGrid grid;
+    grid.goal_radius = goal_radius;
+    return grid;
+  }
 
   /// Throws ConfigError when the goal cannot be placed (min_goal_distance longer than the usable arena's
   /// diagonal, margins wider than the arena).
