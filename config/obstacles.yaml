@@ -13,6 +13,10 @@
 #     path_length      [min, max]: a segment's length or a circle's radius [m]   ([0.5, 1.5])
 #     clearance        no footprint, anywhere on its path, this close to the goal or to the snake's start body
 #                      (the 1.1 m from the head back along its heading) [m]        (0.5)
+#     on_line          how many of the static ones (the first drawn) stand across the straight line from the
+#                      start's head to the goal, their centre on it; where the line has no room for one
+#                      (short, or over the start body) it is placed anywhere [1]   (0)
+#     line_offset      how far such a centre may lie to either side of that line [m]   (0.2)
 #     Every obstacle lies inside the arena over its whole path. A draw that leaves no path to the goal (a grid
 #     of 0.05 m cells, obstacles grown by 0.15 m: the snake's half width 0.03 m and its gait's sway) is drawn
 #     again from a seed of its own; the static obstacles come first, so random_moving below has the very
@@ -60,6 +64,21 @@ layouts:
       speed: [0.05, 0.15]          # below the snake's 0.16-0.54 m/s, so it can get out of the way [m/s]
       path_length: [0.5, 1.5]      # a segment 0.5-1.5 m long or a circle of that radius [m]
       clearance: 0.5               # [m], as random_static, over the whole path of a moving one
+  # Six static ones, three of them across the straight line to the goal: uniform placement (random_static)
+  # rarely stands in the way, so a policy that ignores obstacles reaches the goal nearly as often there; here
+  # every episode must go around something. Larger than random_static's, so that sliding along does not do.
+  random_blocking:
+    random:
+      count: 6                     # as random_static [1]
+      shapes: [box, cylinder]      # as random_static
+      box_side: [0.3, 0.8]         # up to a 0.8 m crate: wider than the serpentine's 0.3 m sway [m]
+      cylinder_radius: [0.15, 0.3] # [m]
+      height: 0.3                  # as random_static [m]
+      moving: 0                    # all static [1]
+      clearance: 0.5               # as random_static [m]
+      on_line: 3                   # half of them in the way [1]
+      line_offset: 0.1             # a centre at most 0.1 m off the line, less than the smallest half size: the
+                                   # line always crosses it [m]
   # A wall across the arena at x = 0 with one 0.8 m gap at y in [0.7, 1.5]: the straight line y = 0 is
   # blocked; through the gap the head travels about 3.6 m, around the wall's upper end (outside the arena)
   # about 4.9 m.

@@ -19,8 +19,8 @@
 # --overrides FILE merges run sections over the config of the trainings and evaluations (e.g. task: observation).
 # --task obstacles: the obstacle task (config/tasks/obstacles.yaml: the range sensor's state, 6 random static
 # obstacles): trains on the training terrain among random static layouts, evaluates each seed's best.pt, the
-# heuristic and the reactive avoider on every terrain with random static and with moving obstacles
-# (random_static, random_moving) and on every named map (on the training terrain), and writes
+# heuristic and the reactive avoider on every terrain with random static, with moving obstacles and with three
+# across the straight line (random_static, random_moving, random_blocking) and on every named map (on the training terrain), and writes
 # results/<run>/obstacles.{md,csv} (scripts/make_obstacle_table.py) and the learning curves. Not with --machines.
 # --machines spreads the jobs over the machines of FILE (config/machines.example.yaml; README: Several machines):
 # each job's nodes run on a machine through roslaunch <machine> (scripts/machine_job.sh), its outputs are copied
@@ -45,7 +45,7 @@ MACHINES_FILE=""
 FIRST_PORT=11900
 TASK=paper
 # The obstacle task's evaluation rows: layouts evaluated on every terrain, and named maps on the training terrain.
-OBSTACLE_LAYOUTS="random_static random_moving"
+OBSTACLE_LAYOUTS="random_static random_moving random_blocking"
 OBSTACLE_MAPS="wall_gap pegboard corridor_bend crossing"
 while (($#)); do
   case "$1" in

@@ -231,7 +231,7 @@ TEST(GoalReachable, MovingObstaclesCountWhereTheyAreAtTimeZero)
 TEST(ShippedObstacleLayouts, EveryLayoutLoadsAndPassesTheArenaChecks)
 {
   const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
-  const std::vector<std::string> expected = { "random_static", "random_moving", "wall_gap",
+  const std::vector<std::string> expected = { "random_static", "random_moving", "random_blocking", "wall_gap",
                                               "pegboard",      "corridor_bend", "crossing" };
   EXPECT_EQ(library.names(), expected);
   for (const std::string& name : library.names())
@@ -243,6 +243,8 @@ TEST(ShippedObstacleLayouts, EveryLayoutLoadsAndPassesTheArenaChecks)
   EXPECT_EQ(library.get("random_static").random()->count, 6);
   EXPECT_EQ(library.get("random_moving").random()->count, 8);
   EXPECT_EQ(library.get("random_moving").random()->moving, 2);
+  EXPECT_EQ(library.get("random_blocking").random()->count, 6);
+  EXPECT_EQ(library.get("random_blocking").random()->on_line, 3);
   int moving = 0;
   for (const Obstacle& o : library.get("crossing").map()->obstacles)
     moving += o.motion != ObstacleMotion::STATIC && o.speed > 0.0;
@@ -345,7 +347,7 @@ TEST(RandomLayoutDraw, ClearOfTheStartBodyAndTheGoalAndInsideTheArenaOverManySee
   const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
   std::mt19937_64 rng(2024);
   int moving_seen = 0, segments = 0, circles = 0;
-  for (const char* name : { "random_static", "random_moving" })
+  for (const char* name : { "random_static", "random_moving", "random_blocking" })
   {
     const ObstacleLayout& layout = library.get(name);
     const double clearance = layout.random()->clearance;
@@ -384,6 +386,48 @@ TEST(RandomLayoutDraw, ClearOfTheStartBodyAndTheGoalAndInsideTheArenaOverManySee
   EXPECT_EQ(moving_seen, 2 * 150);
   EXPECT_GT(segments, 0);
   EXPECT_GT(circles, 0);
+}
+
+TEST(RandomLayoutDraw, OnLineObstaclesStandAcrossTheStraightLineAndTheOthersAnywhere)
+{
+  const ObstacleLayout& layout = ObstacleLayoutLibrary::load(kShippedFile).get("random_blocking");
+  const RandomLayout& random = *layout.random();
+  ASSERT_EQ(random.on_line, 3);
+  std::mt19937_64 rng(77);
+  int others_on_line = 0, on_line_placed_elsewhere = 0;
+  for (std::uint64_t seed = 0; seed < 100; ++seed)
+  {
+    StartPose start;
+    PlanePoint goal;
+    drawStartAndGoal(rng, start, goal);
+    const std::vector<Obstacle> obstacles = drawLayout(layout, kArena, start, goal, kBody, seed);
+    ASSERT_EQ(obstacles.size(), 6u);
+    const PlanePoint head{ start.x, start.y };
+    const double dx = goal.x - head.x, dy = goal.y - head.y, length = std::hypot(dx, dy);
+    for (std::size_t i = 0; i < obstacles.size(); ++i)
+    {
+      const Obstacle& o = obstacles[i];
+      // The centre's position along the line (0 at the head, 1 at the goal) and its distance off it [m].
+      const double along = ((o.x - head.x) * dx + (o.y - head.y) * dy) / (length * length);
+      const double off = std::fabs((o.x - head.x) * dy - (o.y - head.y) * dx) / length;
+      const bool crosses = pathClearance(o, head, goal) == 0.0;
+      if (static_cast<int>(i) < random.on_line && !(along >= 0.0 && along <= 1.0 && off <= random.line_offset))
+        ++on_line_placed_elsewhere;  // the line had no room for it
+      else if (static_cast<int>(i) < random.on_line)
+      {
+        EXPECT_GE(along, 0.0) << "seed " << seed << " obstacle " << i;
+        EXPECT_LE(along, 1.0) << "seed " << seed << " obstacle " << i;
+        EXPECT_LE(off, random.line_offset + kTolerance) << "seed " << seed << " obstacle " << i;
+        EXPECT_TRUE(crosses) << "seed " << seed << " obstacle " << i;  // smallest half size 0.15 > offset 0.1 m
+      }
+      else
+        others_on_line += crosses;
+    }
+  }
+  // The three others are placed anywhere: few of their 300 cross the line (a 6 x 4 m arena); of the 300 for the
+  // line only those of short lines or lines over the start body went elsewhere.
+  EXPECT_LT(others_on_line, 100);
+  EXPECT_LT(on_line_placed_elsewhere, 30);
 }
 
 TEST(RandomLayoutDraw, ABlockingDrawIsRedrawnFromTheNextAttemptSeed)
@@ -511,6 +555,10 @@ TEST(BadObstacleLayouts, SizesRangesAndCounts)
           { "    random: {count: 2, moving: 3}\n",
             "test.yaml: layouts: test: random: key 'moving': value '3' is invalid: expected at most count (2)" },
           { "    random: {shapes: []}\n", "key 'shapes': value '[]'" },
+          { "    random: {count: 4, moving: 2, on_line: 3}\n",
+            "test.yaml: layouts: test: random: key 'on_line': value '3' is invalid: expected at most the static "
+            "obstacles, count - moving (2)" },
+          { "    random: {line_offset: -0.1}\n", "key 'line_offset': value '-0.1' is invalid" },
           { kMapHead + "        - {shape: box, length: -0.2}\n",
             "obstacles[0]: key 'length': value '-0.2' is invalid" },
           { kMapHead + "        - {shape: cylinder, radius: 0.0}\n",
@@ -559,7 +607,7 @@ TEST(BadObstacleLayouts, AnUnknownLayoutNameListsTheKnownOnes)
   const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
   const std::string error = errorOf([&] { library.get("wall_gapp"); });
   expectContains(error, kShippedFile + ": unknown obstacle layout 'wall_gapp': expected one of random_static, "
-                                       "random_moving, wall_gap, pegboard, corridor_bend, crossing");
+                                       "random_moving, random_blocking, wall_gap, pegboard, corridor_bend, crossing");
   expectContains(error, "(did you mean 'wall_gap'?)");
 }
 

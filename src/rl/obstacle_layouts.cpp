@@ -121,6 +121,8 @@ RandomLayout randomFromYaml(ConfigReader reader)
   r.speed = readRange(reader, "speed", r.speed, kMinPositive, kMaxSpeed, "m/s");
   r.path_length = readRange(reader, "path_length", r.path_length, kMinPositive, kMaxSize, "m");
   r.clearance = reader.getDouble("clearance", r.clearance, 0.0, kMaxSize);
+  r.on_line = reader.getInt("on_line", r.on_line, 0, kMaxObstacles);
+  r.line_offset = reader.getDouble("line_offset", r.line_offset, 0.0, kMaxSize);
   reader.finish();
   validateFrom(reader.context(), r);
   return r;
@@ -256,6 +258,10 @@ void RandomLayout::validate() const
   if (moving > count)
     throw ConfigError("key 'moving': value '" + std::to_string(moving) + "' is invalid: expected at most count (" +
                       std::to_string(count) + ")");
+  if (on_line > count - moving)
+    throw ConfigError("key 'on_line': value '" + std::to_string(on_line) +
+                      "' is invalid: expected at most the static obstacles, count - moving (" +
+                      std::to_string(count - moving) + ")");
   if (shapes.empty())
     throw ConfigError("key 'shapes': value '[]' is invalid: expected a list of names out of " +
                       describeChoices(kShapeNames));
@@ -359,6 +365,8 @@ YAML::Node obstacleLayoutToYaml(const ObstacleLayout& layout)
     random["speed"] = range(r->speed);
     random["path_length"] = range(r->path_length);
     random["clearance"] = doubleToYamlText(r->clearance);
+    random["on_line"] = r->on_line;
+    random["line_offset"] = doubleToYamlText(r->line_offset);
     entry["random"] = random;
     return entry;
   }
@@ -421,8 +429,22 @@ std::optional<std::vector<Obstacle>> drawRandomObstacles(const RandomLayout& ran
     bool placed = false;
     for (int attempt = 0; attempt < kMaxPlacementTries && !placed; ++attempt)
     {
-      o.x = uniformReal(rng, -arena.half_x + bounding, arena.half_x - bounding);
-      o.y = uniformReal(rng, -arena.half_y + bounding, arena.half_y - bounding);
+      if (i < random.on_line && attempt < kMaxPlacementTries / 2)
+      {
+        // A point of the line from the head to the goal, moved up to line_offset along its normal. A line with
+        // no room for it (short, or over the start body) leaves the second half of the tries to anywhere.
+        const double along = uniformReal(rng, 0.0, 1.0);
+        const double across = uniformReal(rng, -random.line_offset, random.line_offset);
+        const double dx = goal.x - head.x, dy = goal.y - head.y, length = std::hypot(dx, dy);
+        const double nx = length > 0.0 ? -dy / length : 0.0, ny = length > 0.0 ? dx / length : 0.0;
+        o.x = head.x + along * dx + across * nx;
+        o.y = head.y + along * dy + across * ny;
+      }
+      else
+      {
+        o.x = uniformReal(rng, -arena.half_x + bounding, arena.half_x - bounding);
+        o.y = uniformReal(rng, -arena.half_y + bounding, arena.half_y - bounding);
+      }
       if (o.motion != ObstacleMotion::STATIC)
       {
         // SEGMENT: from (x, y) `path` along the heading; CIRCLE: (x, y) on a circle of radius `path` whose

@@ -54,9 +54,16 @@ struct RandomLayout
   /// No footprint (anywhere on its path, for a moving one) within this of the goal point or of the snake's
   /// start body [m].
   double clearance = 0.5;
+  /// How many of the static obstacles (the first ones drawn) stand across the straight line from the start's
+  /// head to the goal: the centre on that line, at most `line_offset` [m] to either side of it. Uniform
+  /// placement rarely blocks the line (a goal-seeking heuristic then meets few obstacles); these do, unless
+  /// the line has no room for one (short, or over the start body; then it is placed anywhere).
+  int on_line = 0;
+  double line_offset = 0.2;  ///< [m]
 
   /// Throws ConfigError "key '<key>': value '<v>' is invalid: expected ..." (no source prefix) for a rule
-  /// between fields the reader cannot check alone: moving > count, no shape, no motion with moving obstacles.
+  /// between fields the reader cannot check alone: moving > count, on_line > count - moving, no shape, no
+  /// motion with moving obstacles.
   void validate() const;
 };
 
@@ -149,8 +156,9 @@ std::uint64_t layoutAttemptSeed(std::uint64_t episode_seed, int attempt);
 
 /// One draw of `random` from `attempt_seed`, without the reachability check: the static obstacles first, then
 /// the moving ones (so the same static spec gives the same static obstacles with or without moving ones); each
-/// one's shape, size, motion, speed and path length, then positions until it is inside the arena and at least
-/// `clearance` from the goal and the start body over its whole path. std::nullopt when an obstacle finds no
+/// one's shape, size, motion, speed and path length, then positions (the first `on_line` ones near the line from
+/// the head to the goal for half of the tries, the others anywhere) until it is inside the arena and at least `clearance` from the
+/// goal and the start body over its whole path. std::nullopt when an obstacle finds no
 /// position in kMaxPlacementTries.
 std::optional<std::vector<Obstacle>> drawRandomObstacles(const RandomLayout& random, const ArenaBox& arena,
                                                          const StartPose& start, const PlanePoint& goal,
