@@ -1,14 +1,17 @@
 #!/usr/bin/env python3
-"""The obstacle task's table: success, collision steps and steps per episode of the learned policy (mean and
-spread over the seeds) and of the baselines, per row (a layout on a terrain, or a named map).
+"""The obstacle task's table: success, success without contact, collision steps and steps per episode of the
+learned policy (mean and spread over the seeds) and of the baselines, per row (a layout on a terrain, or a named
+map). Without contact: the share of episodes that reached the goal with no step in contact with an obstacle (from
+the episodes CSV beside each summary): the snake slides around convex obstacles, so a policy that ignores them
+still reaches the goal often, but not without touching them.
 
 usage: make_obstacle_table.py --results RESULTS_DIR --terrain TRAIN_TERRAIN --layouts "random_static ..."
                               --maps "wall_gap ..." [--out-md obstacles.md] [--out-csv obstacles.csv]
 
 RESULTS_DIR/seed_<S>/eval/<layout>/checkpoint/<terrain>_summary.csv and
 RESULTS_DIR/baselines/eval/<layout>/<policy>/<terrain>_summary.csv, as scripts/run.sh --task obstacles writes
-them: every layout of --layouts on every terrain, every map of --maps on --terrain. A row a seed or a baseline
-lacks is an error (exit 1), never averaged over fewer runs.
+them (and the <terrain>_episodes.csv beside each): every layout of --layouts on every terrain, every map of --maps
+on --terrain. A row a seed or a baseline lacks is an error (exit 1), never averaged over fewer runs.
 """
 import argparse
 import csv
@@ -23,6 +26,16 @@ POLICY_ORDER = ["checkpoint", "heuristic", "avoider"]
 def read_summary(path):
     with path.open(newline="") as handle:
         return next(csv.DictReader(handle))
+
+
+def contact_free_share(summary_path):
+    """The share of the episodes of <terrain>_episodes.csv beside the summary that reached the goal without a
+    collision step."""
+    episodes_path = summary_path.with_name(summary_path.name.replace("_summary.csv", "_episodes.csv"))
+    with episodes_path.open(newline="") as handle:
+        episodes = list(csv.DictReader(handle))
+    clean = sum(1 for e in episodes if e["reached_goal"] == "1" and int(e["collision_steps"]) == 0)
+    return clean / len(episodes) if episodes else 0.0
 
 
 def spread(values):
@@ -50,9 +63,9 @@ def main():
         return 2
 
     missing, csv_rows = [], []
-    header = ("| layout | terrain | policy | success (mean over seeds) | spread | per seed | collision steps / episode | "
-              "mean steps |")
-    lines = [header, "|---|---|---|---:|---|---|---:|---:|"]
+    header = ("| layout | terrain | policy | success (mean over seeds) | spread | per seed | without contact | "
+              "collision steps / episode | mean steps |")
+    lines = [header, "|---|---|---|---:|---|---|---:|---:|---:|"]
     for layout, terrain in rows:
         runs = [("checkpoint", [(s, args.results / f"seed_{s}/eval/{layout}/checkpoint/{terrain}_summary.csv")
                                 for s in seeds])]
@@ -62,28 +75,31 @@ def main():
                 continue
             summaries = []
             for seed, path in paths:
-                if path.exists():
-                    summaries.append((seed, read_summary(path)))
+                if path.exists() and path.with_name(path.name.replace("_summary.csv", "_episodes.csv")).exists():
+                    summaries.append((seed, read_summary(path), contact_free_share(path)))
                 else:
                     missing.append(f"{policy} on {layout} / {terrain}" + (f" (seed {seed})" if seed != "-" else ""))
             if len(summaries) != len(paths):
                 continue
-            success = [float(r["efficiency"]) for _, r in summaries]
-            collisions = statistics.mean(float(r["mean_collision_steps"]) for _, r in summaries)
-            steps = statistics.mean(float(r["mean_steps"]) for _, r in summaries)
+            success = [float(r["efficiency"]) for _, r, _ in summaries]
+            clean = statistics.mean(c for _, _, c in summaries)
+            collisions = statistics.mean(float(r["mean_collision_steps"]) for _, r, _ in summaries)
+            steps = statistics.mean(float(r["mean_steps"]) for _, r, _ in summaries)
             per_seed = " / ".join(f"{v:.0%}" for v in success) if policy == "checkpoint" else ""
             lines.append(f"| {layout} | {terrain} | {policy} | {statistics.mean(success):.0%} | {spread(success)} | "
-                         f"{per_seed} | {collisions:.2f} | {steps:.1f} |")
+                         f"{per_seed} | {clean:.0%} | {collisions:.2f} | {steps:.1f} |")
             csv_rows.append({"layout": layout, "terrain": terrain, "policy": policy, "runs": len(summaries),
                              "success_mean": f"{statistics.mean(success):.4f}",
                              "success_min": f"{min(success):.4f}", "success_max": f"{max(success):.4f}",
+                             "contact_free_success": f"{clean:.4f}",
                              "collision_steps": f"{collisions:.4f}", "mean_steps": f"{steps:.4f}"})
     if missing:
         print("make_obstacle_table.py: missing evaluations (a node failed?): " + ", ".join(missing), file=sys.stderr)
         return 1
     text = "\n".join(["# The obstacle task (measured)", "",
                       f"Learned policy: best.pt of seeds {', '.join(seeds) or '-'}; "
-                      "success = the share of episodes that reached the goal.", ""] + lines) + "\n"
+                      "success = the share of episodes that reached the goal; without contact = the share that reached it "
+                      "with no step in contact with an obstacle.", ""] + lines) + "\n"
     print(text)
     if args.out_md:
         args.out_md.write_text(text)

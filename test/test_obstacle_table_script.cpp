@@ -1,6 +1,6 @@
 // scripts/make_obstacle_table.py, the last step of scripts/run.sh --task obstacles: per row (a layout on a terrain,
-// a named map) the learned policy's success as mean and spread over seeds, collision steps and steps, the baselines
-// beside it; a row a seed did not evaluate fails naming it. And run.sh's refusals of a bad --task.
+// a named map) the learned policy's success as mean and spread over seeds, success without contact, collision steps
+// and steps, the baselines beside it; a row a seed did not evaluate fails naming it. And run.sh's refusals of a bad --task.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -23,9 +23,10 @@ protected:
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
-  // One summary row as evaluate_node writes it, under <run>/eval/<layout>/<policy>/.
+  // One summary row as evaluate_node writes it, under <run>/eval/<layout>/<policy>/, and its 50 episodes: the first
+  // `successes` reached the goal, the first `clean` of them with no collision step.
   void writeSummary(const std::string& run, const std::string& layout, const std::string& policy,
-                    const std::string& terrain, int successes, double collision_steps, double steps)
+                    const std::string& terrain, int successes, int clean, double collision_steps, double steps)
   {
     const auto eval_dir = dir_ / run / "eval" / layout / policy;
     std::filesystem::create_directories(eval_dir);
@@ -34,6 +35,12 @@ protected:
            "total_sim_time,total_wall_time,mean_collision_steps\n"
         << terrain << "," << policy << ",50," << successes << ",0," << successes / 50.0 << ",10," << steps << ","
         << steps << ",600,20," << collision_steps << "\n";
+    std::ofstream episodes(eval_dir / (terrain + "_episodes.csv"));
+    episodes << "terrain,policy,episode,seed,reached_goal,failed,steps,reward,sim_time,wall_time,final_distance,"
+                "collision_steps\n";
+    for (int i = 0; i < 50; ++i)
+      episodes << terrain << "," << policy << "," << i + 1 << ",7," << (i < successes) << ",0,20,1.0,20,0.1,"
+               << (i < successes ? 0.5 : 2.0) << "," << (i < clean ? 0 : 3) << "\n";
   }
 
   void writeAll(bool skip_one)
@@ -41,14 +48,15 @@ protected:
     for (const char* terrain : kTerrains)
       for (const char* run : { "seed_1", "seed_2" })
         if (!(skip_one && std::string(run) == "seed_2" && std::string(terrain) == "wooden"))
-          writeSummary(run, "random_static", "checkpoint", terrain, std::string(run) == "seed_1" ? 50 : 48, 0.5, 20);
+          writeSummary(run, "random_static", "checkpoint", terrain, std::string(run) == "seed_1" ? 50 : 48,
+                       std::string(run) == "seed_1" ? 40 : 30, 0.5, 20);
     for (const char* terrain : kTerrains)
       for (const char* policy : { "heuristic", "avoider" })
-        writeSummary("baselines", "random_static", policy, terrain, 45, 2.25, 18);
+        writeSummary("baselines", "random_static", policy, terrain, 45, 5, 2.25, 18);
     for (const char* run : { "seed_1", "seed_2" })
-      writeSummary(run, "wall_gap", "checkpoint", "mud", 47, 1.0, 40);
+      writeSummary(run, "wall_gap", "checkpoint", "mud", 47, 20, 1.0, 40);
     for (const char* policy : { "heuristic", "avoider" })
-      writeSummary("baselines", "wall_gap", policy, "mud", 10, 30.0, 90);
+      writeSummary("baselines", "wall_gap", policy, "mud", 10, 0, 30.0, 90);
   }
 
   snake_ddqn::test::ProcessResult run()
@@ -68,17 +76,22 @@ TEST_F(ObstacleTableScript, MeanAndSpreadOverSeedsBesideTheBaselines)
   writeAll(false);
   const auto r = run();
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // (100% + 96%) / 2 = 98%, spread 96..100%, std 2 points.
-  EXPECT_NE(r.out.find("| random_static | wooden | checkpoint | 98% | 96%..100%, std 2.0 pts | 100% / 96% | 0.50 | 20.0 |"),
+  // (100% + 96%) / 2 = 98%, spread 96..100%, std 2 points; without contact (40 + 30) / 2 / 50 = 70%.
+  EXPECT_NE(r.out.find("| random_static | wooden | checkpoint | 98% | 96%..100%, std 2.0 pts | 100% / 96% | 70% | 0.50 | "
+                       "20.0 |"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("| random_static | wooden | avoider | 90% |  |  | 2.25 | 18.0 |"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("| wall_gap | mud | checkpoint | 94% |"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("| wall_gap | mud | heuristic | 20% |  |  | 30.00 | 90.0 |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| random_static | wooden | avoider | 90% |  |  | 10% | 2.25 | 18.0 |"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("| wall_gap | mud | checkpoint | 94% | 94%..94%, std 0.0 pts | 94% / 94% | 40% |"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("| wall_gap | mud | heuristic | 20% |  |  | 0% | 30.00 | 90.0 |"), std::string::npos) << r.out;
   std::ifstream csv(dir_ / "obstacles.csv");
   std::string header;
   std::getline(csv, header);
-  EXPECT_EQ(header, "layout,terrain,policy,runs,success_mean,success_min,success_max,collision_steps,mean_steps");
+  EXPECT_EQ(header, "layout,terrain,policy,runs,success_mean,success_min,success_max,contact_free_success,collision_steps,"
+                    "mean_steps");
 }
 
 TEST_F(ObstacleTableScript, ARowMissingForOneSeedFailsAndIsNamed)
