@@ -46,3 +46,6 @@ training:
   validation_episodes: 20       # greedy episodes per validation, the same ones every time [episodes]
   validation_seed: 7            # their seeds (the evaluation's are 2021); with a terrain randomisation each
                                 # validation episode's terrain is drawn from its seed
+  demonstration_episodes: 0     # the first ones acted by `demonstrator` and learned from; never best.pt; 0: the
+                                # paper (epsilon-greedy throughout); not with overlap_physics [episodes]
+  demonstrator: heuristic       # heuristic (the 15-degree baseline) | avoider (the obstacle task's reactive one)

@@ -1,6 +1,6 @@
 // The Trainer: episodes, records, CSV logs, best/latest checkpoints, target sync every N episodes, stop
 // conditions, exact reproducibility from one seed, learning the tiny environment, a short SnakeTask run,
-// model selection by validation.
+// model selection by validation, demonstration episodes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -502,6 +502,104 @@ TEST(Trainer, ModelSelectionByValidation)
   EXPECT_EQ(validationRows(resumed_dir.file("validation.csv")), rows);
   EXPECT_DOUBLE_EQ(resumed.bestValidationReward(), best);
   EXPECT_EQ(readCheckpointInfo(resumed_dir.file("best.pt")).episode, best_episode);
+}
+
+/// The tiny environment that also records, before every step, the action the heuristic would take and the
+/// action taken.
+class RecordingTinyEnvironment : public TinyEnvironment
+{
+public:
+  StepResult step(int action) override
+  {
+    heuristic_actions.push_back(heuristic_.selectAction(observe(), info()));
+    taken_actions.push_back(action);
+    return TinyEnvironment::step(action);
+  }
+  std::vector<int> heuristic_actions, taken_actions;
+
+private:
+  HeuristicPolicy heuristic_{ HeuristicPolicy::kDefaultThresholdDeg };
+};
+
+/// smallAgent with learning from the 16th transition on: the heuristic reaches the tiny goal in about 4 steps.
+AgentConfig earlyLearningAgent()
+{
+  AgentConfig a = test::smallAgent();
+  a.min_replay_size = 16;
+  a.batch_size = 16;
+  return a;
+}
+
+TrainingConfig demonstratedTraining(const std::string& dir, int episodes)
+{
+  TrainingConfig t = test::smallTraining(dir, episodes);
+  t.demonstration_episodes = 7;
+  t.demonstrator = "heuristic";
+  return t;
+}
+
+TEST(Trainer, DemonstrationEpisodesAreActedByTheDemonstratorLearnedFromAndNeverBest)
+{
+  TempDir dir("trainer_demonstrations"), resumed_dir("trainer_demonstrations_resumed");
+  RecordingTinyEnvironment env;
+  Trainer trainer(earlyLearningAgent(), demonstratedTraining(dir.path(), 10), env);
+  const Recorded run = record(trainer);
+  ASSERT_EQ(run.episodes.size(), 10u);
+  ASSERT_EQ(env.taken_actions.size(), run.steps.size());
+  std::size_t demonstrated_steps = 0, own_steps_unlike_heuristic = 0;
+  bool learned_in_demonstrations = false;
+  for (std::size_t i = 0; i < run.steps.size(); ++i)
+  {
+    if (run.steps[i].episode <= 7)
+    {
+      ++demonstrated_steps;
+      EXPECT_EQ(env.taken_actions[i], env.heuristic_actions[i]) << "step " << i + 1;
+      learned_in_demonstrations = learned_in_demonstrations || !std::isnan(run.steps[i].loss);
+    }
+    else
+      own_steps_unlike_heuristic += env.taken_actions[i] != env.heuristic_actions[i];
+  }
+  EXPECT_GT(demonstrated_steps, 16u);  // more than min_replay_size: gradient steps began during them
+  EXPECT_TRUE(learned_in_demonstrations);
+  EXPECT_GT(own_steps_unlike_heuristic, 0u);  // epsilon-greedy from episode 8 (epsilon still near 1)
+  // best.pt: never a demonstrated episode; the first own one is the first candidate.
+  for (const EpisodeRecord& e : run.episodes)
+    EXPECT_TRUE(e.episode > 7 || !e.new_best) << "episode " << e.episode;
+  EXPECT_TRUE(run.episodes[7].new_best);
+
+  // Resumed inside the demonstrations (latest.pt of episode 5), the run goes on as if never stopped.
+  {
+    RecordingTinyEnvironment first_env;
+    Trainer first(earlyLearningAgent(), demonstratedTraining(resumed_dir.path(), 5), first_env);
+    record(first);
+  }
+  RecordingTinyEnvironment resumed_env;
+  Trainer resumed(earlyLearningAgent(), demonstratedTraining(resumed_dir.path(), 10), resumed_env);
+  resumed.resume(resumed_dir.file("latest.pt"));
+  const Recorded rest = record(resumed);
+  ASSERT_EQ(rest.episodes.size(), 5u);
+  const std::size_t offset = run.steps.size() - rest.steps.size();
+  for (std::size_t i = 0; i < rest.steps.size(); ++i)
+  {
+    ASSERT_EQ(rest.steps[i].action, run.steps[offset + i].action) << "step " << offset + i + 1;
+    ASSERT_TRUE(sameDouble(rest.steps[i].loss, run.steps[offset + i].loss)) << "step " << offset + i + 1;
+  }
+  EXPECT_TRUE(equalNets(storedNet(resumed_dir.file("latest.pt"), "online"), storedNet(dir.file("latest.pt"), "online")));
+}
+
+TEST(Trainer, DemonstrationsNeedAKnownDemonstratorAndNoOverlappedPhysics)
+{
+  TrainingConfig t = demonstratedTraining("unused", 10);
+  t.demonstrator = "oracle";
+  test::expectContains(test::errorOf([&] { t.validate(); }),
+                       "training: key 'demonstrator': value 'oracle' is invalid: expected one of heuristic, avoider");
+  t.demonstrator = "avoider";
+  t.overlap_physics = true;
+  test::expectContains(test::errorOf([&] { t.validate(); }),
+                       "training: key 'demonstration_episodes': value '7' is invalid: expected 0 with "
+                       "overlap_physics true");
+  t.demonstration_episodes = 0;
+  EXPECT_NO_THROW(t.validate());
 }
 
 TEST(Trainer, ModelSelectionByValidationNeedsItsOwnEnvironment)

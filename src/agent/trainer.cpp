@@ -52,11 +52,24 @@ bool Trainer::Impl::runEpisode(const std::function<bool()>& should_stop)
   int loss_count = 0;
 
   // Observe the first state s_1 (the episode's randomness from the environment stream).
-  Observation state = stepper->reset(env_rng());
+  const std::uint64_t episode_seed = env_rng();
+  Observation state = stepper->reset(episode_seed);
+  const bool demonstrating = demonstrates(rec.episode);
+  if (demonstrating)
+    demonstrator->beginEpisode(episode_seed);
   for (;;)
   {
-    // a_t: with probability epsilon a uniform action, else argmax_a Q(s_t, a).
-    const ActionChoice choice = stepper->choose(state, epsilonNow());
+    // a_t: with probability epsilon a uniform action, else argmax_a Q(s_t, a); in a demonstration episode the
+    // demonstrator's (no exploration draw, so the stream is where the first own episode needs it either way).
+    ActionChoice choice;
+    if (demonstrating)
+    {
+      choice.epsilon = epsilonNow();
+      agent->greedyAction(state, &choice.max_q);
+      choice.action = demonstrator->selectAction(state, env.info());
+    }
+    else
+      choice = stepper->choose(state, epsilonNow());
     // Execute a_t, observe r_t and s_t+1.
     StepResult result = stepper->step(choice.action);
     if (!std::isfinite(result.reward))
@@ -175,9 +188,10 @@ void Trainer::Impl::endEpisode(EpisodeRecord& rec, std::chrono::steady_clock::ti
   rec.total_wall_time = progress.total_wall_time;
   rec.total_sim_time = progress.total_sim_time;
 
-  // The highest episodic reward so far (a cut-short episode does not count) is the paper's model selection;
+  // The highest episodic reward so far (a cut-short or demonstrated episode does not count) is the paper's model
+  // selection;
   // with model selection by validation, best.pt follows the validations instead.
-  const bool highest_reward = !rec.interrupted && rec.reward > progress.best_reward;
+  const bool highest_reward = !rec.interrupted && !demonstrates(rec.episode) && rec.reward > progress.best_reward;
   if (highest_reward)
     progress.best_reward = rec.reward;
   std::optional<ValidationRecord> validation;
@@ -306,6 +320,8 @@ Trainer::Trainer(const AgentConfig& agent, const TrainingConfig& training, Envir
   m.replay_rng.seed(streamSeed(training.seed, kReplayStream));
   torch::manual_seed(streamSeed(training.seed, kTorchStream));
   m.agent = std::make_unique<DdqnAgent>(agent, env.actionCount(), env.encoder());
+  if (training.demonstration_episodes > 0)
+    m.demonstrator = makeBaselinePolicy(training.demonstrator, env.actionCount(), HeuristicPolicy::kDefaultThresholdDeg);
 }
 
 Trainer::~Trainer() = default;

@@ -15,6 +15,7 @@
 #include "snake_ddqn/agent/trainer.h"
 #include "snake_ddqn/agent/training_state.h"
 #include "snake_ddqn/rl/epsilon_schedule.h"
+#include "snake_ddqn/rl/evaluator.h"
 #include "snake_ddqn/rl/replay_memory.h"
 #include "snake_ddqn/rl/run_directory.h"
 
@@ -40,6 +41,7 @@ struct Trainer::Impl
   EpsilonSchedule schedule;
   ReplayMemory memory;
   std::unique_ptr<DdqnAgent> agent;
+  std::unique_ptr<Policy> demonstrator;  ///< acts the first demonstration_episodes episodes; null without them
   std::mt19937_64 env_rng, explore_rng, replay_rng;
   /// Counters and statistics; its epsilon, replay and config fields are filled when a checkpoint is written.
   TrainingState progress;
@@ -57,6 +59,8 @@ struct Trainer::Impl
   std::function<void(const ValidationRecord&)> validation_callback;
 
   double epsilonNow() const { return schedule.value(progress.total_steps); }
+  /// Whether episode `episode` (1-based) is acted by the demonstrator.
+  bool demonstrates(int episode) const { return episode <= training.demonstration_episodes; }
 
   /// The run directory, opened once (resume() before it).
   OutputDirReport openOutputDir();

@@ -1,5 +1,6 @@
 #include "snake_ddqn/rl/agent_config.h"
 
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@ constexpr long long kMaxSteps = 1000000000000LL;
 const std::vector<std::string> kTargetNames = { "double_dqn", "dqn" };
 const std::vector<std::string> kLossNames = { "mse", "huber" };
 const std::vector<std::string> kSelectionNames = { "episode_reward", "validation" };
+const std::vector<std::string> kDemonstratorNames = { "heuristic", "avoider" };
 
 /// A constant of Table I that is part of the architecture: only the paper's choice is implemented.
 template <class S, const char* kName>
@@ -101,6 +103,12 @@ const FieldTable<TrainingConfig>& trainingFields()
     field("validation_episodes", &T::validation_episodes, 1, kMaxCount, "episodes", "greedy episodes per validation"),
     field("validation_seed", &T::validation_seed, 0, std::numeric_limits<long long>::max(), "",
           "seeds the validation episodes"),
+    field("demonstration_episodes", &T::demonstration_episodes, 0, kMaxCount, "episodes",
+          "the first ones acted by the demonstrator"),
+    field("demonstrator",
+          NamedMember<T>{ [](const T& t) { return t.demonstrator; },
+                          [](T& t, const std::string& v) { t.demonstrator = v; } },
+          kDemonstratorNames, "the baseline policy of the demonstration episodes"),
   };
   return table;
 }
@@ -146,6 +154,11 @@ void TrainingConfig::validate() const
   checkFields("training", trainingFields(), *this);
   if (output_dir.empty())
     failKey("training", "output_dir", output_dir, "a non-empty directory path");
+  if (std::find(kDemonstratorNames.begin(), kDemonstratorNames.end(), demonstrator) == kDemonstratorNames.end())
+    failKey("training", "demonstrator", demonstrator, "one of " + describeChoices(kDemonstratorNames));
+  if (demonstration_episodes > 0 && overlap_physics)
+    failKey("training", "demonstration_episodes", std::to_string(demonstration_episodes),
+            "0 with overlap_physics true (its early step acts before the demonstrator could)");
 }
 
 namespace

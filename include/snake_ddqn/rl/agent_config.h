@@ -96,6 +96,12 @@ struct TrainingConfig
   int validation_every = 25;          ///< with model_selection VALIDATION [episodes]
   int validation_episodes = 20;       ///< greedy episodes per validation [episodes]
   std::uint64_t validation_seed = 7;  ///< the validation episodes' seeds (unlike the evaluation's 2021)
+  /// The first demonstration_episodes episodes are acted by `demonstrator` (a baseline policy: heuristic or
+  /// avoider) instead of epsilon-greedy, and learned from like the agent's own (Q-learning is off-policy);
+  /// none of them makes best.pt. 0 (the paper): epsilon-greedy from the first episode. Not with
+  /// overlap_physics (its early step acts before the demonstrator could).
+  int demonstration_episodes = 0;
+  std::string demonstrator = "heuristic";
 
   void validate() const;
 };
