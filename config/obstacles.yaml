@@ -79,6 +79,22 @@ layouts:
       on_line: 3                   # half of them in the way [1]
       line_offset: 0.1             # a centre at most 0.1 m off the line, less than the smallest half size: the
                                    # line always crosses it [m]
+  # random_blocking's six and two moving ones (random_moving's motions and speeds): what a policy meets that
+  # must go around obstacles in its way and let moving ones pass (a training layout).
+  random_blocking_moving:
+    random:
+      count: 8                     # random_blocking's six plus two [1]
+      shapes: [box, cylinder]      # as random_blocking
+      box_side: [0.3, 0.8]         # as random_blocking [m]
+      cylinder_radius: [0.15, 0.3] # [m]
+      height: 0.3                  # [m]
+      moving: 2                    # the last two of the eight [1]
+      motions: [segment, circle]   # as random_moving
+      speed: [0.05, 0.15]          # as random_moving [m/s]
+      path_length: [0.5, 1.2]      # random_moving's 1.5 m circle would not fit with a 0.8 m crate [m]
+      clearance: 0.5               # [m]
+      on_line: 3                   # as random_blocking [1]
+      line_offset: 0.1             # [m]
   # A wall across the arena at x = 0 with one 0.8 m gap at y in [0.7, 1.5]: the straight line y = 0 is
   # blocked; through the gap the head travels about 3.6 m, around the wall's upper end (outside the arena)
   # about 4.9 m.

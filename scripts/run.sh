@@ -321,8 +321,10 @@ paths_figure() {
   shift 2
   for layout in "$@"; do
     local overrides=()
-    [[ "$TASK" == paper ]] || overrides=(--overrides "$REPO/config/tasks/$TASK.yaml" --overrides "$OUT/paths/$layout.yaml")
+    # The layout's file last: an --overrides file's task.obstacles (the training's layout) must not replace it.
+    [[ "$TASK" == paper ]] || overrides=(--overrides "$REPO/config/tasks/$TASK.yaml")
     [[ -z "$OVERRIDES" ]] || overrides+=(--overrides "$OVERRIDES")
+    [[ "$TASK" == paper ]] || overrides+=(--overrides "$OUT/paths/$layout.yaml")
     mkdir -p "$OUT/paths"
     printf 'task: {obstacles: %s}\n' "$layout" > "$OUT/paths/$layout.yaml"
     "$REPO/.catkin_ws/devel/lib/snake_ddqn/snake_evaluate" --out "$OUT/paths" --terrain "$TRAIN_TERRAIN" \

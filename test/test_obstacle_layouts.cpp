@@ -231,8 +231,9 @@ TEST(GoalReachable, MovingObstaclesCountWhereTheyAreAtTimeZero)
 TEST(ShippedObstacleLayouts, EveryLayoutLoadsAndPassesTheArenaChecks)
 {
   const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
-  const std::vector<std::string> expected = { "random_static", "random_moving", "random_blocking", "wall_gap",
-                                              "pegboard",      "corridor_bend", "crossing" };
+  const std::vector<std::string> expected = { "random_static", "random_moving", "random_blocking",
+                                              "random_blocking_moving", "wall_gap", "pegboard", "corridor_bend",
+                                              "crossing" };
   EXPECT_EQ(library.names(), expected);
   for (const std::string& name : library.names())
   {
@@ -347,7 +348,7 @@ TEST(RandomLayoutDraw, ClearOfTheStartBodyAndTheGoalAndInsideTheArenaOverManySee
   const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
   std::mt19937_64 rng(2024);
   int moving_seen = 0, segments = 0, circles = 0;
-  for (const char* name : { "random_static", "random_moving", "random_blocking" })
+  for (const char* name : { "random_static", "random_moving", "random_blocking", "random_blocking_moving" })
   {
     const ObstacleLayout& layout = library.get(name);
     const double clearance = layout.random()->clearance;
@@ -383,7 +384,7 @@ TEST(RandomLayoutDraw, ClearOfTheStartBodyAndTheGoalAndInsideTheArenaOverManySee
       }
     }
   }
-  EXPECT_EQ(moving_seen, 2 * 150);
+  EXPECT_EQ(moving_seen, 2 * 2 * 150);
   EXPECT_GT(segments, 0);
   EXPECT_GT(circles, 0);
 }
@@ -607,7 +608,8 @@ TEST(BadObstacleLayouts, AnUnknownLayoutNameListsTheKnownOnes)
   const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
   const std::string error = errorOf([&] { library.get("wall_gapp"); });
   expectContains(error, kShippedFile + ": unknown obstacle layout 'wall_gapp': expected one of random_static, "
-                                       "random_moving, random_blocking, wall_gap, pegboard, corridor_bend, crossing");
+                                       "random_moving, random_blocking, random_blocking_moving, wall_gap, pegboard, "
+                                       "corridor_bend, crossing");
   expectContains(error, "(did you mean 'wall_gap'?)");
 }
 
