@@ -18,7 +18,8 @@
 # around it (a terrain_randomisation file, e.g. config/randomised.yaml with --train-terrain default);
 # --overrides FILE merges run sections over the config of the trainings and evaluations (e.g. task: observation).
 # --task obstacles: the obstacle task (config/tasks/obstacles.yaml: the range sensor's state, 6 random static
-# obstacles): trains on the training terrain among random static layouts, evaluates each seed's best.pt, the
+# obstacles, 3 of them across the line to the goal; best.pt by validation): trains on the training terrain among
+# those layouts (random_blocking), evaluates each seed's best.pt, the
 # heuristic and the reactive avoider on every terrain with random static, with moving obstacles and with three
 # across the straight line (random_static, random_moving, random_blocking) and on every named map (on the training terrain), and writes
 # results/<run>/obstacles.{md,csv} (scripts/make_obstacle_table.py) and the learning curves. Not with --machines.
@@ -340,9 +341,9 @@ if [[ "$TASK" == obstacles ]]; then
     --layouts "$OBSTACLE_LAYOUTS" --maps "$OBSTACLE_MAPS" --out-md "$OUT/obstacles.md" --out-csv "$OUT/obstacles.csv"
   /usr/bin/python3 "$REPO/scripts/plot_results.py" --train "$OUT/seed_$first_seed/train" --out "$OUT"
   paths_figure "$OUT/paths_checkpoint.png" "--policy checkpoint --checkpoint $OUT/seed_$first_seed/train/best.pt" \
-    $OBSTACLE_MAPS random_static
+    $OBSTACLE_MAPS random_blocking
   for policy in $baseline_policies; do
-    paths_figure "$OUT/paths_$policy.png" "--policy $policy" $OBSTACLE_MAPS random_static
+    paths_figure "$OUT/paths_$policy.png" "--policy $policy" $OBSTACLE_MAPS random_blocking
   done
   phase "done"
   echo "[run] total $SECONDS s"

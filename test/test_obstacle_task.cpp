@@ -178,8 +178,11 @@ TEST(ObstacleTask, TheShippedTaskFilesAreThePapersAndTheObstacleTask)
   sources.override_files = { kConfigDir + "/tasks/obstacles.yaml" };
   const RunConfig obstacles = loadRunConfig(sources);
   ASSERT_TRUE(obstacles.obstacle_layout);
-  EXPECT_EQ(obstacles.obstacle_layout->name, "random_static");
+  EXPECT_EQ(obstacles.obstacle_layout->name, "random_blocking");
   EXPECT_EQ(obstacles.task.observation, TaskObservation::OBSTACLES);
+  // Its training keeps best.pt by validation: one lucky, nearly empty random layout must not choose it.
+  EXPECT_EQ(obstacles.training.model_selection, ModelSelection::VALIDATION);
+  EXPECT_EQ(obstacles.training.validation_every, 50);
 }
 
 TEST(ObstacleTask, TheArenaIsWalledWithObstaclesOnly)
