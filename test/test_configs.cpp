@@ -60,15 +60,23 @@ TEST(ShippedConfig, EveryYamlFileLoads)
       EXPECT_NO_THROW(snake_ddqn::ObstacleLayoutLibrary::load(path));
     else if (name == "sweep.yaml")
       EXPECT_NO_THROW(snake_ddqn::loadSweepConfig(path));
-    else if (name == "randomised.yaml" || name == "observation_history.yaml")  // override files of a run
+    else if (name == "randomised.yaml" || name == "observation_history.yaml" ||
+             name == "generalising.yaml")  // override files of a run
     {
       snake_ddqn::RunSources sources;
       sources.config_dir = kConfigDir;
       sources.terrain = "default";
       sources.override_files = { path };
       const snake_ddqn::RunConfig run = snake_ddqn::loadRunConfig(sources);
-      EXPECT_TRUE(name == "randomised.yaml" ? run.terrain_randomisation.enabled()
-                                            : run.task.observation == snake_ddqn::TaskObservation::HISTORY);
+      if (name == "randomised.yaml")
+        EXPECT_TRUE(run.terrain_randomisation.enabled());
+      else
+        EXPECT_EQ(run.task.observation, snake_ddqn::TaskObservation::HISTORY);
+      if (name == "generalising.yaml")
+      {
+        EXPECT_EQ(run.training.demonstration_episodes, 150);
+        EXPECT_EQ(run.training.demonstrator, "heuristic");
+      }
     }
     else if (name == "machines.example.yaml")
       continue;  // scripts/machines.py reads it; test_run_machines loads it
@@ -77,7 +85,7 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     ++loaded;
   }
   closedir(dir);
-  EXPECT_EQ(loaded, 9);
+  EXPECT_EQ(loaded, 10);
 }
 
 TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)
