@@ -76,6 +76,7 @@ TEST(ShippedConfig, EveryYamlFileLoads)
       {
         EXPECT_EQ(run.training.demonstration_episodes, 150);
         EXPECT_EQ(run.training.demonstrator, "heuristic");
+        EXPECT_EQ(run.training.model_selection, snake_ddqn::ModelSelection::VALIDATION);
       }
     }
     else if (name == "machines.example.yaml")
