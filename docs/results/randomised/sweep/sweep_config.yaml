@@ -29,7 +29,7 @@ base_terrain_definition:
   angular_damping: 0.0
   contact_stiffness: 0.0
   contact_damping: 0.0
-checkpoint: /tmp/exp13/demo150/best.pt
+checkpoint: results/randomised_demonstrations_val/seed_1/train/best.pt
 heuristic_threshold_deg: 15
 run:
   config_dir: /work/main/.catkin_ws/src/snake_ddqn/config
