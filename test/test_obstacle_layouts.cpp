@@ -391,7 +391,8 @@ TEST(RandomLayoutDraw, ClearOfTheStartBodyAndTheGoalAndInsideTheArenaOverManySee
 
 TEST(RandomLayoutDraw, OnLineObstaclesStandAcrossTheStraightLineAndTheOthersAnywhere)
 {
-  const ObstacleLayout& layout = ObstacleLayoutLibrary::load(kShippedFile).get("random_blocking");
+  const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
+  const ObstacleLayout& layout = library.get("random_blocking");
   const RandomLayout& random = *layout.random();
   ASSERT_EQ(random.on_line, 3);
   std::mt19937_64 rng(77);
