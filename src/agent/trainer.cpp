@@ -189,8 +189,7 @@ void Trainer::Impl::endEpisode(EpisodeRecord& rec, std::chrono::steady_clock::ti
   rec.total_sim_time = progress.total_sim_time;
 
   // The highest episodic reward so far (a cut-short or demonstrated episode does not count) is the paper's model
-  // selection;
-  // with model selection by validation, best.pt follows the validations instead.
+  // selection; with model selection by validation, best.pt follows the validations instead.
   const bool highest_reward = !rec.interrupted && !demonstrates(rec.episode) && rec.reward > progress.best_reward;
   if (highest_reward)
     progress.best_reward = rec.reward;
@@ -321,7 +320,8 @@ Trainer::Trainer(const AgentConfig& agent, const TrainingConfig& training, Envir
   torch::manual_seed(streamSeed(training.seed, kTorchStream));
   m.agent = std::make_unique<DdqnAgent>(agent, env.actionCount(), env.encoder());
   if (training.demonstration_episodes > 0)
-    m.demonstrator = makeBaselinePolicy(training.demonstrator, env.actionCount(), HeuristicPolicy::kDefaultThresholdDeg);
+    m.demonstrator =
+        makeBaselinePolicy(training.demonstrator, env.actionCount(), HeuristicPolicy::kDefaultThresholdDeg);
 }
 
 Trainer::~Trainer() = default;

@@ -157,8 +157,8 @@ std::uint64_t layoutAttemptSeed(std::uint64_t episode_seed, int attempt);
 /// One draw of `random` from `attempt_seed`, without the reachability check: the static obstacles first, then
 /// the moving ones (so the same static spec gives the same static obstacles with or without moving ones); each
 /// one's shape, size, motion, speed and path length, then positions (the first `on_line` ones near the line from
-/// the head to the goal for half of the tries, the others anywhere) until it is inside the arena and at least `clearance` from the
-/// goal and the start body over its whole path. std::nullopt when an obstacle finds no
+/// the head to the goal for half of the tries, the others anywhere) until it is inside the arena and at least
+/// `clearance` from the goal and the start body over its whole path. std::nullopt when an obstacle finds no
 /// position in kMaxPlacementTries.
 std::optional<std::vector<Obstacle>> drawRandomObstacles(const RandomLayout& random, const ArenaBox& arena,
                                                          const StartPose& start, const PlanePoint& goal,
