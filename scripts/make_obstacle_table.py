@@ -28,11 +28,15 @@ def read_summary(path):
         return next(csv.DictReader(handle))
 
 
+def episodes_path(summary_path):
+    """The <terrain>_episodes.csv beside a <terrain>_summary.csv."""
+    return summary_path.with_name(summary_path.name.replace("_summary.csv", "_episodes.csv"))
+
+
 def contact_free_share(summary_path):
     """The share of the episodes of <terrain>_episodes.csv beside the summary that reached the goal without a
     collision step."""
-    episodes_path = summary_path.with_name(summary_path.name.replace("_summary.csv", "_episodes.csv"))
-    with episodes_path.open(newline="") as handle:
+    with episodes_path(summary_path).open(newline="") as handle:
         episodes = list(csv.DictReader(handle))
     clean = sum(1 for e in episodes if e["reached_goal"] == "1" and int(e["collision_steps"]) == 0)
     return clean / len(episodes) if episodes else 0.0
@@ -75,7 +79,7 @@ def main():
                 continue
             summaries = []
             for seed, path in paths:
-                if path.exists() and path.with_name(path.name.replace("_summary.csv", "_episodes.csv")).exists():
+                if path.exists() and episodes_path(path).exists():
                     summaries.append((seed, read_summary(path), contact_free_share(path)))
                 else:
                     missing.append(f"{policy} on {layout} / {terrain}" + (f" (seed {seed})" if seed != "-" else ""))

@@ -404,6 +404,9 @@ std::optional<std::vector<Obstacle>> drawRandomObstacles(const RandomLayout& ran
 {
   std::mt19937_64 rng(attempt_seed);
   const PlanePoint head{ start.x, start.y }, tail = startTail(start, body_length);
+  // The line from the head to the goal and its unit normal, for the on-line obstacles.
+  const double dx = goal.x - head.x, dy = goal.y - head.y, length = std::hypot(dx, dy);
+  const double nx = length > 0.0 ? -dy / length : 0.0, ny = length > 0.0 ? dx / length : 0.0;
   std::vector<Obstacle> obstacles;
   for (int i = 0; i < random.count; ++i)
   {
@@ -435,8 +438,6 @@ std::optional<std::vector<Obstacle>> drawRandomObstacles(const RandomLayout& ran
         // no room for it (short, or over the start body) leaves the second half of the tries to anywhere.
         const double along = uniformReal(rng, 0.0, 1.0);
         const double across = uniformReal(rng, -random.line_offset, random.line_offset);
-        const double dx = goal.x - head.x, dy = goal.y - head.y, length = std::hypot(dx, dy);
-        const double nx = length > 0.0 ? -dy / length : 0.0, ny = length > 0.0 ? dx / length : 0.0;
         o.x = head.x + along * dx + across * nx;
         o.y = head.y + along * dy + across * ny;
       }
