@@ -114,6 +114,76 @@ TEST(TerrainRandomisation, EachEpisodesTerrainComesFromItsSeedInsideTheRanges)
   EXPECT_EQ(drawTerrain(TerrainRandomisation(), base, 5).name, "default");
 }
 
+TEST(TerrainRandomisation, ASoftGroundShareOfTheEpisodesSinksOnMudsContactAndLeavesTheRangesDrawsAsTheyWere)
+{
+  const TerrainConfig base = defaultTerrain();  // rigid: stiffness and damping 0
+  const std::string ranges = "ranges:\n  friction: [0.3, 0.8]\n";
+  const TerrainRandomisation rigid = parse(ranges);
+  const TerrainRandomisation mixed =
+      parse(ranges + "soft_ground: {share: 0.25, contact_stiffness: 3000, contact_damping: 100}\n");
+  EXPECT_DOUBLE_EQ(mixed.soft_ground.share, 0.25);
+  int soft = 0;
+  for (std::uint64_t seed = 0; seed < 400; ++seed)
+  {
+    const TerrainConfig t = drawTerrain(mixed, base, seed);
+    // The soft/rigid draw comes after the ranges': the same frictions as without soft ground.
+    EXPECT_EQ(t.friction, drawTerrain(rigid, base, seed).friction);
+    if (t.contact_stiffness > 0.0)
+    {
+      ++soft;
+      EXPECT_EQ(t.contact_stiffness, 3000.0);
+      EXPECT_EQ(t.contact_damping, 100.0);
+    }
+    else
+      EXPECT_EQ(t.contact_damping, 0.0);  // the base's rigid contact, never half of each
+    EXPECT_EQ(terrainParameterValues(t), terrainParameterValues(drawTerrain(mixed, base, seed)));
+  }
+  // A quarter of 400: binomial standard deviation 8.7, so 70..130 fails only for a wrong share.
+  EXPECT_GT(soft, 70);
+  EXPECT_LT(soft, 130);
+  // Soft ground alone is a randomisation; share 1 puts every episode on it.
+  const TerrainRandomisation always = parse("soft_ground: {share: 1, contact_stiffness: 3000, contact_damping: 100}\n");
+  EXPECT_TRUE(always.enabled());
+  EXPECT_EQ(always.describe(), "0 ranges and soft ground in 100.0% of the episodes");
+  for (std::uint64_t seed = 0; seed < 20; ++seed)
+    EXPECT_EQ(drawTerrain(always, base, seed).contact_stiffness, 3000.0);
+  // Share 0 is off: the base terrain itself.
+  const TerrainRandomisation off = parse("soft_ground: {share: 0}\n");
+  EXPECT_FALSE(off.enabled());
+  EXPECT_EQ(drawTerrain(off, base, 3).name, "default");
+  // Written back only when on (stored configs of runs before soft ground read back unchanged) and read back.
+  EXPECT_FALSE(terrainRandomisationToYaml(rigid)["soft_ground"].IsDefined());
+  const TerrainRandomisation again = terrainRandomisationFromYaml(terrainRandomisationToYaml(mixed), "again");
+  EXPECT_EQ(again.soft_ground.share, 0.25);
+  EXPECT_EQ(again.soft_ground.contact_damping, 100.0);
+}
+
+TEST(TerrainRandomisation, BadSoftGroundsAreClearErrors)
+{
+  std::string e = errorOf([] { parse("soft_ground: {share: 1.5, contact_stiffness: 3000, contact_damping: 100}\n"); });
+  expectContains(e, "key 'share': value '1.5'");
+  expectContains(e, "[0, 1]");
+  e = errorOf([] { parse("soft_ground: {share: 0.5, contact_damping: 100}\n"); });
+  expectContains(e, "soft_ground: key 'contact_stiffness': value '0.0' is invalid: expected a positive value");
+  e = errorOf([] { parse("soft_ground: {share: 0.5, contact_stiffness: 3000, contact_damping: 0}\n"); });
+  expectContains(e, "key 'contact_damping': value '0.0' is invalid: expected a positive value");
+  e = errorOf([] { parse("soft_ground: {share: 0.5, contact_stifness: 3000, contact_damping: 100}\n"); });
+  expectContains(e, "'contact_stifness'");
+  e = errorOf([] {
+    parse("ranges:\n  contact_stiffness: [1000, 3000]\n  contact_damping: [50, 100]\n"
+          "soft_ground: {share: 0.5, contact_stiffness: 3000, contact_damping: 100}\n");
+  });
+  expectContains(e, "soft ground and a range of 'contact_stiffness' both given: expected one of them");
+  // Every drawn terrain is checked on both grounds: a bad range is named with the soft ground's contact too.
+  e = errorOf([] {
+    checkTerrainRandomisation(
+        parse("ranges:\n  friction: [-0.1, 0.5]\nsoft_ground: {share: 0.5, contact_stiffness: 3000, "
+              "contact_damping: 100}\n"),
+        defaultTerrain(), "ctx");
+  });
+  expectContains(e, "key 'friction': value '-0.1' is invalid");
+}
+
 class RandomisedTaskTest : public ::testing::Test
 {
 protected:
@@ -179,6 +249,10 @@ TEST_F(RandomisedTaskTest, TheRunConfigSectionComesFromAnOverrideAndIsCheckedAga
   // Programs that evaluate on given terrains refuse it rather than ignore it.
   expectContains(errorOf([&] { requireFixedTerrain(run, "terrain_sweep"); }),
                  "terrain_sweep: key 'terrain_randomisation': 5 ranges given: expected none");
+  RunConfig soft = run;
+  soft.terrain_randomisation.soft_ground = { 0.5, 3000.0, 100.0 };
+  expectContains(errorOf([&] { requireFixedTerrain(soft, "terrain_sweep"); }),
+                 "5 ranges and soft ground in 50.0% of the episodes given: expected none");
   RunSources fixed;
   fixed.config_dir = kConfigDir;
   EXPECT_NO_THROW(requireFixedTerrain(loadRunConfig(fixed), "x"));

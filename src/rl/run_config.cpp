@@ -223,9 +223,8 @@ YAML::Node RunConfig::effective() const
 void requireFixedTerrain(const RunConfig& run, const std::string& context)
 {
   if (run.terrain_randomisation.enabled())
-    throw ConfigError(context + ": key 'terrain_randomisation': " +
-                      std::to_string(run.terrain_randomisation.ranges.size()) +
-                      " ranges given: expected none (terrain randomisation is a training option; this program "
+    throw ConfigError(context + ": key 'terrain_randomisation': " + run.terrain_randomisation.describe() +
+                      " given: expected none (terrain randomisation is a training option; this program "
                       "evaluates on the terrains it is given)");
 }
 

@@ -13,7 +13,41 @@ namespace
 constexpr std::uint64_t kTerrainStream = 1;
 /// At most this many ranges (every terrain parameter once; the corners to check are 2^ranges).
 constexpr std::size_t kMaxRanges = 16;
+
+void setSoftContact(TerrainConfig& terrain, const SoftGround& soft)
+{
+  terrain.contact_stiffness = soft.contact_stiffness;
+  terrain.contact_damping = soft.contact_damping;
+}
+
+SoftGround softGroundFromYaml(ConfigReader reader, const std::vector<TerrainRange>& ranges)
+{
+  SoftGround soft;
+  soft.share = reader.getDouble("share", 0.0, 0.0, 1.0);
+  soft.contact_stiffness = reader.getDouble("contact_stiffness", 0.0, 0.0, 1e9);
+  soft.contact_damping = reader.getDouble("contact_damping", 0.0, 0.0, 1e7);
+  reader.finish();
+  if (soft.share == 0.0)
+    return soft;
+  if (!(soft.contact_stiffness > 0.0))
+    reader.fail("contact_stiffness", doubleToYamlText(soft.contact_stiffness), "a positive value (0 is rigid)");
+  if (!(soft.contact_damping > 0.0))
+    reader.fail("contact_damping", doubleToYamlText(soft.contact_damping), "a positive value (0 is rigid)");
+  for (const TerrainRange& range : ranges)
+    if (range.parameter == "contact_stiffness" || range.parameter == "contact_damping")
+      throw ConfigError(reader.context() + ": soft ground and a range of '" + range.parameter +
+                        "' both given: expected one of them");
+  return soft;
+}
 }  // namespace
+
+std::string TerrainRandomisation::describe() const
+{
+  std::string text = std::to_string(ranges.size()) + (ranges.size() == 1 ? " range" : " ranges");
+  if (soft_ground.share > 0.0)
+    text += " and soft ground in " + doubleToYamlText(100.0 * soft_ground.share) + "% of the episodes";
+  return text;
+}
 
 TerrainRandomisation terrainRandomisationFromYaml(const YAML::Node& section, const std::string& source)
 {
@@ -45,6 +79,7 @@ TerrainRandomisation terrainRandomisationFromYaml(const YAML::Node& section, con
   if (randomisation.ranges.size() > kMaxRanges)
     throw ConfigError(ranges.context() + ": " + std::to_string(randomisation.ranges.size()) +
                       " ranges: expected at most " + std::to_string(kMaxRanges));
+  randomisation.soft_ground = softGroundFromYaml(top.child("soft_ground"), randomisation.ranges);
   top.finish();
   return randomisation;
 }
@@ -62,6 +97,14 @@ YAML::Node terrainRandomisationToYaml(const TerrainRandomisation& randomisation)
   }
   YAML::Node node(YAML::NodeType::Map);
   node["ranges"] = ranges;
+  if (randomisation.soft_ground.share > 0.0)  // off: as before soft ground existed (stored configs read back)
+  {
+    YAML::Node soft(YAML::NodeType::Map);
+    soft["share"] = doubleToYamlText(randomisation.soft_ground.share);
+    soft["contact_stiffness"] = doubleToYamlText(randomisation.soft_ground.contact_stiffness);
+    soft["contact_damping"] = doubleToYamlText(randomisation.soft_ground.contact_damping);
+    node["soft_ground"] = soft;
+  }
   return node;
 }
 
@@ -69,10 +112,16 @@ void checkTerrainRandomisation(const TerrainRandomisation& randomisation, const 
                                const std::string& context)
 {
   const std::size_t n = randomisation.ranges.size();
-  for (std::size_t corner = 0; corner < (std::size_t{ 1 } << n); ++corner)
+  const bool soft = randomisation.soft_ground.share > 0.0;
+  for (std::size_t corner = 0; corner < (std::size_t{ 1 } << (soft ? n + 1 : n)); ++corner)
   {
     TerrainConfig terrain = base;
     std::string description;
+    if (corner >> n)
+    {
+      setSoftContact(terrain, randomisation.soft_ground);
+      description = "the soft ground's contact" + std::string(n ? ", " : "");
+    }
     for (std::size_t i = 0; i < n; ++i)
     {
       const TerrainRange& range = randomisation.ranges[i];
@@ -95,6 +144,8 @@ TerrainConfig drawTerrain(const TerrainRandomisation& randomisation, const Terra
   terrain.name = base.name + " randomised";
   for (const TerrainRange& range : randomisation.ranges)
     setTerrainParameter(terrain, range.parameter, uniformReal(rng, range.min, range.max));
+  if (randomisation.soft_ground.share > 0.0 && uniform01(rng) < randomisation.soft_ground.share)
+    setSoftContact(terrain, randomisation.soft_ground);
   return terrain;
 }
 
