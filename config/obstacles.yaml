@@ -5,6 +5,8 @@
 #     count            obstacles [1]                                       (6)
 #     shapes           drawn uniformly from [box, cylinder]                ([box, cylinder])
 #     box_side         [min, max] of a box's length and of its width, each drawn on its own [m]   ([0.2, 0.5])
+#     box_length       [min, max] of a box's length (along its yaw) instead of box_side, which then gives its
+#                      width only: planks and wall pieces [m]                             (absent: box_side)
 #     cylinder_radius  [min, max] [m]                                      ([0.1, 0.25])
 #     height           of every obstacle [m]                               (0.3)
 #     moving           how many of `count` move (the last ones drawn) [1]  (0)
@@ -95,6 +97,24 @@ layouts:
       clearance: 0.5               # [m]
       on_line: 3                   # as random_blocking [1]
       line_offset: 0.1             # [m]
+  # random_blocking_moving with planks and wall pieces up to 2 m long besides crates and posts: what a policy
+  # meets that must go around the end of a wall as well as around a crate, and let moving ones pass (a
+  # training layout).
+  random_walls_moving:
+    random:
+      count: 8                     # as random_blocking_moving [1]
+      shapes: [box, cylinder]      # as random_blocking
+      box_length: [0.3, 2.0]       # from a crate to a wall piece two thirds of the snake long... [m]
+      box_side: [0.1, 0.5]         # ...0.1-0.5 m wide [m]
+      cylinder_radius: [0.15, 0.3] # as random_blocking [m]
+      height: 0.3                  # [m]
+      moving: 2                    # the last two of the eight [1]
+      motions: [segment, circle]   # as random_moving
+      speed: [0.05, 0.15]          # as random_moving [m/s]
+      path_length: [0.5, 0.9]      # a 2 m plank's circle must fit into the arena's half side too [m]
+      clearance: 0.5               # [m]
+      on_line: 3                   # as random_blocking [1]
+      line_offset: 0.05            # [m]: a centre at most 0.05 m off the line, the narrowest half width
   # A wall across the arena at x = 0 with one 0.8 m gap at y in [0.7, 1.5]: the straight line y = 0 is
   # blocked; through the gap the head travels about 3.6 m, around the wall's upper end (outside the arena)
   # about 4.9 m.

@@ -232,7 +232,7 @@ TEST(ShippedObstacleLayouts, EveryLayoutLoadsAndPassesTheArenaChecks)
 {
   const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
   const std::vector<std::string> expected = { "random_static", "random_moving", "random_blocking",
-                                              "random_blocking_moving", "wall_gap", "pegboard", "corridor_bend",
+                                              "random_blocking_moving", "random_walls_moving", "wall_gap", "pegboard", "corridor_bend",
                                               "crossing" };
   EXPECT_EQ(library.names(), expected);
   for (const std::string& name : library.names())
@@ -341,6 +341,40 @@ TEST(RandomLayoutDraw, DeterministicFromTheSeedAndDifferentForAnother)
   EXPECT_TRUE(sameLayout(still, std::vector<Obstacle>(moving.begin(), moving.begin() + 6)));
   for (std::size_t i = 0; i < moving.size(); ++i)
     EXPECT_EQ(moving[i].motion != ObstacleMotion::STATIC, i >= 6) << i;
+}
+
+TEST(RandomLayoutDraw, PlanksTakeTheirLengthFromBoxLengthAndTheirWidthFromBoxSide)
+{
+  const ObstacleLayout planks =
+      layoutOf("    random: {count: 6, shapes: [box], box_length: [1.0, 2.0], box_side: [0.1, 0.2], clearance: 0.3}\n");
+  const ObstacleLayout crates = layoutOf("    random: {count: 6, shapes: [box], box_side: [0.1, 0.2], clearance: 0.3}\n");
+  EXPECT_NO_THROW(checkLayout(planks, kArena, kBody, ReachabilityGrid{}));
+  const StartPose start{ -2.0, 0.0, 0.0 };
+  const PlanePoint goal{ 2.0, 0.0 };
+  for (std::uint64_t seed = 0; seed < 30; ++seed)
+  {
+    const std::optional<std::vector<Obstacle>> drawn =
+        drawRandomObstacles(*planks.random(), kArena, start, goal, kBody, layoutAttemptSeed(seed, 0));
+    const std::optional<std::vector<Obstacle>> without =
+        drawRandomObstacles(*crates.random(), kArena, start, goal, kBody, layoutAttemptSeed(seed, 0));
+    if (!drawn || !without)
+      continue;  // a placement that found no room: not what this test is about
+    for (std::size_t i = 0; i < drawn->size(); ++i)
+    {
+      const Obstacle& o = (*drawn)[i];
+      EXPECT_GE(o.length, 1.0);
+      EXPECT_LT(o.length, 2.0);
+      EXPECT_GE(o.width, 0.1);
+      EXPECT_LT(o.width, 0.2);
+    }
+    // The same draws in the same order: the first plank's width is the first crate's (same generator state).
+    EXPECT_EQ((*drawn)[0].width, (*without)[0].width);
+    EXPECT_EQ((*drawn)[0].yaw, (*without)[0].yaw);
+  }
+  // Written back and read again (the values in effect of a run).
+  const YAML::Node written = obstacleLayoutToYaml(planks);
+  EXPECT_EQ(written["random"]["box_length"][1].as<double>(), 2.0);
+  EXPECT_FALSE(obstacleLayoutToYaml(crates)["random"]["box_length"].IsDefined());
 }
 
 TEST(RandomLayoutDraw, ClearOfTheStartBodyAndTheGoalAndInsideTheArenaOverManySeeds)
@@ -597,6 +631,9 @@ TEST(BadObstacleLayouts, ArenaChecksOfMapsAndRandomLayouts)
             "arena's diagonal" },
           { "    random: {shapes: [box], box_side: [0.5, 3.0]}\n",
             "random: key 'box_side': value '3.0' is invalid: expected an obstacle that fits into the arena" },
+          // A 4.1 x 0.1 m plank reaches hypot(4.1, 0.1) / 2 = 2.05 m from its centre: over the half side 2.0 m.
+          { "    random: {shapes: [box], box_length: [0.5, 4.1], box_side: [0.1, 0.1]}\n",
+            "random: key 'box_length': value '4.1' is invalid: expected an obstacle that fits into the arena" },
           { "    random: {moving: 1, motions: [circle], path_length: [0.5, 1.9]}\n",
             "random: key 'path_length': value '1.9' is invalid: expected a circle path that fits" },
       },
@@ -609,7 +646,7 @@ TEST(BadObstacleLayouts, AnUnknownLayoutNameListsTheKnownOnes)
   const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
   const std::string error = errorOf([&] { library.get("wall_gapp"); });
   expectContains(error, kShippedFile + ": unknown obstacle layout 'wall_gapp': expected one of random_static, "
-                                       "random_moving, random_blocking, random_blocking_moving, wall_gap, pegboard, "
+                                       "random_moving, random_blocking, random_blocking_moving, random_walls_moving, wall_gap, pegboard, "
                                        "corridor_bend, crossing");
   expectContains(error, "(did you mean 'wall_gap'?)");
 }

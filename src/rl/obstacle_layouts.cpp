@@ -114,6 +114,8 @@ RandomLayout randomFromYaml(ConfigReader reader)
   r.count = reader.getInt("count", r.count, 0, kMaxObstacles);
   r.shapes = readNamedList(reader, "shapes", r.shapes, kShapeNames, obstacleShapeName, shapeNamed);
   r.box_side = readRange(reader, "box_side", r.box_side, kMinPositive, kMaxSize, "m");
+  if (reader.has("box_length"))
+    r.box_length = readRange(reader, "box_length", r.box_side, kMinPositive, kMaxSize, "m");
   r.cylinder_radius = readRange(reader, "cylinder_radius", r.cylinder_radius, kMinPositive, kMaxSize, "m");
   r.height = reader.getDouble("height", r.height, kMinPositive, kMaxSize);
   r.moving = reader.getInt("moving", r.moving, 0, kMaxObstacles);
@@ -203,10 +205,11 @@ void checkRandom(const RandomLayout& r, const std::string& context, const ArenaB
   for (const ObstacleShape shape : r.shapes)
   {
     const bool box = shape == ObstacleShape::BOX;
-    const double bounding = box ? 0.5 * std::hypot(r.box_side.max, r.box_side.max) : r.cylinder_radius.max;
+    const double longest = r.box_length ? r.box_length->max : r.box_side.max;
+    const double bounding = box ? 0.5 * std::hypot(longest, r.box_side.max) : r.cylinder_radius.max;
     if (bounding > smaller_half)
-      fail(context, box ? "box_side" : "cylinder_radius",
-           doubleToYamlText(box ? r.box_side.max : r.cylinder_radius.max),
+      fail(context, box ? (r.box_length ? "box_length" : "box_side") : "cylinder_radius",
+           doubleToYamlText(box ? longest : r.cylinder_radius.max),
            "an obstacle that fits into the arena's half side " + doubleToYamlText(smaller_half) + " [m]");
     largest = std::max(largest, bounding);
   }
@@ -358,6 +361,8 @@ YAML::Node obstacleLayoutToYaml(const ObstacleLayout& layout)
     random["count"] = r->count;
     random["shapes"] = flow(shapes);
     random["box_side"] = range(r->box_side);
+    if (r->box_length)
+      random["box_length"] = range(*r->box_length);
     random["cylinder_radius"] = range(r->cylinder_radius);
     random["height"] = doubleToYamlText(r->height);
     random["moving"] = r->moving;
@@ -414,7 +419,8 @@ std::optional<std::vector<Obstacle>> drawRandomObstacles(const RandomLayout& ran
     o.shape = random.shapes[uniformIndex(rng, random.shapes.size())];
     if (o.shape == ObstacleShape::BOX)
     {
-      o.length = uniformReal(rng, random.box_side.min, random.box_side.max);
+      const ValueRange& length_range = random.box_length ? *random.box_length : random.box_side;
+      o.length = uniformReal(rng, length_range.min, length_range.max);
       o.width = uniformReal(rng, random.box_side.min, random.box_side.max);
       o.yaw = uniformReal(rng, -M_PI, M_PI);
     }

@@ -45,6 +45,9 @@ struct RandomLayout
   int count = 6;
   std::vector<ObstacleShape> shapes = { ObstacleShape::BOX, ObstacleShape::CYLINDER };  ///< drawn uniformly
   ValueRange box_side = { 0.2, 0.5 };         ///< BOX: length and width, each drawn on its own [m]
+  /// BOX: its length (along its yaw) from this range instead of box_side, which then gives its width only:
+  /// planks and wall pieces, which a policy must go around the end of [m].
+  std::optional<ValueRange> box_length;
   ValueRange cylinder_radius = { 0.1, 0.25 };  ///< [m]
   double height = 0.3;                        ///< [m]
   int moving = 0;                             ///< how many of `count` move, <= count
