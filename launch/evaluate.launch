@@ -14,7 +14,7 @@
   <arg name="policy" default="checkpoint" doc="checkpoint (greedy) | heuristic | avoider (the heuristic steered around obstacles) | random; also names output_dir's default"/>
   <arg name="output_dir" default="$(eval optenv('ROS_HOME', env('HOME') + '/.ros') + '/snake_ddqn/eval/' + arg('policy'))" doc="where the CSV files go: &lt;terrain&gt;_episodes.csv, &lt;terrain&gt;_summary.csv; default $ROS_HOME/snake_ddqn/eval/&lt;policy&gt; ($ROS_HOME: ~/.ros unless set)"/>
   <arg name="task" default="paper" doc="loads config/tasks/&lt;task&gt;.yaml over config: paper (the paper's obstacle-free task) or obstacles (the range sensor's state, random static obstacles)"/>
-  <arg name="map" default="" doc="an obstacle layout of obstacles_file (random_static, random_moving, random_blocking, random_blocking_moving, wall_gap, pegboard, corridor_bend, crossing...); empty: the task's (none for paper, random_blocking for obstacles)"/>
+  <arg name="map" default="" doc="an obstacle layout of obstacles_file (random_static, random_moving, random_blocking, random_blocking_moving, random_walls_moving, wall_gap, pegboard, corridor_bend, crossing...); empty: the task's (none for paper, random_walls_moving for obstacles)"/>
   <arg name="obstacles_file" default="" doc="obstacle layouts by name; empty: the package's config/obstacles.yaml"/>
   <arg name="terrains_file" default="" doc="terrain definitions by name; empty: the package's config/terrains.yaml"/>
   <arg name="model" default="" doc="physics model: a name in config/models/ (box_240hz: the previous 240 Hz model) or a YAML file; empty: the default model (config/snake.yaml, config/gaits.yaml)"/>

@@ -16,7 +16,7 @@
   <arg name="seed" default="" doc="episode seeds, the same for every policy; empty: the node's default"/>
   <arg name="config" default="$(find snake_ddqn)/config/ddqn.yaml" doc="training: max_episode_steps is the step limit"/>
   <arg name="task" default="paper" doc="loads config/tasks/&lt;task&gt;.yaml over config: paper (the paper's obstacle-free task) or obstacles (the range sensor's state, random static obstacles)"/>
-  <arg name="map" default="" doc="an obstacle layout of obstacles_file (random_static, random_moving, random_blocking, random_blocking_moving, wall_gap, pegboard, corridor_bend, crossing...); empty: the task's (none for paper, random_blocking for obstacles)"/>
+  <arg name="map" default="" doc="an obstacle layout of obstacles_file (random_static, random_moving, random_blocking, random_blocking_moving, random_walls_moving, wall_gap, pegboard, corridor_bend, crossing...); empty: the task's (none for paper, random_walls_moving for obstacles)"/>
   <arg name="obstacles_file" default="" doc="obstacle layouts by name; empty: the package's config/obstacles.yaml"/>
   <arg name="overrides" default="" doc="optional YAML of further parameters (snake, gaits, task, training...), for every terrain"/>
   <arg name="heuristic_threshold_deg" default="" doc="dead band of the heuristic policy [deg]; empty: the node's default"/>

@@ -18,10 +18,11 @@
 # around it (a terrain_randomisation file, e.g. config/randomised.yaml with --train-terrain default);
 # --overrides FILE merges run sections over the config of the trainings and evaluations (e.g. task: observation).
 # --task obstacles: the obstacle task (config/tasks/obstacles.yaml: the range sensor's state, 6 random static
-# obstacles, 3 of them across the line to the goal; best.pt by validation): trains on the training terrain among
-# those layouts (random_blocking), evaluates each seed's best.pt, the heuristic and the reactive avoider on every
-# terrain with random static, with moving obstacles and with three across the straight line (random_static,
-# random_moving, random_blocking) and on every named map (on the training terrain), and writes
+# obstacles, crates, posts, planks and wall pieces, 3 of them across the line to the goal, and 2 moving; best.pt
+# by validation): trains on the training terrain among those layouts (random_walls_moving), evaluates each seed's
+# best.pt, the heuristic and the reactive avoider on every terrain with random static, with moving obstacles and
+# with three across the straight line (random_static, random_moving, random_blocking) and on every named map (on
+# the training terrain), and writes
 # results/<run>/obstacles.{md,csv} (scripts/make_obstacle_table.py) and the learning curves. Not with --machines.
 # --machines spreads the jobs over the machines of FILE (config/machines.example.yaml; README: Several machines):
 # each job's nodes run on a machine through roslaunch <machine> (scripts/machine_job.sh), its outputs are copied

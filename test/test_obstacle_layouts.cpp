@@ -382,7 +382,8 @@ TEST(RandomLayoutDraw, ClearOfTheStartBodyAndTheGoalAndInsideTheArenaOverManySee
   const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
   std::mt19937_64 rng(2024);
   int moving_seen = 0, segments = 0, circles = 0;
-  for (const char* name : { "random_static", "random_moving", "random_blocking", "random_blocking_moving" })
+  for (const char* name :
+       { "random_static", "random_moving", "random_blocking", "random_blocking_moving", "random_walls_moving" })
   {
     const ObstacleLayout& layout = library.get(name);
     const double clearance = layout.random()->clearance;
@@ -418,7 +419,7 @@ TEST(RandomLayoutDraw, ClearOfTheStartBodyAndTheGoalAndInsideTheArenaOverManySee
       }
     }
   }
-  EXPECT_EQ(moving_seen, 2 * 2 * 150);
+  EXPECT_EQ(moving_seen, 3 * 2 * 150);  // three layouts with two moving each, 150 seeds
   EXPECT_GT(segments, 0);
   EXPECT_GT(circles, 0);
 }

@@ -178,7 +178,7 @@ TEST(ObstacleTask, TheShippedTaskFilesAreThePapersAndTheObstacleTask)
   sources.override_files = { kConfigDir + "/tasks/obstacles.yaml" };
   const RunConfig obstacles = loadRunConfig(sources);
   ASSERT_TRUE(obstacles.obstacle_layout);
-  EXPECT_EQ(obstacles.obstacle_layout->name, "random_blocking");
+  EXPECT_EQ(obstacles.obstacle_layout->name, "random_walls_moving");
   EXPECT_EQ(obstacles.task.observation, TaskObservation::OBSTACLES);
   // Its training keeps best.pt by validation: one lucky, nearly empty random layout must not choose it.
   EXPECT_EQ(obstacles.training.model_selection, ModelSelection::VALIDATION);
