@@ -6,9 +6,8 @@
 #
 # The ranges cover the paper's hard floors (friction 0.35 - 0.8, along-body anisotropy 0.05 - 0.17,
 # sideways 0.6 - 1.0) and beyond them where the gaits differ most (along-body drag up to 0.3, sideways
-# grip down to 0.5), and a medium's drag as mud's; half the episodes on soft ground (mud's contact: the body
-# sinks in, which changes how the gaits advance), the other half rigid like `default`. Held out: friction below
-# 0.3 (the sweep's 0.2 row).
+# grip down to 0.5), and a medium's drag as mud's. Held out: friction below 0.3 (the sweep's 0.2 row) and
+# soft ground (mud's contact; every drawn terrain is rigid like `default`).
 terrain_randomisation:
   ranges:
     friction: [0.3, 0.8]           # [1]
@@ -16,7 +15,3 @@ terrain_randomisation:
     anisotropy_side: [0.5, 1.0]    # [1]
     linear_damping: [0.0, 1.0]     # [1/s]
     angular_damping: [0.0, 1.0]    # [1/s]
-  soft_ground:
-    share: 0.5                 # of the episodes [1]
-    contact_stiffness: 3000.0  # mud's [N/m]
-    contact_damping: 100.0     # mud's [N s/m]
