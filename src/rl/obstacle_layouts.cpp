@@ -202,10 +202,10 @@ void checkRandom(const RandomLayout& r, const std::string& context, const ArenaB
              " [m] (no point of the arena is that far from the goal)");
   // The largest obstacle of each shape, with the longest path, must fit into the arena however it is turned.
   double largest = 0.0;
+  const double longest = r.boxLengthRange().max;
   for (const ObstacleShape shape : r.shapes)
   {
     const bool box = shape == ObstacleShape::BOX;
-    const double longest = r.box_length ? r.box_length->max : r.box_side.max;
     const double bounding = box ? 0.5 * std::hypot(longest, r.box_side.max) : r.cylinder_radius.max;
     if (bounding > smaller_half)
       fail(context, box ? (r.box_length ? "box_length" : "box_side") : "cylinder_radius",
@@ -419,8 +419,7 @@ std::optional<std::vector<Obstacle>> drawRandomObstacles(const RandomLayout& ran
     o.shape = random.shapes[uniformIndex(rng, random.shapes.size())];
     if (o.shape == ObstacleShape::BOX)
     {
-      const ValueRange& length_range = random.box_length ? *random.box_length : random.box_side;
-      o.length = uniformReal(rng, length_range.min, length_range.max);
+      o.length = uniformReal(rng, random.boxLengthRange().min, random.boxLengthRange().max);
       o.width = uniformReal(rng, random.box_side.min, random.box_side.max);
       o.yaw = uniformReal(rng, -M_PI, M_PI);
     }

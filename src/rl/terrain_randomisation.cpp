@@ -27,7 +27,7 @@ SoftGround softGroundFromYaml(ConfigReader reader, const std::vector<TerrainRang
   soft.contact_stiffness = reader.getDouble("contact_stiffness", 0.0, 0.0, 1e9);
   soft.contact_damping = reader.getDouble("contact_damping", 0.0, 0.0, 1e7);
   reader.finish();
-  if (soft.share == 0.0)
+  if (!soft.on())
     return soft;
   if (!(soft.contact_stiffness > 0.0))
     reader.fail("contact_stiffness", doubleToYamlText(soft.contact_stiffness), "a positive value (0 is rigid)");
@@ -44,7 +44,7 @@ SoftGround softGroundFromYaml(ConfigReader reader, const std::vector<TerrainRang
 std::string TerrainRandomisation::describe() const
 {
   std::string text = std::to_string(ranges.size()) + (ranges.size() == 1 ? " range" : " ranges");
-  if (soft_ground.share > 0.0)
+  if (soft_ground.on())
     text += " and soft ground in " + doubleToYamlText(100.0 * soft_ground.share) + "% of the episodes";
   return text;
 }
@@ -97,7 +97,7 @@ YAML::Node terrainRandomisationToYaml(const TerrainRandomisation& randomisation)
   }
   YAML::Node node(YAML::NodeType::Map);
   node["ranges"] = ranges;
-  if (randomisation.soft_ground.share > 0.0)  // off: as before soft ground existed (stored configs read back)
+  if (randomisation.soft_ground.on())  // off: as before soft ground existed (stored configs read back)
   {
     YAML::Node soft(YAML::NodeType::Map);
     soft["share"] = doubleToYamlText(randomisation.soft_ground.share);
@@ -112,7 +112,7 @@ void checkTerrainRandomisation(const TerrainRandomisation& randomisation, const 
                                const std::string& context)
 {
   const std::size_t n = randomisation.ranges.size();
-  const bool soft = randomisation.soft_ground.share > 0.0;
+  const bool soft = randomisation.soft_ground.on();
   for (std::size_t corner = 0; corner < (std::size_t{ 1 } << (soft ? n + 1 : n)); ++corner)
   {
     TerrainConfig terrain = base;
@@ -144,7 +144,7 @@ TerrainConfig drawTerrain(const TerrainRandomisation& randomisation, const Terra
   terrain.name = base.name + " randomised";
   for (const TerrainRange& range : randomisation.ranges)
     setTerrainParameter(terrain, range.parameter, uniformReal(rng, range.min, range.max));
-  if (randomisation.soft_ground.share > 0.0 && uniform01(rng) < randomisation.soft_ground.share)
+  if (randomisation.soft_ground.on() && uniform01(rng) < randomisation.soft_ground.share)
     setSoftContact(terrain, randomisation.soft_ground);
   return terrain;
 }

@@ -48,6 +48,8 @@ struct RandomLayout
   /// BOX: its length (along its yaw) from this range instead of box_side, which then gives its width only:
   /// planks and wall pieces, which a policy must go around the end of [m].
   std::optional<ValueRange> box_length;
+  /// The range a box's length is drawn from: box_length when given, else box_side.
+  const ValueRange& boxLengthRange() const { return box_length ? *box_length : box_side; }
   ValueRange cylinder_radius = { 0.1, 0.25 };  ///< [m]
   double height = 0.3;                        ///< [m]
   int moving = 0;                             ///< how many of `count` move, <= count

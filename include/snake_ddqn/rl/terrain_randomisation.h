@@ -29,6 +29,8 @@ struct SoftGround
   double share = 0.0;              ///< probability of an episode on this ground; 0 = off [1]
   double contact_stiffness = 0.0;  ///< [N/m]
   double contact_damping = 0.0;    ///< [N s/m]
+
+  bool on() const { return share > 0.0; }
 };
 
 /// The run's `terrain_randomisation` section. No ranges and no soft ground (the default): every episode on the
@@ -38,7 +40,7 @@ struct TerrainRandomisation
   std::vector<TerrainRange> ranges;  ///< in terrainParameterNames() order (whatever the file's): the draws' order
   SoftGround soft_ground;
 
-  bool enabled() const { return !ranges.empty() || soft_ground.share > 0.0; }
+  bool enabled() const { return !ranges.empty() || soft_ground.on(); }
   /// "5 ranges", "5 ranges and soft ground in 50% of the episodes": for messages.
   std::string describe() const;
 };
