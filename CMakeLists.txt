@@ -81,32 +81,35 @@ add_library(snake_ddqn_sim
   src/sim/obstacle_bodies.cpp
   src/sim/gait_generator.cpp
   src/sim/snake_world.cpp
+  src/sim/momentum_correction.cpp
   src/sim/snake_simulator.cpp
 )
 target_include_directories(snake_ddqn_sim PUBLIC include ${BULLET_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 target_link_libraries(snake_ddqn_sim PUBLIC snake_ddqn_common ${BULLET_LIBRARIES})
 target_compile_options(snake_ddqn_sim PRIVATE ${SNAKE_DDQN_WARNINGS})
 
-# snake_ddqn_rl: the paper's task (state, reward), replay, exploration, evaluation and baselines, the
-# Table I config. Torch-free, so that the physics and its tests build fast.
+# snake_ddqn_rl: torch-free, so that the physics and its tests build fast. Four subjects, a folder each:
+# task/ the paper's task (state, reward, evaluation, baselines), obstacles/ the obstacle task (layouts,
+# reachability, range observation, reactive avoider), terrain/ terrain variation (randomisation, sweep),
+# training/ training bookkeeping (Table I config, run config, replay, epsilon, run directory, logs).
 add_library(snake_ddqn_rl
-  src/rl/observation.cpp
-  src/rl/state_encoding.cpp
-  src/rl/obstacle_observation.cpp
-  src/rl/avoider_policy.cpp
-  src/rl/task_config.cpp
-  src/rl/run_config.cpp
-  src/rl/snake_task.cpp
-  src/rl/replay_memory.cpp
-  src/rl/epsilon_schedule.cpp
-  src/rl/agent_config.cpp
-  src/rl/evaluator.cpp
-  src/rl/training_log.cpp
-  src/rl/run_directory.cpp
-  src/rl/terrain_randomisation.cpp
-  src/rl/terrain_sweep.cpp
-  src/rl/obstacle_layouts.cpp
-  src/rl/obstacle_reachability.cpp
+  src/rl/task/observation.cpp
+  src/rl/task/state_encoding.cpp
+  src/rl/task/task_config.cpp
+  src/rl/task/snake_task.cpp
+  src/rl/task/evaluator.cpp
+  src/rl/obstacles/obstacle_observation.cpp
+  src/rl/obstacles/avoider_policy.cpp
+  src/rl/obstacles/obstacle_layouts.cpp
+  src/rl/obstacles/obstacle_reachability.cpp
+  src/rl/terrain/terrain_randomisation.cpp
+  src/rl/terrain/terrain_sweep.cpp
+  src/rl/training/agent_config.cpp
+  src/rl/training/run_config.cpp
+  src/rl/training/replay_memory.cpp
+  src/rl/training/epsilon_schedule.cpp
+  src/rl/training/training_log.cpp
+  src/rl/training/run_directory.cpp
 )
 target_link_libraries(snake_ddqn_rl PUBLIC snake_ddqn_sim)
 target_compile_options(snake_ddqn_rl PRIVATE ${SNAKE_DDQN_WARNINGS})

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "snake_ddqn/rl/agent_config.h"
+#include "snake_ddqn/rl/training/agent_config.h"
 #include "snake_ddqn/agent/trainer.h"
 
 namespace snake_ddqn

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "snake_ddqn/rl/agent_config.h"
+#include "snake_ddqn/rl/training/agent_config.h"
 
 namespace snake_ddqn
 {

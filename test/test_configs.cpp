@@ -8,11 +8,11 @@
 
 #include <dirent.h>
 
-#include "snake_ddqn/rl/agent_config.h"
-#include "snake_ddqn/rl/obstacle_layouts.h"
+#include "snake_ddqn/rl/training/agent_config.h"
+#include "snake_ddqn/rl/obstacles/obstacle_layouts.h"
 #include "snake_ddqn/sim/gait_generator.h"
-#include "snake_ddqn/rl/snake_task.h"
-#include "snake_ddqn/rl/terrain_sweep.h"
+#include "snake_ddqn/rl/task/snake_task.h"
+#include "snake_ddqn/rl/terrain/terrain_sweep.h"
 #include "snake_ddqn/sim/snake_config.h"
 #include "snake_ddqn/sim/terrain.h"
 

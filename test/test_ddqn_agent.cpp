@@ -5,7 +5,7 @@
 #include <array>
 
 #include "snake_ddqn/agent/ddqn_agent.h"
-#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/rl/task/state_encoding.h"
 #include "snake_ddqn/agent/torch_threads.h"
 
 namespace snake_ddqn

@@ -13,8 +13,8 @@
 #include <unistd.h>
 
 #include "snake_ddqn/common/config_reader.h"
-#include "snake_ddqn/rl/evaluator.h"
-#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/rl/task/evaluator.h"
+#include "snake_ddqn/rl/task/state_encoding.h"
 #include "snake_ddqn/sim/gait_generator.h"
 
 using snake_ddqn::EnvironmentInfo;

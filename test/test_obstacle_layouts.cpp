@@ -9,7 +9,7 @@
 #include <random>
 
 #include "snake_ddqn/common/random_utils.h"
-#include "snake_ddqn/rl/obstacle_layouts.h"
+#include "snake_ddqn/rl/obstacles/obstacle_layouts.h"
 
 #include "config_test_util.h"
 #include "process_util.h"

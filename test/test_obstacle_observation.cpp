@@ -6,8 +6,8 @@
 #include <limits>
 #include <vector>
 
-#include "snake_ddqn/rl/avoider_policy.h"
-#include "snake_ddqn/rl/obstacle_observation.h"
+#include "snake_ddqn/rl/obstacles/avoider_policy.h"
+#include "snake_ddqn/rl/obstacles/obstacle_observation.h"
 #include "snake_ddqn/sim/gait_generator.h"
 
 namespace snake_ddqn

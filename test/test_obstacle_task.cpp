@@ -6,10 +6,10 @@
 #include <cmath>
 #include <string>
 
-#include "snake_ddqn/rl/avoider_policy.h"
-#include "snake_ddqn/rl/evaluator.h"
-#include "snake_ddqn/rl/obstacle_observation.h"
-#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/rl/obstacles/avoider_policy.h"
+#include "snake_ddqn/rl/task/evaluator.h"
+#include "snake_ddqn/rl/obstacles/obstacle_observation.h"
+#include "snake_ddqn/rl/task/snake_task.h"
 
 namespace snake_ddqn
 {

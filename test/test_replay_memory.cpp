@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <set>
 
-#include "snake_ddqn/rl/epsilon_schedule.h"
+#include "snake_ddqn/rl/training/epsilon_schedule.h"
 #include "snake_ddqn/common/random_utils.h"
-#include "snake_ddqn/rl/replay_memory.h"
+#include "snake_ddqn/rl/training/replay_memory.h"
 
 namespace snake_ddqn
 {

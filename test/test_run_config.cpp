@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include "snake_ddqn/rl/run_config.h"
+#include "snake_ddqn/rl/training/run_config.h"
 
 #include "config_test_util.h"
 

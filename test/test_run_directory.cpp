@@ -12,7 +12,7 @@
 #include <utility>
 
 #include "snake_ddqn/common/config_reader.h"
-#include "snake_ddqn/rl/run_directory.h"
+#include "snake_ddqn/rl/training/run_directory.h"
 #include "config_test_util.h"
 
 namespace snake_ddqn

@@ -9,10 +9,10 @@
 #include <cmath>
 
 #include "snake_ddqn/agent/greedy_policy.h"
-#include "snake_ddqn/rl/run_config.h"
+#include "snake_ddqn/rl/training/run_config.h"
 #include "snake_ddqn/sim/snake_config.h"
-#include "snake_ddqn/rl/snake_task.h"
-#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/rl/task/snake_task.h"
+#include "snake_ddqn/rl/task/state_encoding.h"
 #include "snake_ddqn/sim/terrain.h"
 
 namespace

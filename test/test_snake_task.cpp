@@ -5,7 +5,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/rl/task/snake_task.h"
 #include "snake_ddqn/sim/terrain.h"
 
 namespace snake_ddqn

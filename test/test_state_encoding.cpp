@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/rl/task/state_encoding.h"
 
 namespace snake_ddqn
 {

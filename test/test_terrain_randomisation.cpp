@@ -8,9 +8,9 @@
 #include <set>
 
 #include "config_test_util.h"
-#include "snake_ddqn/rl/run_config.h"
-#include "snake_ddqn/rl/snake_task.h"
-#include "snake_ddqn/rl/terrain_randomisation.h"
+#include "snake_ddqn/rl/training/run_config.h"
+#include "snake_ddqn/rl/task/snake_task.h"
+#include "snake_ddqn/rl/terrain/terrain_randomisation.h"
 
 namespace snake_ddqn
 {

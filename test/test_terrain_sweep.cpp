@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "snake_ddqn/rl/run_config.h"
-#include "snake_ddqn/rl/terrain_sweep.h"
+#include "snake_ddqn/rl/training/run_config.h"
+#include "snake_ddqn/rl/terrain/terrain_sweep.h"
 
 #include "config_test_util.h"
 

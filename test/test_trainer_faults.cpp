@@ -17,7 +17,7 @@
 #include "snake_ddqn/common/csv_log.h"
 #include "snake_ddqn/agent/ddqn_agent.h"
 #include "snake_ddqn/agent/greedy_policy.h"
-#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/rl/task/snake_task.h"
 #include "snake_ddqn/sim/terrain.h"
 #include "snake_ddqn/agent/trainer.h"
 #include "tiny_environment.h"

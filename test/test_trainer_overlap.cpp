@@ -9,7 +9,7 @@
 
 #include "agent_test_util.h"
 #include "snake_ddqn/agent/checkpoint_io.h"
-#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/rl/task/snake_task.h"
 #include "snake_ddqn/sim/terrain.h"
 #include "snake_ddqn/agent/trainer.h"
 #include "tiny_environment.h"

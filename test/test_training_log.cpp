@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "snake_ddqn/rl/training_log.h"
+#include "snake_ddqn/rl/training/training_log.h"
 
 namespace snake_ddqn
 {

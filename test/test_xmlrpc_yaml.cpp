@@ -8,7 +8,7 @@
 
 #include <unistd.h>
 
-#include "snake_ddqn/rl/agent_config.h"
+#include "snake_ddqn/rl/training/agent_config.h"
 #include "snake_ddqn/common/config_reader.h"
 #include "snake_ddqn/ros/node_params.h"
 #include "snake_ddqn/ros/xmlrpc_yaml.h"

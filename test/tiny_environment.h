@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <random>
 
-#include "snake_ddqn/rl/environment.h"
-#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/rl/task/environment.h"
+#include "snake_ddqn/rl/task/state_encoding.h"
 
 namespace snake_ddqn
 {

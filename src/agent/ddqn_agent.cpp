@@ -10,7 +10,7 @@
 #include <string>
 
 #include "snake_ddqn/common/random_utils.h"
-#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/rl/task/state_encoding.h"
 
 namespace snake_ddqn
 {

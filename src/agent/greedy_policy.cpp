@@ -4,7 +4,7 @@
 
 #include "snake_ddqn/agent/checkpoint_io.h"
 #include "snake_ddqn/agent/q_network.h"
-#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/rl/task/state_encoding.h"
 
 namespace snake_ddqn
 {

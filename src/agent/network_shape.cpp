@@ -1,7 +1,7 @@
 #include <sstream>
 
 #include "snake_ddqn/agent/checkpoint.h"
-#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/rl/task/state_encoding.h"
 
 namespace snake_ddqn
 {

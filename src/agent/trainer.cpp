@@ -10,7 +10,7 @@
 
 #include "snake_ddqn/agent/torch_threads.h"
 #include "snake_ddqn/common/random_utils.h"
-#include "snake_ddqn/rl/evaluator.h"
+#include "snake_ddqn/rl/task/evaluator.h"
 #include "trainer_impl.h"
 
 namespace snake_ddqn

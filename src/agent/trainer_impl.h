@@ -14,10 +14,10 @@
 #include "snake_ddqn/agent/stepper.h"
 #include "snake_ddqn/agent/trainer.h"
 #include "snake_ddqn/agent/training_state.h"
-#include "snake_ddqn/rl/epsilon_schedule.h"
-#include "snake_ddqn/rl/evaluator.h"
-#include "snake_ddqn/rl/replay_memory.h"
-#include "snake_ddqn/rl/run_directory.h"
+#include "snake_ddqn/rl/training/epsilon_schedule.h"
+#include "snake_ddqn/rl/task/evaluator.h"
+#include "snake_ddqn/rl/training/replay_memory.h"
+#include "snake_ddqn/rl/training/run_directory.h"
 
 namespace snake_ddqn
 {

@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "snake_ddqn/SnakeState.h"
-#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/rl/task/state_encoding.h"
 #include "snake_ddqn/ros/snake_urdf.h"
 
 namespace snake_ddqn

@@ -7,7 +7,7 @@
 #include "snake_ddqn/common/cli.h"
 #include "snake_ddqn/common/config_reader.h"
 #include "snake_ddqn/common/exit_codes.h"
-#include "snake_ddqn/rl/run_config.h"
+#include "snake_ddqn/rl/training/run_config.h"
 #include "snake_ddqn/ros/snake_urdf.h"
 
 int main(int argc, char** argv)

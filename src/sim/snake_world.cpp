@@ -8,8 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "bullet.h"
-#include "obstacle_bodies.h"
+#include "snake_world_impl.h"
 
 namespace snake_ddqn
 {
@@ -43,91 +42,7 @@ void require(bool ok, const std::string& what)
   if (!ok)
     throw ConfigError("SnakeWorld: " + what);
 }
-
-/// Calls `hook(phase)` between the three phases of a Bullet step (the unconstrained velocity update, the
-/// constraint solve, the position update), where the momentum correction measures what each phase did.
-class PhasedWorld : public btMultiBodyDynamicsWorld
-{
-public:
-  enum Phase
-  {
-    AFTER_UNCONSTRAINED_UPDATE,
-    BEFORE_POSITION_UPDATE
-  };
-  using btMultiBodyDynamicsWorld::btMultiBodyDynamicsWorld;
-  std::function<void(Phase)> hook;
-
-  void solveExternalForces(btContactSolverInfo& info) override
-  {
-    btMultiBodyDynamicsWorld::solveExternalForces(info);
-    if (hook)
-      hook(AFTER_UNCONSTRAINED_UPDATE);
-  }
-  void integrateTransforms(btScalar dt) override
-  {
-    if (hook)
-      hook(BEFORE_POSITION_UPDATE);
-    btMultiBodyDynamicsWorld::integrateTransforms(dt);
-  }
-};
-
-/// The snake's horizontal momentum at one instant, all links of equal mass.
-struct Momenta
-{
-  btVector3 com{ 0, 0, 0 };       ///< centre of mass [m]
-  btVector3 com_velocity{ 0, 0, 0 };  ///< linear momentum / total mass [m/s]
-  double angular_z = 0.0;         ///< vertical angular momentum about the COM [kg m^2/s]
-  double inertia_zz = 0.0;        ///< vertical moment of inertia about the COM [kg m^2]
-  btVector3 drag_velocity{ 0, 0, 0 };  ///< what the medium's drag changes com_velocity by over one step [m/s]
-  double drag_angular_z = 0.0;    ///< what the drag changes angular_z by over one step [kg m^2/s]
-};
 }  // namespace
-
-/// All Bullet objects, declared in creation order (so that, were they destroyed implicitly, the world
-/// would go after what it holds); teardown() removes everything from the world in reverse order first.
-struct SnakeWorld::Impl
-{
-  Impl(const SnakeConfig& snake_config, const TerrainConfig& terrain_config)
-    : snake(snake_config), terrain(terrain_config)
-  {
-  }
-  ~Impl() { teardown(); }
-
-  void build(double x, double y, double yaw);
-  void teardown();
-  /// Updates blown_up from the state after a step.
-  void checkHealth();
-  Momenta momenta() const;
-  /// Removes what the step just taken added to the horizontal momentum, the vertical angular momentum and
-  /// the COM position beyond the drag (see step()); `before` = momenta() before the step.
-  void correctMomentum(const Momenta& before);
-
-  SnakeConfig snake;
-  TerrainConfig terrain;
-
-  std::unique_ptr<btDefaultCollisionConfiguration> collision_configuration;
-  std::unique_ptr<btCollisionDispatcher> dispatcher;
-  std::unique_ptr<btBroadphaseInterface> broadphase;
-  std::unique_ptr<btMultiBodyConstraintSolver> solver;
-  std::unique_ptr<PhasedWorld> world;
-  std::unique_ptr<btCollisionShape> ground_shape;
-  std::unique_ptr<btRigidBody> ground;
-  std::unique_ptr<btBoxShape> link_shape;
-  std::unique_ptr<btMultiBody> body;
-  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  ///< [b] = body link b, [0] = head
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;       ///< one per joint
-  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
-  std::vector<Obstacle> obstacle_list;
-  std::unique_ptr<ObstacleBodies> obstacle_bodies;  ///< null without obstacles
-
-  int base_body = 0;              ///< body link (0 = head) that is the multibody's base
-  std::vector<int> mb_of_body;    ///< multibody link index of body link b (-1 for the base)
-  std::vector<int> mb_of_joint;   ///< multibody link index whose joint is snake joint j
-  long long steps = 0;
-  bool blown_up = false;
-  std::vector<btVector3> previous_positions;  ///< link origins after the previous step [m]
-  Momenta after_unconstrained, before_positions;  ///< momenta() at the two phases of the current step
-};
 
 void SnakeWorld::Impl::teardown()
 {
@@ -356,77 +271,6 @@ void SnakeWorld::Impl::checkHealth()
     ok = std::isfinite(body->getJointPos(i)) && std::isfinite(body->getJointVel(i));
   if (!ok)
     blown_up = true;
-}
-
-Momenta SnakeWorld::Impl::momenta() const
-{
-  Momenta out;
-  // Link velocities in each link's own frame: [0] = the base, [i + 1] = multibody link i.
-  const std::size_t frames = static_cast<std::size_t>(body->getNumLinks()) + 1;
-  std::vector<btVector3> omega(frames), velocity(frames);
-  body->compTreeLinkVelocities(omega.data(), velocity.data());
-  const std::size_t n = colliders.size();
-  std::vector<btVector3> r(n), v(n), w(n), spin(n);  // spin = I w, the link's own angular momentum
-  const double mass = snake.body.link_mass;
-  const btVector3 inertia = body->getBaseInertia();  // every link has the same shape and mass
-  const btScalar per_link = static_cast<btScalar>(1.0 / static_cast<double>(n));
-  for (std::size_t b = 0; b < n; ++b)
-  {
-    const btTransform& tr = colliders[b]->getWorldTransform();
-    const std::size_t frame = static_cast<std::size_t>(mb_of_body[b] + 1);
-    r[b] = tr.getOrigin();
-    v[b] = tr.getBasis() * velocity[frame];
-    w[b] = tr.getBasis() * omega[frame];
-    spin[b] = tr.getBasis() * (inertia * omega[frame]);
-    out.com += r[b] * per_link;
-    out.com_velocity += v[b] * per_link;
-  }
-  // Bullet's drag on a multibody link: force -m k v (1 + |v|), torque -k I w (1 + |w|), k the damping.
-  const double dt = snake.physics.time_step;
-  const double k_linear = terrain.linear_damping;
-  const double k_angular = terrain.angular_damping;
-  for (std::size_t b = 0; b < n; ++b)
-  {
-    const btVector3 d = r[b] - out.com;
-    const btVector3 u = v[b] - out.com_velocity;
-    const btVector3 izz_axis = colliders[b]->getWorldTransform().getBasis() *
-                               (inertia * (colliders[b]->getWorldTransform().getBasis().transpose() * btVector3(0, 0, 1)));
-    out.angular_z += mass * (d.x() * u.y() - d.y() * u.x()) + spin[b].z();
-    out.inertia_zz += mass * (d.x() * d.x() + d.y() * d.y()) + izz_axis.z();
-    const btVector3 force = -v[b] * static_cast<btScalar>(mass * k_linear * (1.0 + v[b].length()));
-    const btVector3 torque = -spin[b] * static_cast<btScalar>(k_angular * (1.0 + w[b].length()));
-    out.drag_velocity += force * static_cast<btScalar>(dt / (mass * static_cast<double>(n)));
-    out.drag_angular_z += (d.x() * force.y() - d.y() * force.x() + torque.z()) * dt;
-  }
-  return out;
-}
-
-void SnakeWorld::Impl::correctMomentum(const Momenta& before)
-{
-  // The constraint solve (contacts, friction, motors) conserves momentum up to the friction it applies, so
-  // it is left alone. What the unconstrained update changed beyond the drag, and what the position update
-  // changed at all, is integration error (O(dt)); it goes away as a rigid velocity change of the whole body.
-  const Momenta after = momenta();
-  btVector3 velocity_error = (after_unconstrained.com_velocity - before.com_velocity - before.drag_velocity) +
-                             (after.com_velocity - before_positions.com_velocity);
-  velocity_error.setZ(0);
-  const double angular_error = (after_unconstrained.angular_z - before.angular_z - before.drag_angular_z) +
-                               (after.angular_z - before_positions.angular_z);
-  const btVector3 spin_correction(0, 0, static_cast<btScalar>(-angular_error / after.inertia_zz));  // [rad/s]
-  // A rotation about the vertical through the COM: base omega + dw, base velocity + dw x (base - COM).
-  body->setBaseVel(body->getBaseVel() - velocity_error + spin_correction.cross(body->getBasePos() - after.com));
-  body->setBaseOmega(body->getBaseOmega() + spin_correction);
-  // The COM must move by dt times its (corrected) velocity; the first-order position update leaves a
-  // residual, moved back with the base.
-  const btScalar dt = static_cast<btScalar>(snake.physics.time_step);
-  btVector3 position_error = after.com - before.com - (after.com_velocity - velocity_error) * dt;
-  position_error.setZ(0);
-  btTransform base = body->getBaseWorldTransform();
-  base.setOrigin(base.getOrigin() - position_error);
-  body->setBaseWorldTransform(base);
-  btAlignedObjectArray<btQuaternion> world_to_local;
-  btAlignedObjectArray<btVector3> local_origin;
-  body->updateCollisionObjectWorldTransforms(world_to_local, local_origin);
 }
 
 SnakeWorld::SnakeWorld(const SnakeConfig& snake, const TerrainConfig& terrain)

@@ -34,7 +34,7 @@
 #include "bench_common.h"
 #include "snake_ddqn/common/cli.h"
 #include "snake_ddqn/agent/ddqn_agent.h"
-#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/rl/task/state_encoding.h"
 #include "snake_ddqn/agent/torch_threads.h"
 
 namespace

@@ -9,11 +9,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "snake_ddqn/rl/agent_config.h"
-#include "snake_ddqn/rl/obstacle_layouts.h"
+#include "snake_ddqn/rl/training/agent_config.h"
+#include "snake_ddqn/rl/obstacles/obstacle_layouts.h"
 #include "snake_ddqn/common/config_reader.h"
 #include "snake_ddqn/sim/snake_config.h"
-#include "snake_ddqn/rl/task_config.h"
+#include "snake_ddqn/rl/task/task_config.h"
 #include "snake_ddqn/sim/terrain.h"
 
 namespace snake_ddqn

@@ -14,7 +14,7 @@
 
 #include "snake_ddqn/common/cli.h"
 #include "snake_ddqn/common/exit_codes.h"
-#include "snake_ddqn/rl/run_config.h"
+#include "snake_ddqn/rl/training/run_config.h"
 #include "snake_ddqn/sim/snake_simulator.h"
 
 namespace

@@ -10,7 +10,7 @@
 
 #include "snake_ddqn/common/cli.h"
 #include "snake_ddqn/common/exit_codes.h"
-#include "snake_ddqn/rl/run_config.h"
+#include "snake_ddqn/rl/training/run_config.h"
 #include "snake_ddqn/sim/gait_generator.h"
 #include "snake_ddqn/sim/snake_simulator.h"
 #include "package_config_dir.h"

@@ -16,8 +16,8 @@
 #include "snake_ddqn/common/cli.h"
 #include "snake_ddqn/common/exit_codes.h"
 #include "snake_ddqn/common/stop_signal.h"
-#include "snake_ddqn/rl/run_config.h"
-#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/rl/training/run_config.h"
+#include "snake_ddqn/rl/task/snake_task.h"
 
 namespace
 {

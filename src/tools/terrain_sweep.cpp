@@ -15,10 +15,10 @@
 #include "snake_ddqn/common/atomic_file.h"
 #include "snake_ddqn/common/cli.h"
 #include "snake_ddqn/common/exit_codes.h"
-#include "snake_ddqn/rl/evaluator.h"
-#include "snake_ddqn/rl/run_config.h"
-#include "snake_ddqn/rl/snake_task.h"
-#include "snake_ddqn/rl/terrain_sweep.h"
+#include "snake_ddqn/rl/task/evaluator.h"
+#include "snake_ddqn/rl/training/run_config.h"
+#include "snake_ddqn/rl/task/snake_task.h"
+#include "snake_ddqn/rl/terrain/terrain_sweep.h"
 #include "snake_ddqn/sim/gait_generator.h"
 
 namespace

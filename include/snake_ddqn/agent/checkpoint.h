@@ -18,9 +18,9 @@
 #include <string>
 
 #include "snake_ddqn/agent/training_state.h"
-#include "snake_ddqn/rl/agent_config.h"
+#include "snake_ddqn/rl/training/agent_config.h"
 #include "snake_ddqn/common/config_reader.h"
-#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/rl/task/state_encoding.h"
 
 namespace snake_ddqn
 {

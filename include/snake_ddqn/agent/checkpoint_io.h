@@ -9,7 +9,7 @@
 #include <string>
 
 #include "snake_ddqn/agent/checkpoint.h"
-#include "snake_ddqn/rl/observation.h"
+#include "snake_ddqn/rl/task/observation.h"
 
 namespace snake_ddqn
 {

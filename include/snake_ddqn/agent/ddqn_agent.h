@@ -9,10 +9,10 @@
 #include <random>
 #include <vector>
 
-#include "snake_ddqn/rl/agent_config.h"
+#include "snake_ddqn/rl/training/agent_config.h"
 #include "snake_ddqn/agent/q_network.h"
-#include "snake_ddqn/rl/replay_memory.h"
-#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/rl/training/replay_memory.h"
+#include "snake_ddqn/rl/task/state_encoding.h"
 
 namespace snake_ddqn
 {

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "snake_ddqn/agent/checkpoint.h"
-#include "snake_ddqn/rl/evaluator.h"
-#include "snake_ddqn/rl/observation.h"
-#include "snake_ddqn/rl/state_encoding.h"
+#include "snake_ddqn/rl/task/evaluator.h"
+#include "snake_ddqn/rl/task/observation.h"
+#include "snake_ddqn/rl/task/state_encoding.h"
 
 namespace snake_ddqn
 {

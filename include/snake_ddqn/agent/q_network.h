@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "snake_ddqn/agent/checkpoint.h"
-#include "snake_ddqn/rl/observation.h"
+#include "snake_ddqn/rl/task/observation.h"
 
 namespace snake_ddqn
 {

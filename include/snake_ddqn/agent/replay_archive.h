@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "snake_ddqn/rl/observation.h"
-#include "snake_ddqn/rl/replay_memory.h"
+#include "snake_ddqn/rl/task/observation.h"
+#include "snake_ddqn/rl/training/replay_memory.h"
 
 namespace snake_ddqn
 {

@@ -9,7 +9,7 @@
 #include <memory>
 #include <random>
 
-#include "snake_ddqn/rl/environment.h"
+#include "snake_ddqn/rl/task/environment.h"
 
 namespace snake_ddqn
 {

@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "snake_ddqn/agent/stepper.h"
-#include "snake_ddqn/rl/agent_config.h"
-#include "snake_ddqn/rl/environment.h"
-#include "snake_ddqn/rl/run_directory.h"
-#include "snake_ddqn/rl/training_log.h"
+#include "snake_ddqn/rl/training/agent_config.h"
+#include "snake_ddqn/rl/task/environment.h"
+#include "snake_ddqn/rl/training/run_directory.h"
+#include "snake_ddqn/rl/training/training_log.h"
 
 namespace snake_ddqn
 {

@@ -8,12 +8,12 @@
 #include <memory>
 #include <vector>
 
-#include "snake_ddqn/rl/evaluator.h"
+#include "snake_ddqn/rl/task/evaluator.h"
 #include "snake_ddqn/agent/greedy_policy.h"
 #include "snake_ddqn/ros/node_params.h"
 #include "snake_ddqn/ros/run_control.h"
 #include "snake_ddqn/ros/snake_display.h"
-#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/rl/task/snake_task.h"
 
 namespace snake_ddqn
 {

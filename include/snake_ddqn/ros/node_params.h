@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <string>
 
-#include "snake_ddqn/rl/evaluator.h"  // EvaluationConfig
-#include "snake_ddqn/rl/run_config.h"
+#include "snake_ddqn/rl/task/evaluator.h"  // EvaluationConfig
+#include "snake_ddqn/rl/training/run_config.h"
 
 namespace snake_ddqn
 {

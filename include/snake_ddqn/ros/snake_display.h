@@ -15,7 +15,7 @@
 #include "snake_ddqn/ros/sim_clock.h"
 #include "snake_ddqn/ros/wall_throttle.h"
 #include "snake_ddqn/sim/snake_config.h"
-#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/rl/task/snake_task.h"
 
 namespace snake_ddqn
 {

@@ -9,7 +9,7 @@
 #include "snake_ddqn/ros/node_params.h"
 #include "snake_ddqn/ros/run_control.h"
 #include "snake_ddqn/ros/snake_display.h"
-#include "snake_ddqn/rl/snake_task.h"
+#include "snake_ddqn/rl/task/snake_task.h"
 #include "snake_ddqn/agent/trainer.h"
 
 namespace snake_ddqn

@@ -1,0 +1,67 @@
+// The reinforcement-learning environment interface: the snake task and small test environments implement it.
+#ifndef SNAKE_DDQN_RL_ENVIRONMENT_H
+#define SNAKE_DDQN_RL_ENVIRONMENT_H
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "snake_ddqn/rl/task/observation.h"
+#include "snake_ddqn/sim/obstacle.h"
+#include "snake_ddqn/sim/terrain.h"
+
+namespace snake_ddqn
+{
+/// Observations are the task's codes (observation.h); the agent encodes them into its network input, so
+/// transitions are stored as codes.
+struct StepResult
+{
+  Observation next_observation;  ///< the observed next state
+  double reward = 0.0;
+  bool terminated = false;  ///< reached a terminal state: no bootstrap in the target
+  bool truncated = false;   ///< stopped by the step limit: the target still bootstraps
+  bool failed = false;      ///< the simulation blew up; the episode ends and is reported
+  bool collided = false;    ///< a link touched an obstacle during the step
+  bool ended_by_contact = false;  ///< terminated because of that contact (TaskConfig::terminate_on_contact): not the goal
+};
+
+/// A range sensor's reading (SnakeWorld::rangeScan) with the geometry of its rays.
+struct RangeReading
+{
+  RangeSensorConfig sensor;
+  std::vector<double> ranges;  ///< per ray [m], +infinity: nothing within sensor.range_max
+};
+
+/// What an environment can tell beyond its observation, for reports and baseline policies; each field is
+/// empty when the environment does not know it.
+struct EnvironmentInfo
+{
+  std::optional<double> sim_time;       ///< simulated time since the last reset [s]
+  std::optional<double> beta_deg;       ///< the goal's bearing beta = theta - yaw [deg] in [-180, 180]
+  std::optional<double> goal_distance;  ///< head to goal [m]
+  std::optional<TerrainConfig> terrain; ///< the ground of the running episode
+  std::optional<RangeReading> ranges;   ///< the head's range sensor now (tasks with obstacles)
+};
+
+class Environment
+{
+public:
+  virtual ~Environment() = default;
+  /// Starts an episode whose randomness comes from `seed`; returns the first observation.
+  virtual Observation reset(std::uint64_t seed) = 0;
+  virtual StepResult step(int action) = 0;
+  virtual Observation observe() const = 0;
+  /// The encoder of this environment's observations (the network input's shape comes from it).
+  virtual std::shared_ptr<const ObservationEncoder> encoder() const = 0;
+  virtual int actionCount() const = 0;
+  /// Optional information about the current state (nothing by default).
+  virtual EnvironmentInfo info() const { return {}; }
+  /// True if reset(seed) followed by the same actions reproduces the same step results bit for bit, whatever
+  /// ran before. The trainer's overlapped loop needs it to redo a step it started with a speculative action.
+  virtual bool deterministicReplay() const { return false; }
+};
+
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_RL_ENVIRONMENT_H

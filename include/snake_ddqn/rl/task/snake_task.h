@@ -1,0 +1,120 @@
+// The paper's task: reach a random goal in an obstacle-free 4 x 6 m arena, state from beta (Eq. 8-11),
+// reward Eq. 12; and the obstacle task: the same among the obstacles of a layout, seen by a range sensor.
+#ifndef SNAKE_DDQN_RL_SNAKE_TASK_H
+#define SNAKE_DDQN_RL_SNAKE_TASK_H
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "snake_ddqn/rl/task/environment.h"
+#include "snake_ddqn/rl/obstacles/obstacle_layouts.h"
+#include "snake_ddqn/rl/training/run_config.h"
+#include "snake_ddqn/sim/snake_simulator.h"
+#include "snake_ddqn/rl/task/state_encoding.h"
+#include "snake_ddqn/rl/task/task_config.h"
+#include "snake_ddqn/rl/terrain/terrain_randomisation.h"
+
+namespace snake_ddqn
+{
+/// SnakeTask implements Environment on the Bullet snake: one step executes one gait for
+/// GaitConfig::action_duration. The step limit (truncation) is the trainer's, not the task's.
+class SnakeTask : public Environment
+{
+public:
+  SnakeTask(const TaskConfig& task, const SnakeConfig& snake, const GaitConfig& gaits, const TerrainConfig& terrain);
+
+  /// Start: uniform head position inside the arena (start_margin from the edges) and uniform heading;
+  /// goal: uniform inside the arena at least min_goal_distance from the head (rejection sampling, all
+  /// draws from a std::mt19937_64 seeded with `seed`). With a terrain randomisation, the episode's ground is
+  /// drawTerrain(randomisation, the constructor's terrain, seed); the start and goal stay the same.
+  /// With a random obstacle layout and arena_walls, a start whose tail would lie within 0.1 m of the arena's
+  /// edge is redrawn (then the goal). With an obstacle layout: a named map's start and goal instead, each moved by up to map_start_jitter
+  /// (the heading by map_heading_jitter) from the seed's own stream; then the episode's obstacles,
+  /// drawLayout(layout, seed) (a random layout clear of that start and goal) and, with arena_walls, the
+  /// arena's walls after them. Returns the first observation.
+  Observation reset(std::uint64_t seed) override;
+  /// The obstacles of every episode from the next reset() on (none: the paper's empty arena). Throws
+  /// ConfigError (checkLayout) for a layout that does not fit this task's arena and snake.
+  void setObstacleLayout(const std::optional<ObstacleLayout>& layout);
+  /// Draws every episode's ground from `randomisation` around the constructor's terrain from the next
+  /// reset() on (no ranges: that terrain). Throws ConfigError (checkTerrainRandomisation) for ranges that can
+  /// give an invalid terrain.
+  void setTerrainRandomisation(const TerrainRandomisation& randomisation);
+  /// Executes gait `action` (0..2, GaitConfig order). terminated: the head ended within goal_radius of the
+  /// goal (reward goal_reward); otherwise reward -1 - |beta / beta_penalty_scale|; failed: the physics blew
+  /// up (the episode must end; reward is the non-terminal one). collided: a link touched an obstacle after
+  /// one of the action's physics steps; the reward then loses collision_penalty, and with
+  /// terminate_on_contact the episode ends (terminated and ended_by_contact, unless the goal was reached).
+  /// Throws std::out_of_range for a bad action.
+  StepResult step(int action) override;
+  Observation observe() const override;
+  /// observation paper: one code, the beta bin (Eq. 10), encoded as Eq. 11 in 6 equal rows.
+  /// observation history: six codes, each row encoded as Eq. 11 (BinRowsEncoder): rows 0-2 the beta bin;
+  /// row 3 the head's advance towards the goal in the last step, 60 + round(advance / 5 mm); row 4 the
+  /// last action, 20, 60 or 100 for gait 0, 1, 2 (0 before the first); row 5 the change of beta in the
+  /// last step, 60 + round(change / 1 deg). Codes clamped to 0..120. Worked example: beta -6.5 deg (bin 57)
+  /// after gait 1 advanced the head 4.2 cm towards the goal and turned beta from -10.1 to -6.5 deg:
+  /// {57, 57, 57, 68, 60, 64}.
+  /// observation obstacles: the beta bin and the range sensor's nearness now and one step before
+  /// (obstacle_observation.h, with its worked example).
+  std::shared_ptr<const ObservationEncoder> encoder() const override;
+  int actionCount() const override { return kGaitCount; }
+  /// Simulated time, beta, distance to the goal, the episode's terrain and (with obstacles or observation
+  /// obstacles) the range sensor's reading.
+  EnvironmentInfo info() const override;
+  /// reset() rebuilds the Bullet world from scratch: a replay repeats the physics bit for bit (tested).
+  bool deterministicReplay() const override { return true; }
+
+  double beta() const;  ///< [deg] in [-180, 180]
+  double goalX() const { return goal_x_; }  ///< [m]
+  double goalY() const { return goal_y_; }  ///< [m]
+  double distanceToGoal() const;            ///< head to goal [m]
+  double simTime() const;                   ///< simulated time since the last reset [s]
+  const SnakeSimulator& simulator() const { return simulator_; }
+  const TaskConfig& config() const { return config_; }
+  /// Called after every physics step of an action (display, throttled by the caller).
+  void setPhysicsStepObserver(std::function<void(const SnakeWorld&)> observer) { observer_ = std::move(observer); }
+
+  /// The range sensor is read with observation obstacles or when the episode has obstacles.
+  bool usesRangeSensor() const;
+
+private:
+  void readRangeSensor();
+
+  TaskConfig config_;
+  SnakeSimulator simulator_;
+  TerrainConfig base_terrain_;
+  TerrainRandomisation randomisation_;
+  std::optional<ObstacleLayout> layout_;
+  double goal_x_ = 0.0;
+  double goal_y_ = 0.0;
+  int last_bin_ = kStateBins / 2;  ///< bin of the last finite beta (kept when the physics blows up)
+  double last_beta_ = 0.0;         ///< [deg]
+  double last_distance_ = 0.0;     ///< head to goal after the last step [m]
+  Observation history_;            ///< observation history: the codes after the last valid step
+  std::vector<double> ranges_;     ///< the range sensor after the last valid step [m] (usesRangeSensor)
+  std::vector<int> nearness_ = std::vector<int>(kStateBins, 0);           ///< nearnessByBearing(ranges_)
+  std::vector<int> previous_nearness_ = std::vector<int>(kStateBins, 0);  ///< ... of the step before
+  std::function<void(const SnakeWorld&)> observer_;
+};
+
+/// The encoder of `task`'s observation (SnakeTask::encoder): what a policy of that task is loaded with.
+std::shared_ptr<const ObservationEncoder> observationEncoder(const TaskConfig& task);
+
+/// The environment of `run`: its task on its terrain among its obstacle layout's obstacles.
+std::unique_ptr<SnakeTask> makeTask(const RunConfig& run);
+/// The training environment of `run`: makeTask, each episode's ground drawn from its terrain_randomisation
+/// (none: the terrain itself).
+std::unique_ptr<SnakeTask> makeTrainingTask(const RunConfig& run);
+/// The environment of its validations (TrainingConfig::model_selection VALIDATION): a second training task,
+/// so that validating leaves the training's episodes as they were. Null with the paper's selection.
+std::unique_ptr<SnakeTask> makeValidationTask(const RunConfig& run);
+
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_RL_SNAKE_TASK_H

@@ -1,0 +1,299 @@
+#include "snake_ddqn/rl/task/snake_task.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "snake_ddqn/common/random_utils.h"
+#include "snake_ddqn/rl/obstacles/obstacle_observation.h"
+
+namespace snake_ddqn
+{
+namespace
+{
+constexpr double kAdvancePerColumn = 0.005;  ///< observation history, row 3 [m]
+constexpr double kTurnPerColumn = 1.0;       ///< observation history, row 5 [deg]
+constexpr int kNoAction = 0;                 ///< observation history, row 4 before the first step
+/// The tail keeps this far from the arena's walls at the start [m]: the body's half width and some room.
+constexpr double kWallClearance = 0.1;
+/// The generator stream of an episode seed that moves a map's start and goal (terrain: 1, layout: 2).
+constexpr std::uint64_t kMapJitterStream = 3;
+
+int centredCode(double value, double per_column)
+{
+  const double code = std::round(kStateBins / 2 + value / per_column);
+  return static_cast<int>(std::max(0.0, std::min(static_cast<double>(kStateBins - 1), code)));
+}
+
+int actionCode(int action)
+{
+  return kStateBins / 2 + 40 * (action - 1);  // 20, 60, 100
+}
+
+Observation historyObservation(int beta_bin, double advance, int action_code, double beta_change)
+{
+  return Observation({ beta_bin, beta_bin, beta_bin, centredCode(advance, kAdvancePerColumn), action_code,
+                       centredCode(beta_change, kTurnPerColumn) });
+}
+}  // namespace
+
+SnakeTask::SnakeTask(const TaskConfig& task, const SnakeConfig& snake, const GaitConfig& gaits,
+                     const TerrainConfig& terrain)
+  : config_(task), simulator_(snake, gaits, terrain), base_terrain_(terrain)
+{
+  config_.validate();
+  if (static_cast<int>(gaits.gaits.size()) != kGaitCount)
+    throw ConfigError("SnakeTask: the gait config defines " + std::to_string(gaits.gaits.size()) +
+                      " gaits: expected " + std::to_string(kGaitCount) + " (the action space)");
+}
+
+void SnakeTask::setTerrainRandomisation(const TerrainRandomisation& randomisation)
+{
+  checkTerrainRandomisation(randomisation, base_terrain_, "terrain_randomisation");
+  randomisation_ = randomisation;
+  if (!randomisation_.enabled())
+    simulator_.world().setTerrain(base_terrain_);
+}
+
+void SnakeTask::setObstacleLayout(const std::optional<ObstacleLayout>& layout)
+{
+  if (layout)
+  {
+    checkLayout(*layout, config_.arena(), simulator_.world().snakeConfig().bodyLength(), config_.reachabilityGrid());
+  }
+  layout_ = layout;
+  if (!layout_)
+    simulator_.world().setObstacles({});
+}
+
+Observation SnakeTask::reset(std::uint64_t seed)
+{
+  if (randomisation_.enabled())
+    simulator_.world().setTerrain(drawTerrain(randomisation_, base_terrain_, seed));
+  std::mt19937_64 rng(seed);
+  const double half_x = config_.arena_length / 2.0 - config_.start_margin;
+  const double half_y = config_.arena_width / 2.0 - config_.start_margin;
+  const FixedMap* map = layout_ ? layout_->map() : nullptr;
+  // Inside walls the whole body must start inside the arena (else it starts stuck in a wall): such a start is
+  // redrawn. Without walls the first draw is taken, as in the paper's task.
+  const bool walled = layout_ && config_.arena_walls && !map;
+  const double body = simulator_.world().snakeConfig().bodyLength();
+  double x = 0.0, y = 0.0, yaw = 0.0;
+  for (int attempt = 0;; ++attempt)
+  {
+    x = uniformReal(rng, -half_x, half_x);
+    y = uniformReal(rng, -half_y, half_y);
+    yaw = uniformReal(rng, -M_PI, M_PI);
+    const double tail_x = x - body * std::cos(yaw), tail_y = y - body * std::sin(yaw);
+    if (!walled || (std::abs(tail_x) <= config_.arena_length / 2.0 - kWallClearance &&
+                    std::abs(tail_y) <= config_.arena_width / 2.0 - kWallClearance))
+      break;
+    if (attempt > 1000)
+      throw std::runtime_error("SnakeTask::reset: no start with the whole body inside the arena");
+  }
+  std::mt19937_64 jitter(streamSeed(seed, kMapJitterStream));
+  auto jittered = [&](double value, double by) { return value + uniformReal(jitter, -by, by); };
+  if (map)
+  {
+    // A map's own start and goal, moved a little in every episode.
+    x = jittered(map->start.x, config_.map_start_jitter);
+    y = jittered(map->start.y, config_.map_start_jitter);
+    yaw = jittered(map->start.yaw, config_.map_heading_jitter * M_PI / 180.0);
+  }
+  simulator_.reset(x, y, yaw);
+  const double hx = simulator_.world().headX();
+  const double hy = simulator_.world().headY();
+  if (map)
+  {
+    goal_x_ = jittered(map->goal.x, config_.map_start_jitter);
+    goal_y_ = jittered(map->goal.y, config_.map_start_jitter);
+  }
+  else
+  {
+    // The goal (the paper's plant): uniform in the arena, at least min_goal_distance from the head.
+    constexpr int kMaxTries = 100000;
+    for (int attempt = 0;; ++attempt)
+    {
+      goal_x_ = uniformReal(rng, -half_x, half_x);
+      goal_y_ = uniformReal(rng, -half_y, half_y);
+      if (std::hypot(goal_x_ - hx, goal_y_ - hy) >= config_.min_goal_distance)
+        break;
+      if (attempt > kMaxTries)
+        throw std::runtime_error("SnakeTask::reset: no goal at least min_goal_distance from the start");
+    }
+  }
+  if (layout_)
+  {
+    std::vector<Obstacle> obstacles =
+        drawLayout(*layout_, config_.arena(), StartPose{ x, y, yaw }, PlanePoint{ goal_x_, goal_y_ },
+                   simulator_.world().snakeConfig().bodyLength(), seed, config_.reachabilityGrid());
+    if (config_.arena_walls)
+      for (const Obstacle& wall : arenaWalls(config_.arena()))
+        obstacles.push_back(wall);
+    simulator_.world().setObstacles(obstacles);
+  }
+  last_beta_ = beta();
+  last_bin_ = betaToBin(last_beta_);
+  last_distance_ = distanceToGoal();
+  history_ = historyObservation(last_bin_, 0.0, kNoAction, 0.0);
+  readRangeSensor();
+  previous_nearness_ = nearness_;
+  return observe();
+}
+
+std::shared_ptr<const ObservationEncoder> SnakeTask::encoder() const
+{
+  return observationEncoder(config_);
+}
+
+std::shared_ptr<const ObservationEncoder> observationEncoder(const TaskConfig& task)
+{
+  static const std::shared_ptr<const ObservationEncoder> history =
+      std::make_shared<BinRowsEncoder>(kStateRows, taskObservationName(TaskObservation::HISTORY));
+  static const std::shared_ptr<const ObservationEncoder> obstacles = std::make_shared<ObstacleScanEncoder>();
+  switch (task.observation)
+  {
+    case TaskObservation::HISTORY:
+      return history;
+    case TaskObservation::OBSTACLES:
+      return obstacles;
+    case TaskObservation::PAPER:
+      break;
+  }
+  return betaBinEncoder();
+}
+
+StepResult SnakeTask::step(int action)
+{
+  if (action < 0 || action >= kGaitCount)
+    throw std::out_of_range("SnakeTask::step: action " + std::to_string(action) + " outside 0.." +
+                            std::to_string(kGaitCount - 1));
+  StepResult result;
+  bool touched = false;
+  const bool ok =
+      simulator_.world().obstacles().empty()
+          ? simulator_.executeAction(static_cast<Gait>(action), observer_)
+          : simulator_.executeAction(static_cast<Gait>(action), [this, &touched](const SnakeWorld& world) {
+              touched = touched || world.obstacleContactLinks() > 0;
+              if (observer_)
+                observer_(world);
+            });
+  result.collided = touched;
+  const double b = beta();
+  if (!ok || !std::isfinite(b) || !std::isfinite(distanceToGoal()))
+  {
+    // The state is meaningless after a blow-up: report the last valid state; the trainer ends the episode
+    // and does not store this transition.
+    result.failed = true;
+    result.next_observation = observe();
+    result.reward = stepReward(last_beta_, config_.beta_penalty_scale) - (touched ? config_.collision_penalty : 0.0);
+    return result;
+  }
+  const double distance = distanceToGoal();
+  const int bin = betaToBin(b);
+  history_ = historyObservation(bin, last_distance_ - distance, actionCode(action), wrapDegrees(b - last_beta_));
+  last_beta_ = b;
+  last_bin_ = bin;
+  last_distance_ = distance;
+  previous_nearness_ = nearness_;
+  readRangeSensor();
+  result.next_observation = observe();
+  if (distance <= config_.goal_radius)
+  {
+    result.terminated = true;
+    result.reward = config_.goal_reward;
+  }
+  else
+  {
+    result.reward = stepReward(b, config_.beta_penalty_scale);
+    if (touched && config_.terminate_on_contact)
+    {
+      result.terminated = true;
+      result.ended_by_contact = true;
+    }
+  }
+  if (touched)
+    result.reward -= config_.collision_penalty;
+  return result;
+}
+
+Observation SnakeTask::observe() const
+{
+  switch (config_.observation)
+  {
+    case TaskObservation::HISTORY:
+      return history_;
+    case TaskObservation::OBSTACLES:
+      return obstacleObservation(last_bin_, nearness_, previous_nearness_);
+    case TaskObservation::PAPER:
+      break;
+  }
+  return Observation(last_bin_);
+}
+
+bool SnakeTask::usesRangeSensor() const
+{
+  return config_.observation == TaskObservation::OBSTACLES || !simulator_.world().obstacles().empty();
+}
+
+void SnakeTask::readRangeSensor()
+{
+  if (!usesRangeSensor())
+    return;
+  ranges_ = simulator_.world().rangeScan(config_.range_sensor);
+  nearness_ = nearnessByBearing(ranges_, config_.range_sensor);
+}
+
+EnvironmentInfo SnakeTask::info() const
+{
+  EnvironmentInfo info;
+  info.sim_time = simTime();
+  info.beta_deg = beta();
+  info.goal_distance = distanceToGoal();
+  info.terrain = simulator_.world().terrainConfig();
+  if (usesRangeSensor())
+    info.ranges = RangeReading{ config_.range_sensor, ranges_ };
+  return info;
+}
+
+double SnakeTask::beta() const
+{
+  const SnakeWorld& w = simulator_.world();
+  return computeBeta(w.headX(), w.headY(), w.headYaw(), goal_x_, goal_y_);
+}
+
+double SnakeTask::distanceToGoal() const
+{
+  const SnakeWorld& w = simulator_.world();
+  return std::hypot(goal_x_ - w.headX(), goal_y_ - w.headY());
+}
+
+double SnakeTask::simTime() const
+{
+  return simulator_.world().time();
+}
+
+std::unique_ptr<SnakeTask> makeTask(const RunConfig& run)
+{
+  auto task = std::make_unique<SnakeTask>(run.task, run.snake, run.gaits, run.terrain);
+  task->setObstacleLayout(run.obstacle_layout);
+  return task;
+}
+
+std::unique_ptr<SnakeTask> makeTrainingTask(const RunConfig& run)
+{
+  std::unique_ptr<SnakeTask> task = makeTask(run);
+  task->setTerrainRandomisation(run.terrain_randomisation);
+  return task;
+}
+
+std::unique_ptr<SnakeTask> makeValidationTask(const RunConfig& run)
+{
+  if (run.training.model_selection != ModelSelection::VALIDATION)
+    return nullptr;
+  return makeTrainingTask(run);
+}
+
+}  // namespace snake_ddqn
