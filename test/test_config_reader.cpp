@@ -16,6 +16,7 @@
 
 #include "config_test_util.h"
 
+using snake_ddqn::closestMatch;
 using snake_ddqn::ConfigError;
 using snake_ddqn::ConfigReader;
 using snake_ddqn::parseYamlText;
@@ -80,6 +81,22 @@ TEST(ConfigReader, UnknownKeyIsAnErrorWithDidYouMean)
   const std::string message = errorOf([&] { reader.finish(); });
   EXPECT_NE(message.find("unknown key 'gama'"), std::string::npos) << message;
   EXPECT_NE(message.find("did you mean 'gamma'"), std::string::npos) << message;
+}
+
+TEST(ConfigReader, ASwapOfTwoNeighbouringLettersIsOneEdit)
+{
+  // "lenght" is one swap from "length" but two substitutions: the swap must win over "height" (two edits).
+  EXPECT_EQ(closestMatch("lenght", { "height", "length", "width" }), "length");
+  EXPECT_EQ(closestMatch("lenght", { "height", "width" }), "height");
+  EXPECT_EQ(closestMatch("gmama", { "gamma" }), "gamma");
+  // Still a near miss only: "abc" is three edits from "xyz".
+  EXPECT_EQ(closestMatch("abc", { "xyz" }), "");
+  // In a config file: the misspelt key of an obstacle.
+  ConfigReader reader(parseYamlText("lenght: 0.4\n", "obstacle"), "obstacle");
+  reader.getDouble("height", 0.3, 0.0, 10.0);
+  reader.getDouble("length", 0.3, 0.0, 10.0);
+  const std::string message = errorOf([&] { reader.finish(); });
+  EXPECT_NE(message.find("did you mean 'length'"), std::string::npos) << message;
 }
 
 TEST(ConfigReader, StringChoicesSuggestTheNearest)

@@ -25,23 +25,27 @@ std::string describeIntegerRange(long long lo, long long hi)
 namespace
 {
 
+/// Edits that turn `a` into `b`: insertions, deletions, substitutions and swaps of two neighbouring letters
+/// (optimal string alignment), so that "lenght" is one edit from "length", as a typist would count it.
 std::size_t editDistance(const std::string& a, const std::string& b)
 {
-  std::vector<std::size_t> row(b.size() + 1);
+  // d[i][j]: edits from a's first i letters to b's first j; three rows suffice (a swap looks two back).
+  std::vector<std::size_t> two_back(b.size() + 1), previous(b.size() + 1), current(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j)
-    row[j] = j;
+    previous[j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i)
   {
-    std::size_t diagonal = row[0];
-    row[0] = i;
+    current[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j)
     {
-      const std::size_t above = row[j];
-      row[j] = std::min({ row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1) });
-      diagonal = above;
+      current[j] = std::min({ previous[j] + 1, current[j - 1] + 1, previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1) });
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        current[j] = std::min(current[j], two_back[j - 2] + 1);
     }
+    std::swap(two_back, previous);
+    std::swap(previous, current);
   }
-  return row[b.size()];
+  return previous[b.size()];
 }
 }  // namespace
 
