@@ -30,7 +30,7 @@
   <depend>bullet</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
-  <!-- not in rosdistro: rosdep/snake_ddqn.yaml defines it (README: ROS users) -->
+  <!-- not in rosdistro: rosdep/snake_ddqn.yaml defines it (README: ROS) -->
   <depend>libtorch-dev</depend>
 
   <exec_depend>roslaunch</exec_depend>

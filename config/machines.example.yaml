@@ -1,8 +1,8 @@
-# The machines scripts/run.sh --machines FILE spreads its jobs over (README: Several machines). Copy this file,
+# The machines scripts/run.sh --machines FILE spreads its jobs over (docs/several_machines.md). Copy this file,
 # change it to your lab's hosts, and run:  scripts/run.sh --machines my_machines.yaml
 # Every job (one training per seed, one evaluation per seed, the baselines) runs its nodes on one machine
 # through roslaunch <machine>; its master and roslaunch stay on this machine. Without --machines every job
-# runs here. ROS 1 has no authentication: use this on a trusted lab network only (README: Security).
+# runs here. ROS 1 has no authentication: use this on a trusted lab network only (docs/security.md).
 
 # This machine's address as the machines reach it: the masters (ROS_MASTER_URI) and roslaunch listen on it.
 # Optional; default: the source address of the route to the first machine (ip route get). A loopback address
@@ -16,7 +16,7 @@ attempts: 2
 machines:
   - name: lab1                  # letters, digits, _; the roslaunch machine name
     address: 192.168.1.21       # SSH address; host name or IP
-    user: snake                 # SSH login; key-based, no password (README: Several machines)
+    user: snake                 # SSH login; key-based, no password (docs/several_machines.md)
     ssh_port: 22                # optional, default 22
     # A script on that host that sources its catkin workspace, exports ROS_HOSTNAME (or ROS_IP) = this
     # host's address as the master reaches it, then runs its arguments ("exec "$@"", as roslaunch requires).

@@ -26,8 +26,8 @@
   <arg name="timeout" default="0" doc="give up on the table after this long [s]; 0 = wait for every terrain"/>
   <arg name="machine" default="" doc="roslaunch &lt;machine&gt; to run this launch file's nodes on (declared in another launch file given on the same command line, as scripts/run.sh --machines does); empty: this machine"/>
 
-  <!-- ROS 1 has no authentication: by default every node here is reachable from this machine only (README:
-       Security); passed on to each evaluate.launch. -->
+  <!-- ROS 1 has no authentication: by default every node here is reachable from this machine only
+       (docs/security.md); passed on to each evaluate.launch. -->
   <arg name="ros_hostname" default="$(eval optenv('ROS_HOSTNAME', optenv('ROS_IP', 'localhost')))"
        doc="address the nodes advertise to their peers; localhost keeps them on this machine"/>
   <env name="ROS_HOSTNAME" value="$(arg ros_hostname)"/>

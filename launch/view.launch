@@ -10,7 +10,7 @@
   <arg name="world_frame" default="$(eval (arg('ns').strip('/') + '/odom') if arg('ns').strip('/') else 'odom')" doc="RViz's fixed frame: the snake's world frame; default &lt;ns&gt;/odom as evaluate_all.launch names it"/>
   <!-- ROS 1 has no authentication: by default the node is reachable from this machine only (it advertises
        localhost and accepts topic connections on the loopback interface). Set ROS_HOSTNAME or ROS_IP, or this
-       argument, to another address only on a trusted network (README: Security). -->
+       argument, to another address only on a trusted network (docs/security.md). -->
   <arg name="ros_hostname" default="$(eval optenv('ROS_HOSTNAME', optenv('ROS_IP', 'localhost')))"
        doc="address the node advertises to its peers; localhost (the default when neither ROS_HOSTNAME nor ROS_IP is set) keeps it on this machine"/>
   <env name="ROS_HOSTNAME" value="$(arg ros_hostname)"/>

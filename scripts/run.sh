@@ -24,7 +24,7 @@
 # with three across the straight line (random_static, random_moving, random_blocking) and on every named map (on
 # the training terrain), and writes
 # results/<run>/obstacles.{md,csv} (scripts/make_obstacle_table.py) and the learning curves. Not with --machines.
-# --machines spreads the jobs over the machines of FILE (config/machines.example.yaml; README: Several machines):
+# --machines spreads the jobs over the machines of FILE (config/machines.example.yaml; docs/several_machines.md):
 # each job's nodes run on a machine through roslaunch <machine> (scripts/machine_job.sh), its outputs are copied
 # back here, a failed job is re-run; default: every job on this machine. --first-port: the masters' ports follow it.
 set -euo pipefail
