@@ -299,6 +299,12 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_layers PRIVATE ${SNAKE_DDQN_TEST_DEFS})
   target_compile_options(test_layers PRIVATE ${SNAKE_DDQN_WARNINGS})
 
+  # The documentation: every relative link resolves, the README stays a short guide.
+  catkin_add_gtest(test_doc_links test/test_doc_links.cpp)
+  target_link_libraries(test_doc_links GTest::gtest_main)
+  target_compile_definitions(test_doc_links PRIVATE ${SNAKE_DDQN_TEST_DEFS})
+  target_compile_options(test_doc_links PRIVATE ${SNAKE_DDQN_WARNINGS})
+
   catkin_add_gtest(test_evaluator test/test_evaluator.cpp)
   target_link_libraries(test_evaluator snake_ddqn_rl GTest::gtest_main)
   target_compile_options(test_evaluator PRIVATE ${SNAKE_DDQN_WARNINGS})
