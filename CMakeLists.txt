@@ -59,7 +59,7 @@ catkin_package(
 )
 
 # ---------------------------------------------------------------------------------------------------------
-# The layers, lowest first; a layer includes and links only those below it (README: Architecture).
+# The layers, lowest first; a layer includes and links only those below it (docs/architecture.md).
 # snake_ddqn_common: YAML config reading, CSV logs, seeded generators, the stop request. No ROS, no torch.
 add_library(snake_ddqn_common
   src/common/config_reader.cpp
@@ -96,6 +96,7 @@ add_library(snake_ddqn_rl
   src/rl/task/observation.cpp
   src/rl/task/state_encoding.cpp
   src/rl/task/task_config.cpp
+  src/rl/task/observation_builder.cpp
   src/rl/task/snake_task.cpp
   src/rl/task/evaluator.cpp
   src/rl/obstacles/obstacle_observation.cpp
@@ -283,7 +284,7 @@ if(CATKIN_ENABLE_TESTING)
 
   foreach(core_test test_state_encoding test_replay_memory test_agent_config test_snake_task test_run_directory
           test_training_log test_run_config test_cli test_terrain_sweep test_terrain_randomisation
-          test_obstacle_observation test_obstacle_layouts test_obstacle_task)
+          test_obstacle_observation test_obstacle_layouts test_obstacle_task test_observation_builder)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
     target_link_libraries(${core_test} snake_ddqn_rl GTest::gtest_main)
     target_compile_definitions(${core_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})

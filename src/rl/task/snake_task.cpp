@@ -13,35 +13,19 @@ namespace snake_ddqn
 {
 namespace
 {
-constexpr double kAdvancePerColumn = 0.005;  ///< observation history, row 3 [m]
-constexpr double kTurnPerColumn = 1.0;       ///< observation history, row 5 [deg]
-constexpr int kNoAction = 0;                 ///< observation history, row 4 before the first step
 /// The tail keeps this far from the arena's walls at the start [m]: the body's half width and some room.
 constexpr double kWallClearance = 0.1;
 /// The generator stream of an episode seed that moves a map's start and goal (terrain: 1, layout: 2).
 constexpr std::uint64_t kMapJitterStream = 3;
 
-int centredCode(double value, double per_column)
-{
-  const double code = std::round(kStateBins / 2 + value / per_column);
-  return static_cast<int>(std::max(0.0, std::min(static_cast<double>(kStateBins - 1), code)));
-}
-
-int actionCode(int action)
-{
-  return kStateBins / 2 + 40 * (action - 1);  // 20, 60, 100
-}
-
-Observation historyObservation(int beta_bin, double advance, int action_code, double beta_change)
-{
-  return Observation({ beta_bin, beta_bin, beta_bin, centredCode(advance, kAdvancePerColumn), action_code,
-                       centredCode(beta_change, kTurnPerColumn) });
-}
 }  // namespace
 
 SnakeTask::SnakeTask(const TaskConfig& task, const SnakeConfig& snake, const GaitConfig& gaits,
                      const TerrainConfig& terrain)
-  : config_(task), simulator_(snake, gaits, terrain), base_terrain_(terrain)
+  : config_(task)
+  , simulator_(snake, gaits, terrain)
+  , base_terrain_(terrain)
+  , observations_(task.observation, task.range_sensor)
 {
   config_.validate();
   if (static_cast<int>(gaits.gaits.size()) != kGaitCount)
@@ -134,12 +118,8 @@ Observation SnakeTask::reset(std::uint64_t seed)
         obstacles.push_back(wall);
     simulator_.world().setObstacles(obstacles);
   }
-  last_beta_ = beta();
-  last_bin_ = betaToBin(last_beta_);
-  last_distance_ = distanceToGoal();
-  history_ = historyObservation(last_bin_, 0.0, kNoAction, 0.0);
   readRangeSensor();
-  previous_nearness_ = nearness_;
+  observations_.reset(goalSighting(), usesRangeSensor() ? &ranges_ : nullptr);
   return observe();
 }
 
@@ -150,19 +130,7 @@ std::shared_ptr<const ObservationEncoder> SnakeTask::encoder() const
 
 std::shared_ptr<const ObservationEncoder> observationEncoder(const TaskConfig& task)
 {
-  static const std::shared_ptr<const ObservationEncoder> history =
-      std::make_shared<BinRowsEncoder>(kStateRows, taskObservationName(TaskObservation::HISTORY));
-  static const std::shared_ptr<const ObservationEncoder> obstacles = std::make_shared<ObstacleScanEncoder>();
-  switch (task.observation)
-  {
-    case TaskObservation::HISTORY:
-      return history;
-    case TaskObservation::OBSTACLES:
-      return obstacles;
-    case TaskObservation::PAPER:
-      break;
-  }
-  return betaBinEncoder();
+  return observationEncoder(task.observation);
 }
 
 StepResult SnakeTask::step(int action)
@@ -181,33 +149,28 @@ StepResult SnakeTask::step(int action)
                 observer_(world);
             });
   result.collided = touched;
-  const double b = beta();
-  if (!ok || !std::isfinite(b) || !std::isfinite(distanceToGoal()))
+  const GoalSighting goal = goalSighting();
+  if (!ok || !goal.finite())
   {
     // The state is meaningless after a blow-up: report the last valid state; the trainer ends the episode
     // and does not store this transition.
     result.failed = true;
     result.next_observation = observe();
-    result.reward = stepReward(last_beta_, config_.beta_penalty_scale) - (touched ? config_.collision_penalty : 0.0);
+    result.reward =
+        stepReward(observations_.beta(), config_.beta_penalty_scale) - (touched ? config_.collision_penalty : 0.0);
     return result;
   }
-  const double distance = distanceToGoal();
-  const int bin = betaToBin(b);
-  history_ = historyObservation(bin, last_distance_ - distance, actionCode(action), wrapDegrees(b - last_beta_));
-  last_beta_ = b;
-  last_bin_ = bin;
-  last_distance_ = distance;
-  previous_nearness_ = nearness_;
   readRangeSensor();
+  observations_.update(action, goal, usesRangeSensor() ? &ranges_ : nullptr);
   result.next_observation = observe();
-  if (distance <= config_.goal_radius)
+  if (goal.distance <= config_.goal_radius)
   {
     result.terminated = true;
     result.reward = config_.goal_reward;
   }
   else
   {
-    result.reward = stepReward(b, config_.beta_penalty_scale);
+    result.reward = stepReward(goal.beta_deg, config_.beta_penalty_scale);
     if (touched && config_.terminate_on_contact)
     {
       result.terminated = true;
@@ -221,16 +184,7 @@ StepResult SnakeTask::step(int action)
 
 Observation SnakeTask::observe() const
 {
-  switch (config_.observation)
-  {
-    case TaskObservation::HISTORY:
-      return history_;
-    case TaskObservation::OBSTACLES:
-      return obstacleObservation(last_bin_, nearness_, previous_nearness_);
-    case TaskObservation::PAPER:
-      break;
-  }
-  return Observation(last_bin_);
+  return observations_.observe();
 }
 
 bool SnakeTask::usesRangeSensor() const
@@ -243,7 +197,6 @@ void SnakeTask::readRangeSensor()
   if (!usesRangeSensor())
     return;
   ranges_ = simulator_.world().rangeScan(config_.range_sensor);
-  nearness_ = nearnessByBearing(ranges_, config_.range_sensor);
 }
 
 EnvironmentInfo SnakeTask::info() const
@@ -258,16 +211,25 @@ EnvironmentInfo SnakeTask::info() const
   return info;
 }
 
-double SnakeTask::beta() const
+HeadPose SnakeTask::headPose() const
 {
   const SnakeWorld& w = simulator_.world();
-  return computeBeta(w.headX(), w.headY(), w.headYaw(), goal_x_, goal_y_);
+  return HeadPose{ w.headX(), w.headY(), w.headYaw() };
+}
+
+GoalSighting SnakeTask::goalSighting() const
+{
+  return sightGoal(headPose(), PlanePoint{ goal_x_, goal_y_ });
+}
+
+double SnakeTask::beta() const
+{
+  return goalSighting().beta_deg;
 }
 
 double SnakeTask::distanceToGoal() const
 {
-  const SnakeWorld& w = simulator_.world();
-  return std::hypot(goal_x_ - w.headX(), goal_y_ - w.headY());
+  return goalSighting().distance;
 }
 
 double SnakeTask::simTime() const

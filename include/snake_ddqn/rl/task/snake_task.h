@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "snake_ddqn/rl/task/environment.h"
+#include "snake_ddqn/rl/task/observation_builder.h"
 #include "snake_ddqn/rl/obstacles/obstacle_layouts.h"
 #include "snake_ddqn/rl/training/run_config.h"
 #include "snake_ddqn/sim/snake_simulator.h"
@@ -70,6 +71,10 @@ public:
   /// reset() rebuilds the Bullet world from scratch: a replay repeats the physics bit for bit (tested).
   bool deterministicReplay() const override { return true; }
 
+  /// The head's pose in the arena, from the simulator.
+  HeadPose headPose() const;
+  /// The goal as the head sees it now (sightGoal of the head pose and the goal): the observation's source.
+  GoalSighting goalSighting() const;
   double beta() const;  ///< [deg] in [-180, 180]
   double goalX() const { return goal_x_; }  ///< [m]
   double goalY() const { return goal_y_; }  ///< [m]
@@ -93,13 +98,9 @@ private:
   std::optional<ObstacleLayout> layout_;
   double goal_x_ = 0.0;
   double goal_y_ = 0.0;
-  int last_bin_ = kStateBins / 2;  ///< bin of the last finite beta (kept when the physics blows up)
-  double last_beta_ = 0.0;         ///< [deg]
-  double last_distance_ = 0.0;     ///< head to goal after the last step [m]
-  Observation history_;            ///< observation history: the codes after the last valid step
+  /// The observation from the sightings and scans of the valid steps (the last one kept after a blow-up).
+  ObservationBuilder observations_;
   std::vector<double> ranges_;     ///< the range sensor after the last valid step [m] (usesRangeSensor)
-  std::vector<int> nearness_ = std::vector<int>(kStateBins, 0);           ///< nearnessByBearing(ranges_)
-  std::vector<int> previous_nearness_ = std::vector<int>(kStateBins, 0);  ///< ... of the step before
   std::function<void(const SnakeWorld&)> observer_;
 };
 

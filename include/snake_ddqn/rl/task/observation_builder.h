@@ -1,0 +1,88 @@
+// The task's observation made from what a robot can measure, without the simulator: the goal as the head
+// sees it (beta, Eq. 8, and its distance), the range sensor's scan and the last action. SnakeTask feeds it
+// from the Bullet world; a robot controller feeds it from a pose estimate and a goal, a camera from a
+// detection's bearing and range, a planner from a lookahead point. The same inputs give the same codes.
+//
+// Worked example (observation history, SnakeTask::encoder): after reset with beta -10.1 deg at 2.000 m, an
+// action of gait 1 that leaves beta -6.5 deg at 1.958 m gives {57, 57, 57, 68, 60, 64}: bin 57 (Eq. 10) in
+// rows 0-2, 60 + round(4.2 cm / 5 mm) = 68, the action's code 60, 60 + round(3.6 deg / 1 deg) = 64.
+#ifndef SNAKE_DDQN_RL_OBSERVATION_BUILDER_H
+#define SNAKE_DDQN_RL_OBSERVATION_BUILDER_H
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "snake_ddqn/rl/task/observation.h"
+#include "snake_ddqn/rl/task/task_config.h"
+#include "snake_ddqn/sim/obstacle.h"
+
+namespace snake_ddqn
+{
+/// Where the head is: its position [m] and heading [rad] in the world (the arena's) frame.
+struct HeadPose
+{
+  double x = 0.0;
+  double y = 0.0;
+  double yaw = 0.0;
+};
+
+/// The goal as the head sees it: beta, its bearing from the heading (Eq. 8) [deg] in [-180, 180], and its
+/// distance [m].
+struct GoalSighting
+{
+  double beta_deg = 0.0;
+  double distance = 0.0;
+
+  bool finite() const { return std::isfinite(beta_deg) && std::isfinite(distance); }
+};
+
+/// The sighting of the goal point `goal` from the head pose `head` (Eq. 8 and the straight-line distance).
+GoalSighting sightGoal(const HeadPose& head, const PlanePoint& goal);
+
+/// Keeps what the observation needs of the steps before (the last beta and distance for observation history,
+/// the last scan's nearness for observation obstacles) and makes the task's observation codes.
+class ObservationBuilder
+{
+public:
+  /// `observation` chooses the codes (TaskConfig::observation); `sensor` is the range sensor whose scans
+  /// update() gets (used by observation obstacles).
+  ObservationBuilder(TaskObservation observation, const RangeSensorConfig& sensor);
+
+  /// An episode's start: the goal as seen before the first action and, when the robot has a range sensor,
+  /// its scan (nullptr: none; the nearness stays as it was, zero at first). Throws std::invalid_argument for
+  /// a sighting that is not finite.
+  void reset(const GoalSighting& goal, const std::vector<double>* ranges = nullptr);
+  /// After action `action` (a gait index): the goal as seen now and the scan (nullptr: none). Throws
+  /// std::invalid_argument for a sighting that is not finite (the caller keeps the last observation).
+  void update(int action, const GoalSighting& goal, const std::vector<double>* ranges = nullptr);
+
+  /// The observation of the last reset() or update().
+  Observation observe() const;
+  double beta() const { return beta_deg_; }     ///< [deg] of the last sighting
+  double distance() const { return distance_; }  ///< [m] of the last sighting
+  int betaBin() const { return bin_; }           ///< Eq. 10 of the last sighting
+  /// True when the codes use the range sensor's scan (observation obstacles).
+  bool needsRanges() const { return observation_ == TaskObservation::OBSTACLES; }
+  /// The encoder of these codes (what a policy trained on them is loaded with).
+  std::shared_ptr<const ObservationEncoder> encoder() const;
+
+private:
+  void readScan(const std::vector<double>* ranges);
+
+  TaskObservation observation_;
+  RangeSensorConfig sensor_;
+  double beta_deg_ = 0.0;
+  double distance_ = 0.0;
+  int bin_ = 0;
+  Observation history_;          ///< observation history: the codes after the last update
+  std::vector<int> nearness_;    ///< nearnessByBearing of the last scan
+  std::vector<int> previous_nearness_;  ///< ... of the scan before
+};
+
+/// The encoder of observation `observation` (SnakeTask::encoder, ObservationBuilder::encoder).
+std::shared_ptr<const ObservationEncoder> observationEncoder(TaskObservation observation);
+
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_RL_OBSERVATION_BUILDER_H

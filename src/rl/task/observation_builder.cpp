@@ -1,0 +1,125 @@
+#include "snake_ddqn/rl/task/observation_builder.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "snake_ddqn/rl/obstacles/obstacle_observation.h"
+#include "snake_ddqn/rl/task/state_encoding.h"
+
+namespace snake_ddqn
+{
+namespace
+{
+constexpr double kAdvancePerColumn = 0.005;  ///< observation history, row 3 [m]
+constexpr double kTurnPerColumn = 1.0;       ///< observation history, row 5 [deg]
+constexpr int kNoActionCode = 0;             ///< observation history, row 4 before the first step
+
+int centredCode(double value, double per_column)
+{
+  const double code = std::round(kStateBins / 2 + value / per_column);
+  return static_cast<int>(std::max(0.0, std::min(static_cast<double>(kStateBins - 1), code)));
+}
+
+int actionCode(int action)
+{
+  return kStateBins / 2 + 40 * (action - 1);  // 20, 60, 100
+}
+
+Observation historyObservation(int beta_bin, double advance, int action_code, double beta_change)
+{
+  return Observation({ beta_bin, beta_bin, beta_bin, centredCode(advance, kAdvancePerColumn), action_code,
+                       centredCode(beta_change, kTurnPerColumn) });
+}
+
+void requireFinite(const GoalSighting& goal, const char* where)
+{
+  if (!goal.finite())
+    throw std::invalid_argument(std::string("ObservationBuilder::") + where + ": the goal's beta (" +
+                                std::to_string(goal.beta_deg) + " deg) or distance (" + std::to_string(goal.distance) +
+                                " m) is not finite");
+}
+}  // namespace
+
+GoalSighting sightGoal(const HeadPose& head, const PlanePoint& goal)
+{
+  return GoalSighting{ computeBeta(head.x, head.y, head.yaw, goal.x, goal.y),
+                       std::hypot(goal.x - head.x, goal.y - head.y) };
+}
+
+ObservationBuilder::ObservationBuilder(TaskObservation observation, const RangeSensorConfig& sensor)
+  : observation_(observation)
+  , sensor_(sensor)
+  , bin_(kStateBins / 2)
+  , nearness_(kStateBins, 0)
+  , previous_nearness_(kStateBins, 0)
+{
+}
+
+void ObservationBuilder::reset(const GoalSighting& goal, const std::vector<double>* ranges)
+{
+  requireFinite(goal, "reset");
+  beta_deg_ = goal.beta_deg;
+  bin_ = betaToBin(beta_deg_);
+  distance_ = goal.distance;
+  history_ = historyObservation(bin_, 0.0, kNoActionCode, 0.0);
+  readScan(ranges);
+  previous_nearness_ = nearness_;
+}
+
+void ObservationBuilder::update(int action, const GoalSighting& goal, const std::vector<double>* ranges)
+{
+  requireFinite(goal, "update");
+  const int bin = betaToBin(goal.beta_deg);
+  history_ = historyObservation(bin, distance_ - goal.distance, actionCode(action),
+                                wrapDegrees(goal.beta_deg - beta_deg_));
+  beta_deg_ = goal.beta_deg;
+  bin_ = bin;
+  distance_ = goal.distance;
+  previous_nearness_ = nearness_;
+  readScan(ranges);
+}
+
+void ObservationBuilder::readScan(const std::vector<double>* ranges)
+{
+  if (ranges)
+    nearness_ = nearnessByBearing(*ranges, sensor_);
+}
+
+Observation ObservationBuilder::observe() const
+{
+  switch (observation_)
+  {
+    case TaskObservation::HISTORY:
+      return history_;
+    case TaskObservation::OBSTACLES:
+      return obstacleObservation(bin_, nearness_, previous_nearness_);
+    case TaskObservation::PAPER:
+      break;
+  }
+  return Observation(bin_);
+}
+
+std::shared_ptr<const ObservationEncoder> ObservationBuilder::encoder() const
+{
+  return observationEncoder(observation_);
+}
+
+std::shared_ptr<const ObservationEncoder> observationEncoder(TaskObservation observation)
+{
+  static const std::shared_ptr<const ObservationEncoder> history =
+      std::make_shared<BinRowsEncoder>(kStateRows, taskObservationName(TaskObservation::HISTORY));
+  static const std::shared_ptr<const ObservationEncoder> obstacles = std::make_shared<ObstacleScanEncoder>();
+  switch (observation)
+  {
+    case TaskObservation::HISTORY:
+      return history;
+    case TaskObservation::OBSTACLES:
+      return obstacles;
+    case TaskObservation::PAPER:
+      break;
+  }
+  return betaBinEncoder();
+}
+
+}  // namespace snake_ddqn
