@@ -55,10 +55,15 @@ if [[ $SANITIZE -eq 1 ]]; then
     fi
     echo "[test] $name: exit $rc"
   done
+  echo "[test] took ${SECONDS} s"
   /usr/bin/python3 "$REPO/scripts/count_test_results.py" "$RESULTS" "${extra[@]}"
   exit $?
 fi
 
+# The tests are built with every core first; run_tests then runs them one at a time (the rostests each start
+# a master on the same port, and the timing checks want a quiet second core).
+catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"${SNAKE_DDQN_JOBS:-$(nproc)}" tests > "$WS/build_tests.log" 2>&1 ||
+  { echo "0 passed, 1 failed"; echo "[test] building the tests failed (see $WS/build_tests.log)"; exit 1; }
 catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 run_tests -j1 > "$WS/run_tests.log" 2>&1
 run_rc=$?
 grep -E "^\[ *(RUN|OK|FAILED|PASSED) *\]|Failure|error:" "$WS/run_tests.log" | grep -vE "^\[ *(RUN|OK) " | head -200
@@ -68,4 +73,5 @@ fi
 extra=()
 # A non-zero run_tests with every result passing means a test target failed to build or run at all.
 [[ $run_rc -ne 0 ]] && extra+=(--extra-failure "catkin_make run_tests exited $run_rc")
+echo "[test] took ${SECONDS} s"
 /usr/bin/python3 "$REPO/scripts/count_test_results.py" "$RESULTS" "${extra[@]}"
