@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the install space (catkin_make install in .catkin_ws_install/, scripts/setup.sh) and runs the
+# Builds the install space (catkin_make install in .catkin_ws/, scripts/setup.sh: the build the tests
+# use, so nothing is compiled twice; the install space is .catkin_ws/install/) and runs the
 # shipped launch files from it as a ROS user would: evaluate.launch with its defaults (2 episodes, the
 # shipped models/best.pt) and train.launch (a few tiny episodes via an overrides file). Each run is one
 # test; checks that it ends cleanly, writes under $ROS_HOME/snake_ddqn/ and writes nothing into share/.
@@ -7,10 +8,11 @@
 set -uo pipefail
 
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-WS="$REPO/.catkin_ws_install"
+WS="$REPO/.catkin_ws"
+mkdir -p "$WS"
 rm -rf "$WS/install"  # a fresh install space: nothing left from an earlier layout or build
-SNAKE_DDQN_INSTALL=1 "$REPO/scripts/setup.sh" > "$REPO/.catkin_ws_install.log" 2>&1 ||
-  { echo "[install] building the install space failed (see $REPO/.catkin_ws_install.log)"; echo "0 passed, 1 failed"; exit 1; }
+SNAKE_DDQN_INSTALL=1 "$REPO/scripts/setup.sh" > "$WS/install.log" 2>&1 ||
+  { echo "[install] building the install space failed (see $WS/install.log)"; echo "0 passed, 1 failed"; exit 1; }
 
 export PATH="/usr/bin:$PATH"
 set +u
@@ -61,6 +63,11 @@ probe_config() {  # snake_probe reads the config installed beside it: an unknown
   "$probe" --terrain mud --gait rectilinear --actions 1 &&
     { "$probe" --terrain no_such --gait rectilinear --actions 1 2>&1 || true; } | grep -F "$SHARE/config/terrains.yaml"
 }
+no_link_into_the_repository() {  # an install space stands alone: copies, not links to the sources
+  local links
+  links="$(find "$WS/install" -type l -lname "$REPO/*" -print)"
+  [[ -z "$links" ]] || { echo "links into the repository: $links"; return 1; }
+}
 nothing_in_share() {
   local written
   written="$(find "$SHARE" -newer "$TMP/start" -print)"
@@ -70,6 +77,7 @@ nothing_in_share() {
 check evaluate_launch evaluate_launch
 check train_launch train_launch
 check probe_config probe_config
+check no_link_into_the_repository no_link_into_the_repository
 check nothing_in_share nothing_in_share
 echo "${passed} passed, ${failed} failed"
 ((failed == 0))

@@ -4,8 +4,8 @@
 #   scripts/setup.sh            install + build
 #   SNAKE_DDQN_SKIP_APT=1 ...   build only (packages known to be there)
 #   SNAKE_DDQN_SANITIZE=1 ...   build the sanitizer variant in .catkin_ws_asan/
-#   SNAKE_DDQN_INSTALL=1 ...    build and install (catkin_make install, no tests) in .catkin_ws_install/,
-#                               the install space in .catkin_ws_install/install/
+#   SNAKE_DDQN_INSTALL=1 ...    build and install (catkin_make install) in .catkin_ws/, the install space in
+#                               .catkin_ws/install/ (the tests' build, so CI compiles the package once)
 #   SNAKE_DDQN_TARGETS="a b"    build only these make targets (scripts/run.sh builds just what the main job
 #                               runs: the nodes, snake_probe, the messages); default: everything
 set -euo pipefail
@@ -58,9 +58,7 @@ if [[ "${SNAKE_DDQN_SANITIZE:-0}" == "1" ]]; then
 fi
 TARGET="all"
 if [[ "${SNAKE_DDQN_INSTALL:-0}" == "1" ]]; then
-  WS_NAME=".catkin_ws_install"
   TARGET="install"
-  EXTRA_CMAKE+=(-DCATKIN_ENABLE_TESTING=OFF)
 fi
 WS="$REPO/$WS_NAME"
 # The package in the workspace is a directory of links to the repository's top-level entries, not one link
@@ -71,19 +69,9 @@ mkdir -p "$WS/src"
 [[ -L "$PKG" ]] && rm "$PKG"  # the earlier layout: one link to the repository
 mkdir -p "$PKG"
 find "$PKG" -mindepth 1 -maxdepth 1 -type l ! -exec test -e {} \; -delete  # entries gone from the repository
-if [[ "$TARGET" == "install" ]]; then
-  # The install check builds from a copy (times kept, so rebuilds stay incremental): an install space must
-  # not point back into the repository.
-  # results/ (run outputs) stays out.
-  rm -rf "${PKG:?}"/*
-  for entry in "$REPO"/*; do
-    [[ "$(basename "$entry")" == "results" ]] || cp -a "$entry" "$PKG/"
-  done
-else
-  for entry in "$REPO"/*; do
-    ln -sfn "$entry" "$PKG/$(basename "$entry")"
-  done
-fi
+for entry in "$REPO"/*; do
+  ln -sfn "$entry" "$PKG/$(basename "$entry")"
+done
 
 cd "$WS"
 JOBS="${SNAKE_DDQN_JOBS:-$(nproc)}"
