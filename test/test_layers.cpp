@@ -1,4 +1,4 @@
-// The layers of the tree (README: Architecture): every header and source sits in a layer folder, includes
+// The layers of the tree (docs/architecture.md): every header and source sits in a layer folder, includes
 // only its own layer and the ones below it, ROS only in ros/, libtorch only in agent/.
 #include <gtest/gtest.h>
 

@@ -85,7 +85,7 @@ struct TrainingConfig
   int interop_threads = 1;           ///< torch inter-op threads
   /// Step the physics of the next action on a second thread during this step's gradient step (environments
   /// with Environment::deterministicReplay only). Results are bit-identical to false (see Trainer). Off by
-  /// default: on the main job (three trainings sharing two cores) it was 3% slower (README: Performance).
+  /// default: on the main job (three trainings sharing two cores) it was 3% slower (docs/performance.md).
   bool overlap_physics = false;
   /// What best.pt is. With VALIDATION, every validation_every episodes (and after the last) the online net
   /// runs validation_episodes greedy episodes on a validation environment of its own (the training task,
