@@ -3,7 +3,7 @@
 #   1. train on mud with Table I (662 episodes), one run per seed            (launch/train.launch)
 #   2. evaluate each run's best.pt for 50 episodes on concrete, default, metallic, mud and wooden, and the
 #      heuristic and random baselines on the same episodes                   (launch/evaluate_all.launch)
-#   3. print Table II, write results/<run>/table2.{md,csv}, Figures 7-10 and the first seed's test paths on the
+#   3. print Table II, write <results>/<run>/table2.{md,csv}, Figures 7-10 and the first seed's test paths on the
 #      training terrain (paths_checkpoint.png, scripts/plot_paths.py)
 # Jobs run in parallel (a generated Makefile orders them; --jobs defaults to every training plus one slot for
 # the baselines); each roslaunch has a master of its own on a local port. Prints progress while it trains and the time of every phase.
@@ -11,7 +11,8 @@
 # usage: scripts/run.sh [--seeds "1 2 3"] [--episodes 662] [--eval-episodes 50] [--run NAME] [--jobs N]
 #                       [--target double_dqn|dqn] [--overlap on|off] [--model NAME|FILE] [--no-baselines]
 #                       [--train-terrain NAME] [--randomise FILE] [--overrides FILE] [--skip-setup]
-#                       [--task paper|obstacles] [--machines FILE] [--first-port N]
+#                       [--task paper|obstacles] [--machines FILE] [--first-port N] [--results-dir DIR]
+# --results-dir DIR: the run's directory is DIR/<run>, <results>/<run> here (default: the repository's results/).
 # --model selects the physics model (config/models/; default: config/snake.yaml and gaits.yaml, the 120 Hz model;
 # box_240hz: the previous one) for the trainings, the evaluations and the baselines alike.
 # --train-terrain trains on another terrain than mud; --randomise FILE draws every training episode's terrain
@@ -23,7 +24,7 @@
 # best.pt, the heuristic and the reactive avoider on every terrain with random static, with moving obstacles and
 # with three across the straight line (random_static, random_moving, random_blocking) and on every named map (on
 # the training terrain), and writes
-# results/<run>/obstacles.{md,csv} (scripts/make_obstacle_table.py) and the learning curves. Not with --machines.
+# <results>/<run>/obstacles.{md,csv} (scripts/make_obstacle_table.py) and the learning curves. Not with --machines.
 # --machines spreads the jobs over the machines of FILE (config/machines.example.yaml; README: Several machines):
 # each job's nodes run on a machine through roslaunch <machine> (scripts/machine_job.sh), its outputs are copied
 # back here, a failed job is re-run; default: every job on this machine. --first-port: the masters' ports follow it.
@@ -45,6 +46,7 @@ RANDOMISE=""
 OVERRIDES=""
 MACHINES_FILE=""
 FIRST_PORT=11900
+RESULTS_DIR="$REPO/results"
 TASK=paper
 # The obstacle task's evaluation rows: layouts evaluated on every terrain, and named maps on the training terrain.
 OBSTACLE_LAYOUTS="random_static random_moving random_blocking"
@@ -66,8 +68,9 @@ while (($#)); do
     --overrides) OVERRIDES="$2"; shift 2 ;;
     --machines) MACHINES_FILE="$2"; shift 2 ;;
     --first-port) FIRST_PORT="$2"; shift 2 ;;
+    --results-dir) RESULTS_DIR="$2"; shift 2 ;;
     --task) TASK="$2"; shift 2 ;;
-    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,/^[^#]/{/^#/p}' "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -85,6 +88,7 @@ for file in "$RANDOMISE" "$OVERRIDES"; do
   [[ -z "$file" || -f "$file" ]] || { echo "run.sh: '$file' is not a file (--randomise / --overrides)" >&2; exit 2; }
 done
 [[ -z "$RANDOMISE" ]] || RANDOMISE="$(realpath "$RANDOMISE")"
+RESULTS_DIR="$(realpath -m "$RESULTS_DIR")"
 [[ -z "$OVERRIDES" ]] || OVERRIDES="$(realpath "$OVERRIDES")"
 JOBS_GIVEN="$JOBS"
 if [[ -z "$JOBS" ]]; then
@@ -162,7 +166,7 @@ train_files=()
 [[ -z "$OVERRIDES" ]] || train_files+=("$OVERRIDES")
 [[ -z "$RANDOMISE" ]] || train_files+=("$RANDOMISE")
 
-OUT="$REPO/results/$RUN_NAME"
+OUT="$RESULTS_DIR/$RUN_NAME"
 if [[ -e "$OUT" ]]; then
   echo "run.sh: $OUT already exists: choose another --run name" >&2
   exit 2

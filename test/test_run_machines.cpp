@@ -1,7 +1,8 @@
 // scripts/run.sh --machines end to end: this machine declared as a remote roslaunch <machine> reached over SSH on
 // the loopback address (a throw-away sshd on a free port, generated host and client keys in a temp dir; ~/.ssh and
 // the system's sshd config are never touched), a tiny main job through it compared with the same job run locally,
-// and a node killed on the "remote" reported and re-run. Also the machines file's validation.
+// and a node killed on the "remote" reported and re-run. Also the machines file's validation. The runs write under a
+// temporary directory only (run.sh --results-dir).
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -25,7 +26,7 @@ using snake_ddqn::test::ProcessResult;
 using snake_ddqn::test::runProcess;
 
 // The repository itself (the workspace's package is a directory of links into it): run.sh finds its workspace
-// and writes results/ relative to where the script really is.
+// relative to where the script really is.
 const std::string kRepo = fs::canonical(fs::path(SNAKE_DDQN_SOURCE_DIR) / "scripts").parent_path().string();
 // roslaunch runs a machine whose address is this host locally unless its user differs from the current one:
 // the runs see another login name, so the loopback machine is reached over SSH as root.
@@ -114,6 +115,7 @@ protected:
     dir_ = fs::temp_directory_path() / ("snake_ddqn_test_machines_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "home" / ".ssh");
+    results_ = dir_ / "results";
     const char* port = std::getenv("SNAKE_DDQN_TEST_PORT");
     test_port_ = port != nullptr ? std::atoi(port) : 11411;
   }
@@ -125,8 +127,6 @@ protected:
       ::kill(sshd_pid_, SIGTERM);
       snake_ddqn::test::waitProcess(sshd_pid_, 10.0);
     }
-    for (const auto& run : runs_)
-      fs::remove_all(fs::path(kRepo) / "results" / run);
     fs::remove_all(dir_);
   }
 
@@ -178,18 +178,17 @@ protected:
     writeFile(dir_ / "machines.yaml", text);
   }
 
-  // The tiny main job, scripts/run.sh with the test's HOME and login name, `environment` (NAME=VALUE) and
-  // --machines dir_/machines.yaml if `on_machines`.
+  // The tiny main job, scripts/run.sh with the test's HOME and login name, `environment` (NAME=VALUE), its results
+  // in dir_/results, and --machines dir_/machines.yaml if `on_machines`.
   ProcessResult run(const std::string& name, int first_port, bool on_machines,
                     const std::vector<std::string>& environment = {}, double timeout = 600.0)
   {
-    runs_.push_back(name);
     std::vector<std::string> args = { "/usr/bin/env", "-u", "SSH_AUTH_SOCK", "HOME=" + (dir_ / "home").string(),
                                       "USER=" + kClientUser, "LOGNAME=" + kClientUser };
     args.insert(args.end(), environment.begin(), environment.end());
     const std::vector<std::string> options = { "/bin/bash", kRepo + "/scripts/run.sh", "--seeds", "1 2", "--episodes", "3",
                                                "--eval-episodes", "2", "--skip-setup", "--run", name, "--first-port",
-                                               std::to_string(first_port) };
+                                               std::to_string(first_port), "--results-dir", results_.string() };
     args.insert(args.end(), options.begin(), options.end());
     if (on_machines)
     {
@@ -203,7 +202,7 @@ protected:
   int test_port_ = 0;
   int ssh_port_ = 0;
   pid_t sshd_pid_ = -1;
-  std::vector<std::string> runs_;
+  fs::path results_;  // dir_/results: the runs' directories
 };
 
 TEST_F(RunMachines, LoopbackMachineGivesALocalRunsResultsAndReRunsAKilledJob)
@@ -214,7 +213,7 @@ TEST_F(RunMachines, LoopbackMachineGivesALocalRunsResultsAndReRunsAKilledJob)
   const auto remote =
       run("test_machines_remote_" + tag, test_port_ + 1, true, { "SNAKE_DDQN_FAULT_KILL=train_seed_2:/train_node" });
   ASSERT_EQ(remote.exit_code, 0) << remote.out << remote.err;
-  const fs::path remote_dir = fs::path(kRepo) / "results" / runs_.back();
+  const fs::path remote_dir = results_ / ("test_machines_remote_" + tag);
   // Reported with machine and reason, and re-run on the other machine.
   const std::string failed = "job train_seed_2 failed on machine ";
   const auto at = remote.out.find(failed);
@@ -245,7 +244,7 @@ TEST_F(RunMachines, LoopbackMachineGivesALocalRunsResultsAndReRunsAKilledJob)
 
   const auto local = run("test_machines_local_" + tag, test_port_ + 11, false);
   ASSERT_EQ(local.exit_code, 0) << local.out << local.err;
-  const fs::path local_dir = fs::path(kRepo) / "results" / runs_.back();
+  const fs::path local_dir = results_ / ("test_machines_local_" + tag);
 
   // Every file of the local run, in the same place; beyond them only the machines' files and the failure's logs.
   const auto local_files = filesOf(local_dir);
