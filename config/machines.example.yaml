@@ -13,6 +13,15 @@ master_address: 192.168.1.10
 # another machine if there is one; after this many failures the run fails (exit status 1). Optional, default 2.
 attempts: 2
 
+# A machine that stops answering without closing its connections (network gone, host hung): every ssh sends a
+# keep-alive every keepalive_interval seconds (also its connect timeout), and while a job runs the machine must
+# answer over SSH and the job's nodes over XML-RPC that often (roslaunch's own SSH connection sends no
+# keep-alives). After keepalive_interval x keepalive_count seconds without an answer the job is stopped and re-run
+# on another machine, and no job goes to that machine again in this run. Detected within
+# keepalive_interval x (keepalive_count + 2) + 10 s: 80 s with these defaults. Optional, defaults 10 and 5.
+keepalive_interval: 10          # seconds, 1-60
+keepalive_count: 5              # 1-10
+
 machines:
   - name: lab1                  # letters, digits, _; the roslaunch machine name
     address: 192.168.1.21       # SSH address; host name or IP

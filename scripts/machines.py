@@ -16,7 +16,10 @@ from xml.sax.saxutils import quoteattr
 
 import yaml
 
-TOP_KEYS = {"master_address": "", "attempts": 2, "machines": None}
+# keepalive_interval x keepalive_count: how long a machine may not answer before its job is stopped and re-run
+# elsewhere (50 s; with the checks in progress and stopping roslaunch, a vanished host is detected within
+# keepalive_interval x (keepalive_count + 2) + 10 s: 80 s).
+TOP_KEYS = {"master_address": "", "attempts": 2, "keepalive_interval": 10, "keepalive_count": 5, "machines": None}
 MACHINE_KEYS = ("name", "address", "user", "ssh_port", "env_loader", "jobs", "work_dir")
 MACHINE_DEFAULTS = {"ssh_port": 22}
 
@@ -62,13 +65,23 @@ def _keys(where, mapping, allowed, required):
             raise MachinesError(f"{where}{'.' if where else ''}{key}: missing (required)")
 
 
+@dataclass
+class Liveness:
+    """How a machine's silence is detected (scripts/machine_job.sh, SSH's ServerAliveInterval/CountMax)."""
+    interval: int  # seconds between keep-alives and checks; also SSH's ConnectTimeout
+    count: int     # keep-alives missed in a row, checks failing for interval x count seconds: the machine is lost
+
+
 def parse(document):
-    """(master_address, attempts, [Machine]) from the loaded YAML document."""
+    """(master_address, attempts, Liveness, [Machine]) from the loaded YAML document."""
     _keys("", document, TOP_KEYS, ["machines"])
     master = document.get("master_address", TOP_KEYS["master_address"])
     if master != "":
         _string("master_address", master, r"[A-Za-z0-9.:_-]+", "this machine's address as the others reach it")
     attempts = _integer("attempts", document.get("attempts", TOP_KEYS["attempts"]), 1, 10)
+    liveness = Liveness(
+        interval=_integer("keepalive_interval", document.get("keepalive_interval", TOP_KEYS["keepalive_interval"]), 1, 60),
+        count=_integer("keepalive_count", document.get("keepalive_count", TOP_KEYS["keepalive_count"]), 1, 10))
     entries = document["machines"]
     if not isinstance(entries, list) or not entries:
         raise MachinesError(f"machines: {entries!r}: expected a non-empty list of machines")
@@ -90,7 +103,7 @@ def parse(document):
         if machine.name in (m.name for m in machines):
             raise MachinesError(f"{where}.name: {machine.name!r}: expected a name no other machine has")
         machines.append(machine)
-    return master, attempts, machines
+    return master, attempts, liveness, machines
 
 
 def launch_entry(machine):
@@ -109,7 +122,7 @@ def main(argv):
     try:
         with path.open() as handle:
             document = yaml.safe_load(handle)
-        master, attempts, machines = parse(document)
+        master, attempts, liveness, machines = parse(document)
     except OSError as error:
         print(f"machines.py: {path}: {error.strerror}", file=sys.stderr)
         return 2
@@ -120,7 +133,8 @@ def main(argv):
         print(f"machines.py: {path}: {error}", file=sys.stderr)
         return 2
     out_dir.mkdir(parents=True, exist_ok=True)
-    lines = [f"master_address\t{master}", f"attempts\t{attempts}"]
+    lines = [f"master_address\t{master}", f"attempts\t{attempts}", f"keepalive_interval\t{liveness.interval}",
+             f"keepalive_count\t{liveness.count}"]
     for m in machines:
         lines.append("\t".join(["machine", m.name, m.address, m.user, str(m.ssh_port), m.env_loader, str(m.jobs),
                                 m.work_dir]))

@@ -1,14 +1,20 @@
 # Sourced by scripts/run.sh and scripts/machine_job.sh: the machines of a machines file (machines.tsv, as
 # scripts/machines.py writes it) and SSH / rsync to them. ssh reads the SSH configuration roslaunch reads
-# (paramiko, through $HOME): $HOME/.ssh/config when it exists, so both agree on keys and known hosts.
+# (paramiko, through $HOME): $HOME/.ssh/config when it exists, so both agree on keys and known hosts. Every ssh
+# (and rsync's) sends a keep-alive every KEEPALIVE_INTERVAL seconds and gives up after KEEPALIVE_COUNT unanswered
+# ones, so a host that vanishes without closing the connection ends it within interval x count seconds;
+# roslaunch's own connection (paramiko) has no such keep-alives: scripts/machine_job.sh watches it.
 
-read_machines() {  # read_machines <machines.tsv>: sets ATTEMPTS, FILE_MASTER_ADDRESS and the M_* arrays
+read_machines() {  # read_machines <machines.tsv>: sets ATTEMPTS, KEEPALIVE_INTERVAL, KEEPALIVE_COUNT,
+  # FILE_MASTER_ADDRESS and the M_* arrays
   local key a b c d e f g
   M_NAME=() M_ADDRESS=() M_USER=() M_PORT=() M_ENV_LOADER=() M_JOBS=() M_WORK_DIR=()
   while IFS=$'\t' read -r key a b c d e f g; do
     case "$key" in
       master_address) FILE_MASTER_ADDRESS="$a" ;;
       attempts) ATTEMPTS="$a" ;;
+      keepalive_interval) KEEPALIVE_INTERVAL="$a" ;;
+      keepalive_count) KEEPALIVE_COUNT="$a" ;;
       machine)
         M_NAME+=("$a") M_ADDRESS+=("$b") M_USER+=("$c") M_PORT+=("$d") M_ENV_LOADER+=("$e") M_JOBS+=("$f")
         M_WORK_DIR+=("$g")
@@ -18,7 +24,8 @@ read_machines() {  # read_machines <machines.tsv>: sets ATTEMPTS, FILE_MASTER_AD
 }
 
 ssh_options() {  # ssh_options <machine index>: the options of every ssh to that machine
-  local options=(-o BatchMode=yes -o ConnectTimeout=10 -p "${M_PORT[$1]}")
+  local options=(-o BatchMode=yes -o ConnectTimeout="$KEEPALIVE_INTERVAL" -o ServerAliveInterval="$KEEPALIVE_INTERVAL"
+    -o ServerAliveCountMax="$KEEPALIVE_COUNT" -p "${M_PORT[$1]}")
   [[ ! -f "$HOME/.ssh/config" ]] || options=(-F "$HOME/.ssh/config" "${options[@]}")
   echo "${options[@]@Q}"
 }

@@ -28,6 +28,9 @@
 # --machines spreads the jobs over the machines of FILE (config/machines.example.yaml; README: Several machines):
 # each job's nodes run on a machine through roslaunch <machine> (scripts/machine_job.sh), its outputs are copied
 # back here, a failed job is re-run; default: every job on this machine. --first-port: the masters' ports follow it.
+# A machine that stops answering (network gone, SSH connection left open) is detected by SSH keep-alives and a
+# watchdog within keepalive_interval x (keepalive_count + 2) + 10 s (defaults 10 s and 5: 80 s, in FILE), its job
+# re-run elsewhere, and no job goes there again in this run.
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
@@ -154,7 +157,7 @@ if [[ -n "$MACHINES_FILE" ]]; then
   done
   export MASTER_ADDRESS="$FILE_MASTER_ADDRESS" ROS_HOSTNAME="$FILE_MASTER_ADDRESS" ATTEMPTS RUN_NAME
   [[ -n "$JOBS_GIVEN" ]] || JOBS=$slots
-  echo "[run] machines: ${M_NAME[*]} ($slots jobs at once); masters on $MASTER_ADDRESS; at most $ATTEMPTS attempts per job"
+  echo "[run] machines: ${M_NAME[*]} ($slots jobs at once); masters on $MASTER_ADDRESS; at most $ATTEMPTS attempts per job; a machine silent for $((KEEPALIVE_INTERVAL * KEEPALIVE_COUNT)) s is lost"
 fi
 if [[ -n "$MODEL" ]]; then  # a bad model name fails here, with the loader's message, not in every node
   "$REPO/.catkin_ws/devel/lib/snake_ddqn/snake_probe" --model "$MODEL" --terrain mud --gait rectilinear --actions 0 \
