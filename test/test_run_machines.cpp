@@ -1,17 +1,22 @@
 // scripts/run.sh --machines end to end: this machine declared as a remote roslaunch <machine> reached over SSH on
 // the loopback address (a throw-away sshd on a free port, generated host and client keys in a temp dir; ~/.ssh and
-// the system's sshd config are never touched), a tiny main job through it compared with the same job run locally,
-// and a node killed on the "remote" reported and re-run. Also the machines file's validation. The runs write under a
-// temporary directory only (run.sh --results-dir).
+// the system's sshd config are never touched; one sshd per machine), a tiny main job through it compared with the
+// same job run locally, a node killed on the "remote" reported and re-run, and a machine that vanishes (its sshd and
+// everything under it stopped with SIGSTOP) detected in time and its job re-run on the other. Also the machines
+// file's validation. The runs write under a temporary directory only (run.sh --results-dir).
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -71,6 +76,65 @@ bool accepts(int port)
   return ok;
 }
 
+// The processes of this machine, by parent: /proc/<pid>/stat is "pid (comm) state ppid ...", comm may hold spaces.
+std::map<pid_t, std::vector<pid_t>> childrenByParent()
+{
+  std::map<pid_t, std::vector<pid_t>> children;
+  for (const auto& entry : fs::directory_iterator("/proc"))
+  {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    const std::string stat = readFile(entry.path() / "stat");
+    const auto end = stat.rfind(')');
+    if (end == std::string::npos)
+      continue;
+    std::stringstream rest(stat.substr(end + 1));
+    char state = 0;
+    pid_t parent = 0;
+    rest >> state >> parent;
+    children[parent].push_back(std::stoi(name));
+  }
+  return children;
+}
+
+// Every process under `root` (children, theirs, ...).
+std::vector<pid_t> descendantsOf(pid_t root)
+{
+  const auto children = childrenByParent();
+  std::vector<pid_t> found;
+  std::vector<pid_t> pending = { root };
+  while (!pending.empty())
+  {
+    const pid_t pid = pending.back();
+    pending.pop_back();
+    const auto it = children.find(pid);
+    if (it == children.end())
+      continue;
+    for (const pid_t child : it->second)
+    {
+      found.push_back(child);
+      pending.push_back(child);
+    }
+  }
+  return found;
+}
+
+std::string commandLine(pid_t pid)
+{
+  std::string line = readFile("/proc/" + std::to_string(pid) + "/cmdline");
+  std::replace(line.begin(), line.end(), '\0', ' ');
+  return line;
+}
+
+// A process's state letter (R, S, T stopped, Z zombie...), 0 once it is gone.
+char processState(pid_t pid)
+{
+  const std::string stat = readFile("/proc/" + std::to_string(pid) + "/stat");
+  const auto end = stat.rfind(')');
+  return end == std::string::npos || end + 2 >= stat.size() ? 0 : stat[end + 2];
+}
+
 // The files of a run directory (relative paths) outside ros_home/ (ROS logs named after random run ids).
 std::set<std::string> filesOf(const fs::path& run)
 {
@@ -122,16 +186,22 @@ protected:
 
   void TearDown() override
   {
-    if (sshd_pid_ > 0)
+    // A machine made to vanish: its processes killed (SIGKILL ends stopped ones too), then woken to die.
+    for (const pid_t pid : stopped_)
     {
-      ::kill(sshd_pid_, SIGTERM);
-      snake_ddqn::test::waitProcess(sshd_pid_, 10.0);
+      ::kill(pid, SIGKILL);
+      ::kill(pid, SIGCONT);
+    }
+    for (const pid_t pid : sshd_pids_)
+    {
+      ::kill(pid, SIGTERM);
+      snake_ddqn::test::waitProcess(pid, 10.0);
     }
     fs::remove_all(dir_);
   }
 
-  // A throw-away sshd on 127.0.0.1, the client's SSH configuration in dir_/home/.ssh (HOME for the runs), and
-  // a machines file declaring this machine as the remote "loopback".
+  // Two throw-away sshds on 127.0.0.1, one per machine, the client's SSH configuration in dir_/home/.ssh (HOME for
+  // the runs), and a machines file declaring this machine as the remotes "loop_a" and "loop_b".
   void startSshd()
   {
     for (const char* key : { "host_key", "client_key" })
@@ -139,24 +209,31 @@ protected:
       const auto r = runProcess({ "/usr/bin/ssh-keygen", "-q", "-t", "ed25519", "-N", "", "-f", (dir_ / key).string() });
       ASSERT_EQ(r.exit_code, 0) << r.err;
     }
-    ssh_port_ = freeLoopbackPort();
-    const std::string port = std::to_string(ssh_port_);
-    writeFile(dir_ / "sshd_config", "ListenAddress 127.0.0.1\nPort " + port + "\nHostKey " + (dir_ / "host_key").string() +
-                                        "\nAuthorizedKeysFile " + (dir_ / "client_key.pub").string() +
-                                        "\nPidFile " + (dir_ / "sshd.pid").string() +
-                                        "\nUsePAM no\nPasswordAuthentication no\nKbdInteractiveAuthentication no\n"
-                                        "PermitRootLogin prohibit-password\nStrictModes no\n");
-    fs::create_directories("/run/sshd");  // sshd's compiled-in privilege separation directory
-    sshd_pid_ = snake_ddqn::test::startProcess(
-        { "/usr/sbin/sshd", "-D", "-e", "-f", (dir_ / "sshd_config").string() }, (dir_ / "sshd.log").string());
-    for (int i = 0; i < 100 && !accepts(ssh_port_); ++i)
-      ::usleep(100000);
-    ASSERT_TRUE(accepts(ssh_port_)) << readFile(dir_ / "sshd.log");
-
     std::string host_key = readFile(dir_ / "host_key.pub");
     host_key = host_key.substr(0, host_key.rfind(' '));
     // roslaunch looks the host up without the port, then paramiko checks it with the port.
-    writeFile(dir_ / "home/.ssh/known_hosts", "127.0.0.1 " + host_key + "\n[127.0.0.1]:" + port + " " + host_key + "\n");
+    std::string known_hosts = "127.0.0.1 " + host_key + "\n";
+    fs::create_directories("/run/sshd");  // sshd's compiled-in privilege separation directory
+    for (const std::string name : { "loop_a", "loop_b" })
+    {
+      const int ssh_port = freeLoopbackPort();
+      const std::string port = std::to_string(ssh_port);
+      const fs::path config = dir_ / ("sshd_" + name + ".config");
+      writeFile(config, "ListenAddress 127.0.0.1\nPort " + port + "\nHostKey " + (dir_ / "host_key").string() +
+                            "\nAuthorizedKeysFile " + (dir_ / "client_key.pub").string() + "\nPidFile " +
+                            (dir_ / ("sshd_" + name + ".pid")).string() +
+                            "\nUsePAM no\nPasswordAuthentication no\nKbdInteractiveAuthentication no\n"
+                            "PermitRootLogin prohibit-password\nStrictModes no\n");
+      const fs::path log = dir_ / ("sshd_" + name + ".log");
+      sshd_pids_.push_back(
+          snake_ddqn::test::startProcess({ "/usr/sbin/sshd", "-D", "-e", "-f", config.string() }, log.string()));
+      for (int i = 0; i < 100 && !accepts(ssh_port); ++i)
+        ::usleep(100000);
+      ASSERT_TRUE(accepts(ssh_port)) << readFile(log);
+      ssh_ports_.push_back(ssh_port);
+      known_hosts += "[127.0.0.1]:" + port + " " + host_key + "\n";
+    }
+    writeFile(dir_ / "home/.ssh/known_hosts", known_hosts);
     writeFile(dir_ / "home/.ssh/config", "Host 127.0.0.1\n  User root\n  IdentityFile " + (dir_ / "client_key").string() +
                                              "\n  IdentitiesOnly yes\n  UserKnownHostsFile " +
                                              (dir_ / "home/.ssh/known_hosts").string() + "\n  StrictHostKeyChecking yes\n");
@@ -164,45 +241,57 @@ protected:
                                           (dir_ / "remote_ros_home").string() + "\n. " SNAKE_DDQN_DEVEL_DIR
                                           "/setup.sh\nexec \"$@\"\n");
     fs::permissions(dir_ / "env_loader.sh", fs::perms::owner_all);
-    writeMachines(ssh_port_);
+    writeMachines(ssh_ports_[0], ssh_ports_[1]);
   }
 
-  // Two machines, loop_a and loop_b, one job at once each: both this machine over the same sshd.
-  void writeMachines(int ssh_port)
+  // Two machines, loop_a and loop_b (SSH ports port_a, port_b), one job at once each: both this machine. `extra`:
+  // more top-level settings.
+  void writeMachines(int port_a, int port_b, const std::string& extra = "")
   {
-    std::string text = "master_address: 127.0.0.1\nattempts: 2\nmachines:\n";
-    for (const std::string name : { "loop_a", "loop_b" })
-      text += "  - name: " + name + "\n    address: 127.0.0.1\n    user: root\n    ssh_port: " + std::to_string(ssh_port) +
+    std::string text = "master_address: 127.0.0.1\nattempts: 2\n" + extra + "machines:\n";
+    const std::vector<std::pair<std::string, int>> machines = { { "loop_a", port_a }, { "loop_b", port_b } };
+    for (const auto& [name, port] : machines)
+      text += "  - name: " + name + "\n    address: 127.0.0.1\n    user: root\n    ssh_port: " + std::to_string(port) +
               "\n    env_loader: " + (dir_ / "env_loader.sh").string() + "\n    jobs: 1\n    work_dir: " +
               (dir_ / ("work_" + name)).string() + "\n";
     writeFile(dir_ / "machines.yaml", text);
   }
 
-  // The tiny main job, scripts/run.sh with the test's HOME and login name, `environment` (NAME=VALUE), its results
-  // in dir_/results, and --machines dir_/machines.yaml if `on_machines`.
-  ProcessResult run(const std::string& name, int first_port, bool on_machines,
-                    const std::vector<std::string>& environment = {}, double timeout = 600.0)
+  // The command line of the tiny main job: scripts/run.sh with the test's HOME and login name, `environment`
+  // (NAME=VALUE), its results in dir_/results, and --machines dir_/machines.yaml if `on_machines`; seeds 1 and 2
+  // and the baselines, or `seeds`; `extra`: more of run.sh's options.
+  std::vector<std::string> runCommand(const std::string& name, int first_port, bool on_machines,
+                                      const std::vector<std::string>& environment = {},
+                                      const std::string& seeds = "1 2", const std::vector<std::string>& extra = {})
   {
     std::vector<std::string> args = { "/usr/bin/env", "-u", "SSH_AUTH_SOCK", "HOME=" + (dir_ / "home").string(),
                                       "USER=" + kClientUser, "LOGNAME=" + kClientUser };
     args.insert(args.end(), environment.begin(), environment.end());
-    const std::vector<std::string> options = { "/bin/bash", kRepo + "/scripts/run.sh", "--seeds", "1 2", "--episodes", "3",
+    const std::vector<std::string> options = { "/bin/bash", kRepo + "/scripts/run.sh", "--seeds", seeds, "--episodes", "3",
                                                "--eval-episodes", "2", "--skip-setup", "--run", name, "--first-port",
                                                std::to_string(first_port), "--results-dir", results_.string() };
     args.insert(args.end(), options.begin(), options.end());
+    args.insert(args.end(), extra.begin(), extra.end());
     if (on_machines)
     {
       args.push_back("--machines");
       args.push_back((dir_ / "machines.yaml").string());
     }
-    return runProcess(args, timeout);
+    return args;
+  }
+
+  ProcessResult run(const std::string& name, int first_port, bool on_machines,
+                    const std::vector<std::string>& environment = {}, double timeout = 600.0)
+  {
+    return runProcess(runCommand(name, first_port, on_machines, environment), timeout);
   }
 
   fs::path dir_;
-  int test_port_ = 0;
-  int ssh_port_ = 0;
-  pid_t sshd_pid_ = -1;
   fs::path results_;  // dir_/results: the runs' directories
+  int test_port_ = 0;
+  std::vector<int> ssh_ports_;
+  std::vector<pid_t> sshd_pids_;
+  std::set<pid_t> stopped_;  // processes the test stopped with SIGSTOP
 };
 
 TEST_F(RunMachines, LoopbackMachineGivesALocalRunsResultsAndReRunsAKilledJob)
@@ -267,9 +356,133 @@ TEST_F(RunMachines, LoopbackMachineGivesALocalRunsResultsAndReRunsAKilledJob)
   }
 }
 
+// A lab host that vanishes mid-job without closing its connections: loop_a's sshd and everything under it (the job's
+// SSH session, its roslaunch child and nodes, any check in progress) stopped with SIGSTOP as soon as a node of a
+// job runs there. With a check every 5 s and a limit of 2 x 5 s the job must be reported within 5 x (2 + 2) + 10 =
+// 30 s (the bound run.sh --help gives; 80 s with the defaults), loop_a taken out, the job re-run on loop_b, the run
+// complete, and no master of the run left listening. One seed, no baselines: two jobs, the training first (loop_a's
+// slot comes first), then its evaluation, which would go to loop_a too were it not lost.
+TEST_F(RunMachines, AVanishedMachineIsDetectedAndItsJobReRunElsewhere)
+{
+  ASSERT_NO_FATAL_FAILURE(startSshd());
+  const int interval = 5, count = 2;
+  writeMachines(ssh_ports_[0], ssh_ports_[1],
+                "keepalive_interval: " + std::to_string(interval) + "\nkeepalive_count: " + std::to_string(count) + "\n");
+  const std::string name = "test_machines_vanish_" + std::to_string(::getpid());
+  const int first_port = test_port_ + 21;
+  const fs::path console = dir_ / "vanish_console.log";
+  const pid_t run_pid =
+      snake_ddqn::test::startProcess(runCommand(name, first_port, true, {}, "1", { "--no-baselines" }), console.string());
+  const pid_t loop_a = sshd_pids_[0];
+
+  // A node of one of the snake_ddqn launch files running under loop_a's sshd.
+  const auto until = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  bool node_there = false;
+  while (!node_there && std::chrono::steady_clock::now() < until && processState(run_pid) != 'Z')
+  {
+    for (const pid_t pid : descendantsOf(loop_a))
+    {
+      const std::string command = commandLine(pid);
+      node_there = node_there || command.find("snake_ddqn/train_node") != std::string::npos ||
+                   command.find("snake_ddqn/evaluate_node") != std::string::npos;
+    }
+    ::usleep(50000);
+  }
+  ASSERT_TRUE(node_there) << readFile(console);
+  ASSERT_EQ(::kill(loop_a, SIGSTOP), 0);
+  stopped_.insert(loop_a);
+  for (int pass = 0; pass < 5; ++pass)  // stopped processes fork no more: a few passes catch them all
+  {
+    for (const pid_t pid : descendantsOf(loop_a))
+    {
+      if (stopped_.insert(pid).second)
+        ::kill(pid, SIGSTOP);
+    }
+    ::usleep(20000);
+  }
+  const auto stopped_at = std::chrono::steady_clock::now();
+
+  const std::string failed = "failed on machine loop_a (attempt 1 of 2): host lost: no answer for ";
+  double detected_after = -1.0;
+  while (processState(run_pid) != 'Z' && std::chrono::steady_clock::now() - stopped_at < std::chrono::minutes(3))
+  {
+    if (readFile(console).find(failed) != std::string::npos)
+    {
+      detected_after = std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped_at).count();
+      break;
+    }
+    ::usleep(100000);
+  }
+  const auto result = snake_ddqn::test::waitProcess(run_pid, 600.0);
+  const std::string out = readFile(console);
+  std::cout << "[ vanish   ] detected " << detected_after << " s after SIGSTOP\n";
+  RecordProperty("detected_after_s", std::to_string(detected_after));
+  ASSERT_GE(detected_after, 0.0) << out;
+  EXPECT_LE(detected_after, interval * (count + 2) + 10.0) << out;
+  EXPECT_LT(detected_after, 120.0) << out;
+  // Not before the limit (counted from the start of the last check that succeeded, at most one interval before the
+  // stop; bash's SECONDS count whole seconds): one check missed is no loss.
+  EXPECT_GE(detected_after, interval * (count - 1) - 1.0) << out;
+  EXPECT_EQ(result.exit_code, 0) << out;
+
+  // Reported with job, machine and reason: "[run] job J failed on machine loop_a (...): host lost: no answer for
+  // N s (limit 10 s, a check every 5 s): [nodes not answering: ...; ]no answer over SSH: ...; re-running it", then
+  // loop_a taken out.
+  const auto at = out.find(failed);
+  const auto line_start = out.rfind("[run] job ", at);
+  ASSERT_NE(line_start, std::string::npos) << out;
+  const std::string report = out.substr(line_start, out.find('\n', at) - line_start);
+  const std::string job = report.substr(10, report.find(' ', 10) - 10);
+  EXPECT_NE(report.find(" s (limit 10 s, a check every 5 s): "), std::string::npos) << report;
+  EXPECT_NE(report.find("no answer over SSH"), std::string::npos) << report;
+  EXPECT_NE(report.find("; re-running it"), std::string::npos) << report;
+  const fs::path run_dir = results_ / name;
+  EXPECT_NE(readFile(run_dir / "logs/jobs.log").find(report.substr(6)), std::string::npos) << report;
+  EXPECT_NE(out.find("machine loop_a is lost: no more jobs go there in this run"), std::string::npos) << out;
+  EXPECT_TRUE(fs::exists(run_dir / "machines/lost/loop_a"));
+  EXPECT_NE(readFile(run_dir / "logs" / (job + ".attempt1.log")).find("[watchdog] no answer for "), std::string::npos);
+  EXPECT_NE(out.find(job + ": attempt 2 of 2 on loop_b"), std::string::npos) << out;
+  EXPECT_NE(out.find(job + ": done on loop_b"), std::string::npos) << out;
+  EXPECT_EQ(out.find("on loop_a", out.find('\n', at)), std::string::npos) << "a job went to the lost machine:\n" << out;
+
+  // Complete: the training's episodes and checkpoints, the evaluation's summaries, Table II.
+  EXPECT_EQ(withoutWallTime(run_dir / "seed_1/train/episodes.csv").size(), 4u);  // the header and 3 episodes
+  for (const char* file : { "train/latest.pt", "train/best.pt", "eval/checkpoint/table.csv" })
+    EXPECT_TRUE(fs::exists(run_dir / "seed_1" / file)) << file;
+  for (const char* terrain : { "concrete", "default", "metallic", "mud", "wooden" })
+    EXPECT_TRUE(fs::exists(run_dir / "seed_1/eval/checkpoint" / (std::string(terrain) + "_summary.csv"))) << terrain;
+  EXPECT_TRUE(fs::exists(run_dir / "table2.csv")) << out;
+  // The lost job's roslaunch was stopped with its master and rosout: no master of the run (one port per job) is
+  // left listening.
+  for (int port = first_port + 1; port <= first_port + 2; ++port)
+    EXPECT_FALSE(accepts(port)) << "port " << port;
+
+  // Nothing left behind: the stopped processes killed (TearDown does it too, should an assertion stop the test).
+  for (const pid_t pid : stopped_)
+  {
+    ::kill(pid, SIGKILL);
+    ::kill(pid, SIGCONT);
+  }
+  snake_ddqn::test::waitProcess(loop_a, 10.0);
+  sshd_pids_.erase(sshd_pids_.begin());
+  for (int i = 0; i < 100; ++i)
+  {
+    bool alive = false;
+    for (const pid_t pid : stopped_)
+      alive = alive || (processState(pid) != 0 && processState(pid) != 'Z');
+    if (!alive)
+      break;
+    ::usleep(100000);
+  }
+  for (const pid_t pid : stopped_)
+    EXPECT_TRUE(processState(pid) == 0 || processState(pid) == 'Z') << pid << " " << commandLine(pid);
+  stopped_.clear();
+}
+
 TEST_F(RunMachines, AnUnreachableMachineFailsTheRunBeforeAnyJob)
 {
-  writeMachines(freeLoopbackPort());  // nothing listens there
+  const int port = freeLoopbackPort();  // nothing listens there
+  writeMachines(port, port);
   writeFile(dir_ / "env_loader.sh", "#!/bin/sh\nexec \"$@\"\n");
   const auto r = run("test_machines_unreachable_" + std::to_string(::getpid()), test_port_ + 1, true, {}, 60.0);
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
@@ -290,6 +503,8 @@ TEST_F(RunMachines, ABadMachinesFileIsRefusedWithKeyValueAndExpectation)
     { "machines:\n" + good + "    jobs: 1\n    ssh_port: 70000\n", "machines[0].ssh_port: 70000: expected an integer in [1, 65535]" },
     { "attempts: 0\nmachines:\n" + good + "    jobs: 1\n", "attempts: 0: expected an integer in [1, 10]" },
     { "machines: []\n", "machines: []: expected a non-empty list" },
+    { "keepalive_interval: 0\nmachines:\n" + good + "    jobs: 1\n", "keepalive_interval: 0: expected an integer in [1, 60]" },
+    { "keepalive_count: 2.5\nmachines:\n" + good + "    jobs: 1\n", "keepalive_count: 2.5: expected an integer in [1, 10]" },
   };
   for (const auto& [text, message] : cases)
   {
