@@ -521,4 +521,33 @@ TEST_F(RunMachines, ABadMachinesFileIsRefusedWithKeyValueAndExpectation)
             std::string::npos);
 }
 
+// Without keepalive_interval and keepalive_count a vanished host is detected within the 2 minutes asked for: the
+// defaults (10 s, 5) in machines.tsv, and their bound keepalive_interval x (keepalive_count + 2) + 10 s = 80 s, as
+// run.sh --help and config/machines.example.yaml give it.
+TEST_F(RunMachines, TheDefaultLimitsDetectAVanishedHostWithinTwoMinutes)
+{
+  writeFile(dir_ / "minimal.yaml",
+            "machines:\n  - name: a\n    address: h\n    user: u\n    env_loader: /e\n    jobs: 1\n    work_dir: /w\n");
+  const auto r = runProcess({ "/usr/bin/python3", kRepo + "/scripts/machines.py", (dir_ / "minimal.yaml").string(),
+                              (dir_ / "minimal").string() });
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::map<std::string, int> limits;
+  std::stringstream tsv(readFile(dir_ / "minimal/machines.tsv"));
+  for (std::string key, value; std::getline(tsv, key, '\t') && std::getline(tsv, value);)
+  {
+    if (key.rfind("keepalive_", 0) == 0)
+      limits[key] = std::stoi(value);
+  }
+  EXPECT_EQ(limits["keepalive_interval"], 10);
+  EXPECT_EQ(limits["keepalive_count"], 5);
+  EXPECT_LE(limits["keepalive_interval"] * (limits["keepalive_count"] + 2) + 10, 120);
+  const auto help = runProcess({ "/bin/bash", kRepo + "/scripts/run.sh", "--help" });
+  EXPECT_NE(help.out.find("within keepalive_interval x (keepalive_count + 2) + 10 s (defaults 10 s and 5: 80 s"),
+            std::string::npos)
+      << help.out;
+  const std::string example = readFile(kRepo + "/config/machines.example.yaml");
+  EXPECT_NE(example.find("keepalive_interval: 10 "), std::string::npos);
+  EXPECT_NE(example.find("keepalive_count: 5 "), std::string::npos);
+}
+
 }  // namespace
