@@ -110,7 +110,7 @@ watchdog() {  # watchdog <file>: checks the machine until killed, a check starti
   # KEEPALIVE_COUNT seconds, counted from the start of the last one that did, writes '<status> <reason>' to <file>:
   # status 2 when SSH went unanswered (asked once more when the last check failed on the nodes: a host that
   # vanished just after answering over SSH is lost, not only its job), 1 when only the nodes did
-  local last_answer=$SECONDS start wait why rc limit=$((KEEPALIVE_INTERVAL * KEEPALIVE_COUNT)) ssh_why
+  local last_answer=$SECONDS start pause why rc limit=$((KEEPALIVE_INTERVAL * KEEPALIVE_COUNT)) ssh_why
   while true; do
     start=$SECONDS
     rc=0
@@ -125,8 +125,8 @@ watchdog() {  # watchdog <file>: checks the machine until killed, a check starti
       echo "$rc no answer for $((SECONDS - last_answer)) s (limit ${limit} s, a check every $KEEPALIVE_INTERVAL s): $why" > "$1"
       return
     fi
-    wait=$((start + KEEPALIVE_INTERVAL - SECONDS))
-    ((wait <= 0)) || sleep "$wait"
+    pause=$((start + KEEPALIVE_INTERVAL - SECONDS))
+    ((pause <= 0)) || sleep "$pause"
   done
 }
 
