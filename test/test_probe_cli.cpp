@@ -1,9 +1,12 @@
 // snake_probe on bad input: every wrong argument or configuration file ends it with exit status 2, nothing on
-// stdout, and one message on stderr naming the file, the key, the value and what was expected.
+// stdout, and one message on stderr naming the file, the key, the value and what was expected. And its
+// --trace file.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "process_util.h"
 
@@ -129,6 +132,74 @@ TEST_F(ProbeCliTest, WrongTypesUnknownKeysRangesAndContradictions)
   expectBadInput(with(kRun, "--gaits", path), { path, "transition_time", "action_duration" });
   path = edited("terrains.yaml", "friction: 0.8", "friction: [0.8]");
   expectBadInput(with(kRun, "--terrains", path), { path, "'friction'", "<a list>" });
+}
+
+std::vector<std::string> splitCsv(const std::string& line)
+{
+  std::vector<std::string> cells;
+  std::stringstream in(line);
+  std::string cell;
+  while (std::getline(in, cell, ','))
+    cells.push_back(cell);
+  return cells;
+}
+
+TEST_F(ProbeCliTest, TraceHasEveryLinkAndJointAfterEveryPhysicsStep)
+{
+  const std::string trace = (dir_ / "trace.csv").string();
+  file("trace.csv", "an older trace\n");  // replaced, not appended to
+  const test::ProcessResult r =
+      probe({ "--terrain", "concrete", "--gait", "rectilinear", "--actions", "2", "--seed", "3", "--trace", trace });
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(trace);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  const std::vector<std::string> header = splitCsv(line);
+  ASSERT_EQ(header.size(), 1u + 11u * 6u + 10u * 3u);
+  EXPECT_EQ(header[0], "t");
+  EXPECT_EQ(header[1], "link0_x");
+  EXPECT_EQ(header[6], "link0_yaw");
+  EXPECT_EQ(header[66], "link10_yaw");
+  EXPECT_EQ(header[67], "joint0_angle");
+  EXPECT_EQ(header[96], "joint9_torque");
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line))
+  {
+    std::vector<double> row;
+    for (const auto& cell : splitCsv(line))
+      row.push_back(std::stod(cell));
+    ASSERT_EQ(row.size(), header.size()) << line;
+    rows.push_back(row);
+  }
+  ASSERT_EQ(rows.size(), 2u * 120u);  // 2 actions of 1 s at 120 Hz
+  EXPECT_NEAR(rows.front()[0], 1.0 / 120.0, 1e-6);
+  EXPECT_NEAR(rows.back()[0], 2.0, 1e-6);
+  // The head's position at the end is the last action's line; its heading starts at seed 3's 21.156 deg.
+  const std::string last = r.out.substr(r.out.find("\"action\":1,"));
+  const auto number = [&](const std::string& key) { return std::stod(last.substr(last.find(key) + key.size())); };
+  EXPECT_NEAR(rows.back()[1], number("\"x\":"), 1e-5);
+  EXPECT_NEAR(rows.back()[2], number("\"y\":"), 1e-5);
+  EXPECT_NEAR(rows.back()[6], number("\"yaw_deg\":"), 1e-3);
+  EXPECT_NEAR(rows.front()[6], 21.156, 0.05);
+  for (const auto& row : rows)
+  {
+    for (int link = 0; link < 11; ++link)
+      EXPECT_LT(std::abs(row[1 + 6 * link + 3]), 20.0) << "link " << link << " rolled at t = " << row[0];
+    for (int joint = 0; joint < 10; ++joint)
+    {
+      const double angle = row[67 + 3 * joint], target = row[68 + 3 * joint], torque = row[69 + 3 * joint];
+      // Pitch joints (even) lift the body: the middle ones lag up to ~0.5 rad at the 2.5 N m limit. The yaw
+      // joints (odd) of rectilinear are held straight.
+      EXPECT_LT(std::abs(angle - target), joint % 2 == 0 ? 0.6 : 0.05) << "joint " << joint << " at t = " << row[0];
+      EXPECT_LE(std::abs(torque), 2.5 + 1e-4);
+      if (joint % 2 == 1)
+      {
+        EXPECT_EQ(target, 0.0);
+      }
+    }
+  }
+  expectBadInput(with(kRun, "--trace", (dir_ / "missing" / "trace.csv").string()),
+                 { "--trace", "missing/trace.csv", "cannot open for writing" });
 }
 
 TEST_F(ProbeCliTest, HugeFileIsRefusedAtOnce)

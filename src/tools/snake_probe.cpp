@@ -1,12 +1,17 @@
-// snake_probe: runs one gait for N actions on one terrain and prints the head's track as JSON lines.
+// snake_probe: runs one gait for N actions on one terrain and prints the head's track as JSON lines;
+// optionally every link's pose and every joint after each physics step as a CSV file (--trace).
 // ROS-free, so `rosrun snake_ddqn snake_probe ...` needs no master.
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <limits>
-#include <random>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "snake_ddqn/common/cli.h"
 #include "snake_ddqn/common/exit_codes.h"
@@ -14,6 +19,7 @@
 #include "snake_ddqn/sim/gait_generator.h"
 #include "snake_ddqn/sim/snake_simulator.h"
 #include "package_config_dir.h"
+#include "probe_start_heading.h"
 
 namespace
 {
@@ -23,6 +29,7 @@ struct ProbeArgs
   std::string gait;
   long long actions = -1;
   long long seed = -1;  ///< -1: none
+  std::string trace_file;  ///< "" = no trace
 };
 
 ProbeArgs parseArgs(int argc, char** argv)
@@ -34,12 +41,16 @@ ProbeArgs parseArgs(int argc, char** argv)
       "snake_probe",
       "  gaits: rectilinear, left_serpentine, right_serpentine\n"
       "  --seed S draws the start heading from S (without it the snake starts at the origin heading +x)\n"
+      "  --trace FILE writes one CSV row after every physics step: t [s]; per link (0 = head) x, y, z [m] and\n"
+      "  roll, pitch, yaw [deg] (ZYX Euler angles of the link; pitch > 0 = nose down); per joint (0 next to\n"
+      "  the head) angle and target [rad] and servo torque [N m]\n"
       "  exit status: 0 done, 2 bad arguments or configuration (one message on stderr naming the file, key,\n"
       "  value and what was expected), 1 the physics blew up or any other error");
   cli.text("--terrain", args.run.terrain, "terrain name in the terrains file", true, "NAME")
       .text("--gait", args.gait, "gait to run", true, "NAME")
       .integer("--actions", args.actions, 0, std::numeric_limits<long long>::max(), "actions to run", true)
       .integer("--seed", args.seed, 0, std::numeric_limits<long long>::max(), "seed of the start heading")
+      .text("--trace", args.trace_file, "CSV file of every link and joint after every physics step", false, "FILE")
       .text("--model", args.run.model, snake_ddqn::kModelOptionHelp, false, "NAME|FILE")
       .text("--terrains", args.run.terrains_file, "terrains file (default config/terrains.yaml)", false, "FILE")
       .text("--snake", snake_file, "snake file (default config/snake.yaml)", false, "FILE")
@@ -56,6 +67,61 @@ void printJsonLine(const std::string& body)
 {
   std::printf("{%s}\n", body.c_str());
 }
+
+/// The --trace CSV file: one row after every physics step, columns as the usage text says.
+class PoseTrace
+{
+public:
+  /// Creates (truncating) `path`. Throws ConfigError naming --trace and the path when it cannot be written.
+  PoseTrace(const std::string& path, int link_count, int joint_count)
+    : path_(path), file_(std::fopen(path.c_str(), "w"), &std::fclose)
+  {
+    if (!file_)
+      throw snake_ddqn::ConfigError("--trace '" + path + "': cannot open for writing: " + std::strerror(errno));
+    std::string header = "t";
+    for (int i = 0; i < link_count; ++i)
+      for (const char* c : { "x", "y", "z", "roll", "pitch", "yaw" })
+        header += ",link" + std::to_string(i) + "_" + c;
+    for (int j = 0; j < joint_count; ++j)
+      for (const char* c : { "angle", "target", "torque" })
+        header += ",joint" + std::to_string(j) + "_" + c;
+    std::fprintf(file_.get(), "%s\n", header.c_str());
+  }
+
+  /// The world after a physics step whose servo targets were `targets` [rad].
+  void row(const snake_ddqn::SnakeWorld& world, const std::vector<double>& targets)
+  {
+    constexpr double kDeg = 180.0 / M_PI;
+    std::FILE* f = file_.get();
+    std::fprintf(f, "%.6f", world.time());
+    for (const snake_ddqn::LinkPose& p : world.linkPoses())
+    {
+      // ZYX Euler angles of the link's rotation (x along the body, z up when it lies upright).
+      const double roll = std::atan2(2.0 * (p.qw * p.qx + p.qy * p.qz), 1.0 - 2.0 * (p.qx * p.qx + p.qy * p.qy));
+      const double pitch = std::asin(std::max(-1.0, std::min(1.0, 2.0 * (p.qw * p.qy - p.qz * p.qx))));
+      const double yaw = std::atan2(2.0 * (p.qw * p.qz + p.qx * p.qy), 1.0 - 2.0 * (p.qy * p.qy + p.qz * p.qz));
+      std::fprintf(f, ",%.6f,%.6f,%.6f,%.4f,%.4f,%.4f", p.x, p.y, p.z, roll * kDeg, pitch * kDeg, yaw * kDeg);
+    }
+    const std::vector<double> angles = world.jointAngles();
+    const std::vector<double> torques = world.jointTorques();
+    const double limit = world.snakeConfig().body.joint_limit;
+    for (std::size_t j = 0; j < angles.size(); ++j)
+      std::fprintf(f, ",%.6f,%.6f,%.5f", angles[j], std::max(-limit, std::min(limit, targets[j])), torques[j]);
+    std::fputc('\n', f);
+  }
+
+  /// Throws std::runtime_error naming the file when a write failed (e.g. a full disk).
+  void close()
+  {
+    const bool failed = std::ferror(file_.get()) != 0;
+    if (std::fclose(file_.release()) != 0 || failed)
+      throw std::runtime_error("--trace '" + path_ + "': write failed");
+  }
+
+private:
+  std::string path_;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file_;
+};
 }  // namespace
 
 int main(int argc, char** argv)
@@ -70,14 +136,15 @@ int main(int argc, char** argv)
     const snake_ddqn::SnakeConfig& snake = run.snake;
     const snake_ddqn::GaitConfig& gaits = run.gaits;
 
-    double start_yaw = 0.0;  // [rad]
-    if (args.seed >= 0)
-    {
-      std::mt19937_64 rng(static_cast<unsigned long long>(args.seed));
-      start_yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
-    }
+    const double start_yaw =  // [rad]
+        args.seed >= 0 ? snake_ddqn::probeStartHeading(static_cast<unsigned long long>(args.seed)) : 0.0;
     snake_ddqn::SnakeSimulator simulator(snake, gaits, terrain);
     simulator.reset(0.0, 0.0, start_yaw);
+    std::unique_ptr<PoseTrace> trace;
+    if (!args.trace_file.empty())
+      trace = std::make_unique<PoseTrace>(args.trace_file, snake.body.link_count, snake.jointCount());
+    std::vector<double> targets;
+    long long steps_taken = 0;
     const double x0 = simulator.world().headX();
     const double y0 = simulator.world().headY();
 
@@ -88,6 +155,12 @@ int main(int argc, char** argv)
       const double yaw = world.headYaw();
       yaw_change += std::remainder(yaw - last_yaw, 2.0 * M_PI);
       last_yaw = yaw;
+      if (trace)
+      {
+        // The targets of the step just taken: the command at its start (SnakeSimulator::executeAction).
+        simulator.gaitGenerator().command(static_cast<double>(steps_taken++) * snake.physics.time_step, targets);
+        trace->row(world, targets);
+      }
     };
 
     const auto wall_start = std::chrono::steady_clock::now();
@@ -102,6 +175,8 @@ int main(int argc, char** argv)
       printJsonLine(line);
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    if (trace)
+      trace->close();
     const auto& world = simulator.world();
     const double distance = std::hypot(world.headX() - x0, world.headY() - y0);
     const double sim_time = world.time();
