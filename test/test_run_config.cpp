@@ -150,7 +150,7 @@ TEST_F(RunConfigTest, AnUnknownOrBadModelIsAnErrorSayingWhatIsExpected)
   sources.model = "box_240";
   std::string e = errorOf([&] { loadRunConfig(sources); });
   expectContains(e, "unknown model 'box_240'");
-  expectContains(e, "box_120hz, box_240hz");
+  expectContains(e, "box_120hz, box_120hz_kp05, box_240hz");
   sources.model = (dir_ / "missing.yaml").string();
   e = errorOf([&] { loadRunConfig(sources); });
   expectContains(e, "missing.yaml' does not exist");

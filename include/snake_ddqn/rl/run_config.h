@@ -28,7 +28,8 @@ extern const std::vector<std::string> kRunSections;
 
 /// The help text of every program's --model option (RunSources::model).
 inline constexpr const char* kModelOptionHelp =
-    "physics model: a name in config/models/ (box_120hz, the default; box_240hz, the previous one) or a file";
+    "physics model: a name in config/models/ (box_120hz, the default; box_240hz, the previous one;\n"
+    "      box_120hz_kp05, the default with softer servos) or a file";
 
 /// Where a run's configuration comes from. Merge order: the base files, each override file in turn, then
 /// `overrides`.
