@@ -274,6 +274,13 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_snake_world test/test_snake_world.cpp)
   target_link_libraries(test_snake_world snake_ddqn_rl)
   target_compile_definitions(test_snake_world PRIVATE ${SNAKE_DDQN_TEST_DEFS})
+  # Every gait from snake_probe's seeded start headings on every terrain, default and soft-servo model: no stall
+  # but the one the default model is known for (docs/stall.md).
+  catkin_add_gtest(test_gait_stalls test/test_gait_stalls.cpp)
+  target_link_libraries(test_gait_stalls snake_ddqn_rl GTest::gtest_main)
+  target_include_directories(test_gait_stalls PRIVATE src/tools)
+  target_compile_definitions(test_gait_stalls PRIVATE ${SNAKE_DDQN_TEST_DEFS})
+  target_compile_options(test_gait_stalls PRIVATE ${SNAKE_DDQN_WARNINGS})
   catkin_add_gtest(test_obstacle_world test/test_obstacle_world.cpp)
   target_link_libraries(test_obstacle_world snake_ddqn_sim GTest::gtest_main)
   target_compile_definitions(test_obstacle_world PRIVATE ${SNAKE_DDQN_TEST_DEFS})
