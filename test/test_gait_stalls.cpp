@@ -129,7 +129,7 @@ TEST(GaitStallTest, DefaultModelStallsOnlyRectilinearOnConcreteFromSeed3)
   // arched rectilinear body about its long axis; from seed 3 on concrete, the highest-friction floor, the
   // rocking passes the tipping angle at t = 3-3.75 s and the snake rolls onto its side as one rigid body
   // (every link at 90 deg roll; no joint at its limit, no link against another). On its side the vertical
-  // wave pushes sideways and the snake crawls at 0.04 m/s. Every other run of the survey is no stall.
+  // wave pushes sideways and the snake crawls at 0.05 m/s. Every other run of the survey is no stall.
   // docs/stall.md has the evidence; config/models/box_120hz_kp05.yaml is the model without it.
   const std::set<Stall> expected = { Stall("concrete", "rectilinear", 3) };
   EXPECT_EQ(surveyStalls("box_120hz"), expected);
