@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "probe_start_heading.h"
-#include "snake_ddqn/rl/run_config.h"
+#include "snake_ddqn/rl/training/run_config.h"
 #include "snake_ddqn/sim/snake_simulator.h"
 
 namespace snake_ddqn
