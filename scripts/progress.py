@@ -1,26 +1,189 @@
 #!/usr/bin/env python3
 """Prints one progress line per training run every few seconds until every run has finished.
 
-usage: progress.py --episodes N [--interval S] RUN_DIR [RUN_DIR ...]
+usage: progress.py --episodes N [--interval S] [--config-dir DIR] RUN_DIR [RUN_DIR ...]
+       progress.py --replay [--config-dir DIR] RUN_DIR      (how good the estimate was on a finished run)
 
-Reads each RUN_DIR/episodes.csv (written by the trainer as it goes) and prints the episode, epsilon, the
-rolling mean reward and steps over the last 50 episodes, the step rate and a time estimate. Ends when
-every RUN_DIR has N episodes or a file RUN_DIR/../done.<name> appears (the launcher writes it on exit).
+Reads each RUN_DIR/episodes.csv (and validation.csv) as the trainer writes them and prints the episode,
+epsilon, the rolling mean reward and steps over the last 50 episodes, the step rate and an estimate of the
+time left (estimate_remaining). Ends when every RUN_DIR has N episodes or a file RUN_DIR/../done.<name>
+appears (the launcher writes it on exit). The run's settings (episodes, max_episode_steps, the epsilon
+schedule, the validations) come from DIR/ddqn.yaml (default the package's config/) with RUN_DIR/../overrides.yaml
+merged over it when that file exists (scripts/run.sh writes one per training). Run it with Debian's
+/usr/bin/python3 (PyYAML).
+
+--replay replays a finished RUN_DIR as if it were live: after every 1% of the episodes it estimates the time
+left from the rows written so far and compares it with the time the rest really took (the trainer's
+wall_time of the remaining episodes and validations); prints the ratio estimate / truth at each point and the
+worst one from 10% of the episodes on.
 """
 import argparse
 import csv
 import sys
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
+import yaml
 
-def last_rows(path: Path, window: int):
+REPO = Path(__file__).resolve().parent.parent
+
+# The estimate's episodes: the recent ones give the current length, step rate and epsilon [episodes].
+WINDOW = 50
+
+
+@dataclass
+class Schedule:
+    """What the run's configuration says about its length (config/ddqn.yaml, Table I)."""
+    episodes: int = 662               # training.episodes
+    max_episode_steps: int = 100      # training.max_episode_steps [steps]
+    epsilon_initial: float = 1.0      # agent.epsilon_initial
+    epsilon_final: float = 0.1        # agent.epsilon_final
+    epsilon_decay_steps: int = 20000  # agent.epsilon_decay_steps [steps]
+    epsilon_update_every: int = 1     # agent.epsilon_update_every [steps]
+    validation_every: int = 0         # training.validation_every; 0: no validations [episodes]
+    validation_episodes: int = 0      # training.validation_episodes [episodes]
+
+    def epsilon(self, step: float) -> float:
+        """Epsilon at environment step `step` (snake_ddqn::EpsilonSchedule::value)."""
+        s = max(0, int(step)) // self.epsilon_update_every * self.epsilon_update_every
+        if s >= self.epsilon_decay_steps:
+            return self.epsilon_final
+        return self.epsilon_initial + (self.epsilon_final - self.epsilon_initial) * s / self.epsilon_decay_steps
+
+    def validations_after(self, episode: int) -> int:
+        """Validations still to come after `episode`: every validation_every episodes and after the last."""
+        if self.validation_every <= 0 or episode >= self.episodes:
+            return 0
+        count = self.episodes // self.validation_every - episode // self.validation_every
+        return count + (self.episodes % self.validation_every != 0)
+
+
+def merge(base, over):
+    if isinstance(base, dict) and isinstance(over, dict):
+        merged = dict(base)
+        for key, value in over.items():
+            merged[key] = merge(base.get(key), value) if key in base else value
+        return merged
+    return over
+
+
+def load_schedule(config_dir: Path, overrides: list) -> Schedule:
+    """The schedule of DIR/ddqn.yaml with the override files merged over it in order (missing ones skipped)."""
+    document = {}
+    for path in [config_dir / "ddqn.yaml"] + [Path(p) for p in overrides]:
+        if path.exists():
+            with path.open() as handle:
+                document = merge(document, yaml.safe_load(handle) or {})
+    agent = document.get("agent") or {}
+    training = document.get("training") or {}
+    s = Schedule()
+    s.episodes = int(training.get("episodes", s.episodes))
+    s.max_episode_steps = int(training.get("max_episode_steps", s.max_episode_steps))
+    s.epsilon_initial = float(agent.get("epsilon_initial", s.epsilon_initial))
+    s.epsilon_final = float(agent.get("epsilon_final", s.epsilon_final))
+    s.epsilon_decay_steps = int(agent.get("epsilon_decay_steps", s.epsilon_decay_steps))
+    s.epsilon_update_every = int(agent.get("epsilon_update_every", s.epsilon_update_every))
+    if training.get("model_selection", "episode_reward") == "validation":
+        s.validation_every = int(training.get("validation_every", 25))
+        s.validation_episodes = int(training.get("validation_episodes", 20))
+    return s
+
+
+def read_rows(path: Path):
     try:
         with path.open(newline="") as handle:
-            rows = list(csv.DictReader(handle))
+            return list(csv.DictReader(handle))
     except (OSError, csv.Error):
         return []
-    return rows[-window:] if rows else []
+
+
+def length_at(epsilon: float, greedy_steps: float, max_steps: int) -> float:
+    """The expected length [steps] of an episode at `epsilon`: greedy_steps / (1 - epsilon), clamped to
+    [1, max_steps].
+
+    Why: a share epsilon of the actions is random, and random gaits on average take the head no nearer the
+    goal (the random baseline rarely reaches it in max_steps); the greedy actions do the walking, about
+    greedy_steps of them per episode. So the episodes shorten as epsilon falls along the schedule, steeply
+    near epsilon 1 and little near epsilon_final.
+    """
+    if epsilon >= 1.0:
+        return float(max_steps)
+    return min(float(max_steps), max(1.0, greedy_steps / (1.0 - epsilon)))
+
+
+def greedy_steps_of(rows: list) -> float:
+    """The greedy steps per episode that length_at() needs: the median over `rows` of steps * (1 - epsilon)
+    (the median: neither the truncated episodes nor the lucky short ones pull it)."""
+    values = sorted(float(r["steps"]) * (1.0 - float(r["epsilon"])) for r in rows)
+    middle = len(values) // 2
+    return values[middle] if len(values) % 2 else (values[middle - 1] + values[middle]) / 2
+
+
+@dataclass
+class Estimate:
+    seconds: float          # the time left: training steps and validations [s]
+    steps: float            # the environment steps left [steps]
+    rate: float             # the recent training rate [steps/s]
+    validations: int        # validations left
+    validation_time: float  # the estimated time of one [s]
+
+
+def estimate_remaining(rows: list, validations: list, schedule: Schedule, window: int = WINDOW) -> Estimate:
+    """Estimates the time a training has left from its episodes.csv rows and validation.csv rows so far.
+
+    The remaining episodes are walked one by one along the epsilon schedule (epsilon falls with the steps, so
+    shorter episodes make it fall more slowly): each one as long as length_at() its starting epsilon, with
+    the greedy steps of the last `window` episodes. The steps are divided by the recent rate (steps over
+    wall_time of the last `window` episodes: the rate of now, with whatever else shares the cores; the
+    first episodes, before min_replay_size, have no gradient steps). Each validation still to come is
+    validation_episodes greedy episodes of length_at(0) at the last validation's rate of steps (its episodes
+    shorten as the policy improves); before the first, at the training rate.
+    """
+    recent = rows[-window:]
+    episode = int(rows[-1]["episode"])
+    total_steps = int(rows[-1]["total_steps"])
+    greedy_steps = greedy_steps_of(recent)
+    wall = sum(float(r["wall_time"]) for r in recent)
+    rate = sum(float(r["steps"]) for r in recent) / wall if wall > 0 else 0.0
+    max_steps = schedule.max_episode_steps
+    steps = 0.0
+    step = float(total_steps)
+    for _ in range(episode, schedule.episodes):
+        length = length_at(schedule.epsilon(step), greedy_steps, max_steps)
+        steps += length
+        step += length
+    left = schedule.validations_after(episode)
+    # A validation: validation_episodes greedy episodes of length_at(0), at the last one's rate (greedy steps
+    # learn nothing: faster than training's), or before the first at the training rate.
+    validation_rate = rate
+    if validations and left > 0:
+        last = validations[-1]
+        validation_rate = float(last["episodes"]) * float(last["mean_steps"]) / float(last["wall_time"])
+    greedy = length_at(0.0, greedy_steps, max_steps)
+    validation_time = schedule.validation_episodes * greedy / validation_rate if validation_rate > 0 else 0.0
+    seconds = steps / rate + left * validation_time if rate > 0 else float("inf")
+    return Estimate(seconds, steps, rate, left, validation_time)
+
+
+def replay(rows: list, validations: list, schedule: Schedule):
+    """[(percent, estimate [s], truth [s])] at every 1% of the episodes of a finished run (see the usage)."""
+    validation_after = {}
+    for v in validations:
+        validation_after[int(v["episode"])] = validation_after.get(int(v["episode"]), 0.0) + float(v["wall_time"])
+    # elapsed[k]: the trainer's time after the first k episodes and the validations that followed them.
+    elapsed = [0.0]
+    for r in rows:
+        elapsed.append(elapsed[-1] + float(r["wall_time"]) + validation_after.get(int(r["episode"]), 0.0))
+    points = []
+    for percent in range(1, 100):
+        k = round(len(rows) * percent / 100)
+        if k < 1:
+            continue
+        done = [v for v in validations if int(v["episode"]) <= int(rows[k - 1]["episode"])]
+        estimate = estimate_remaining(rows[:k], done, schedule)
+        points.append((percent, estimate.seconds, elapsed[-1] - elapsed[k]))
+    return points
 
 
 def fmt_duration(seconds: float) -> str:
@@ -28,18 +191,49 @@ def fmt_duration(seconds: float) -> str:
     return f"{seconds // 60}m{seconds % 60:02d}s"
 
 
+def run_schedule(args, run: Path) -> Schedule:
+    schedule = load_schedule(args.config_dir, [run.parent / "overrides.yaml"])
+    if args.episodes:
+        schedule.episodes = args.episodes
+    return schedule
+
+
+def print_replay(args) -> int:
+    worst = 1.0
+    for run in args.runs:
+        schedule = run_schedule(args, run)
+        rows = read_rows(run / "episodes.csv")
+        if len(rows) < schedule.episodes:
+            print(f"progress.py: {run}: {len(rows)} episodes of {schedule.episodes}: not a finished run",
+                  file=sys.stderr)
+            return 2
+        for percent, estimate, truth in replay(rows, read_rows(run / "validation.csv"), schedule):
+            ratio = estimate / truth if truth > 0 else float("inf")
+            print(f"{run}: {percent}%: estimate {estimate:.0f} s, truth {truth:.0f} s, ratio {ratio:.2f}")
+            if percent >= 10 and abs(ratio - 1) > abs(worst - 1):
+                worst = ratio
+    print(f"worst ratio from 10% on: {worst:.3f}")
+    return 0
+
+
 def main() -> int:
     parser = argparse.ArgumentParser()
-    parser.add_argument("--episodes", type=int, required=True)
+    parser.add_argument("--episodes", type=int, help="the episodes of each run (default: its configuration's)")
     parser.add_argument("--interval", type=float, default=15.0)
-    parser.add_argument("--window", type=int, default=50)
+    parser.add_argument("--window", type=int, default=WINDOW)
+    parser.add_argument("--config-dir", type=Path, default=REPO / "config")
+    parser.add_argument("--replay", action="store_true")
     parser.add_argument("runs", nargs="+", type=Path)
     args = parser.parse_args()
-    first_seen = {}  # run -> (time, steps) when its first episode was seen: the rate is per run
+    if args.replay:
+        return print_replay(args)
+    schedules = {run: run_schedule(args, run) for run in args.runs}
     while True:
         finished = 0
         for run in args.runs:
-            rows = last_rows(run / "episodes.csv", args.window)
+            schedule = schedules[run]
+            all_rows = read_rows(run / "episodes.csv")
+            rows = all_rows[-args.window:]
             done_marker = run.parent / f"done.{run.name}"
             if not rows:
                 print(f"[progress] {run}: starting", flush=True)
@@ -47,21 +241,17 @@ def main() -> int:
                 continue
             last = rows[-1]
             episode = int(last["episode"])
-            steps = int(last["total_steps"])
             mean_reward = sum(float(r["reward"]) for r in rows) / len(rows)
             mean_steps = sum(float(r["steps"]) for r in rows) / len(rows)
             goals = sum(int(r["reached_goal"]) for r in rows)
-            now = time.monotonic()
-            seen_at, seen_steps = first_seen.setdefault(run, (now, steps))
-            rate = (steps - seen_steps) / (now - seen_at) if now > seen_at else 0.0
-            remaining = max(args.episodes - episode, 0) * mean_steps
-            eta = remaining / rate if rate > 0 else float("inf")
-            print(f"[progress] {run.parent.name}/{run.name}: episode {episode}/{args.episodes}, "
+            estimate = estimate_remaining(all_rows, read_rows(run / "validation.csv"), schedule, args.window)
+            print(f"[progress] {run.parent.name}/{run.name}: episode {episode}/{schedule.episodes}, "
                   f"epsilon {float(last['epsilon']):.3f}, rolling reward {mean_reward:.1f}, rolling steps "
-                  f"{mean_steps:.1f}, goals {goals}/{len(rows)}, {rate:.0f} steps/s, "
-                  f"eta {fmt_duration(eta) if rate > 0 else '-'}",
+                  f"{mean_steps:.1f}, goals {goals}/{len(rows)}, {estimate.rate:.0f} steps/s, "
+                  f"eta {fmt_duration(estimate.seconds) if estimate.rate > 0 else '-'} "
+                  f"({estimate.steps:.0f} steps, {estimate.validations} validations left)",
                   flush=True)
-            finished += episode >= args.episodes or done_marker.exists()
+            finished += episode >= schedule.episodes or done_marker.exists()
         if finished == len(args.runs):
             return 0
         time.sleep(args.interval)
