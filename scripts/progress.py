@@ -28,7 +28,7 @@ import yaml
 
 REPO = Path(__file__).resolve().parent.parent
 
-# The estimate's episodes: the recent ones give the current length, step rate and epsilon [episodes].
+# The recent episodes that give the estimate its greedy steps per episode and its step rate [episodes].
 WINDOW = 50
 
 
