@@ -5,18 +5,24 @@
 #   scripts/test.sh --sanitize    every gtest (core, agent with libtorch, ROS layer without a master, the
 #                                 kill -9 loop) under AddressSanitizer + UBSan, in .catkin_ws_asan/; any
 #                                 report fails its test. The rostests are not run there (python checkers
-#                                 starting nodes; the nodes' code is what the gtests run). CI (.ci/run)
-#                                 runs it after the normal tests.
+#                                 starting nodes; the nodes' code is what the gtests run), two binaries at
+#                                 a time (SNAKE_DDQN_TEST_JOBS). CI (.ci/run) runs it after the normal tests.
+#   scripts/test.sh [--sanitize] --build-only   set up and build the tests, run none (CI builds the
+#                                 sanitizer workspace on one core while the normal tests run)
 set -uo pipefail
 
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 WS="$REPO/.catkin_ws"
 SANITIZE=0
-if [[ "${1:-}" == "--sanitize" ]]; then
-  export SNAKE_DDQN_SANITIZE=1
-  SANITIZE=1
-  WS="$REPO/.catkin_ws_asan"
-fi
+BUILD_ONLY=0
+for arg in "$@"; do
+  case "$arg" in
+    --sanitize) export SNAKE_DDQN_SANITIZE=1; SANITIZE=1; WS="$REPO/.catkin_ws_asan" ;;
+    --build-only) BUILD_ONLY=1 ;;
+    *) echo "usage: scripts/test.sh [--sanitize] [--build-only]" >&2; exit 2 ;;
+  esac
+done
+JOBS="${SNAKE_DDQN_JOBS:-$(nproc)}"
 
 "$REPO/scripts/setup.sh" || { echo "0 passed, 1 failed"; echo "[test] set-up or build failed"; exit 1; }
 
@@ -40,20 +46,36 @@ if [[ $SANITIZE -eq 1 ]]; then
   # included), so any report is ours.
   export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-  catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"${SNAKE_DDQN_JOBS:-$(nproc)}" tests > "$WS/build_tests.log" 2>&1 ||
+  catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$JOBS" tests > "$WS/build_tests.log" 2>&1 ||
     { echo "0 passed, 1 failed"; echo "[test] building the tests failed (see $WS/build_tests.log)"; exit 1; }
+  ((BUILD_ONLY)) && { echo "[test] built the tests in $WS (${SECONDS} s)"; exit 0; }
   mkdir -p "$RESULTS"
-  extra=()
-  for test_binary in "$WS"/devel/lib/snake_ddqn/test_*; do
+  # One binary: its JUnit file, its log and its verdict (a sanitizer report or a non-zero exit) in $WS.
+  run_sanitized() {
+    local test_binary="$1" name rc
     name="$(basename "$test_binary")"
     "$test_binary" --gtest_output="xml:$RESULTS/$name.xml" > "$WS/$name.log" 2>&1
     rc=$?
     if grep -qE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:" "$WS/$name.log"; then
-      extra+=(--extra-failure "$name: sanitizer report (see $WS/$name.log)")
+      echo "$name: sanitizer report (see $WS/$name.log)" > "$WS/$name.verdict"
     elif [[ $rc -ne 0 ]]; then
-      extra+=(--extra-failure "$name exited $rc (see $WS/$name.log)")
+      echo "$name exited $rc (see $WS/$name.log)" > "$WS/$name.verdict"
+    else
+      rm -f "$WS/$name.verdict"
     fi
     echo "[test] $name: exit $rc"
+  }
+  # Two at a time: most binaries use one core, and each writes only under its own temporary directory.
+  parallel="${SNAKE_DDQN_TEST_JOBS:-2}"
+  rm -f "$WS"/*.verdict
+  for test_binary in "$WS"/devel/lib/snake_ddqn/test_*; do
+    while (($(jobs -rp | wc -l) >= parallel)); do wait -n; done
+    run_sanitized "$test_binary" &
+  done
+  wait
+  extra=()
+  for verdict in "$WS"/*.verdict; do
+    [[ -e "$verdict" ]] && extra+=(--extra-failure "$(cat "$verdict")")
   done
   echo "[test] took ${SECONDS} s"
   /usr/bin/python3 "$REPO/scripts/count_test_results.py" "$RESULTS" "${extra[@]}"
@@ -61,9 +83,10 @@ if [[ $SANITIZE -eq 1 ]]; then
 fi
 
 # The tests are built with every core first; run_tests then runs them one at a time (the rostests each start
-# a master on the same port, and the timing checks want a quiet second core).
-catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"${SNAKE_DDQN_JOBS:-$(nproc)}" tests > "$WS/build_tests.log" 2>&1 ||
+# a master on the same port).
+catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$JOBS" tests > "$WS/build_tests.log" 2>&1 ||
   { echo "0 passed, 1 failed"; echo "[test] building the tests failed (see $WS/build_tests.log)"; exit 1; }
+((BUILD_ONLY)) && { echo "[test] built the tests in $WS (${SECONDS} s)"; exit 0; }
 catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 run_tests -j1 > "$WS/run_tests.log" 2>&1
 run_rc=$?
 grep -E "^\[ *(RUN|OK|FAILED|PASSED) *\]|Failure|error:" "$WS/run_tests.log" | grep -vE "^\[ *(RUN|OK) " | head -200
