@@ -18,6 +18,7 @@ namespace snake_ddqn
 namespace
 {
 constexpr const char* kMagic = "SNAKE_DDQN_CHECKPOINT";
+constexpr const char* kPolicyMagic = "SNAKE_DDQN_POLICY";
 constexpr std::size_t kMaxHeaderBytes = 1024;
 
 // Splits off the next '\n'-terminated line starting at `pos`; false when there is none within the header.
@@ -135,7 +136,8 @@ std::uint64_t fnv1a64(const char* data, std::size_t size)
   return hash;
 }
 
-void writeCheckpointFile(const std::string& path, const NetworkShape& shape, torch::serialize::OutputArchive& archive)
+void writeCheckpointFile(const std::string& path, const NetworkShape& shape, torch::serialize::OutputArchive& archive,
+                         CheckpointKind kind)
 {
   std::ostringstream payload_stream;
   try
@@ -148,7 +150,7 @@ void writeCheckpointFile(const std::string& path, const NetworkShape& shape, tor
   }
   const std::string payload = payload_stream.str();
   std::ostringstream header;
-  header << kMagic << " " << kCheckpointFormatVersion << "\n"
+  header << (kind == CheckpointKind::POLICY ? kPolicyMagic : kMagic) << " " << kCheckpointFormatVersion << "\n"
          << "arch " << shape.rows << " " << shape.bins << " " << shape.conv_channels << " " << shape.kernel_size << " "
          << shape.stride << " " << shape.hidden_units << " " << shape.actions << "\n"
          << "payload " << payload.size() << " fnv1a64 " << std::hex << std::setw(16) << std::setfill('0')
@@ -163,7 +165,7 @@ void writeCheckpointFile(const std::string& path, const NetworkShape& shape, tor
   }
 }
 
-NetworkShape readCheckpointFile(const std::string& path, torch::serialize::InputArchive& archive)
+NetworkShape readCheckpointFile(const std::string& path, torch::serialize::InputArchive& archive, CheckpointKind* kind)
 {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
@@ -181,11 +183,16 @@ NetworkShape readCheckpointFile(const std::string& path, torch::serialize::Input
 
   std::size_t pos = 0;
   std::string line;
-  if (!nextLine(data, pos, line) || line.rfind(std::string(kMagic) + " ", 0) != 0)
-    throw CheckpointError(path + ": not a snake_ddqn checkpoint (no '" + kMagic + "' header)");
+  const bool has_line = nextLine(data, pos, line);
+  const bool is_policy = has_line && line.rfind(std::string(kPolicyMagic) + " ", 0) == 0;
+  if (!has_line || (!is_policy && line.rfind(std::string(kMagic) + " ", 0) != 0))
+    throw CheckpointError(path + ": not a snake_ddqn checkpoint (no '" + kMagic + "' or '" + kPolicyMagic +
+                          "' header)");
+  if (kind)
+    *kind = is_policy ? CheckpointKind::POLICY : CheckpointKind::TRAINING;
   int version = 0;
   {
-    std::istringstream v(line.substr(std::strlen(kMagic)));
+    std::istringstream v(line.substr(std::strlen(is_policy ? kPolicyMagic : kMagic)));
     if (!(v >> version))
       throw CheckpointError(path + ": corrupt checkpoint header (format version)");
   }
@@ -261,12 +268,29 @@ CheckpointInfo readCheckpointInfo(const std::string& path, torch::serialize::Inp
 {
   CheckpointInfo info;
   info.path = path;
-  info.shape = readCheckpointFile(path, archive);
+  info.shape = readCheckpointFile(path, archive, &info.kind);
   info.format_version = kCheckpointFormatVersion;
   try
   {
     torch::serialize::InputArchive meta = checkpointSection(archive, "meta", path);
     static_cast<TrainingState&>(info) = readTrainingState(meta, path);
+    if (info.kind == CheckpointKind::POLICY)
+    {
+      torch::serialize::InputArchive section = checkpointSection(archive, "policy", path);
+      PolicyRecord& p = info.policy;
+      p.observation = checkpointString(section, "observation", path);
+      p.physics_model = checkpointString(section, "physics_model", path);
+      p.run_config_yaml = checkpointString(section, "run_config_yaml", path);
+      p.source_checkpoint = checkpointString(section, "source_checkpoint", path);
+      p.source_fnv1a64 = checkpointString(section, "source_fnv1a64", path);
+      p.source_episode = static_cast<int>(checkpointInt(section, "source_episode", path));
+      p.exported_utc = checkpointString(section, "exported_utc", path);
+      p.note = checkpointString(section, "note", path);
+      p.settings_yaml = checkpointString(section, "settings_yaml", path);
+      if (p.observation != info.observation)
+        throw CheckpointError(path + ": the policy file's observation '" + p.observation +
+                              "' differs from its training state's '" + info.observation + "'");
+    }
   }
   catch (const c10::Error& e)
   {

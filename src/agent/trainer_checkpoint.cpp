@@ -81,7 +81,11 @@ void Trainer::Impl::resume(const std::string& checkpoint_path)
   if (run_dir.isOpen())
     throw std::logic_error("Trainer::resume: call it before openOutputDir() or run()");
   torch::serialize::InputArchive archive;
-  const NetworkShape stored = readCheckpointFile(checkpoint_path, archive);
+  CheckpointKind kind = CheckpointKind::TRAINING;
+  const NetworkShape stored = readCheckpointFile(checkpoint_path, archive, &kind);
+  if (kind == CheckpointKind::POLICY)
+    throw CheckpointError(checkpoint_path + ": is a policy file (snake_export_policy): it holds no training state; "
+                          "resume from the run's latest.pt");
   checkShape(checkpoint_path, stored, agent->shape());
 
   // Everything is read into temporaries first, so a bad file leaves the trainer unchanged.

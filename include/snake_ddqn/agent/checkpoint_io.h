@@ -16,9 +16,10 @@ namespace snake_ddqn
 /// 64-bit FNV-1a of `size` bytes.
 std::uint64_t fnv1a64(const char* data, std::size_t size);
 
-/// Serialises `archive` behind the header (format version, `shape`, payload size, checksum) and writes it
-/// atomically to `path` (writeFileAtomically; CheckpointError on failure).
-void writeCheckpointFile(const std::string& path, const NetworkShape& shape, torch::serialize::OutputArchive& archive);
+/// Serialises `archive` behind the header (the magic of `kind`, format version, `shape`, payload size,
+/// checksum) and writes it atomically to `path` (writeFileAtomically; CheckpointError on failure).
+void writeCheckpointFile(const std::string& path, const NetworkShape& shape, torch::serialize::OutputArchive& archive,
+                         CheckpointKind kind = CheckpointKind::TRAINING);
 
 /// Throws CheckpointError unless the torch archive of `size` bytes at `data` is a valid zip whose code/
 /// sources hold class declarations with attributes only (what OutputArchive writes): no method, so no
@@ -30,9 +31,11 @@ void checkArchiveHasNoCode(const std::string& path, const char* data, std::size_
 constexpr std::uintmax_t kMaxCheckpointBytes = std::uintmax_t(4) << 30;
 
 /// Reads `path`, verifies the header (magic, version, payload size, checksum) and the archive's code
-/// (checkArchiveHasNoCode), and only then lets torch parse the payload into `archive`. Returns the stored shape. Throws CheckpointError for a missing,
-/// unreadable, truncated, corrupt or foreign file; torch errors are converted to CheckpointError too.
-NetworkShape readCheckpointFile(const std::string& path, torch::serialize::InputArchive& archive);
+/// (checkArchiveHasNoCode), and only then lets torch parse the payload into `archive`. Returns the stored
+/// shape and, in `kind` when given, which container it is (either is accepted). Throws CheckpointError for a
+/// missing, unreadable, truncated, corrupt or foreign file; torch errors are converted to CheckpointError too.
+NetworkShape readCheckpointFile(const std::string& path, torch::serialize::InputArchive& archive,
+                                CheckpointKind* kind = nullptr);
 
 /// Typed reads of a checkpoint archive entry; CheckpointError naming `path` and `key` when missing or of
 /// another type. Tensors are 1-D of `dtype` (stored as buffers).

@@ -1,5 +1,5 @@
-// The learned greedy policy, loaded from a training checkpoint, as a Policy the Evaluator runs. Torch-free
-// header: the ROS evaluation node includes it; link snake_ddqn_agent.
+// The learned greedy policy, loaded from a policy file or a training checkpoint, as a Policy the Evaluator
+// runs. Torch-free header: the ROS evaluation node includes it; link snake_ddqn_agent.
 #ifndef SNAKE_DDQN_AGENT_GREEDY_POLICY_H
 #define SNAKE_DDQN_AGENT_GREEDY_POLICY_H
 
@@ -14,13 +14,15 @@
 
 namespace snake_ddqn
 {
-/// argmax_a Q(s, a) of a checkpoint's online network. With a row-replicated encoder (the paper's task: 121
-/// beta bins) load() evaluates the network once for every code and act() is a table lookup (no torch,
-/// thread-safe); otherwise act() encodes the observation and evaluates the network.
+/// argmax_a Q(s, a) of the online network of a policy file (models/*.pt) or a training checkpoint. With a
+/// row-replicated encoder (the paper's task: 121 beta bins) load() evaluates the network once for every code
+/// and act() is a table lookup (no torch, thread-safe); otherwise act() encodes the observation and evaluates
+/// the network.
 class GreedyPolicy : public Policy
 {
 public:
-  /// Loads the online network of a checkpoint (best.pt or latest.pt) for observations of `encoder`. Throws
+  /// Loads the online network of a policy file (snake_export_policy) or a training checkpoint (best.pt or
+  /// latest.pt) for observations of `encoder`; info().kind says which. Throws
   /// CheckpointError for a missing, corrupt or truncated file, or one whose network input is not the
   /// encoder's rows x columns.
   static GreedyPolicy load(const std::string& checkpoint_path,
