@@ -11,6 +11,7 @@
 #include "snake_ddqn/agent/torch_threads.h"
 #include "snake_ddqn/common/random_utils.h"
 #include "snake_ddqn/rl/task/evaluator.h"
+#include "snake_ddqn/common/atomic_file.h"
 #include "trainer_impl.h"
 
 namespace snake_ddqn
@@ -281,10 +282,14 @@ void Trainer::Impl::diverge(const std::string& what)
 
 OutputDirReport Trainer::Impl::openOutputDir()
 {
+  const bool was_open = run_dir.isOpen();
   const ResumePoint point{ progress.episode, progress.total_steps };
-  return run_dir.open(
+  OutputDirReport report = run_dir.open(
       resumed ? &point : nullptr, training.step_log, [this](const std::string& probe) { save(probe); },
       /*validation_log=*/training.model_selection == ModelSelection::VALIDATION);
+  if (!was_open && !run_config_yaml.empty())
+    writeFileAtomically(run_dir.path("run_config.yaml"), run_config_yaml);
+  return report;
 }
 
 Trainer::Trainer(const AgentConfig& agent, const TrainingConfig& training, Environment& env,
@@ -344,6 +349,11 @@ void Trainer::setValidationCallback(std::function<void(const ValidationRecord&)>
 void Trainer::resume(const std::string& checkpoint_path)
 {
   impl_->resume(checkpoint_path);
+}
+
+void Trainer::setRunConfig(const std::string& run_config_yaml)
+{
+  impl_->run_config_yaml = run_config_yaml;
 }
 
 OutputDirReport Trainer::openOutputDir()

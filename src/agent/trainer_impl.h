@@ -52,6 +52,7 @@ struct Trainer::Impl
   int latest_episode = -1;  ///< episode of the latest.pt on disk (written or resumed from); -1 none
   int best_episode = -1;    ///< episode of the best.pt written by this process; -1 none
   RunDirectory run_dir;
+  std::string run_config_yaml;  ///< setRunConfig: written as run_config.yaml by openOutputDir
   std::unique_ptr<Stepper> stepper;  ///< created by run(), once the agent is final
 
   std::function<void(const StepRecord&)> step_callback;

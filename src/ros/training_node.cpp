@@ -32,6 +32,7 @@ TrainingNode::TrainingNode(const ros::NodeHandle& nh, const TrainNodeParams& par
   OutputDirReport report;
   try
   {
+    trainer_->setRunConfig(params_.RunConfig::describe());  // run_config.yaml, for snake_export_policy
     report = trainer_->openOutputDir();
   }
   catch (const ConfigError& e)

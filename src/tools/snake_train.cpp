@@ -41,7 +41,8 @@ Args parseArgs(int argc, char** argv)
       "  --resume continues from DIR/latest.pt; without it a DIR holding a run is refused.\n"
       "  exit status: 0 done or stopped by SIGINT/SIGTERM, 2 bad arguments or configuration, 1 runtime error\n"
       "  (learning diverged, a checkpoint or log could not be written)");
-  cli.text("--output-dir", args.output_dir, "run directory: best.pt, latest.pt, episodes.csv, steps.csv", true, "DIR")
+  cli.text("--output-dir", args.output_dir, "run directory: best.pt, latest.pt, episodes.csv, steps.csv, run_config.yaml",
+           true, "DIR")
       .flag("--resume", args.resume, "continue from DIR/latest.pt")
       .text("--terrain", args.run.terrain, "terrain name in terrains.yaml (default " + args.run.terrain + ")", false, "NAME")
       .text("--model", args.run.model, snake_ddqn::kModelOptionHelp, false, "NAME|FILE")
@@ -103,6 +104,7 @@ int main(int argc, char** argv)
                   trainer->episode(), trainer->totalSteps(), trainer->gradientSteps(), trainer->epsilon(),
                   trainer->bestReward(), trainer->failedEpisodes());
     }
+    trainer->setRunConfig(run.describe());
     const OutputDirReport report = trainer->openOutputDir();
     for (const auto& name : report.removed_temporaries)
       std::printf("removed %s\n", name.c_str());

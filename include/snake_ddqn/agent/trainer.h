@@ -97,6 +97,10 @@ public:
   /// (std::logic_error after).
   void resume(const std::string& checkpoint_path);
 
+  /// The run config in effect (RunConfig::describe()), which openOutputDir writes as run_config.yaml in the
+  /// run directory (snake_export_policy stores it in a policy file). Call before openOutputDir or run.
+  void setRunConfig(const std::string& run_config_yaml);
+
   /// Prepares the output directory, so that a bad one fails at start-up rather than hours later: creates it,
   /// locks it (a second trainer on the same directory is refused), refuses one that already holds a run
   /// (latest.pt, best.pt, episodes.csv or steps.csv) unless resume() was called, removes temporaries of a
