@@ -124,6 +124,7 @@ add_library(snake_ddqn_agent
   src/agent/replay_archive.cpp
   src/agent/torch_threads.cpp
   src/agent/greedy_policy.cpp
+  src/agent/policy_file.cpp
   src/agent/stepper.cpp
   src/agent/speculative_stepper.cpp
   src/agent/training_state.cpp
@@ -244,8 +245,15 @@ target_link_libraries(snake_train snake_ddqn_agent)
 target_compile_definitions(snake_train PRIVATE SNAKE_DDQN_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 target_compile_options(snake_train PRIVATE ${SNAKE_DDQN_WARNINGS})
 
+# snake_export_policy: a training checkpoint's policy file (models/*.pt).
+add_executable(snake_export_policy src/tools/snake_export_policy.cpp)
+target_link_libraries(snake_export_policy snake_ddqn_agent)
+target_compile_definitions(snake_export_policy PRIVATE SNAKE_DDQN_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+target_compile_options(snake_export_policy PRIVATE ${SNAKE_DDQN_WARNINGS})
+
 # ---------------------------------------------------------------------------------------------------------
 install(TARGETS snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent snake_probe terrain_sweep
+  snake_export_policy
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -374,11 +382,18 @@ if(CATKIN_ENABLE_TESTING)
   if(NOT SNAKE_DDQN_SANITIZE)
     catkin_add_gtest(test_run_machines test/test_run_machines.cpp)
     target_link_libraries(test_run_machines GTest::gtest_main)
-    add_dependencies(test_run_machines train_node evaluate_node snake_urdf snake_probe)
+    add_dependencies(test_run_machines train_node evaluate_node snake_urdf snake_probe snake_export_policy)
     target_compile_definitions(test_run_machines PRIVATE ${SNAKE_DDQN_TEST_DEFS}
       SNAKE_DDQN_DEVEL_DIR="${CATKIN_DEVEL_PREFIX}")
     target_compile_options(test_run_machines PRIVATE ${SNAKE_DDQN_WARNINGS})
   endif()
+  # Policy files: export, load, the shipped models' greedy actions, snake_export_policy's exit status.
+  catkin_add_gtest(test_policy_file test/test_policy_file.cpp)
+  target_link_libraries(test_policy_file snake_ddqn_agent GTest::gtest_main)
+  add_dependencies(test_policy_file snake_export_policy)
+  target_compile_definitions(test_policy_file PRIVATE ${SNAKE_DDQN_TEST_DEFS}
+    SNAKE_EXPORT_POLICY_EXECUTABLE="$<TARGET_FILE:snake_export_policy>")
+  target_compile_options(test_policy_file PRIVATE ${SNAKE_DDQN_WARNINGS})
   # The trainer under faults: blow-ups, divergence, existing/locked/unwritable/full run directories, resume.
   catkin_add_gtest(test_trainer_faults test/test_trainer_faults.cpp)
   target_link_libraries(test_trainer_faults snake_ddqn_agent GTest::gtest_main)

@@ -4,7 +4,8 @@
 #   2. evaluate each run's best.pt for 50 episodes on concrete, default, metallic, mud and wooden, and the
 #      heuristic and random baselines on the same episodes                   (launch/evaluate_all.launch)
 #   3. print Table II, write results/<run>/table2.{md,csv}, Figures 7-10 and the first seed's test paths on the
-#      training terrain (paths_checkpoint.png, scripts/plot_paths.py)
+#      training terrain (paths_checkpoint.png, scripts/plot_paths.py), and each seed's policy file
+#      (seed_<n>/policy.pt, snake_export_policy: what models/ ships)
 # Jobs run in parallel (a generated Makefile orders them; --jobs defaults to every training plus one slot for
 # the baselines); each roslaunch has a master of its own on a local port. Prints progress while it trains and the time of every phase.
 #
@@ -29,6 +30,7 @@
 # back here, a failed job is re-run; default: every job on this machine. --first-port: the masters' ports follow it.
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+RUN_ARGS="$*"  # for the policy files' provenance
 
 SEEDS="1 2 3"
 EPISODES=662
@@ -67,7 +69,7 @@ while (($#)); do
     --machines) MACHINES_FILE="$2"; shift 2 ;;
     --first-port) FIRST_PORT="$2"; shift 2 ;;
     --task) TASK="$2"; shift 2 ;;
-    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,30p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -114,7 +116,7 @@ echo "[run] set-up"
 # Only what the main job runs is built here (the nodes, the URDF generator of their launch files, snake_probe,
 # the messages); scripts/test.sh builds the rest: tests, tools, benchmarks.
 if [[ $SKIP_SETUP -eq 0 ]]; then
-  SNAKE_DDQN_TARGETS="train_node evaluate_node snake_urdf snake_probe snake_evaluate snake_ddqn_generate_messages" \
+  SNAKE_DDQN_TARGETS="train_node evaluate_node snake_urdf snake_probe snake_evaluate snake_export_policy snake_ddqn_generate_messages" \
     "$REPO/scripts/setup.sh"
 fi
 export PATH="/usr/bin:$PATH"
@@ -315,6 +317,13 @@ wait "$progress_pid" 2>/dev/null || true
 echo "[run] training and evaluation took $((SECONDS - train_start)) s"
 
 first_seed="${SEEDS%% *}"
+# Each seed's policy file (docs/policy_files.md): its best.pt without the replay memory and the optimiser's
+# state, from the run_config.yaml the training wrote beside it; what models/ ships.
+commit="$(git -C "$REPO" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+for seed in $SEEDS; do
+  "$REPO/.catkin_ws/devel/lib/snake_ddqn/snake_export_policy" --checkpoint "$OUT/seed_$seed/train/best.pt" \
+    --output "$OUT/seed_$seed/policy.pt" --note "scripts/run.sh $RUN_ARGS at $commit, seed $seed" >> "$OUT/logs/export.log"
+done
 PATH_EPISODES=10
 # paths_figure <png> <policy args> <layout>...: the first seed's (or a baseline's) test paths, one panel per
 # layout (snake_evaluate --paths on the training terrain, PATH_EPISODES episodes), drawn by plot_paths.py.

@@ -5,6 +5,7 @@
 #include "snake_ddqn/EpisodeResult.h"
 #include "snake_ddqn/EvaluationReport.h"
 #include "snake_ddqn/agent/checkpoint.h"
+#include "snake_ddqn/agent/policy_file.h"
 #include "snake_ddqn/ros/node_main.h"
 
 namespace snake_ddqn
@@ -40,8 +41,16 @@ EvaluationNode::EvaluationNode(const ros::NodeHandle& nh, const EvaluateNodePara
       throw ConfigError("rosparam " + ros::names::resolve("~checkpoint") + ": " + e.what());
     }
     const CheckpointInfo& info = greedy->info();
-    ROS_INFO("checkpoint %s: %s, written after %d episodes / %lld steps, best episode reward %.2f",
-             info.path.c_str(), info.shape.describe().c_str(), info.episode, info.total_steps, info.best_reward);
+    ROS_INFO("%s %s: %s, written after %d episodes / %lld steps, best episode reward %.2f",
+             info.kind == CheckpointKind::POLICY ? "policy file" : "checkpoint", info.path.c_str(),
+             info.shape.describe().c_str(), info.episode, info.total_steps, info.best_reward);
+    if (info.kind == CheckpointKind::POLICY)
+      ROS_INFO("policy file %s: physics model %s, exported %s from %s (%s)", info.path.c_str(),
+               info.policy.physics_model.c_str(), info.policy.exported_utc.c_str(),
+               info.policy.source_checkpoint.c_str(), info.policy.note.c_str());
+    const std::string warning = physicsMismatchWarning(info, params_);
+    if (!warning.empty())
+      ROS_WARN("%s", warning.c_str());
     policy_ = std::move(greedy);
   }
   else

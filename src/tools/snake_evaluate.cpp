@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "snake_ddqn/agent/greedy_policy.h"
+#include "snake_ddqn/agent/policy_file.h"
 #include "snake_ddqn/common/cli.h"
 #include "snake_ddqn/common/exit_codes.h"
 #include "snake_ddqn/common/stop_signal.h"
@@ -53,7 +54,7 @@ Args parseArgs(int argc, char** argv)
             "NAME")
       .text("--stem", args.stem, "file name stem of the CSVs (default: the terrain)", false, "NAME")
       .list("--policy", args.policies, "a policy to evaluate (repeatable)")
-      .text("--checkpoint", args.checkpoint, "the learned policy (default models/best.pt)", false, "FILE")
+      .text("--checkpoint", args.checkpoint, "the learned policy: a policy file or a training checkpoint (default models/best.pt)", false, "FILE")
       .number("--heuristic-threshold-deg", args.heuristic_threshold_deg, 0.0, 180.0,
               "dead band of the heuristic and the avoider [deg]")
       .integer("--episodes", args.evaluation.episodes, 1, 1000000, "episodes per policy (default 50)")
@@ -160,8 +161,14 @@ int main(int argc, char** argv)
     for (const std::string& name : args.policies)
     {
       if (name == "checkpoint")
-        policies.push_back(
-            std::make_unique<GreedyPolicy>(loadGreedyPolicy(args.checkpoint, task->encoder(), task->actionCount())));
+      {
+        auto greedy =
+            std::make_unique<GreedyPolicy>(loadGreedyPolicy(args.checkpoint, task->encoder(), task->actionCount()));
+        const std::string warning = physicsMismatchWarning(greedy->info(), run);
+        if (!warning.empty())
+          std::cerr << "snake_evaluate: warning: " << warning << std::endl;
+        policies.push_back(std::move(greedy));
+      }
       else
         policies.push_back(makeBaselinePolicy(name, task->actionCount(), args.heuristic_threshold_deg));
     }

@@ -12,6 +12,7 @@
 
 #include "package_config_dir.h"
 #include "snake_ddqn/agent/greedy_policy.h"
+#include "snake_ddqn/agent/policy_file.h"
 #include "snake_ddqn/common/atomic_file.h"
 #include "snake_ddqn/common/cli.h"
 #include "snake_ddqn/common/exit_codes.h"
@@ -47,7 +48,7 @@ Args parseArgs(int argc, char** argv)
                   "  exit status: 0 done, 2 bad arguments or configuration, 1 any other error");
   cli.text("--out", args.out, "output directory: sweep.csv, sweep_config.yaml", true, "DIR")
       .text("--sweep", args.sweep_file, "sweep file (default config/sweep.yaml)", false, "FILE")
-      .text("--checkpoint", args.checkpoint, "the learned policy (default models/best.pt)", false, "FILE")
+      .text("--checkpoint", args.checkpoint, "the learned policy: a policy file or a training checkpoint (default models/best.pt)", false, "FILE")
       .list("--policy", args.policies, "a policy to evaluate (repeatable)")
       .number("--heuristic-threshold-deg", args.heuristic_threshold_deg, 0.0, 180.0, "dead band of the heuristic [deg]")
       .integer("--episodes", args.episodes, 1, 1000000, "episodes per cell and policy (default: the sweep file's)")
@@ -69,7 +70,7 @@ Args parseArgs(int argc, char** argv)
 }
 
 /// The policies by name; the checkpoint's greedy policy is loaded once and shared (its act() is const).
-std::vector<SweepPolicy> makePolicies(const Args& args, int action_count, const TaskConfig& task)
+std::vector<SweepPolicy> makePolicies(const Args& args, int action_count, const RunConfig& run)
 {
   std::vector<SweepPolicy> policies;
   std::shared_ptr<const GreedyPolicy> greedy;
@@ -81,7 +82,10 @@ std::vector<SweepPolicy> makePolicies(const Args& args, int action_count, const 
     if (name == "checkpoint")
     {
       greedy = std::make_shared<const GreedyPolicy>(
-          loadGreedyPolicy(args.checkpoint, observationEncoder(task), action_count));
+          loadGreedyPolicy(args.checkpoint, observationEncoder(run.task), action_count));
+      const std::string warning = physicsMismatchWarning(greedy->info(), run);
+      if (!warning.empty())
+        std::cerr << "terrain_sweep: warning: " << warning << std::endl;
       policies.push_back({ name, [greedy] {
                             return std::make_unique<FunctionPolicy>(
                                 "checkpoint", [greedy](const Observation& o, const EnvironmentInfo&) {
@@ -117,7 +121,7 @@ int main(int argc, char** argv)
       sweep.episodes = static_cast<int>(args.episodes);
     const TerrainConfig& base = run.terrains.get(sweep.base_terrain);
     const std::vector<SweepCell> cells = sweepCells(sweep, base);
-    const std::vector<SweepPolicy> policies = makePolicies(args, kGaitCount, run.task);
+    const std::vector<SweepPolicy> policies = makePolicies(args, kGaitCount, run);
     std::filesystem::create_directories(args.out);
     const int threads =
         args.threads > 0 ? static_cast<int>(args.threads) : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -1,0 +1,341 @@
+// Policy files (policy_file.h): an export acts exactly like its checkpoint, holds no training state, records
+// what it was trained with, and is refused where a training checkpoint is needed; snake_export_policy's exit
+// status and messages.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "agent_test_util.h"
+#include "process_util.h"
+#include "snake_ddqn/agent/checkpoint_io.h"
+#include "snake_ddqn/agent/greedy_policy.h"
+#include "snake_ddqn/agent/policy_file.h"
+#include "snake_ddqn/agent/trainer.h"
+#include "snake_ddqn/common/exit_codes.h"
+#include "snake_ddqn/rl/task/snake_task.h"
+#include "snake_ddqn/rl/training/run_config.h"
+#include "tiny_environment.h"
+
+namespace snake_ddqn
+{
+namespace
+{
+using test::TempDir;
+using test::TinyEnvironment;
+
+const std::string kSourceDir = SNAKE_DDQN_SOURCE_DIR;
+const std::string kExporter = SNAKE_EXPORT_POLICY_EXECUTABLE;
+
+template <typename F>
+std::string errorOf(F f)
+{
+  try
+  {
+    f();
+  }
+  catch (const CheckpointError& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+bool contains(const std::string& text, const std::string& part)
+{
+  return text.find(part) != std::string::npos;
+}
+
+RunConfig packageRun(const std::string& model = "", std::vector<std::string> overrides = {},
+                     const std::string& terrain = "mud")
+{
+  RunSources sources;
+  sources.config_dir = kSourceDir + "/config";
+  sources.model = model;
+  sources.terrain = terrain;
+  sources.override_files = std::move(overrides);
+  return loadRunConfig(sources);
+}
+
+std::string hex64(std::uint64_t value)
+{
+  std::ostringstream out;
+  out << std::hex << std::setw(16) << std::setfill('0') << value;
+  return out.str();
+}
+
+/// The tiny task seen through rows that differ (GreedyPolicy's general path, as in test_checkpoint).
+class TinyRowsEnvironment : public TinyEnvironment
+{
+public:
+  Observation reset(std::uint64_t seed) override { return rows(TinyEnvironment::reset(seed)); }
+  StepResult step(int action) override
+  {
+    StepResult r = TinyEnvironment::step(action);
+    r.next_observation = rows(r.next_observation);
+    return r;
+  }
+  Observation observe() const override { return rows(TinyEnvironment::observe()); }
+  std::shared_ptr<const ObservationEncoder> encoder() const override { return encoder_; }
+  static Observation rows(const Observation& bin)
+  {
+    const int b = bin[0];
+    return Observation{ b, 120 - b, b, 120 - b, b, 60 };
+  }
+
+private:
+  std::shared_ptr<const ObservationEncoder> encoder_ = std::make_shared<BinRowsEncoder>(kStateRows);
+};
+
+/// A tiny trained run (its run_config.yaml the package's default run) and the policy file of its latest.pt.
+class PolicyFileTest : public ::testing::Test
+{
+protected:
+  PolicyFileTest() : dir_("policy_file") {}
+  void SetUp() override
+  {
+    run_ = packageRun();
+    Trainer trainer(test::smallAgent(), test::smallTraining(dir_.file("run"), 6), env_);
+    trainer.setRunConfig(run_.describe());
+    trainer.run();
+    checkpoint_ = dir_.file("run/latest.pt");
+    policy_file_ = dir_.file("policy.pt");
+    PolicyExport e;
+    e.checkpoint = checkpoint_;
+    e.output = policy_file_;
+    e.run_config_yaml = run_.describe();
+    e.observation = "paper";
+    e.physics_model = physicsModelName(run_);
+    e.note = "test export, seed 3";
+    e.exported_utc = "2026-12-21T20:00:00Z";
+    exported_ = exportPolicy(e);
+  }
+  TempDir dir_;
+  TinyEnvironment env_;
+  RunConfig run_;
+  std::string checkpoint_, policy_file_;
+  CheckpointInfo exported_;
+};
+
+TEST_F(PolicyFileTest, EveryQValueEqualsTheCheckpoints)
+{
+  const GreedyPolicy full = GreedyPolicy::load(checkpoint_);
+  const GreedyPolicy policy = GreedyPolicy::load(policy_file_);
+  EXPECT_EQ(full.info().kind, CheckpointKind::TRAINING);
+  EXPECT_EQ(policy.info().kind, CheckpointKind::POLICY);
+  for (int bin = 0; bin < kStateBins; ++bin)
+  {
+    const std::vector<double> a = full.qValues(Observation(bin)), b = policy.qValues(Observation(bin));
+    ASSERT_EQ(a.size(), 3u);
+    for (std::size_t i = 0; i < a.size(); ++i)
+      EXPECT_EQ(a[i], b[i]) << "bin " << bin << " action " << i;  // bit-exact: the same weights
+    EXPECT_EQ(full.act(Observation(bin)), policy.act(Observation(bin))) << "bin " << bin;
+  }
+}
+
+TEST(PolicyFileOfRows, TheGeneralPathGivesTheCheckpointsQValuesToo)
+{
+  TempDir dir("policy_file_rows");
+  TinyRowsEnvironment env;
+  Trainer trainer(test::smallAgent(), test::smallTraining(dir.file("run"), 6), env);
+  trainer.run();
+  PolicyExport e;
+  e.checkpoint = dir.file("run/best.pt");
+  e.output = dir.file("rows.pt");
+  e.run_config_yaml = "{}";
+  exportPolicy(e);
+  const GreedyPolicy full = GreedyPolicy::load(e.checkpoint, env.encoder());
+  const GreedyPolicy policy = GreedyPolicy::load(e.output, env.encoder());
+  for (int bin = 0; bin < kStateBins; ++bin)
+  {
+    const Observation o = TinyRowsEnvironment::rows(Observation(bin));
+    const std::vector<double> a = full.qValues(o), b = policy.qValues(o);
+    for (std::size_t i = 0; i < a.size(); ++i)
+      EXPECT_EQ(a[i], b[i]) << "bin " << bin << " action " << i;
+  }
+  EXPECT_EQ(policy.info().observation, "bin_rows");
+  EXPECT_EQ(policy.info().policy.observation, "bin_rows");
+}
+
+TEST_F(PolicyFileTest, HoldsTheWeightsAndWhatTheyWereTrainedWithButNoTrainingState)
+{
+  const CheckpointInfo source = readCheckpointInfo(checkpoint_);
+  const CheckpointInfo info = readCheckpointInfo(policy_file_);
+  EXPECT_EQ(info.kind, CheckpointKind::POLICY);
+  EXPECT_EQ(info.shape, source.shape);
+  EXPECT_EQ(info.episode, 6);
+  EXPECT_EQ(info.total_steps, source.total_steps);
+  EXPECT_EQ(info.best_reward, source.best_reward);
+  EXPECT_EQ(info.config_yaml, source.config_yaml);
+  EXPECT_EQ(info.replay_size, 0);  // no replay memory
+  const PolicyRecord& p = info.policy;
+  EXPECT_EQ(p.observation, "paper");
+  EXPECT_EQ(p.physics_model, "default");
+  EXPECT_EQ(p.source_checkpoint, "latest.pt");
+  const std::string bytes = test::readFile(checkpoint_);
+  EXPECT_EQ(p.source_fnv1a64, hex64(fnv1a64(bytes.data(), bytes.size())));
+  EXPECT_EQ(p.source_episode, 6);
+  EXPECT_EQ(p.exported_utc, "2026-12-21T20:00:00Z");
+  EXPECT_EQ(p.note, "test export, seed 3");
+  EXPECT_EQ(p.settings_yaml, "");
+  // The run config in effect, with the checkpoint's own agent and training sections (seed 3 of the test's
+  // training, not ddqn.yaml's).
+  const YAML::Node run = YAML::Load(p.run_config_yaml);
+  EXPECT_EQ(run["terrain"].as<std::string>(), "mud");
+  EXPECT_EQ(run["training"]["seed"].as<int>(), 3);
+  EXPECT_EQ(run["agent"]["replay_capacity"].as<int>(), test::smallAgent().replay_capacity);
+  EXPECT_TRUE(run["snake"].IsMap());
+  EXPECT_TRUE(run["gaits"].IsMap());
+  // Only meta, online and policy: no target network, no Adam moments, no generators, no replay.
+  torch::serialize::InputArchive archive;
+  readCheckpointFile(policy_file_, archive);
+  for (const char* absent : { "target", "optimizer", "rng", "replay", "stats" })
+  {
+    torch::serialize::InputArchive section;
+    EXPECT_FALSE(archive.try_read(absent, section)) << absent;
+  }
+  EXPECT_LT(std::filesystem::file_size(policy_file_), std::filesystem::file_size(checkpoint_) / 2);
+}
+
+TEST_F(PolicyFileTest, TheTrainerWritesTheRunConfigInEffect)
+{
+  EXPECT_EQ(test::readFile(dir_.file("run/run_config.yaml")), run_.describe());
+}
+
+TEST_F(PolicyFileTest, ResumeRefusesAPolicyFile)
+{
+  TinyEnvironment env;
+  Trainer trainer(test::smallAgent(), test::smallTraining(dir_.file("resumed"), 8), env);
+  const std::string e = errorOf([&] { trainer.resume(policy_file_); });
+  EXPECT_TRUE(contains(e, "is a policy file (snake_export_policy): it holds no training state; resume from the "
+                          "run's latest.pt"))
+      << e;
+  EXPECT_EQ(trainer.episode(), 0);  // unchanged
+}
+
+TEST_F(PolicyFileTest, CorruptOrTruncatedPolicyFilesAreClearErrors)
+{
+  const std::string bytes = test::readFile(policy_file_);
+  const std::string bad = dir_.file("bad.pt");
+  test::writeFile(bad, bytes.substr(0, bytes.size() - 100));
+  EXPECT_TRUE(contains(errorOf([&] { GreedyPolicy::load(bad); }), "truncated"));
+  std::string flipped = bytes;
+  flipped[flipped.size() / 2] ^= 0x20;
+  test::writeFile(bad, flipped);
+  EXPECT_TRUE(contains(errorOf([&] { GreedyPolicy::load(bad); }), "checksum"));
+  test::writeFile(bad, "SNAKE_DDQN_POLICY 7\n" + bytes.substr(bytes.find('\n') + 1));
+  EXPECT_TRUE(contains(errorOf([&] { GreedyPolicy::load(bad); }), "format version 7"));
+  test::writeFile(bad, "SNAKE_DDQN_POLICY");
+  EXPECT_TRUE(contains(errorOf([&] { readCheckpointInfo(bad); }), "not a snake_ddqn checkpoint"));
+  // Loaded only for the observation it was trained on.
+  const auto history = std::make_shared<BinRowsEncoder>(kStateRows, "history");
+  EXPECT_TRUE(contains(errorOf([&] { GreedyPolicy::load(policy_file_, history); }),
+                       "trained on the observation 'paper': expected 'history'"));
+}
+
+TEST_F(PolicyFileTest, AnExportNeedsATrainingCheckpointOfTheRunConfigsObservation)
+{
+  PolicyExport e;
+  e.checkpoint = policy_file_;
+  e.output = dir_.file("again.pt");
+  e.run_config_yaml = run_.describe();
+  EXPECT_TRUE(contains(errorOf([&] { exportPolicy(e); }), "is a policy file already"));
+  e.checkpoint = checkpoint_;
+  e.observation = "history";
+  EXPECT_TRUE(contains(errorOf([&] { exportPolicy(e); }),
+                       "trained on the observation 'paper' but the run config's task has 'history'"));
+  e.checkpoint = dir_.file("missing.pt");
+  EXPECT_TRUE(contains(errorOf([&] { exportPolicy(e); }), "missing.pt: cannot open"));
+  EXPECT_FALSE(std::filesystem::exists(e.output));
+}
+
+TEST_F(PolicyFileTest, APhysicsModelOtherThanTheTrainingsIsReported)
+{
+  const CheckpointInfo info = readCheckpointInfo(policy_file_);
+  EXPECT_TRUE(physicsDifferences(info, run_).empty());
+  EXPECT_EQ(physicsMismatchWarning(info, run_), "");
+  EXPECT_TRUE(physicsDifferences(info, packageRun("box_120hz")).empty());  // the default, by name
+  EXPECT_TRUE(physicsDifferences(info, packageRun("", {}, "wooden")).empty());  // terrains are no physics model
+  const RunConfig old = packageRun("box_240hz");
+  const std::vector<std::string> differences = physicsDifferences(info, old);
+  ASSERT_FALSE(differences.empty());
+  bool time_step = false;
+  for (const std::string& d : differences)
+    time_step = time_step || d.rfind("snake.physics.time_step: ", 0) == 0;
+  EXPECT_TRUE(time_step) << ::testing::PrintToString(differences);
+  const std::string warning = physicsMismatchWarning(info, old);
+  EXPECT_TRUE(contains(warning, "trained with the physics model 'default'")) << warning;
+  // A training checkpoint records no physics: nothing to compare.
+  EXPECT_TRUE(physicsDifferences(readCheckpointInfo(checkpoint_), old).empty());
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// snake_export_policy as a process.
+
+class ExporterCli : public PolicyFileTest
+{
+protected:
+  test::ProcessResult exporter(std::vector<std::string> args)
+  {
+    args.insert(args.begin(), kExporter);
+    return test::runProcess(args, 120.0);
+  }
+};
+
+TEST_F(ExporterCli, ExportsWithTheRunConfigBesideTheCheckpointOrFromTheTrainingsFlags)
+{
+  const std::string out = dir_.file("cli.pt");
+  test::ProcessResult r = exporter({ "--checkpoint", checkpoint_, "--output", out, "--note", "cli" });
+  ASSERT_EQ(r.exit_code, kExitSuccess) << r.err;
+  EXPECT_TRUE(contains(r.out, "physics model default")) << r.out;
+  CheckpointInfo info = readCheckpointInfo(out);
+  EXPECT_EQ(info.policy.note, "cli");
+  EXPECT_EQ(YAML::Load(info.policy.run_config_yaml)["terrain"].as<std::string>(), "mud");
+  // The same weights as the library's export.
+  EXPECT_EQ(GreedyPolicy::load(out).qValues(Observation(40)),
+            GreedyPolicy::load(policy_file_).qValues(Observation(40)));
+  // From flags: the training's model and terrain.
+  r = exporter({ "--checkpoint", checkpoint_, "--output", out, "--model", "box_240hz", "--terrain", "wooden" });
+  ASSERT_EQ(r.exit_code, kExitSuccess) << r.err;
+  info = readCheckpointInfo(out);
+  EXPECT_EQ(info.policy.physics_model, "box_240hz");
+  EXPECT_EQ(YAML::Load(info.policy.run_config_yaml)["terrain"].as<std::string>(), "wooden");
+}
+
+TEST_F(ExporterCli, BadInputIsExitStatus2WithAMessageNamingTheFlagAndValue)
+{
+  const std::string out = dir_.file("cli.pt");
+  test::ProcessResult r = exporter({ "--output", out });
+  EXPECT_EQ(r.exit_code, kExitBadInput);
+  EXPECT_TRUE(contains(r.err, "--checkpoint")) << r.err;
+  r = exporter({ "--checkpoint", dir_.file("missing.pt"), "--output", out, "--terrain", "mud" });
+  EXPECT_EQ(r.exit_code, kExitBadInput);
+  EXPECT_TRUE(contains(r.err, "missing.pt: cannot open the checkpoint")) << r.err;
+  r = exporter({ "--checkpoint", checkpoint_, "--output", out, "--model", "box_480hz" });
+  EXPECT_EQ(r.exit_code, kExitBadInput);
+  EXPECT_TRUE(contains(r.err, "unknown model 'box_480hz'")) << r.err;
+  r = exporter({ "--checkpoint", checkpoint_, "--output", out, "--overrides",
+                 kSourceDir + "/config/observation_history.yaml" });
+  EXPECT_EQ(r.exit_code, kExitBadInput);
+  EXPECT_TRUE(contains(r.err, "but the run config's task has 'history'")) << r.err;
+  r = exporter({ "--checkpoint", checkpoint_, "--output", checkpoint_ });
+  EXPECT_EQ(r.exit_code, kExitBadInput);
+  EXPECT_TRUE(contains(r.err, "--output '" + checkpoint_ + "': is the checkpoint itself")) << r.err;
+  r = exporter({ "--checkpoint", policy_file_, "--output", out, "--terrain", "mud" });
+  EXPECT_EQ(r.exit_code, kExitBadInput);
+  EXPECT_TRUE(contains(r.err, "is a policy file already")) << r.err;
+  // A run that predates run_config.yaml needs the training's flags.
+  std::filesystem::create_directories(dir_.file("old"));
+  std::filesystem::copy_file(checkpoint_, dir_.file("old/best.pt"));
+  r = exporter({ "--checkpoint", dir_.file("old/best.pt"), "--output", out });
+  EXPECT_EQ(r.exit_code, kExitBadInput);
+  EXPECT_TRUE(contains(r.err, "no run_config.yaml beside it")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // An output that cannot be written is the run's failure.
+  r = exporter({ "--checkpoint", checkpoint_, "--output", checkpoint_ + "/x.pt" });
+  EXPECT_EQ(r.exit_code, kExitRuntimeFailure) << r.err;
+}
+
+}  // namespace
+}  // namespace snake_ddqn
