@@ -1,10 +1,12 @@
 // Policy files (policy_file.h): an export acts exactly like its checkpoint, holds no training state, records
-// what it was trained with, and is refused where a training checkpoint is needed; snake_export_policy's exit
+// what it was trained with, and is refused where a training checkpoint is needed; the shipped models/*.pt are
+// policy files with the greedy actions of the checkpoints they were exported from; snake_export_policy's exit
 // status and messages.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <iomanip>
+#include <random>
 #include <sstream>
 
 #include "agent_test_util.h"
@@ -268,6 +270,95 @@ TEST_F(PolicyFileTest, APhysicsModelOtherThanTheTrainingsIsReported)
   EXPECT_TRUE(contains(warning, "trained with the physics model 'default'")) << warning;
   // A training checkpoint records no physics: nothing to compare.
   EXPECT_TRUE(physicsDifferences(readCheckpointInfo(checkpoint_), old).empty());
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// The shipped models: policy files exported from the full checkpoints of the commits that shipped them
+// (docs/policy_files.md). The expected actions were computed from those checkpoints before they were
+// replaced; the policy files must give the same greedy action for every input.
+
+/// The greedy action of each of the 121 beta bins, as digits.
+std::string binTable(const GreedyPolicy& policy)
+{
+  std::string out;
+  for (int bin = 0; bin < kStateBins; ++bin)
+    out += static_cast<char>('0' + policy.act(Observation(bin)));
+  return out;
+}
+
+/// The greedy actions of 64 observations of uniform random codes (std::mt19937_64 of `seed`, code = draw
+/// modulo the encoder's code range), as digits: the network's function well off the states a task visits.
+std::string randomTable(const GreedyPolicy& policy, std::uint64_t seed)
+{
+  std::mt19937_64 rng(seed);
+  const ObservationEncoder& encoder = policy.encoder();
+  std::string out;
+  for (int i = 0; i < 64; ++i)
+  {
+    std::vector<ObservationCode> codes(static_cast<std::size_t>(encoder.codeCount()));
+    for (ObservationCode& code : codes)
+      code = static_cast<ObservationCode>(rng() % static_cast<std::uint64_t>(encoder.codeRange()));
+    out += static_cast<char>('0' + policy.act(Observation(codes)));
+  }
+  return out;
+}
+
+struct ShippedModel
+{
+  std::string file;         ///< in models/
+  std::string model;        ///< --model of its training
+  std::vector<std::string> overrides;  ///< in config/, of its training and evaluation
+  std::string terrain;      ///< of its training
+  std::string observation;
+  std::string actions;      ///< binTable, or randomTable(seed 2021) for the other observations
+  /// FNV-1a of the checkpoint it was exported from: the file of `shipped_in` (git show <commit>:models/<file>).
+  std::string source_fnv1a64;
+  std::string shipped_in;
+};
+
+const std::vector<ShippedModel>& shippedModels()
+{
+  static const std::vector<ShippedModel> models = {
+    { "best.pt", "", {}, "mud", "paper",
+      "2111222222222222222222222222222222222222222222222222022212200"
+      "111211011111111111111111111111111111111111111111111111111111", "c98bc13c2e62869b", "10edaaf" },
+    { "box_240hz.pt", "box_240hz", {}, "mud", "paper",
+      "2222222222222222222222222222222222222222222222222222222222222"
+      "211111111111111111111111111111111111111111111111111111111122", "9c3ab2d2d76f39c5", "2a66eb7 (best.pt)" },
+    { "randomised.pt", "", { "generalising.yaml", "randomised.yaml" }, "default", "history",
+      "1101122211112022111122110111111111122211212102221200021102111111", "51f8e51168fc01fe", "42f819f" },
+    { "obstacles.pt", "", { "tasks/obstacles.yaml" }, "mud", "obstacles",
+      "0011012110110000110000001010000000100110110110010000101010000010", "a04c35dcd99daeb7", "4600138" },
+  };
+  return models;
+}
+
+TEST(ShippedPolicyFiles, GiveTheGreedyActionsOfTheCheckpointsTheyWereExportedFrom)
+{
+  for (const ShippedModel& m : shippedModels())
+  {
+    SCOPED_TRACE(m.file);
+    std::vector<std::string> overrides;
+    for (const std::string& o : m.overrides)
+      overrides.push_back(kSourceDir + "/config/" + o);
+    const RunConfig run = packageRun(m.model, overrides, m.terrain);
+    const std::unique_ptr<SnakeTask> task = makeTask(run);
+    const GreedyPolicy policy =
+        loadGreedyPolicy(kSourceDir + "/models/" + m.file, task->encoder(), task->actionCount());
+    const CheckpointInfo& info = policy.info();
+    EXPECT_EQ(info.kind, CheckpointKind::POLICY);
+    EXPECT_EQ(info.observation, m.observation);
+    EXPECT_EQ(info.policy.physics_model, m.model.empty() ? "default" : m.model);
+    EXPECT_FALSE(info.policy.note.empty());
+    EXPECT_EQ(info.policy.source_checkpoint, "best.pt");
+    EXPECT_EQ(info.policy.source_fnv1a64, m.source_fnv1a64) << "shipped in " << m.shipped_in;
+    // Evaluated on the physics model it was trained with: nothing to report.
+    EXPECT_EQ(physicsMismatchWarning(info, run), "");
+    const std::string actions = m.observation == "paper" ? binTable(policy) : randomTable(policy, 2021);
+    EXPECT_EQ(actions, m.actions);
+    // A few MB at most (the paper's network: 5760 x 64 weights of 4 bytes, 1.5 MB).
+    EXPECT_LT(std::filesystem::file_size(kSourceDir + "/models/" + m.file), 3u << 20);
+  }
 }
 
 // ---------------------------------------------------------------------------------------------------------

@@ -1,4 +1,5 @@
-// The checkpoints shipped in models/ still load with the current code: best.pt steers by beta as a learned
+// The policy files shipped in models/ (test_policy_file: exported from the checkpoints of their trainings, the
+// same greedy actions) still load with the current code: best.pt steers by beta as a learned
 // policy should and reaches the goal on the paper's task (so evaluate.launch works right after set-up);
 // randomised.pt loads for its history observation only and reaches the goal off the paper's terrains;
 // obstacles.pt loads for the obstacle observation only and steers around a box between start and goal.
@@ -35,6 +36,7 @@ TEST(ShippedModel, LoadsWithThePaperNetwork)
   EXPECT_EQ(policy.info().shape.rows, snake_ddqn::kStateRows);
   EXPECT_EQ(policy.info().shape.bins, snake_ddqn::kStateBins);
   EXPECT_EQ(policy.actionCount(), 3);
+  EXPECT_EQ(policy.info().kind, snake_ddqn::CheckpointKind::POLICY);  // no training state shipped
 }
 
 TEST(ShippedModel, TurnsTowardsTheGoal)
