@@ -114,8 +114,11 @@ std::string physicsModelName(const RunConfig& run)
   if (run.model_file.empty())
     return "default";
   const std::filesystem::path file(run.model_file);
+  const std::filesystem::path models = std::filesystem::path(run.config_dir) / "models";
   std::error_code ec;
-  if (std::filesystem::equivalent(file.parent_path(), std::filesystem::path(run.config_dir) / "models", ec))
+  // Lexically too: a run_config.yaml of another machine names paths that need not exist here.
+  if (std::filesystem::equivalent(file.parent_path(), models, ec) ||
+      file.parent_path().lexically_normal() == models.lexically_normal())
     return file.stem().string();
   return run.model_file;
 }
