@@ -261,10 +261,16 @@ install(TARGETS snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent 
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 # What the launch files and nodes read: the config, the launch files, the shipped policy (models/best.pt).
-# The trailing slashes copy the files even when config/ ... are links (a package linked into src/).
+# From their real paths: in the workspace scripts/setup.sh makes, config/ ... are links into the repository,
+# and an install would copy the links themselves.
 foreach(share_dir config launch models)
-  install(DIRECTORY ${share_dir}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${share_dir})
+  get_filename_component(share_source ${CMAKE_CURRENT_SOURCE_DIR}/${share_dir} REALPATH)
+  install(DIRECTORY ${share_source}/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${share_dir})
 endforeach()
+# catkin_package() installs package.xml as it finds it, there a link: replaced by a copy of the file.
+get_filename_component(package_xml_source ${CMAKE_CURRENT_SOURCE_DIR}/package.xml REALPATH)
+install(CODE "file(REMOVE \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/package.xml\")")
+install(FILES ${package_xml_source} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ---------------------------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
@@ -393,7 +399,10 @@ if(CATKIN_ENABLE_TESTING)
   # compared with a local run; a node killed there is re-run. And the machines file's validation. Not in the
   # sanitizer build: it tests scripts, and run.sh runs the nodes of the normal workspace.
   if(NOT SNAKE_DDQN_SANITIZE)
-    catkin_add_gtest(test_run_machines test/test_run_machines.cpp)
+    # Mostly waiting (SSH, roslaunch, the watchdog): built with the tests but run by scripts/test.sh beside
+    # run_tests rather than in its queue.
+    catkin_add_executable_with_gtest(test_run_machines test/test_run_machines.cpp EXCLUDE_FROM_ALL)
+    add_dependencies(tests test_run_machines)
     target_link_libraries(test_run_machines GTest::gtest_main)
     add_dependencies(test_run_machines train_node evaluate_node snake_urdf snake_probe snake_export_policy)
     target_compile_definitions(test_run_machines PRIVATE ${SNAKE_DDQN_TEST_DEFS}

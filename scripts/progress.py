@@ -26,6 +26,9 @@ from pathlib import Path
 
 import yaml
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))  # beside it, however it is loaded
+from merge_yaml import merge  # noqa: E402  (the overrides' merge, as run.sh applies it)
+
 REPO = Path(__file__).resolve().parent.parent
 
 # The recent episodes that give the estimate its greedy steps per episode and its step rate [episodes].
@@ -57,15 +60,6 @@ class Schedule:
             return 0
         count = self.episodes // self.validation_every - episode // self.validation_every
         return count + (self.episodes % self.validation_every != 0)
-
-
-def merge(base, over):
-    if isinstance(base, dict) and isinstance(over, dict):
-        merged = dict(base)
-        for key, value in over.items():
-            merged[key] = merge(base.get(key), value) if key in base else value
-        return merged
-    return over
 
 
 def load_schedule(config_dir: Path, overrides: list) -> Schedule:

@@ -24,7 +24,13 @@ for arg in "$@"; do
 done
 JOBS="${SNAKE_DDQN_JOBS:-$(nproc)}"
 
-"$REPO/scripts/setup.sh" || { echo "0 passed, 1 failed"; echo "[test] set-up or build failed"; exit 1; }
+# The sanitizer workspace runs gtests only: it builds what they need (the tests target), not the tools.
+if ((SANITIZE)); then
+  SNAKE_DDQN_TARGETS="${SNAKE_DDQN_TARGETS:-tests}" "$REPO/scripts/setup.sh" ||
+    { echo "0 passed, 1 failed"; echo "[test] set-up or build failed"; exit 1; }
+else
+  "$REPO/scripts/setup.sh" || { echo "0 passed, 1 failed"; echo "[test] set-up or build failed"; exit 1; }
+fi
 
 export PATH="/usr/bin:$PATH"
 # ROS setup files read unset variables: source them without -u.
@@ -87,8 +93,22 @@ fi
 catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$JOBS" tests > "$WS/build_tests.log" 2>&1 ||
   { echo "0 passed, 1 failed"; echo "[test] building the tests failed (see $WS/build_tests.log)"; exit 1; }
 ((BUILD_ONLY)) && { echo "[test] built the tests in $WS (${SECONDS} s)"; exit 0; }
+# test_run_machines spends its minutes waiting on SSH, roslaunch and the watchdog, so it runs beside the
+# queue (its JUnit file outside the package's results, which run_tests clears first).
+machines_test="$WS/devel/lib/snake_ddqn/test_run_machines"
+machines_rc=0
+if [[ -x "$machines_test" ]]; then
+  mkdir -p "$RESULTS/beside_run_tests"
+  "$machines_test" --gtest_output="xml:$RESULTS/beside_run_tests/gtest-test_run_machines.xml" > "$WS/test_run_machines.log" 2>&1 &
+  machines_pid=$!
+fi
 catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 run_tests -j1 > "$WS/run_tests.log" 2>&1
 run_rc=$?
+if [[ -n "${machines_pid:-}" ]]; then
+  wait "$machines_pid"
+  machines_rc=$?
+  grep -E "^\[ *(FAILED) *\]|Failure" "$WS/test_run_machines.log" | head -50
+fi
 grep -E "^\[ *(RUN|OK|FAILED|PASSED) *\]|Failure|error:" "$WS/run_tests.log" | grep -vE "^\[ *(RUN|OK) " | head -200
 if [[ $run_rc -ne 0 ]]; then
   echo "[test] catkin_make run_tests exited $run_rc (see $WS/run_tests.log)"
@@ -96,5 +116,7 @@ fi
 extra=()
 # A non-zero run_tests with every result passing means a test target failed to build or run at all.
 [[ $run_rc -ne 0 ]] && extra+=(--extra-failure "catkin_make run_tests exited $run_rc")
+[[ $machines_rc -ne 0 ]] && extra+=(--extra-failure "test_run_machines exited $machines_rc (see $WS/test_run_machines.log)")
+[[ -x "$machines_test" ]] || extra+=(--extra-failure "test_run_machines was not built")
 echo "[test] took ${SECONDS} s"
 /usr/bin/python3 "$REPO/scripts/count_test_results.py" "$RESULTS" "${extra[@]}"

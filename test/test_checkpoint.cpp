@@ -26,6 +26,7 @@ namespace
 {
 using test::TempDir;
 using test::TinyEnvironment;
+using test::TinyRowsEnvironment;
 
 // The CheckpointError message of `f`, or "" when it succeeds.
 template <typename F>
@@ -414,24 +415,6 @@ TEST_F(CheckpointTest, AtomicWrites)
   EXPECT_TRUE(test::readFile(dir_.file("a/b/c.pt")) == reference);
 }
 
-/// The tiny task seen through rows that differ (the agent's general path): rows 0, 2, 4 hold the bin,
-/// rows 1, 3 its mirror 120 - bin, row 5 the centre.
-class TinyRowsEnvironment : public TinyEnvironment
-{
-public:
-  Observation reset(std::uint64_t seed) override { return rows(TinyEnvironment::reset(seed)); }
-  StepResult step(int action) override
-  {
-    StepResult r = TinyEnvironment::step(action);
-    r.next_observation = rows(r.next_observation);
-    return r;
-  }
-  Observation observe() const override { return rows(TinyEnvironment::observe()); }
-  std::shared_ptr<const ObservationEncoder> encoder() const override { return encoder_; }
-  static Observation rows(const Observation& bin)
-  {
-    const int b = bin[0];
-    return Observation{ b, 120 - b, b, 120 - b, b, 60 };
   }
 
 private:

@@ -28,6 +28,7 @@ namespace
 {
 using test::TempDir;
 using test::TinyEnvironment;
+using test::TinyRowsEnvironment;
 
 const std::string kSourceDir = SNAKE_DDQN_SOURCE_DIR;
 const std::string kExporter = SNAKE_EXPORT_POLICY_EXECUTABLE;
@@ -69,23 +70,6 @@ std::string hex64(std::uint64_t value)
   return out.str();
 }
 
-/// The tiny task seen through rows that differ (GreedyPolicy's general path, as in test_checkpoint).
-class TinyRowsEnvironment : public TinyEnvironment
-{
-public:
-  Observation reset(std::uint64_t seed) override { return rows(TinyEnvironment::reset(seed)); }
-  StepResult step(int action) override
-  {
-    StepResult r = TinyEnvironment::step(action);
-    r.next_observation = rows(r.next_observation);
-    return r;
-  }
-  Observation observe() const override { return rows(TinyEnvironment::observe()); }
-  std::shared_ptr<const ObservationEncoder> encoder() const override { return encoder_; }
-  static Observation rows(const Observation& bin)
-  {
-    const int b = bin[0];
-    return Observation{ b, 120 - b, b, 120 - b, b, 60 };
   }
 
 private:

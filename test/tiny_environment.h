@@ -3,6 +3,7 @@
 #define SNAKE_DDQN_TEST_TINY_ENVIRONMENT_H
 
 #include <cmath>
+#include <memory>
 #include <cstdint>
 #include <random>
 
@@ -70,6 +71,25 @@ public:
 private:
   int bin_ = 0;
 };
+
+/// The tiny task seen through rows that differ (the agent's general path): rows 0, 2, 4 hold the bin,
+/// rows 1, 3 its mirror 120 - bin, row 5 the centre.
+class TinyRowsEnvironment : public TinyEnvironment
+{
+public:
+  Observation reset(std::uint64_t seed) override { return rows(TinyEnvironment::reset(seed)); }
+  StepResult step(int action) override
+  {
+    StepResult r = TinyEnvironment::step(action);
+    r.next_observation = rows(r.next_observation);
+    return r;
+  }
+  Observation observe() const override { return rows(TinyEnvironment::observe()); }
+  std::shared_ptr<const ObservationEncoder> encoder() const override { return encoder_; }
+  static Observation rows(const Observation& bin)
+  {
+    const int b = bin[0];
+    return Observation{ b, 120 - b, b, 120 - b, b, 60 };
 
 }  // namespace test
 }  // namespace snake_ddqn
