@@ -415,12 +415,6 @@ TEST_F(CheckpointTest, AtomicWrites)
   EXPECT_TRUE(test::readFile(dir_.file("a/b/c.pt")) == reference);
 }
 
-  }
-
-private:
-  std::shared_ptr<const ObservationEncoder> encoder_ = std::make_shared<BinRowsEncoder>(kStateRows);
-};
-
 TEST(CheckpointOfRows, ObservationsOfSeveralCodesAreStoredAsCodesAndResumeExactly)
 {
   TempDir dir("checkpoint_rows");

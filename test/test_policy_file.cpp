@@ -70,12 +70,6 @@ std::string hex64(std::uint64_t value)
   return out.str();
 }
 
-  }
-
-private:
-  std::shared_ptr<const ObservationEncoder> encoder_ = std::make_shared<BinRowsEncoder>(kStateRows);
-};
-
 /// A tiny trained run (its run_config.yaml the package's default run) and the policy file of its latest.pt.
 class PolicyFileTest : public ::testing::Test
 {

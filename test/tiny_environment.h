@@ -90,6 +90,11 @@ public:
   {
     const int b = bin[0];
     return Observation{ b, 120 - b, b, 120 - b, b, 60 };
+  }
+
+private:
+  std::shared_ptr<const ObservationEncoder> encoder_ = std::make_shared<BinRowsEncoder>(kStateRows);
+};
 
 }  // namespace test
 }  // namespace snake_ddqn
