@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "snake_ddqn/rl/training/agent_config.h"
+#include "snake_ddqn/agent/checkpoint.h"
 #include "snake_ddqn/agent/trainer.h"
 
 namespace snake_ddqn
@@ -59,6 +60,26 @@ inline TrainingConfig smallTraining(const std::string& dir, int episodes = 10)
   t.seed = 3;
   t.output_dir = dir;
   return t;
+}
+
+/// The CheckpointError message of `f`, or "" when it succeeds (another exception propagates).
+template <typename F>
+std::string checkpointErrorOf(F f)
+{
+  try
+  {
+    f();
+  }
+  catch (const CheckpointError& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+inline bool contains(const std::string& text, const std::string& part)
+{
+  return text.find(part) != std::string::npos;
 }
 
 inline std::string readFile(const std::string& path)

@@ -28,25 +28,8 @@ using test::TempDir;
 using test::TinyEnvironment;
 using test::TinyRowsEnvironment;
 
-// The CheckpointError message of `f`, or "" when it succeeds.
-template <typename F>
-std::string errorOf(F f)
-{
-  try
-  {
-    f();
-  }
-  catch (const CheckpointError& e)
-  {
-    return e.what();
-  }
-  return "";
-}
-
-bool contains(const std::string& text, const std::string& part)
-{
-  return text.find(part) != std::string::npos;
-}
+using test::checkpointErrorOf;
+using test::contains;
 
 std::vector<StepRecord> steps(Trainer& trainer)
 {
@@ -209,39 +192,39 @@ TEST_F(CheckpointTest, CorruptFilesAreClearErrors)
   std::string flipped = bytes_;
   flipped[flipped.size() / 2] ^= 0x40;
   test::writeFile(bad, flipped);
-  std::string e = errorOf([&] { trainer.resume(bad); });
+  std::string e = checkpointErrorOf([&] { trainer.resume(bad); });
   EXPECT_TRUE(contains(e, "checksum")) << e;
   EXPECT_TRUE(contains(e, bad)) << e;
 
   test::writeFile(bad, bytes_.substr(0, bytes_.size() - 1000));
-  e = errorOf([&] { trainer.resume(bad); });
+  e = checkpointErrorOf([&] { trainer.resume(bad); });
   EXPECT_TRUE(contains(e, "truncated")) << e;
 
   test::writeFile(bad, bytes_.substr(0, 40));  // inside the header
-  e = errorOf([&] { trainer.resume(bad); });
+  e = checkpointErrorOf([&] { trainer.resume(bad); });
   EXPECT_TRUE(contains(e, "truncated") || contains(e, "corrupt")) << e;
 
   test::writeFile(bad, "");
-  e = errorOf([&] { trainer.resume(bad); });
+  e = checkpointErrorOf([&] { trainer.resume(bad); });
   EXPECT_TRUE(contains(e, "not a snake_ddqn checkpoint")) << e;
 
   test::writeFile(bad, "PK\x03\x04 some zip that is not ours\n");
-  e = errorOf([&] { trainer.resume(bad); });
+  e = checkpointErrorOf([&] { trainer.resume(bad); });
   EXPECT_TRUE(contains(e, "not a snake_ddqn checkpoint")) << e;
 
   std::string future = bytes_;
   future.replace(future.find("CHECKPOINT 1"), 12, "CHECKPOINT 9");
   test::writeFile(bad, future);
-  e = errorOf([&] { trainer.resume(bad); });
+  e = checkpointErrorOf([&] { trainer.resume(bad); });
   EXPECT_TRUE(contains(e, "format version 9")) << e;
 
-  e = errorOf([&] { trainer.resume(dir_.file("missing.pt")); });
+  e = checkpointErrorOf([&] { trainer.resume(dir_.file("missing.pt")); });
   EXPECT_TRUE(contains(e, "cannot open")) << e;
 
   // The same errors from the evaluation side.
   test::writeFile(bad, flipped);
-  EXPECT_TRUE(contains(errorOf([&] { GreedyPolicy::load(bad); }), "checksum"));
-  EXPECT_TRUE(contains(errorOf([&] { readCheckpointInfo(bad); }), "checksum"));
+  EXPECT_TRUE(contains(checkpointErrorOf([&] { GreedyPolicy::load(bad); }), "checksum"));
+  EXPECT_TRUE(contains(checkpointErrorOf([&] { readCheckpointInfo(bad); }), "checksum"));
 
   // A failed resume leaves the trainer as it was: it still runs from scratch.
   EXPECT_EQ(trainer.episode(), 0);
@@ -257,11 +240,11 @@ TEST_F(CheckpointTest, RandomBytesAndOlderFormatsAreClearErrors)
   const std::string bad = dir_.file("bad.pt");
   const auto expectRefused = [&](const std::string& bytes, const std::string& why) {
     test::writeFile(bad, bytes);
-    std::string e = errorOf([&] { trainer.resume(bad); });
+    std::string e = checkpointErrorOf([&] { trainer.resume(bad); });
     EXPECT_TRUE(contains(e, bad) && contains(e, why)) << e;
-    e = errorOf([&] { GreedyPolicy::load(bad); });
+    e = checkpointErrorOf([&] { GreedyPolicy::load(bad); });
     EXPECT_TRUE(contains(e, bad) && contains(e, why)) << e;
-    e = errorOf([&] { readCheckpointInfo(bad); });
+    e = checkpointErrorOf([&] { readCheckpointInfo(bad); });
     EXPECT_TRUE(contains(e, why)) << e;
   };
 
@@ -283,11 +266,11 @@ TEST_F(CheckpointTest, RandomBytesAndOlderFormatsAreClearErrors)
   // A huge file (sparse: nothing written) or a directory: refused before reading.
   test::writeFile(bad, bytes_);
   std::filesystem::resize_file(bad, kMaxCheckpointBytes + 1);
-  std::string e = errorOf([&] { trainer.resume(bad); });
+  std::string e = checkpointErrorOf([&] { trainer.resume(bad); });
   EXPECT_TRUE(contains(e, std::to_string(kMaxCheckpointBytes + 1) + " bytes")) << e;
   std::filesystem::remove(bad);
   std::filesystem::create_directories(bad);
-  e = errorOf([&] { GreedyPolicy::load(bad); });
+  e = checkpointErrorOf([&] { GreedyPolicy::load(bad); });
   EXPECT_TRUE(contains(e, "is a directory")) << e;
   std::filesystem::remove(bad);
 
@@ -320,8 +303,8 @@ TEST_F(CheckpointTest, TorchScriptCodeInACheckpointIsNeverRun)
                     }
                   }));
   ASSERT_NE(edited, "");
-  for (const std::string& e : { errorOf([&] { trainer.resume(forged); }), errorOf([&] { GreedyPolicy::load(forged); }),
-                                errorOf([&] { readCheckpointInfo(forged); }) })
+  for (const std::string& e : { checkpointErrorOf([&] { trainer.resume(forged); }), checkpointErrorOf([&] { GreedyPolicy::load(forged); }),
+                                checkpointErrorOf([&] { readCheckpointInfo(forged); }) })
   {
     EXPECT_TRUE(contains(e, "holds TorchScript code")) << e;
     EXPECT_TRUE(contains(e, edited + " line")) << e;
@@ -332,7 +315,7 @@ TEST_F(CheckpointTest, TorchScriptCodeInACheckpointIsNeverRun)
                     if (name == "code/__torch__/___torch_mangle_9.py")
                       data = "def f(x: int) -> int:\n  return x\n" + data;
                   }));
-  EXPECT_TRUE(contains(errorOf([&] { readCheckpointInfo(forged); }), "holds TorchScript code"));
+  EXPECT_TRUE(contains(checkpointErrorOf([&] { readCheckpointInfo(forged); }), "holds TorchScript code"));
   EXPECT_EQ(trainer.episode(), 0);
 }
 
@@ -354,9 +337,9 @@ TEST_F(CheckpointTest, NonFiniteWeightsAreRefused)
                     }
                   }));
   ASSERT_GE(poisoned, 2);
-  std::string e = errorOf([&] { trainer.resume(nan_file); });
+  std::string e = checkpointErrorOf([&] { trainer.resume(nan_file); });
   EXPECT_TRUE(contains(e, "fc2.bias") && contains(e, "NaN")) << e;
-  e = errorOf([&] { GreedyPolicy::load(nan_file); });
+  e = checkpointErrorOf([&] { GreedyPolicy::load(nan_file); });
   EXPECT_TRUE(contains(e, "fc2.bias") && contains(e, "NaN")) << e;
   EXPECT_EQ(trainer.episode(), 0);
 }
@@ -367,7 +350,7 @@ TEST_F(CheckpointTest, ResumingAnotherNetworkShapeIsAClearError)
   AgentConfig other = test::smallAgent();
   other.network.hidden_units = 32;
   Trainer trainer(other, test::smallTraining(dir_.file("other"), 6), env);
-  const std::string e = errorOf([&] { trainer.resume(checkpoint_); });
+  const std::string e = checkpointErrorOf([&] { trainer.resume(checkpoint_); });
   EXPECT_TRUE(contains(e, "fc 64")) << e;
   EXPECT_TRUE(contains(e, "fc 32")) << e;
   EXPECT_TRUE(contains(e, "differs")) << e;
@@ -377,16 +360,16 @@ TEST_F(CheckpointTest, ResumingAnotherNetworkShapeIsAClearError)
   std::string lying = bytes_;
   lying.replace(lying.find("arch 6 121 32 2 2 64 3"), 22, "arch 6 121 32 2 2 32 3");
   test::writeFile(dir_.file("lying.pt"), lying);
-  const std::string e2 = errorOf([&] { trainer.resume(dir_.file("lying.pt")); });
+  const std::string e2 = checkpointErrorOf([&] { trainer.resume(dir_.file("lying.pt")); });
   EXPECT_TRUE(contains(e2, "fc1.weight")) << e2;
   EXPECT_TRUE(contains(e2, "[64, 5760]")) << e2;
   EXPECT_EQ(trainer.episode(), 0);
-  EXPECT_TRUE(contains(errorOf([&] { GreedyPolicy::load(dir_.file("lying.pt")); }), "fc1.weight"));
+  EXPECT_TRUE(contains(checkpointErrorOf([&] { GreedyPolicy::load(dir_.file("lying.pt")); }), "fc1.weight"));
 
   AgentConfig conv = test::smallAgent();
   conv.network.conv_channels = 16;
   Trainer trainer2(conv, test::smallTraining(dir_.file("other2"), 6), env);
-  EXPECT_TRUE(contains(errorOf([&] { trainer2.resume(checkpoint_); }), "conv 32"));
+  EXPECT_TRUE(contains(checkpointErrorOf([&] { trainer2.resume(checkpoint_); }), "conv 32"));
 }
 
 TEST_F(CheckpointTest, AtomicWrites)
@@ -406,12 +389,12 @@ TEST_F(CheckpointTest, AtomicWrites)
     EXPECT_EQ(entry.path().filename(), "c.pt");
   // A target that cannot be replaced (a directory) fails cleanly and leaves no temporary behind.
   std::filesystem::create_directories(dir_.file("a/b/dir.pt/x"));
-  const std::string e = errorOf([&] { trainer.saveCheckpoint(dir_.file("a/b/dir.pt")); });
+  const std::string e = checkpointErrorOf([&] { trainer.saveCheckpoint(dir_.file("a/b/dir.pt")); });
   EXPECT_TRUE(contains(e, "dir.pt")) << e;
   for (const auto& entry : std::filesystem::directory_iterator(dir_.file("a/b")))
     EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
   // A parent that is a file.
-  EXPECT_NE(errorOf([&] { trainer.saveCheckpoint(dir_.file("a/b/c.pt/x.pt")); }), "");
+  EXPECT_NE(checkpointErrorOf([&] { trainer.saveCheckpoint(dir_.file("a/b/c.pt/x.pt")); }), "");
   EXPECT_TRUE(test::readFile(dir_.file("a/b/c.pt")) == reference);
 }
 
@@ -461,12 +444,12 @@ TEST(CheckpointOfRows, ObservationsOfSeveralCodesAreStoredAsCodesAndResumeExactl
   // Another observation of the same shape (codes that mean something else) is refused, not misread.
   EXPECT_EQ(info.observation, "bin_rows");
   const auto history = std::make_shared<BinRowsEncoder>(kStateRows, "history");
-  const std::string wrong = errorOf([&] { GreedyPolicy::load(latest, history); });
+  const std::string wrong = checkpointErrorOf([&] { GreedyPolicy::load(latest, history); });
   EXPECT_TRUE(contains(wrong, "trained on the observation 'bin_rows': expected 'history'")) << wrong;
   // The paper's task refuses to resume this run: another observation (and 6 codes per observation).
   TinyEnvironment paper;
   Trainer other(test::smallAgent(), test::smallTraining(dir.file("other"), 6), paper);
-  const std::string e = errorOf([&] { other.resume(latest); });
+  const std::string e = checkpointErrorOf([&] { other.resume(latest); });
   EXPECT_TRUE(contains(e, "trained on the observation 'bin_rows': expected 'paper'")) << e;
 }
 

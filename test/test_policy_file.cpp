@@ -33,24 +33,8 @@ using test::TinyRowsEnvironment;
 const std::string kSourceDir = SNAKE_DDQN_SOURCE_DIR;
 const std::string kExporter = SNAKE_EXPORT_POLICY_EXECUTABLE;
 
-template <typename F>
-std::string errorOf(F f)
-{
-  try
-  {
-    f();
-  }
-  catch (const CheckpointError& e)
-  {
-    return e.what();
-  }
-  return "";
-}
-
-bool contains(const std::string& text, const std::string& part)
-{
-  return text.find(part) != std::string::npos;
-}
+using test::checkpointErrorOf;
+using test::contains;
 
 RunConfig packageRun(const std::string& model = "", std::vector<std::string> overrides = {},
                      const std::string& terrain = "mud")
@@ -189,7 +173,7 @@ TEST_F(PolicyFileTest, ResumeRefusesAPolicyFile)
 {
   TinyEnvironment env;
   Trainer trainer(test::smallAgent(), test::smallTraining(dir_.file("resumed"), 8), env);
-  const std::string e = errorOf([&] { trainer.resume(policy_file_); });
+  const std::string e = checkpointErrorOf([&] { trainer.resume(policy_file_); });
   EXPECT_TRUE(contains(e, "is a policy file (snake_export_policy): it holds no training state; resume from the "
                           "run's latest.pt"))
       << e;
@@ -201,18 +185,18 @@ TEST_F(PolicyFileTest, CorruptOrTruncatedPolicyFilesAreClearErrors)
   const std::string bytes = test::readFile(policy_file_);
   const std::string bad = dir_.file("bad.pt");
   test::writeFile(bad, bytes.substr(0, bytes.size() - 100));
-  EXPECT_TRUE(contains(errorOf([&] { GreedyPolicy::load(bad); }), "truncated"));
+  EXPECT_TRUE(contains(checkpointErrorOf([&] { GreedyPolicy::load(bad); }), "truncated"));
   std::string flipped = bytes;
   flipped[flipped.size() / 2] ^= 0x20;
   test::writeFile(bad, flipped);
-  EXPECT_TRUE(contains(errorOf([&] { GreedyPolicy::load(bad); }), "checksum"));
+  EXPECT_TRUE(contains(checkpointErrorOf([&] { GreedyPolicy::load(bad); }), "checksum"));
   test::writeFile(bad, "SNAKE_DDQN_POLICY 7\n" + bytes.substr(bytes.find('\n') + 1));
-  EXPECT_TRUE(contains(errorOf([&] { GreedyPolicy::load(bad); }), "format version 7"));
+  EXPECT_TRUE(contains(checkpointErrorOf([&] { GreedyPolicy::load(bad); }), "format version 7"));
   test::writeFile(bad, "SNAKE_DDQN_POLICY");
-  EXPECT_TRUE(contains(errorOf([&] { readCheckpointInfo(bad); }), "not a snake_ddqn checkpoint"));
+  EXPECT_TRUE(contains(checkpointErrorOf([&] { readCheckpointInfo(bad); }), "not a snake_ddqn checkpoint"));
   // Loaded only for the observation it was trained on.
   const auto history = std::make_shared<BinRowsEncoder>(kStateRows, "history");
-  EXPECT_TRUE(contains(errorOf([&] { GreedyPolicy::load(policy_file_, history); }),
+  EXPECT_TRUE(contains(checkpointErrorOf([&] { GreedyPolicy::load(policy_file_, history); }),
                        "trained on the observation 'paper': expected 'history'"));
 }
 
@@ -222,13 +206,13 @@ TEST_F(PolicyFileTest, AnExportNeedsATrainingCheckpointOfTheRunConfigsObservatio
   e.checkpoint = policy_file_;
   e.output = dir_.file("again.pt");
   e.run_config_yaml = run_.describe();
-  EXPECT_TRUE(contains(errorOf([&] { exportPolicy(e); }), "is a policy file already"));
+  EXPECT_TRUE(contains(checkpointErrorOf([&] { exportPolicy(e); }), "is a policy file already"));
   e.checkpoint = checkpoint_;
   e.observation = "history";
-  EXPECT_TRUE(contains(errorOf([&] { exportPolicy(e); }),
+  EXPECT_TRUE(contains(checkpointErrorOf([&] { exportPolicy(e); }),
                        "trained on the observation 'paper' but the run config's task has 'history'"));
   e.checkpoint = dir_.file("missing.pt");
-  EXPECT_TRUE(contains(errorOf([&] { exportPolicy(e); }), "missing.pt: cannot open"));
+  EXPECT_TRUE(contains(checkpointErrorOf([&] { exportPolicy(e); }), "missing.pt: cannot open"));
   EXPECT_FALSE(std::filesystem::exists(e.output));
 }
 

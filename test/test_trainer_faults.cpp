@@ -28,6 +28,7 @@ namespace
 {
 using test::TempDir;
 using test::TinyEnvironment;
+using test::contains;
 
 template <typename E, typename F>
 std::string errorOf(F f)
@@ -41,11 +42,6 @@ std::string errorOf(F f)
     return e.what();
   }
   return "";
-}
-
-bool contains(const std::string& text, const std::string& part)
-{
-  return text.find(part) != std::string::npos;
 }
 
 /// Column `column` of every data row of a CSV file.
