@@ -19,6 +19,7 @@ worst one from 10% of the episodes on.
 """
 import argparse
 import csv
+import os
 import sys
 import time
 from dataclasses import dataclass
@@ -160,23 +161,87 @@ def estimate_remaining(rows: list, validations: list, schedule: Schedule, window
     return Estimate(seconds, steps, rate, left, validation_time)
 
 
-def replay(rows: list, validations: list, schedule: Schedule):
-    """[(percent, estimate [s], truth [s])] at every 1% of the episodes of a finished run (see the usage)."""
+def share_of(running: int, cores: int) -> float:
+    """The cores [1] one of `running` side-by-side trainings gets on `cores` cores (one at most each: the
+    trainer's physics and gradient steps take turns, mostly on one core)."""
+    return min(1.0, cores / running) if running > 0 else 1.0
+
+
+def finish_times(seconds_now: list, cores: int) -> list:
+    """When each of the trainings that run side by side finishes [s from now], given the time each would
+    take at the rate it has now (`seconds_now`, Estimate.seconds): the cores are shared equally (share_of),
+    so when one finishes the others speed up.
+
+    Why: at the rate of now alone, three trainings on two cores that end at different times are all
+    over-estimated (the last one by up to a half: it trains alone at the end at 1 core instead of 2/3).
+    Worked example on 2 cores: two trainings that need 30 s and 60 s at 1 core each: 30 s and 60 s; three
+    of 20, 20 and 40 s at 2/3 core each (13.3 core-s, 13.3, 26.7): the first two end after 20 s, the third
+    has 13.3 core-s left then, done alone at 1 core 13.3 s later, at 33.3 s.
+    """
+    share_now = share_of(len(seconds_now), cores)
+    work = [s * share_now for s in seconds_now]  # core-seconds left
+    finish = [float("inf")] * len(work)
+    left = {i for i, w in enumerate(work) if w != float("inf")}
+    now = 0.0
+    while left:
+        share = share_of(len(left), cores)
+        first = min(left, key=lambda i: work[i])
+        elapsed = work[first] / share
+        now += elapsed
+        for i in left:
+            work[i] -= elapsed * share
+        finish[first] = now
+        left.remove(first)
+    return finish
+
+
+def elapsed_of(rows: list, validations: list) -> list:
+    """elapsed[k]: the trainer's time [s] after its first k episodes and the validations that followed them."""
     validation_after = {}
     for v in validations:
         validation_after[int(v["episode"])] = validation_after.get(int(v["episode"]), 0.0) + float(v["wall_time"])
-    # elapsed[k]: the trainer's time after the first k episodes and the validations that followed them.
     elapsed = [0.0]
     for r in rows:
         elapsed.append(elapsed[-1] + float(r["wall_time"]) + validation_after.get(int(r["episode"]), 0.0))
-    points = []
-    for percent in range(1, 100):
-        k = round(len(rows) * percent / 100)
-        if k < 1:
-            continue
-        done = [v for v in validations if int(v["episode"]) <= int(rows[k - 1]["episode"])]
-        estimate = estimate_remaining(rows[:k], done, schedule)
-        points.append((percent, estimate.seconds, elapsed[-1] - elapsed[k]))
+    return elapsed
+
+
+def side_by_side_estimates(runs: list, cores: int, stopped=frozenset(), window: int = WINDOW) -> list:
+    """The time left [s] of each of `runs` [(rows so far, validations so far, schedule)], trainings that run
+    side by side now: estimate_remaining of each, then finish_times over those still running (not finished,
+    not in `stopped`; a run without rows yet counts as running, as long as the slowest)."""
+    seconds = [estimate_remaining(rows, v, s, window).seconds if rows else None for rows, v, s in runs]
+    running = [i for i, (rows, _, s) in enumerate(runs)
+               if i not in stopped and (not rows or int(rows[-1]["episode"]) < s.episodes)]
+    known = [seconds[i] for i in running if seconds[i] is not None]
+    slowest = max(known) if known else float("inf")
+    finish = finish_times([seconds[i] if seconds[i] is not None else slowest for i in running], cores)
+    result = [0.0] * len(runs)
+    for i, t in zip(running, finish):
+        result[i] = t
+    return result
+
+
+def replay(runs: list, cores: int):
+    """[[(percent, estimate [s], truth [s])] per run] at every 1% of each run's episodes: `runs` are finished
+    trainings that ran side by side [(rows, validations, schedule)], started together; at each point every
+    run's rows and validations up to that moment (by the trainers' elapsed time) give the estimate
+    (side_by_side_estimates), the truth is the time the rest of that run took (see the usage)."""
+    elapsed = [elapsed_of(rows, v) for rows, v, _ in runs]
+    points = [[] for _ in runs]
+    for i, (rows, _, _) in enumerate(runs):
+        for percent in range(1, 100):
+            k = round(len(rows) * percent / 100)
+            if k < 1:
+                continue
+            now = elapsed[i][k]
+            view = []
+            for j, (rows_j, validations_j, schedule_j) in enumerate(runs):
+                m = k if j == i else sum(1 for t in elapsed[j][1:] if t <= now)
+                last_episode = int(rows_j[m - 1]["episode"]) if m else 0
+                view.append((rows_j[:m], [v for v in validations_j if int(v["episode"]) <= last_episode], schedule_j))
+            estimate = side_by_side_estimates(view, cores)[i]
+            points[i].append((percent, estimate, elapsed[i][-1] - now))
     return points
 
 
@@ -193,7 +258,7 @@ def run_schedule(args, run: Path) -> Schedule:
 
 
 def print_replay(args) -> int:
-    worst = 1.0
+    runs = []
     for run in args.runs:
         schedule = run_schedule(args, run)
         rows = read_rows(run / "episodes.csv")
@@ -201,7 +266,10 @@ def print_replay(args) -> int:
             print(f"progress.py: {run}: {len(rows)} episodes of {schedule.episodes}: not a finished run",
                   file=sys.stderr)
             return 2
-        for percent, estimate, truth in replay(rows, read_rows(run / "validation.csv"), schedule):
+        runs.append((rows, read_rows(run / "validation.csv"), schedule))
+    worst = 1.0
+    for run, points in zip(args.runs, replay(runs, args.cores)):
+        for percent, estimate, truth in points:
             ratio = estimate / truth if truth > 0 else float("inf")
             print(f"{run}: {percent}%: estimate {estimate:.0f} s, truth {truth:.0f} s, ratio {ratio:.2f}")
             if percent >= 10 and abs(ratio - 1) > abs(worst - 1):
@@ -217,35 +285,39 @@ def main() -> int:
     parser.add_argument("--window", type=int, default=WINDOW)
     parser.add_argument("--config-dir", type=Path, default=REPO / "config")
     parser.add_argument("--replay", action="store_true")
+    parser.add_argument("--cores", type=int, default=os.cpu_count() or 1,
+                        help="the cores the trainings share (default: this machine's)")
     parser.add_argument("runs", nargs="+", type=Path)
     args = parser.parse_args()
     if args.replay:
         return print_replay(args)
-    schedules = {run: run_schedule(args, run) for run in args.runs}
+    schedules = [run_schedule(args, run) for run in args.runs]
     while True:
+        view = [(read_rows(run / "episodes.csv"), read_rows(run / "validation.csv"), schedule)
+                for run, schedule in zip(args.runs, schedules)]
+        # The launcher writes RUN_DIR/../done.<name> when a training's job exits (finished or not).
+        stopped = {i for i, run in enumerate(args.runs) if (run.parent / f"done.{run.name}").exists()}
+        eta = side_by_side_estimates(view, args.cores, stopped, args.window)
         finished = 0
-        for run in args.runs:
-            schedule = schedules[run]
-            all_rows = read_rows(run / "episodes.csv")
+        for i, (run, (all_rows, validations, schedule)) in enumerate(zip(args.runs, view)):
             rows = all_rows[-args.window:]
-            done_marker = run.parent / f"done.{run.name}"
             if not rows:
                 print(f"[progress] {run}: starting", flush=True)
-                finished += done_marker.exists()
+                finished += i in stopped
                 continue
             last = rows[-1]
             episode = int(last["episode"])
             mean_reward = sum(float(r["reward"]) for r in rows) / len(rows)
             mean_steps = sum(float(r["steps"]) for r in rows) / len(rows)
             goals = sum(int(r["reached_goal"]) for r in rows)
-            estimate = estimate_remaining(all_rows, read_rows(run / "validation.csv"), schedule, args.window)
+            estimate = estimate_remaining(all_rows, validations, schedule, args.window)
             print(f"[progress] {run.parent.name}/{run.name}: episode {episode}/{schedule.episodes}, "
                   f"epsilon {float(last['epsilon']):.3f}, rolling reward {mean_reward:.1f}, rolling steps "
                   f"{mean_steps:.1f}, goals {goals}/{len(rows)}, {estimate.rate:.0f} steps/s, "
-                  f"eta {fmt_duration(estimate.seconds) if estimate.rate > 0 else '-'} "
+                  f"eta {fmt_duration(eta[i]) if estimate.rate > 0 else '-'} "
                   f"({estimate.steps:.0f} steps, {estimate.validations} validations left)",
                   flush=True)
-            finished += episode >= schedule.episodes or done_marker.exists()
+            finished += episode >= schedule.episodes or i in stopped
         if finished == len(args.runs):
             return 0
         time.sleep(args.interval)

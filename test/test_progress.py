@@ -106,11 +106,52 @@ class Estimate(unittest.TestCase):
 
     def test_replay_compares_with_the_time_the_rest_took(self):
         rows = TINY_ROWS + [row(3, 17, 0.15, 5, 1.5), row(4, 20, 0.0, 3, 0.5)]
-        points = {p: (e, t) for p, e, t in progress.replay(rows, [{"episode": "2", "wall_time": "0.25"}], TINY)}
+        points = {p: (e, t) for p, e, t in progress.replay([(rows, [{"episode": "2", "wall_time": "0.25"}], TINY)], 1)[0]}
         # At 50%: 2 of 4 episodes done; the rest took 1.5 + 0.5 s (the validation after episode 2 is past).
         estimate, truth = points[50]
         self.assertAlmostEqual(estimate, (2.8 / 0.6 + 2.8 / 0.8) / 4)
         self.assertAlmostEqual(truth, 2.0)
+
+
+class SideBySide(unittest.TestCase):
+    def test_each_of_the_running_trainings_gets_an_equal_share_of_the_cores_one_at_most(self):
+        self.assertAlmostEqual(progress.share_of(3, 2), 2 / 3)
+        self.assertAlmostEqual(progress.share_of(2, 2), 1.0)
+        self.assertAlmostEqual(progress.share_of(1, 2), 1.0)
+        self.assertAlmostEqual(progress.share_of(0, 2), 1.0)
+
+    def test_when_one_finishes_the_others_speed_up(self):
+        # Two on 2 cores do not share: as at their rate now.
+        for got, want in zip(progress.finish_times([30.0, 60.0], 2), [30.0, 60.0]):
+            self.assertAlmostEqual(got, want)
+        # Three on 2 cores at 2/3 core each: 20, 20 and 40 s at that share are 13.3, 13.3 and 26.7 core-s;
+        # the first two end after 20 s, the third then has 13.3 core-s left, alone at 1 core: 33.3 s.
+        for got, want in zip(progress.finish_times([20.0, 20.0, 40.0], 2), [20.0, 20.0, 100 / 3]):
+            self.assertAlmostEqual(got, want)
+        # Three on 1 core: 10, 20, 30 s at 1/3 core (3.3, 6.7, 10 core-s): the first ends at 10 s; the
+        # others have 3.3 and 6.7 core-s left, at 1/2 core: the second 6.7 s later (16.7 s), the third has
+        # 3.3 core-s left then, alone: at 20 s, the 10 core-s of work the three had.
+        for got, want in zip(progress.finish_times([10.0, 20.0, 30.0], 1), [10.0, 50 / 3, 20.0]):
+            self.assertAlmostEqual(got, want)
+
+    def test_finished_and_stopped_trainings_are_left_out(self):
+        # TINY's estimate (see above) for each of three running on 2 cores: shared equally, they end together.
+        alone = progress.estimate_remaining(TINY_ROWS, [], TINY).seconds
+        for t in progress.side_by_side_estimates([(TINY_ROWS, [], TINY)] * 3, 2):
+            self.assertAlmostEqual(t, alone)
+        # One finished (4 of 4 episodes), one stopped: nothing left for them; the first runs as estimated.
+        finished = TINY_ROWS + [row(3, 17, 0.15, 5, 1.5), row(4, 20, 0.0, 3, 0.5)]
+        eta = progress.side_by_side_estimates([(TINY_ROWS, [], TINY), (finished, [], TINY), (TINY_ROWS, [], TINY)],
+                                              2, stopped={2})
+        self.assertAlmostEqual(eta[0], alone)
+        self.assertEqual((eta[1], eta[2]), (0.0, 0.0))
+
+    def test_a_training_not_started_yet_counts_as_long_as_the_slowest(self):
+        # Two of TINY's estimate and one without rows on 1 core: three alike at 1/3 core each, ending together.
+        alone = progress.estimate_remaining(TINY_ROWS, [], TINY).seconds
+        eta = progress.side_by_side_estimates([(TINY_ROWS, [], TINY), ([], [], TINY), (TINY_ROWS, [], TINY)], 1)
+        for t in eta:
+            self.assertAlmostEqual(t, alone)
 
 
 class RecordedRuns(unittest.TestCase):
@@ -131,8 +172,11 @@ class RecordedRuns(unittest.TestCase):
             yield run, schedule, rows
 
     def test_time_left_within_2_5_times_from_10_percent_of_the_episodes_on(self):
-        for run, schedule, rows in self.runs():
-            for percent, estimate, truth in progress.replay(rows, progress.read_rows(run / "validation.csv"), schedule):
+        runs = list(self.runs())
+        replayed = progress.replay([(rows, progress.read_rows(run / "validation.csv"), schedule)
+                                    for run, schedule, rows in runs], 2)
+        for (run, _, _), points in zip(runs, replayed):
+            for percent, estimate, truth in points:
                 if percent >= 10:
                     self.assertTrue(1 / 2.5 <= estimate / truth <= 2.5,
                                     f"{run} at {percent}%: estimate {estimate:.0f} s, truth {truth:.0f} s")
