@@ -198,6 +198,14 @@ launch_cmd() {  # launch_cmd <port> <log> <launch file> <args...>: a roslaunch w
   local port="$1" log="$2"; shift 2
   echo "ROS_MASTER_URI=http://localhost:$port roslaunch -p $port snake_ddqn $*${MODEL:+ model:=$MODEL} > $log 2>&1"
 }
+# The evaluations run at a lower priority (nice 10) than the trainings: they take the cores the trainings
+# leave, so a training's rate stays what it is while it shares the cores with the other trainings only, and
+# progress.py's estimate from that rate holds (the baselines at full priority slowed the trainings 2-3
+# times until they ended). The evaluations' results do not depend on their priority.
+eval_launch_cmd() {  # eval_launch_cmd <port> <log> <launch file> <args...>
+  local port="$1" log="$2"; shift 2
+  echo "ROS_MASTER_URI=http://localhost:$port nice -n 10 roslaunch -p $port snake_ddqn $*${MODEL:+ model:=$MODEL} > $log 2>&1"
+}
 # machine_cmd <job> <output dir> <input|-> <check> <port> <launch file> <args...>: the job on the machines
 # (scripts/machine_job.sh; @RUN@ in the arguments is the run directory on the machine), for the Makefile.
 machine_cmd() {
@@ -219,7 +227,7 @@ obstacle_eval_jobs() {
     target="$eval_dir/$layout/$policy/table.csv"
     echo "$target: $prerequisite"
     port=$((port + 1))
-    echo "	$(launch_cmd $port "$OUT/logs/eval_$(basename "$(dirname "$eval_dir")")_${layout}_$policy.log" \
+    echo "	$(eval_launch_cmd $port "$OUT/logs/eval_$(basename "$(dirname "$eval_dir")")_${layout}_$policy.log" \
       evaluate_all.launch task:=obstacles map:=$layout policy:=$policy "$@" episodes:="$EVAL_EPISODES" publish_rate:=0 \
       output_dir:="$eval_dir/$layout/$policy"${OVERRIDES:+ overrides:=$OVERRIDES}) && $(summaries_exist "$eval_dir/$layout/$policy")"
     eval_targets+=" $target"
@@ -228,7 +236,7 @@ obstacle_eval_jobs() {
     target="$eval_dir/$layout/$policy/${TRAIN_TERRAIN}_summary.csv"
     echo "$target: $prerequisite"
     port=$((port + 1))
-    echo "	$(launch_cmd $port "$OUT/logs/eval_$(basename "$(dirname "$eval_dir")")_${layout}_$policy.log" \
+    echo "	$(eval_launch_cmd $port "$OUT/logs/eval_$(basename "$(dirname "$eval_dir")")_${layout}_$policy.log" \
       evaluate.launch task:=obstacles map:=$layout terrain:=$TRAIN_TERRAIN policy:=$policy "$@" \
       episodes:="$EVAL_EPISODES" publish_rate:=0 output:=log output_dir:="$eval_dir/$layout/$policy"${OVERRIDES:+ overrides:=$OVERRIDES}); test -f $target"
     eval_targets+=" $target"
@@ -266,7 +274,7 @@ obstacle_eval_jobs() {
     echo "$dir/eval/checkpoint/table.csv: $dir/train/latest.pt"
     port=$((port + 1))
     if [[ -z "$MACHINES_FILE" ]]; then
-      echo "	$(launch_cmd $port "$OUT/logs/eval_seed_$seed.log" evaluate_all.launch policy:=checkpoint \
+      echo "	$(eval_launch_cmd $port "$OUT/logs/eval_seed_$seed.log" evaluate_all.launch policy:=checkpoint \
         checkpoint:="$dir/train/best.pt" episodes:="$EVAL_EPISODES" publish_rate:=0 output_dir:="$dir/eval/checkpoint"${OVERRIDES:+ overrides:=$OVERRIDES}) && $(summaries_exist "$dir/eval/checkpoint")"
     else
       echo "	$(machine_cmd eval_seed_$seed seed_$seed/eval/checkpoint seed_$seed/train/best.pt \
@@ -288,7 +296,7 @@ obstacle_eval_jobs() {
     echo "$OUT/baselines/eval/$policy/table.csv:"
     port=$((port + 1))
     if [[ -z "$MACHINES_FILE" ]]; then
-      echo "	$(launch_cmd $port "$OUT/logs/eval_$policy.log" evaluate_all.launch policy:=$policy \
+      echo "	$(eval_launch_cmd $port "$OUT/logs/eval_$policy.log" evaluate_all.launch policy:=$policy \
         episodes:="$EVAL_EPISODES" publish_rate:=0 output_dir:="$OUT/baselines/eval/$policy"${OVERRIDES:+ overrides:=$OVERRIDES}) && $(summaries_exist "$OUT/baselines/eval/$policy")"
     else
       echo "	$(machine_cmd eval_$policy baselines/eval/$policy - \
