@@ -14,6 +14,9 @@ if(SNAKE_DDQN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
   # GCC's -Wmaybe-uninitialized is unreliable under the sanitizers (false reports in libtorch's headers).
   list(APPEND SNAKE_DDQN_WARNINGS -Wno-maybe-uninitialized)
+  # -O1, the optimisation the sanitizers' manuals advise: the instrumented -O3 build took most of CI's time
+  # compiling. The same floating-point results (no fast-math, no FMA contraction on x86-64 without -march).
+  set(CMAKE_CXX_FLAGS_RELEASE "-O1 -DNDEBUG")
 endif()
 
 find_package(catkin REQUIRED COMPONENTS
@@ -142,6 +145,20 @@ target_precompile_headers(snake_ddqn_agent PRIVATE <torch/torch.h>)
 # built with, so this source parses torch.h itself).
 set_source_files_properties(src/agent/ddqn_agent.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno
                             SKIP_PRECOMPILE_HEADERS ON)
+# The programs and tests whose sources include torch/torch.h (through the agent's headers) share one more
+# precompiled torch.h, built as they are compiled (no -fPIC, no export macro, which GCC's checks of a
+# precompiled header require to match the library's): seven sources parsed it each, 15-20 s apiece.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/torch_pch.cpp "// the precompiled torch.h of snake_ddqn_reuse_torch_pch\n")
+add_library(snake_ddqn_torch_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/torch_pch.cpp)
+# Only usage requirements: the definitions and include directories libtorch gives its users.
+target_link_libraries(snake_ddqn_torch_pch PRIVATE ${TORCH_LIBRARIES})
+target_compile_options(snake_ddqn_torch_pch PRIVATE ${SNAKE_DDQN_WARNINGS})
+target_precompile_headers(snake_ddqn_torch_pch PRIVATE <torch/torch.h>)
+function(snake_ddqn_reuse_torch_pch target)
+  # -Winvalid-pch: a header that cannot be used is an error (with -Werror), not a silent slow parse.
+  target_compile_options(${target} PRIVATE -Winvalid-pch)
+  target_precompile_headers(${target} REUSE_FROM snake_ddqn_torch_pch)
+endfunction()
 
 # ---------------------------------------------------------------------------------------------------------
 # tools: programs over the layers (no ROS master needed).
@@ -221,6 +238,7 @@ target_compile_options(bench_physics PRIVATE ${SNAKE_DDQN_WARNINGS})
 add_executable(bench_ddqn src/tools/bench_ddqn.cpp)
 target_link_libraries(bench_ddqn snake_ddqn_agent)
 target_compile_options(bench_ddqn PRIVATE ${SNAKE_DDQN_WARNINGS})
+snake_ddqn_reuse_torch_pch(bench_ddqn)
 
 add_executable(bench_protocol src/tools/bench_protocol.cpp)
 target_link_libraries(bench_protocol snake_ddqn_agent)
@@ -317,6 +335,9 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(${agent_test} snake_ddqn_agent GTest::gtest_main)
     target_compile_definitions(${agent_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})
     target_compile_options(${agent_test} PRIVATE ${SNAKE_DDQN_WARNINGS})
+  endforeach()
+  foreach(torch_test test_ddqn_agent test_checkpoint test_trainer test_trainer_overlap)
+    snake_ddqn_reuse_torch_pch(${torch_test})
   endforeach()
   # The layers of the tree: no layer includes a higher one; ROS only in ros/, libtorch only in agent/.
   catkin_add_gtest(test_layers test/test_layers.cpp)
@@ -416,11 +437,13 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_policy_file PRIVATE ${SNAKE_DDQN_TEST_DEFS}
     SNAKE_EXPORT_POLICY_EXECUTABLE="$<TARGET_FILE:snake_export_policy>")
   target_compile_options(test_policy_file PRIVATE ${SNAKE_DDQN_WARNINGS})
+  snake_ddqn_reuse_torch_pch(test_policy_file)
   # The trainer under faults: blow-ups, divergence, existing/locked/unwritable/full run directories, resume.
   catkin_add_gtest(test_trainer_faults test/test_trainer_faults.cpp)
   target_link_libraries(test_trainer_faults snake_ddqn_agent GTest::gtest_main)
   target_compile_definitions(test_trainer_faults PRIVATE ${SNAKE_DDQN_TEST_DEFS})
   target_compile_options(test_trainer_faults PRIVATE ${SNAKE_DDQN_WARNINGS})
+  snake_ddqn_reuse_torch_pch(test_trainer_faults)
   # kill -9 of snake_train at random moments, 22 times in a row; SIGINT/SIGTERM; refusal without resume.
   catkin_add_gtest(test_crash_resume test/test_crash_resume.cpp)
   target_link_libraries(test_crash_resume snake_ddqn_agent GTest::gtest_main)

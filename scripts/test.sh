@@ -88,13 +88,14 @@ if [[ $SANITIZE -eq 1 ]]; then
   exit $?
 fi
 
-# The tests are built with every core first; run_tests then runs them one at a time (the rostests each start
-# a master on the same port).
+# The tests are built with every core first; then the gtests run two at a time (most use one core, and each
+# writes only under its own temporary directory), the rostests one at a time (each starts a master on the
+# same port). The results directory was cleared above: these targets, unlike run_tests, do not clear it.
 catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$JOBS" tests > "$WS/build_tests.log" 2>&1 ||
   { echo "0 passed, 1 failed"; echo "[test] building the tests failed (see $WS/build_tests.log)"; exit 1; }
 ((BUILD_ONLY)) && { echo "[test] built the tests in $WS (${SECONDS} s)"; exit 0; }
 # test_run_machines spends its minutes waiting on SSH, roslaunch and the watchdog, so it runs beside the
-# queue (its JUnit file outside the package's results, which run_tests clears first).
+# queue (its JUnit file outside the package's results directory).
 machines_test="$WS/devel/lib/snake_ddqn/test_run_machines"
 machines_rc=0
 if [[ -x "$machines_test" ]]; then
@@ -102,8 +103,11 @@ if [[ -x "$machines_test" ]]; then
   "$machines_test" --gtest_output="xml:$RESULTS/beside_run_tests/gtest-test_run_machines.xml" > "$WS/test_run_machines.log" 2>&1 &
   machines_pid=$!
 fi
-catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 run_tests -j1 > "$WS/run_tests.log" 2>&1
-run_rc=$?
+catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 run_tests_snake_ddqn_gtest -j"${SNAKE_DDQN_TEST_JOBS:-2}" \
+  > "$WS/run_tests.log" 2>&1
+gtest_rc=$?
+catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 run_tests_snake_ddqn_rostest -j1 >> "$WS/run_tests.log" 2>&1
+run_rc=$((gtest_rc != 0 ? gtest_rc : $?))
 if [[ -n "${machines_pid:-}" ]]; then
   wait "$machines_pid"
   machines_rc=$?
