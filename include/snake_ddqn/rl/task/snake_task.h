@@ -81,6 +81,9 @@ public:
   double distanceToGoal() const;            ///< head to goal [m]
   double simTime() const;                   ///< simulated time since the last reset [s]
   const SnakeSimulator& simulator() const { return simulator_; }
+  /// The episode's world for a caller that drives the joints itself instead of step() (the robot stand-in:
+  /// a controller's joint targets in, physics steps, the pose out); observe() and info() then lag behind it.
+  SnakeWorld& worldForExternalControl() { return simulator_.world(); }
   const TaskConfig& config() const { return config_; }
   /// Called after every physics step of an action (display, throttled by the caller).
   void setPhysicsStepObserver(std::function<void(const SnakeWorld&)> observer) { observer_ = std::move(observer); }
