@@ -467,3 +467,16 @@ if(CATKIN_ENABLE_TESTING)
   endif()
 endif()
 
+# The sanitizer build's programs (the tests, the tools' mains, the shared torch.h they precompile) compile at
+# -O0, its libraries at -O1: the tests spend their time in the libraries (and in Bullet and libtorch), while
+# compiling their own sources, gtest's macros over hundreds of cases, takes twice as long at -O1
+# (test_doc_links.cpp 22 s at -O1, 10 s at -O0).
+if(SNAKE_DDQN_SANITIZE)
+  get_property(snake_ddqn_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target ${snake_ddqn_targets})
+    get_target_property(type ${target} TYPE)
+    if(type STREQUAL "EXECUTABLE" OR target STREQUAL "snake_ddqn_torch_pch")
+      target_compile_options(${target} PRIVATE -O0)
+    endif()
+  endforeach()
+endif()

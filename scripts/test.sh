@@ -47,6 +47,50 @@ export ROS_HOME="$WS/ros_home"
 export ROS_MASTER_URI="http://localhost:${SNAKE_DDQN_TEST_PORT:-11411}"
 export ROS_HOSTNAME=localhost
 
+# The gtest binaries run directly, two at a time (SNAKE_DDQN_TEST_JOBS; most use one core, and each writes
+# only under its own temporary directory), the longest first so that the two cores end together: these took
+# 35-115 s of the 330 s all gtests take (the rest under 15 s each). test_run_machines runs separately.
+LONGEST_FIRST="test_gait_stalls test_trainer test_reference_run test_crash_resume test_snake_world test_checkpoint
+  test_trainer_overlap test_policy_file"
+# One binary: its JUnit file, its log and its verdict (a sanitizer report or a non-zero exit) in $WS.
+run_gtest() {
+  local test_binary="$1" name rc
+  name="$(basename "$test_binary")"
+  "$test_binary" --gtest_output="xml:$RESULTS/snake_ddqn/gtest-$name.xml" > "$WS/$name.log" 2>&1
+  rc=$?
+  if ((SANITIZE)) && grep -qE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:" "$WS/$name.log"; then
+    echo "$name: sanitizer report (see $WS/$name.log)" > "$WS/$name.verdict"
+  elif [[ $rc -ne 0 ]] && ! grep -qs "<failure" "$RESULTS/snake_ddqn/gtest-$name.xml"; then
+    # A failed assertion is in the JUnit file already; this is a crash or an exit without one.
+    echo "$name exited $rc (see $WS/$name.log)" > "$WS/$name.verdict"
+  fi
+  echo "[test] $name: exit $rc"
+}
+run_gtests() {
+  local parallel="${SNAKE_DDQN_TEST_JOBS:-2}" bin="$WS/devel/lib/snake_ddqn" name test_binary ordered=()
+  for name in $LONGEST_FIRST; do
+    [[ -x "$bin/$name" ]] && ordered+=("$bin/$name")
+  done
+  for test_binary in "$bin"/test_*; do
+    name="$(basename "$test_binary")"
+    [[ " $LONGEST_FIRST test_run_machines " == *" $name "* ]] || ordered+=("$test_binary")
+  done
+  rm -f "$WS"/*.verdict
+  mkdir -p "$RESULTS/snake_ddqn"
+  for test_binary in "${ordered[@]}"; do
+    while (($(jobs -rp | wc -l) >= parallel)); do wait -n; done
+    run_gtest "$test_binary" &
+  done
+  wait
+}
+# A failure the JUnit files may not hold (a crash before writing one, a sanitizer report): --extra-failure.
+verdicts() {
+  local verdict
+  for verdict in "$WS"/*.verdict; do
+    [[ -e "$verdict" ]] && printf '%s\0' --extra-failure "$(cat "$verdict")"
+  done
+}
+
 if [[ $SANITIZE -eq 1 ]]; then
   # libtorch, Bullet and yaml-cpp are not instrumented; they run clean under these options (leak checking
   # included), so any report is ours.
@@ -55,47 +99,22 @@ if [[ $SANITIZE -eq 1 ]]; then
   catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$JOBS" tests > "$WS/build_tests.log" 2>&1 ||
     { echo "0 passed, 1 failed"; echo "[test] building the tests failed (see $WS/build_tests.log)"; exit 1; }
   ((BUILD_ONLY)) && { echo "[test] built the tests in $WS (${SECONDS} s)"; exit 0; }
-  mkdir -p "$RESULTS"
-  # One binary: its JUnit file, its log and its verdict (a sanitizer report or a non-zero exit) in $WS.
-  run_sanitized() {
-    local test_binary="$1" name rc
-    name="$(basename "$test_binary")"
-    "$test_binary" --gtest_output="xml:$RESULTS/$name.xml" > "$WS/$name.log" 2>&1
-    rc=$?
-    if grep -qE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:" "$WS/$name.log"; then
-      echo "$name: sanitizer report (see $WS/$name.log)" > "$WS/$name.verdict"
-    elif [[ $rc -ne 0 ]]; then
-      echo "$name exited $rc (see $WS/$name.log)" > "$WS/$name.verdict"
-    else
-      rm -f "$WS/$name.verdict"
-    fi
-    echo "[test] $name: exit $rc"
-  }
-  # Two at a time: most binaries use one core, and each writes only under its own temporary directory.
-  parallel="${SNAKE_DDQN_TEST_JOBS:-2}"
-  rm -f "$WS"/*.verdict
-  for test_binary in "$WS"/devel/lib/snake_ddqn/test_*; do
-    while (($(jobs -rp | wc -l) >= parallel)); do wait -n; done
-    run_sanitized "$test_binary" &
-  done
-  wait
-  extra=()
-  for verdict in "$WS"/*.verdict; do
-    [[ -e "$verdict" ]] && extra+=(--extra-failure "$(cat "$verdict")")
-  done
+  run_gtests
+  mapfile -d '' extra < <(verdicts)
   echo "[test] took ${SECONDS} s"
   /usr/bin/python3 "$REPO/scripts/count_test_results.py" "$RESULTS" "${extra[@]}"
   exit $?
 fi
 
-# The tests are built with every core first; then the gtests run two at a time (most use one core, and each
-# writes only under its own temporary directory), the rostests one at a time (each starts a master on the
-# same port). The results directory was cleared above: these targets, unlike run_tests, do not clear it.
+# The tests are built with every core first; then the gtests (run_gtests), then the rostests one at a time
+# (each starts a master on the same port).
 catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$JOBS" tests > "$WS/build_tests.log" 2>&1 ||
   { echo "0 passed, 1 failed"; echo "[test] building the tests failed (see $WS/build_tests.log)"; exit 1; }
 ((BUILD_ONLY)) && { echo "[test] built the tests in $WS (${SECONDS} s)"; exit 0; }
+run_gtests > "$WS/run_tests.log" 2>&1
 # test_run_machines spends its minutes waiting on SSH, roslaunch and the watchdog, so it runs beside the
-# queue (its JUnit file outside the package's results directory).
+# rostests, which mostly wait too (its JUnit file outside the package's results directory). Beside two gtests
+# its SSH checks missed their 6 s and it failed: it needs the machine to answer.
 machines_test="$WS/devel/lib/snake_ddqn/test_run_machines"
 machines_rc=0
 if [[ -x "$machines_test" ]]; then
@@ -103,24 +122,22 @@ if [[ -x "$machines_test" ]]; then
   "$machines_test" --gtest_output="xml:$RESULTS/beside_run_tests/gtest-test_run_machines.xml" > "$WS/test_run_machines.log" 2>&1 &
   machines_pid=$!
 fi
-catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 run_tests_snake_ddqn_gtest -j"${SNAKE_DDQN_TEST_JOBS:-2}" \
-  > "$WS/run_tests.log" 2>&1
-gtest_rc=$?
+# run_tests_snake_ddqn_rostest, unlike run_tests, does not clear the results (the gtests' are in them).
 catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 run_tests_snake_ddqn_rostest -j1 >> "$WS/run_tests.log" 2>&1
-run_rc=$((gtest_rc != 0 ? gtest_rc : $?))
+run_rc=$?
 if [[ -n "${machines_pid:-}" ]]; then
   wait "$machines_pid"
   machines_rc=$?
-  grep -E "^\[ *(FAILED) *\]|Failure" "$WS/test_run_machines.log" | head -50
 fi
-grep -E "^\[ *(RUN|OK|FAILED|PASSED) *\]|Failure|error:" "$WS/run_tests.log" | grep -vE "^\[ *(RUN|OK) " | head -200
+grep -hE "^\[ *(FAILED) *\]|Failure|error:" "$WS"/test_*.log "$WS/run_tests.log" | head -200
 if [[ $run_rc -ne 0 ]]; then
-  echo "[test] catkin_make run_tests exited $run_rc (see $WS/run_tests.log)"
+  echo "[test] catkin_make run_tests_snake_ddqn_rostest exited $run_rc (see $WS/run_tests.log)"
 fi
-extra=()
-# A non-zero run_tests with every result passing means a test target failed to build or run at all.
-[[ $run_rc -ne 0 ]] && extra+=(--extra-failure "catkin_make run_tests exited $run_rc")
-[[ $machines_rc -ne 0 ]] && extra+=(--extra-failure "test_run_machines exited $machines_rc (see $WS/test_run_machines.log)")
+mapfile -d '' extra < <(verdicts)
+# A non-zero make with every result passing means a rostest target failed to build or run at all.
+[[ $run_rc -ne 0 ]] && extra+=(--extra-failure "catkin_make run_tests_snake_ddqn_rostest exited $run_rc")
+[[ $machines_rc -ne 0 ]] && ! grep -qs "<failure" "$RESULTS/beside_run_tests/gtest-test_run_machines.xml" &&
+  extra+=(--extra-failure "test_run_machines exited $machines_rc (see $WS/test_run_machines.log)")
 [[ -x "$machines_test" ]] || extra+=(--extra-failure "test_run_machines was not built")
 echo "[test] took ${SECONDS} s"
 /usr/bin/python3 "$REPO/scripts/count_test_results.py" "$RESULTS" "${extra[@]}"
