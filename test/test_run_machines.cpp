@@ -223,7 +223,13 @@ protected:
                             "\nAuthorizedKeysFile " + (dir_ / "client_key.pub").string() + "\nPidFile " +
                             (dir_ / ("sshd_" + name + ".pid")).string() +
                             "\nUsePAM no\nPasswordAuthentication no\nKbdInteractiveAuthentication no\n"
-                            "PermitRootLogin prohibit-password\nStrictModes no\n");
+                            "PermitRootLogin prohibit-password\nStrictModes no\n"
+                            // Both loopback machines share this machine's home, where a login shell may take a
+                            // lock (pyenv's rehash, run by ~/.bashrc in every SSH session here): one held by a
+                            // session of the vanished loop_a, stopped and then killed, stalled loop_b's sessions
+                            // for 60 s each and outlived the test. Two real hosts share no such lock: pyenv gives
+                            // up its rehash at once instead of waiting.
+                            "SetEnv PYENV_REHASH_TIMEOUT=0\n");
       const fs::path log = dir_ / ("sshd_" + name + ".log");
       sshd_pids_.push_back(
           snake_ddqn::test::startProcess({ "/usr/sbin/sshd", "-D", "-e", "-f", config.string() }, log.string()));
