@@ -30,6 +30,11 @@ find_package(catkin REQUIRED COMPONENTS
   rosgraph_msgs
   std_srvs
   tf2_ros
+  actionlib
+  actionlib_msgs
+  move_base_msgs
+  nav_msgs
+  trajectory_msgs
   message_generation
 )
 find_package(Bullet REQUIRED)
@@ -41,7 +46,11 @@ add_message_files(FILES
   TrainingProgress.msg
   EpisodeResult.msg
   SnakeState.msg
+  RobotControllerStatus.msg
   EvaluationReport.msg
+)
+add_service_files(FILES
+  ResetEpisode.srv
 )
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
@@ -57,7 +66,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent snake_ddqn_ros
   CATKIN_DEPENDS roscpp roslib xmlrpcpp std_msgs geometry_msgs visualization_msgs sensor_msgs rosgraph_msgs std_srvs
-    tf2_ros message_runtime
+    tf2_ros actionlib actionlib_msgs move_base_msgs nav_msgs trajectory_msgs message_runtime
   DEPENDS BULLET EIGEN3 YAML_CPP LIBTORCH
 )
 
@@ -194,6 +203,9 @@ if(TARGET snake_ddqn_agent)
     src/ros/snake_display.cpp
     src/ros/training_node.cpp
     src/ros/evaluation_node.cpp
+    src/ros/node_policy.cpp
+    src/ros/robot/controller_node.cpp
+    src/ros/robot/robot_sim_node.cpp
   )
   add_dependencies(snake_ddqn_ros ${PROJECT_NAME}_generate_messages_cpp)
   target_include_directories(snake_ddqn_ros PUBLIC include ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION}
@@ -210,12 +222,20 @@ if(TARGET snake_ddqn_agent)
   target_link_libraries(evaluate_node snake_ddqn_ros)
   target_compile_options(evaluate_node PRIVATE ${SNAKE_DDQN_WARNINGS})
 
+  # A policy driving a robot over ROS, and the simulator standing in for the robot.
+  add_executable(snake_controller src/ros/robot/snake_controller_main.cpp)
+  target_link_libraries(snake_controller snake_ddqn_ros)
+  target_compile_options(snake_controller PRIVATE ${SNAKE_DDQN_WARNINGS})
+  add_executable(snake_robot_sim src/ros/robot/snake_robot_sim_main.cpp)
+  target_link_libraries(snake_robot_sim snake_ddqn_ros)
+  target_compile_options(snake_robot_sim PRIVATE ${SNAKE_DDQN_WARNINGS})
+
   # Prints the snake's URDF for robot_description (the launch files run it).
   add_executable(snake_urdf src/ros/snake_urdf_main.cpp)
   target_link_libraries(snake_urdf snake_ddqn_ros)
   target_compile_options(snake_urdf PRIVATE ${SNAKE_DDQN_WARNINGS})
 
-  install(TARGETS snake_ddqn_ros train_node evaluate_node snake_urdf
+  install(TARGETS snake_ddqn_ros train_node evaluate_node snake_urdf snake_controller snake_robot_sim
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -378,7 +398,9 @@ if(CATKIN_ENABLE_TESTING)
     find_package(rostest REQUIRED)
     add_rostest(test/ros/train_node.test DEPENDENCIES train_node)
     add_rostest(test/ros/evaluate_node.test DEPENDENCIES train_node evaluate_node)
-    add_rostest(test/ros/bad_params.test DEPENDENCIES train_node evaluate_node)
+    add_rostest(test/ros/bad_params.test DEPENDENCIES train_node evaluate_node snake_controller)
+    # The robot controller driving the stand-in over ROS: move_base, ~reset_episode, ~stop, cancel, emergency stop.
+    add_rostest(test/ros/robot_sim.test DEPENDENCIES snake_controller snake_robot_sim snake_urdf snake_evaluate)
     # The shipped train.launch and evaluate.launch themselves, run by roslaunch.
     add_rostest(test/ros/launch_files.test DEPENDENCIES train_node evaluate_node snake_urdf)
     # /clock from the simulation (use_sim_time:=true), one clock source only.

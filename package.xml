@@ -27,6 +27,11 @@
   <depend>rosgraph_msgs</depend>
   <depend>std_srvs</depend>
   <depend>tf2_ros</depend>
+  <depend>actionlib</depend>
+  <depend>actionlib_msgs</depend>
+  <depend>move_base_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>trajectory_msgs</depend>
   <depend>bullet</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>

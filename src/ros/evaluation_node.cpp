@@ -5,7 +5,7 @@
 #include "snake_ddqn/EpisodeResult.h"
 #include "snake_ddqn/EvaluationReport.h"
 #include "snake_ddqn/agent/checkpoint.h"
-#include "snake_ddqn/agent/policy_file.h"
+#include "snake_ddqn/ros/node_policy.h"
 #include "snake_ddqn/ros/node_main.h"
 
 namespace snake_ddqn
@@ -28,35 +28,8 @@ EvaluationNode::EvaluationNode(const ros::NodeHandle& nh, const EvaluateNodePara
 {
   requireFixedTerrain(params_, "rosparam " + ros::names::resolve("~"));
   task_ = makeTask(params_);
-  if (params_.policy == "checkpoint")
-  {
-    std::unique_ptr<GreedyPolicy> greedy;
-    try
-    {
-      // The load checks that the network's input is the task's encoded observation and its outputs the gaits.
-      greedy = std::make_unique<GreedyPolicy>(loadGreedyPolicy(params_.checkpoint, task_->encoder(), task_->actionCount()));
-    }
-    catch (const ConfigError& e)
-    {
-      throw ConfigError("rosparam " + ros::names::resolve("~checkpoint") + ": " + e.what());
-    }
-    const CheckpointInfo& info = greedy->info();
-    ROS_INFO("%s %s: %s, written after %d episodes / %lld steps, best episode reward %.2f",
-             info.kind == CheckpointKind::POLICY ? "policy file" : "checkpoint", info.path.c_str(),
-             info.shape.describe().c_str(), info.episode, info.total_steps, info.best_reward);
-    if (info.kind == CheckpointKind::POLICY)
-      ROS_INFO("policy file %s: physics model %s, exported %s from %s (%s)", info.path.c_str(),
-               info.policy.physics_model.c_str(), info.policy.exported_utc.c_str(),
-               info.policy.source_checkpoint.c_str(), info.policy.note.c_str());
-    const std::string warning = physicsMismatchWarning(info, params_);
-    if (!warning.empty())
-      ROS_WARN("%s", warning.c_str());
-    policy_ = std::move(greedy);
-  }
-  else
-  {
-    policy_ = makeBaselinePolicy(params_.policy, task_->actionCount(), params_.heuristic_threshold);
-  }
+  policy_ = loadNodePolicy(params_.policy, params_.checkpoint, params_.heuristic_threshold, task_->encoder(),
+                           task_->actionCount(), params_);
   try
   {
     checkEvaluationOutputDir(params_.output_dir);  // fails now, not after every episode has run

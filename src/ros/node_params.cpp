@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "snake_ddqn/common/config_fields.h"
+#include "snake_ddqn/ros/snake_urdf.h"
 
 namespace snake_ddqn
 {
@@ -206,6 +207,152 @@ EvaluateNodeParams evaluateNodeParamsFromYaml(const YAML::Node& ns, const std::s
   addAll(p.node_values, fieldsToYaml(evaluateFields(), p));
   if (p.policy != "checkpoint")
     p.node_values["checkpoint"] = "(unused with this policy)";
+  return p;
+}
+
+namespace
+{
+const FieldTable<ControllerNodeParams>& controllerFields()
+{
+  using C = ControllerNodeParams;
+  static const FieldTable<C> table = [] {
+    FieldTable<C> t = {
+      field("policy", &C::policy, "checkpoint | heuristic | avoider"),
+      field("checkpoint", &C::checkpoint, "the policy file, with policy checkpoint"),
+      field("heuristic_threshold_deg", &C::heuristic_threshold, 0.0, 180.0, "deg", "dead band of the heuristic"),
+      field("pose_source", &C::pose_source, "pose | odometry | tf"),
+      field("command_type", &C::command_type, "trajectory | array"),
+      field("tick", &C::tick, "joint_states | timer"),
+      field("pose_wait", &C::pose_wait, 0.0, 10.0, "s", "at a decision, wait this long for its pose (wall)"),
+    };
+    t[0].choices = { "checkpoint", "heuristic", "avoider" };
+    t[3].choices = { "pose", "odometry", "tf" };
+    t[4].choices = { "trajectory", "array" };
+    t[5].choices = { "joint_states", "timer" };
+    return t;
+  }();
+  return table;
+}
+
+const FieldTable<RobotSimNodeParams>& robotSimFields()
+{
+  using R = RobotSimNodeParams;
+  static const FieldTable<R> table = [] {
+    FieldTable<R> t = {
+      field("mode", &R::mode, "lockstep | real_time"),
+    };
+    t[0].choices = { "lockstep", "real_time" };
+    return t;
+  }();
+  return table;
+}
+
+/// ~joint_names, ~joint_signs, ~joint_offsets: the robot's joints in the model's order (joint 0 at the head).
+std::vector<JointMapping> readJointMap(ConfigReader& reader, const RunConfig& run, const std::string& context)
+{
+  const int count = run.snake.jointCount();
+  std::vector<std::string> urdf_names;
+  for (int k = 0; k < count; ++k)
+    urdf_names.push_back(jointName(k));
+  const std::vector<std::string> names = reader.getStringList("joint_names", urdf_names);
+  if (static_cast<int>(names.size()) != count)
+    failKey(context, "joint_names", std::to_string(names.size()) + " names: expected one per joint of the snake, " +
+                                        std::to_string(count) + ", head first");
+  const std::vector<double> signs = reader.getDoubleList("joint_signs", std::vector<double>(count, 1.0), -1.0, 1.0, count);
+  const std::vector<double> offsets =
+      reader.getDoubleList("joint_offsets", std::vector<double>(count, 0.0), -10.0, 10.0, count);
+  std::vector<JointMapping> joints;
+  for (int k = 0; k < count; ++k)
+  {
+    if (signs[k] != 1.0 && signs[k] != -1.0)
+      failKey(context, "joint_signs", "entry " + std::to_string(k) + " is " + std::to_string(signs[k]) +
+                                          ": expected 1 or -1");
+    joints.push_back(JointMapping{ names[k], signs[k], offsets[k] });
+  }
+  try
+  {
+    JointCommandShaper check(joints, JointLimits{});
+  }
+  catch (const std::invalid_argument& e)
+  {
+    failKey(context, "joint_names", e.what());
+  }
+  return joints;
+}
+
+void checkNamespace(const YAML::Node& ns, const std::string& context)
+{
+  if (ns.IsDefined() && !ns.IsNull() && !ns.IsMap())
+    throw ConfigError(context + ": the private namespace holds a single value: expected parameters under it");
+  rejectKeysOfTheOtherNode(ns, context, kTrainOnlyHints);
+  rejectKeysOfTheOtherNode(ns, context, kRenamedHints);
+}
+}  // namespace
+
+ControllerNodeParams controllerNodeParamsFromYaml(const YAML::Node& ns, const std::string& ns_name,
+                                                  const NodeDefaults& defaults)
+{
+  const std::string context = "rosparam " + ns_name;
+  checkNamespace(ns, context);
+  ConfigReader reader(ns, context);
+  ControllerNodeParams p;
+  readCommon(reader, ns, ns_name, defaults, p);
+  p.checkpoint = defaults.default_checkpoint;
+  readFields(reader, controllerFields(), p);
+  RobotControllerConfig& c = p.controller;
+  c.goal_tolerance = reader.getDouble("goal_tolerance", c.goal_tolerance, 0.0, 1000.0);
+  c.max_actions = reader.getInt("max_actions", c.max_actions, 1, 1000000);
+  c.pose_timeout = reader.getDouble("pose_timeout", c.pose_timeout, 1e-3, 3600.0);
+  c.pose_max_gap = reader.getDouble("pose_max_gap", c.pose_max_gap, 1e-3, 10.0);
+  c.scan_max_age = reader.getDouble("scan_max_age", c.scan_max_age, 1e-3, 10.0);
+  c.limits.position = reader.getDouble("joint_position_limit", c.limits.position, 0.0, 10.0);
+  c.limits.speed = reader.getDouble("joint_speed_limit", c.limits.speed, 1e-3, 1000.0);
+  c.scan_for_policy = p.policy == "avoider";
+  p.joints = readJointMap(reader, p, context);
+  reader.finish();
+  try
+  {
+    validateRobotControllerConfig(c, p.task);
+  }
+  catch (const ConfigError& e)
+  {
+    // "<key>: <what>" from the controller's check, with this namespace's context.
+    const std::string message = e.what();
+    const std::size_t colon = message.find(": ");
+    failKey(context, message.substr(0, colon), message.substr(colon + 2));
+  }
+  if (p.policy == "checkpoint")
+  {
+    p.checkpoint = absolutePath(p.checkpoint);
+    if (!std::filesystem::is_regular_file(p.checkpoint))
+      failKey(context, "checkpoint", "file '" + p.checkpoint + "' does not exist (export a policy file, or use "
+                                     "~policy heuristic or avoider)");
+  }
+  addAll(p.node_values, fieldsToYaml(controllerFields(), p));
+  p.node_values["goal_tolerance"] = c.goal_tolerance == 0.0 ? p.task.goal_radius : c.goal_tolerance;
+  p.node_values["max_actions"] = c.max_actions;
+  p.node_values["pose_timeout"] = c.pose_timeout;
+  p.node_values["pose_max_gap"] = c.pose_max_gap;
+  p.node_values["scan_max_age"] = c.scan_max_age;
+  p.node_values["joint_position_limit"] = c.limits.position == 0.0 ? p.snake.body.joint_limit : c.limits.position;
+  p.node_values["joint_speed_limit"] = c.limits.speed;
+  for (const JointMapping& j : p.joints)
+    p.node_values["joints"].push_back(j.name + " = " + std::to_string(j.sign) + " * model + " + std::to_string(j.offset));
+  return p;
+}
+
+RobotSimNodeParams robotSimNodeParamsFromYaml(const YAML::Node& ns, const std::string& ns_name,
+                                              const NodeDefaults& defaults)
+{
+  const std::string context = "rosparam " + ns_name;
+  checkNamespace(ns, context);
+  ConfigReader reader(ns, context);
+  RobotSimNodeParams p;
+  readCommon(reader, ns, ns_name, defaults, p);
+  readFields(reader, robotSimFields(), p);
+  p.joints = readJointMap(reader, p, context);
+  reader.finish();
+  addAll(p.node_values, fieldsToYaml(robotSimFields(), p));
   return p;
 }
 

@@ -40,6 +40,10 @@ CASES = [
     ('evaluate_node', 'bad_policy', 'policy'),
     ('evaluate_node', 'bad_eval_episodes', 'episodes'),
     ('evaluate_node', 'bad_resume_on_eval', 'resume'),
+    ('snake_controller', 'bad_goal_tolerance', "key 'goal_tolerance': 0.5 m, expected at least the goal_radius"),
+    ('snake_controller', 'bad_joint_map', "key 'joint_names': 3 names"),
+    ('snake_controller', 'bad_joint_sign', "key 'joint_signs': entry 1 is 0.5"),
+    ('snake_controller', 'bad_obstacle_model', 'checkpoint'),
 ]
 TOPICS = [
     ('/snake/pose', PoseStamped),

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <string>
 
+#include "snake_ddqn/rl/robot/joint_command.h"
+#include "snake_ddqn/rl/robot/robot_controller.h"
 #include "snake_ddqn/rl/task/evaluator.h"  // EvaluationConfig
 #include "snake_ddqn/rl/training/run_config.h"
 
@@ -68,12 +70,45 @@ struct EvaluateNodeParams : CommonNodeParams
   double heuristic_threshold = HeuristicPolicy::kDefaultThresholdDeg;  ///< ~heuristic_threshold_deg: dead band [deg]
 };
 
+/// snake_controller: a policy drives a robot (RobotController) from its pose and, for the obstacle model, its
+/// scan, through standard ROS interfaces; the run's snake, gaits and task are the policy's training's.
+struct ControllerNodeParams : CommonNodeParams
+{
+  std::string policy = "checkpoint";  ///< ~policy: checkpoint | heuristic | avoider
+  std::string checkpoint;             ///< ~checkpoint: a policy file (default NodeDefaults::default_checkpoint)
+  double heuristic_threshold = HeuristicPolicy::kDefaultThresholdDeg;  ///< ~heuristic_threshold_deg [deg]
+  std::string pose_source = "pose";   ///< ~pose_source: pose (geometry_msgs/PoseStamped on pose) | odometry
+                                      ///< (nav_msgs/Odometry on odom) | tf (world_frame -> base_frame)
+  std::string command_type = "trajectory";  ///< ~command_type: trajectory (trajectory_msgs/JointTrajectory on
+                                            ///< joint_trajectory) | array (std_msgs/Float64MultiArray on joint_group_command)
+  std::string tick = "joint_states";  ///< ~tick: joint_states (a command per sensor_msgs/JointState) | timer
+                                      ///< (a command every physics time step of ROS time)
+  double pose_wait = 0.05;            ///< ~pose_wait: at a decision, wait this long for its pose [s wall]
+  RobotControllerConfig controller;   ///< ~goal_tolerance, ~max_actions, ~pose_timeout, ~pose_max_gap,
+                                      ///< ~scan_max_age, ~joint_position_limit, ~joint_speed_limit
+  std::vector<JointMapping> joints;   ///< ~joint_names, ~joint_signs, ~joint_offsets (default: the URDF's)
+};
+/// snake_robot_sim: the Bullet snake behind a robot's interfaces (joint targets in; joint_states, pose, scan,
+/// /clock out), its episodes placed through ~reset_episode.
+struct RobotSimNodeParams : CommonNodeParams
+{
+  /// ~mode: lockstep (one physics step per command: the robot's time stands still between commands, so a
+  /// run is repeatable and as fast as the controller) | real_time (a step every time_step of wall time, with
+  /// the latest command).
+  std::string mode = "lockstep";
+  std::vector<JointMapping> joints;   ///< ~joint_names, ~joint_signs, ~joint_offsets (the robot's joints)
+};
 /// Reads and validates train_node's private namespace `ns` (a mapping, or null when empty). `ns_name`
 /// (e.g. "/train_node") names it in errors, which say "~<key>" and what was expected. Throws ConfigError
 /// for a wrong type, an out-of-range value, an unknown key, an unknown terrain, a missing file.
 TrainNodeParams trainNodeParamsFromYaml(const YAML::Node& ns, const std::string& ns_name, const NodeDefaults& defaults);
 /// The same for evaluate_node.
 EvaluateNodeParams evaluateNodeParamsFromYaml(const YAML::Node& ns, const std::string& ns_name,
+                                              const NodeDefaults& defaults);
+/// The same for snake_controller and snake_robot_sim.
+ControllerNodeParams controllerNodeParamsFromYaml(const YAML::Node& ns, const std::string& ns_name,
+                                                  const NodeDefaults& defaults);
+RobotSimNodeParams robotSimNodeParamsFromYaml(const YAML::Node& ns, const std::string& ns_name,
                                               const NodeDefaults& defaults);
 
 }  // namespace snake_ddqn

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,8 @@ public:
   JointCommand tick(double now);
 
   const ControllerStatus& status() const { return status_; }
+  /// The newest pose's stamp [s]; nothing before the first.
+  std::optional<double> newestPoseStamp() const { return poses_.newestStamp(); }
   const PlanePoint& goal() const { return goal_; }
   double goalTolerance() const { return tolerance_; }
   int stepsPerAction() const { return steps_per_action_; }

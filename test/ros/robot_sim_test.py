@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""rostest checker of snake_controller driving snake_robot_sim (robot_sim.test): actionlib's
+SimpleActionClient on move_base, the stand-in's ~reset_episode, ~stop, the emergency stop and the latched
+controller/status. Under /use_sim_time the stand-in's clock moves only while commanded (lockstep), so every
+wait here is in wall time."""
+import csv
+import math
+import subprocess
+import tempfile
+import time
+import unittest
+
+import actionlib
+import rospy
+import rostest
+from actionlib_msgs.msg import GoalStatus
+from geometry_msgs.msg import PoseStamped
+from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from std_msgs.msg import Bool
+from std_srvs.srv import Trigger
+
+from snake_ddqn.msg import RobotControllerStatus
+from snake_ddqn.srv import ResetEpisode
+
+WALL_TIMEOUT = 90.0  # [s wall] for an episode of at most 100 actions in lockstep
+
+
+def wait_wall(predicate, timeout):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if predicate():
+            return True
+        time.sleep(0.02)
+    return predicate()
+
+
+class RobotSimTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('robot_sim_test')
+        rospy.wait_for_service('/snake_robot_sim/reset_episode', timeout=60.0)
+        cls.reset = rospy.ServiceProxy('/snake_robot_sim/reset_episode', ResetEpisode)
+        cls.stop = rospy.ServiceProxy('/snake_controller/stop', Trigger)
+        cls.client = actionlib.SimpleActionClient('move_base', MoveBaseAction)
+        assert cls.client.wait_for_server(rospy.Duration(0)) or wait_wall(
+            lambda: cls.client.wait_for_server(rospy.Duration(0.1)), 60.0), 'no move_base action server'
+        cls.statuses = []
+        cls.status_sub = rospy.Subscriber('controller/status', RobotControllerStatus, cls.statuses.append)
+        cls.estop_pub = rospy.Publisher('emergency_stop', Bool, queue_size=1, latch=True)
+
+    def goal(self, index):
+        episode = self.reset(2021, index)  # Table II's evaluation seed
+        self.assertTrue(episode.success, episode.message)
+        goal = MoveBaseGoal()
+        goal.target_pose.header.frame_id = 'odom'
+        goal.target_pose.pose.position = episode.goal
+        goal.target_pose.pose.orientation.w = 1.0
+        return episode, goal
+
+    def last_status(self):
+        return self.statuses[-1] if self.statuses else None
+
+    def test_1_the_shipped_model_reaches_an_evaluation_episodes_goal(self):
+        episode, goal = self.goal(0)
+        start_distance = math.hypot(episode.goal.x - episode.start.position.x, episode.goal.y - episode.start.position.y)
+        self.client.send_goal(goal)
+        self.assertTrue(wait_wall(lambda: self.client.get_state() not in (GoalStatus.PENDING, GoalStatus.ACTIVE),
+                                  WALL_TIMEOUT), 'no result')
+        self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text())
+        self.assertIn('reached', self.client.get_goal_status_text())
+        self.assertTrue(wait_wall(lambda: self.last_status() and self.last_status().state == 'succeeded', 5.0))
+        status = self.last_status()
+        self.assertTrue(status.holding)
+        self.assertLessEqual(status.distance_to_goal, status.goal_tolerance)
+        self.assertEqual(status.goal_tolerance, 1.0)  # the trained goal radius
+        self.assertGreater(start_distance, 1.0)
+        self.assertGreaterEqual(status.actions, 1)
+        # Lockstep: every decision on its pose's gait phase, no command cut by a limit.
+        self.assertEqual((status.late_decisions, status.missed_decisions, status.limited_commands), (0, 0, 0))
+        # Over ROS in lockstep the episode is the one snake_evaluate runs in one process from the same seed: the
+        # same number of actions and the same end (its CSV has 6 significant digits).
+        with tempfile.TemporaryDirectory() as out:
+            subprocess.run(['rosrun', 'snake_ddqn', 'snake_evaluate', '--out', out, '--policy', 'checkpoint',
+                            '--episodes', '1'], check=True, stdout=subprocess.DEVNULL)
+            with open(out + '/checkpoint/mud_episodes.csv') as f:
+                in_process = next(csv.DictReader(f))
+        self.assertEqual(in_process['reached_goal'], '1')
+        self.assertEqual(status.actions, int(in_process['steps']))
+        self.assertAlmostEqual(status.distance_to_goal, float(in_process['final_distance']), delta=5e-6)
+        # Feedback during the run: a status per decision, each with its beta and gait.
+        active = [s for s in self.statuses if s.state == 'active' and s.actions > 0]
+        self.assertGreaterEqual(len(active), status.actions - 1)
+        self.assertTrue(all(s.gait in ('rectilinear', 'left_serpentine', 'right_serpentine') for s in active))
+
+    def test_2_stop_freezes_the_joints_and_ends_the_goal(self):
+        _, goal = self.goal(1)
+        del self.statuses[:]
+        self.client.send_goal(goal)
+        self.assertTrue(wait_wall(lambda: self.last_status() and self.last_status().actions >= 2, WALL_TIMEOUT))
+        answer = self.stop()
+        self.assertTrue(answer.success, answer.message)
+        self.assertTrue(wait_wall(lambda: self.client.get_state() == GoalStatus.ABORTED, 10.0),
+                        self.client.get_goal_status_text())
+        self.assertEqual(self.client.get_goal_status_text(), '~stop')
+        self.assertTrue(wait_wall(lambda: self.last_status().state == 'stopped', 5.0))
+        self.assertTrue(self.last_status().holding)
+
+    def test_3_a_cancelled_goal_is_preempted_and_held(self):
+        _, goal = self.goal(2)
+        del self.statuses[:]
+        self.client.send_goal(goal)
+        self.assertTrue(wait_wall(lambda: self.last_status() and self.last_status().actions >= 1, WALL_TIMEOUT))
+        self.client.cancel_goal()
+        self.assertTrue(wait_wall(lambda: self.client.get_state() == GoalStatus.PREEMPTED, 10.0),
+                        self.client.get_goal_status_text())
+        self.assertTrue(wait_wall(lambda: self.last_status().state == 'stopped', 5.0))
+        self.assertIn('cancelled', self.last_status().reason)
+
+    def test_4_the_emergency_stop_holds_until_released(self):
+        _, goal = self.goal(3)
+        self.estop_pub.publish(Bool(data=True))
+        time.sleep(0.5)
+        self.client.send_goal(goal)
+        self.assertTrue(wait_wall(lambda: self.client.get_state() == GoalStatus.ABORTED, 10.0))
+        self.assertIn('emergency stop', self.client.get_goal_status_text())
+        self.estop_pub.publish(Bool(data=False))
+        time.sleep(0.5)
+        self.client.send_goal(goal)
+        self.assertTrue(wait_wall(lambda: self.client.get_state() not in (GoalStatus.PENDING, GoalStatus.ACTIVE),
+                                  WALL_TIMEOUT))
+        self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text())
+
+
+if __name__ == '__main__':
+    rostest.rosrun('snake_ddqn', 'robot_sim', RobotSimTest)
