@@ -64,7 +64,7 @@ set(LIBTORCH_INCLUDE_DIRS ${TORCH_INCLUDE_DIRS})
 set(LIBTORCH_LIBRARIES ${TORCH_LIBRARY} ${LIBTORCH_CPU_LIBRARY} ${LIBTORCH_C10_LIBRARY})
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent snake_ddqn_ros
+  LIBRARIES snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent snake_ddqn_ros snake_ddqn_ros_robot
   CATKIN_DEPENDS roscpp roslib xmlrpcpp std_msgs geometry_msgs visualization_msgs sensor_msgs rosgraph_msgs std_srvs
     tf2_ros actionlib actionlib_msgs move_base_msgs nav_msgs trajectory_msgs message_runtime
   DEPENDS BULLET EIGEN3 YAML_CPP LIBTORCH
@@ -204,8 +204,6 @@ if(TARGET snake_ddqn_agent)
     src/ros/training_node.cpp
     src/ros/evaluation_node.cpp
     src/ros/node_policy.cpp
-    src/ros/robot/controller_node.cpp
-    src/ros/robot/robot_sim_node.cpp
   )
   add_dependencies(snake_ddqn_ros ${PROJECT_NAME}_generate_messages_cpp)
   target_include_directories(snake_ddqn_ros PUBLIC include ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION}
@@ -222,12 +220,20 @@ if(TARGET snake_ddqn_agent)
   target_link_libraries(evaluate_node snake_ddqn_ros)
   target_compile_options(evaluate_node PRIVATE ${SNAKE_DDQN_WARNINGS})
 
-  # A policy driving a robot over ROS, and the simulator standing in for the robot.
+  # A policy driving a robot over ROS, and the simulator standing in for the robot: their own library, as no
+  # gtest needs it (the rostests run the nodes), so the sanitizer workspace does not compile actionlib's
+  # templates.
+  add_library(snake_ddqn_ros_robot
+    src/ros/robot/controller_node.cpp
+    src/ros/robot/robot_sim_node.cpp
+  )
+  target_link_libraries(snake_ddqn_ros_robot PUBLIC snake_ddqn_ros)
+  target_compile_options(snake_ddqn_ros_robot PRIVATE ${SNAKE_DDQN_WARNINGS})
   add_executable(snake_controller src/ros/robot/snake_controller_main.cpp)
-  target_link_libraries(snake_controller snake_ddqn_ros)
+  target_link_libraries(snake_controller snake_ddqn_ros_robot)
   target_compile_options(snake_controller PRIVATE ${SNAKE_DDQN_WARNINGS})
   add_executable(snake_robot_sim src/ros/robot/snake_robot_sim_main.cpp)
-  target_link_libraries(snake_robot_sim snake_ddqn_ros)
+  target_link_libraries(snake_robot_sim snake_ddqn_ros_robot)
   target_compile_options(snake_robot_sim PRIVATE ${SNAKE_DDQN_WARNINGS})
 
   # Prints the snake's URDF for robot_description (the launch files run it).
@@ -235,7 +241,7 @@ if(TARGET snake_ddqn_agent)
   target_link_libraries(snake_urdf snake_ddqn_ros)
   target_compile_options(snake_urdf PRIVATE ${SNAKE_DDQN_WARNINGS})
 
-  install(TARGETS snake_ddqn_ros train_node evaluate_node snake_urdf snake_controller snake_robot_sim
+  install(TARGETS snake_ddqn_ros snake_ddqn_ros_robot train_node evaluate_node snake_urdf snake_controller snake_robot_sim
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

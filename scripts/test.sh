@@ -9,23 +9,30 @@
 #                                 a time (SNAKE_DDQN_TEST_JOBS). CI (.ci/run) runs it after the normal tests.
 #   scripts/test.sh [--sanitize] --build-only   set up and build the tests, run none (CI builds the
 #                                 sanitizer workspace on one core while the normal tests run)
+#   scripts/test.sh [--sanitize] --prebuilt     run the tests of a workspace --build-only built, without
+#                                 set-up or build (CI, right after that build)
 set -uo pipefail
 
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 WS="$REPO/.catkin_ws"
 SANITIZE=0
 BUILD_ONLY=0
+PREBUILT=0
 for arg in "$@"; do
   case "$arg" in
     --sanitize) export SNAKE_DDQN_SANITIZE=1; SANITIZE=1; WS="$REPO/.catkin_ws_asan" ;;
     --build-only) BUILD_ONLY=1 ;;
-    *) echo "usage: scripts/test.sh [--sanitize] [--build-only]" >&2; exit 2 ;;
+    --prebuilt) PREBUILT=1 ;;
+    *) echo "usage: scripts/test.sh [--sanitize] [--build-only | --prebuilt]" >&2; exit 2 ;;
   esac
 done
 JOBS="${SNAKE_DDQN_JOBS:-$(nproc)}"
 
 # The sanitizer workspace runs gtests only: it builds what they need (the tests target), not the tools.
-if ((SANITIZE)); then
+# --prebuilt (CI, after --build-only): the tests of the workspace as built, without set-up or build again.
+if ((PREBUILT)); then
+  [[ -f "$WS/devel/setup.bash" ]] || { echo "0 passed, 1 failed"; echo "[test] --prebuilt: $WS is not built"; exit 1; }
+elif ((SANITIZE)); then
   SNAKE_DDQN_TARGETS="${SNAKE_DDQN_TARGETS:-tests}" "$REPO/scripts/setup.sh" ||
     { echo "0 passed, 1 failed"; echo "[test] set-up or build failed"; exit 1; }
 else
@@ -96,8 +103,10 @@ if [[ $SANITIZE -eq 1 ]]; then
   # included), so any report is ours.
   export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-  catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$JOBS" tests > "$WS/build_tests.log" 2>&1 ||
-    { echo "0 passed, 1 failed"; echo "[test] building the tests failed (see $WS/build_tests.log)"; exit 1; }
+  if ((!PREBUILT)); then
+    catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$JOBS" tests > "$WS/build_tests.log" 2>&1 ||
+      { echo "0 passed, 1 failed"; echo "[test] building the tests failed (see $WS/build_tests.log)"; exit 1; }
+  fi
   ((BUILD_ONLY)) && { echo "[test] built the tests in $WS (${SECONDS} s)"; exit 0; }
   run_gtests
   mapfile -d '' extra < <(verdicts)
@@ -108,8 +117,10 @@ fi
 
 # The tests are built with every core first; then the gtests (run_gtests), then the rostests one at a time
 # (each starts a master on the same port).
-catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$JOBS" tests > "$WS/build_tests.log" 2>&1 ||
-  { echo "0 passed, 1 failed"; echo "[test] building the tests failed (see $WS/build_tests.log)"; exit 1; }
+if ((!PREBUILT)); then
+  catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$JOBS" tests > "$WS/build_tests.log" 2>&1 ||
+    { echo "0 passed, 1 failed"; echo "[test] building the tests failed (see $WS/build_tests.log)"; exit 1; }
+fi
 ((BUILD_ONLY)) && { echo "[test] built the tests in $WS (${SECONDS} s)"; exit 0; }
 run_gtests > "$WS/run_tests.log" 2>&1
 # test_run_machines spends its minutes waiting on SSH, roslaunch and the watchdog, so it runs beside the

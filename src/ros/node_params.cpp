@@ -47,6 +47,15 @@ void rejectKeysOfTheOtherNode(const YAML::Node& ns, const std::string& context,
       failKey(context, key, "unknown parameter here: '" + key + "' " + hint);
 }
 
+/// A private namespace that is a mapping (or empty), without the other nodes' keys.
+void checkNamespace(const YAML::Node& ns, const std::string& context)
+{
+  if (ns.IsDefined() && !ns.IsNull() && !ns.IsMap())
+    throw ConfigError(context + ": the private namespace holds a single value: expected parameters under it");
+  rejectKeysOfTheOtherNode(ns, context, kTrainOnlyHints);
+  rejectKeysOfTheOtherNode(ns, context, kRenamedHints);
+}
+
 const FieldTable<CommonNodeParams>& commonFields()
 {
   using C = CommonNodeParams;
@@ -181,10 +190,7 @@ EvaluateNodeParams evaluateNodeParamsFromYaml(const YAML::Node& ns, const std::s
                                               const NodeDefaults& defaults)
 {
   const std::string context = "rosparam " + ns_name;
-  if (ns.IsDefined() && !ns.IsNull() && !ns.IsMap())
-    throw ConfigError(context + ": the private namespace holds a single value: expected parameters under it");
-  rejectKeysOfTheOtherNode(ns, context, kTrainOnlyHints);
-  rejectKeysOfTheOtherNode(ns, context, kRenamedHints);
+  checkNamespace(ns, context);
   ConfigReader reader(ns, context);
   EvaluateNodeParams p;
   readCommon(reader, ns, ns_name, defaults, p);
@@ -280,13 +286,6 @@ std::vector<JointMapping> readJointMap(ConfigReader& reader, const RunConfig& ru
   return joints;
 }
 
-void checkNamespace(const YAML::Node& ns, const std::string& context)
-{
-  if (ns.IsDefined() && !ns.IsNull() && !ns.IsMap())
-    throw ConfigError(context + ": the private namespace holds a single value: expected parameters under it");
-  rejectKeysOfTheOtherNode(ns, context, kTrainOnlyHints);
-  rejectKeysOfTheOtherNode(ns, context, kRenamedHints);
-}
 }  // namespace
 
 ControllerNodeParams controllerNodeParamsFromYaml(const YAML::Node& ns, const std::string& ns_name,

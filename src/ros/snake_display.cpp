@@ -194,25 +194,11 @@ void SnakeDisplay::publish(const SnakeTask& task, const SnakeWorld& world)
     publishScan(task, world, stamp);
 }
 
-void SnakeDisplay::publishScan(const SnakeTask& task, const SnakeWorld& world, const ros::Time& stamp)
+sensor_msgs::LaserScan laserScanMessage(const RangeSensorConfig& sensor, const std::vector<double>& ranges,
+                                        const std::string& frame, const ros::Time& stamp)
 {
-  const RangeSensorConfig& sensor = task.config().range_sensor;
-  const double yaw = world.headYaw();
-  const double nose = 0.5 * body_.link_length;
-  geometry_msgs::TransformStamped transform;
-  transform.header.frame_id = world_frame_;
-  transform.header.stamp = stamp;
-  transform.child_frame_id = scan_frame_;
-  transform.transform.translation.x = world.headX() + nose * std::cos(yaw);
-  transform.transform.translation.y = world.headY() + nose * std::sin(yaw);
-  transform.transform.translation.z = 0.5 * body_.link_height;
-  transform.transform.rotation.z = std::sin(0.5 * yaw);
-  transform.transform.rotation.w = std::cos(0.5 * yaw);
-  tf_broadcaster_.sendTransform(transform);
-  if (scan_pub_.getNumSubscribers() == 0)
-    return;
   sensor_msgs::LaserScan scan;
-  scan.header.frame_id = scan_frame_;
+  scan.header.frame_id = frame;
   scan.header.stamp = stamp;
   const double fov = sensor.field_of_view * M_PI / 180.0;
   scan.angle_min = static_cast<float>(-0.5 * fov);
@@ -220,9 +206,36 @@ void SnakeDisplay::publishScan(const SnakeTask& task, const SnakeWorld& world, c
   scan.angle_increment = static_cast<float>(fov / (sensor.rays - 1));
   scan.range_min = 0.0f;
   scan.range_max = static_cast<float>(sensor.range_max);
-  for (double range : world.rangeScan(sensor))
+  for (double range : ranges)
     scan.ranges.push_back(static_cast<float>(range));  // +Inf: nothing within range_max (REP 117)
-  scan_pub_.publish(scan);
+  return scan;
+}
+
+geometry_msgs::TransformStamped scanTransform(const SnakeWorld& world, const SnakeBodyConfig& body,
+                                              const std::string& world_frame, const std::string& scan_frame,
+                                              const ros::Time& stamp)
+{
+  const double yaw = world.headYaw();
+  const double nose = 0.5 * body.link_length;
+  geometry_msgs::TransformStamped transform;
+  transform.header.frame_id = world_frame;
+  transform.header.stamp = stamp;
+  transform.child_frame_id = scan_frame;
+  transform.transform.translation.x = world.headX() + nose * std::cos(yaw);
+  transform.transform.translation.y = world.headY() + nose * std::sin(yaw);
+  transform.transform.translation.z = 0.5 * body.link_height;
+  transform.transform.rotation.z = std::sin(0.5 * yaw);
+  transform.transform.rotation.w = std::cos(0.5 * yaw);
+  return transform;
+}
+
+void SnakeDisplay::publishScan(const SnakeTask& task, const SnakeWorld& world, const ros::Time& stamp)
+{
+  tf_broadcaster_.sendTransform(scanTransform(world, body_, world_frame_, scan_frame_, stamp));
+  if (scan_pub_.getNumSubscribers() == 0)
+    return;
+  const RangeSensorConfig& sensor = task.config().range_sensor;
+  scan_pub_.publish(laserScanMessage(sensor, world.rangeScan(sensor), scan_frame_, stamp));
 }
 
 visualization_msgs::MarkerArray SnakeDisplay::makeMarkers(const SnakeWorld& world, double goal_x, double goal_y,

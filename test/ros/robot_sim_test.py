@@ -14,10 +14,11 @@ import actionlib
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import PoseStamped, TransformStamped
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from std_msgs.msg import Bool
 from std_srvs.srv import Trigger
+from tf2_msgs.msg import TFMessage
 
 from snake_ddqn.msg import RobotControllerStatus
 from snake_ddqn.srv import ResetEpisode
@@ -129,6 +130,62 @@ class RobotSimTest(unittest.TestCase):
         self.assertTrue(wait_wall(lambda: self.client.get_state() not in (GoalStatus.PENDING, GoalStatus.ACTIVE),
                                   WALL_TIMEOUT))
         self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text())
+
+    def wait_done(self, client):
+        return wait_wall(lambda: client.get_state() not in (GoalStatus.PENDING, GoalStatus.ACTIVE), WALL_TIMEOUT)
+
+    def test_5_a_second_goal_preempts_the_first(self):
+        _, first = self.goal(4)
+        del self.statuses[:]
+        self.client.send_goal(first)
+        self.assertTrue(wait_wall(lambda: self.last_status() and self.last_status().actions >= 1, WALL_TIMEOUT))
+        other = actionlib.SimpleActionClient('move_base', MoveBaseAction)
+        self.assertTrue(wait_wall(lambda: other.wait_for_server(rospy.Duration(0.1)), 30.0))
+        second = MoveBaseGoal()
+        second.target_pose = first.target_pose
+        other.send_goal(second)
+        self.assertTrue(wait_wall(lambda: self.client.get_state() == GoalStatus.PREEMPTED, 10.0),
+                        self.client.get_goal_status_text())
+        self.assertTrue(self.wait_done(other))
+        self.assertEqual(other.get_state(), GoalStatus.SUCCEEDED, other.get_goal_status_text())
+
+    def test_6_a_goal_on_move_base_simple_goal_is_reached(self):
+        episode, _ = self.goal(5)
+        del self.statuses[:]
+        publisher = rospy.Publisher('move_base_simple/goal', PoseStamped, queue_size=1, latch=True)
+        goal = PoseStamped()
+        goal.header.frame_id = 'odom'
+        goal.pose.position = episode.goal
+        goal.pose.orientation.w = 1.0
+        publisher.publish(goal)
+        self.assertTrue(wait_wall(lambda: self.last_status() and self.last_status().state == 'succeeded',
+                                  WALL_TIMEOUT), self.last_status())
+        self.assertAlmostEqual(self.last_status().goal.x, episode.goal.x, places=9)
+        publisher.unregister()
+
+    def test_7_a_goal_in_another_frame_goes_through_tf(self):
+        # A lab frame 1 m along x and 2 m along y from odom, turned by 90 deg: the lab point (a, b) is the odom
+        # point (1 - b, 2 + a).
+        episode, _ = self.goal(6)
+        tf_static = rospy.Publisher('/tf_static', TFMessage, queue_size=1, latch=True)
+        lab = TransformStamped()
+        lab.header.frame_id = 'odom'
+        lab.child_frame_id = 'lab'
+        lab.transform.translation.x, lab.transform.translation.y = 1.0, 2.0
+        lab.transform.rotation.z, lab.transform.rotation.w = math.sin(math.pi / 4), math.cos(math.pi / 4)
+        tf_static.publish(TFMessage(transforms=[lab]))
+        time.sleep(1.0)
+        del self.statuses[:]
+        goal = MoveBaseGoal()
+        goal.target_pose.header.frame_id = 'lab'
+        goal.target_pose.pose.position.x = episode.goal.y - 2.0
+        goal.target_pose.pose.position.y = 1.0 - episode.goal.x
+        goal.target_pose.pose.orientation.w = 1.0
+        self.client.send_goal(goal)
+        self.assertTrue(self.wait_done(self.client))
+        self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text())
+        self.assertAlmostEqual(self.last_status().goal.x, episode.goal.x, places=9)
+        self.assertAlmostEqual(self.last_status().goal.y, episode.goal.y, places=9)
 
 
 if __name__ == '__main__':

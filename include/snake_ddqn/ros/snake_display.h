@@ -3,7 +3,9 @@
 #ifndef SNAKE_DDQN_ROS_SNAKE_DISPLAY_H
 #define SNAKE_DDQN_ROS_SNAKE_DISPLAY_H
 
+#include <geometry_msgs/TransformStamped.h>
 #include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -30,6 +32,15 @@ namespace snake_ddqn
 /// sensor in scan_frame: the TF world_frame -> scan_frame at the head's nose, turned by the head's yaw only,
 /// as the fan is horizontal) and the obstacles in snake/markers. Every other message is in world_frame; all
 /// are stamped with the node's SimClock.
+/// The range sensor's reading `ranges` [m] as a LaserScan in `frame` (+Inf: nothing within range_max, REP 117).
+sensor_msgs::LaserScan laserScanMessage(const RangeSensorConfig& sensor, const std::vector<double>& ranges,
+                                        const std::string& frame, const ros::Time& stamp);
+/// The TF `world_frame` -> `scan_frame` of `world`'s head: at its nose, half a link high, turned by the head's
+/// yaw only (the fan is horizontal).
+geometry_msgs::TransformStamped scanTransform(const SnakeWorld& world, const SnakeBodyConfig& body,
+                                              const std::string& world_frame, const std::string& scan_frame,
+                                              const ros::Time& stamp);
+
 class SnakeDisplay
 {
 public:

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "snake_ddqn/ros/node_main.h"
+#include "snake_ddqn/ros/snake_display.h"
 #include "snake_ddqn/ros/snake_urdf.h"
 
 namespace snake_ddqn
@@ -38,7 +39,7 @@ RobotSimNode::RobotSimNode(const ros::NodeHandle& nh, const RobotSimNodeParams& 
 }
 
 bool RobotSimNode::setCommand(const std::vector<std::string>& names, const std::vector<double>& positions,
-                              const std::vector<double>& velocities)
+                              const std::vector<double>& velocities, const ros::Time& answers)
 {
   const std::size_t count = joint_names_.size();
   std::vector<double> robot_positions(count), robot_velocities(count, 0.0);
@@ -65,6 +66,10 @@ bool RobotSimNode::setCommand(const std::vector<std::string>& names, const std::
   std::vector<double> model = joints_.toModel(robot_positions);
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    // Lockstep: a stamped command answers the state of its stamp; one for an earlier state (sent again after
+    // a state was repeated) would be a second step of the same moment.
+    if (params_.mode == "lockstep" && !answers.isZero() && answers != clock_.stamp())
+      return false;
     targets_ = model;
     for (std::size_t k = 0; k < count; ++k)
       velocities_[k] = robot_velocities[k] * joints_.joints()[k].sign;
@@ -78,12 +83,12 @@ void RobotSimNode::onTrajectory(const trajectory_msgs::JointTrajectory::ConstPtr
 {
   if (msg->points.empty())
     return;
-  setCommand(msg->joint_names, msg->points.front().positions, msg->points.front().velocities);
+  setCommand(msg->joint_names, msg->points.front().positions, msg->points.front().velocities, msg->header.stamp);
 }
 
 void RobotSimNode::onArray(const std_msgs::Float64MultiArray::ConstPtr& msg)
 {
-  setCommand({}, msg->data, {});
+  setCommand({}, msg->data, {}, ros::Time());
 }
 
 bool RobotSimNode::onReset(snake_ddqn::ResetEpisode::Request& request, snake_ddqn::ResetEpisode::Response& response)
@@ -151,22 +156,8 @@ void RobotSimNode::publishState()
     head.transform.rotation = pose.pose.orientation;
     if (scan_pub_)
     {
-      const RangeSensorConfig& sensor = params_.task.range_sensor;
-      const double nose = 0.5 * params_.snake.body.link_length;
-      scan_link.header = pose.header;
-      scan_link.child_frame_id = scan_frame_;
-      scan_link.transform.translation.x = world.headX() + nose * std::cos(yaw);
-      scan_link.transform.translation.y = world.headY() + nose * std::sin(yaw);
-      scan_link.transform.rotation = pose.pose.orientation;
-      scan.header.stamp = stamp;
-      scan.header.frame_id = scan_frame_;
-      const double fov = sensor.field_of_view * M_PI / 180.0;
-      scan.angle_min = static_cast<float>(-0.5 * fov);
-      scan.angle_max = static_cast<float>(0.5 * fov);
-      scan.angle_increment = static_cast<float>(fov / (sensor.rays - 1));
-      scan.range_max = static_cast<float>(sensor.range_max);
-      for (double range : world.rangeScan(sensor))
-        scan.ranges.push_back(static_cast<float>(range));  // +Inf: nothing within range_max (REP 117)
+      scan_link = scanTransform(world, params_.snake.body, params_.world_frame, scan_frame_, stamp);
+      scan = laserScanMessage(params_.task.range_sensor, world.rangeScan(params_.task.range_sensor), scan_frame_, stamp);
     }
   }
   // The pose (and scan) before the joint states: a controller that ticks on joint states has them first.
@@ -190,15 +181,29 @@ void RobotSimNode::run(const std::function<bool()>& should_stop)
   publishState();
   const double dt = params_.snake.physics.time_step;
   auto next = std::chrono::steady_clock::now();
+  int idle_waits = 0;
   while (ros::ok() && !should_stop())
   {
     if (params_.mode == "lockstep")
     {
-      std::unique_lock<std::mutex> lock(mutex_);
-      // A step per command; without one the robot's time stands still (checked every 0.1 s for a stop).
-      if (!command_arrived_.wait_for(lock, std::chrono::milliseconds(100), [this] { return commands_ > stepped_commands_; }))
+      bool commanded = false;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        // A step per command; without one the robot's time stands still (checked every 0.1 s for a stop).
+        commanded = command_arrived_.wait_for(lock, std::chrono::milliseconds(100),
+                                              [this] { return commands_ > stepped_commands_; });
+        if (commanded)
+          stepped_commands_ = commands_;
+      }
+      if (!commanded)
+      {
+        // The state again every 0.5 s: a command or a state lost before a connection was up (a controller
+        // that started after us, a goal sent at once) would otherwise leave both waiting for ever.
+        if (++idle_waits % 5 == 0)
+          publishState();
         continue;
-      stepped_commands_ = commands_;
+      }
+      idle_waits = 0;
     }
     else
     {

@@ -42,9 +42,10 @@ public:
 private:
   void onTrajectory(const trajectory_msgs::JointTrajectory::ConstPtr& msg);
   void onArray(const std_msgs::Float64MultiArray::ConstPtr& msg);
-  /// A command in the robot's joints; false (and a throttled warning) for one that does not fit them.
+  /// A command in the robot's joints, answering the state stamped `answers` (zero: any); false (and a
+  /// throttled warning) for one that does not fit them, false for one answering an earlier state in lockstep.
   bool setCommand(const std::vector<std::string>& names, const std::vector<double>& positions,
-                  const std::vector<double>& velocities);
+                  const std::vector<double>& velocities, const ros::Time& answers);
   bool onReset(snake_ddqn::ResetEpisode::Request& request, snake_ddqn::ResetEpisode::Response& response);
   /// One physics step with the last command; then the robot's outputs.
   void step();
