@@ -160,7 +160,9 @@ set_source_files_properties(src/agent/ddqn_agent.cpp PROPERTIES COMPILE_OPTIONS 
 # The programs and tests whose sources include torch/torch.h (through the agent's headers) share one more
 # precompiled torch.h, built as they are compiled (no -fPIC, no export macro, which GCC's checks of a
 # precompiled header require to match the library's): seven sources parsed it each, 15-20 s apiece.
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/torch_pch.cpp "// the precompiled torch.h of snake_ddqn_reuse_torch_pch\n")
+# file(CONFIGURE) rewrites it only when its text changes: file(WRITE) at every configure (catkin_make with -D
+# arguments configures again) made its object compile again, half a minute under the sanitizers.
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/torch_pch.cpp CONTENT "// the precompiled torch.h of snake_ddqn_reuse_torch_pch\n")
 add_library(snake_ddqn_torch_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/torch_pch.cpp)
 # Only usage requirements: the definitions and include directories libtorch gives its users.
 target_link_libraries(snake_ddqn_torch_pch PRIVATE ${TORCH_LIBRARIES})
