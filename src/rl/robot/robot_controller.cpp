@@ -61,8 +61,7 @@ void validateRobotControllerConfig(const RobotControllerConfig& config, const Ta
 
 RobotController::RobotController(const SnakeConfig& snake, const GaitConfig& gaits, const TaskConfig& task,
                                  Policy& policy, RobotControllerConfig config, std::vector<JointMapping> joints)
-  : snake_(snake)
-  , task_(task)
+  : task_(task)
   , policy_(policy)
   , config_((validateRobotControllerConfig(config, task), config))
   , tolerance_(config.goal_tolerance == 0.0 ? task.goal_radius : config.goal_tolerance)

@@ -112,7 +112,6 @@ private:
   bool decide(long long due, long long k, const HeadPose& pose);
   const std::vector<double>* scanFor(double stamp) const;
 
-  SnakeConfig snake_;
   TaskConfig task_;
   Policy& policy_;
   RobotControllerConfig config_;
