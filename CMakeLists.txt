@@ -95,6 +95,7 @@ add_library(snake_ddqn_sim
   src/sim/snake_world.cpp
   src/sim/momentum_correction.cpp
   src/sim/snake_simulator.cpp
+  src/sim/lab_faults.cpp
 )
 target_include_directories(snake_ddqn_sim PUBLIC include ${BULLET_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 target_link_libraries(snake_ddqn_sim PUBLIC snake_ddqn_common ${BULLET_LIBRARIES})
@@ -351,6 +352,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_obstacle_world test/test_obstacle_world.cpp)
   target_link_libraries(test_obstacle_world snake_ddqn_sim GTest::gtest_main)
   target_compile_definitions(test_obstacle_world PRIVATE ${SNAKE_DDQN_TEST_DEFS})
+  catkin_add_gtest(test_lab_faults test/test_lab_faults.cpp)
+  target_link_libraries(test_lab_faults snake_ddqn_sim GTest::gtest_main)
+  target_compile_options(test_lab_faults PRIVATE ${SNAKE_DDQN_WARNINGS})
 
   foreach(core_test test_state_encoding test_replay_memory test_agent_config test_snake_task test_run_directory
           test_training_log test_run_config test_cli test_terrain_sweep test_terrain_randomisation

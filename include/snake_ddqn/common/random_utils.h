@@ -2,6 +2,7 @@
 #ifndef SNAKE_DDQN_COMMON_RANDOM_UTILS_H
 #define SNAKE_DDQN_COMMON_RANDOM_UTILS_H
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <stdexcept>
@@ -34,6 +35,14 @@ inline double uniform01(std::mt19937_64& rng)
 inline double uniformReal(std::mt19937_64& rng, double lo, double hi)
 {
   return lo + (hi - lo) * uniform01(rng);
+}
+
+/// Standard normal (Box-Muller from two uniform01 draws; the same numbers on every standard library).
+inline double standardNormal(std::mt19937_64& rng)
+{
+  const double u1 = 1.0 - uniform01(rng);  // in (0, 1]: log(u1) is finite
+  const double u2 = uniform01(rng);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.14159265358979323846 * u2);
 }
 
 /// Uniform integer in [0, n), unbiased (rejection of the incomplete last block).
