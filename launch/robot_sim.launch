@@ -13,6 +13,7 @@
   <arg name="model" default=""/>
   <arg name="mode" default="lockstep" doc="lockstep (a physics step per command) | real_time"/>
   <arg name="command_type" default="trajectory"/>
+  <arg name="faults" default="" doc="a file of a lab's faults for the stand-in (e.g. $(find snake_ddqn)/config/faults/lab.yaml); empty: none"/>
   <arg name="rviz" default="false"/>
   <arg name="output" default="screen"/>
   <arg name="ros_hostname" default="$(eval optenv('ROS_HOSTNAME', optenv('ROS_IP', 'localhost')))"
@@ -23,6 +24,7 @@
   <node pkg="snake_ddqn" type="snake_robot_sim" name="snake_robot_sim" output="$(arg output)" required="true">
     <rosparam file="$(find snake_ddqn)/config/tasks/$(arg task).yaml" command="load"/>
     <param name="mode" type="str" value="$(arg mode)"/>
+    <rosparam if="$(eval arg('faults') != '')" file="$(arg faults)" command="load" ns="faults"/>
     <param if="$(eval arg('terrain') != '')" name="terrain" type="str" value="$(arg terrain)"/>
     <param if="$(eval arg('map') != '')" name="task/obstacles" type="str" value="$(arg map)"/>
     <param if="$(eval arg('model') != '')" name="model" type="str" value="$(arg model)"/>

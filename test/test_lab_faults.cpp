@@ -17,7 +17,7 @@ constexpr int kJoints = 3;
 
 MeasuredPose truthAt(long long step)
 {
-  return MeasuredPose{ step, 0.01 * step, -0.02 * step, 0.001 * step };
+  return MeasuredPose{ step, kTimeStep * step, 0.01 * step, -0.02 * step, 0.001 * step };
 }
 
 TEST(LabFaults, WithEveryFaultOffPosesAndCommandsPassUnchanged)
@@ -54,6 +54,24 @@ TEST(LabFaults, APoseCapturedAtTArrivesAtTPlusTheLatency)
   }
   faults.reset(0, std::vector<double>(kJoints, 0.0));
   EXPECT_FALSE(faults.pose(truthAt(0)).has_value()) << "a reset drops the poses in flight";
+}
+
+TEST(LabFaults, APoseRateBelowThePhysicsRateCapturesEveryKthStep)
+{
+  LabFaultsConfig config;
+  config.pose_rate = 30.0;  // [Hz]: every 4th step of 120 Hz
+  config.pose_latency = 0.025;  // 3 steps
+  LabFaults faults(config, kTimeStep, kJoints);
+  for (long long step = 0; step < 40; ++step)
+  {
+    const auto arrived = faults.pose(truthAt(step));
+    EXPECT_EQ(arrived.has_value(), step % 4 == 3) << "step " << step;
+    if (arrived)
+    {
+      EXPECT_EQ(arrived->step, step - 3);
+      EXPECT_EQ(arrived->time, kTimeStep * (step - 3));
+    }
+  }
 }
 
 TEST(LabFaults, TheNoiseHasTheSetSpreadAndIsSeeded)
@@ -157,7 +175,7 @@ TEST(LabFaults, AStuckJointHoldsItsTargetFromItsTime)
 TEST(LabFaults, ConfigIsReadAndBadValuesNamed)
 {
   ConfigReader reader(YAML::Load("{pose_latency: 0.1, pose_drop_rate: 0.2, stuck_joint: 2, seed: 9}"), "faults");
-  const LabFaultsConfig config = labFaultsConfigFrom(reader, kJoints);
+  const LabFaultsConfig config = labFaultsConfigFrom(reader, kJoints, kTimeStep);
   EXPECT_EQ(config.pose_latency, 0.1);
   EXPECT_EQ(config.pose_drop_rate, 0.2);
   EXPECT_EQ(config.stuck_joint, 2);
@@ -171,7 +189,7 @@ TEST(LabFaults, ConfigIsReadAndBadValuesNamed)
     ConfigReader bad(YAML::Load(yaml), "faults");
     try
     {
-      labFaultsConfigFrom(bad, kJoints);
+      labFaultsConfigFrom(bad, kJoints, kTimeStep);
     }
     catch (const ConfigError& e)
     {
@@ -183,6 +201,8 @@ TEST(LabFaults, ConfigIsReadAndBadValuesNamed)
   EXPECT_NE(refused("{stuck_joint: 3}").find("stuck_joint"), std::string::npos);
   EXPECT_NE(refused("{stuck_joint: 3}").find("0 to 2"), std::string::npos);
   EXPECT_NE(refused("{pose_latncy: 0.1}").find("did you mean 'pose_latency'"), std::string::npos);
+  EXPECT_NE(refused("{pose_rate: 50}").find("120 Hz) divided by a whole number"), std::string::npos);
+  EXPECT_NE(refused("{pose_rate: 240}").find("pose_rate"), std::string::npos);
   EXPECT_NE(refused("{pose_noise_position: -0.01}").find("pose_noise_position"), std::string::npos);
 }
 

@@ -350,8 +350,11 @@ RobotSimNodeParams robotSimNodeParamsFromYaml(const YAML::Node& ns, const std::s
   readCommon(reader, ns, ns_name, defaults, p);
   readFields(reader, robotSimFields(), p);
   p.joints = readJointMap(reader, p, context);
+  ConfigReader faults = reader.child("faults");
+  p.faults = labFaultsConfigFrom(faults, p.snake.jointCount(), p.snake.physics.time_step);
   reader.finish();
   addAll(p.node_values, fieldsToYaml(robotSimFields(), p));
+  p.node_values["faults"] = labFaultsConfigToYaml(p.faults);
   return p;
 }
 

@@ -1,6 +1,8 @@
 #include "snake_ddqn/sim/lab_faults.h"
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "snake_ddqn/common/config_fields.h"
@@ -14,6 +16,7 @@ const FieldTable<LabFaultsConfig>& labFaultsFields()
 {
   using F = LabFaultsConfig;
   static const FieldTable<F> table = {
+    field("pose_rate", &F::pose_rate, 0.0, 1e6, "Hz", "of the motion capture, dividing the physics rate; 0: every step"),
     field("pose_noise_position", &F::pose_noise_position, 0.0, 1.0, "m", "standard deviation of x and y, each"),
     field("pose_noise_yaw", &F::pose_noise_yaw, 0.0, M_PI, "rad", "standard deviation of the yaw"),
     field("pose_latency", &F::pose_latency, 0.0, 10.0, "s", "from a pose's capture to its arrival"),
@@ -36,7 +39,7 @@ constexpr std::uint64_t kDropStream = 2;
 
 bool LabFaultsConfig::anyPoseFault() const
 {
-  return pose_noise_position > 0.0 || pose_noise_yaw > 0.0 || pose_latency > 0.0 || pose_drop_rate > 0.0 ||
+  return pose_rate > 0.0 || pose_noise_position > 0.0 || pose_noise_yaw > 0.0 || pose_latency > 0.0 || pose_drop_rate > 0.0 ||
          pose_stops_after >= 0.0;
 }
 
@@ -45,10 +48,20 @@ bool LabFaultsConfig::anyCommandFault() const
   return command_latency > 0.0 || servo_time_constant > 0.0 || stuck_joint >= 0;
 }
 
-LabFaultsConfig labFaultsConfigFrom(ConfigReader& faults, int joint_count)
+LabFaultsConfig labFaultsConfigFrom(ConfigReader& faults, int joint_count, double time_step)
 {
   LabFaultsConfig config;
   readFields(faults, labFaultsFields(), config);
+  if (config.pose_rate > 0.0)
+  {
+    std::ostringstream physics_rate;
+    physics_rate << std::setprecision(6) << 1.0 / time_step;
+    const double steps_per_pose = 1.0 / (config.pose_rate * time_step);
+    if (steps_per_pose < 1.0 - 1e-9 || std::abs(steps_per_pose - std::round(steps_per_pose)) > 1e-6)
+      faults.fail("pose_rate", doubleToYamlText(config.pose_rate),
+                  "0 (every physics step) or the physics rate (" + physics_rate.str() +
+                      " Hz) divided by a whole number");
+  }
   if (config.stuck_joint >= joint_count)
     faults.fail("stuck_joint", std::to_string(config.stuck_joint),
                 "-1 (none) or a joint of the snake, 0 to " + std::to_string(joint_count - 1));
@@ -95,17 +108,11 @@ std::optional<MeasuredPose> LabFaults::pose(const MeasuredPose& truth)
 {
   if (!config_.anyPoseFault())
     return truth;
-  // Every capture draws its noise and its drop, whether it arrives or not: the draws of a step do not
+  const bool captured = config_.pose_rate <= 0.0 || truth.step % stepsOf(1.0 / config_.pose_rate) == 0;
+  // Every capture draws its noise and its drop, whether it arrives or not: the draws of a capture do not
   // depend on what was dropped before.
-  MeasuredPose measured = truth;
-  const double dx = standardNormal(noise_rng_), dy = standardNormal(noise_rng_), dyaw = standardNormal(noise_rng_);
-  measured.x += config_.pose_noise_position * dx;
-  measured.y += config_.pose_noise_position * dy;
-  measured.yaw = std::remainder(measured.yaw + config_.pose_noise_yaw * dyaw, 2.0 * M_PI);
-  const bool dropped = uniform01(drop_rng_) < config_.pose_drop_rate;
-  const bool stopped = config_.pose_stops_after >= 0.0 && truth.step >= stepsOf(config_.pose_stops_after);
-  if (!dropped && !stopped)
-    poses_in_flight_.push_back(measured);
+  if (captured)
+    capture(truth);
   // A fixed latency keeps the stream in order: at most one capture arrives per step.
   const long long latency = stepsOf(config_.pose_latency);
   std::optional<MeasuredPose> arrived;
@@ -115,6 +122,19 @@ std::optional<MeasuredPose> LabFaults::pose(const MeasuredPose& truth)
     poses_in_flight_.pop_front();
   }
   return arrived;
+}
+
+void LabFaults::capture(const MeasuredPose& truth)
+{
+  MeasuredPose measured = truth;
+  const double dx = standardNormal(noise_rng_), dy = standardNormal(noise_rng_), dyaw = standardNormal(noise_rng_);
+  measured.x += config_.pose_noise_position * dx;
+  measured.y += config_.pose_noise_position * dy;
+  measured.yaw = std::remainder(measured.yaw + config_.pose_noise_yaw * dyaw, 2.0 * M_PI);
+  const bool dropped = uniform01(drop_rng_) < config_.pose_drop_rate;
+  const bool stopped = config_.pose_stops_after >= 0.0 && truth.step >= stepsOf(config_.pose_stops_after);
+  if (!dropped && !stopped)
+    poses_in_flight_.push_back(measured);
 }
 
 void LabFaults::command(long long step, const std::vector<double>& positions, const std::vector<double>& velocities)

@@ -13,6 +13,7 @@
 #include "snake_ddqn/rl/robot/robot_controller.h"
 #include "snake_ddqn/rl/task/evaluator.h"  // EvaluationConfig
 #include "snake_ddqn/rl/training/run_config.h"
+#include "snake_ddqn/sim/lab_faults.h"
 
 namespace snake_ddqn
 {
@@ -97,6 +98,7 @@ struct RobotSimNodeParams : CommonNodeParams
   /// the latest command).
   std::string mode = "lockstep";
   std::vector<JointMapping> joints;   ///< ~joint_names, ~joint_signs, ~joint_offsets (the robot's joints)
+  LabFaultsConfig faults;             ///< ~faults: a lab's faults on the pose stream and the servos; none by default
 };
 /// Reads and validates train_node's private namespace `ns` (a mapping, or null when empty). `ns_name`
 /// (e.g. "/train_node") names it in errors, which say "~<key>" and what was expected. Throws ConfigError

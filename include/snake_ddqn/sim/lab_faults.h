@@ -21,6 +21,7 @@ namespace snake_ddqn
 /// Every fault off by default. Times are rounded to whole physics steps (LabFaults::stepsOf).
 struct LabFaultsConfig
 {
+  double pose_rate = 0.0;            ///< [Hz] of the motion capture, a whole divisor of the physics rate; 0: every step
   double pose_noise_position = 0.0;  ///< [m], standard deviation of the x and y errors (each)
   double pose_noise_yaw = 0.0;       ///< [rad], standard deviation of the yaw error
   double pose_latency = 0.0;         ///< [s] from a pose's stamp (its capture) to its arrival
@@ -37,16 +38,19 @@ struct LabFaultsConfig
 };
 
 /// Reads `faults` (a mapping, or absent/null for none) with unknown keys refused; `joint_count` bounds
-/// stuck_joint. Throws ConfigError naming the key, its value and what was expected.
-LabFaultsConfig labFaultsConfigFrom(ConfigReader& faults, int joint_count);
+/// stuck_joint, `time_step` [s] (the physics step) the pose rate. Throws ConfigError naming the key, its
+/// value and what was expected.
+LabFaultsConfig labFaultsConfigFrom(ConfigReader& faults, int joint_count, double time_step);
 /// The values in effect, as labFaultsConfigFrom reads them back.
 YAML::Node labFaultsConfigToYaml(const LabFaultsConfig& config);
 
 /// One planar pose as motion capture gives it: the head's position [m] and yaw [rad] in the world frame,
-/// stamped with its capture time in physics steps since the episode's start.
+/// stamped with its capture: the physics steps since the episode's start, and the time [s] on the caller's
+/// clock (passed through unchanged).
 struct MeasuredPose
 {
   long long step = 0;
+  double time = 0.0;
   double x = 0.0, y = 0.0, yaw = 0.0;
 };
 
@@ -65,8 +69,9 @@ public:
   /// A new episode: nothing in flight, the draws of `episode_seed`, the servos at `initial` (zero velocity).
   void reset(std::uint64_t episode_seed, const std::vector<double>& initial);
 
-  /// The pose captured now (its step is this episode's step count); returns the pose that arrives now,
-  /// if any: with latency one captured earlier, with noise as measured, none when dropped or stopped.
+  /// The true pose now (its step is this episode's step count; steps in increasing order, one call each);
+  /// returns the pose that arrives now, if any: with latency one captured earlier, with noise as measured,
+  /// none between captures at a lower pose rate, when dropped or when the stream has stopped.
   std::optional<MeasuredPose> pose(const MeasuredPose& truth);
 
   /// A command arriving at physics step `step` of the episode (the servos act on it command_latency later).
@@ -80,6 +85,8 @@ public:
   const LabFaultsConfig& config() const { return config_; }
 
 private:
+  /// A capture's noise and drop; into the poses in flight unless dropped or stopped.
+  void capture(const MeasuredPose& truth);
   struct PendingCommand
   {
     long long effective_step;

@@ -21,12 +21,12 @@ RobotSimNode::RobotSimNode(const ros::NodeHandle& nh, const RobotSimNodeParams& 
   , params_(params)
   , task_(makeTask(params))
   , joints_(params.joints, JointLimits{})
-  , targets_(static_cast<std::size_t>(params.snake.jointCount()), 0.0)
-  , velocities_(targets_.size(), 0.0)
+  , faults_(params.faults, params.snake.physics.time_step, params.snake.jointCount())
   , clock_(true)
   , scan_frame_(scanFrame(params.base_frame))
 {
   task_->reset(0);
+  measurePose();
   for (const JointMapping& joint : params_.joints)
     joint_names_.push_back(joint.name);
   joint_states_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
@@ -70,9 +70,9 @@ bool RobotSimNode::setCommand(const std::vector<std::string>& names, const std::
     // a state was repeated) would be a second step of the same moment.
     if (params_.mode == "lockstep" && !answers.isZero() && answers != clock_.stamp())
       return false;
-    targets_ = model;
     for (std::size_t k = 0; k < count; ++k)
-      velocities_[k] = robot_velocities[k] * joints_.joints()[k].sign;
+      robot_velocities[k] *= joints_.joints()[k].sign;
+    faults_.command(episode_step_, model, robot_velocities);
     ++commands_;
   }
   command_arrived_.notify_all();
@@ -97,8 +97,9 @@ bool RobotSimNode::onReset(snake_ddqn::ResetEpisode::Request& request, snake_ddq
     std::lock_guard<std::mutex> lock(mutex_);
     response.episode_seed = episodeSeed(request.seed, static_cast<int>(request.episode));
     task_->reset(response.episode_seed);
-    std::fill(targets_.begin(), targets_.end(), 0.0);
-    std::fill(velocities_.begin(), velocities_.end(), 0.0);
+    faults_.reset(response.episode_seed, std::vector<double>(joint_names_.size(), 0.0));
+    episode_step_ = 0;
+    measurePose();
     stepped_commands_ = commands_;  // a command sent before the reset does not step the new episode
     const HeadPose head = task_->headPose();
     response.start.position.x = head.x;
@@ -120,9 +121,20 @@ void RobotSimNode::step()
   SnakeWorld& world = task_->worldForExternalControl();
   if (world.blownUp())
     return;
-  world.setJointTargets(targets_, velocities_);
+  const ServoTargets acting = faults_.servo(episode_step_);
+  world.setJointTargets(acting.positions, acting.velocities);
   world.step();
   clock_.advance(world.snakeConfig().physics.time_step);
+  ++episode_step_;
+  measurePose();
+}
+
+void RobotSimNode::measurePose()
+{
+  // The planar pose: the head's position and its yaw (what motion capture gives of a marker on the head).
+  const SnakeWorld& world = task_->worldForExternalControl();
+  arrived_pose_ = faults_.pose(
+      MeasuredPose{ episode_step_, clock_.seconds(), world.headX(), world.headY(), world.headYaw() });
 }
 
 void RobotSimNode::publishState()
@@ -141,14 +153,16 @@ void RobotSimNode::publishState()
     joints.name = joint_names_;
     for (std::size_t k = 0; k < model.size(); ++k)
       joints.position.push_back(joints_.joints()[k].sign * model[k] + joints_.joints()[k].offset);
-    // The planar pose: the head's position and its yaw (what motion capture gives of a marker on the head).
-    const double yaw = world.headYaw();
-    pose.header.stamp = stamp;
-    pose.header.frame_id = params_.world_frame;
-    pose.pose.position.x = world.headX();
-    pose.pose.position.y = world.headY();
-    pose.pose.orientation.z = std::sin(0.5 * yaw);
-    pose.pose.orientation.w = std::cos(0.5 * yaw);
+    if (arrived_pose_)
+    {
+      // Stamped with its capture (late by the pose latency).
+      pose.header.stamp = arrived_pose_->step == episode_step_ ? stamp : ros::Time(arrived_pose_->time);
+      pose.header.frame_id = params_.world_frame;
+      pose.pose.position.x = arrived_pose_->x;
+      pose.pose.position.y = arrived_pose_->y;
+      pose.pose.orientation.z = std::sin(0.5 * arrived_pose_->yaw);
+      pose.pose.orientation.w = std::cos(0.5 * arrived_pose_->yaw);
+    }
     head.header = pose.header;
     head.child_frame_id = params_.base_frame;
     head.transform.translation.x = pose.pose.position.x;
@@ -161,10 +175,12 @@ void RobotSimNode::publishState()
     }
   }
   // The pose (and scan) before the joint states: a controller that ticks on joint states has them first.
-  pose_pub_.publish(pose);
+  const bool pose_arrived = !pose.header.frame_id.empty();
+  if (pose_arrived)
+    pose_pub_.publish(pose);
   // TF once per stamp (a reset republishes the state of the same moment; tf2 would warn of repeated data).
   const bool new_stamp = stamp != last_tf_stamp_;
-  if (new_stamp)
+  if (new_stamp && pose_arrived)
     tf_broadcaster_.sendTransform(head);
   if (scan_pub_)
   {

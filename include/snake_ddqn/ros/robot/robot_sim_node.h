@@ -5,7 +5,8 @@
 // pose as a motion-capture system gives it (geometry_msgs/PoseStamped on pose and the TF world_frame ->
 // base_frame) and, when the task has obstacles, the range sensor's sensor_msgs/LaserScan on scan (in
 // <prefix>scan_link, on TF). ~reset_episode (snake_ddqn/ResetEpisode, simulation only) places the snake, the
-// goal and the obstacles of an evaluation episode.
+// goal and the obstacles of an evaluation episode. ~faults (LabFaultsConfig) puts a lab's faults between the
+// snake and its controller: on the pose (topic and TF alike) and on the commands before the servos.
 #ifndef SNAKE_DDQN_ROS_ROBOT_ROBOT_SIM_NODE_H
 #define SNAKE_DDQN_ROS_ROBOT_ROBOT_SIM_NODE_H
 
@@ -18,6 +19,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,7 @@
 #include "snake_ddqn/rl/task/snake_task.h"
 #include "snake_ddqn/ros/node_params.h"
 #include "snake_ddqn/ros/sim_clock.h"
+#include "snake_ddqn/sim/lab_faults.h"
 
 namespace snake_ddqn
 {
@@ -47,8 +50,10 @@ private:
   bool setCommand(const std::vector<std::string>& names, const std::vector<double>& positions,
                   const std::vector<double>& velocities, const ros::Time& answers);
   bool onReset(snake_ddqn::ResetEpisode::Request& request, snake_ddqn::ResetEpisode::Response& response);
-  /// One physics step with the last command; then the robot's outputs.
+  /// One physics step with what the servos act on; then the pose that arrives after it.
   void step();
+  /// The pose of this step through the faults (stored for publishState, which may repeat it).
+  void measurePose();
   void publishState();
 
   ros::NodeHandle nh_;
@@ -57,8 +62,9 @@ private:
   JointCommandShaper joints_;  ///< the robot's joint map (its inverse turns commands into model angles)
   std::mutex mutex_;
   std::condition_variable command_arrived_;
-  std::vector<double> targets_;     ///< model angles [rad]
-  std::vector<double> velocities_;  ///< model joint velocities [rad/s]
+  LabFaults faults_;                ///< between the world and the controller (all off: pass-through)
+  long long episode_step_ = 0;      ///< physics steps since the episode's reset
+  std::optional<MeasuredPose> arrived_pose_;  ///< the pose that arrived at this step, if any
   long long commands_ = 0;          ///< commands received
   long long stepped_commands_ = 0;  ///< ... of which a lockstep step was taken
   SimClock clock_;
