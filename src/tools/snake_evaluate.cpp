@@ -65,8 +65,8 @@ Args parseArgs(int argc, char** argv)
             "FILE")
       .list("--overrides", args.run.override_files,
             "YAML file of run sections merged over the config files (repeatable: merged in order)")
-      .flag("--paths", args.paths, "also OUT/<policy>/<stem>_paths.yaml: each episode's head path (10 Hz), start, "
-                                   "goal and obstacles");
+      .flag("--paths", args.paths,
+            "also OUT/<policy>/<stem>_paths.yaml: each episode's actions, head path (10 Hz), start, goal and obstacles");
   cli.parse(argc, argv);
   args.evaluation.seed = static_cast<std::uint64_t>(seed);
   if (args.policies.empty())
@@ -100,6 +100,8 @@ public:
     (*episode_)["reached_goal"] = outcome.reached_goal;
     (*episode_)["steps"] = outcome.steps;
     (*episode_)["collision_steps"] = outcome.collision_steps;
+    (*episode_)["actions"] = outcome.actions;
+    (*episode_)["actions"].SetStyle(YAML::EmitterStyle::Flow);
     episodes_.push_back(*episode_);
     episode_.reset();
   }

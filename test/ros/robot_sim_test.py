@@ -5,6 +5,7 @@ controller/status. Under /use_sim_time the stand-in's clock moves only while com
 wait here is in wall time."""
 import csv
 import math
+import os
 import subprocess
 import tempfile
 import time
@@ -186,6 +187,36 @@ class RobotSimTest(unittest.TestCase):
         self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text())
         self.assertAlmostEqual(self.last_status().goal.x, episode.goal.x, places=9)
         self.assertAlmostEqual(self.last_status().goal.y, episode.goal.y, places=9)
+
+    def test_8_robot_eval_writes_the_usual_csvs_and_resumes(self):
+        # scripts/robot_eval.py on these nodes: two evaluation episodes over ROS, compared with snake_evaluate's.
+        script = os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..', 'scripts', 'robot_eval.py')
+        with tempfile.TemporaryDirectory() as out:
+            command = [script, '--attach', '--out', out, '--episodes', '2', '--compare']
+            done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
+            self.assertEqual(done.returncode, 0, done.stdout)
+            with open(out + '/checkpoint/mud_episodes.csv') as f:
+                rows = list(csv.DictReader(f))
+            self.assertEqual([r['episode'] for r in rows], ['1', '2'])
+            self.assertEqual([r['steps'] for r in rows], ['22', '15'])  # snake_evaluate's first two episodes
+            self.assertEqual([r['reached_goal'] for r in rows], ['1', '1'])
+            with open(out + '/checkpoint/mud_comparison.csv') as f:
+                self.assertEqual([r['same_actions'] for r in csv.DictReader(f)], ['1', '1'])
+            with open(out + '/checkpoint/mud_summary.csv') as f:
+                summary = next(csv.DictReader(f))
+            self.assertEqual((summary['episodes'], summary['successes'], summary['mean_steps']), ('2', '2', '18.5'))
+            # The same arguments again: nothing left to run, the files unchanged; other arguments: refused.
+            with open(out + '/checkpoint/mud_episodes.csv') as f:
+                before = f.read()
+            again = subprocess.run(command[:-1], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                   timeout=60)
+            self.assertEqual(again.returncode, 0, again.stdout)
+            with open(out + '/checkpoint/mud_episodes.csv') as f:
+                self.assertEqual(f.read(), before)
+            other = subprocess.run([script, '--attach', '--out', out, '--episodes', '2', '--seed', '7'],
+                                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60)
+            self.assertEqual(other.returncode, 2, other.stdout)
+            self.assertIn('seed: 2021, not 7', other.stdout)
 
 
 if __name__ == '__main__':

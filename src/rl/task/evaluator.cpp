@@ -138,6 +138,7 @@ EpisodeOutcome Evaluator::runSeededEpisode(std::uint64_t seed, const StopPredica
       throw std::logic_error("policy '" + policy_.name() + "' chose action " + std::to_string(action) +
                              " outside [0, " + std::to_string(environment_.actionCount()) + ")");
     StepResult result = environment_.step(action);
+    outcome.actions.push_back(action);
     ++outcome.steps;
     outcome.reward += result.reward;
     outcome.collision_steps += result.collided ? 1 : 0;

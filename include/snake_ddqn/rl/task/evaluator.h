@@ -109,6 +109,7 @@ struct EpisodeOutcome
   bool interrupted = false;    ///< cut short by a stop request: not a complete evaluation episode
   int collision_steps = 0;     ///< steps in which a link touched an obstacle
   bool ended_by_contact = false;  ///< ended by a contact (TaskConfig::terminate_on_contact); not reached
+  std::vector<int> actions;    ///< the actions taken, in order
 };
 
 /// The paper's Table II row of one terrain and policy.
