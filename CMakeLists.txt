@@ -413,6 +413,7 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/bad_params.test DEPENDENCIES train_node evaluate_node snake_controller)
     # The robot controller driving the stand-in over ROS: move_base, ~reset_episode, ~stop, cancel, emergency stop.
     add_rostest(test/ros/robot_sim.test DEPENDENCIES snake_controller snake_robot_sim snake_urdf snake_evaluate)
+    add_rostest(test/ros/robot_sim_faults.test DEPENDENCIES snake_controller snake_robot_sim snake_urdf)
     # The shipped train.launch and evaluate.launch themselves, run by roslaunch.
     add_rostest(test/ros/launch_files.test DEPENDENCIES train_node evaluate_node snake_urdf)
     # /clock from the simulation (use_sim_time:=true), one clock source only.

@@ -20,6 +20,7 @@ from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from std_msgs.msg import Bool
 from std_srvs.srv import Trigger
 from tf2_msgs.msg import TFMessage
+from trajectory_msgs.msg import JointTrajectory
 
 from snake_ddqn.msg import RobotControllerStatus
 from snake_ddqn.srv import ResetEpisode
@@ -49,6 +50,10 @@ class RobotSimTest(unittest.TestCase):
         cls.statuses = []
         cls.status_sub = rospy.Subscriber('controller/status', RobotControllerStatus, cls.statuses.append)
         cls.estop_pub = rospy.Publisher('emergency_stop', Bool, queue_size=1, latch=True)
+        cls.commands = []  # (stamp [s], positions) of every joint command
+        cls.command_sub = rospy.Subscriber(
+            'joint_trajectory', JointTrajectory,
+            lambda m: cls.commands.append((m.header.stamp.to_sec(), tuple(m.points[0].positions))), queue_size=10000)
 
     def goal(self, index):
         episode = self.reset(2021, index)  # Table II's evaluation seed
@@ -106,6 +111,14 @@ class RobotSimTest(unittest.TestCase):
         self.assertEqual(self.client.get_goal_status_text(), '~stop')
         self.assertTrue(wait_wall(lambda: self.last_status().state == 'stopped', 5.0))
         self.assertTrue(self.last_status().holding)
+        # Frozen within one command period: no command after the stop moves a joint.
+        stopped_at = self.last_status().header.stamp.to_sec()
+        time.sleep(0.5)
+        changes = [stamp for (stamp, positions), (_, before) in zip(self.commands[1:], self.commands)
+                   if positions != before]
+        self.assertTrue(changes)
+        print('~stop at %.4f s; the joint targets last changed at %.4f s' % (stopped_at, changes[-1]))
+        self.assertLessEqual(changes[-1], stopped_at + 1e-9)
 
     def test_3_a_cancelled_goal_is_preempted_and_held(self):
         _, goal = self.goal(2)
