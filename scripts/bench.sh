@@ -3,7 +3,8 @@
 # (src/tools/bench_*.cpp) and scripts (scripts/bench_*.py) several times, interleaved, and prints each figure
 # as the median over the repetitions; writes them to bench/results.md with the CPU model and the load.
 #   scripts/bench.sh            physics, environment, DDQN update, a short protocol run (overlapped and sequential),
-#                               memory soak to 100k steps (about 10 minutes on an idle machine)
+#                               memory soak to 100k steps, the robot controller's loop over ROS (about 11 minutes
+#                               on an idle machine)
 #   scripts/bench.sh --quick    the same with fewer repetitions and shorter runs, a 10k-step soak
 #   scripts/bench.sh --full     the default run plus the full paper protocol (662 training episodes on mud,
 #                               5 x 50 evaluation episodes; several minutes)
@@ -169,6 +170,12 @@ fi
 # 5. Resident memory over a long run (real task, one physics step per action).
 section "memory: training soak to $SOAK_STEPS environment steps" soak
 run "" "$BIN/bench_protocol" --config "$CFG" --mode soak --steps "$SOAK_STEPS" --out "$OUT_DIR"
+
+# 6. The robot controller's loop over ROS: snake_controller driving the stand-in in real time.
+ROBOT_EPISODES=3; [[ "$MODE" == quick ]] && ROBOT_EPISODES=1
+section "robot controller: $ROBOT_EPISODES real-time episodes of robot_sim.launch" robot
+run "" bash -c "source '$REPO/.catkin_ws/devel/setup.bash' && '$PY' '$REPO/scripts/bench_robot_controller.py' \
+  --episodes $ROBOT_EPISODES"
 
 meta loadavg_end "$(cut -d' ' -f1-3 /proc/loadavg | tr ' ' '/')"
 if [[ -s "$OUT_DIR/stderr.log" ]] && grep -qv "pybullet build time" "$OUT_DIR/stderr.log"; then

@@ -315,6 +315,22 @@ def main():
       f"peak {fmt(f.med('soak_hwm_mb'), 1)} MB; {fmt(f.med('soak_wall_s'), 1)} s for the soak.")
     w("")
 
+    # 6. robot controller
+    if f.has("robot_controller_cpu_percent"):
+        w("## 6. The robot controller's loop over ROS")
+        w("")
+        w("`snake_controller` driving the stand-in `snake_robot_sim` in wall-clock real time "
+          "(robot_sim.launch mode:=real_time, the shipped model, mud), a command every physics step; CPU time of "
+          "each process over the wall time of evaluation episodes (scripts/bench_robot_controller.py).")
+        w("")
+        w("| process | CPU [% of one core] |")
+        w("|---|---:|")
+        w(f"| snake_controller at {fmt(f.med('robot_command_rate_hz'))} commands/s | "
+          f"{fmt(f.med('robot_controller_cpu_percent'), 2)} |")
+        w(f"| snake_controller scaled to 100 commands/s | {fmt(f.med('robot_controller_cpu_percent_at_100hz'), 2)} |")
+        w(f"| snake_robot_sim (the Bullet snake, for comparison) | {fmt(f.med('robot_stand_in_cpu_percent'), 2)} |")
+        w("")
+
     # targets
     w("## Performance targets")
     w("")
@@ -347,6 +363,10 @@ def main():
     else:
         w(f"| resident memory flat | soak of {fmt(f.med('soak_steps'))} steps: too short for a slope (20k+ "
           "steps; the default run soaks 100k) | - |")
+    if f.has("robot_controller_cpu_percent_at_100hz"):
+        c = f.med("robot_controller_cpu_percent_at_100hz")
+        w(f"| the robot controller's loop <= 5 % of one core at 100 Hz commands | {fmt(c, 2)} % | "
+          f"{'yes' if c <= 5.0 else 'no'} |")
     w("")
 
     text = "\n".join(lines) + "\n"
