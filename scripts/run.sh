@@ -198,14 +198,14 @@ launch_cmd() {  # launch_cmd <port> <log> <launch file> <args...>: a roslaunch w
   local port="$1" log="$2"; shift 2
   echo "ROS_MASTER_URI=http://localhost:$port roslaunch -p $port snake_ddqn $*${MODEL:+ model:=$MODEL} > $log 2>&1"
 }
-# The evaluations run at a lower priority (nice 10) than the trainings: they take the cores the trainings
-# leave, so a training's rate stays what it is while it shares the cores with the other trainings only, and
-# progress.py's estimate from that rate holds (the baselines at full priority slowed the trainings 2-3
-# times until they ended). The evaluations' results do not depend on their priority.
-eval_launch_cmd() {  # eval_launch_cmd <port> <log> <launch file> <args...>
-  local port="$1" log="$2"; shift 2
-  echo "ROS_MASTER_URI=http://localhost:$port nice -n 10 roslaunch -p $port snake_ddqn $*${MODEL:+ model:=$MODEL} > $log 2>&1"
-}
+# The evaluations wait for every training of this machine (AFTER_TRAINING, an order-only prerequisite):
+# a training's rate is then what it is while it shares the cores with the other trainings only, and
+# progress.py's estimate from that rate holds. A lower priority does not do it: roslaunch starts each node
+# in a session of its own (setsid), and with the kernel's autogroups a nice value only counts within its
+# session; the baselines' ten evaluation nodes halved the trainings' rate for their first 4 minutes
+# (measured). The cores are as busy either way, and the evaluations' results do not depend on when they run.
+AFTER_TRAINING=" | train"
+[[ -z "$MACHINES_FILE" ]] || AFTER_TRAINING=""  # on several machines the evaluations run elsewhere
 # machine_cmd <job> <output dir> <input|-> <check> <port> <launch file> <args...>: the job on the machines
 # (scripts/machine_job.sh; @RUN@ in the arguments is the run directory on the machine), for the Makefile.
 machine_cmd() {
@@ -225,18 +225,18 @@ obstacle_eval_jobs() {
   shift 3
   for layout in $OBSTACLE_LAYOUTS; do
     target="$eval_dir/$layout/$policy/table.csv"
-    echo "$target: $prerequisite"
+    echo "$target: $prerequisite$AFTER_TRAINING"
     port=$((port + 1))
-    echo "	$(eval_launch_cmd $port "$OUT/logs/eval_$(basename "$(dirname "$eval_dir")")_${layout}_$policy.log" \
+    echo "	$(launch_cmd $port "$OUT/logs/eval_$(basename "$(dirname "$eval_dir")")_${layout}_$policy.log" \
       evaluate_all.launch task:=obstacles map:=$layout policy:=$policy "$@" episodes:="$EVAL_EPISODES" publish_rate:=0 \
       output_dir:="$eval_dir/$layout/$policy"${OVERRIDES:+ overrides:=$OVERRIDES}) && $(summaries_exist "$eval_dir/$layout/$policy")"
     eval_targets+=" $target"
   done
   for layout in $OBSTACLE_MAPS; do
     target="$eval_dir/$layout/$policy/${TRAIN_TERRAIN}_summary.csv"
-    echo "$target: $prerequisite"
+    echo "$target: $prerequisite$AFTER_TRAINING"
     port=$((port + 1))
-    echo "	$(eval_launch_cmd $port "$OUT/logs/eval_$(basename "$(dirname "$eval_dir")")_${layout}_$policy.log" \
+    echo "	$(launch_cmd $port "$OUT/logs/eval_$(basename "$(dirname "$eval_dir")")_${layout}_$policy.log" \
       evaluate.launch task:=obstacles map:=$layout terrain:=$TRAIN_TERRAIN policy:=$policy "$@" \
       episodes:="$EVAL_EPISODES" publish_rate:=0 output:=log output_dir:="$eval_dir/$layout/$policy"${OVERRIDES:+ overrides:=$OVERRIDES}); test -f $target"
     eval_targets+=" $target"
@@ -271,10 +271,10 @@ obstacle_eval_jobs() {
       obstacle_eval_jobs checkpoint "$dir/eval" "$dir/train/latest.pt" checkpoint:="$dir/train/best.pt"
       continue
     fi
-    echo "$dir/eval/checkpoint/table.csv: $dir/train/latest.pt"
+    echo "$dir/eval/checkpoint/table.csv: $dir/train/latest.pt$AFTER_TRAINING"
     port=$((port + 1))
     if [[ -z "$MACHINES_FILE" ]]; then
-      echo "	$(eval_launch_cmd $port "$OUT/logs/eval_seed_$seed.log" evaluate_all.launch policy:=checkpoint \
+      echo "	$(launch_cmd $port "$OUT/logs/eval_seed_$seed.log" evaluate_all.launch policy:=checkpoint \
         checkpoint:="$dir/train/best.pt" episodes:="$EVAL_EPISODES" publish_rate:=0 output_dir:="$dir/eval/checkpoint"${OVERRIDES:+ overrides:=$OVERRIDES}) && $(summaries_exist "$dir/eval/checkpoint")"
     else
       echo "	$(machine_cmd eval_seed_$seed seed_$seed/eval/checkpoint seed_$seed/train/best.pt \
@@ -293,10 +293,10 @@ obstacle_eval_jobs() {
       obstacle_eval_jobs "$policy" "$OUT/baselines/eval" ""
       continue
     fi
-    echo "$OUT/baselines/eval/$policy/table.csv:"
+    echo "$OUT/baselines/eval/$policy/table.csv:$AFTER_TRAINING"
     port=$((port + 1))
     if [[ -z "$MACHINES_FILE" ]]; then
-      echo "	$(eval_launch_cmd $port "$OUT/logs/eval_$policy.log" evaluate_all.launch policy:=$policy \
+      echo "	$(launch_cmd $port "$OUT/logs/eval_$policy.log" evaluate_all.launch policy:=$policy \
         episodes:="$EVAL_EPISODES" publish_rate:=0 output_dir:="$OUT/baselines/eval/$policy"${OVERRIDES:+ overrides:=$OVERRIDES}) && $(summaries_exist "$OUT/baselines/eval/$policy")"
     else
       echo "	$(machine_cmd eval_$policy baselines/eval/$policy - \
