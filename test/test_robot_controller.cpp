@@ -241,6 +241,31 @@ TEST(RobotController, InLockstepIsTheObstacleTaskBitForBitWithTheAvoidersScans)
   expectTheTasksEpisode(run, policy, 5);
 }
 
+TEST(RobotController, WaitsForTheScanOfADecisionsStampNotOnlyForAnOlderOne)
+{
+  // Over ROS the scan and the pose of a step come on separate topics: with only the previous step's scan in,
+  // a lockstep caller must wait (a decision on it would differ from the task's, read at the stamp).
+  const RunConfig run = runConfig("tasks/obstacles.yaml", "wall_gap");
+  ReactiveAvoiderPolicy policy;
+  RobotControllerConfig config;
+  config.scan_for_policy = true;
+  RobotController controller(run.snake, run.gaits, run.task, policy, config, urdfJoints(run.snake.jointCount()));
+  const double dt = controller.commandPeriod();
+  const std::vector<double> ranges(static_cast<std::size_t>(run.task.range_sensor.rays), 2.0);
+  controller.start(PlanePoint{ 3.0, 0.0 }, 10.0);
+  controller.addPose(StampedPose{ 10.0, HeadPose{ 0.0, 0.0, 0.0 } });
+  controller.addScan(10.0 - dt, ranges);
+  EXPECT_TRUE(controller.waitingForPose(10.0)) << "the scan of 10 s may still come";
+  controller.addScan(10.0, ranges);
+  EXPECT_FALSE(controller.waitingForPose(10.0));
+  controller.tick(10.0);
+  EXPECT_EQ(controller.status().actions, 1);
+  // The next decision, at 11 s: the pose is in, a scan of 11 s too; nothing to wait for.
+  controller.addPose(StampedPose{ 11.0, HeadPose{ 0.1, 0.0, 0.0 } });
+  controller.addScan(11.0, ranges);
+  EXPECT_FALSE(controller.waitingForPose(11.0));
+}
+
 TEST(RobotController, WithPoseLatencyDecidesOnThePosesOfItsGaitPhase)
 {
   // 100 ms (12 steps at 120 Hz) late: every decision switches the gait 12 steps late, each reads the pose

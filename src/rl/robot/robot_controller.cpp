@@ -138,7 +138,8 @@ bool RobotController::waitingForPose(double now) const
   if (k < next_decision_)
     return false;
   const double stamp = start_stamp_ + static_cast<double>(next_decision_) * dt_;
-  return !poses_.at(stamp, config_.pose_max_gap) || (usesRanges() && !scanFor(stamp));
+  const bool scan_behind = usesRanges() && (scans_.empty() || scans_.back().first < stamp - PoseBuffer::kSameStamp);
+  return !poses_.at(stamp, config_.pose_max_gap) || scan_behind;
 }
 
 bool RobotController::decide(long long due, long long k, const HeadPose& pose)
