@@ -50,6 +50,15 @@ struct PlanePoint
   double y = 0.0;  ///< [m]
 };
 
+/// Where the head is: its position [m] and heading [rad] in the world (the arena's) frame; the task, the
+/// robot controller, the map and the planner all take it in this form.
+struct HeadPose
+{
+  double x = 0.0;
+  double y = 0.0;
+  double yaw = 0.0;
+};
+
 /// An obstacle's pose at one instant (for display and tests).
 struct ObstaclePose
 {

@@ -19,14 +19,6 @@
 
 namespace snake_ddqn
 {
-/// Where the head is: its position [m] and heading [rad] in the world (the arena's) frame.
-struct HeadPose
-{
-  double x = 0.0;
-  double y = 0.0;
-  double yaw = 0.0;
-};
-
 /// The goal as the head sees it: beta, its bearing from the heading (Eq. 8) [deg] in [-180, 180], and its
 /// distance [m].
 struct GoalSighting
