@@ -100,10 +100,11 @@ target_include_directories(snake_ddqn_sim PUBLIC include ${BULLET_INCLUDE_DIRS} 
 target_link_libraries(snake_ddqn_sim PUBLIC snake_ddqn_common ${BULLET_LIBRARIES})
 target_compile_options(snake_ddqn_sim PRIVATE ${SNAKE_DDQN_WARNINGS})
 
-# snake_ddqn_rl: torch-free, so that the physics and its tests build fast. Four subjects, a folder each:
+# snake_ddqn_rl: torch-free, so that the physics and its tests build fast. Six subjects, a folder each:
 # task/ the paper's task (state, reward, evaluation, baselines), obstacles/ the obstacle task (layouts,
 # reachability, range observation, reactive avoider), terrain/ terrain variation (randomisation, sweep),
-# training/ training bookkeeping (Table I config, run config, replay, epsilon, run directory, logs).
+# training/ training bookkeeping (Table I config, run config, replay, epsilon, run directory, logs),
+# robot/ the robot controller, navigation/ the map and the global planner (below the task: sim and common only).
 add_library(snake_ddqn_rl
   src/rl/task/observation.cpp
   src/rl/task/state_encoding.cpp
@@ -126,6 +127,8 @@ add_library(snake_ddqn_rl
   src/rl/robot/pose_buffer.cpp
   src/rl/robot/joint_command.cpp
   src/rl/robot/robot_controller.cpp
+  src/rl/navigation/navigation_config.cpp
+  src/rl/navigation/occupancy_grid.cpp
 )
 target_link_libraries(snake_ddqn_rl PUBLIC snake_ddqn_sim)
 target_compile_options(snake_ddqn_rl PRIVATE ${SNAKE_DDQN_WARNINGS})
@@ -355,7 +358,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(core_test test_state_encoding test_replay_memory test_agent_config test_snake_task test_run_directory
           test_training_log test_run_config test_cli test_terrain_sweep test_terrain_randomisation
           test_obstacle_observation test_obstacle_layouts test_obstacle_task test_observation_builder
-          test_robot_controller)
+          test_robot_controller test_occupancy_grid)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
     target_link_libraries(${core_test} snake_ddqn_rl GTest::gtest_main)
     target_compile_definitions(${core_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})

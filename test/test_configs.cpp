@@ -9,6 +9,7 @@
 #include <dirent.h>
 
 #include "snake_ddqn/rl/training/agent_config.h"
+#include "snake_ddqn/rl/navigation/navigation_config.h"
 #include "snake_ddqn/rl/obstacles/obstacle_layouts.h"
 #include "snake_ddqn/sim/gait_generator.h"
 #include "snake_ddqn/rl/task/snake_task.h"
@@ -79,6 +80,8 @@ TEST(ShippedConfig, EveryYamlFileLoads)
         EXPECT_EQ(run.training.model_selection, snake_ddqn::ModelSelection::VALIDATION);
       }
     }
+    else if (name == "navigation.yaml")
+      EXPECT_NO_THROW(snake_ddqn::loadNavigationConfig(path));
     else if (name == "machines.example.yaml")
       continue;  // scripts/machines.py reads it; test_run_machines loads it
     else
@@ -86,7 +89,7 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     ++loaded;
   }
   closedir(dir);
-  EXPECT_EQ(loaded, 10);
+  EXPECT_EQ(loaded, 11);
 }
 
 TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)
