@@ -154,24 +154,10 @@ void OccupancyGrid::traceRay(double x0, double y0, double x1, double y1, bool hi
   mark(end_column, end_row, hit ? kHit : kMiss);
 }
 
-std::optional<GridCell> OccupancyGrid::cellAt(double x, double y) const
-{
-  const double gx = std::floor((x - config_.origin_x) / config_.resolution);
-  const double gy = std::floor((y - config_.origin_y) / config_.resolution);
-  if (!(gx >= 0.0 && gx < columns_ && gy >= 0.0 && gy < rows_))
-    return std::nullopt;
-  return GridCell{ static_cast<int>(gx), static_cast<int>(gy) };
-}
-
 PlanePoint OccupancyGrid::cellCentre(const GridCell& cell) const
 {
   return { config_.origin_x + (cell.column + 0.5) * config_.resolution,
            config_.origin_y + (cell.row + 0.5) * config_.resolution };
-}
-
-bool OccupancyGrid::contains(const GridCell& cell) const
-{
-  return cell.column >= 0 && cell.column < columns_ && cell.row >= 0 && cell.row < rows_;
 }
 
 CellState OccupancyGrid::state(const GridCell& cell) const

@@ -8,6 +8,7 @@
 #ifndef SNAKE_DDQN_RL_OCCUPANCY_GRID_H
 #define SNAKE_DDQN_RL_OCCUPANCY_GRID_H
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -75,10 +76,20 @@ public:
   void update(const HeadPose& head, const std::vector<double>& ranges);
 
   /// The cell holding world point (x, y) [m], or none outside the grid.
-  std::optional<GridCell> cellAt(double x, double y) const;
+  std::optional<GridCell> cellAt(double x, double y) const
+  {
+    const double column = std::floor((x - config_.origin_x) / config_.resolution);
+    const double row = std::floor((y - config_.origin_y) / config_.resolution);
+    if (!(column >= 0.0 && column < columns_ && row >= 0.0 && row < rows_))
+      return std::nullopt;
+    return GridCell{ static_cast<int>(column), static_cast<int>(row) };
+  }
   /// The centre of `cell` in the world frame [m].
   PlanePoint cellCentre(const GridCell& cell) const;
-  bool contains(const GridCell& cell) const;
+  bool contains(const GridCell& cell) const
+  {
+    return cell.column >= 0 && cell.column < columns_ && cell.row >= 0 && cell.row < rows_;
+  }
   /// UNKNOWN outside the grid.
   CellState state(const GridCell& cell) const;
   bool occupied(const GridCell& cell) const { return state(cell) == CellState::OCCUPIED; }
