@@ -1,5 +1,6 @@
 // The layers of the tree (docs/architecture.md): every header and source sits in a layer folder, includes
-// only its own layer and the ones below it, ROS only in ros/, libtorch only in agent/.
+// only its own layer and the ones below it, ROS only in ros/, libtorch only in agent/; rl/navigation includes
+// no other rl sub-folder.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -66,6 +67,22 @@ bool isTorchHeader(const std::string& header)
   return header.rfind("torch/", 0) == 0 || header.rfind("ATen/", 0) == 0 || header.rfind("c10/", 0) == 0;
 }
 
+/// The rl/ sub-folder of a source file or an included header ("src/rl/task/x.cpp", "snake_ddqn/rl/task/x.h":
+/// "task"), "" outside rl/.
+std::string rlSubfolder(const std::string& path)
+{
+  static const std::regex rl(R"((^|/)rl/([a-z_]+)/)");
+  std::smatch match;
+  return std::regex_search(path, match, rl) ? std::string(match[2]) : std::string();
+}
+
+/// rl/navigation (the map and the planner) sits below the task: common/ and sim/, no other rl sub-folder.
+bool navigationMayInclude(const std::string& header)
+{
+  const std::string subfolder = rlSubfolder(header);
+  return subfolder.empty() || subfolder == "navigation";
+}
+
 TEST(Layers, EveryFileSitsInALayerFolder)
 {
   const std::vector<SourceFile> files = layeredFiles();
@@ -112,6 +129,20 @@ TEST(Layers, TorchOnlyInTheAgentLayer)
   expectOnlyIn("agent", isTorchHeader, "libtorch");
 }
 
+TEST(Layers, NavigationIncludesNoOtherRlSubfolder)
+{
+  int files = 0;
+  for (const SourceFile& file : layeredFiles())
+  {
+    if (rlSubfolder(file.path) != "navigation")
+      continue;
+    ++files;
+    for (const std::string& header : includes(file.path))
+      EXPECT_TRUE(navigationMayInclude(header)) << file.path << " (rl/navigation) includes " << header;
+  }
+  EXPECT_GE(files, 6);  // three headers, three sources
+}
+
 // The checks above must be able to fail: a hand-made violation of each rule is recognised.
 TEST(Layers, RulesRecogniseViolations)
 {
@@ -123,6 +154,15 @@ TEST(Layers, RulesRecogniseViolations)
   EXPECT_TRUE(isTorchHeader("torch/torch.h"));
   EXPECT_TRUE(isTorchHeader("ATen/CPUGeneratorImpl.h"));
   EXPECT_FALSE(isTorchHeader("snake_ddqn/agent/trainer.h"));
+  EXPECT_EQ(rlSubfolder("src/rl/navigation/global_planner.cpp"), "navigation");
+  EXPECT_EQ(rlSubfolder("include/snake_ddqn/rl/navigation/occupancy_grid.h"), "navigation");
+  EXPECT_EQ(rlSubfolder("src/sim/snake_world.cpp"), "");
+  EXPECT_FALSE(navigationMayInclude("snake_ddqn/rl/task/observation_builder.h"));
+  EXPECT_FALSE(navigationMayInclude("snake_ddqn/rl/obstacles/obstacle_layouts.h"));
+  EXPECT_FALSE(navigationMayInclude("snake_ddqn/rl/robot/pose_buffer.h"));
+  EXPECT_TRUE(navigationMayInclude("snake_ddqn/rl/navigation/occupancy_grid.h"));
+  EXPECT_TRUE(navigationMayInclude("snake_ddqn/sim/obstacle.h"));
+  EXPECT_TRUE(navigationMayInclude("yaml-cpp/yaml.h"));
 }
 
 }  // namespace
