@@ -137,15 +137,15 @@ public:
   Passage passage(const GridCell& c) const { return passage_[index(c)]; }
 
   /// Dijkstra over the open cells, 8-connected, from every open cell whose centre lies within `tolerance` of
-  /// `goal` (each at 0): the grid distance to the goal region [m], +infinity where it cannot be reached.
-  /// False when no cell of the goal region is open.
+  /// `goal` (each at 0): the grid distance to the goal region, +infinity where it cannot be reached. False
+  /// when no cell of the goal region is open. Distances count kSideUnits per cell side and kDiagonalUnits per
+  /// diagonal, so that a bucket queue (Dial's algorithm) does it in time linear in the cells.
   bool computeGoalDistance(const PlanePoint& goal, double tolerance)
   {
-    const double resolution = grid_.config().resolution;
-    distance_.assign(cellCount(), kInfinity);
-    using Item = std::pair<double, std::size_t>;  // (distance, cell): the lower cell index breaks ties
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-    const int span = static_cast<int>(std::ceil(tolerance / resolution)) + 1;
+    distance_.assign(cellCount(), kUnreached);
+    std::vector<std::vector<std::uint32_t>> buckets(kDiagonalUnits + 1);
+    std::size_t pending = 0;
+    const int span = static_cast<int>(std::ceil(tolerance / grid_.config().resolution)) + 1;
     const std::optional<GridCell> centre = grid_.cellAt(goal.x, goal.y);
     if (centre)
       for (int dy = -span; dy <= span; ++dy)
@@ -157,34 +157,42 @@ public:
           const PlanePoint p = grid_.cellCentre(c);
           if (std::hypot(p.x - goal.x, p.y - goal.y) <= tolerance)
           {
-            distance_[index(c)] = 0.0;
-            open.push({ 0.0, index(c) });
+            distance_[index(c)] = 0;
+            buckets[0].push_back(static_cast<std::uint32_t>(index(c)));
+            ++pending;
           }
         }
-    if (open.empty())
+    if (pending == 0)
       return false;
-    const double diagonal = resolution * std::sqrt(2.0);
     const std::size_t columns = static_cast<std::size_t>(grid_.columns());
-    while (!open.empty())
+    // Each step adds kSideUnits or kDiagonalUnits < buckets.size(): a new entry never lands in the bucket
+    // being emptied.
+    for (std::uint32_t d = 0; pending > 0; ++d)
     {
-      const auto [d, i] = open.top();
-      open.pop();
-      if (d > distance_[i])
-        continue;
-      const GridCell c{ static_cast<int>(i % columns), static_cast<int>(i / columns) };
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-        {
-          const GridCell n{ c.column + dx, c.row + dy };
-          if ((dx == 0 && dy == 0) || !grid_.contains(n) || passage(n) != Passage::OPEN)
-            continue;
-          const double next = d + (dx != 0 && dy != 0 ? diagonal : resolution);
-          if (next < distance_[index(n)])
+      std::vector<std::uint32_t>& bucket = buckets[d % buckets.size()];
+      while (!bucket.empty())
+      {
+        const std::size_t i = bucket.back();
+        bucket.pop_back();
+        --pending;
+        if (distance_[i] != d)
+          continue;  // reached more cheaply since
+        const GridCell c{ static_cast<int>(i % columns), static_cast<int>(i / columns) };
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
           {
-            distance_[index(n)] = next;
-            open.push({ next, index(n) });
+            const GridCell n{ c.column + dx, c.row + dy };
+            if ((dx == 0 && dy == 0) || !grid_.contains(n) || passage(n) != Passage::OPEN)
+              continue;
+            const std::uint32_t next = d + (dx != 0 && dy != 0 ? kDiagonalUnits : kSideUnits);
+            if (next < distance_[index(n)])
+            {
+              distance_[index(n)] = next;
+              buckets[next % buckets.size()].push_back(static_cast<std::uint32_t>(index(n)));
+              ++pending;
+            }
           }
-        }
+      }
     }
     return true;
   }
@@ -193,15 +201,22 @@ public:
   double goalDistance(const PathPose& p) const
   {
     const std::optional<GridCell> c = grid_.cellAt(p.x, p.y);
-    return c ? distance_[index(*c)] : kInfinity;
+    if (!c || distance_[index(*c)] == kUnreached)
+      return kInfinity;
+    return distance_[index(*c)] * grid_.config().resolution / kSideUnits;
   }
 
   const std::vector<Passage>& passages() const { return passage_; }
 
 private:
+  /// Grid distance units: 10 per side, 14 per diagonal (1.4 for sqrt 2: never more than the straight line).
+  static constexpr std::uint32_t kSideUnits = 10;
+  static constexpr std::uint32_t kDiagonalUnits = 14;
+  static constexpr std::uint32_t kUnreached = std::numeric_limits<std::uint32_t>::max();
+
   const OccupancyGrid& grid_;
   std::vector<Passage> passage_;
-  std::vector<double> distance_;
+  std::vector<std::uint32_t> distance_;
 };
 
 }  // namespace
