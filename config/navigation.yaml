@@ -20,5 +20,5 @@ planner:
   position_bin: 0.1        # the search's bins in x and y [m]
   heading_bins: 72         # ... and over 360 deg of heading (5 deg) [1]
   goal_tolerance: 0.2      # a plan ends within this of the goal [m]
-  max_expansions: 200000   # the search gives up after this many expanded states, never after a time [1]
+  max_expansions: 20000    # the search gives up after this many expanded states, never after a time [1]
   lookahead: 1.0           # the local goal lies this far along the plan ahead of the head [m]

@@ -234,6 +234,47 @@ TEST(GlobalPlanner, AnEnclosedGoalHasNoPath)
             PlanStatus::NO_PATH);
 }
 
+// Inside the U, 0.3 m past its mouth and facing its bottom: the corridor between the grown arms (0.84 m) is narrower
+// than the turning circle (1.5 m), so no plan turns round, though the grid distance sees the way out. The
+// search proves it by expanding every state it can reach.
+TEST(GlobalPlanner, ADeadEndEnteredTooDeepHasNoPlan)
+{
+  const Plan plan = GlobalPlanner(PlannerConfig()).plan(mapOf(deadEnd()), { 2.8, 2.0, 0.0 }, { 5.0, 2.0 });
+  EXPECT_EQ(plan.status, PlanStatus::NO_PATH);
+  EXPECT_GT(plan.expansions, 0);
+  std::printf("[ figure   ] inside the dead end: no path after %d expansions\n", plan.expansions);
+}
+
+/// A room whose door (0.6 m) the grid distance passes but no arc does: 0.5 m behind the door a baffle
+/// stands across the way, and the snake cannot turn 90 deg in the 0.5 m between them. The 8 x 6 m map,
+/// the room at x = 5-7 m, y = 1.4-4.6 m, its door in the left wall at y = 2.7-3.3 m.
+std::vector<std::string> kinematicTrap()
+{
+  std::vector<std::string> rows = openField(80, 60);
+  wall(rows, 50, 50, 15, 26);  // the left wall, below the door
+  wall(rows, 50, 50, 33, 45);  // ... and above it
+  wall(rows, 70, 70, 14, 45);  // the right wall
+  wall(rows, 50, 70, 14, 14);  // bottom
+  wall(rows, 50, 70, 45, 45);  // top
+  wall(rows, 56, 56, 24, 35);  // the baffle, x = 5.6-5.7 m, y = 2.4-3.6 m
+  return rows;
+}
+
+// The trap is the search's worst case: it would expand every state the map lets it reach (93,178 on this
+// 8 x 6 m map, about 70 ms) before it could say "no path"; max_expansions ends it at 20,000.
+TEST(GlobalPlanner, AKinematicTrapEndsAtTheExpansionBound)
+{
+  const OccupancyGrid grid = mapOf(kinematicTrap(), 2);
+  const PlannerConfig config;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Plan plan = GlobalPlanner(config).plan(grid, { 1.0, 3.0, 0.0 }, { 6.5, 3.0 });
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(plan.status, PlanStatus::EXPANSION_LIMIT);
+  EXPECT_EQ(plan.expansions, config.max_expansions);
+  std::printf("[ figure   ] kinematic trap: %s after %d expansions, %.1f ms\n", planStatusName(plan.status),
+              plan.expansions, ms);
+}
+
 // The dead end takes 100-odd expansions: with a bound of 10 the search stops there, without a plan.
 TEST(GlobalPlanner, TheExpansionBoundEndsTheSearch)
 {
@@ -341,6 +382,18 @@ TEST(GlobalPlannerFigure, ExpansionsAndTimeOnAMaze)
     std::printf("[ figure   ] %-14s %6d expansions, %5.2f ms per plan (fastest of %d), a %.2f m plan\n", c.name, plan.expansions, ms,
                 kRepeats, pathLength(plan));
   }
+  // The map's share: one scan of the default sensor (121 rays), every ray ending 1.5 m out, on the default
+  // 8 x 6 m grid.
+  OccupancyGrid grid(MappingConfig(), RangeSensorConfig(), 0.05);
+  const std::vector<double> ranges(121, 1.5);
+  double ms = 1e9;
+  for (int i = 0; i < 20; ++i)
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    grid.update({ 0.0, 0.0, 0.0 }, ranges);
+    ms = std::min(ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::printf("[ figure   ] map update, 121 rays of 1.5 m: %.3f ms (fastest of 20)\n", ms);
 }
 
 }  // namespace

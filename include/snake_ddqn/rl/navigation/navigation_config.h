@@ -49,7 +49,9 @@ struct PlannerConfig
   double position_bin = 0.1;  ///< side of a search bin in x and y [m]
   int heading_bins = 72;      ///< search bins of the heading over 360 deg (72: 5 deg)
   double goal_tolerance = 0.2;  ///< a plan ends within this of the goal [m]
-  int max_expansions = 200000;  ///< the search gives up after this many expanded states (never a time limit)
+  /// The search gives up after this many expanded states, never after a time: 7 times the 3-turn maze of
+  /// docs/navigation.md, about 30 ms in the worst case.
+  int max_expansions = 20000;
   double lookahead = 1.0;       ///< the local goal lies this far along the plan ahead of the head [m]
 
   /// Obstacles are grown by this [m]: half_width + sway.
