@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "snake_ddqn/rl/navigation/global_planner.h"
+#include "snake_ddqn/sim/snake_world.h"
+#include "snake_ddqn/sim/terrain.h"
 
 namespace snake_ddqn
 {
@@ -299,6 +301,51 @@ TEST(GlobalPlanner, AHeadInTheGrownBandMayLeaveIt)
   ASSERT_TRUE(plan.found()) << planStatusName(plan.status);
   for (const PathPose& p : plan.poses)
     EXPECT_FALSE(grid.occupied(*grid.cellAt(p.x, p.y)));
+}
+
+// The pieces together: the head's scan of a U in the Bullet world (open towards it, 0.95 m ahead of the nose,
+// its bottom 1.53 m ahead: the rays that meet it are within range_max) maps it on the default grid, and the
+// plan leaves the line to go round it.
+TEST(GlobalPlanner, GoesRoundAUThatTheSensorHasSeen)
+{
+  const std::string config_dir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
+  const SnakeConfig snake = loadSnakeConfig(config_dir + "/snake.yaml");
+  SnakeWorld world(snake, TerrainLibrary::load(config_dir + "/terrains.yaml").get("default"));
+  auto box = [](double x, double y, double length, double width) {
+    Obstacle o;
+    o.x = x;
+    o.y = y;
+    o.length = length;
+    o.width = width;
+    return o;
+  };
+  // Arms from x = -1.0 to -0.32 at y = +-0.75, the bottom at x = -0.42 to -0.32.
+  world.setObstacles({ box(-0.66, 0.75, 0.68, 0.1), box(-0.66, -0.75, 0.68, 0.1), box(-0.37, 0.0, 0.1, 1.6) });
+  world.reset(-2.0, 0.0, 0.0);
+  const RangeSensorConfig sensor;
+  OccupancyGrid grid(MappingConfig(), sensor, snake.body.link_length / 2);
+  const HeadPose head{ world.headX(), world.headY(), world.headYaw() };
+  grid.update(head, world.rangeScan(sensor));
+  // The bottom's face, x = -0.42, in column floor(3.58 / 0.05) = 71 (centre -0.425): 17 rays meet it
+  // (|bearing| < atan(0.7 / 1.53) = 24.6 deg), 8 cm apart.
+  int bottom = 0;
+  for (int row = 0; row < grid.rows(); ++row)
+    for (int column = 0; column < grid.columns(); ++column)
+    {
+      const PlanePoint c = grid.cellCentre({ column, row });
+      bottom += grid.occupied({ column, row }) && std::abs(c.x + 0.425) < 0.01 && std::abs(c.y) < 0.7 ? 1 : 0;
+    }
+  ASSERT_EQ(bottom, 17);
+
+  const PlannerConfig config;
+  const Plan plan = GlobalPlanner(config).plan(grid, head, { 2.0, 0.0 });
+  expectFollowable(plan, grid, config);
+  double widest = 0.0;
+  for (const PathPose& p : plan.poses)
+    if (p.x > -1.0 && p.x < -0.32)
+      widest = std::max(widest, std::abs(p.y));
+  EXPECT_GT(widest, 0.8 + config.inflation());  // beside an arm, outside it
+  std::printf("[ figure   ] the U seen by the sensor: %d expansions, a %.2f m plan\n", plan.expansions, pathLength(plan));
 }
 
 // ---- the lookahead point ----------------------------------------------------------------------------

@@ -152,6 +152,9 @@ TEST(OccupancyGrid, ARayWithoutAHitMarksFreeOnly)
   // The NaN ray (-45 deg) left its cells alone.
   EXPECT_TRUE(grid.unknown({ 87, 53 }));
   EXPECT_THROW(grid.update({ 0.0, 0.0, 0.0 }, { 1.0, 1.0 }), std::invalid_argument);
+  // A head far off the map changes nothing.
+  grid.update({ 1e12, 0.0, 0.0 }, { 0.5, 0.5, 0.5 });
+  EXPECT_EQ(occupiedCount(grid), 1);
 }
 
 TEST(OccupancyGrid, WorldAndCellsConvertBothWays)

@@ -89,6 +89,12 @@ void OccupancyGrid::update(const HeadPose& head, const std::vector<double>& rang
     throw std::invalid_argument("OccupancyGrid::update: the head pose is not finite");
   const double x0 = head.x + sensor_offset_ * std::cos(head.yaw);
   const double y0 = head.y + sensor_offset_ * std::sin(head.yaw);
+  // No ray of a sensor farther than range_max from the grid reaches it (and its cell numbers need not fit an
+  // int).
+  const double reach_max = sensor_.range_max;
+  if (x0 < config_.origin_x - reach_max || x0 > config_.origin_x + columns_ * config_.resolution + reach_max ||
+      y0 < config_.origin_y - reach_max || y0 > config_.origin_y + rows_ * config_.resolution + reach_max)
+    return;
   // The ray angles exactly as SnakeWorld::rangeScan casts them.
   const double fov = sensor_.field_of_view * M_PI / 180.0;
   const double increment = fov / (sensor_.rays - 1);
@@ -135,7 +141,7 @@ void OccupancyGrid::traceRay(double x0, double y0, double x1, double y1, bool hi
   // Fraction of the segment at which it crosses the next column / row boundary.
   double next_x = dx != 0.0 ? (step_x > 0 ? column + 1 - gx0 : gx0 - column) * delta_x : kNever;
   double next_y = dy != 0.0 ? (step_y > 0 ? row + 1 - gy0 : gy0 - row) * delta_y : kNever;
-  // The end cell is |columns| + |rows| steps away; rounding cannot make the walk longer.
+  // Each step moves one column or one row: the end cell is |columns| + |rows| steps away.
   int steps = std::abs(end_column - column) + std::abs(end_row - row);
   while (steps-- > 0)
   {
