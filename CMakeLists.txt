@@ -129,6 +129,7 @@ add_library(snake_ddqn_rl
   src/rl/robot/robot_controller.cpp
   src/rl/navigation/navigation_config.cpp
   src/rl/navigation/occupancy_grid.cpp
+  src/rl/navigation/map_file.cpp
   src/rl/navigation/global_planner.cpp
 )
 target_link_libraries(snake_ddqn_rl PUBLIC snake_ddqn_sim)

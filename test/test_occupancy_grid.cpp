@@ -1,11 +1,17 @@
 // The occupancy grid: what the head's range sensor marks on hand-placed boxes (cells computed by hand), how
-// a moved obstacle's cells clear, the prior map, world <-> cell, and the navigation config's checks.
+// a moved obstacle's cells clear, the prior map (in code and from a map_server file), world <-> cell, and
+// the navigation config's checks.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "snake_ddqn/rl/navigation/map_file.h"
 #include "snake_ddqn/rl/navigation/occupancy_grid.h"
 #include "snake_ddqn/sim/snake_world.h"
 #include "snake_ddqn/sim/terrain.h"
@@ -204,6 +210,88 @@ TEST(OccupancyGrid, APriorIsLoadedAndResetClearsIt)
   EXPECT_THROW(grid.reset(priorFromRows({ "##", ".." })), std::invalid_argument);
   EXPECT_THROW(priorFromRows({ "#.", "x." }), std::invalid_argument);
   EXPECT_THROW(priorFromRows({ "#.", "." }), std::invalid_argument);
+}
+
+// ---- a map file -------------------------------------------------------------------------------------
+
+class MapFile : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    dir_ = std::filesystem::temp_directory_path() / ("snake_ddqn_map_file_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  /// map_server's pair: `yaml` as map.yaml, and map.pgm of `rows` (top row first) as an 8-bit P5 image.
+  std::string write(const std::string& yaml, const std::vector<std::vector<unsigned char>>& rows)
+  {
+    std::ofstream pgm(dir_ / "map.pgm", std::ios::binary);
+    pgm << "P5\n# made by hand\n" << rows.front().size() << " " << rows.size() << "\n255\n";
+    for (const auto& row : rows)
+      pgm.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(row.size()));
+    std::ofstream(dir_ / "map.yaml") << yaml;
+    return (dir_ / "map.yaml").string();
+  }
+
+  std::filesystem::path dir_;
+};
+
+// map_server's convention: 0 (black) occupied, 254 (white) free, 205 (grey) unknown.
+TEST_F(MapFile, AMapServerFileIsResampledOntoTheGrid)
+{
+  const std::string path = write("image: map.pgm\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\nnegate: 0\n"
+                                 "occupied_thresh: 0.65\nfree_thresh: 0.196\n",
+                                 { { 0, 254, 205 },      // y 0.1-0.2
+                                   { 254, 254, 0 } });  // y 0.0-0.1
+  MappingConfig m;
+  m.resolution = 0.1;
+  m.origin_x = 0.0;
+  m.origin_y = 0.0;
+  m.length = 0.4;  // one column more than the image: unknown
+  m.width = 0.2;
+  const PriorMap prior = loadMapFile(path, m);
+  OccupancyGrid grid(m, RangeSensorConfig(), 0.0);
+  grid.reset(prior);
+  EXPECT_TRUE(grid.free({ 0, 0 }));
+  EXPECT_TRUE(grid.free({ 1, 0 }));
+  EXPECT_TRUE(grid.occupied({ 2, 0 }));
+  EXPECT_TRUE(grid.occupied({ 0, 1 }));
+  EXPECT_TRUE(grid.free({ 1, 1 }));
+  EXPECT_TRUE(grid.unknown({ 2, 1 }));
+  EXPECT_TRUE(grid.unknown({ 3, 0 }));
+  // A finer grid shifted by half a pixel: each cell takes the pixel under its centre.
+  MappingConfig fine = m;
+  fine.resolution = 0.05;
+  fine.origin_x = 0.05;
+  const PriorMap resampled = loadMapFile(path, fine);
+  ASSERT_EQ(resampled.columns, 8);
+  // Cell (2, 0): centre (0.175, 0.025), the pixel of x 0.1-0.2 in the bottom row: free. Cell (3, 0): centre
+  // (0.225, 0.025), x 0.2-0.3: occupied.
+  EXPECT_EQ(resampled.cells[2], CellState::FREE);
+  EXPECT_EQ(resampled.cells[3], CellState::OCCUPIED);
+}
+
+TEST_F(MapFile, ABadMapFileIsRefusedNamingTheKey)
+{
+  const std::vector<std::vector<unsigned char>> pixels = { { 0, 254 } };
+  MappingConfig m;
+  auto error = [&](const std::string& yaml) { return errorOf([&] { loadMapFile(write(yaml, pixels), m); }); };
+  expectContains(error("image: map.pgm\nresolution: 0.1\norigin: [0.0, 0.0, 0.5]\n"),
+                 "key 'origin': value '[0.0, 0.0, 0.5]' is invalid: expected a yaw of 0");
+  expectContains(error("resolution: 0.1\norigin: [0.0, 0.0, 0.0]\n"), "key 'image': value '<absent>'");
+  expectContains(error("image: map.pgm\nresolution: -0.1\norigin: [0.0, 0.0, 0.0]\n"), "key 'resolution'");
+  expectContains(error("image: map.pgm\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\nmode: scale\n"), "key 'mode'");
+  expectContains(error("image: map.pgm\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\nfree_thresh: 0.7\n"),
+                 "key 'free_thresh': value '0.7' is invalid: expected below occupied_thresh");
+  expectContains(error("image: nothing.pgm\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\n"),
+                 "nothing.pgm: the map image cannot be read");
+  std::ofstream(dir_ / "text.pgm") << "P2\n2 1\n255\n0 254\n";
+  expectContains(error("image: text.pgm\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\n"),
+                 "text.pgm: expected an 8-bit binary PGM");
+  std::ofstream(dir_ / "short.pgm", std::ios::binary) << "P5\n4 4\n255\n" << std::string(3, '\0');
+  expectContains(error("image: short.pgm\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\n"), "short.pgm: the map image is truncated");
 }
 
 // ---- the navigation config --------------------------------------------------------------------------
