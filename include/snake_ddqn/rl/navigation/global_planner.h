@@ -18,7 +18,7 @@
 
 namespace snake_ddqn
 {
-/// A pose on a plan: position [m] and heading [rad] in (-pi, pi], world frame.
+/// A pose on a plan: position [m] and heading [rad] in [-pi, pi], world frame.
 struct PathPose
 {
   double x = 0.0;
