@@ -1,6 +1,7 @@
 // The global planner on hand-made maps: around a dead end, never through occupied or grown cells, no turn
-// tighter than the turning circle, a new wall, determinism, "no path"; the lookahead point; and a figure of
-// expansions and time on a hand-made maze (printed, not asserted).
+// tighter than the turning circle, a new wall, determinism, "no path", the expansion bound; round a U that
+// the sensor mapped in the Bullet world; the lookahead point; and a figure of expansions and time on
+// hand-made maps up to a maze (printed, not asserted).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -105,8 +106,8 @@ void expectFollowable(const Plan& plan, const OccupancyGrid& grid, const Planner
     EXPECT_LE(std::hypot(p.x - q.x, p.y - q.y), grid.config().resolution + 1e-9);
     // Forwards: the step lies within half the turn of the heading (no reverse).
     const double direction = std::atan2(p.y - q.y, p.x - q.x);
-    EXPECT_LE(std::abs(std::remainder(direction - q.yaw, 2.0 * M_PI)), 0.5 * std::abs(std::remainder(p.yaw - q.yaw, 2.0 * M_PI)) + 1e-6)
-        << "pose " << i;
+    const double turn = std::abs(std::remainder(p.yaw - q.yaw, 2.0 * M_PI));
+    EXPECT_LE(std::abs(std::remainder(direction - q.yaw, 2.0 * M_PI)), 0.5 * turn + 1e-6) << "pose " << i;
   }
 }
 
@@ -236,9 +237,9 @@ TEST(GlobalPlanner, AnEnclosedGoalHasNoPath)
             PlanStatus::NO_PATH);
 }
 
-// Inside the U, 0.3 m past its mouth and facing its bottom: the corridor between the grown arms (0.84 m) is narrower
-// than the turning circle (1.5 m), so no plan turns round, though the grid distance sees the way out. The
-// search proves it by expanding every state it can reach.
+// Inside the U, 0.3 m past its mouth and facing its bottom: the open band between the grown arms (about
+// 0.9 m) is narrower than the turning circle (1.5 m), so no plan turns round, though the grid distance sees
+// the way out. The search proves it by expanding every state it can reach.
 TEST(GlobalPlanner, ADeadEndEnteredTooDeepHasNoPlan)
 {
   const Plan plan = GlobalPlanner(PlannerConfig()).plan(mapOf(deadEnd()), { 2.8, 2.0, 0.0 }, { 5.0, 2.0 });
@@ -345,7 +346,8 @@ TEST(GlobalPlanner, GoesRoundAUThatTheSensorHasSeen)
     if (p.x > -1.0 && p.x < -0.32)
       widest = std::max(widest, std::abs(p.y));
   EXPECT_GT(widest, 0.8 + config.inflation());  // beside an arm, outside it
-  std::printf("[ figure   ] the U seen by the sensor: %d expansions, a %.2f m plan\n", plan.expansions, pathLength(plan));
+  std::printf("[ figure   ] the U seen by the sensor: %d expansions, a %.2f m plan\n", plan.expansions,
+              pathLength(plan));
 }
 
 // ---- the lookahead point ----------------------------------------------------------------------------
@@ -426,8 +428,8 @@ TEST(GlobalPlannerFigure, ExpansionsAndTimeOnAMaze)
       ms = std::min(ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
     expectFollowable(plan, grid, config);
-    std::printf("[ figure   ] %-14s %6d expansions, %5.2f ms per plan (fastest of %d), a %.2f m plan\n", c.name, plan.expansions, ms,
-                kRepeats, pathLength(plan));
+    std::printf("[ figure   ] %-14s %6d expansions, %5.2f ms per plan (fastest of %d), a %.2f m plan\n", c.name,
+                plan.expansions, ms, kRepeats, pathLength(plan));
   }
   // The map's share: one scan of the default sensor (121 rays), every ray ending 1.5 m out, on the default
   // 8 x 6 m grid.

@@ -291,7 +291,8 @@ TEST_F(MapFile, ABadMapFileIsRefusedNamingTheKey)
   expectContains(error("image: text.pgm\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\n"),
                  "text.pgm: expected an 8-bit binary PGM");
   std::ofstream(dir_ / "short.pgm", std::ios::binary) << "P5\n4 4\n255\n" << std::string(3, '\0');
-  expectContains(error("image: short.pgm\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\n"), "short.pgm: the map image is truncated");
+  expectContains(error("image: short.pgm\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\n"),
+                 "short.pgm: the map image is truncated");
 }
 
 // ---- the navigation config --------------------------------------------------------------------------

@@ -54,7 +54,8 @@ GreyImage readPgm(const std::string& path)
   std::size_t at = 0;
   const std::string magic = headerField(data, at);
   long long width = 0, height = 0, max_value = 0;
-  const bool parsed = parseIntegerText(headerField(data, at), width) && parseIntegerText(headerField(data, at), height) &&
+  const bool parsed = parseIntegerText(headerField(data, at), width) &&
+                      parseIntegerText(headerField(data, at), height) &&
                       parseIntegerText(headerField(data, at), max_value);
   if (magic != "P5" || !parsed || width <= 0 || height <= 0 || max_value <= 0 || max_value > 255)
     throw ConfigError(path + ": expected an 8-bit binary PGM (P5, width, height, maxval <= 255)");
@@ -65,7 +66,8 @@ GreyImage readPgm(const std::string& path)
   GreyImage image;
   image.width = static_cast<int>(width);
   image.height = static_cast<int>(height);
-  image.pixels.assign(data.begin() + static_cast<std::ptrdiff_t>(at), data.begin() + static_cast<std::ptrdiff_t>(at + count));
+  const auto first = data.begin() + static_cast<std::ptrdiff_t>(at);
+  image.pixels.assign(first, first + static_cast<std::ptrdiff_t>(count));
   if (max_value != 255)
     for (unsigned char& p : image.pixels)
       p = static_cast<unsigned char>(std::lround(p * 255.0 / static_cast<double>(max_value)));
@@ -107,7 +109,8 @@ PriorMap loadMapFile(const std::string& path, const MappingConfig& grid)
   PriorMap prior;
   prior.columns = grid.columns();
   prior.rows = grid.rows();
-  prior.cells.assign(static_cast<std::size_t>(prior.columns) * static_cast<std::size_t>(prior.rows), CellState::UNKNOWN);
+  prior.cells.assign(static_cast<std::size_t>(prior.columns) * static_cast<std::size_t>(prior.rows),
+                     CellState::UNKNOWN);
   for (int row = 0; row < prior.rows; ++row)
     for (int column = 0; column < prior.columns; ++column)
     {

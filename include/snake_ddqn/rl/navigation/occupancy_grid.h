@@ -106,7 +106,8 @@ public:
 private:
   std::size_t index(const GridCell& cell) const
   {
-    return static_cast<std::size_t>(cell.row) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(cell.column);
+    return static_cast<std::size_t>(cell.row) * static_cast<std::size_t>(columns_) +
+           static_cast<std::size_t>(cell.column);
   }
   /// Marks the cells from (x0, y0) to (x1, y1) [m] in this scan: the crossed ones as misses, the last one as
   /// a hit when `hit`.
