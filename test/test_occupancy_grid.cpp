@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -137,6 +138,59 @@ TEST_F(OccupancyGridWorld, AMovedObstaclesOldCellsClearAgain)
   // Ray 90 (90 deg) from the nose (0.05, 0) meets the new face at (0.05, 1.0): cell (81, floor(4.025 / 0.05)
   // = 80).
   EXPECT_TRUE(grid.occupied({ 81, 80 }));
+}
+
+// An obstacle that moves on its own: a post of 0.1 m radius going from (1.0, 0) to (1.0, 1.5) at 0.5 m/s and
+// back. Seen at t = 0 straight ahead; from t = 2 s it is 1 m or more to the left, and the rays straight ahead
+// run through its old cells: free after three scans (t = 2, 2.5, 3 s), as computed for the box above.
+TEST_F(OccupancyGridWorld, AMovingObstaclesTrailClearsAsItGoes)
+{
+  SnakeWorld world(snake_, terrain_);
+  Obstacle post;
+  post.shape = ObstacleShape::CYLINDER;
+  post.radius = 0.1;
+  post.x = 1.0;
+  post.motion = ObstacleMotion::SEGMENT;
+  post.to_x = 1.0;
+  post.to_y = 1.5;
+  post.speed = 0.5;
+  world.setObstacles({ post });
+  world.reset(0.0, 0.0, 0.0);
+  OccupancyGrid grid(centredMapping(), sensor_, noseOffset());
+  grid.update(head(world), world.rangeScan(sensor_));
+  std::vector<GridCell> seen;
+  for (int row = 0; row < grid.rows(); ++row)
+    for (int column = 0; column < grid.columns(); ++column)
+      if (grid.occupied({ column, row }))
+        seen.push_back({ column, row });
+  ASSERT_GE(seen.size(), 3u);
+  for (const GridCell& c : seen)
+  {
+    // Its near half, x = 0.9-1.0, |y| <= 0.1 (cell centres within half a cell of it).
+    ASSERT_NEAR(grid.cellCentre(c).x, 0.95, 0.05 + 0.025 + 1e-9);
+    ASSERT_LE(std::abs(grid.cellCentre(c).y), 0.1 + 0.025 + 1e-9);
+  }
+  for (const double t : { 2.0, 2.5, 3.0 })
+  {
+    while (world.time() < t - 1e-9)
+      world.step();
+    grid.update(head(world), world.rangeScan(sensor_));
+  }
+  for (const GridCell& c : seen)
+    EXPECT_TRUE(grid.free(c)) << "cell (" << c.column << ", " << c.row << ")";
+  // Where it is now, at (1.0, 1.5), the rays saw free floor three times (-1.2, clamped to -1.0) before this
+  // scan's hit: -1.0 + 0.85 = -0.15, unknown. A cell seen free many times needs a second hit.
+  int hit_once = 0;
+  for (int row = 0; row < grid.rows(); ++row)
+    for (int column = 0; column < grid.columns(); ++column)
+    {
+      const PlanePoint c = grid.cellCentre({ column, row });
+      if (std::hypot(c.x - 1.0, c.y - 1.5) < 0.15 && std::abs(grid.logOdds({ column, row }) + 0.15) < 1e-12)
+        ++hit_once;
+    }
+  EXPECT_GT(hit_once, 0);
+  grid.update(head(world), world.rangeScan(sensor_));
+  EXPECT_GT(occupiedCount(grid), 0);  // 0.7
 }
 
 // A ray at range_max or beyond marks free only; a NaN is no reading at all.
