@@ -184,6 +184,19 @@ class Launch:
         self.log.close()
 
 
+def place_episode(reset, seed, index):
+    """Episode `index` (0-based) of `seed` through the stand-in's ~reset_episode (`reset`, its proxy); returns
+    the response once this node's ROS time (/clock) has reached the new episode's first stamp, and 50 ms more:
+    the controller gets /clock and the poses on connections of its own, and a goal sent before them would
+    start at the old episode's place."""
+    import rospy
+    placed = reset(seed, index)
+    if placed.success:
+        wait_wall(lambda: rospy.get_rostime() >= placed.stamp, 10.0)
+        time.sleep(0.05)
+    return placed
+
+
 class Attached:
     """The nodes someone else started (--attach): always taken as alive, never stopped."""
 
@@ -236,7 +249,7 @@ class RosClient:
         """Runs episode `index` (0-based) of `seed`: (reset response, final status, statuses, wall time, state)."""
         from actionlib_msgs.msg import GoalStatus
         from move_base_msgs.msg import MoveBaseGoal
-        placed = self.reset(seed, index)
+        placed = place_episode(self.reset, seed, index)
         if not placed.success:
             raise RuntimeError('~reset_episode: ' + placed.message)
         # The status of the goal before this one may still be on its way: wait for its final state first.

@@ -266,26 +266,6 @@ TEST(RobotController, WaitsForTheScanOfADecisionsStampNotOnlyForAnOlderOne)
   EXPECT_FALSE(controller.waitingForPose(11.0));
 }
 
-TEST(RobotController, WaitsOnlyForAPoseInTransitNotForALateStream)
-{
-  const RunConfig run = runConfig("");
-  HeuristicPolicy policy(HeuristicPolicy::kDefaultThresholdDeg);
-  RobotController controller(run.snake, run.gaits, run.task, policy, RobotControllerConfig{},
-                             urdfJoints(run.snake.jointCount()));
-  const double dt = controller.commandPeriod();
-  controller.start(PlanePoint{ 3.0, 0.0 }, 10.0);
-  // The newest pose of the step before: this step's is in transit, worth a wait.
-  controller.addPose(StampedPose{ 10.0 - dt, HeadPose{ 0.0, 0.0, 0.0 } });
-  EXPECT_TRUE(controller.waitingForPose(10.0));
-  // 100 ms (12 steps) of latency: at 10.05 s the newest pose is of 9.95 s; the one of 10 s comes at 10.1 s,
-  // after commands that a lockstep robot needs before its time moves on: no wait.
-  RobotController late(run.snake, run.gaits, run.task, policy, RobotControllerConfig{},
-                       urdfJoints(run.snake.jointCount()));
-  late.start(PlanePoint{ 3.0, 0.0 }, 10.0);
-  late.addPose(StampedPose{ 10.0 - 6 * dt, HeadPose{ 0.0, 0.0, 0.0 } });
-  EXPECT_FALSE(late.waitingForPose(10.0 + 6 * dt));
-}
-
 TEST(RobotController, WithPoseLatencyDecidesOnThePosesOfItsGaitPhase)
 {
   // 100 ms (12 steps at 120 Hz) late: every decision switches the gait 12 steps late, each reads the pose

@@ -13,7 +13,7 @@ from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory
 
 from snake_ddqn.srv import ResetEpisode
-from robot_sim_test import wait_wall, WALL_TIMEOUT
+from robot_sim_test import place_episode, wait_wall, WALL_TIMEOUT
 
 POSE_LATENCY = 0.1   # [s], pose_stops.yaml
 STOPS_AFTER = 4.0    # [s] of the episode, pose_stops.yaml
@@ -38,7 +38,7 @@ class RobotSimFaultsTest(unittest.TestCase):
                          queue_size=10000)
 
     def test_the_pose_arrives_late_and_its_end_freezes_the_joints(self):
-        episode = self.reset(2021, 0)
+        episode = place_episode(self.reset, 2021, 0)
         self.assertTrue(episode.success, episode.message)
         goal = MoveBaseGoal()
         goal.target_pose.header.frame_id = 'odom'

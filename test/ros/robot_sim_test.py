@@ -7,6 +7,7 @@ import csv
 import math
 import os
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
@@ -25,16 +26,10 @@ from trajectory_msgs.msg import JointTrajectory
 from snake_ddqn.msg import RobotControllerStatus
 from snake_ddqn.srv import ResetEpisode
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', '..', 'scripts'))
+from robot_eval import place_episode, wait_wall  # noqa: E402  (the evaluation script's, one place)
+
 WALL_TIMEOUT = 90.0  # [s wall] for an episode of at most 100 actions in lockstep
-
-
-def wait_wall(predicate, timeout):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        if predicate():
-            return True
-        time.sleep(0.02)
-    return predicate()
 
 
 class RobotSimTest(unittest.TestCase):
@@ -56,7 +51,7 @@ class RobotSimTest(unittest.TestCase):
             lambda m: cls.commands.append((m.header.stamp.to_sec(), tuple(m.points[0].positions))), queue_size=10000)
 
     def goal(self, index):
-        episode = self.reset(2021, index)  # Table II's evaluation seed
+        episode = place_episode(self.reset, 2021, index)  # Table II's evaluation seed
         self.assertTrue(episode.success, episode.message)
         goal = MoveBaseGoal()
         goal.target_pose.header.frame_id = 'odom'
@@ -230,6 +225,28 @@ class RobotSimTest(unittest.TestCase):
                                    stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60)
             self.assertEqual(other.returncode, 2, other.stdout)
             self.assertIn('seed: 2021, not 7', other.stdout)
+
+    def test_9_a_goal_reached_at_its_start_succeeds_after_one_that_succeeded(self):
+        # A goal already within the tolerance ends at its first decision, in the state the goal before it ended
+        # in (succeeded): the result must still come (under pose noise the stand-in's episodes do this).
+        episode, goal = self.goal(7)
+        self.client.send_goal(goal)
+        self.assertTrue(wait_wall(lambda: self.client.get_state() not in (GoalStatus.PENDING, GoalStatus.ACTIVE),
+                                  WALL_TIMEOUT))
+        self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text())
+        self.assertTrue(wait_wall(lambda: self.last_status() and self.last_status().state == 'succeeded', 5.0))
+        near = MoveBaseGoal()
+        near.target_pose.header.frame_id = 'odom'
+        near.target_pose.pose.position.x = self.last_status().goal.x
+        near.target_pose.pose.position.y = self.last_status().goal.y
+        near.target_pose.pose.orientation.w = 1.0
+        del self.statuses[:]
+        self.client.send_goal(near)  # the head is within 1 m of it: reached at once
+        self.assertTrue(wait_wall(lambda: self.client.get_state() not in (GoalStatus.PENDING, GoalStatus.ACTIVE),
+                                  10.0), 'no result for a goal reached at its start')
+        self.assertEqual(self.client.get_state(), GoalStatus.SUCCEEDED, self.client.get_goal_status_text())
+        self.assertTrue(wait_wall(lambda: self.last_status() and self.last_status().state == 'succeeded', 5.0))
+        self.assertEqual(self.last_status().actions, 0)
 
 
 if __name__ == '__main__':

@@ -137,17 +137,14 @@ bool RobotController::waitingForPose(double now) const
   const long long k = std::llround((now - start_stamp_) / dt_);
   if (k < next_decision_)
     return false;
-  const double stamp = start_stamp_ + static_cast<double>(next_decision_) * dt_;
-  // Only what is in transit is worth a wait: a stream whose newest message is of the step before `now` is
-  // sending this step's. One further behind (latency, a drop) is late: waiting would not bring it, and a
-  // lockstep robot's time stands still until it is commanded.
-  const auto in_transit = [&](double newest) { return newest >= now - dt_ - PoseBuffer::kSameStamp; };
-  const std::optional<double> newest_pose = poses_.newestStamp();
-  // (None yet: the stream may be starting.)
-  const bool pose_coming = !poses_.at(stamp, config_.pose_max_gap) && (!newest_pose || in_transit(*newest_pose));
-  const bool scan_coming = usesRanges() && (scans_.empty() || (scans_.back().first < stamp - PoseBuffer::kSameStamp &&
-                                                               in_transit(scans_.back().first)));
-  return pose_coming || scan_coming;
+  const double stamp = nextDecisionStamp();
+  const bool scan_behind = usesRanges() && (scans_.empty() || scans_.back().first < stamp - PoseBuffer::kSameStamp);
+  return !poses_.at(stamp, config_.pose_max_gap) || scan_behind;
+}
+
+double RobotController::nextDecisionStamp() const
+{
+  return start_stamp_ + static_cast<double>(next_decision_) * dt_;
 }
 
 bool RobotController::decide(long long due, long long k, const HeadPose& pose)

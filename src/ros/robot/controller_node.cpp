@@ -167,12 +167,16 @@ bool ControllerNode::startGoal(const geometry_msgs::PoseStamped& goal, std::stri
   if (params_.pose_source == "tf")
     readTfPose();
   std::lock_guard<std::mutex> lock(mutex_);
-  // The gait clock starts at the newest pose when it is fresh (in lockstep the robot's time stands still
-  // until commanded, and that pose is of now), else now (and the watchdog waits for one).
+  // The gait clock starts now, or at the newest pose when that is newer (in lockstep the robot's time stands
+  // still until commanded, and a pose of its present may be in before its /clock); the first decision reads
+  // the pose of the start, waiting for it if it is late. Never an older pose: a stand-in placed elsewhere
+  // since it was taken (~reset_episode) would be decided on at its old place.
   const double now = ros::Time::now().toSec();
   const auto newest = controller_->newestPoseStamp();
-  const double start = newest && now - *newest <= params_.controller.pose_timeout ? *newest : now;
+  const double start = newest && *newest > now ? *newest : now;
   controller_->start(target, start);
+  goal_started_ = true;
+  waited_for_decision_ = -1.0;
   return true;
 }
 
@@ -251,14 +255,21 @@ void ControllerNode::tick(const ros::Time& now)
   {
     std::unique_lock<std::mutex> lock(mutex_);
     const double t = now.toSec();
-    // A decision whose pose is on its way: wait for it (lockstep), so the gait switches at its phase.
-    pose_arrived_.wait_for(lock, std::chrono::duration<double>(params_.pose_wait),
-                           [&] { return !controller_->waitingForPose(t); });
+    // A decision whose pose is on its way: wait for it (lockstep), so the gait switches at its phase. Once
+    // per decision: a pose that did not come within pose_wait is late (latency, a drop), and in lockstep
+    // more waits would not bring it, only more commands do.
+    if (controller_->waitingForPose(t) && controller_->nextDecisionStamp() != waited_for_decision_)
+    {
+      waited_for_decision_ = controller_->nextDecisionStamp();
+      pose_arrived_.wait_for(lock, std::chrono::duration<double>(params_.pose_wait),
+                             [&] { return !controller_->waitingForPose(t); });
+    }
     const ControllerState before = controller_->status().state;
-    if (before != ControllerState::ACTIVE && before == last_state_)
+    if (before != ControllerState::ACTIVE && before == last_state_ && !goal_started_)
       return;  // holding already: the robot's controllers keep the last targets
     command = controller_->tick(t);
-    changed = controller_->status().state != last_state_;
+    changed = controller_->status().state != last_state_ || goal_started_;
+    goal_started_ = false;
     decided = controller_->status().actions != last_actions_;
     last_state_ = controller_->status().state;
     last_actions_ = controller_->status().actions;

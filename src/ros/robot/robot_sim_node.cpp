@@ -99,6 +99,10 @@ bool RobotSimNode::onReset(snake_ddqn::ResetEpisode::Request& request, snake_ddq
     task_->reset(response.episode_seed);
     faults_.reset(response.episode_seed, std::vector<double>(joint_names_.size(), 0.0));
     episode_step_ = 0;
+    // The new episode's first state one step after the last state: a pose of the old place and one of the
+    // new never share a stamp (a controller's buffer would keep whichever came last).
+    clock_.advance(params_.snake.physics.time_step);
+    response.stamp = clock_.stamp();
     measurePose();
     stepped_commands_ = commands_;  // a command sent before the reset does not step the new episode
     const HeadPose head = task_->headPose();
@@ -178,7 +182,7 @@ void RobotSimNode::publishState()
   const bool pose_arrived = !pose.header.frame_id.empty();
   if (pose_arrived)
     pose_pub_.publish(pose);
-  // TF once per stamp (a reset republishes the state of the same moment; tf2 would warn of repeated data).
+  // TF once per stamp (the state is repeated while idle; tf2 would warn of repeated data).
   const bool new_stamp = stamp != last_tf_stamp_;
   if (new_stamp && pose_arrived)
     tf_broadcaster_.sendTransform(head);

@@ -92,10 +92,11 @@ public:
   /// Ends the goal with `state` (STOPPED or ABORTED) and `reason`: the targets freeze where they are.
   void stop(ControllerState state, const std::string& reason);
   /// True when a decision is due by `now` [s] whose pose has not arrived, or (with scans) while no scan of
-  /// its stamp or later has, and the stream is in transit (its newest message of the step before `now`):
-  /// the missing one is on its way. A lockstep caller may wait for it before tick(now), so the gait switches
-  /// on time and on the scan of its stamp; a stream further behind is late, and tick() handles that.
+  /// its stamp or later has: the newest scan at or before the stamp may still be on its way. A lockstep
+  /// caller may wait for them before tick(now), so the gait switches on time and on the scan of its stamp.
   bool waitingForPose(double now) const;
+  /// The stamp [s] of the next decision (the goal's start + whole actions).
+  double nextDecisionStamp() const;
   /// The joint targets for the command period that starts at `now` [s] (a hold unless ACTIVE).
   JointCommand tick(double now);
 

@@ -78,6 +78,10 @@ private:
   std::unique_ptr<RobotController> controller_;
   ControllerState last_state_ = ControllerState::IDLE;
   int last_actions_ = -1;
+  double waited_for_decision_ = -1.0;  ///< the stamp of the last decision waited for [s]
+  bool goal_started_ = false;  ///< a goal started since the last tick: its first state is a change even when
+                               ///< it ends at once in the state the previous goal ended in
+
   bool goal_from_action_ = false;  ///< the running goal came through move_base (else move_base_simple)
   std::optional<ros::Time> stop_latched_;  ///< emergency stop held: no goal starts
 
