@@ -14,6 +14,7 @@
   <arg name="mode" default="lockstep" doc="lockstep (a physics step per command) | real_time"/>
   <arg name="command_type" default="trajectory"/>
   <arg name="faults" default="" doc="a file of a lab's faults for the stand-in (e.g. $(find snake_ddqn)/config/faults/lab.yaml); empty: none"/>
+  <arg name="pose_timeout" default="" doc="[s] the controller's watchdog; empty: robot.launch's default (0.5)"/>
   <arg name="rviz" default="false"/>
   <arg name="output" default="screen"/>
   <arg name="ros_hostname" default="$(eval optenv('ROS_HOSTNAME', optenv('ROS_IP', 'localhost')))"
@@ -35,6 +36,7 @@
     <arg name="task" value="$(arg task)"/>
     <arg name="model" value="$(arg model)"/>
     <arg name="command_type" value="$(arg command_type)"/>
+    <arg name="pose_timeout" value="$(arg pose_timeout)"/>
     <arg name="use_sim_time" value="true"/>
     <arg name="output" value="$(arg output)"/>
   </include>

@@ -5,7 +5,8 @@ SimpleActionClient on move_base, as a lab's client would.
 
 usage: robot_eval.py --out DIR [--terrain NAME] [--episodes N] [--seed N] [--policy checkpoint|heuristic|avoider]
                      [--checkpoint FILE] [--task paper|obstacles] [--map NAME] [--faults FILE]
-                     [--mode lockstep|real_time] [--stem NAME] [--compare] [--port N | --attach]
+                     [--mode lockstep|real_time] [--pose-timeout S] [--stem NAME] [--compare]
+                     [--port N | --attach]
 
 Writes DIR/<policy>/<stem>_episodes.csv and <stem>_summary.csv with snake_evaluate's columns (reward and
 failed and collision_steps are empty: the controller does not observe them), then the controller's own: result,
@@ -75,6 +76,9 @@ def parse_args(argv):
     parser.add_argument('--map', default='')
     parser.add_argument('--faults', default='')
     parser.add_argument('--mode', default='lockstep', choices=['lockstep', 'real_time'])
+    parser.add_argument('--pose-timeout', type=float, default=None,
+                        help="the controller's watchdog [s] (default robot.launch's, 0.5); with a pose latency L "
+                             "the stand-in's reset leaves the stream silent for L, so it needs over 2 L")
     parser.add_argument('--stem', default='')
     parser.add_argument('--compare', action='store_true')
     parser.add_argument('--port', type=int, default=11551)
@@ -97,7 +101,10 @@ def parse_args(argv):
 
 
 def run_record(args):
-    return {key: str(getattr(args, key)) for key in RUN_KEYS}
+    record = {key: str(getattr(args, key)) for key in RUN_KEYS}
+    if args.pose_timeout is not None:
+        record['pose_timeout'] = str(args.pose_timeout)  # only when set: earlier runs' records stay valid
+    return record
 
 
 def check_resume(run_file, record):
@@ -110,9 +117,9 @@ def check_resume(run_file, record):
         earlier = dict(line.rstrip('\n').split(': ', 1) for line in f if ': ' in line)
     earlier = {key: value.strip('"') for key, value in earlier.items()}
     if earlier != record:
-        differing = [key for key in RUN_KEYS if earlier.get(key) != record[key]]
+        differing = [key for key in sorted(set(earlier) | set(record)) if earlier.get(key) != record.get(key)]
         print('robot_eval.py: %s holds a run with other arguments (%s); choose another --out or --stem'
-              % (run_file, ', '.join('%s: %s, not %s' % (k, earlier.get(k), record[k]) for k in differing)),
+              % (run_file, ', '.join('%s: %s, not %s' % (k, earlier.get(k), record.get(k)) for k in differing)),
               file=sys.stderr)
         sys.exit(2)
 
@@ -164,6 +171,8 @@ class Launch:
             launch_args.append('map:=' + args.map)
         if args.faults:
             launch_args.append('faults:=' + args.faults)
+        if args.pose_timeout is not None:
+            launch_args.append('pose_timeout:=%g' % args.pose_timeout)
         os.makedirs(ros_home, exist_ok=True)
         self.log = open(os.path.join(ros_home, 'roslaunch.log'), 'w')
         self.process = subprocess.Popen(['roslaunch', '-p', str(args.port), 'snake_ddqn', 'robot_sim.launch'] +

@@ -58,8 +58,10 @@ for part in $PARTS; do
           yaw=$(awk -v k="$k" 'BEGIN { printf "%.6f", 2 * k * 3.141592653589793 / 180 }')
           "$EVAL" --out "$OUT/robustness" --policy "$policy" --episodes 30 --stem "noise_${k}cm" \
             --faults "$(fault_file "noise_${k}cm" "pose_noise_position: 0.0$k" "pose_noise_yaw: $yaw")"
+          # The stand-in's reset leaves the pose stream silent for one latency (the poses in flight showed the
+          # old place): the watchdog at 2 x latency + 0.5 s, or it ends each episode at its start from 300 ms on.
           "$EVAL" --out "$OUT/robustness" --policy "$policy" --episodes 30 --stem "latency_${k}00ms" \
-            --faults "$(fault_file "latency_${k}00ms" "pose_latency: 0.$k")"
+            --faults "$(fault_file "latency_${k}00ms" "pose_latency: 0.$k")" --pose-timeout "$(awk -v k="$k" 'BEGIN { print 0.2 * k + 0.5 }')"
           "$EVAL" --out "$OUT/robustness" --policy "$policy" --episodes 30 --stem "drops_${k}0pct" \
             --faults "$(fault_file "drops_${k}0pct" "pose_drop_rate: 0.$k")"
         done
