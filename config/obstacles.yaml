@@ -181,3 +181,68 @@ layouts:
         # a cylinder 0.3 m across at x = 0.8, downwards first at 0.2 m/s: 24 s a round trip
         - {shape: cylinder, x: 0.8, y: 1.2, radius: 0.15, height: 0.3, motion: segment, to_x: 0.8, to_y: -1.2,
            speed: 0.2}
+  # The maps with long ways round that the global plan is for (docs/navigation.md): a policy that sees only
+  # this step's scan and the goal's bearing is trapped or sent the long way. Each goal lies more than 1.14 m
+  # from every wall of its map: moved by the task's jitter (up to 0.1 m in x and in y) it stays beyond the goal
+  # radius (1.0 m), so it is never reached through a wall.
+  # A dead end on the straight line, open towards the start: a U 1.3 m wide inside and 1.3 m deep, its mouth
+  # at x = -0.4 (1.4 m ahead of the head) and its bottom at x = 0.9-1.0; too narrow to turn round in on the
+  # 0.75 m circle. The plan round an arm on the known map is 4.75 m, the straight line 4.1 m.
+  dead_end_line:
+    map:
+      start: {x: -1.8, y: 0.0, yaw: 0.0}  # [m, m, rad]
+      goal: {x: 2.3, y: 0.0}              # 1.3 m past the bottom's outer face [m]
+      obstacles:
+        # arms: x in [-0.4, 0.9] at y = +-0.7 (0.1 m thick) [m]
+        - {shape: box, x: 0.25, y: 0.7, yaw: 0.0, length: 1.3, width: 0.1, height: 0.3}
+        - {shape: box, x: 0.25, y: -0.7, yaw: 0.0, length: 1.3, width: 0.1, height: 0.3}
+        # bottom: x in [0.9, 1.0], y in [-0.75, 0.75] [m]
+        - {shape: box, x: 0.95, y: 0.0, yaw: 0.0, length: 0.1, width: 1.5, height: 0.3}
+  # The same U turned by 0.45 rad (26 deg) to the left, its mouth centred at (-0.55, -0.2): the straight line
+  # from the start enters the mouth at an angle and meets the upper arm and the bottom; the goal lies below
+  # and beyond the bottom, so the way round is below the lower arm (a plan of 4.5 m against 4.0 m).
+  dead_end_angle:
+    map:
+      start: {x: -1.8, y: 0.0, yaw: 0.0}  # [m, m, rad]
+      goal: {x: 2.2, y: -0.3}             # 1.16 m from the bottom's nearest corner [m]
+      obstacles:
+        # arms, 1.3 m along the U's axis, 0.7 m to either side of it [m]
+        - {shape: box, x: -0.269, y: 0.713, yaw: 0.45, length: 1.3, width: 0.1, height: 0.3}
+        - {shape: box, x: 0.340, y: -0.548, yaw: 0.45, length: 1.3, width: 0.1, height: 0.3}
+        # bottom, 1.35 m along the axis from the mouth, 1.5 m across [m]
+        - {shape: box, x: 0.666, y: 0.387, yaw: 0.45, length: 0.1, width: 1.5, height: 0.3}
+  # A maze of two half turns: a wall at x = -1.0 from the lower edge to y = 0.8 and one at x = 0.6 from
+  # y = -0.8 to the upper edge; the snake starts heading up the left lane (1.95 m wide), goes over the first
+  # wall's end (a gap of 1.2 m), down the middle lane (1.5 m: room for a half turn of 0.75 m around each end)
+  # and under the second wall's end. A plan of 6.5 m against 4.0 m straight.
+  maze_two_turns:
+    map:
+      start: {x: -2.1, y: -0.7, yaw: 1.5707963}  # heading +y, tail at y = -1.8 [m, m, rad]
+      goal: {x: 1.9, y: -0.9}                    # 1.25 m right of the second wall [m]
+      obstacles:
+        # x in [-1.05, -0.95], y in [-2.0, 0.8] [m]
+        - {shape: box, x: -1.0, y: -0.6, yaw: 0.0, length: 0.1, width: 2.8, height: 0.3}
+        # x in [0.55, 0.65], y in [-0.8, 2.0] [m]
+        - {shape: box, x: 0.6, y: 0.6, yaw: 0.0, length: 0.1, width: 2.8, height: 0.3}
+  # A long wall at x = 0.2 from the lower edge to y = 1.1: its only gap (0.9 m) is at the far end, 2.1 m off
+  # the straight line at y = -1.0; a plan of 6.5 m against 3.6 m straight (wall_gap's gap is 0.7 m off its
+  # line).
+  far_gap:
+    map:
+      start: {x: -1.8, y: -1.0, yaw: 0.0}  # [m, m, rad]
+      goal: {x: 1.8, y: -1.0}              # 1.55 m right of the wall [m]
+      obstacles:
+        # x in [0.15, 0.25], y in [-2.0, 1.1] [m]
+        - {shape: box, x: 0.2, y: -0.45, yaw: 0.0, length: 0.1, width: 3.1, height: 0.3}
+  # A zig-zag: a wall at x = -0.6 from the lower edge to y = 0.3, one at x = 0.6 from y = -0.3 to the upper
+  # edge; the straight line y = 0 crosses both, so the snake weaves over the first end and under the second
+  # through a lane 1.1 m wide: a plan of 5.5 m against 4.0 m straight.
+  zig_zag:
+    map:
+      start: {x: -1.8, y: 0.0, yaw: 0.0}  # [m, m, rad]
+      goal: {x: 2.2, y: 0.0}              # 1.55 m right of the second wall [m]
+      obstacles:
+        # x in [-0.65, -0.55], y in [-2.0, 0.3] [m]
+        - {shape: box, x: -0.6, y: -0.85, yaw: 0.0, length: 0.1, width: 2.3, height: 0.3}
+        # x in [0.55, 0.65], y in [-0.3, 2.0] [m]
+        - {shape: box, x: 0.6, y: 0.85, yaw: 0.0, length: 0.1, width: 2.3, height: 0.3}

@@ -9,6 +9,8 @@
 #include <random>
 
 #include "snake_ddqn/common/random_utils.h"
+#include "snake_ddqn/rl/navigation/global_planner.h"
+#include "snake_ddqn/rl/navigation/occupancy_grid.h"
 #include "snake_ddqn/rl/obstacles/obstacle_layouts.h"
 
 #include "config_test_util.h"
@@ -233,7 +235,8 @@ TEST(ShippedObstacleLayouts, EveryLayoutLoadsAndPassesTheArenaChecks)
   const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
   const std::vector<std::string> expected = { "random_static", "random_moving", "random_blocking",
                                               "random_blocking_moving", "random_walls_moving", "wall_gap", "pegboard", "corridor_bend",
-                                              "crossing" };
+                                              "crossing", "dead_end_line", "dead_end_angle", "maze_two_turns",
+                                              "far_gap", "zig_zag" };
   EXPECT_EQ(library.names(), expected);
   for (const std::string& name : library.names())
   {
@@ -280,7 +283,7 @@ TEST(ShippedObstacleLayouts, EveryMapIsReachableAndBlocksTheStraightLine)
     EXPECT_TRUE(sameLayout(drawLayout(library.get(name), kArena, { 0.0, 0.0, 0.0 }, { 1.0, 1.0 }, kBody, 7),
                            map->obstacles));
   }
-  EXPECT_EQ(maps, 4);
+  EXPECT_EQ(maps, 9);  // four of the obstacle task, five with long ways round
 }
 
 TEST(ShippedObstacleLayouts, EveryLayoutReadsBackEqualFromItsValuesInEffect)
@@ -642,13 +645,69 @@ TEST(BadObstacleLayouts, ArenaChecksOfMapsAndRandomLayouts)
   EXPECT_NO_THROW(check("    random: {moving: 0, path_length: [0.5, 1.9]}\n"));  // nothing moves
 }
 
+// The maps with long ways round (the global plan's maps): reachable, the straight line blocked, each goal clear
+// of every wall by more than the goal radius even where the task's jitter moves it, and a plan the snake can
+// follow (the global planner on the map known beforehand, with its turning circle) exists; the plans
+// measured: dead_end_line 4.75 m, dead_end_angle 4.5 m, maze_two_turns 6.5 m, far_gap 6.5 m, zig_zag 5.5 m.
+TEST(ShippedObstacleLayouts, TheLongWayRoundMapsAreReachableBlockedOnTheLineAndTheirGoalsClearOfWalls)
+{
+  const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
+  const MappingConfig mapping;  // the default 8 x 6 m grid of 5 cm cells over the arena
+  const PlannerConfig planner_config;
+  const GlobalPlanner planner(planner_config);
+  // The goal moves by up to 0.1 m in x and in y (TaskConfig::map_start_jitter): up to 0.1 * sqrt(2) m.
+  const double jitter = 0.1 * std::sqrt(2.0);
+  for (const std::string name : { "dead_end_line", "dead_end_angle", "maze_two_turns", "far_gap", "zig_zag" })
+  {
+    SCOPED_TRACE(name);
+    const ObstacleLayout& layout = library.get(name);
+    ASSERT_NE(layout.map(), nullptr);
+    const FixedMap& map = *layout.map();
+    EXPECT_NO_THROW(checkLayout(layout, kArena, kBody, ReachabilityGrid{}));  // goalReachable among them
+    bool line_blocked = false;
+    for (const Obstacle& wall : map.obstacles)
+    {
+      EXPECT_GT(footprintDistance(wall, 0.0, map.goal), 1.0 + jitter);
+      // Within the reachability grid's inflation (0.15 m) of the line: the head cannot go straight.
+      line_blocked = line_blocked ||
+                     pathClearance(wall, PlanePoint{ map.start.x, map.start.y }, map.goal) < ReachabilityGrid{}.inflate;
+    }
+    EXPECT_TRUE(line_blocked);
+    // The map as a prior: a cell is occupied when its centre lies within half a cell of a wall's footprint.
+    PriorMap prior{ mapping.columns(), mapping.rows(), {} };
+    OccupancyGrid grid(mapping, RangeSensorConfig(), 0.0);
+    for (int row = 0; row < prior.rows; ++row)
+      for (int column = 0; column < prior.columns; ++column)
+      {
+        const PlanePoint c = grid.cellCentre({ column, row });
+        bool occupied = std::abs(c.x) > kArena.half_x || std::abs(c.y) > kArena.half_y;  // the arena's walls
+        for (const Obstacle& wall : map.obstacles)
+          occupied = occupied || footprintDistance(wall, 0.0, c) <= mapping.resolution / 2;
+        prior.cells.push_back(occupied ? CellState::OCCUPIED : CellState::FREE);
+      }
+    grid.reset(prior);
+    const Plan plan = planner.plan(grid, HeadPose{ map.start.x, map.start.y, map.start.yaw }, map.goal);
+    EXPECT_TRUE(plan.found()) << planStatusName(plan.status) << " after " << plan.expansions << " expansions";
+    if (plan.found())
+    {
+      double length = 0.0;
+      for (std::size_t i = 1; i < plan.poses.size(); ++i)
+        length += std::hypot(plan.poses[i].x - plan.poses[i - 1].x, plan.poses[i].y - plan.poses[i - 1].y);
+      const double straight = std::hypot(map.goal.x - map.start.x, map.goal.y - map.start.y);
+      std::printf("[ maps ] %-15s plan %.2f m (straight %.2f m), %d expansions\n", name.c_str(), length, straight,
+                  plan.expansions);
+      EXPECT_GT(length, straight - planner_config.goal_tolerance);  // never shorter than the line
+    }
+  }
+}
+
 TEST(BadObstacleLayouts, AnUnknownLayoutNameListsTheKnownOnes)
 {
   const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
   const std::string error = errorOf([&] { library.get("wall_gapp"); });
   expectContains(error, kShippedFile + ": unknown obstacle layout 'wall_gapp': expected one of random_static, "
                                        "random_moving, random_blocking, random_blocking_moving, random_walls_moving, wall_gap, pegboard, "
-                                       "corridor_bend, crossing");
+                                       "corridor_bend, crossing, dead_end_line, dead_end_angle, maze_two_turns, far_gap, zig_zag");
   expectContains(error, "(did you mean 'wall_gap'?)");
 }
 
@@ -665,5 +724,6 @@ TEST(PlotLayoutScript, DrawsEveryMapAndNamesTheMapsForARandomLayout)
   const auto random = snake_ddqn::test::runProcess({ "/usr/bin/python3", script, "-o", png, "random_static" }, 120.0);
   EXPECT_NE(random.exit_code, 0);
   expectContains(random.err, "'random_static' is not a map of");
-  expectContains(random.err, "expected one of wall_gap, pegboard, corridor_bend, crossing");
+  expectContains(random.err, "expected one of wall_gap, pegboard, corridor_bend, crossing, dead_end_line, "
+                             "dead_end_angle, maze_two_turns, far_gap, zig_zag");
 }
