@@ -1,5 +1,7 @@
 # The map of what the snake has seen and the global plan over it (snake_ddqn::NavigationConfig,
-# docs/navigation.md). Log-odds are ln(p / (1 - p)) of a cell being occupied; 0 is unknown.
+# docs/navigation.md). Log-odds are ln(p / (1 - p)) of a cell being occupied; 0 is unknown. A run's
+# `navigation` section: overrides merge over this file (config/planner.yaml switches it on).
+enabled: false             # steer beta (Eq. 8) and the reward's beta term by the plan's lookahead point; off: the goal
 mapping:
   resolution: 0.05         # side of a cell [m]
   origin_x: -4.0           # the grid's lower-left corner in the world frame [m]
@@ -22,3 +24,8 @@ planner:
   goal_tolerance: 0.2      # a plan ends within this of the goal [m]
   max_expansions: 20000    # the search gives up after this many expanded states, never after a time [1]
   lookahead: 1.0           # the local goal lies this far along the plan ahead of the head [m]
+following:                 # how the task follows the plan (snake_ddqn::FollowingConfig)
+  replan_distance: 0.3     # plan again when the head is this far off the plan, or the occupied cells changed [m]
+  no_progress_actions: 10  # a recovery after this many actions without the way left along the plan shrinking... [1]
+  min_progress: 0.1        # ... by this below its best [m]
+  recovery_actions: 3      # a recovery steers to the side the scan sees more room on for this many actions [1]

@@ -49,6 +49,27 @@ const FieldTable<PlannerConfig>& plannerFields()
   return table;
 }
 
+const FieldTable<FollowingConfig>& followingFields()
+{
+  using F = FollowingConfig;
+  static const FieldTable<F> table = {
+    field("replan_distance", &F::replan_distance, 0.0, 100.0, "m", "the head this far off the plan: plan again"),
+    field("no_progress_actions", &F::no_progress_actions, 1, 100000, "", "actions without progress before a recovery"),
+    field("min_progress", &F::min_progress, 0.0, 100.0, "m", "what counts as progress along the plan"),
+    field("recovery_actions", &F::recovery_actions, 1, 100000, "", "actions a recovery steers to the side"),
+  };
+  return table;
+}
+
+const FieldTable<NavigationConfig>& navigationFields()
+{
+  using N = NavigationConfig;
+  static const FieldTable<N> table = {
+    field("enabled", &N::enabled, "steer beta by the plan's lookahead point instead of the goal"),
+  };
+  return table;
+}
+
 [[noreturn]] void fail(const std::string& section, const std::string& key, double value, const std::string& expected)
 {
   throw ConfigError(section + ": key '" + key + "': value '" + doubleToYamlText(value) + "' is invalid: expected " +
@@ -99,19 +120,29 @@ void PlannerConfig::validate() const
          "longer than a position_bin's diagonal (" + doubleToYamlText(diagonal) + " m)");
 }
 
+void FollowingConfig::validate() const
+{
+  checkFields("following", followingFields(), *this);
+}
+
 NavigationConfig navigationConfigFromYaml(const YAML::Node& root, const std::string& source)
 {
   ConfigReader reader(root, source);
   NavigationConfig config;
+  readFields(reader, navigationFields(), config);
   ConfigReader mapping = reader.child("mapping");
   readFields(mapping, mappingFields(), config.mapping);
   mapping.finish();
   ConfigReader planner = reader.child("planner");
   readFields(planner, plannerFields(), config.planner);
   planner.finish();
+  ConfigReader following = reader.child("following");
+  readFields(following, followingFields(), config.following);
+  following.finish();
   reader.finish();
   validateFrom(source, config.mapping);
   validateFrom(source, config.planner);
+  validateFrom(source, config.following);
   return config;
 }
 
@@ -122,9 +153,10 @@ NavigationConfig loadNavigationConfig(const std::string& path)
 
 YAML::Node navigationConfigToYaml(const NavigationConfig& config)
 {
-  YAML::Node node;
+  YAML::Node node = fieldsToYaml(navigationFields(), config);
   node["mapping"] = fieldsToYaml(mappingFields(), config.mapping);
   node["planner"] = fieldsToYaml(plannerFields(), config.planner);
+  node["following"] = fieldsToYaml(followingFields(), config.following);
   return node;
 }
 

@@ -66,6 +66,7 @@ OccupancyGrid::OccupancyGrid(const MappingConfig& config, const RangeSensorConfi
 void OccupancyGrid::reset()
 {
   std::fill(log_odds_.begin(), log_odds_.end(), 0.0);
+  ++occupied_revision_;
 }
 
 void OccupancyGrid::reset(const PriorMap& prior)
@@ -78,6 +79,7 @@ void OccupancyGrid::reset(const PriorMap& prior)
     log_odds_[i] = prior.cells[i] == CellState::OCCUPIED ? config_.max_log_odds
                    : prior.cells[i] == CellState::FREE   ? config_.min_log_odds
                                                          : 0.0;
+  ++occupied_revision_;
 }
 
 void OccupancyGrid::update(const HeadPose& head, const std::vector<double>& ranges)
@@ -108,12 +110,17 @@ void OccupancyGrid::update(const HeadPose& head, const std::vector<double>& rang
     const double angle = head.yaw - fov / 2 + i * increment;
     traceRay(x0, y0, x0 + reach * std::cos(angle), y0 + reach * std::sin(angle), hit);
   }
+  bool occupied_changed = false;
   for (const std::size_t cell : touched_)
   {
     const double step = scan_reading_[cell] == kHit ? config_.hit_log_odds : config_.miss_log_odds;
+    const bool was_occupied = log_odds_[cell] >= config_.occupied_log_odds;
     log_odds_[cell] = std::clamp(log_odds_[cell] + step, config_.min_log_odds, config_.max_log_odds);
+    occupied_changed = occupied_changed || was_occupied != (log_odds_[cell] >= config_.occupied_log_odds);
     scan_reading_[cell] = kNoReading;
   }
+  if (occupied_changed)
+    ++occupied_revision_;
   touched_.clear();
 }
 

@@ -62,15 +62,40 @@ struct PlannerConfig
   void validate() const;
 };
 
-/// config/navigation.yaml: {mapping: {...}, planner: {...}}; absent keys keep the defaults above.
-struct NavigationConfig
+/// How the task follows the plan (navigator.h): when it plans again, and what it does when the snake makes
+/// no progress along the plan.
+struct FollowingConfig
 {
-  MappingConfig mapping;
-  PlannerConfig planner;
+  /// A plan is searched again when the head is farther than this from it (or, without a plan, has moved this
+  /// far since the last search), besides whenever the map's occupied cells have changed [m].
+  double replan_distance = 0.3;
+  /// A recovery starts after this many actions in a row in which the way left to the goal along the plan did
+  /// not shrink below its best by min_progress [1].
+  int no_progress_actions = 10;
+  double min_progress = 0.1;  ///< [m]
+  /// A recovery steers towards a point `lookahead` to the side of the head where the scan sees more room,
+  /// for this many actions, then plans again [1].
+  int recovery_actions = 3;
+
+  /// Throws ConfigError "following: key '<key>': value '<v>' is invalid: expected ..." for a field out of its
+  /// table's range.
+  void validate() const;
 };
 
-/// Reads the two sections of `root`; unknown keys (with a "did you mean"), values out of range and the rules
-/// between fields are ConfigErrors naming `source`, the key, the value and what was expected.
+/// config/navigation.yaml: {enabled, mapping: {...}, planner: {...}, following: {...}}; absent keys keep the
+/// defaults above. The `navigation` section of a run (run_config.h) is this file with overrides merged over it.
+struct NavigationConfig
+{
+  /// The task steers by the plan: beta (Eq. 8) and the reward's beta term are taken towards the plan's
+  /// lookahead point instead of the goal (snake_task.h). Off: the paper's task, bit for bit.
+  bool enabled = false;
+  MappingConfig mapping;
+  PlannerConfig planner;
+  FollowingConfig following;
+};
+
+/// Reads `enabled` and the three sections of `root`; unknown keys (with a "did you mean"), values out of range and
+/// the rules between fields are ConfigErrors naming `source`, the key, the value and what was expected.
 NavigationConfig navigationConfigFromYaml(const YAML::Node& root, const std::string& source);
 NavigationConfig loadNavigationConfig(const std::string& path);
 /// The values in effect, in the layout of navigation.yaml (what navigationConfigFromYaml reads back).

@@ -9,6 +9,7 @@
 #define SNAKE_DDQN_RL_OCCUPANCY_GRID_H
 
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -98,6 +99,11 @@ public:
   /// 0 outside the grid.
   double logOdds(const GridCell& cell) const;
 
+  /// Changes whenever the set of occupied cells may have changed (a reset, or a scan that turned a cell
+  /// occupied or no longer occupied), and only then: a plan over the grown obstacles of an unchanged revision
+  /// is still the plan of this grid (free and unknown cells are both passable).
+  std::uint64_t occupiedRevision() const { return occupied_revision_; }
+
   int columns() const { return columns_; }
   int rows() const { return rows_; }
   const MappingConfig& config() const { return config_; }
@@ -119,6 +125,7 @@ private:
   int columns_;
   int rows_;
   std::vector<double> log_odds_;
+  std::uint64_t occupied_revision_ = 0;
   /// This scan's reading of each cell: 0 none, 1 miss, 2 hit; touched_ lists the cells to apply and clear.
   std::vector<unsigned char> scan_reading_;
   std::vector<std::size_t> touched_;
