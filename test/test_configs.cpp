@@ -81,7 +81,23 @@ TEST(ShippedConfig, EveryYamlFileLoads)
       }
     }
     else if (name == "navigation.yaml")
-      EXPECT_NO_THROW(snake_ddqn::loadNavigationConfig(path));
+    {
+      // The shipped file holds the defaults: a config directory without it (loadRunConfig) runs the same.
+      const snake_ddqn::NavigationConfig shipped = snake_ddqn::loadNavigationConfig(path);
+      YAML::Emitter file, defaults;
+      file << snake_ddqn::navigationConfigToYaml(shipped);
+      defaults << snake_ddqn::navigationConfigToYaml(snake_ddqn::NavigationConfig());
+      EXPECT_EQ(std::string(file.c_str()), std::string(defaults.c_str()));
+      EXPECT_FALSE(shipped.enabled);
+    }
+    else if (name == "planner.yaml")  // the override file that switches the planner on
+    {
+      snake_ddqn::RunSources sources;
+      sources.config_dir = kConfigDir;
+      sources.terrain = "mud";
+      sources.override_files = { path };
+      EXPECT_TRUE(snake_ddqn::loadRunConfig(sources).navigation.enabled);
+    }
     else if (name == "machines.example.yaml")
       continue;  // scripts/machines.py reads it; test_run_machines loads it
     else
@@ -89,7 +105,7 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     ++loaded;
   }
   closedir(dir);
-  EXPECT_EQ(loaded, 11);
+  EXPECT_EQ(loaded, 12);
 }
 
 TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)

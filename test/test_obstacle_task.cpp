@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
 #include <string>
 
 #include "snake_ddqn/rl/obstacles/avoider_policy.h"
@@ -17,14 +21,56 @@ namespace
 {
 const std::string kConfigDir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
 
-RunConfig runWith(const std::string& task_yaml)
+RunConfig runWith(const std::string& task_yaml, const std::string& navigation_yaml = "")
 {
   RunSources sources;
   sources.config_dir = kConfigDir;
   sources.terrain = "default";
-  sources.overrides = YAML::Load("task: " + task_yaml);
+  const std::string navigation = navigation_yaml.empty() ? "" : ", navigation: " + navigation_yaml;
+  sources.overrides = YAML::Load("{task: " + task_yaml + navigation + "}");
   sources.overrides_source = "test";
   return loadRunConfig(sources);
+}
+
+/// One episode's record, byte for byte: every observation code, reward and flag, the final head pose.
+struct EpisodeRecord
+{
+  std::vector<Observation> observations;
+  std::vector<double> rewards;
+  std::vector<int> flags;  ///< terminated, failed, collided per step
+  HeadPose final_head;
+  std::vector<EnvironmentInfo> infos;
+};
+
+/// `steps` actions of a fixed pattern (straight, left, straight, right, ...) from reset(seed); stops at the end.
+EpisodeRecord recordEpisode(SnakeTask& task, std::uint64_t seed, int steps)
+{
+  EpisodeRecord record;
+  record.observations.push_back(task.reset(seed));
+  record.infos.push_back(task.info());
+  for (int step = 0; step < steps; ++step)
+  {
+    const int action = step % 2 == 0 ? 0 : (step % 4 == 1 ? 1 : 2);
+    const StepResult r = task.step(action);
+    record.observations.push_back(r.next_observation);
+    record.rewards.push_back(r.reward);
+    record.flags.push_back(r.terminated * 4 + r.failed * 2 + r.collided);
+    record.infos.push_back(task.info());
+    if (r.terminated || r.failed)
+      break;
+  }
+  record.final_head = task.headPose();
+  return record;
+}
+
+/// Byte-for-byte equality of doubles (== would let -0.0 equal 0.0 and NaN differ from itself).
+bool sameBytes(const std::vector<double>& a, const std::vector<double>& b)
+{
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+bool sameBytes(const HeadPose& a, const HeadPose& b)
+{
+  return sameBytes(std::vector<double>{ a.x, a.y, a.yaw }, std::vector<double>{ b.x, b.y, b.yaw });
 }
 
 /// A map with one box `ahead` [m] in front of the nose of a snake at the origin heading +x, goal 2.5 m away.
@@ -69,6 +115,103 @@ TEST(ObstacleTask, AMapGivesItsStartGoalAndObstaclesToEveryEpisode)
   EXPECT_NE(task->simulator().world().headX(), x1);
   task->reset(1);
   EXPECT_EQ(task->simulator().world().headX(), x1);
+}
+
+// With the planner off (navigation.enabled false, even with other navigation keys changed) the task is today's
+// bit for bit: the same observations, rewards, flags and final head pose as the plain config, in the same
+// process; on the paper's task and on a map with the range sensor. The planner on the same episode changes
+// them (the comparison is not blind).
+TEST(NavigatedTask, WithThePlannerOffTheTaskIsTodaysBitForBit)
+{
+  const std::vector<std::string> tasks = { "{}", "{obstacles: dead_end_line, observation: obstacles}" };
+  for (const std::string& task_yaml : tasks)
+  {
+    SCOPED_TRACE(task_yaml);
+    const std::unique_ptr<SnakeTask> plain = makeTask(runWith(task_yaml));
+    const std::unique_ptr<SnakeTask> off =
+        makeTask(runWith(task_yaml, "{enabled: false, planner: {lookahead: 2.0}, following: {min_progress: 0.5}}"));
+    ASSERT_EQ(off->navigator(), nullptr);
+    const EpisodeRecord a = recordEpisode(*plain, 11, 12);
+    const EpisodeRecord b = recordEpisode(*off, 11, 12);
+    EXPECT_EQ(a.observations, b.observations);
+    EXPECT_TRUE(sameBytes(a.rewards, b.rewards));
+    EXPECT_EQ(a.flags, b.flags);
+    EXPECT_TRUE(sameBytes(a.final_head, b.final_head));
+    EXPECT_FALSE(b.infos.back().navigation.has_value());
+    if (task_yaml != "{}")
+    {
+      const std::unique_ptr<SnakeTask> on = makeTask(runWith(task_yaml, "{enabled: true}"));
+      const EpisodeRecord c = recordEpisode(*on, 11, 12);
+      EXPECT_FALSE(sameBytes(a.rewards, c.rewards));  // beta towards the lookahead point, not the goal
+    }
+  }
+}
+
+// With the planner on: beta (observation, reward, info) towards the local goal on the plan, which leaves the
+// line into the dead end once the map shows it; the episode still ends at the goal; the same seed and actions
+// give the same episode, counts included (replay and resume depend on it).
+TEST(NavigatedTask, WithThePlannerOnBetaAndTheRewardAreTakenTowardsTheLocalGoal)
+{
+  const RunConfig run = runWith("{obstacles: dead_end_line, observation: obstacles}", "{enabled: true}");
+  const std::unique_ptr<SnakeTask> task = makeTask(run);
+  ASSERT_NE(task->navigator(), nullptr);
+  const EpisodeRecord record = recordEpisode(*task, 11, 12);
+  bool left_the_line = false;
+  for (std::size_t i = 0; i < record.infos.size(); ++i)
+  {
+    const EnvironmentInfo& info = record.infos[i];
+    ASSERT_TRUE(info.local_goal && info.navigation && info.beta_deg && info.goal_distance);
+    left_the_line = left_the_line || std::abs(info.local_goal->y) > 0.1;
+    if (i > 0 && record.flags[i - 1] == 0)
+    {
+      // Eq. 12 without the goal: -1 - |beta / 20 deg|, beta of the local goal.
+      EXPECT_DOUBLE_EQ(record.rewards[i - 1], -1.0 - std::abs(*info.beta_deg / run.task.beta_penalty_scale));
+    }
+  }
+  const EnvironmentInfo& last = record.infos.back();
+  const HeadPose head = task->headPose();
+  EXPECT_DOUBLE_EQ(*last.beta_deg, sightGoal(head, *last.local_goal).beta_deg);
+  EXPECT_DOUBLE_EQ(*last.goal_distance, sightGoal(head, PlanePoint{ task->goalX(), task->goalY() }).distance);
+  EXPECT_TRUE(left_the_line) << "the U's arms are at y = +-0.7 m: the plan goes round one";
+  EXPECT_GE(last.navigation->plans, 1);
+  EXPECT_LE(last.navigation->plans, static_cast<int>(record.rewards.size()) + 1);
+
+  const std::unique_ptr<SnakeTask> again = makeTask(run);
+  const EpisodeRecord replay = recordEpisode(*again, 11, 12);
+  EXPECT_EQ(record.observations, replay.observations);
+  EXPECT_TRUE(sameBytes(record.rewards, replay.rewards));
+  EXPECT_TRUE(sameBytes(record.final_head, replay.final_head));
+  EXPECT_EQ(last.navigation->plans, replay.infos.back().navigation->plans);
+  EXPECT_EQ(last.navigation->recoveries, replay.infos.back().navigation->recoveries);
+  // The same task object again (reset rebuilds the map): the same episode.
+  const EpisodeRecord reused = recordEpisode(*task, 11, 12);
+  EXPECT_TRUE(sameBytes(record.rewards, reused.rewards));
+}
+
+// The evaluation with the planner writes its counts to a file of their own; the episodes' columns stay.
+TEST(NavigatedTask, TheEvaluationWritesThePlannersCountsBesideTheEpisodes)
+{
+  const std::unique_ptr<SnakeTask> task = makeTask(runWith("{obstacles: far_gap}", "{enabled: true}"));
+  HeuristicPolicy heuristic(HeuristicPolicy::kDefaultThresholdDeg);
+  EvaluationConfig config;
+  config.episodes = 2;
+  config.max_episode_steps = 5;
+  Evaluator evaluator(*task, heuristic, config);
+  const std::vector<EpisodeOutcome> outcomes = evaluator.run();
+  ASSERT_EQ(outcomes.size(), 2u);
+  ASSERT_TRUE(outcomes[0].navigation.has_value());
+  const std::string dir = testing::TempDir() + "navigated_task_csv";
+  writeEvaluationCsv(dir, "mud", "mud", "heuristic", outcomes, summarize(outcomes));
+  std::ifstream navigation(dir + "/mud_navigation.csv");
+  std::string header, row;
+  std::getline(navigation, header);
+  std::getline(navigation, row);
+  EXPECT_EQ(header, "terrain,policy,episode,seed,plans,fallback_actions,recoveries");
+  EXPECT_EQ(row, navigationCsvRow("mud", "heuristic", outcomes[0]));
+  std::ifstream episodes(dir + "/mud_episodes.csv");
+  std::getline(episodes, header);
+  EXPECT_EQ(header, episodeCsvHeader());
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ObstacleTask, ARandomLayoutIsTheSameForTheSameSeed)

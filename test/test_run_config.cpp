@@ -108,6 +108,46 @@ TEST_F(RunConfigTest, ErrorsNameTheFileAndTheOverride)
   expectContains(e, "wooden");
 }
 
+// The navigation section: over navigation.yaml (the planner off), switched on by config/planner.yaml, read and
+// checked once; without navigation.yaml in the config directory its defaults, overrides still merged.
+TEST_F(RunConfigTest, TheNavigationSectionIsOffByDefaultAndItsErrorsNameKeyValueAndExpectation)
+{
+  EXPECT_FALSE(loadRunConfig(shipped()).navigation.enabled);
+  RunSources sources = shipped();
+  sources.override_files = { kConfigDir + "/planner.yaml" };
+  sources.overrides = YAML::Load("{navigation: {planner: {lookahead: 1.5}}}");
+  sources.overrides_source = "rosparam /node";
+  const RunConfig on = loadRunConfig(sources);
+  EXPECT_TRUE(on.navigation.enabled);
+  EXPECT_DOUBLE_EQ(on.navigation.planner.lookahead, 1.5);
+  EXPECT_DOUBLE_EQ(on.navigation.planner.turn_radius, 0.75);  // navigation.yaml's, kept
+  expectContains(on.describe(), "navigation:");
+
+  sources = shipped();
+  sources.override_files = { file("zero.yaml", "navigation: {following: {no_progress_actions: 0}}\n") };
+  std::string e = errorOf([&] { loadRunConfig(sources); });
+  expectContains(e, "navigation.yaml with " + (dir_ / "zero.yaml").string() + ": navigation over it");
+  expectContains(e, "'no_progress_actions'");
+  expectContains(e, "'0'");
+  expectContains(e, "expected");
+
+  sources.override_files = { file("typo.yaml", "navigation: {planner: {lookahed: 2.0}}\n") };
+  e = errorOf([&] { loadRunConfig(sources); });
+  expectContains(e, "lookahed");
+  expectContains(e, "did you mean 'lookahead'");
+
+  // A config directory without navigation.yaml: the defaults, with the overrides over them.
+  const std::string bare = (dir_ / "bare").string();
+  std::filesystem::create_directories(bare);
+  for (const char* name : { "snake.yaml", "gaits.yaml", "task.yaml", "ddqn.yaml", "terrains.yaml" })
+    std::filesystem::copy_file(kConfigDir + "/" + name, bare + "/" + name);
+  RunSources without;
+  without.config_dir = bare;
+  EXPECT_FALSE(loadRunConfig(without).navigation.enabled);
+  without.override_files = { kConfigDir + "/planner.yaml" };
+  EXPECT_TRUE(loadRunConfig(without).navigation.enabled);
+}
+
 TEST_F(RunConfigTest, ThePreviousPhysicsModelIsSelectedByName)
 {
   const RunConfig now = loadRunConfig(shipped());

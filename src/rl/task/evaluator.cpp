@@ -165,6 +165,7 @@ EpisodeOutcome Evaluator::runSeededEpisode(std::uint64_t seed, const StopPredica
   const EnvironmentInfo end = environment_.info();
   outcome.sim_time = sim_start && end.sim_time ? *end.sim_time - *sim_start : 0.0;
   outcome.final_distance = end.goal_distance.value_or(std::numeric_limits<double>::quiet_NaN());
+  outcome.navigation = end.navigation;
   outcome.wall_time = std::chrono::duration<double>(Clock::now() - wall_start).count();
   return outcome;
 }
@@ -260,6 +261,23 @@ std::string summaryCsvRow(const std::string& terrain, const std::string& policy,
   return row.str();
 }
 
+std::string navigationCsvHeader()
+{
+  return "terrain,policy,episode,seed,plans,fallback_actions,recoveries";
+}
+
+std::string navigationCsvRow(const std::string& terrain, const std::string& policy, const EpisodeOutcome& outcome)
+{
+  if (!outcome.navigation)
+    throw std::invalid_argument("navigationCsvRow: episode " + std::to_string(outcome.episode) +
+                                " has no navigation counts (the planner was off)");
+  std::ostringstream row;
+  row << terrain << ',' << policy << ',' << outcome.episode << ',' << outcome.seed << ','
+      << outcome.navigation->plans << ',' << outcome.navigation->fallback_actions << ','
+      << outcome.navigation->recoveries;
+  return row.str();
+}
+
 void checkEvaluationOutputDir(const std::string& dir)
 {
   std::error_code error;
@@ -288,6 +306,13 @@ void writeEvaluationCsv(const std::string& dir, const std::string& stem, const s
   writeAtomically(std::filesystem::path(dir) / (stem + "_episodes.csv"), episodes);
   writeAtomically(std::filesystem::path(dir) / (stem + "_summary.csv"),
                   summaryCsvHeader() + "\n" + summaryCsvRow(terrain, policy, summary) + "\n");
+  if (!outcomes.empty() && outcomes.front().navigation)
+  {
+    std::string navigation = navigationCsvHeader() + "\n";
+    for (const auto& outcome : outcomes)
+      navigation += navigationCsvRow(terrain, policy, outcome) + "\n";
+    writeAtomically(std::filesystem::path(dir) / (stem + "_navigation.csv"), navigation);
+  }
 }
 
 }  // namespace snake_ddqn

@@ -52,6 +52,18 @@ void SnakeTask::setObstacleLayout(const std::optional<ObstacleLayout>& layout)
     simulator_.world().setObstacles({});
 }
 
+void SnakeTask::setNavigation(const NavigationConfig& navigation)
+{
+  if (!navigation.enabled)
+  {
+    navigator_.reset();
+    return;
+  }
+  // The rays start at the nose, half a link ahead of the head's centre (SnakeWorld::rangeScan).
+  navigator_ = std::make_unique<Navigator>(navigation, config_.range_sensor,
+                                           simulator_.world().snakeConfig().body.link_length / 2);
+}
+
 Observation SnakeTask::reset(std::uint64_t seed)
 {
   if (randomisation_.enabled())
@@ -119,7 +131,9 @@ Observation SnakeTask::reset(std::uint64_t seed)
     simulator_.world().setObstacles(obstacles);
   }
   readRangeSensor();
-  observations_.reset(goalSighting(), usesRangeSensor() ? &ranges_ : nullptr);
+  if (navigator_)
+    navigator_->reset(headPose(), ranges_, PlanePoint{ goal_x_, goal_y_ });
+  observations_.reset(steeringSighting(), usesRangeSensor() ? &ranges_ : nullptr);
   return observe();
 }
 
@@ -161,7 +175,10 @@ StepResult SnakeTask::step(int action)
     return result;
   }
   readRangeSensor();
-  observations_.update(action, goal, usesRangeSensor() ? &ranges_ : nullptr);
+  if (navigator_)
+    navigator_->update(headPose(), ranges_);
+  const GoalSighting steering = navigator_ ? steeringSighting() : goal;
+  observations_.update(action, steering, usesRangeSensor() ? &ranges_ : nullptr);
   result.next_observation = observe();
   if (goal.distance <= config_.goal_radius)
   {
@@ -170,7 +187,7 @@ StepResult SnakeTask::step(int action)
   }
   else
   {
-    result.reward = stepReward(goal.beta_deg, config_.beta_penalty_scale);
+    result.reward = stepReward(steering.beta_deg, config_.beta_penalty_scale);
     if (touched && config_.terminate_on_contact)
     {
       result.terminated = true;
@@ -189,7 +206,8 @@ Observation SnakeTask::observe() const
 
 bool SnakeTask::usesRangeSensor() const
 {
-  return config_.observation == TaskObservation::OBSTACLES || !simulator_.world().obstacles().empty();
+  return config_.observation == TaskObservation::OBSTACLES || !simulator_.world().obstacles().empty() ||
+         navigator_ != nullptr;
 }
 
 void SnakeTask::readRangeSensor()
@@ -208,6 +226,11 @@ EnvironmentInfo SnakeTask::info() const
   info.terrain = simulator_.world().terrainConfig();
   if (usesRangeSensor())
     info.ranges = RangeReading{ config_.range_sensor, ranges_ };
+  if (navigator_)
+  {
+    info.local_goal = navigator_->localGoal();
+    info.navigation = navigator_->counts();
+  }
   return info;
 }
 
@@ -222,9 +245,14 @@ GoalSighting SnakeTask::goalSighting() const
   return sightGoal(headPose(), PlanePoint{ goal_x_, goal_y_ });
 }
 
+GoalSighting SnakeTask::steeringSighting() const
+{
+  return navigator_ ? sightGoal(headPose(), navigator_->localGoal()) : goalSighting();
+}
+
 double SnakeTask::beta() const
 {
-  return goalSighting().beta_deg;
+  return steeringSighting().beta_deg;
 }
 
 double SnakeTask::distanceToGoal() const
@@ -241,6 +269,7 @@ std::unique_ptr<SnakeTask> makeTask(const RunConfig& run)
 {
   auto task = std::make_unique<SnakeTask>(run.task, run.snake, run.gaits, run.terrain);
   task->setObstacleLayout(run.obstacle_layout);
+  task->setNavigation(run.navigation);
   return task;
 }
 

@@ -7,8 +7,9 @@
 
 namespace snake_ddqn
 {
-const std::vector<std::string> kRunSections = { "snake",    "gaits",    "task", "agent",
-                                                "training", "terrains", "terrain_randomisation" };
+const std::vector<std::string> kRunSections = { "snake",    "gaits",    "task",
+                                                "agent",    "training", "terrains",
+                                                "terrain_randomisation", "navigation" };
 
 namespace
 {
@@ -189,6 +190,21 @@ RunConfig loadRunConfig(const RunSources& sources)
   if (run.terrain_randomisation.enabled() && !run.terrain_name.empty())
     checkTerrainRandomisation(run.terrain_randomisation, run.terrain, randomisation_source);
 
+  // navigation.yaml is optional in a config directory: without it the defaults (the planner off) are the base.
+  const std::string navigation_file = baseFile(sources, run.config_dir, "navigation.yaml");
+  if (std::filesystem::is_regular_file(navigation_file))
+  {
+    merged = layered(navigation_file, { "navigation" }, layers, false, source);
+    run.navigation = navigationConfigFromYaml(merged, source);
+  }
+  else
+  {
+    std::string navigation_source;
+    const YAML::Node over = layeredWithoutBase("navigation", layers, navigation_source);
+    run.navigation = navigationConfigFromYaml(over.IsDefined() ? over : YAML::Node(YAML::NodeType::Map),
+                                              navigation_source.empty() ? "navigation (defaults)" : navigation_source);
+  }
+
   if (run.task.hasObstacles())
     run.obstacle_layout = withContext(sources.obstacles_file_context, [&] {
       ObstacleLayout layout = ObstacleLayoutLibrary::load(run.obstacles_file).get(run.task.obstacles);
@@ -217,6 +233,7 @@ YAML::Node RunConfig::effective() const
     node["terrain_definition"] = terrainToYaml(terrain);
   if (obstacle_layout)
     node["obstacle_layout"] = obstacleLayoutToYaml(*obstacle_layout);
+  node["navigation"] = navigationConfigToYaml(navigation);
   return node;
 }
 

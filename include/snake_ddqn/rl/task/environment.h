@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "snake_ddqn/rl/navigation/navigator.h"
 #include "snake_ddqn/rl/task/observation.h"
 #include "snake_ddqn/sim/obstacle.h"
 #include "snake_ddqn/sim/terrain.h"
@@ -38,10 +39,14 @@ struct RangeReading
 struct EnvironmentInfo
 {
   std::optional<double> sim_time;       ///< simulated time since the last reset [s]
-  std::optional<double> beta_deg;       ///< the goal's bearing beta = theta - yaw [deg] in [-180, 180]
+  /// The bearing beta = theta - yaw [deg] in [-180, 180] of the goal, or with the planner of the local goal
+  /// (what the task's beta and reward are taken towards, and what the baselines steer by).
+  std::optional<double> beta_deg;
   std::optional<double> goal_distance;  ///< head to goal [m]
   std::optional<TerrainConfig> terrain; ///< the ground of the running episode
   std::optional<RangeReading> ranges;   ///< the head's range sensor now (tasks with obstacles)
+  std::optional<PlanePoint> local_goal;  ///< with the planner: the point beta is taken towards [m]
+  std::optional<NavigationCounts> navigation;  ///< with the planner: its counts since the episode's start
 };
 
 class Environment

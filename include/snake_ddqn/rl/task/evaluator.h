@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -110,6 +111,8 @@ struct EpisodeOutcome
   int collision_steps = 0;     ///< steps in which a link touched an obstacle
   bool ended_by_contact = false;  ///< ended by a contact (TaskConfig::terminate_on_contact); not reached
   std::vector<int> actions;    ///< the actions taken, in order
+  /// With the planner (EnvironmentInfo::navigation at the episode's end): its plans, fallbacks, recoveries.
+  std::optional<NavigationCounts> navigation;
 };
 
 /// The paper's Table II row of one terrain and policy.
@@ -179,13 +182,20 @@ std::string episodeCsvRow(const std::string& terrain, const std::string& policy,
 std::string summaryCsvHeader();
 std::string summaryCsvRow(const std::string& terrain, const std::string& policy, const EvaluationSummary& summary);
 
+/// Header of the planner's per-episode CSV: terrain,policy,episode,seed,plans,fallback_actions,recoveries.
+std::string navigationCsvHeader();
+/// Throws std::invalid_argument for an outcome without navigation counts.
+std::string navigationCsvRow(const std::string& terrain, const std::string& policy, const EpisodeOutcome& outcome);
+
 /// Creates `dir` and writes, then removes, a small probe file in it, so that an unwritable output directory
 /// is reported before the episodes run rather than after. Throws std::runtime_error naming `dir`.
 void checkEvaluationOutputDir(const std::string& dir);
 
 /// Writes `<dir>/<stem>_episodes.csv` (one row per episode) and `<dir>/<stem>_summary.csv` (one row),
 /// creating `dir` (the nodes use stem = terrain and one directory per policy, as scripts/make_table2.py and
-/// scripts/plot_results.py read them). Each file is written to a temporary name and renamed, so a reader
+/// scripts/plot_results.py read them); when the outcomes have navigation counts (the planner on), also
+/// `<dir>/<stem>_navigation.csv`, one row per episode (a file of its own: the episodes' columns stay as the
+/// scripts read them). Each file is written to a temporary name and renamed, so a reader
 /// never sees half a file. Throws std::runtime_error naming the file on an I/O error.
 void writeEvaluationCsv(const std::string& dir, const std::string& stem, const std::string& terrain,
                         const std::string& policy, const std::vector<EpisodeOutcome>& outcomes,

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "snake_ddqn/rl/navigation/navigator.h"
 #include "snake_ddqn/rl/task/environment.h"
 #include "snake_ddqn/rl/task/observation_builder.h"
 #include "snake_ddqn/rl/obstacles/obstacle_layouts.h"
@@ -46,6 +47,12 @@ public:
   /// reset() on (no ranges: that terrain). Throws ConfigError (checkTerrainRandomisation) for ranges that can
   /// give an invalid terrain.
   void setTerrainRandomisation(const TerrainRandomisation& randomisation);
+  /// From the next reset() on, with navigation.enabled: every reset and action puts the head's scan into a
+  /// map, plans from the head to the goal when needed and takes beta (the observation's, the reward's and
+  /// info()'s) towards the plan's lookahead point (navigator.h: the goal itself without a plan, a point to the
+  /// side during a recovery); the episode still ends within goal_radius of the goal. Off (the default): the
+  /// paper's beta towards the goal, bit for bit. Throws ConfigError for a config its validate() refuses.
+  void setNavigation(const NavigationConfig& navigation);
   /// Executes gait `action` (0..2, GaitConfig order). terminated: the head ended within goal_radius of the
   /// goal (reward goal_reward); otherwise reward -1 - |beta / beta_penalty_scale|; failed: the physics blew
   /// up (the episode must end; reward is the non-terminal one). collided: a link touched an obstacle after
@@ -65,17 +72,20 @@ public:
   /// (obstacle_observation.h, with its worked example).
   std::shared_ptr<const ObservationEncoder> encoder() const override;
   int actionCount() const override { return kGaitCount; }
-  /// Simulated time, beta, distance to the goal, the episode's terrain and (with obstacles or observation
-  /// obstacles) the range sensor's reading.
+  /// Simulated time, beta, distance to the goal, the episode's terrain, (with obstacles, observation
+  /// obstacles or the planner) the range sensor's reading and (with the planner) the local goal and counts.
   EnvironmentInfo info() const override;
   /// reset() rebuilds the Bullet world from scratch: a replay repeats the physics bit for bit (tested).
   bool deterministicReplay() const override { return true; }
 
   /// The head's pose in the arena, from the simulator.
   HeadPose headPose() const;
-  /// The goal as the head sees it now (sightGoal of the head pose and the goal): the observation's source.
+  /// The goal as the head sees it now (sightGoal of the head pose and the goal): whether it is reached.
   GoalSighting goalSighting() const;
-  double beta() const;  ///< [deg] in [-180, 180]
+  /// What beta is taken towards as the head sees it now: the goal, or with the planner the local goal (the
+  /// observation's and the reward's source).
+  GoalSighting steeringSighting() const;
+  double beta() const;  ///< [deg] in [-180, 180], of steeringSighting()
   double goalX() const { return goal_x_; }  ///< [m]
   double goalY() const { return goal_y_; }  ///< [m]
   double distanceToGoal() const;            ///< head to goal [m]
@@ -88,7 +98,10 @@ public:
   /// Called after every physics step of an action (display, throttled by the caller).
   void setPhysicsStepObserver(std::function<void(const SnakeWorld&)> observer) { observer_ = std::move(observer); }
 
-  /// The range sensor is read with observation obstacles or when the episode has obstacles.
+  /// The map and plan with the planner on (null: off).
+  const Navigator* navigator() const { return navigator_.get(); }
+
+  /// The range sensor is read with observation obstacles, when the episode has obstacles, or for the planner.
   bool usesRangeSensor() const;
 
 private:
@@ -105,12 +118,14 @@ private:
   ObservationBuilder observations_;
   std::vector<double> ranges_;     ///< the range sensor after the last valid step [m] (usesRangeSensor)
   std::function<void(const SnakeWorld&)> observer_;
+  std::unique_ptr<Navigator> navigator_;  ///< with navigation.enabled
 };
 
 /// The encoder of `task`'s observation (SnakeTask::encoder): what a policy of that task is loaded with.
 std::shared_ptr<const ObservationEncoder> observationEncoder(const TaskConfig& task);
 
-/// The environment of `run`: its task on its terrain among its obstacle layout's obstacles.
+/// The environment of `run`: its task on its terrain among its obstacle layout's obstacles, steered by its
+/// navigation.
 std::unique_ptr<SnakeTask> makeTask(const RunConfig& run);
 /// The training environment of `run`: makeTask, each episode's ground drawn from its terrain_randomisation
 /// (none: the terrain itself).

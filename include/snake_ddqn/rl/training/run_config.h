@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "snake_ddqn/rl/navigation/navigation_config.h"
 #include "snake_ddqn/rl/training/agent_config.h"
 #include "snake_ddqn/rl/obstacles/obstacle_layouts.h"
 #include "snake_ddqn/rl/task/task_config.h"
@@ -23,7 +24,8 @@ namespace snake_ddqn
 /// The sections an override (a file or the `overrides` mapping) may hold: snake, gaits, task (merged over
 /// snake.yaml, gaits.yaml, task.yaml), agent, training (over the two sections of ddqn.yaml), terrains (a
 /// mapping of terrain names to contact parameters, merged over the terrains file's `terrains:`) and
-/// terrain_randomisation (no base file: off unless an override gives ranges; config/randomised.yaml).
+/// terrain_randomisation (no base file: off unless an override gives ranges; config/randomised.yaml) and
+/// navigation (merged over navigation.yaml; config/planner.yaml switches the planner on).
 extern const std::vector<std::string> kRunSections;
 
 /// The help text of every program's --model option (RunSources::model).
@@ -35,7 +37,8 @@ inline constexpr const char* kModelOptionHelp =
 /// `overrides`.
 struct RunSources
 {
-  /// snake.yaml, gaits.yaml, task.yaml, ddqn.yaml, terrains.yaml; made absolute.
+  /// snake.yaml, gaits.yaml, task.yaml, ddqn.yaml, terrains.yaml and navigation.yaml (absent: its
+  /// defaults, the planner off); made absolute.
   std::string config_dir;
   /// A base file in place of <config_dir>/<name>, by name ("snake.yaml", "gaits.yaml", "task.yaml",
   /// "ddqn.yaml"); e.g. snake_probe --snake FILE.
@@ -79,9 +82,12 @@ struct RunConfig
   /// task.obstacles from obstacles_file, checked against the arena and the snake (checkLayout); none when
   /// task.obstacles is "none".
   std::optional<ObstacleLayout> obstacle_layout;
+  /// The map and the plan the task steers by (navigation.enabled); off: the paper's beta towards the goal.
+  NavigationConfig navigation;
 
   /// The values in effect: config_dir, terrains_file, obstacles_file, model_file, terrain, then each section as
-  /// read (every field, the defaults included), terrain_randomisation, terrain_definition and obstacle_layout.
+  /// read (every field, the defaults included), terrain_randomisation, terrain_definition, obstacle_layout and
+  /// navigation.
   YAML::Node effective() const;
   /// effective() as YAML text, for the one log message of the values in effect.
   std::string describe() const;
