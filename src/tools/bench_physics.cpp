@@ -6,7 +6,10 @@
 //   task       SnakeTask::step (one action: all physics sub-steps, beta, state bin, reward) with random actions,
 //              episodes of at most 100 steps; SnakeTask::reset (the world is rebuilt) timed apart; with
 //              obstacles (--overrides config/tasks/obstacles.yaml) also one range scan after each step, timed
-//              apart, as the share of a step it costs (a step reads the sensor once).
+//              apart, as the share of a step it costs (a step reads the sensor once); with the planner
+//              (--overrides config/planner.yaml) the map's update and the plan of each step, redone by a second
+//              Navigator on the same scan and pose (it does the very work the task's did: deterministic), timed
+//              as the share of a step they cost.
 //
 //   bench_physics --config DIR --mode world|simulator|task [--terrain NAME] [--actions N] [--reps R] [--gait G]
 //                 [--overrides FILE]
@@ -146,12 +149,16 @@ int main(int argc, char** argv)
     const std::unique_ptr<SnakeTask> made = makeTask(run);
     SnakeTask& task = *made;
     std::mt19937_64 rng(7);
-    std::vector<double> env_wall, env_cpu, reset_ms, scan_share;
+    std::vector<double> env_wall, env_cpu, reset_ms, scan_share, navigation_share, navigation_ms, plans_per_step;
+    std::unique_ptr<Navigator> shadow;
+    if (task.navigator())
+      shadow = std::make_unique<Navigator>(task.navigator()->config(), run.task.range_sensor,
+                                           run.snake.body.link_length / 2);
     std::uint64_t episode_seed = 1;
     for (int r = 0; r < reps; ++r)
     {
-      double step_wall = 0.0, step_cpu = 0.0, reset_wall = 0.0, scan_wall = 0.0;
-      int resets = 0, in_episode = 0;
+      double step_wall = 0.0, step_cpu = 0.0, reset_wall = 0.0, scan_wall = 0.0, navigation_wall = 0.0;
+      int resets = 0, in_episode = 0, plans = 0;
       bool need_reset = true;
       for (int s = 0; s < actions; ++s)
       {
@@ -160,6 +167,8 @@ int main(int argc, char** argv)
           const double w0 = bench::wallSeconds();
           task.reset(episode_seed++);
           reset_wall += bench::wallSeconds() - w0;
+          if (shadow)
+            shadow->reset(task.headPose(), task.info().ranges->ranges, PlanePoint{ task.goalX(), task.goalY() });
           ++resets;
           in_episode = 0;
           need_reset = false;
@@ -171,6 +180,16 @@ int main(int argc, char** argv)
         step_cpu += bench::threadCpuSeconds() - c0;
         step_wall += bench::wallSeconds() - w0;
         need_reset = res.terminated || res.failed || ++in_episode >= 100;
+        if (shadow && !res.failed)
+        {
+          const HeadPose head = task.headPose();
+          const std::vector<double> ranges = task.info().ranges->ranges;
+          const int plans_before = shadow->counts().plans;
+          const double n0 = bench::wallSeconds();
+          shadow->update(head, ranges);
+          navigation_wall += bench::wallSeconds() - n0;
+          plans += shadow->counts().plans - plans_before;
+        }
         if (task.usesRangeSensor())
         {
           const double s0 = bench::wallSeconds();
@@ -179,6 +198,12 @@ int main(int argc, char** argv)
         }
       }
       scan_share.push_back(scan_wall / step_wall);
+      if (shadow)
+      {
+        navigation_share.push_back(navigation_wall / step_wall);
+        navigation_ms.push_back(1e3 * navigation_wall / actions);
+        plans_per_step.push_back(static_cast<double>(plans) / actions);
+      }
       env_wall.push_back(actions / step_wall);
       env_cpu.push_back(actions / step_cpu);
       reset_ms.push_back(1e3 * reset_wall / resets);
@@ -191,6 +216,12 @@ int main(int argc, char** argv)
     bench::printResult("env_physics_steps_per_action", steps_per_action, "steps");
     if (task.usesRangeSensor())
       bench::printResult("env_scan_share", bench::median(scan_share), "of a step");
+    if (shadow)
+    {
+      bench::printResult("env_navigation_share", bench::median(navigation_share), "of a step");
+      bench::printResult("env_navigation_ms", bench::median(navigation_ms), "ms");
+      bench::printResult("env_plans_per_step", bench::median(plans_per_step), "plans");
+    }
     return kExitSuccess;
   }
   bench::printResult(p + "steps_per_s", bench::median(wall_rates), "steps/s");
