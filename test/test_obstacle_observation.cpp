@@ -24,6 +24,17 @@ RangeReading emptyReading()
   return reading;
 }
 
+/// What the avoider reads: beta [deg], the goal's distance [m] and the scan.
+EnvironmentInfo avoiderInfo(double beta_deg, double goal_distance, std::optional<RangeReading> ranges)
+{
+  EnvironmentInfo info;
+  info.sim_time = 0.0;
+  info.beta_deg = beta_deg;
+  info.goal_distance = goal_distance;
+  info.ranges = std::move(ranges);
+  return info;
+}
+
 TEST(ObstacleObservation, TheWorkedExample)
 {
   const RangeSensorConfig sensor;
@@ -101,7 +112,7 @@ TEST(ReactiveAvoider, SteersTowardsTheFreeBearingNearestTheGoal)
   for (int i = 53; i <= 70; ++i)
     reading.ranges[static_cast<std::size_t>(i)] = 0.4;
   EXPECT_DOUBLE_EQ(avoider.targetBearing(0.0, reading, 3.0), -36.0);
-  EXPECT_EQ(avoider.selectAction(Observation(60), EnvironmentInfo{ 0.0, 0.0, 3.0, std::nullopt, reading }),
+  EXPECT_EQ(avoider.selectAction(Observation(60), avoiderInfo(0.0, 3.0, reading)),
             static_cast<int>(Gait::RIGHT_SERPENTINE));
   // The goal on the left: through the gap on the left.
   EXPECT_DOUBLE_EQ(avoider.targetBearing(40.0, reading, 3.0), 45.0);
@@ -112,10 +123,10 @@ TEST(ReactiveAvoider, SteersTowardsTheFreeBearingNearestTheGoal)
   for (int i = 0; i < 121; ++i)
     boxed.ranges[static_cast<std::size_t>(i)] = i > 60 ? 0.5 : 0.3;
   EXPECT_TRUE(std::isnan(avoider.targetBearing(0.0, boxed, 3.0)));
-  EXPECT_EQ(avoider.selectAction(Observation(60), EnvironmentInfo{ 0.0, 0.0, 3.0, std::nullopt, boxed }),
+  EXPECT_EQ(avoider.selectAction(Observation(60), avoiderInfo(0.0, 3.0, boxed)),
             static_cast<int>(Gait::LEFT_SERPENTINE));
   // No reading (no obstacles): the heuristic.
-  EXPECT_EQ(avoider.selectAction(Observation(60), EnvironmentInfo{ 0.0, 40.0, 3.0, std::nullopt, std::nullopt }),
+  EXPECT_EQ(avoider.selectAction(Observation(60), avoiderInfo(40.0, 3.0, std::nullopt)),
             static_cast<int>(Gait::LEFT_SERPENTINE));
   EXPECT_THROW(ReactiveAvoiderPolicy(15.0, 0.0), ConfigError);
   EXPECT_EQ(makeBaselinePolicy("avoider", 3, 15.0)->name(), "avoider");

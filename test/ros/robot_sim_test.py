@@ -108,12 +108,9 @@ class RobotSimTest(unittest.TestCase):
         self.assertTrue(self.last_status().holding)
         # Frozen within one command period: no command after the stop moves a joint.
         stopped_at = self.last_status().header.stamp.to_sec()
-        time.sleep(0.5)
-        changes = [stamp for (stamp, positions), (_, before) in zip(self.commands[1:], self.commands)
-                   if positions != before]
-        self.assertTrue(changes)
-        print('~stop at %.4f s; the joint targets last changed at %.4f s' % (stopped_at, changes[-1]))
-        self.assertLessEqual(changes[-1], stopped_at + 1e-9)
+        last_change, frozen = self.frozen_after(stopped_at)
+        print('~stop at %.4f s; the joint targets last changed at %.4f s' % (stopped_at, last_change))
+        self.assertTrue(frozen)
 
     def test_3_a_cancelled_goal_is_preempted_and_held(self):
         _, goal = self.goal(2)
@@ -126,9 +123,27 @@ class RobotSimTest(unittest.TestCase):
         self.assertTrue(wait_wall(lambda: self.last_status().state == 'stopped', 5.0))
         self.assertIn('cancelled', self.last_status().reason)
 
+    def frozen_after(self, stamp):
+        """The stamp [s] of the last command that moved a joint, and whether none after `stamp` did."""
+        time.sleep(0.5)
+        changes = [t for (t, positions), (_, before) in zip(self.commands[1:], self.commands) if positions != before]
+        return (changes[-1] if changes else None), bool(changes) and changes[-1] <= stamp + 1e-9
+
     def test_4_the_emergency_stop_holds_until_released(self):
+        # During a goal: frozen within the command period the message arrives in, the goal aborted.
         _, goal = self.goal(3)
+        del self.statuses[:]
+        self.client.send_goal(goal)
+        self.assertTrue(wait_wall(lambda: self.last_status() and self.last_status().actions >= 2, WALL_TIMEOUT))
         self.estop_pub.publish(Bool(data=True))
+        self.assertTrue(wait_wall(lambda: self.client.get_state() == GoalStatus.ABORTED, 10.0))
+        self.assertTrue(wait_wall(lambda: self.last_status().state == 'stopped', 5.0))
+        stopped_at = self.last_status().header.stamp.to_sec()
+        last_change, frozen = self.frozen_after(stopped_at)
+        print('emergency stop at %.4f s; the joint targets last changed at %.4f s' % (stopped_at, last_change))
+        self.assertTrue(frozen)
+        # While held, a new goal is refused.
+        _, goal = self.goal(3)
         time.sleep(0.5)
         self.client.send_goal(goal)
         self.assertTrue(wait_wall(lambda: self.client.get_state() == GoalStatus.ABORTED, 10.0))
