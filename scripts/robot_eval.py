@@ -292,8 +292,8 @@ def episode_row(args, index, seed_of_episode, statuses, wall_time, state, text):
             decisions[status.actions] = status.last_action
     actions = [decisions.get(k, -1) for k in range(1, (final.actions if final else 0) + 1)]
     first = next((s for s in statuses if s.state == 'active' and s.actions == 1), None)
-    sim_time = (final.header.stamp - first.header.stamp).to_sec() if final and first else 0.0
     # The first decision starts the first action; the final status comes at the decision after the last one.
+    sim_time = (final.header.stamp - first.header.stamp).to_sec() if final and first else 0.0
     missed = final.missed_decisions if final else 0
     valid = True
     if args.mode == 'real_time':

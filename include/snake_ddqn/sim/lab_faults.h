@@ -82,7 +82,6 @@ public:
 
   /// `seconds` in whole physics steps (rounded to the nearest).
   long long stepsOf(double seconds) const;
-  const LabFaultsConfig& config() const { return config_; }
 
 private:
   /// A capture's noise and drop; into the poses in flight unless dropped or stopped.

@@ -209,7 +209,7 @@ JointCommand RobotController::tick(double now)
   }
   while (k >= next_decision_)
   {
-    const double stamp = start_stamp_ + static_cast<double>(next_decision_) * dt_;
+    const double stamp = nextDecisionStamp();
     const auto pose = poses_.at(stamp, config_.pose_max_gap);
     if (!pose || (usesRanges() && !scanFor(stamp)))
     {

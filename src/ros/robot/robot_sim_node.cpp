@@ -159,8 +159,8 @@ void RobotSimNode::publishState()
       joints.position.push_back(joints_.joints()[k].sign * model[k] + joints_.joints()[k].offset);
     if (arrived_pose_)
     {
-      // Stamped with its capture (late by the pose latency).
-      pose.header.stamp = arrived_pose_->step == episode_step_ ? stamp : ros::Time(arrived_pose_->time);
+      // Stamped with its capture (late by the pose latency); the clock's own stamp when it arrives at once.
+      pose.header.stamp = ros::Time(arrived_pose_->time);
       pose.header.frame_id = params_.world_frame;
       pose.pose.position.x = arrived_pose_->x;
       pose.pose.position.y = arrived_pose_->y;
