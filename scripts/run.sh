@@ -53,9 +53,10 @@ MACHINES_FILE=""
 FIRST_PORT=11900
 RESULTS_DIR="$REPO/results"
 TASK=paper
-# The obstacle task's evaluation rows: layouts evaluated on every terrain, and named maps on the training terrain.
+# The obstacle task's evaluation rows: layouts evaluated on every terrain, and named maps (the four of the obstacle
+# task, then the five with long ways round of docs/navigation.md) on the training terrain and on default.
 OBSTACLE_LAYOUTS="random_static random_moving random_blocking"
-OBSTACLE_MAPS="wall_gap pegboard corridor_bend crossing"
+OBSTACLE_MAPS="wall_gap pegboard corridor_bend crossing dead_end_line dead_end_angle maze_two_turns far_gap zig_zag"
 while (($#)); do
   case "$1" in
     --seeds) SEEDS="$2"; shift 2 ;;
@@ -84,6 +85,9 @@ done
 [[ "$TARGET" == double_dqn || "$TARGET" == dqn ]] || { echo "run.sh: --target '$TARGET': expected double_dqn or dqn" >&2; exit 2; }
 [[ -z "$OVERLAP" || "$OVERLAP" == on || "$OVERLAP" == off ]] || { echo "run.sh: --overlap '$OVERLAP': expected on or off" >&2; exit 2; }
 [[ "$TASK" == paper || "$TASK" == obstacles ]] || { echo "run.sh: --task '$TASK': expected paper or obstacles" >&2; exit 2; }
+# The named maps' terrains: the training terrain, and default unless it is the training terrain.
+MAP_TERRAINS="$TRAIN_TERRAIN"
+[[ "$TRAIN_TERRAIN" == default ]] || MAP_TERRAINS+=" default"
 [[ "$TASK" == paper || -z "$MACHINES_FILE" ]] ||
   { echo "run.sh: --task obstacles runs on this machine only: expected no --machines" >&2; exit 2; }
 for seed in $SEEDS; do
@@ -219,7 +223,7 @@ training_complete() {  # training_complete <dir>
 }
 # obstacle_eval_jobs <policy> <eval dir> <prerequisite> [launch args...]: the obstacle task's evaluation jobs of one
 # policy, <eval dir>/<layout>/<policy>/<terrain>_summary.csv: each layout of OBSTACLE_LAYOUTS on every terrain
-# (evaluate_all.launch), each map of OBSTACLE_MAPS on the training terrain (evaluate.launch).
+# (evaluate_all.launch), each map of OBSTACLE_MAPS on each terrain of MAP_TERRAINS (evaluate.launch).
 obstacle_eval_jobs() {
   local policy="$1" eval_dir="$2" prerequisite="$3" layout target
   shift 3
@@ -233,13 +237,15 @@ obstacle_eval_jobs() {
     eval_targets+=" $target"
   done
   for layout in $OBSTACLE_MAPS; do
-    target="$eval_dir/$layout/$policy/${TRAIN_TERRAIN}_summary.csv"
-    echo "$target: $prerequisite$AFTER_TRAINING"
-    port=$((port + 1))
-    echo "	$(launch_cmd $port "$OUT/logs/eval_$(basename "$(dirname "$eval_dir")")_${layout}_$policy.log" \
-      evaluate.launch task:=obstacles map:=$layout terrain:=$TRAIN_TERRAIN policy:=$policy "$@" \
-      episodes:="$EVAL_EPISODES" publish_rate:=0 output:=log output_dir:="$eval_dir/$layout/$policy"${OVERRIDES:+ overrides:=$OVERRIDES}); test -f $target"
-    eval_targets+=" $target"
+    for terrain in $MAP_TERRAINS; do
+      target="$eval_dir/$layout/$policy/${terrain}_summary.csv"
+      echo "$target: $prerequisite$AFTER_TRAINING"
+      port=$((port + 1))
+      echo "	$(launch_cmd $port "$OUT/logs/eval_$(basename "$(dirname "$eval_dir")")_${layout}_${terrain}_$policy.log" \
+        evaluate.launch task:=obstacles map:=$layout terrain:=$terrain policy:=$policy "$@" \
+        episodes:="$EVAL_EPISODES" publish_rate:=0 output:=log output_dir:="$eval_dir/$layout/$policy"${OVERRIDES:+ overrides:=$OVERRIDES}); test -f $target"
+      eval_targets+=" $target"
+    done
   done
 }
 
@@ -363,7 +369,7 @@ paths_figure() {
 if [[ "$TASK" == obstacles ]]; then
   phase "the obstacle table, the learning curves and the test paths"
   /usr/bin/python3 "$REPO/scripts/make_obstacle_table.py" --results "$OUT" --terrain "$TRAIN_TERRAIN" \
-    --layouts "$OBSTACLE_LAYOUTS" --maps "$OBSTACLE_MAPS" --out-md "$OUT/obstacles.md" --out-csv "$OUT/obstacles.csv"
+    --layouts "$OBSTACLE_LAYOUTS" --maps "$OBSTACLE_MAPS" --map-terrains "$MAP_TERRAINS" --out-md "$OUT/obstacles.md" --out-csv "$OUT/obstacles.csv"
   /usr/bin/python3 "$REPO/scripts/plot_results.py" --train "$OUT/seed_$first_seed/train" --out "$OUT"
   paths_figure "$OUT/paths_checkpoint.png" "--policy checkpoint --checkpoint $OUT/seed_$first_seed/train/best.pt" \
     $OBSTACLE_MAPS random_blocking

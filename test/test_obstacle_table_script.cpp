@@ -1,6 +1,7 @@
 // scripts/make_obstacle_table.py, the last step of scripts/run.sh --task obstacles: per row (a layout on a terrain,
 // a named map) the learned policy's success as mean and spread over seeds, success without contact, collision steps
-// and steps, the baselines beside it; a row a seed did not evaluate fails naming it. And run.sh's refusals of a bad --task.
+// and steps, the baselines beside it, the planner's counts per episode where it ran; a row a seed did not evaluate
+// fails naming it. And run.sh's refusals of a bad --task.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -43,6 +44,18 @@ protected:
                << (i < successes ? 0.5 : 2.0) << "," << (i < clean ? 0 : 3) << "\n";
   }
 
+  // The planner's counts of those 50 episodes, as the evaluation writes them beside the summary when it ran:
+  // episode i (0-based) with `plans` + i % 2 searches, i % 5 fallback actions and one recovery in every tenth.
+  void writeNavigation(const std::string& run, const std::string& layout, const std::string& policy,
+                       const std::string& terrain, int plans)
+  {
+    std::ofstream out(dir_ / run / "eval" / layout / policy / (terrain + "_navigation.csv"));
+    out << "terrain,policy,episode,seed,plans,fallback_actions,recoveries\n";
+    for (int i = 0; i < 50; ++i)
+      out << terrain << "," << policy << "," << i + 1 << ",7," << plans + i % 2 << "," << i % 5 << ","
+          << (i % 10 == 0) << "\n";
+  }
+
   void writeAll(bool skip_one)
   {
     for (const char* terrain : kTerrains)
@@ -53,10 +66,16 @@ protected:
     for (const char* terrain : kTerrains)
       for (const char* policy : { "heuristic", "avoider" })
         writeSummary("baselines", "random_static", policy, terrain, 45, 5, 2.25, 18);
-    for (const char* run : { "seed_1", "seed_2" })
-      writeSummary(run, "wall_gap", "checkpoint", "mud", 47, 20, 1.0, 40);
-    for (const char* policy : { "heuristic", "avoider" })
-      writeSummary("baselines", "wall_gap", policy, "mud", 10, 0, 30.0, 90);
+    for (const char* terrain : { "mud", "default" })
+    {
+      for (const char* run : { "seed_1", "seed_2" })
+        writeSummary(run, "wall_gap", "checkpoint", terrain, 47, 20, 1.0, 40);
+      for (const char* policy : { "heuristic", "avoider" })
+        writeSummary("baselines", "wall_gap", policy, terrain, 10, 0, 30.0, 90);
+    }
+    writeNavigation("seed_1", "wall_gap", "checkpoint", "default", 20);
+    writeNavigation("seed_2", "wall_gap", "checkpoint", "default", 30);
+    writeNavigation("baselines", "wall_gap", "heuristic", "default", 40);
   }
 
   snake_ddqn::test::ProcessResult run()
@@ -64,7 +83,8 @@ protected:
     return snake_ddqn::test::runProcess({ "/usr/bin/python3",
                                           std::string(SNAKE_DDQN_SOURCE_DIR) + "/scripts/make_obstacle_table.py",
                                           "--results", dir_.string(), "--terrain", "mud", "--layouts",
-                                          "random_static", "--maps", "wall_gap", "--out-csv",
+                                          "random_static", "--maps", "wall_gap", "--map-terrains", "mud default",
+                                          "--out-csv",
                                           (dir_ / "obstacles.csv").string() });
   }
 
@@ -86,12 +106,25 @@ TEST_F(ObstacleTableScript, MeanAndSpreadOverSeedsBesideTheBaselines)
   EXPECT_NE(r.out.find("| wall_gap | mud | checkpoint | 94% | 94%..94%, std 0.0 pts | 94% / 94% | 40% |"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("| wall_gap | mud | heuristic | 20% |  |  | 0% | 30.00 | 90.0 |"), std::string::npos) << r.out;
+  // Without the planner's file the counts stay empty.
+  EXPECT_NE(r.out.find("| wall_gap | mud | heuristic | 20% |  |  | 0% | 30.00 | 90.0 |  |  |  |"), std::string::npos)
+      << r.out;
+  // Plans: seed 1 20.5 (20 and 21 alternate), seed 2 30.5, mean 25.5; fallbacks (0+1+2+3+4) / 5 = 2.0; recoveries
+  // 5 of 50 = 0.1.
+  EXPECT_NE(r.out.find("| wall_gap | default | checkpoint | 94% | 94%..94%, std 0.0 pts | 94% / 94% | 40% | 1.00 | 40.0 | "
+                       "25.5 | 2.0 | 0.1 |"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("| wall_gap | default | heuristic | 20% |  |  | 0% | 30.00 | 90.0 | 40.5 | 2.0 | 0.1 |"),
+            std::string::npos)
+      << r.out;
+  // A map's rows on each terrain of --map-terrains, the training terrain's first.
+  EXPECT_LT(r.out.find("| wall_gap | mud | checkpoint"), r.out.find("| wall_gap | default | checkpoint")) << r.out;
   std::ifstream csv(dir_ / "obstacles.csv");
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header, "layout,terrain,policy,runs,success_mean,success_min,success_max,contact_free_success,collision_steps,"
-                    "mean_steps");
+                    "mean_steps,plans,fallback_actions,recoveries");
 }
 
 TEST_F(ObstacleTableScript, ARowMissingForOneSeedFailsAndIsNamed)
