@@ -15,6 +15,8 @@
 #include "snake_ddqn/sim/snake_world.h"
 #include "snake_ddqn/sim/terrain.h"
 
+#include "obstacle_test_util.h"
+
 namespace snake_ddqn
 {
 namespace
@@ -312,14 +314,7 @@ TEST(GlobalPlanner, GoesRoundAUThatTheSensorHasSeen)
   const std::string config_dir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
   const SnakeConfig snake = loadSnakeConfig(config_dir + "/snake.yaml");
   SnakeWorld world(snake, TerrainLibrary::load(config_dir + "/terrains.yaml").get("default"));
-  auto box = [](double x, double y, double length, double width) {
-    Obstacle o;
-    o.x = x;
-    o.y = y;
-    o.length = length;
-    o.width = width;
-    return o;
-  };
+  using test::box;
   // Arms from x = -1.0 to -0.32 at y = +-0.75, the bottom at x = -0.42 to -0.32.
   world.setObstacles({ box(-0.66, 0.75, 0.68, 0.1), box(-0.66, -0.75, 0.68, 0.1), box(-0.37, 0.0, 0.1, 1.6) });
   world.reset(-2.0, 0.0, 0.0);

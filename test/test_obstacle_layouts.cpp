@@ -14,6 +14,7 @@
 #include "snake_ddqn/rl/obstacles/obstacle_layouts.h"
 
 #include "config_test_util.h"
+#include "obstacle_test_util.h"
 #include "process_util.h"
 
 using namespace snake_ddqn;
@@ -40,16 +41,8 @@ ObstacleLayout layoutOf(const std::string& text)
   return libraryOf("layouts:\n  test:\n" + text).get("test");
 }
 
-/// A static obstacle 0.3 m high (the rest of Obstacle's fields at their defaults).
-Obstacle box(double x, double y, double length, double width, double yaw = 0.0)
-{
-  return Obstacle{ ObstacleShape::BOX, x, y, yaw, length, width };
-}
-
-Obstacle cylinder(double x, double y, double radius)
-{
-  return Obstacle{ ObstacleShape::CYLINDER, x, y, 0.0, 0.2, 0.2, radius };
-}
+using test::box;
+using test::cylinder;
 
 bool sameObstacle(const Obstacle& a, const Obstacle& b)
 {

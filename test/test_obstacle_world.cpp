@@ -11,6 +11,8 @@
 #include "snake_ddqn/sim/snake_simulator.h"
 #include "snake_ddqn/sim/terrain.h"
 
+#include "obstacle_test_util.h"
+
 namespace snake_ddqn
 {
 namespace
@@ -20,27 +22,8 @@ const std::string kConfigDir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
 // Bullet's convex ray cast stops within its tolerance of the surface (the shapes' margin is 1 mm).
 constexpr double kRayTolerance = 0.003;  // [m]
 
-Obstacle box(double x, double y, double length, double width, double yaw = 0.0)
-{
-  Obstacle o;
-  o.shape = ObstacleShape::BOX;
-  o.x = x;
-  o.y = y;
-  o.length = length;
-  o.width = width;
-  o.yaw = yaw;
-  return o;
-}
-
-Obstacle cylinder(double x, double y, double radius)
-{
-  Obstacle o;
-  o.shape = ObstacleShape::CYLINDER;
-  o.x = x;
-  o.y = y;
-  o.radius = radius;
-  return o;
-}
+using test::box;
+using test::cylinder;
 
 class ObstacleWorldTest : public ::testing::Test
 {

@@ -18,25 +18,18 @@
 #include "snake_ddqn/sim/terrain.h"
 
 #include "config_test_util.h"
+#include "obstacle_test_util.h"
 
 namespace snake_ddqn
 {
 namespace
 {
+using test::box;
 using test::errorOf;
 using test::expectContains;
 const std::string kConfigDir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Obstacle box(double x, double y, double length, double width)
-{
-  Obstacle o;
-  o.x = x;
-  o.y = y;
-  o.length = length;
-  o.width = width;
-  return o;
-}
 
 /// The default grid shifted by half a cell: cell centres on multiples of 5 cm, so that the head at (0, 0)
 /// and the ray straight ahead run along the middle of row 60, not along a cell boundary.

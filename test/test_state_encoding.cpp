@@ -35,6 +35,17 @@ TEST(StateEncoding, WrapDegrees)
   EXPECT_DOUBLE_EQ(wrapDegrees(-350.0), 10.0);
 }
 
+TEST(StateEncoding, WrapRadiansIntoMinusPiExcludedToPi)
+{
+  EXPECT_DOUBLE_EQ(wrapRadians(0.0), 0.0);
+  EXPECT_DOUBLE_EQ(wrapRadians(M_PI), M_PI);
+  EXPECT_DOUBLE_EQ(wrapRadians(-M_PI), M_PI);  // -pi is excluded: the same heading as pi
+  EXPECT_DOUBLE_EQ(wrapRadians(3.0 * M_PI), M_PI);
+  EXPECT_DOUBLE_EQ(wrapRadians(-1.5 * M_PI), 0.5 * M_PI);
+  EXPECT_DOUBLE_EQ(wrapRadians(1.5 * M_PI), -0.5 * M_PI);
+  EXPECT_NEAR(wrapRadians(2.0 * M_PI + 0.25), 0.25, 1e-15);
+}
+
 TEST(StateEncoding, BetaUsesAtan2InAllQuadrants)
 {
   // Goal straight ahead: beta 0.

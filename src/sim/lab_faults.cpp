@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "snake_ddqn/common/angles.h"
 #include "snake_ddqn/common/config_fields.h"
 #include "snake_ddqn/common/random_utils.h"
 
@@ -130,7 +131,7 @@ void LabFaults::capture(const MeasuredPose& truth)
   const double dx = standardNormal(noise_rng_), dy = standardNormal(noise_rng_), dyaw = standardNormal(noise_rng_);
   measured.x += config_.pose_noise_position * dx;
   measured.y += config_.pose_noise_position * dy;
-  measured.yaw = std::remainder(measured.yaw + config_.pose_noise_yaw * dyaw, 2.0 * M_PI);
+  measured.yaw = wrapRadians(measured.yaw + config_.pose_noise_yaw * dyaw);
   const bool dropped = uniform01(drop_rng_) < config_.pose_drop_rate;
   const bool stopped = config_.pose_stops_after >= 0.0 && truth.step >= stepsOf(config_.pose_stops_after);
   if (!dropped && !stopped)

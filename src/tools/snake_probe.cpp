@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "snake_ddqn/common/angles.h"
 #include "snake_ddqn/common/cli.h"
 #include "snake_ddqn/common/exit_codes.h"
 #include "snake_ddqn/rl/training/run_config.h"
@@ -153,7 +154,7 @@ int main(int argc, char** argv)
     double last_yaw = simulator.world().headYaw();
     const auto track_yaw = [&](const snake_ddqn::SnakeWorld& world) {
       const double yaw = world.headYaw();
-      yaw_change += std::remainder(yaw - last_yaw, 2.0 * M_PI);
+      yaw_change += snake_ddqn::wrapRadians(yaw - last_yaw);
       last_yaw = yaw;
       if (trace)
       {

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "snake_ddqn/common/angles.h"
+
 namespace snake_ddqn
 {
 namespace
@@ -79,7 +81,7 @@ public:
   {
     const PlanePoint p = pointAfter(from, c, s, primitive, k);
     // The heading into [-pi, pi]; +pi and -pi are the same heading.
-    return { p.x, p.y, std::remainder(from.yaw + pieces_[primitive][static_cast<std::size_t>(k)].yaw, 2.0 * M_PI) };
+    return { p.x, p.y, wrapRadians(from.yaw + pieces_[primitive][static_cast<std::size_t>(k)].yaw) };
   }
   /// Its position only (what the collision check needs).
   PlanePoint pointAfter(const PathPose& from, double c, double s, int primitive, int k) const
@@ -298,7 +300,7 @@ Plan GlobalPlanner::plan(const OccupancyGrid& grid, const HeadPose& head, const 
   std::priority_queue<Entry> open;
   std::uint64_t order = 0;
   Node start;
-  start.pose = { head.x, head.y, std::remainder(head.yaw, 2.0 * M_PI) };
+  start.pose = { head.x, head.y, wrapRadians(head.yaw) };
   start.leaving = start_leaving;
   nodes.push_back(start);
   best_cost[binOf(start.pose)] = 0.0;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "snake_ddqn/common/angles.h"
 #include "snake_ddqn/rl/task/state_encoding.h"
 #include "snake_ddqn/sim/gait_generator.h"
 

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "snake_ddqn/common/angles.h"
+
 namespace snake_ddqn
 {
 std::vector<int> nearnessByBearing(const std::vector<double>& ranges, const RangeSensorConfig& sensor)

@@ -1,6 +1,8 @@
 // Head poses by stamp.
 #include "snake_ddqn/rl/robot/pose_buffer.h"
 
+#include "snake_ddqn/common/angles.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -8,16 +10,6 @@
 
 namespace snake_ddqn
 {
-namespace
-{
-/// `angle` [rad] in (-pi, pi].
-double wrapRadians(double angle)
-{
-  const double wrapped = std::remainder(angle, 2.0 * M_PI);
-  return wrapped <= -M_PI ? wrapped + 2.0 * M_PI : wrapped;
-}
-}  // namespace
-
 double interpolateYaw(double from, double to, double s)
 {
   return wrapRadians(from + s * wrapRadians(to - from));

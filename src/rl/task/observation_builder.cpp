@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "snake_ddqn/common/angles.h"
 #include "snake_ddqn/rl/obstacles/obstacle_observation.h"
 #include "snake_ddqn/rl/task/state_encoding.h"
 

@@ -7,16 +7,6 @@
 
 namespace snake_ddqn
 {
-double wrapDegrees(double angle_deg)
-{
-  if (angle_deg >= -180.0 && angle_deg <= 180.0)
-    return angle_deg;
-  double wrapped = std::fmod(angle_deg + 180.0, 360.0);
-  if (wrapped < 0.0)
-    wrapped += 360.0;
-  return wrapped - 180.0;
-}
-
 double computeBeta(double head_x, double head_y, double yaw_rad, double goal_x, double goal_y)
 {
   const double theta_rad = std::atan2(goal_y - head_y, goal_x - head_x);  // Eq. 9, quadrant-correct

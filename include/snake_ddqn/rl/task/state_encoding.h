@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "snake_ddqn/common/angles.h"
 #include "snake_ddqn/rl/task/observation.h"
 
 namespace snake_ddqn
@@ -13,9 +14,6 @@ namespace snake_ddqn
 constexpr int kStateBins = 121;  ///< i in 0..120 (Eq. 10)
 constexpr int kStateRows = 6;    ///< V^i replicated 6 times (the 6 x 121 input)
 
-/// Wraps an angle [deg] into [-180, 180]; values already in that range (both ends included) are unchanged,
-/// others map into [-180, 180).
-double wrapDegrees(double angle_deg);
 /// Eq. 8-9: beta = theta - yaw [deg] in [-180, 180], theta = atan2(qy - py, qx - px) (all four quadrants).
 /// Head (px, py) and goal (qx, qy) [m], yaw [rad].
 double computeBeta(double head_x, double head_y, double yaw_rad, double goal_x, double goal_y);
