@@ -4,8 +4,9 @@ learned policy (mean and spread over the seeds) and of the baselines, per row (a
 map). Without contact: the share of episodes that reached the goal with no step in contact with an obstacle (from
 the episodes CSV beside each summary): the snake slides around convex obstacles, so a policy that ignores them
 still reaches the goal often, but not without touching them. With the planner on (the <terrain>_navigation.csv
-beside each summary), also the searches, fallback actions (no plan: the local goal was the goal itself) and
-recoveries per episode; empty without it.
+beside each summary), also the searches, fallback actions (no plan nor grid path: the local goal was the goal
+itself), recoveries and grid path actions (no plan: the local goal was on the grid path) per episode; empty
+without it (grid path actions also in files written before they were counted).
 
 usage: make_obstacle_table.py --results RESULTS_DIR --terrain TRAIN_TERRAIN --layouts "random_static ..."
                               --maps "wall_gap ..." [--map-terrains "mud default"]
@@ -45,18 +46,19 @@ def contact_free_share(summary_path):
     return clean / len(episodes) if episodes else 0.0
 
 
-NAVIGATION_COUNTS = ["plans", "fallback_actions", "recoveries"]
+NAVIGATION_COUNTS = ["plans", "fallback_actions", "recoveries", "grid_path_actions"]
 
 
 def navigation_means(summary_path):
-    """Per-episode means of NAVIGATION_COUNTS from the <terrain>_navigation.csv beside the summary, or None
-    when the evaluation ran without the planner (no such file)."""
+    """Per-episode means of NAVIGATION_COUNTS from the <terrain>_navigation.csv beside the summary (None for a
+    count the file lacks), or None when the evaluation ran without the planner (no such file)."""
     path = summary_path.with_name(summary_path.name.replace("_summary.csv", "_navigation.csv"))
     if not path.exists():
         return None
     with path.open(newline="") as handle:
         episodes = list(csv.DictReader(handle))
-    return {key: statistics.mean(float(e[key]) for e in episodes) if episodes else 0.0 for key in NAVIGATION_COUNTS}
+    return {key: (statistics.mean(float(e[key]) for e in episodes) if episodes else 0.0)
+            if not episodes or key in episodes[0] else None for key in NAVIGATION_COUNTS}
 
 
 def spread(values):
@@ -87,8 +89,8 @@ def main():
 
     missing, csv_rows = [], []
     header = ("| layout | terrain | policy | success (mean over seeds) | spread | per seed | without contact | "
-              "collision steps / episode | mean steps | plans | fallbacks | recoveries |")
-    lines = [header, "|---|---|---|---:|---|---|---:|---:|---:|---:|---:|---:|"]
+              "collision steps / episode | mean steps | plans | fallbacks | recoveries | grid path |")
+    lines = [header, "|---|---|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|"]
     for layout, terrain in rows:
         runs = [("checkpoint", [(s, args.results / f"seed_{s}/eval/{layout}/checkpoint/{terrain}_summary.csv")
                                 for s in seeds])]
@@ -109,8 +111,9 @@ def main():
             collisions = statistics.mean(float(r["mean_collision_steps"]) for _, r, _, _ in summaries)
             steps = statistics.mean(float(r["mean_steps"]) for _, r, _, _ in summaries)
             navigation = [n for _, _, _, n in summaries if n is not None]
-            counts = {key: (statistics.mean(n[key] for n in navigation) if len(navigation) == len(summaries) else None)
-                      for key in NAVIGATION_COUNTS}
+            counts = {key: (statistics.mean(n[key] for n in navigation)
+                            if len(navigation) == len(summaries) and all(n[key] is not None for n in navigation)
+                            else None) for key in NAVIGATION_COUNTS}
             per_seed = " / ".join(f"{v:.0%}" for v in success) if policy == "checkpoint" else ""
             lines.append(f"| {layout} | {terrain} | {policy} | {statistics.mean(success):.0%} | {spread(success)} | "
                          f"{per_seed} | {clean:.0%} | {collisions:.2f} | {steps:.1f} | "

@@ -230,6 +230,7 @@ TEST(GlobalPlanner, AnEnclosedGoalHasNoPath)
   const Plan plan = GlobalPlanner(PlannerConfig()).plan(mapOf(rows), { 1.0, 2.0, 0.0 }, { 5.0, 2.0 });
   EXPECT_EQ(plan.status, PlanStatus::NO_PATH);
   EXPECT_TRUE(plan.poses.empty());
+  EXPECT_TRUE(plan.grid_path.empty());  // the grid does not lead there either
   EXPECT_EQ(plan.expansions, 0);  // proved by the grid distance before any search
   // A goal in a wall, and a head off the map: no path either.
   wall(rows, 10, 12, 5, 7);
@@ -239,14 +240,50 @@ TEST(GlobalPlanner, AnEnclosedGoalHasNoPath)
             PlanStatus::NO_PATH);
 }
 
+/// Every pose of a grid path in a cell the planner leaves open but the first (the head's, open too here),
+/// steps of at most a diagonal between cell centres, from `head` to the goal region.
+void expectGridPath(const Plan& plan, const OccupancyGrid& grid, const PlannerConfig& config, const PlanePoint& head,
+                    const PlanePoint& goal)
+{
+  ASSERT_FALSE(plan.found());
+  ASSERT_GE(plan.grid_path.size(), 2u);
+  EXPECT_TRUE(plan.poses.empty());
+  EXPECT_EQ(plan.grid_path.front().x, head.x);
+  EXPECT_EQ(plan.grid_path.front().y, head.y);
+  const std::vector<bool> blocked = GlobalPlanner(config).blockedCells(grid);
+  const double cell = grid.config().resolution;
+  for (std::size_t i = 1; i < plan.grid_path.size(); ++i)
+  {
+    const PathPose& p = plan.grid_path[i];
+    const GridCell c = *grid.cellAt(p.x, p.y);
+    EXPECT_FALSE(blocked[static_cast<std::size_t>(c.row * grid.columns() + c.column)]) << "pose " << i;
+    const PathPose& q = plan.grid_path[i - 1];
+    // A diagonal at most from cell centre to cell centre; the first step starts at the head, anywhere in its cell.
+    EXPECT_LE(std::hypot(p.x - q.x, p.y - q.y), (i == 1 ? 1.5 : 1.0) * std::sqrt(2.0) * cell + 1e-9) << "pose " << i;
+    EXPECT_NEAR(p.yaw, std::atan2(p.y - q.y, p.x - q.x), 1e-12) << "pose " << i;
+  }
+  // The last cell's centre within goal_tolerance of the goal (the goal region's definition).
+  const PathPose& end = plan.grid_path.back();
+  EXPECT_LE(std::hypot(end.x - goal.x, end.y - goal.y), config.goal_tolerance + 1e-9);
+}
+
 // Inside the U, 0.3 m past its mouth and facing its bottom: the open band between the grown arms (about
 // 0.9 m) is narrower than the turning circle (1.5 m), so no plan turns round, though the grid distance sees
-// the way out. The search proves it by expanding every state it can reach.
-TEST(GlobalPlanner, ADeadEndEnteredTooDeepHasNoPlan)
+// the way out. The search proves it by expanding every state it can reach; the grid path leads back out of
+// the mouth (x < 2.5 m) and round an arm.
+TEST(GlobalPlanner, ADeadEndEnteredTooDeepHasNoPlanButAGridPathOut)
 {
-  const Plan plan = GlobalPlanner(PlannerConfig()).plan(mapOf(deadEnd()), { 2.8, 2.0, 0.0 }, { 5.0, 2.0 });
+  const OccupancyGrid grid = mapOf(deadEnd());
+  const PlannerConfig config;
+  const Plan plan = GlobalPlanner(config).plan(grid, { 2.8, 2.0, 0.0 }, { 5.0, 2.0 });
   EXPECT_EQ(plan.status, PlanStatus::NO_PATH);
   EXPECT_GT(plan.expansions, 0);
+  expectGridPath(plan, grid, config, { 2.8, 2.0 }, { 5.0, 2.0 });
+  double leftmost = 2.8;
+  for (const PathPose& p : plan.grid_path)
+    leftmost = std::min(leftmost, p.x);
+  EXPECT_LT(leftmost, 2.5);
+  EXPECT_GT(std::abs(plan.grid_path[1].yaw), M_PI / 2);  // its first step goes back, towards the mouth
   std::printf("[ figure   ] inside the dead end: no path after %d expansions\n", plan.expansions);
 }
 
@@ -276,6 +313,7 @@ TEST(GlobalPlanner, AKinematicTrapEndsAtTheExpansionBound)
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(plan.status, PlanStatus::EXPANSION_LIMIT);
   EXPECT_EQ(plan.expansions, config.max_expansions);
+  expectGridPath(plan, grid, config, { 1.0, 3.0 }, { 6.5, 3.0 });  // through the door the grid passes
   std::printf("[ figure   ] kinematic trap: %s after %d expansions, %.1f ms\n", planStatusName(plan.status),
               plan.expansions, ms);
 }

@@ -84,6 +84,44 @@ TEST(Navigator, WithoutAPlanTheGoalItselfIsTheLocalGoalAndCounted)
   nav.update(HeadPose{ 0.4, 0.0, 0.0 }, emptyScan());  // 0.4 m: searched again, still no plan
   EXPECT_EQ(nav.counts().plans, 2);
   EXPECT_EQ(nav.counts().fallback_actions, 3);
+  EXPECT_EQ(nav.counts().grid_path_actions, 0);  // nor a grid path: the goal is off the map
+}
+
+/// The range of the ray from (0, 0) at `bearing` [rad] to the nearest of the walls of a U around the head,
+/// open behind it: arms along y = +-0.7 m from x = -0.3 to 0.8 m, its bottom along x = 0.8 m; +infinity
+/// beyond the sensor's 2 m.
+double rangeInU(double bearing)
+{
+  const double c = std::cos(bearing), s = std::sin(bearing);
+  double range = kNothing;
+  if (c > 0.0 && std::abs(0.8 / c * s) <= 0.7)
+    range = std::min(range, 0.8 / c);  // the bottom
+  if (s != 0.0)
+  {
+    const double t = 0.7 / std::abs(s), x = t * c;  // an arm
+    if (x >= -0.3 && x <= 0.8)
+      range = std::min(range, t);
+  }
+  return range <= RangeSensorConfig().range_max ? range : kNothing;
+}
+
+// Deep in a dead end (its open band, about 1.0 m between the grown arms, narrower than the 1.5 m turning
+// circle), facing its bottom, the goal beyond it: no plan turns round, so the local goal is the grid path's
+// lookahead point, behind the head towards the mouth, not the goal through the bottom; counted.
+TEST(Navigator, InADeadEndWithoutAPlanTheGridPathLeadsOut)
+{
+  Navigator nav = navigator();
+  const RangeSensorConfig sensor;
+  std::vector<double> scan(static_cast<std::size_t>(sensor.rays));
+  for (int i = 0; i < sensor.rays; ++i)
+    scan[static_cast<std::size_t>(i)] = rangeInU((-sensor.field_of_view / 2 + i * sensor.field_of_view /
+                                                  (sensor.rays - 1)) * M_PI / 180.0);
+  nav.reset(HeadPose{ 0.0, 0.0, 0.0 }, scan, PlanePoint{ 3.0, 0.0 });
+  ASSERT_FALSE(nav.plan().found()) << planStatusName(nav.plan().status);
+  ASSERT_FALSE(nav.plan().grid_path.empty());
+  EXPECT_LT(nav.localGoal().x, 0.0);  // behind the head: out through the mouth
+  EXPECT_EQ(nav.counts().grid_path_actions, 1);
+  EXPECT_EQ(nav.counts().fallback_actions, 0);
 }
 
 TEST(Navigator, NoProgressForTenActionsTurnsAwayToTheRoomierSideForThreeThenSearchesAgain)

@@ -45,15 +45,23 @@ protected:
   }
 
   // The planner's counts of those 50 episodes, as the evaluation writes them beside the summary when it ran:
-  // episode i (0-based) with `plans` + i % 2 searches, i % 5 fallback actions and one recovery in every tenth.
+  // episode i (0-based) with `plans` + i % 2 searches, i % 5 fallback actions, one recovery in every tenth and
+  // i % 3 grid path actions (0, 1, 2, ..., 0, 1: mean 49 / 50); without `grid_path` as files written before
+  // that count.
   void writeNavigation(const std::string& run, const std::string& layout, const std::string& policy,
-                       const std::string& terrain, int plans)
+                       const std::string& terrain, int plans, bool grid_path = true)
   {
     std::ofstream out(dir_ / run / "eval" / layout / policy / (terrain + "_navigation.csv"));
-    out << "terrain,policy,episode,seed,plans,fallback_actions,recoveries\n";
+    out << "terrain,policy,episode,seed,plans,fallback_actions,recoveries" << (grid_path ? ",grid_path_actions" : "")
+        << "\n";
     for (int i = 0; i < 50; ++i)
+    {
       out << terrain << "," << policy << "," << i + 1 << ",7," << plans + i % 2 << "," << i % 5 << ","
-          << (i % 10 == 0) << "\n";
+          << (i % 10 == 0);
+      if (grid_path)
+        out << "," << i % 3;
+      out << "\n";
+    }
   }
 
   void writeAll(bool skip_one)
@@ -75,7 +83,7 @@ protected:
     }
     writeNavigation("seed_1", "wall_gap", "checkpoint", "default", 20);
     writeNavigation("seed_2", "wall_gap", "checkpoint", "default", 30);
-    writeNavigation("baselines", "wall_gap", "heuristic", "default", 40);
+    writeNavigation("baselines", "wall_gap", "heuristic", "default", 40, false);
   }
 
   snake_ddqn::test::ProcessResult run()
@@ -107,15 +115,15 @@ TEST_F(ObstacleTableScript, MeanAndSpreadOverSeedsBesideTheBaselines)
             std::string::npos)
       << r.out;
   // Without the planner's file the counts stay empty.
-  EXPECT_NE(r.out.find("| wall_gap | mud | heuristic | 20% |  |  | 0% | 30.00 | 90.0 |  |  |  |"), std::string::npos)
+  EXPECT_NE(r.out.find("| wall_gap | mud | heuristic | 20% |  |  | 0% | 30.00 | 90.0 |  |  |  |  |"), std::string::npos)
       << r.out;
   // Plans: seed 1 20.5 (20 and 21 alternate), seed 2 30.5, mean 25.5; fallbacks (0+1+2+3+4) / 5 = 2.0; recoveries
-  // 5 of 50 = 0.1.
+  // 5 of 50 = 0.1; grid path actions 49 / 50 = 0.98.
   EXPECT_NE(r.out.find("| wall_gap | default | checkpoint | 94% | 94%..94%, std 0.0 pts | 94% / 94% | 40% | 1.00 | 40.0 | "
-                       "25.5 | 2.0 | 0.1 |"),
+                       "25.5 | 2.0 | 0.1 | 1.0 |"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("| wall_gap | default | heuristic | 20% |  |  | 0% | 30.00 | 90.0 | 40.5 | 2.0 | 0.1 |"),
+  EXPECT_NE(r.out.find("| wall_gap | default | heuristic | 20% |  |  | 0% | 30.00 | 90.0 | 40.5 | 2.0 | 0.1 |  |"),
             std::string::npos)
       << r.out;
   // A map's rows on each terrain of --map-terrains, the training terrain's first.
@@ -124,7 +132,7 @@ TEST_F(ObstacleTableScript, MeanAndSpreadOverSeedsBesideTheBaselines)
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header, "layout,terrain,policy,runs,success_mean,success_min,success_max,contact_free_success,collision_steps,"
-                    "mean_steps,plans,fallback_actions,recoveries");
+                    "mean_steps,plans,fallback_actions,recoveries,grid_path_actions");
 }
 
 TEST_F(ObstacleTableScript, ARowMissingForOneSeedFailsAndIsNamed)

@@ -206,7 +206,7 @@ TEST(NavigatedTask, TheEvaluationWritesThePlannersCountsBesideTheEpisodes)
   std::string header, row;
   std::getline(navigation, header);
   std::getline(navigation, row);
-  EXPECT_EQ(header, "terrain,policy,episode,seed,plans,fallback_actions,recoveries");
+  EXPECT_EQ(header, "terrain,policy,episode,seed,plans,fallback_actions,recoveries,grid_path_actions");
   EXPECT_EQ(row, navigationCsvRow("mud", "heuristic", outcomes[0]));
   std::ifstream episodes(dir + "/mud_episodes.csv");
   std::getline(episodes, header);

@@ -199,6 +199,36 @@ public:
     return true;
   }
 
+  /// From the open cell `start` (`from` in it) down the grid distance to the goal region, 8-connected: each
+  /// step to the neighbour of least distance (the first of equal ones, rows then columns from below left),
+  /// poses at the cells' centres heading along the step; empty when `start` is cut off from the goal.
+  std::vector<PathPose> descent(const GridCell& start, const PlanePoint& from) const
+  {
+    std::vector<PathPose> path;
+    if (distance_[index(start)] == kUnreached)
+      return path;
+    path.push_back({ from.x, from.y, 0.0 });
+    GridCell at = start;
+    while (distance_[index(at)] > 0)
+    {
+      GridCell next = at;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          const GridCell n{ at.column + dx, at.row + dy };
+          if (grid_.contains(n) && distance_[index(n)] < distance_[index(next)])
+            next = n;
+        }
+      at = next;  // the distance falls at every step: the walk ends at the goal region
+      const PlanePoint centre = grid_.cellCentre(at);
+      const PathPose& last = path.back();
+      path.push_back({ centre.x, centre.y, std::atan2(centre.y - last.y, centre.x - last.x) });
+    }
+    if (path.size() > 1)
+      path.front().yaw = path[1].yaw;
+    return path;
+  }
+
   /// The grid distance from the cell of `p` to the goal [m]; +infinity outside the grid.
   double goalDistance(const PathPose& p) const
   {
@@ -323,6 +353,8 @@ Plan GlobalPlanner::plan(const OccupancyGrid& grid, const HeadPose& head, const 
     if (result.expansions >= config_.max_expansions)
     {
       result.status = PlanStatus::EXPANSION_LIMIT;
+      if (!start_leaving)
+        result.grid_path = search.descent(*head_cell, { head.x, head.y });
       return result;
     }
     ++result.expansions;
@@ -367,7 +399,12 @@ Plan GlobalPlanner::plan(const OccupancyGrid& grid, const HeadPose& head, const 
     }
   }
   if (reached < 0)
-    return result;  // NO_PATH: every reachable state expanded
+  {
+    // NO_PATH: every reachable state expanded; the grid still leads to the goal (the turning circle does not).
+    if (!start_leaving)
+      result.grid_path = search.descent(*head_cell, { head.x, head.y });
+    return result;
+  }
 
   // The poses from the head: each primitive regenerated piece by piece from its parent's pose, exactly the
   // points that were checked.

@@ -42,8 +42,8 @@ void Navigator::update(const HeadPose& head, const std::vector<double>& ranges)
     double off_plan = 0.0;
     wayLeft(head, &off_plan);
     const double moved = std::hypot(head.x - searched_from_.x, head.y - searched_from_.y);
-    const bool away = plan_.found() ? off_plan > config_.following.replan_distance
-                                    : moved > config_.following.replan_distance;
+    const bool away = !route().empty() ? off_plan > config_.following.replan_distance
+                                       : moved > config_.following.replan_distance;
     if (away || grid_.occupiedRevision() != planned_revision_)
       search(head);
   }
@@ -58,21 +58,22 @@ void Navigator::search(const HeadPose& head)
   planned_revision_ = grid_.occupiedRevision();
   searched_from_ = head;
   // The way left from each pose: back from the plan's end, which lies within goal_tolerance of the goal.
-  remaining_.assign(plan_.poses.size(), 0.0);
-  if (!plan_.poses.empty())
+  const std::vector<PathPose>& poses = route();
+  remaining_.assign(poses.size(), 0.0);
+  if (!poses.empty())
   {
-    const PathPose& end = plan_.poses.back();
+    const PathPose& end = poses.back();
     remaining_.back() = std::hypot(goal_.x - end.x, goal_.y - end.y);
-    for (std::size_t i = plan_.poses.size() - 1; i-- > 0;)
-      remaining_[i] = remaining_[i + 1] + std::hypot(plan_.poses[i + 1].x - plan_.poses[i].x,
-                                                     plan_.poses[i + 1].y - plan_.poses[i].y);
+    for (std::size_t i = poses.size() - 1; i-- > 0;)
+      remaining_[i] = remaining_[i + 1] + std::hypot(poses[i + 1].x - poses[i].x, poses[i + 1].y - poses[i].y);
   }
   best_way_left_ = wayLeft(head, nullptr);
 }
 
 double Navigator::wayLeft(const HeadPose& head, double* off_plan) const
 {
-  if (!plan_.found())
+  const std::vector<PathPose>& poses = route();
+  if (poses.empty())
   {
     if (off_plan)
       *off_plan = 0.0;
@@ -81,9 +82,9 @@ double Navigator::wayLeft(const HeadPose& head, double* off_plan) const
   // The pose nearest the head (the first of equal distance, as lookaheadPoint takes it).
   double nearest = std::numeric_limits<double>::infinity();
   std::size_t at = 0;
-  for (std::size_t i = 0; i < plan_.poses.size(); ++i)
+  for (std::size_t i = 0; i < poses.size(); ++i)
   {
-    const double d = std::hypot(plan_.poses[i].x - head.x, plan_.poses[i].y - head.y);
+    const double d = std::hypot(poses[i].x - head.x, poses[i].y - head.y);
     if (d < nearest)
     {
       nearest = d;
@@ -136,8 +137,12 @@ bool Navigator::startRecovery(const HeadPose& head, const std::vector<double>& r
 
 void Navigator::followPlan(const HeadPose& head)
 {
-  if (plan_.found())
-    local_goal_ = lookaheadPoint(plan_.poses, PlanePoint{ head.x, head.y }, config_.planner.lookahead);
+  if (!route().empty())
+  {
+    local_goal_ = lookaheadPoint(route(), PlanePoint{ head.x, head.y }, config_.planner.lookahead);
+    if (!plan_.found())
+      ++counts_.grid_path_actions;
+  }
   else
   {
     local_goal_ = goal_;

@@ -263,7 +263,7 @@ std::string summaryCsvRow(const std::string& terrain, const std::string& policy,
 
 std::string navigationCsvHeader()
 {
-  return "terrain,policy,episode,seed,plans,fallback_actions,recoveries";
+  return "terrain,policy,episode,seed,plans,fallback_actions,recoveries,grid_path_actions";
 }
 
 std::string navigationCsvRow(const std::string& terrain, const std::string& policy, const EpisodeOutcome& outcome)
@@ -274,7 +274,7 @@ std::string navigationCsvRow(const std::string& terrain, const std::string& poli
   std::ostringstream row;
   row << terrain << ',' << policy << ',' << outcome.episode << ',' << outcome.seed << ','
       << outcome.navigation->plans << ',' << outcome.navigation->fallback_actions << ','
-      << outcome.navigation->recoveries;
+      << outcome.navigation->recoveries << ',' << outcome.navigation->grid_path_actions;
   return row.str();
 }
 

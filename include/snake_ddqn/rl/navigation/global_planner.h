@@ -44,6 +44,11 @@ struct Plan
   /// one before (each primitive cut into equal pieces); otherwise empty.
   std::vector<PathPose> poses;
   int expansions = 0;  ///< states the search expanded [1]
+  /// Not FOUND, though the head's cell reaches the goal around the grown obstacles in the grid (a way the
+  /// turning circle does not allow, or not within max_expansions): that grid path, from the head down the
+  /// grid distance, 8-connected through cell centres, each pose heading along its step; otherwise empty.
+  /// A way out of a dead end the snake has entered, where no arc of turn_radius leads.
+  std::vector<PathPose> grid_path;
 
   bool found() const { return status == PlanStatus::FOUND; }
 };

@@ -182,7 +182,8 @@ std::string episodeCsvRow(const std::string& terrain, const std::string& policy,
 std::string summaryCsvHeader();
 std::string summaryCsvRow(const std::string& terrain, const std::string& policy, const EvaluationSummary& summary);
 
-/// Header of the planner's per-episode CSV: terrain,policy,episode,seed,plans,fallback_actions,recoveries.
+/// Header of the planner's per-episode CSV: terrain,policy,episode,seed,plans,fallback_actions,recoveries,
+/// grid_path_actions.
 std::string navigationCsvHeader();
 /// Throws std::invalid_argument for an outcome without navigation counts.
 std::string navigationCsvRow(const std::string& terrain, const std::string& policy, const EpisodeOutcome& outcome);
