@@ -32,8 +32,22 @@ from merge_yaml import merge  # noqa: E402  (the overrides' merge, as run.sh app
 
 REPO = Path(__file__).resolve().parent.parent
 
-# The recent episodes that give the estimate its greedy steps per episode and its step rate [episodes].
+# The recent episodes that give the estimate its share of goals and greedy steps per episode [episodes].
 WINDOW = 50
+# The step rate is that of the last RATE_SECONDS of training (at least RATE_EPISODES episodes): the rate of
+# now, which changes when what shares the cores does (a training ends, an evaluation starts) [s], [episodes].
+RATE_SECONDS = 30.0
+RATE_EPISODES = 5
+# Priors for the part of the training still to learn, from the recorded main jobs of Table I's schedule on
+# mud (docs/main_job.md, "The time estimate"): the epsilon by which the policy reaches nearly every goal
+# (the rolling share of goals reached 0.9 at epsilon 0.22-0.56 in six trainings, median 0.40), and the
+# greedy steps per episode [steps] of the learned policy (the mean over the goal-reaching episodes of their
+# second halves: 13.0-17.4, 14.1 over all six).
+LEARNED_EPSILON = 0.4
+LEARNED_GREEDY_STEPS = 14.0
+# Below this the progress line says "under FLOOR" instead of a time [s]: the last few episodes, where a
+# few seconds either way are a large share and the line (every 20 s in run.sh) shows at most one more.
+FLOOR = 10.0
 
 
 @dataclass
@@ -108,11 +122,62 @@ def length_at(epsilon: float, greedy_steps: float, max_steps: int) -> float:
 
 
 def greedy_steps_of(rows: list) -> float:
-    """The greedy steps per episode that length_at() needs: the median over `rows` of steps * (1 - epsilon)
-    (the median: neither the truncated episodes nor the lucky short ones pull it)."""
+    """The median over `rows` of steps * (1 - epsilon), the greedy steps of an episode (the median: neither
+    the truncated episodes nor the lucky short ones pull it)."""
     values = sorted(float(r["steps"]) * (1.0 - float(r["epsilon"])) for r in rows)
     middle = len(values) // 2
     return values[middle] if len(values) % 2 else (values[middle - 1] + values[middle]) / 2
+
+
+def reached(row: dict) -> bool:
+    """Whether the episode reached its goal (a row without the column counts as one that did)."""
+    return row.get("reached_goal", "1") != "0"
+
+
+def trimmed_mean(values: list, share: float = 0.1) -> float:
+    """The mean of `values` without the `share` lowest and the `share` highest of them."""
+    values = sorted(values)
+    cut = int(len(values) * share)
+    kept = values[cut:len(values) - cut] or values
+    return sum(kept) / len(kept)
+
+
+def learned_greedy_steps(rows: list, prior: float = LEARNED_GREEDY_STEPS) -> float:
+    """The greedy steps per episode [steps] that the policy will take once it has learned: the trimmed mean
+    of steps * (1 - epsilon) over the goal-reaching episodes of `rows`, weighed by their share, and `prior`
+    for the rest.
+
+    Why: while the policy still fails most goals, the episodes that reach one are the lucky short ones (3-4
+    greedy steps at epsilon 0.75, where the learned policy takes 12-15), and the truncated ones say only
+    that the policy has not learned yet; so the prior weighs as much as the share of episodes that fail.
+    Once every goal is reached, the measure alone (a trimmed mean: the remaining steps are a sum, which the
+    median under-estimates by 10-15%, and a few long ones must not pull it)."""
+    goals = [float(r["steps"]) * (1.0 - float(r["epsilon"])) for r in rows if reached(r)]
+    if not goals:
+        return prior
+    share = len(goals) / len(rows)
+    return share * trimmed_mean(goals) + (1.0 - share) * prior
+
+
+def goal_share_at(epsilon: float, now: float, epsilon_now: float, learned_epsilon: float) -> float:
+    """The share of episodes that will reach their goal at `epsilon`, from `now` (the share in the window) at
+    epsilon_now: rising linearly in epsilon to 1 at learned_epsilon, and 1 from there on (the trainings
+    recorded failed 1-4 episodes after the first quarter, a few steps in the total)."""
+    if epsilon_now <= learned_epsilon or epsilon <= learned_epsilon:
+        return 1.0
+    return now + (1.0 - now) * (epsilon_now - epsilon) / (epsilon_now - learned_epsilon)
+
+
+def rate_of(rows: list, seconds: float = RATE_SECONDS, episodes: int = RATE_EPISODES) -> float:
+    """The training's rate of now [steps/s]: steps over wall_time of its last `seconds` of episodes, at least
+    `episodes` of them (all of them while it has fewer)."""
+    steps = wall = 0.0
+    for count, r in enumerate(reversed(rows), 1):
+        steps += float(r["steps"])
+        wall += float(r["wall_time"])
+        if wall >= seconds and count >= episodes:
+            break
+    return steps / wall if wall > 0 else 0.0
 
 
 @dataclass
@@ -124,28 +189,40 @@ class Estimate:
     validation_time: float  # the estimated time of one [s]
 
 
-def estimate_remaining(rows: list, validations: list, schedule: Schedule, window: int = WINDOW) -> Estimate:
+def estimate_remaining(rows: list, validations: list, schedule: Schedule, window: int = WINDOW,
+                       learned_epsilon: float = LEARNED_EPSILON,
+                       learned_steps: float = LEARNED_GREEDY_STEPS) -> Estimate:
     """Estimates the time a training has left from its episodes.csv rows and validation.csv rows so far.
 
     The remaining episodes are walked one by one along the epsilon schedule (epsilon falls with the steps, so
-    shorter episodes make it fall more slowly): each one as long as length_at() its starting epsilon, with
-    the greedy steps of the last `window` episodes. The steps are divided by the recent rate (steps over
-    wall_time of the last `window` episodes: the rate of now, with whatever else shares the cores; the
-    first episodes, before min_replay_size, have no gradient steps). Each validation still to come is
-    validation_episodes greedy episodes of length_at(0) at the last validation's rate of steps (its episodes
-    shorten as the policy improves); before the first, at the training rate.
+    shorter episodes make it fall more slowly). Each one is, at its starting epsilon, a goal reached in
+    length_at() steps with the learned greedy steps (learned_greedy_steps of the last `window` episodes)
+    for the share goal_share_at() of them, and for the rest truncated at max_episode_steps (every episode
+    that fails in the recorded trainings is). The steps are divided by the rate of now (rate_of: with
+    whatever else shares the cores; the first episodes, before min_replay_size, have no gradient steps).
+    Each validation still to come is validation_episodes greedy episodes of length_at(0) at the last
+    validation's rate of steps (its episodes shorten as the policy improves); before the first, at the
+    training rate.
+
+    Why not the greedy steps of now alone (the estimate before): while the policy learns (15-30% of the
+    episodes of Table I's schedule), half of the window's episodes are truncated, and a length measured
+    then over-estimated the steps left up to 1.9 times; before it, the few goals reached are short ones, and
+    it under-estimated them down to 0.7 times.
     """
     recent = rows[-window:]
     episode = int(rows[-1]["episode"])
     total_steps = int(rows[-1]["total_steps"])
-    greedy_steps = greedy_steps_of(recent)
-    wall = sum(float(r["wall_time"]) for r in recent)
-    rate = sum(float(r["steps"]) for r in recent) / wall if wall > 0 else 0.0
+    share_now = sum(reached(r) for r in recent) / len(recent)
+    greedy_steps = learned_greedy_steps(recent, learned_steps)
+    rate = rate_of(rows)
     max_steps = schedule.max_episode_steps
+    epsilon_now = schedule.epsilon(total_steps)
     steps = 0.0
     step = float(total_steps)
     for _ in range(episode, schedule.episodes):
-        length = length_at(schedule.epsilon(step), greedy_steps, max_steps)
+        epsilon = schedule.epsilon(step)
+        share = goal_share_at(epsilon, share_now, epsilon_now, learned_epsilon)
+        length = share * length_at(epsilon, greedy_steps, max_steps) + (1.0 - share) * max_steps
         steps += length
         step += length
     left = schedule.validations_after(episode)
