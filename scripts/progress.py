@@ -168,15 +168,21 @@ def goal_share_at(epsilon: float, now: float, epsilon_now: float, learned_epsilo
     return now + (1.0 - now) * (epsilon_now - epsilon) / (epsilon_now - learned_epsilon)
 
 
-def rate_of(rows: list, seconds: float = RATE_SECONDS, episodes: int = RATE_EPISODES) -> float:
-    """The training's rate of now [steps/s]: steps over wall_time of its last `seconds` of episodes, at least
-    `episodes` of them (all of them while it has fewer)."""
+def rate_window(rows: list, seconds: float = RATE_SECONDS, episodes: int = RATE_EPISODES) -> tuple:
+    """(steps, wall_time [s]) of the training's last `seconds` of episodes, at least `episodes` of them (all
+    of them while it has fewer)."""
     steps = wall = 0.0
     for count, r in enumerate(reversed(rows), 1):
         steps += float(r["steps"])
         wall += float(r["wall_time"])
         if wall >= seconds and count >= episodes:
             break
+    return steps, wall
+
+
+def rate_of(rows: list) -> float:
+    """The training's rate of now [steps/s]: steps over wall_time of rate_window."""
+    steps, wall = rate_window(rows)
     return steps / wall if wall > 0 else 0.0
 
 
@@ -186,7 +192,7 @@ class Estimate:
     steps: float            # the environment steps left [steps]
     rate: float             # the recent training rate [steps/s]
     validations: int        # validations left
-    validation_time: float  # the estimated time of one [s]
+    validation_time: float  # the estimated mean time of one [s]
 
 
 def estimate_remaining(rows: list, validations: list, schedule: Schedule, window: int = WINDOW,
@@ -200,9 +206,10 @@ def estimate_remaining(rows: list, validations: list, schedule: Schedule, window
     for the share goal_share_at() of them, and for the rest truncated at max_episode_steps (every episode
     that fails in the recorded trainings is). The steps are divided by the rate of now (rate_of: with
     whatever else shares the cores; the first episodes, before min_replay_size, have no gradient steps).
-    Each validation still to come is validation_episodes greedy episodes of length_at(0) at the last
-    validation's rate of steps (its episodes shorten as the policy improves); before the first, at the
-    training rate.
+    Each validation still to come is validation_episodes greedy episodes, as many of them reaching their
+    goal in length_at(0) steps as goal_share_at() says at that point and the rest truncated (the first
+    validation of the recorded run with validations, 7 goals of 20, took 5 times the steps of a learned
+    policy's), at the last validation's rate of steps; before the first, at the training rate.
 
     Why not the greedy steps of now alone (the estimate before): while the policy learns (15-30% of the
     episodes of Table I's schedule), half of the window's episodes are truncated, and a length measured
@@ -217,24 +224,30 @@ def estimate_remaining(rows: list, validations: list, schedule: Schedule, window
     rate = rate_of(rows)
     max_steps = schedule.max_episode_steps
     epsilon_now = schedule.epsilon(total_steps)
-    steps = 0.0
+    steps = validation_steps = 0.0
     step = float(total_steps)
-    for _ in range(episode, schedule.episodes):
+    validates = schedule.validation_every > 0
+    for n in range(episode + 1, schedule.episodes + 1):
         epsilon = schedule.epsilon(step)
         share = goal_share_at(epsilon, share_now, epsilon_now, learned_epsilon)
         length = share * length_at(epsilon, greedy_steps, max_steps) + (1.0 - share) * max_steps
         steps += length
         step += length
+        if validates and (n % schedule.validation_every == 0 or n == schedule.episodes):
+            # Greedy episodes, as many of them reaching their goals as the training's at this point.
+            share = goal_share_at(schedule.epsilon(step), share_now, epsilon_now, learned_epsilon)
+            validation_steps += schedule.validation_episodes * (
+                share * length_at(0.0, greedy_steps, max_steps) + (1.0 - share) * max_steps)
     left = schedule.validations_after(episode)
-    # A validation: validation_episodes greedy episodes of length_at(0), at the last one's rate (greedy steps
-    # learn nothing: faster than training's), or before the first at the training rate.
+    # The validations' steps at the last one's rate (greedy steps learn nothing: faster than training's), or
+    # before the first at the training rate.
     validation_rate = rate
     if validations and left > 0:
         last = validations[-1]
         validation_rate = float(last["episodes"]) * float(last["mean_steps"]) / float(last["wall_time"])
-    greedy = length_at(0.0, greedy_steps, max_steps)
-    validation_time = schedule.validation_episodes * greedy / validation_rate if validation_rate > 0 else 0.0
-    seconds = steps / rate + left * validation_time if rate > 0 else float("inf")
+    validation_seconds = validation_steps / validation_rate if validation_rate > 0 else 0.0
+    validation_time = validation_seconds / left if left else 0.0
+    seconds = steps / rate + validation_seconds if rate > 0 else float("inf")
     return Estimate(seconds, steps, rate, left, validation_time)
 
 
@@ -283,13 +296,40 @@ def elapsed_of(rows: list, validations: list) -> list:
     return elapsed
 
 
+def window_share(i: int, ended: dict, others: int, span: float, now: float, cores: int) -> float:
+    """The mean share of the cores [1] that training `i` had over the last `span` seconds to `now` (its
+    elapsed time): `others` trainings beside it then, less those of `ended` {index: elapsed time at its end}
+    that had ended by then (the trainings start together, so their elapsed times are one clock)."""
+    if span <= 0:
+        return share_of(others + 1, cores)
+    edges = sorted({now - span, now} | {t for t in ended.values() if now - span < t < now})
+    total = 0.0
+    for start, end in zip(edges, edges[1:]):
+        beside = others - sum(1 for j, t in ended.items() if j != i and t <= start)
+        total += (end - start) * share_of(beside + 1, cores)
+    return total / span
+
+
 def side_by_side_estimates(runs: list, cores: int, stopped=frozenset(), window: int = WINDOW) -> list:
     """The time left [s] of each of `runs` [(rows so far, validations so far, schedule)], trainings that run
     side by side now: estimate_remaining of each, then finish_times over those still running (not finished,
-    not in `stopped`; a run without rows yet counts as running, as long as the slowest)."""
+    not in `stopped`; a run without rows yet counts as running, as long as the slowest).
+
+    Each estimate is at the rate of its last seconds (rate_of); when a training ended within them, the
+    others' rate then was that of a smaller share of the cores than they have now, so it is scaled by their
+    share now over their mean share in that window (window_share): without it, the first 30 s after one of
+    three trainings on 2 cores ends are over-estimated by up to a half."""
     seconds = [estimate_remaining(rows, v, s, window).seconds if rows else None for rows, v, s in runs]
     running = [i for i, (rows, _, s) in enumerate(runs)
                if i not in stopped and (not rows or int(rows[-1]["episode"]) < s.episodes)]
+    ended = {j: elapsed_of(rows, v)[-1] for j, (rows, v, _) in enumerate(runs) if j not in running}
+    share_now = share_of(len(running), cores)
+    for i in running:
+        if seconds[i] is not None and ended:
+            rows, validations, _ = runs[i]
+            span = rate_window(rows)[1]
+            seconds[i] *= window_share(i, ended, len(runs) - 1, span, elapsed_of(rows, validations)[-1],
+                                       cores) / share_now
     known = [seconds[i] for i in running if seconds[i] is not None]
     slowest = max(known) if known else float("inf")
     finish = finish_times([seconds[i] if seconds[i] is not None else slowest for i in running], cores)
@@ -322,9 +362,73 @@ def replay(runs: list, cores: int):
     return points
 
 
+def steps_replay(rows: list, validations: list, schedule: Schedule) -> list:
+    """[(percent, estimated steps left, steps really left)] at every 1% of a finished run's episodes: the
+    part of the estimate that the machine does not change."""
+    points = []
+    for percent in range(1, 100):
+        k = round(len(rows) * percent / 100)
+        if k < 1:
+            continue
+        done = [v for v in validations if int(v["episode"]) <= int(rows[k - 1]["episode"])]
+        estimate = estimate_remaining(rows[:k], done, schedule).steps
+        points.append((percent, estimate, int(rows[-1]["total_steps"]) - int(rows[k - 1]["total_steps"])))
+    return points
+
+
+def on_idle_machine(runs: list, cores: int, rate: float) -> list:
+    """`runs` [(rows, validations, schedule)] with the wall times they would have taken side by side on
+    `cores` cores running nothing else, at `rate` steps/s on a core of its own: each episode's steps and each
+    validation's (episodes x mean_steps) at rate x share_of(the trainings still running).
+
+    Why: the recorded runs shared their cores with other work whose load changed while they trained (the
+    baselines' evaluations at the start, other jobs), which no estimate from the run can know; this replays
+    the same episodes as scripts/run.sh trains them today, so that the estimate of the steps and of the
+    cores' sharing is checked on its own."""
+    queues = []
+    for rows, validations, _ in runs:
+        after = {}
+        for v in validations:
+            after.setdefault(int(v["episode"]), []).append(v)
+        queue = []
+        for r in rows:
+            queue.append([r, float(r["steps"]), 0.0])  # the row, its steps left, its wall time
+            queue += [[v, float(v["episodes"]) * float(v["mean_steps"]), 0.0] for v in after.get(int(r["episode"]), [])]
+        queues.append(queue)
+    position = [0] * len(runs)
+    while True:
+        running = [i for i in range(len(runs)) if position[i] < len(queues[i])]
+        if not running:
+            break
+        speed = rate * share_of(len(running), cores)
+        dt = min(queues[i][position[i]][1] for i in running) / speed
+        for i in running:
+            item = queues[i][position[i]]
+            item[1] -= dt * speed
+            item[2] += dt
+            if item[1] <= 1e-9:
+                position[i] += 1
+    result = []
+    for (rows, validations, schedule), queue in zip(runs, queues):
+        times = {id(item[0]): item[2] for item in queue}
+        result.append(([{**r, "wall_time": str(times[id(r)])} for r in rows],
+                       [{**v, "wall_time": str(times[id(v)])} for v in validations], schedule))
+    return result
+
+
+def within_target(estimate: float, truth: float, floor: float = FLOOR) -> bool:
+    """The target: within 25% of the time left, or both under `floor` (the line then says "under" it)."""
+    return abs(estimate - truth) <= 0.25 * truth or (estimate < floor and truth < floor)
+
+
 def fmt_duration(seconds: float) -> str:
     seconds = max(0, int(seconds))
     return f"{seconds // 60}m{seconds % 60:02d}s"
+
+
+def fmt_eta(seconds: float, floor: float = FLOOR) -> str:
+    """The time left as the progress line prints it: "under 10s" below the floor."""
+    return f"under {floor:.0f}s" if seconds < floor else fmt_duration(seconds)
 
 
 def run_schedule(args, run: Path) -> Schedule:
@@ -344,14 +448,30 @@ def print_replay(args) -> int:
                   file=sys.stderr)
             return 2
         runs.append((rows, read_rows(run / "validation.csv"), schedule))
-    worst = 1.0
-    for run, points in zip(args.runs, replay(runs, args.cores)):
+    if args.idle:
+        runs = on_idle_machine(runs, args.cores, args.idle)
+        print(f"on an idle machine: {args.cores} cores, {args.idle:g} steps/s on a core of its own")
+    worst, worst_outside, worst_steps, missed = 1.0, 1.0, 1.0, 0
+    for run, points, (rows, validations, schedule) in zip(args.runs, replay(runs, args.cores), runs):
+        steps = {p: (e, t) for p, e, t in steps_replay(rows, validations, schedule)}
         for percent, estimate, truth in points:
             ratio = estimate / truth if truth > 0 else float("inf")
-            print(f"{run}: {percent}%: estimate {estimate:.0f} s, truth {truth:.0f} s, ratio {ratio:.2f}")
-            if percent >= 10 and abs(ratio - 1) > abs(worst - 1):
+            steps_ratio = steps[percent][0] / steps[percent][1] if steps[percent][1] > 0 else float("inf")
+            floored = estimate < args.floor and truth < args.floor
+            print(f"{run}: {percent}%: estimate {estimate:.0f} s, truth {truth:.0f} s, ratio {ratio:.2f}, "
+                  f"steps {steps[percent][0]:.0f} of {steps[percent][1]}, ratio {steps_ratio:.2f}"
+                  + (f" (both under {args.floor:.0f} s)" if floored else ""))
+            if percent < 10:
+                continue
+            if abs(ratio - 1) > abs(worst - 1):
                 worst = ratio
-    print(f"worst ratio from 10% on: {worst:.3f}")
+            if not floored and abs(ratio - 1) > abs(worst_outside - 1):
+                worst_outside = ratio
+            if abs(steps_ratio - 1) > abs(worst_steps - 1):
+                worst_steps = steps_ratio
+            missed += not within_target(estimate, truth, args.floor)
+    print(f"worst ratio from 10% on: {worst:.3f}; where the estimate or the truth is at least {args.floor:.0f} s: "
+          f"{worst_outside:.3f}; of the steps: {worst_steps:.3f}; points off the target: {missed}")
     return 0
 
 
@@ -364,6 +484,10 @@ def main() -> int:
     parser.add_argument("--replay", action="store_true")
     parser.add_argument("--cores", type=int, default=os.cpu_count() or 1,
                         help="the cores the trainings share (default: this machine's)")
+    parser.add_argument("--floor", type=float, default=FLOOR,
+                        help="below this the line says 'under' it instead of a time [s]")
+    parser.add_argument("--idle", type=float, metavar="RATE",
+                        help="--replay with the wall times of an idle machine at RATE steps/s per core")
     parser.add_argument("runs", nargs="+", type=Path)
     args = parser.parse_args()
     if args.replay:
@@ -391,7 +515,7 @@ def main() -> int:
             print(f"[progress] {run.parent.name}/{run.name}: episode {episode}/{schedule.episodes}, "
                   f"epsilon {float(last['epsilon']):.3f}, rolling reward {mean_reward:.1f}, rolling steps "
                   f"{mean_steps:.1f}, goals {goals}/{len(rows)}, {estimate.rate:.0f} steps/s, "
-                  f"eta {fmt_duration(eta[i]) if estimate.rate > 0 else '-'} "
+                  f"eta {fmt_eta(eta[i], args.floor) if estimate.rate > 0 else '-'} "
                   f"({estimate.steps:.0f} steps, {estimate.validations} validations left)",
                   flush=True)
             finished += episode >= schedule.episodes or i in stopped

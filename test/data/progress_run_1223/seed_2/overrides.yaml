@@ -1,0 +1,5 @@
+agent:
+  target: double_dqn
+training:
+  seed: 2
+  episodes: 662
