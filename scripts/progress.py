@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Prints one progress line per training run every few seconds until every run has finished.
 
-usage: progress.py --episodes N [--interval S] [--config-dir DIR] RUN_DIR [RUN_DIR ...]
-       progress.py --replay [--config-dir DIR] RUN_DIR      (how good the estimate was on a finished run)
+usage: progress.py --episodes N [--interval S] [--floor S] [--config-dir DIR] RUN_DIR [RUN_DIR ...]
+       progress.py --replay [--cores N] [--idle RATE] [--config-dir DIR] RUN_DIR [RUN_DIR ...]
+                                                         (how good the estimate was on finished runs)
 
 Reads each RUN_DIR/episodes.csv (and validation.csv) as the trainer writes them and prints the episode,
 epsilon, the rolling mean reward and steps over the last 50 episodes, the step rate and an estimate of the
@@ -14,8 +15,10 @@ merged over it when that file exists (scripts/run.sh writes one per training). R
 
 --replay replays a finished RUN_DIR as if it were live: after every 1% of the episodes it estimates the time
 left from the rows written so far and compares it with the time the rest really took (the trainer's
-wall_time of the remaining episodes and validations); prints the ratio estimate / truth at each point and the
-worst one from 10% of the episodes on.
+wall_time of the remaining episodes and validations); prints the ratio estimate / truth at each point, that of
+the steps left, and the worst ones from 10% of the episodes on with the points off the target (within 25%, or
+the estimate and the truth both under --floor, where the line says "under"). --idle RATE replays the same
+episodes with the wall times of a machine that runs nothing else (on_idle_machine).
 """
 import argparse
 import csv

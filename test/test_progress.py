@@ -5,6 +5,7 @@ cores as in scripts/run.sh, Table I's schedule shortened to 200 episodes; test/d
 main job at the full schedule) within the bounds measured on them, on their wall times and on an idle
 machine's. Run by test/test_progress_script.cpp
 with Debian's /usr/bin/python3 (PyYAML)."""
+import functools
 import importlib.util
 import sys
 import tempfile
@@ -244,6 +245,7 @@ class RecordedRuns(unittest.TestCase):
                                                                         f"steps estimated, {left} left")
 
 
+@functools.lru_cache(maxsize=None)
 def replayed(folder, cores=2, idle=None):
     """[(run, schedule, rows, validations)], progress.replay's points per run, progress.steps_replay's."""
     runs = sorted(folder.glob("seed_*/train"))

@@ -1,6 +1,7 @@
 // scripts/progress.py, the main job's progress line: its estimate of the time a training has left
-// (hand-computed values on a tiny episodes.csv, and recorded trainings replayed as if live within 25% of the
-// truth from 10% of the episodes on). The cases are in test/test_progress.py; this runs them.
+// (hand-computed values on a tiny episodes.csv, and recorded trainings replayed as if live, on their wall
+// times and on an idle machine's, within the bounds measured on them). The cases are in
+// test/test_progress.py; this runs them.
 #include <gtest/gtest.h>
 
 #include <string>
