@@ -212,8 +212,8 @@ class RecordedRuns(unittest.TestCase):
 
     Bounds as measured, not the goal of 25%: the goal needs a steady rate, and these runs shared the 2 cores
     with the baselines' evaluations and other jobs whose load fell while they trained (the first 10% at 4-5
-    steps/s, the rest at 10-16, seed 3 at 23-28 once it trained alone), so from 10% on the time is over-estimated up to 2.38 times. The remaining
-    steps, which the machine does not change, are within 38% from 10% to 90% of the episodes."""
+    steps/s, the rest at 10-16, seed 3 at 23-28 once it trained alone), so from 10% on the time is over-estimated up to 2.01 times. The remaining
+    steps, which the machine does not change, are within 37% from 10% to 90% of the episodes."""
 
     def runs(self):
         runs = sorted(RECORDED.glob("seed_*/train"))
