@@ -260,6 +260,15 @@ def replayed(folder, cores=2, idle=None):
     return runs, progress.replay(recorded, cores), steps
 
 
+def assert_steps_within(test, runs, steps, first_percent, last_percent, bound):
+    """Every replayed point from first_percent to last_percent estimates the steps left within `bound`."""
+    for run, points in zip(runs, steps):
+        for percent, estimate, truth in points:
+            if first_percent <= percent <= last_percent:
+                test.assertLessEqual(abs(estimate / truth - 1), bound,
+                                     f"{run} at {percent}%: {estimate:.0f} steps estimated, {truth} left")
+
+
 class RecordedMainJob(unittest.TestCase):
     """The three trainings of test/data/progress_run_1223, a main job at Table I's full schedule (662
     episodes), replayed as if live. Bounds hand-chosen where the estimate before (the greedy length of the
@@ -272,11 +281,7 @@ class RecordedMainJob(unittest.TestCase):
     def test_steps_left_within_25_percent_from_10_to_95_percent(self):
         runs, _, steps = replayed(RECORDED_1223)
         self.assertEqual(len(runs), 3)
-        for run, points in zip(runs, steps):
-            for percent, estimate, truth in points:
-                if 10 <= percent <= 95:
-                    self.assertLessEqual(abs(estimate / truth - 1), 0.25,
-                                         f"{run} at {percent}%: {estimate:.0f} steps estimated, {truth} left")
+        assert_steps_within(self, runs, steps, 10, 95, 0.25)
 
     def test_time_left_within_25_percent_from_15_to_30_percent(self):
         runs, points, _ = replayed(RECORDED_1223)
@@ -317,11 +322,7 @@ class RecordedRunsOnAnIdleMachine(unittest.TestCase):
 
     def test_steps_left_within_30_percent_from_10_to_30_percent(self):
         runs, _, steps = replayed(RECORDED)
-        for run, points in zip(runs, steps):
-            for percent, estimate, truth in points:
-                if 10 <= percent <= 30:
-                    self.assertLessEqual(abs(estimate / truth - 1), 0.3,
-                                         f"{run} at {percent}%: {estimate:.0f} steps estimated, {truth} left")
+        assert_steps_within(self, runs, steps, 10, 30, 0.3)
 
 
 if __name__ == "__main__":
