@@ -12,7 +12,10 @@
 # usage: scripts/run.sh [--seeds "1 2 3"] [--episodes 662] [--eval-episodes 50] [--run NAME] [--jobs N]
 #                       [--target double_dqn|dqn] [--overlap on|off] [--model NAME|FILE] [--no-baselines]
 #                       [--train-terrain NAME] [--randomise FILE] [--overrides FILE] [--skip-setup]
-#                       [--task paper|obstacles] [--machines FILE] [--first-port N] [--results-dir DIR]
+#                       [--task paper|obstacles] [--machines FILE] [--first-port N] [--results-dir DIR] [--resume]
+# --resume finishes a run that stopped (or was stopped): with the same arguments as it started with (kept in
+# <results>/<run>/run_args), every job whose output is there is skipped (a finished training, an evaluation that
+# wrote its summaries), the rest run again; without it an existing --run is refused.
 # --results-dir DIR: the run's directory is DIR/<run>, <results>/<run> here (default: the repository's results/).
 # --model selects the physics model (config/models/; default: config/snake.yaml and gaits.yaml, the 120 Hz model;
 # box_240hz: the previous one) for the trainings, the evaluations and the baselines alike.
@@ -24,7 +27,7 @@
 # by validation): trains on the training terrain among those layouts (random_walls_moving), evaluates each seed's
 # best.pt, the heuristic and the reactive avoider on every terrain with random static, with moving obstacles and
 # with three across the straight line (random_static, random_moving, random_blocking) and on every named map (on
-# the training terrain), and writes
+# the training terrain and on default), and writes
 # <results>/<run>/obstacles.{md,csv} (scripts/make_obstacle_table.py) and the learning curves. Not with --machines.
 # --machines spreads the jobs over the machines of FILE (config/machines.example.yaml; docs/several_machines.md):
 # each job's nodes run on a machine through roslaunch <machine> (scripts/machine_job.sh), its outputs are copied
@@ -35,6 +38,7 @@
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 RUN_ARGS="$*"  # for the policy files' provenance
+RESUME=0
 
 SEEDS="1 2 3"
 EPISODES=662
@@ -76,6 +80,7 @@ while (($#)); do
     --first-port) FIRST_PORT="$2"; shift 2 ;;
     --results-dir) RESULTS_DIR="$2"; shift 2 ;;
     --task) TASK="$2"; shift 2 ;;
+    --resume) RESUME=1; shift ;;
     -h|--help) sed -n '2,/^[^#]/{/^#/p}' "$0"; exit 0 ;;
     *) echo "run.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -176,11 +181,20 @@ train_files=()
 [[ -z "$RANDOMISE" ]] || train_files+=("$RANDOMISE")
 
 OUT="$RESULTS_DIR/$RUN_NAME"
-if [[ -e "$OUT" ]]; then
-  echo "run.sh: $OUT already exists: choose another --run name" >&2
+# The run's arguments without --resume (and --skip-setup, which changes nothing of the run's results).
+RUN_KEY="$(sed -E ':again; s/(^| )--(resume|skip-setup)( |$)/ /; t again; s/^ +| +$//g; s/  +/ /g' <<<"$RUN_ARGS")"
+if [[ -e "$OUT" && $RESUME -eq 0 ]]; then
+  echo "run.sh: $OUT already exists: choose another --run name, or --resume to finish it" >&2
   exit 2
 fi
+if [[ $RESUME -eq 1 && -e "$OUT" ]]; then
+  [[ -f "$OUT/run_args" ]] || { echo "run.sh: --resume: $OUT/run_args missing: not a run of this script" >&2; exit 2; }
+  [[ "$(cat "$OUT/run_args")" == "$RUN_KEY" ]] ||
+    { echo "run.sh: --resume: $OUT was started with '$(cat "$OUT/run_args")', not '$RUN_KEY'" >&2; exit 2; }
+  echo "[run] resuming $OUT: finished jobs are skipped"
+fi
 mkdir -p "$OUT/logs"
+echo "$RUN_KEY" > "$OUT/run_args"
 export ROS_HOME="$OUT/ros_home"
 if [[ -n "$MACHINES_FILE" ]]; then
   mv "$MACHINES_DIR" "$OUT/machines"

@@ -340,6 +340,7 @@ TEST_F(RunMachines, LoopbackMachineGivesALocalRunsResultsAndReRunsAKilledJob)
   const auto local = run("test_machines_local_" + tag, test_port_ + 11, false);
   ASSERT_EQ(local.exit_code, 0) << local.out << local.err;
   const fs::path local_dir = results_ / ("test_machines_local_" + tag);
+  const auto local_table = withoutWallTime(local_dir / "table2.csv");
 
   // Every file of the local run, in the same place; beyond them only the machines' files and the failure's logs.
   const auto local_files = filesOf(local_dir);
@@ -360,6 +361,26 @@ TEST_F(RunMachines, LoopbackMachineGivesALocalRunsResultsAndReRunsAKilledJob)
     EXPECT_EQ(remote_rows.size(), 4u) << seed;  // the header and 3 episodes
     EXPECT_EQ(remote_rows, withoutWallTime(local_dir / seed / "train/episodes.csv")) << seed;
   }
+
+  // The same run again: refused without --resume, and with other arguments; with --resume only the job whose
+  // output is missing (the heuristic's evaluation, removed here) runs again, the trainings are kept as they are.
+  const std::string name = "test_machines_local_" + tag;
+  const auto again = runProcess(runCommand(name, test_port_ + 11, false), 60.0);
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.err.find("already exists: choose another --run name, or --resume to finish it"), std::string::npos)
+      << again.err;
+  const auto changed = runProcess(runCommand(name, test_port_ + 11, false, {}, "1", { "--resume" }), 60.0);
+  EXPECT_EQ(changed.exit_code, 2);
+  EXPECT_NE(changed.err.find("--resume: " + local_dir.string() + " was started with '--seeds 1 2 "), std::string::npos)
+      << changed.err;
+  const auto trained = fs::last_write_time(local_dir / "seed_1/train/episodes.csv");
+  fs::remove_all(local_dir / "baselines/eval/heuristic");
+  const auto resumed = runProcess(runCommand(name, test_port_ + 11, false, {}, "1 2", { "--resume" }), 600.0);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.out << resumed.err;
+  EXPECT_NE(resumed.out.find("[run] resuming " + local_dir.string()), std::string::npos) << resumed.out;
+  EXPECT_EQ(fs::last_write_time(local_dir / "seed_1/train/episodes.csv"), trained);
+  EXPECT_TRUE(fs::exists(local_dir / "baselines/eval/heuristic/table.csv"));
+  EXPECT_EQ(withoutWallTime(local_dir / "table2.csv"), local_table);  // the same episodes evaluated again
 }
 
 // A lab host that vanishes mid-job without closing its connections: loop_a's sshd and everything under it (the job's
