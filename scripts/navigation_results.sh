@@ -7,7 +7,10 @@
 # `scripts/run.sh --task obstacles --overrides config/planner.yaml`.
 #
 #   scripts/navigation_results.sh [--out DIR] [--modes "off on"] [--terrains "mud default"]
-#                                 [--maps "dead_end_line ..."] [--episodes 50]
+#                                 [--maps "dead_end_line ..."] [--policies "checkpoint heuristic avoider"]
+#                                 [--episodes 50]
+# A mode's table has the rows of the policies evaluated so far (the baselines with the planner on are also in
+# run.sh --task obstacles --overrides config/planner.yaml's table, on the same episodes).
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 OUT="$REPO/results/navigation"
@@ -15,6 +18,7 @@ MODES="off on"
 TERRAINS="mud default"
 MAPS="dead_end_line dead_end_angle maze_two_turns far_gap zig_zag"
 EPISODES=50
+POLICIES="checkpoint heuristic avoider"
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --out) OUT="$2"; shift 2 ;;
@@ -22,12 +26,17 @@ while [[ $# -gt 0 ]]; do
     --terrains) TERRAINS="$2"; shift 2 ;;
     --maps) MAPS="$2"; shift 2 ;;
     --episodes) EPISODES="$2"; shift 2 ;;
+    --policies) POLICIES="$2"; shift 2 ;;
     -h|--help) sed -n '2,/^[^#]/{/^#/p}' "$0"; exit 0 ;;
     *) echo "navigation_results.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 for mode in $MODES; do
   [[ "$mode" == off || "$mode" == on ]] || { echo "navigation_results.sh: --modes: '$mode': expected off or on" >&2; exit 2; }
+done
+for policy in $POLICIES; do
+  [[ " checkpoint heuristic avoider " == *" $policy "* ]] ||
+    { echo "navigation_results.sh: --policies: '$policy': expected checkpoint, heuristic or avoider" >&2; exit 2; }
 done
 [[ "$EPISODES" =~ ^[1-9][0-9]*$ ]] ||
   { echo "navigation_results.sh: --episodes '$EPISODES': expected a positive integer" >&2; exit 2; }
@@ -43,7 +52,7 @@ for mode in $MODES; do
   for map in $MAPS; do
     printf 'task: {obstacles: %s}\n' "$map" > "$dir/maps/$map.yaml"
     for terrain in $TERRAINS; do
-      for policy in checkpoint heuristic avoider; do
+      for policy in $POLICIES; do
         if [[ "$policy" == checkpoint ]]; then
           out="$dir/seed_1/eval/$map"
           args=(--policy checkpoint --checkpoint "$REPO/models/obstacles.pt")
