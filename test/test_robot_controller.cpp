@@ -7,7 +7,9 @@
 
 #include <cmath>
 #include <deque>
+#include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -96,13 +98,15 @@ TEST(JointCommandShaper, MapsNamesSignsAndZerosInsideTheLimits)
   EXPECT_THROW(JointCommandShaper({ { "a", 1.0, 0.0 } }, JointLimits{ 1.2, 0.0 }), std::invalid_argument);
 }
 
-RunConfig runConfig(const std::string& override_file, const std::string& map = "")
+RunConfig runConfig(const std::string& override_file, const std::string& map = "",
+                    const std::string& second_override_file = "")
 {
   RunSources sources;
   sources.config_dir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
   sources.terrain = "default";
-  if (!override_file.empty())
-    sources.override_files = { sources.config_dir + "/" + override_file };
+  for (const std::string& file : { override_file, second_override_file })
+    if (!file.empty())
+      sources.override_files.push_back(sources.config_dir + "/" + file);
   if (!map.empty())
     sources.overrides = YAML::Load("task: {obstacles: " + map + "}");
   return loadRunConfig(sources);
@@ -146,6 +150,8 @@ struct Episode
   bool reached = false;
   HeadPose end;
   ControllerStatus status;
+  std::optional<NavigationCounts> navigation;  ///< the task's (taskEpisode), with the planner
+  int local_goals_off_the_goal = 0;  ///< decisions whose beta was taken towards another point than the goal
 };
 
 /// SnakeTask's own episode: step(policy's action) until the goal or `max_actions`.
@@ -156,14 +162,18 @@ Episode taskEpisode(const RunConfig& run, Policy& policy, std::uint64_t seed, in
   Episode episode;
   for (int n = 0; n < max_actions && !episode.reached; ++n)
   {
-    const int action = policy.selectAction(observation, task->info());
+    const EnvironmentInfo info = task->info();
+    const int action = policy.selectAction(observation, info);
     episode.actions.push_back(action);
+    if (info.local_goal && (info.local_goal->x != task->goalX() || info.local_goal->y != task->goalY()))
+      ++episode.local_goals_off_the_goal;
     const StepResult result = task->step(action);
     EXPECT_FALSE(result.failed);
     observation = result.next_observation;
     episode.reached = result.terminated && !result.ended_by_contact;
   }
   episode.end = task->headPose();
+  episode.navigation = task->info().navigation;
   return episode;
 }
 
@@ -179,6 +189,8 @@ Episode controllerEpisode(const RunConfig& run, Policy& policy, std::uint64_t se
   config.max_actions = max_actions;
   config.scan_for_policy = policy.name() == "avoider";
   RobotController controller(run.snake, run.gaits, run.task, policy, config, urdfJoints(run.snake.jointCount()));
+  controller.setNavigation(run.navigation);
+  EXPECT_EQ(controller.navigator() != nullptr, run.navigation.enabled);
   controller.start(PlanePoint{ task->goalX(), task->goalY() }, world.time());
   std::deque<std::pair<StampedPose, std::vector<double>>> in_flight;
   Episode episode;
@@ -198,7 +210,12 @@ Episode controllerEpisode(const RunConfig& run, Policy& policy, std::uint64_t se
     const int before = controller.status().actions;
     const JointCommand command = controller.tick(now);
     if (controller.status().actions > before)
+    {
       episode.actions.push_back(controller.status().last_action);
+      const auto& local = controller.status().local_goal;
+      if (local && (local->x != task->goalX() || local->y != task->goalY()))
+        ++episode.local_goals_off_the_goal;
+    }
     if (command.hold)
       break;
     world.setJointTargets(command.positions, command.velocities);
@@ -239,6 +256,48 @@ TEST(RobotController, InLockstepIsTheObstacleTaskBitForBitWithTheAvoidersScans)
   const RunConfig run = runConfig("tasks/obstacles.yaml", "wall_gap");
   ReactiveAvoiderPolicy policy;
   expectTheTasksEpisode(run, policy, 5);
+}
+
+TEST(RobotController, WithThePlannerInLockstepIsThePlannersTaskBitForBit)
+{
+  // A maze of two turns: the straight line is blocked, the avoider reaches the goal only along the plan.
+  const RunConfig run = runConfig("tasks/obstacles.yaml", "maze_two_turns", "planner.yaml");
+  ASSERT_TRUE(run.navigation.enabled);
+  ReactiveAvoiderPolicy policy;
+  const std::uint64_t seed = 7;
+  const Episode task = taskEpisode(run, policy, seed, 100);
+  const Episode robot = controllerEpisode(run, policy, seed, 100);
+  ASSERT_TRUE(task.reached);
+  EXPECT_GT(task.actions.size(), 10u);
+  EXPECT_EQ(robot.actions, task.actions);
+  EXPECT_TRUE(robot.reached);
+  EXPECT_EQ(robot.end.x, task.end.x);
+  EXPECT_EQ(robot.end.y, task.end.y);
+  EXPECT_EQ(robot.end.yaw, task.end.yaw);
+  // The plan steered: many decisions took beta towards a lookahead point, not the goal, in both.
+  EXPECT_GT(task.local_goals_off_the_goal, 10);
+  EXPECT_EQ(robot.local_goals_off_the_goal, task.local_goals_off_the_goal);
+  ASSERT_TRUE(task.navigation);
+  ASSERT_TRUE(robot.status.navigation);
+  EXPECT_GE(task.navigation->plans, 1);
+  EXPECT_EQ(robot.status.navigation->plans, task.navigation->plans);
+  EXPECT_EQ(robot.status.navigation->fallback_actions, task.navigation->fallback_actions);
+  EXPECT_EQ(robot.status.navigation->recoveries, task.navigation->recoveries);
+  std::cout << "maze_two_turns, avoider, seed " << seed << ": " << task.actions.size() << " actions, "
+            << task.navigation->plans << " plans, " << task.navigation->fallback_actions << " fallbacks, "
+            << task.navigation->recoveries << " recoveries, " << task.local_goals_off_the_goal
+            << " decisions towards a lookahead point\n";
+}
+
+TEST(RobotController, WithoutThePlannerHasNoNavigatorAndReportsNoCounts)
+{
+  const RunConfig run = runConfig("tasks/obstacles.yaml", "wall_gap");
+  ASSERT_FALSE(run.navigation.enabled);
+  ReactiveAvoiderPolicy policy;
+  const Episode robot = controllerEpisode(run, policy, 5, 100);
+  EXPECT_FALSE(robot.status.navigation);
+  EXPECT_FALSE(robot.status.local_goal);
+  EXPECT_EQ(robot.local_goals_off_the_goal, 0);
 }
 
 TEST(RobotController, WaitsForTheScanOfADecisionsStampNotOnlyForAnOlderOne)

@@ -76,15 +76,26 @@ RobotController::RobotController(const SnakeConfig& snake, const GaitConfig& gai
             JointLimits{ config.limits.position == 0.0 ? snake.body.joint_limit : config.limits.position,
                          config.limits.speed })
   , poses_(std::max(2.0, 2.0 * gaits.action_duration + config.pose_timeout))
+  , sensor_offset_(snake.body.link_length / 2)  // the nose, as SnakeWorld::rangeScan and SnakeTask take it
 {
   if (steps_per_action_ < 1)
     throw ConfigError("action_duration: " + std::to_string(gaits.action_duration) +
                       " s, shorter than one physics step");
 }
 
+void RobotController::setNavigation(const NavigationConfig& navigation)
+{
+  if (!navigation.enabled)
+  {
+    navigator_.reset();
+    return;
+  }
+  navigator_ = std::make_unique<Navigator>(navigation, task_.range_sensor, sensor_offset_);
+}
+
 bool RobotController::usesRanges() const
 {
-  return observations_.needsRanges() || config_.scan_for_policy;
+  return observations_.needsRanges() || config_.scan_for_policy || navigator_ != nullptr;
 }
 
 bool RobotController::addPose(const StampedPose& pose)
@@ -153,10 +164,20 @@ bool RobotController::decide(long long due, long long k, const HeadPose& pose)
   const GoalSighting sighting = sightGoal(pose, goal_);
   const std::vector<double>* scan = usesRanges() ? scanFor(stamp) : nullptr;
   const std::vector<double>* observed = observations_.needsRanges() ? scan : nullptr;
+  if (navigator_ && scan)  // tick() decides only with the scan of the stamp when usesRanges()
+  {
+    if (due == 0)
+      navigator_->reset(pose, *scan, goal_);
+    else
+      navigator_->update(pose, *scan);
+    status_.local_goal = navigator_->localGoal();
+    status_.navigation = navigator_->counts();
+  }
+  const GoalSighting steering = steeringSighting(pose, goal_, navigator_.get());
   if (due == 0)
-    observations_.reset(sighting, observed);
+    observations_.reset(steering, observed);
   else
-    observations_.update(status_.last_action, sighting, observed);
+    observations_.update(status_.last_action, steering, observed);
   status_.beta_deg = sighting.beta_deg;
   status_.distance = sighting.distance;
   status_.last_decision_stamp = stamp;
@@ -176,10 +197,12 @@ bool RobotController::decide(long long due, long long k, const HeadPose& pose)
   }
   EnvironmentInfo info;
   info.sim_time = static_cast<double>(due) * dt_;
-  info.beta_deg = sighting.beta_deg;
+  info.beta_deg = steering.beta_deg;
   info.goal_distance = sighting.distance;
   if (scan)
     info.ranges = RangeReading{ task_.range_sensor, *scan };
+  info.local_goal = status_.local_goal;
+  info.navigation = status_.navigation;
   const int action = policy_.selectAction(observations_.observe(), info);
   if (action < 0 || action >= kGaitCount)
   {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "snake_ddqn/rl/navigation/navigator.h"
 #include "snake_ddqn/rl/obstacles/obstacle_observation.h"
 #include "snake_ddqn/rl/task/state_encoding.h"
 
@@ -45,6 +46,11 @@ GoalSighting sightGoal(const HeadPose& head, const PlanePoint& goal)
 {
   return GoalSighting{ computeBeta(head.x, head.y, head.yaw, goal.x, goal.y),
                        std::hypot(goal.x - head.x, goal.y - head.y) };
+}
+
+GoalSighting steeringSighting(const HeadPose& head, const PlanePoint& goal, const Navigator* navigator)
+{
+  return sightGoal(head, navigator ? navigator->localGoal() : goal);
 }
 
 ObservationBuilder::ObservationBuilder(TaskObservation observation, const RangeSensorConfig& sensor)

@@ -247,7 +247,7 @@ GoalSighting SnakeTask::goalSighting() const
 
 GoalSighting SnakeTask::steeringSighting() const
 {
-  return navigator_ ? sightGoal(headPose(), navigator_->localGoal()) : goalSighting();
+  return snake_ddqn::steeringSighting(headPose(), PlanePoint{ goal_x_, goal_y_ }, navigator_.get());
 }
 
 double SnakeTask::beta() const

@@ -8,15 +8,22 @@
 // k = m * steps_per_action and reads the pose stamped T0 + k dt (the pose buffer), as SnakeTask reads the
 // head at the end of an action. A pose that arrives late (latency) switches the gait late, at the tick it
 // arrives; the next decision stays on the grid. Fed every step in lockstep, an episode is SnakeTask's.
+//
+// With the planner (setNavigation, a run's navigation.enabled) each decision first puts its scan into a
+// Navigator (the map, the plan) and beta is taken towards the plan's lookahead point, as SnakeTask does
+// (steeringSighting); the goal, its tolerance and the distance stay the goal's.
 #ifndef SNAKE_DDQN_RL_ROBOT_ROBOT_CONTROLLER_H
 #define SNAKE_DDQN_RL_ROBOT_ROBOT_CONTROLLER_H
 
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "snake_ddqn/rl/navigation/navigation_config.h"
+#include "snake_ddqn/rl/navigation/navigator.h"
 #include "snake_ddqn/rl/robot/joint_command.h"
 #include "snake_ddqn/rl/robot/pose_buffer.h"
 #include "snake_ddqn/rl/task/evaluator.h"
@@ -71,6 +78,10 @@ struct ControllerStatus
   double beta_deg = 0.0;       ///< at the last decision [deg]
   double distance = 0.0;       ///< head to goal at the last decision [m]
   double last_decision_stamp = 0.0;  ///< the pose stamp the last decision read [s]
+  /// With the planner: where the last decision took beta towards [m] (the plan's lookahead point, a
+  /// recovery's point, or the goal itself) and the navigator's counts for this goal.
+  std::optional<PlanePoint> local_goal;
+  std::optional<NavigationCounts> navigation;
 };
 
 class RobotController
@@ -80,6 +91,14 @@ public:
   /// ConfigError (validateRobotControllerConfig, and a joint map whose size is not the snake's joints).
   RobotController(const SnakeConfig& snake, const GaitConfig& gaits, const TaskConfig& task, Policy& policy,
                   RobotControllerConfig config, std::vector<JointMapping> joints);
+
+  /// From the next start() on, with navigation.enabled: each decision puts its scan into a Navigator (reset
+  /// at the goal's first decision) and takes beta towards the plan's lookahead point (SnakeTask's rule,
+  /// steeringSighting), so the scan is needed (usesRanges()); disabled: none, the controller as without.
+  /// Throws ConfigError for a config that the navigation's validate() refuses.
+  void setNavigation(const NavigationConfig& navigation);
+  /// The map and plan of the running (or last) goal; nullptr without the planner.
+  const Navigator* navigator() const { return navigator_.get(); }
 
   /// A head pose in the goal's frame. Returns false for one PoseBuffer::add refuses.
   bool addPose(const StampedPose& pose);
@@ -131,6 +150,8 @@ private:
   double start_stamp_ = 0.0;
   long long next_decision_ = 0;  ///< the step of the next decision due
   std::vector<double> command_, command_next_, velocity_;
+  double sensor_offset_;                  ///< the rays start this far ahead of the head's centre [m]
+  std::unique_ptr<Navigator> navigator_;  ///< with navigation.enabled
 };
 
 }  // namespace snake_ddqn

@@ -19,6 +19,8 @@
 
 namespace snake_ddqn
 {
+class Navigator;
+
 /// The goal as the head sees it: beta, its bearing from the heading (Eq. 8) [deg] in [-180, 180], and its
 /// distance [m].
 struct GoalSighting
@@ -31,6 +33,10 @@ struct GoalSighting
 
 /// The sighting of the goal point `goal` from the head pose `head` (Eq. 8 and the straight-line distance).
 GoalSighting sightGoal(const HeadPose& head, const PlanePoint& goal);
+/// What beta is taken towards from `head`: the navigator's local goal (Navigator::localGoal, the plan's
+/// lookahead point) with the planner on, `goal` itself without a navigator (nullptr). The one rule that
+/// SnakeTask and RobotController both steer by.
+GoalSighting steeringSighting(const HeadPose& head, const PlanePoint& goal, const Navigator* navigator);
 
 /// Keeps what the observation needs of the steps before (the last beta and distance for observation history,
 /// the last scan's nearness for observation obstacles) and makes the task's observation codes.
