@@ -210,6 +210,7 @@ if(TARGET snake_ddqn_agent)
     src/ros/run_control.cpp
     src/ros/snake_urdf.cpp
     src/ros/snake_display.cpp
+    src/ros/navigation_messages.cpp
     src/ros/training_node.cpp
     src/ros/evaluation_node.cpp
     src/ros/node_policy.cpp
@@ -407,6 +408,10 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(test_snake_urdf test/ros/test_snake_urdf.cpp)
     target_link_libraries(test_snake_urdf snake_ddqn_ros GTest::gtest_main)
     target_compile_options(test_snake_urdf PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+    catkin_add_gtest(test_navigation_messages test/ros/test_navigation_messages.cpp)
+    target_link_libraries(test_navigation_messages snake_ddqn_ros GTest::gtest_main)
+    target_compile_options(test_navigation_messages PRIVATE ${SNAKE_DDQN_WARNINGS})
 
     catkin_add_gtest(test_display_timing test/ros/test_display_timing.cpp)
     target_link_libraries(test_display_timing snake_ddqn_ros GTest::gtest_main)
