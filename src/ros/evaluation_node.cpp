@@ -40,6 +40,8 @@ EvaluationNode::EvaluationNode(const ros::NodeHandle& nh, const EvaluateNodePara
   }
   display_ = std::make_unique<SnakeDisplay>(nh_, params_);
   display_->attach(*task_);
+  if (task_->navigator())
+    navigation_ = std::make_unique<NavigationPublisher>(nh_, params_.world_frame);
   episode_pub_ = nh_.advertise<snake_ddqn::EpisodeResult>("evaluation/episode", 100);
   summary_pub_ = nh_.advertise<snake_ddqn::EvaluationReport>("evaluation/summary", 1, /*latch=*/true);
   ros::NodeHandle private_nh("~");
@@ -69,7 +71,12 @@ EvaluationSummary EvaluationNode::run(const std::function<bool()>& should_stop)
              params_.wait_for_subscribers);
   const std::vector<EpisodeOutcome> outcomes =
       evaluator.run([this](const EpisodeOutcome& outcome) { publishEpisode(outcome); },
-                    [this, &should_stop] { return control_->betweenSteps(should_stop); });
+                    [this, &should_stop] {
+                      // Asked after every action: the map and the plan that the next one steers by.
+                      if (navigation_ && task_->navigator())
+                        navigation_->publish(*task_->navigator(), display_->stamp());
+                      return control_->betweenSteps(should_stop);
+                    });
   const EvaluationSummary summary = summarize(outcomes);
   writeEvaluationCsv(params_.output_dir, csvStem(), params_.terrain_name, params_.policy, outcomes, summary);
   ROS_INFO("wrote %s/%s_episodes.csv and %s_summary.csv", params_.output_dir.c_str(), csvStem().c_str(),

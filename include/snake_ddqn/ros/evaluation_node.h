@@ -1,5 +1,5 @@
 // evaluate_node: wires the core's Evaluator to ROS (parameters in; one evaluation/episode per episode, the
-// snake display and CSV files out).
+// snake display and CSV files out; with the planner the map and the plan after each action).
 #ifndef SNAKE_DDQN_ROS_EVALUATION_NODE_H
 #define SNAKE_DDQN_ROS_EVALUATION_NODE_H
 
@@ -10,6 +10,7 @@
 
 #include "snake_ddqn/rl/task/evaluator.h"
 #include "snake_ddqn/agent/greedy_policy.h"
+#include "snake_ddqn/ros/navigation_messages.h"
 #include "snake_ddqn/ros/node_params.h"
 #include "snake_ddqn/ros/run_control.h"
 #include "snake_ddqn/ros/snake_display.h"
@@ -18,7 +19,8 @@
 namespace snake_ddqn
 {
 /// Runs ~episodes of ~policy on ~terrain and reports each episode (evaluation/episode) and the Table II
-/// summary (evaluation/summary, latched, and the CSV files); serves ~pause.
+/// summary (evaluation/summary, latched, and the CSV files); serves ~pause. With the run's navigation.enabled,
+/// snake/map and snake/plan (NavigationPublisher) in world_frame after every action.
 class EvaluationNode
 {
 public:
@@ -45,6 +47,7 @@ private:
   std::unique_ptr<SnakeTask> task_;
   std::unique_ptr<Policy> policy_;
   std::unique_ptr<SnakeDisplay> display_;
+  std::unique_ptr<NavigationPublisher> navigation_;  ///< with the planner
   ros::Publisher episode_pub_;
   ros::Publisher summary_pub_;
   std::unique_ptr<RunControl> control_;
