@@ -14,3 +14,10 @@ int32 actions               # decisions taken for this goal
 int32 late_decisions        # decisions whose pose arrived after their gait phase
 int32 missed_decisions      # decisions skipped: their pose never came within an action
 int32 limited_commands      # commands a joint or speed limit cut
+# With the planner (the run's navigation section enabled; otherwise navigation is false and the rest zero):
+bool navigation             # the controller steers by a plan over its map of the scans (snake/map, snake/plan)
+geometry_msgs/Point local_goal  # where the last decision took its beta towards [m]: the plan's lookahead point,
+                            # a recovery's point or, without a plan, the goal itself (beta above stays the goal's)
+int32 plans                 # searches for a plan during this goal (the first one included)
+int32 fallback_actions      # decisions steered at the goal itself for want of a plan
+int32 recoveries            # recoveries started (no progress along the plan for a while)

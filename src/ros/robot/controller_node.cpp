@@ -29,6 +29,7 @@ ControllerNode::ControllerNode(const ros::NodeHandle& nh, const ControllerNodePa
                            observationEncoder(params_.task), kGaitCount, params_);
   controller_ = std::make_unique<RobotController>(params_.snake, params_.gaits, params_.task, *policy_,
                                                   params_.controller, params_.joints);
+  controller_->setNavigation(params_.navigation);  // before the scan's subscription: the planner reads it
   ROS_INFO("snake_controller: policy %s, goal tolerance %.3f m, a decision every %d physics steps of %.6f s",
            params_.policy.c_str(), controller_->goalTolerance(), controller_->stepsPerAction(),
            controller_->commandPeriod());
@@ -51,6 +52,12 @@ ControllerNode::ControllerNode(const ros::NodeHandle& nh, const ControllerNodePa
   else
     command_pub_ = nh_.advertise<std_msgs::Float64MultiArray>("joint_group_command", 10);
   status_pub_ = nh_.advertise<snake_ddqn::RobotControllerStatus>("controller/status", 10, true);
+  if (controller_->navigator())
+  {
+    navigation_ = std::make_unique<NavigationPublisher>(nh_, params_.world_frame);
+    ROS_INFO("snake_controller: steering by the plan (navigation enabled): snake/map, snake/plan in %s",
+             params_.world_frame.c_str());
+  }
   stop_srv_ = ros::NodeHandle("~").advertiseService("stop", &ControllerNode::onStop, this);
   emergency_stop_sub_ = nh_.subscribe("emergency_stop", 10, &ControllerNode::onEmergencyStop, this);
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 10, &ControllerNode::onSimpleGoal, this);
@@ -252,6 +259,8 @@ void ControllerNode::tick(const ros::Time& now)
     readTfPose();
   JointCommand command;
   bool changed = false, decided = false;
+  std::optional<nav_msgs::OccupancyGrid> map;
+  std::optional<nav_msgs::Path> plan;
   {
     std::unique_lock<std::mutex> lock(mutex_);
     const double t = now.toSec();
@@ -273,7 +282,20 @@ void ControllerNode::tick(const ros::Time& now)
     decided = controller_->status().actions != last_actions_;
     last_state_ = controller_->status().state;
     last_actions_ = controller_->status().actions;
+    // The map and the plan of a decision that ran the navigator (every one but a missed one), stamped with
+    // the pose it read; made under the lock, published after it.
+    const Navigator* navigator = controller_->navigator();
+    if (navigation_ && navigator && controller_->status().navigation &&
+        controller_->status().last_decision_stamp != published_navigation_stamp_)
+    {
+      published_navigation_stamp_ = controller_->status().last_decision_stamp;
+      const ros::Time stamp(published_navigation_stamp_);
+      map = occupancyGridMessage(navigator->grid(), params_.world_frame, stamp);
+      plan = pathMessage(navigator->plan(), params_.world_frame, stamp);
+    }
   }
+  if (map && plan)
+    navigation_->publish(*map, *plan);
   publishCommand(command, now);
   if (changed || decided)
     publishStatus(now);
@@ -324,6 +346,18 @@ void ControllerNode::publishStatus(const ros::Time& stamp)
   msg.late_decisions = s.late_decisions;
   msg.missed_decisions = s.missed_decisions;
   msg.limited_commands = s.limited_commands;
+  msg.navigation = s.navigation.has_value();
+  if (s.local_goal)
+  {
+    msg.local_goal.x = s.local_goal->x;
+    msg.local_goal.y = s.local_goal->y;
+  }
+  if (s.navigation)
+  {
+    msg.plans = s.navigation->plans;
+    msg.fallback_actions = s.navigation->fallback_actions;
+    msg.recoveries = s.navigation->recoveries;
+  }
   status_pub_.publish(msg);
 }
 

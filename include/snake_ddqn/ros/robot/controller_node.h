@@ -6,7 +6,8 @@
 // joint_trajectory or std_msgs/Float64MultiArray on joint_group_command (~command_type), one per
 // sensor_msgs/JointState on joint_states or per physics step of ROS time (~tick). Safety: ~stop
 // (std_srvs/Trigger), emergency_stop (std_msgs/Bool, true stops), the pose watchdog; every hold is on
-// controller/status (snake_ddqn/RobotControllerStatus, latched) and in the action's result text.
+// controller/status (snake_ddqn/RobotControllerStatus, latched) and in the action's result text. With the
+// planner (the run's navigation.enabled) the map and the plan of each decision on snake/map and snake/plan.
 #ifndef SNAKE_DDQN_ROS_ROBOT_CONTROLLER_NODE_H
 #define SNAKE_DDQN_ROS_ROBOT_CONTROLLER_NODE_H
 
@@ -31,6 +32,7 @@
 #include <string>
 
 #include "snake_ddqn/rl/robot/robot_controller.h"
+#include "snake_ddqn/ros/navigation_messages.h"
 #include "snake_ddqn/ros/node_params.h"
 
 namespace snake_ddqn
@@ -76,9 +78,11 @@ private:
   std::mutex mutex_;  ///< guards controller_ (pose and scan callbacks on their own thread)
   std::condition_variable pose_arrived_;
   std::unique_ptr<RobotController> controller_;
+  std::unique_ptr<NavigationPublisher> navigation_;  ///< with the planner
   ControllerState last_state_ = ControllerState::IDLE;
   int last_actions_ = -1;
   double waited_for_decision_ = -1.0;  ///< the stamp of the last decision waited for [s]
+  double published_navigation_stamp_ = -1.0;  ///< the decision stamp of the last map and plan published [s]
   bool goal_started_ = false;  ///< a goal started since the last tick: its first state is a change even when
                                ///< it ends at once in the state the previous goal ended in
 
