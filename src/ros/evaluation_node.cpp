@@ -1,5 +1,6 @@
 #include "snake_ddqn/ros/evaluation_node.h"
 
+#include <array>
 #include <exception>
 
 #include "snake_ddqn/EpisodeResult.h"
@@ -72,9 +73,7 @@ EvaluationSummary EvaluationNode::run(const std::function<bool()>& should_stop)
   const std::vector<EpisodeOutcome> outcomes =
       evaluator.run([this](const EpisodeOutcome& outcome) { publishEpisode(outcome); },
                     [this, &should_stop] {
-                      // Asked after every action: the map and the plan that the next one steers by.
-                      if (navigation_ && task_->navigator())
-                        navigation_->publish(*task_->navigator(), display_->stamp());
+                      publishNavigation();
                       return control_->betweenSteps(should_stop);
                     });
   const EvaluationSummary summary = summarize(outcomes);
@@ -83,6 +82,21 @@ EvaluationSummary EvaluationNode::run(const std::function<bool()>& should_stop)
            csvStem().c_str());
   publishSummary(summary);
   return summary;
+}
+
+void EvaluationNode::publishNavigation()
+{
+  const Navigator* navigator = task_->navigator();
+  // Asked after every action and before every episode: once per action, the map and the plan that the next
+  // action steers by (none before the first episode's reset, whose search counts as the first plan; the
+  // same action not twice, between episodes).
+  if (!navigation_ || !navigator || navigator->counts().plans == 0)
+    return;
+  const std::array<double, 3> action{ task_->simTime(), task_->goalX(), task_->goalY() };
+  if (action == published_action_)
+    return;
+  published_action_ = action;
+  navigation_->publish(*navigator, display_->stamp());
 }
 
 void EvaluationNode::publishSummary(const EvaluationSummary& s)

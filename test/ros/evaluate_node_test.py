@@ -12,6 +12,7 @@ import unittest
 
 import rospy
 import rostest
+from nav_msgs.msg import OccupancyGrid, Path
 from std_msgs.msg import Float64
 
 from snake_ddqn.msg import EpisodeResult
@@ -83,6 +84,35 @@ class EvaluateNodeTest(unittest.TestCase):
         results = self.evaluate('eval_heuristic', 'heuristic', 3)
         # The seeds of the episodes depend only on ~seed: the same starts for every policy.
         self.assertEqual(len(set(r.seed for r in results)), 3)
+
+    def test_with_the_planner_the_map_and_the_plan_follow_every_action(self):
+        map_collector = Collector('/snake/map', OccupancyGrid)
+        plan_collector = Collector('/snake/plan', Path)
+        try:
+            results = self.evaluate('eval_planner', 'heuristic', 2)
+            maps, plans = map_collector.snapshot(), plan_collector.snapshot()
+        finally:
+            map_collector.close()
+            plan_collector.close()
+        steps = sum(r.steps for r in results)
+        self.assertEqual(len(maps), steps)  # one per action, none before the first episode, none twice
+        self.assertEqual(len(plans), steps)
+        for grid, plan in zip(maps, plans):
+            self.assertEqual(grid.header.frame_id, 'odom')
+            self.assertEqual(plan.header.frame_id, 'odom')
+            self.assertEqual(grid.header.stamp, plan.header.stamp)
+            self.assertEqual((grid.info.width, grid.info.height), (160, 120))  # config/navigation.yaml: 8 x 6 m
+            self.assertAlmostEqual(grid.info.resolution, 0.05, places=6)
+            self.assertGreater(len(plan.poses), 2)
+        self.assertTrue(all(a.header.stamp < b.header.stamp for a, b in zip(maps, maps[1:])))
+        # dead_end_line's arms (x in [-0.4, 0.9], y = +-0.7) are within the sensor's 2 m of the start (-1.8, 0).
+        grid = maps[-1]
+        occupied = [(grid.info.origin.position.x + (i % grid.info.width + 0.5) * 0.05,
+                     grid.info.origin.position.y + (i // grid.info.width + 0.5) * 0.05)
+                    for i, v in enumerate(grid.data) if v >= 65]
+        self.assertTrue(any(-0.45 <= x <= 0.95 and 0.6 <= abs(y) <= 0.8 for x, y in occupied), occupied[:20])
+        self.assertTrue(all(-0.45 <= x <= 1.05 and abs(y) <= 0.8 for x, y in occupied
+                            if abs(x) < 2.9 and abs(y) < 1.9), 'an occupied cell off the U')
 
     def test_random_policy(self):
         self.evaluate('eval_random', 'random', 2)

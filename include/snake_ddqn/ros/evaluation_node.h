@@ -5,6 +5,7 @@
 
 #include <ros/ros.h>
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -41,6 +42,8 @@ public:
 private:
   void publishEpisode(const EpisodeOutcome& outcome);
   void publishSummary(const EvaluationSummary& summary);
+  /// With the planner, after an action: snake/map and snake/plan.
+  void publishNavigation();
 
   ros::NodeHandle nh_;
   EvaluateNodeParams params_;
@@ -48,6 +51,7 @@ private:
   std::unique_ptr<Policy> policy_;
   std::unique_ptr<SnakeDisplay> display_;
   std::unique_ptr<NavigationPublisher> navigation_;  ///< with the planner
+  std::array<double, 3> published_action_{};  ///< (sim time [s], goal x, y [m]) of the last map published
   ros::Publisher episode_pub_;
   ros::Publisher summary_pub_;
   std::unique_ptr<RunControl> control_;
