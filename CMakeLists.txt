@@ -425,6 +425,7 @@ if(CATKIN_ENABLE_TESTING)
     # The robot controller driving the stand-in over ROS: move_base, ~reset_episode, ~stop, cancel, emergency stop.
     add_rostest(test/ros/robot_sim.test DEPENDENCIES snake_controller snake_robot_sim snake_urdf snake_evaluate)
     add_rostest(test/ros/robot_sim_faults.test DEPENDENCIES snake_controller snake_robot_sim snake_urdf)
+    add_rostest(test/ros/robot_nav.test DEPENDENCIES snake_controller snake_robot_sim snake_urdf snake_evaluate)
     # The shipped train.launch and evaluate.launch themselves, run by roslaunch.
     add_rostest(test/ros/launch_files.test DEPENDENCIES train_node evaluate_node snake_urdf)
     # /clock from the simulation (use_sim_time:=true), one clock source only.

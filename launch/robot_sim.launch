@@ -3,6 +3,7 @@
    over ROS, under /use_sim_time (the stand-in publishes /clock):
        roslaunch snake_ddqn robot_sim.launch rviz:=true      (then a 2D Nav Goal in RViz)
        roslaunch snake_ddqn robot_sim.launch policy:=heuristic mode:=real_time
+       roslaunch snake_ddqn robot_sim.launch task:=obstacles map:=dead_end_line checkpoint:=$(rospack find snake_ddqn)/models/obstacles.pt overrides:=$(rospack find snake_ddqn)/config/planner.yaml rviz:=true
      ~reset_episode of snake_robot_sim places an evaluation episode's start and goal (scripts/robot_eval.py). -->
 <launch>
   <arg name="policy" default="checkpoint" doc="checkpoint | heuristic | avoider"/>
@@ -14,6 +15,7 @@
   <arg name="mode" default="lockstep" doc="lockstep (a physics step per command) | real_time"/>
   <arg name="command_type" default="trajectory"/>
   <arg name="faults" default="" doc="a file of a lab's faults for the stand-in (e.g. $(find snake_ddqn)/config/faults/lab.yaml); empty: none"/>
+  <arg name="overrides" default="" doc="optional YAML for both nodes (e.g. $(find snake_ddqn)/config/planner.yaml: the controller steers by the plan, snake/map and snake/plan)"/>
   <arg name="pose_timeout" default="" doc="[s] the controller's watchdog; empty: robot.launch's default (0.5)"/>
   <arg name="rviz" default="false"/>
   <arg name="output" default="screen"/>
@@ -24,6 +26,7 @@
 
   <node pkg="snake_ddqn" type="snake_robot_sim" name="snake_robot_sim" output="$(arg output)" required="true">
     <rosparam file="$(find snake_ddqn)/config/tasks/$(arg task).yaml" command="load"/>
+    <rosparam if="$(eval arg('overrides') != '')" file="$(arg overrides)" command="load"/>
     <param name="mode" type="str" value="$(arg mode)"/>
     <rosparam if="$(eval arg('faults') != '')" file="$(arg faults)" command="load" ns="faults"/>
     <param if="$(eval arg('terrain') != '')" name="terrain" type="str" value="$(arg terrain)"/>
@@ -37,6 +40,7 @@
     <arg name="model" value="$(arg model)"/>
     <arg name="command_type" value="$(arg command_type)"/>
     <arg name="pose_timeout" value="$(arg pose_timeout)"/>
+    <arg name="overrides" value="$(arg overrides)"/>
     <arg name="use_sim_time" value="true"/>
     <arg name="output" value="$(arg output)"/>
   </include>

@@ -5,20 +5,23 @@ SimpleActionClient on move_base, as a lab's client would.
 
 usage: robot_eval.py --out DIR [--terrain NAME] [--episodes N] [--seed N] [--policy checkpoint|heuristic|avoider]
                      [--checkpoint FILE] [--task paper|obstacles] [--map NAME] [--faults FILE]
-                     [--mode lockstep|real_time] [--pose-timeout S] [--stem NAME] [--compare]
+                     [--mode lockstep|real_time] [--pose-timeout S] [--overrides FILE] [--stem NAME] [--compare]
                      [--port N | --attach]
 
 Writes DIR/<policy>/<stem>_episodes.csv and <stem>_summary.csv with snake_evaluate's columns (reward and
 failed and collision_steps are empty: the controller does not observe them), then the controller's own: result,
 late_decisions, missed_decisions, limited_commands, valid; and <stem>_actions.csv (each episode's actions,
 0 rectilinear, 1 left, 2 right serpentine). Episode i (1-based) is snake_evaluate's episode i of the same
-seed. Resumable: <stem>_run.yaml keeps the arguments; run again with the same ones, it goes on after the
+seed. With --overrides config/planner.yaml (any file with navigation enabled) the controller steers by the plan
+and <stem>_navigation.csv holds each episode's counts (plans, fallback_actions, recoveries), the columns of
+snake_evaluate's. Resumable: <stem>_run.yaml keeps the arguments; run again with the same ones, it goes on after the
 last complete episode (other arguments are refused). In real_time mode an episode whose simulated time ran
 more than 5% slower than the wall clock, or that missed a decision, is invalid: listed, not counted.
 The script starts robot_sim.launch under a master of its own (--port); --attach uses the nodes already
 running under ROS_MASTER_URI instead (started with the same arguments).
 --compare also runs snake_evaluate on the same episodes in one process and writes <stem>_comparison.csv
-(steps, distance and the action sequence of each episode, side by side).
+(steps, distance and the action sequence of each episode, side by side; with the planner also whether the
+navigation counts are the same).
 Exit status: 0 done, 2 bad arguments, 1 any other error.
 """
 import argparse
@@ -38,6 +41,7 @@ WORKSPACE_SETUP = os.path.join(REPO, '.catkin_ws', 'devel', 'setup.bash')
 EPISODE_COLUMNS = ['terrain', 'policy', 'episode', 'seed', 'reached_goal', 'failed', 'steps', 'reward', 'sim_time',
                    'wall_time', 'final_distance', 'collision_steps', 'result', 'late_decisions', 'missed_decisions',
                    'limited_commands', 'valid']
+NAVIGATION_COLUMNS = ['terrain', 'policy', 'episode', 'seed', 'plans', 'fallback_actions', 'recoveries']
 SUMMARY_COLUMNS = ['terrain', 'policy', 'episodes', 'successes', 'failures', 'efficiency', 'mean_reward',
                    'mean_steps', 'mean_success_steps', 'total_sim_time', 'total_wall_time', 'mean_collision_steps',
                    'invalid_episodes']
@@ -79,6 +83,8 @@ def parse_args(argv):
     parser.add_argument('--pose-timeout', type=float, default=None,
                         help="the controller's watchdog [s] (default robot.launch's, 0.5); with a pose latency L "
                              "the stand-in's reset leaves the stream silent for L, so it needs over 2 L")
+    parser.add_argument('--overrides', default='',
+                        help='a YAML file for both nodes and snake_evaluate, e.g. config/planner.yaml')
     parser.add_argument('--stem', default='')
     parser.add_argument('--compare', action='store_true')
     parser.add_argument('--port', type=int, default=11551)
@@ -90,7 +96,7 @@ def parse_args(argv):
         parser.error("--map '%s': a map needs --task obstacles" % args.map)
     if not args.checkpoint:
         args.checkpoint = os.path.join(REPO, 'models', 'obstacles.pt' if args.task == 'obstacles' else 'best.pt')
-    for key in ('checkpoint', 'faults'):
+    for key in ('checkpoint', 'faults', 'overrides'):
         value = getattr(args, key)
         if value and not os.path.isfile(value):
             parser.error("--%s '%s': not a file" % (key, value))
@@ -104,6 +110,8 @@ def run_record(args):
     record = {key: str(getattr(args, key)) for key in RUN_KEYS}
     if args.pose_timeout is not None:
         record['pose_timeout'] = str(args.pose_timeout)  # only when set: earlier runs' records stay valid
+    if args.overrides:
+        record['overrides'] = args.overrides
     return record
 
 
@@ -173,6 +181,8 @@ class Launch:
             launch_args.append('faults:=' + args.faults)
         if args.pose_timeout is not None:
             launch_args.append('pose_timeout:=%g' % args.pose_timeout)
+        if args.overrides:
+            launch_args.append('overrides:=' + args.overrides)
         os.makedirs(ros_home, exist_ok=True)
         self.log = open(os.path.join(ros_home, 'roslaunch.log'), 'w')
         self.process = subprocess.Popen(['roslaunch', '-p', str(args.port), 'snake_ddqn', 'robot_sim.launch'] +
@@ -311,6 +321,16 @@ def episode_row(args, index, seed_of_episode, statuses, wall_time, state, text):
     return {key: str(value) for key, value in row.items()}, actions
 
 
+def navigation_row(args, index, seed_of_episode, statuses):
+    """The planner's counts of the episode (snake_evaluate's <stem>_navigation.csv columns), or None without it."""
+    final = statuses[-1] if statuses else None
+    if not final or not final.navigation:
+        return None
+    return {'terrain': args.terrain, 'policy': args.policy, 'episode': str(index + 1), 'seed': str(seed_of_episode),
+            'plans': str(final.plans), 'fallback_actions': str(final.fallback_actions),
+            'recoveries': str(final.recoveries)}
+
+
 def in_process(args, out_dir):
     """snake_evaluate's episodes of the same seed, terrain, policy and task: {episode: (row, actions)}."""
     import yaml
@@ -325,27 +345,39 @@ def in_process(args, out_dir):
             with open(override, 'w') as f:
                 f.write('task:\n  obstacles: %s\n' % args.map)
             command += ['--overrides', override]
+    if args.overrides:
+        command += ['--overrides', args.overrides]
     subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
     rows = read_rows(os.path.join(out_dir, args.policy, args.stem + '_episodes.csv'))
     with open(os.path.join(out_dir, args.policy, args.stem + '_paths.yaml')) as f:
         paths = yaml.safe_load(f)['episodes']
-    return {int(r['episode']): (r, [int(a) for a in p['actions']]) for r, p in zip(rows, paths)}
+    navigation = {int(r['episode']): r for r in
+                  read_rows(os.path.join(out_dir, args.policy, args.stem + '_navigation.csv'))}
+    return {int(r['episode']): (r, [int(a) for a in p['actions']], navigation.get(int(r['episode'])))
+            for r, p in zip(rows, paths)}
 
 
-def compare(args, policy_dir, rows, actions_rows):
+def compare(args, policy_dir, rows, actions_rows, navigation_rows):
     with tempfile.TemporaryDirectory() as scratch:
         reference = in_process(args, scratch)
     ros_actions = {int(r['episode']): r['actions'].split() for r in actions_rows}
+    ros_navigation = {int(r['episode']): r for r in navigation_rows}
+    counts = ('plans', 'fallback_actions', 'recoveries')
     lines = []
     for row in rows:
         episode = int(row['episode'])
-        ref_row, ref_actions = reference[episode]
-        lines.append({
+        ref_row, ref_actions, ref_navigation = reference[episode]
+        line = {
             'episode': episode, 'ros_reached': row['reached_goal'], 'in_process_reached': ref_row['reached_goal'],
             'ros_steps': row['steps'], 'in_process_steps': ref_row['steps'],
             'ros_final_distance': row['final_distance'], 'in_process_final_distance': ref_row['final_distance'],
             'same_actions': int(ros_actions.get(episode) == [str(a) for a in ref_actions]),
-        })
+        }
+        if ros_navigation or ref_navigation:
+            ours = ros_navigation.get(episode)
+            line['same_navigation'] = int(bool(ours and ref_navigation) and
+                                          all(ours[k] == ref_navigation[k] for k in counts))
+        lines.append(line)
     write_csv(os.path.join(policy_dir, args.stem + '_comparison.csv'), list(lines[0].keys()), lines)
     ros_success = sum(int(line['ros_reached']) for line in lines)
     ref_success = sum(int(line['in_process_reached']) for line in lines)
@@ -355,6 +387,9 @@ def compare(args, policy_dir, rows, actions_rows):
     print('%s %s: over ROS %d/%d reached, mean steps %.2f; in one process %d/%d, mean steps %.2f; '
           'the same actions in %d of %d episodes' % (args.stem, args.policy, ros_success, len(lines), ros_steps,
                                                      ref_success, len(lines), ref_steps, same, len(lines)))
+    if 'same_navigation' in lines[0]:
+        print('%s %s: the same navigation counts (plans, fallbacks, recoveries) in %d of %d episodes'
+              % (args.stem, args.policy, sum(line['same_navigation'] for line in lines), len(lines)))
 
 
 def main(argv):
@@ -368,6 +403,8 @@ def main(argv):
     rows = read_rows(episodes_csv)
     actions_rows = read_rows(actions_csv)[:len(rows)]
     rows = rows[:len(actions_rows)]  # an episode counts once both of its rows are written
+    navigation_csv = os.path.join(policy_dir, args.stem + '_navigation.csv')
+    navigation_rows = [r for r in read_rows(navigation_csv) if int(r['episode']) <= len(rows)]
     if len(rows) < args.episodes:
         if args.attach:
             launch = Attached()
@@ -384,6 +421,10 @@ def main(argv):
                 actions_rows.append({'episode': index + 1, 'actions': ' '.join(str(a) for a in actions)})
                 write_csv(episodes_csv, EPISODE_COLUMNS, rows)
                 write_csv(actions_csv, ['episode', 'actions'], actions_rows)
+                navigation = navigation_row(args, index, placed.episode_seed, statuses)
+                if navigation:
+                    navigation_rows.append(navigation)
+                    write_csv(navigation_csv, NAVIGATION_COLUMNS, navigation_rows)
                 write_csv(os.path.join(policy_dir, args.stem + '_summary.csv'), SUMMARY_COLUMNS,
                           [summarize(rows, args.terrain, args.policy)])
                 print('episode %d/%d: %s in %s actions, %.2f m from the goal, %.1f s wall%s'
@@ -398,7 +439,7 @@ def main(argv):
         args.stem, args.policy, summary['successes'], summary['episodes'], summary['mean_steps'],
         summary['invalid_episodes']))
     if args.compare:
-        compare(args, policy_dir, rows, actions_rows)
+        compare(args, policy_dir, rows, actions_rows, navigation_rows)
     return 0
 
 
