@@ -136,5 +136,39 @@ TEST(ObservationBuilder, IsTheSourceOfTheObstacleTask)
   expectTaskObservationsAreTheBuilders("tasks/obstacles.yaml");
 }
 
+TEST(SteeringSighting, APlanStraightAheadGivesTheSameBetaBinForAYawThatDiffersInItsLastBit)
+{
+  // Open floor, the goal 3 m ahead: the plan runs straight along the heading, so the lookahead point lies
+  // dead ahead and beta is 0 up to rounding, the edge between Eq. 10's bins 59 and 60. The yaw one bit either
+  // side of 0.3 rad: what a pose that came through a quaternion may carry.
+  const RangeSensorConfig sensor;
+  const std::vector<double> nothing(static_cast<std::size_t>(sensor.rays), std::numeric_limits<double>::infinity());
+  const double yaw = 0.3;
+  const PlanePoint start{ -0.41, 1.37 };
+  const PlanePoint goal{ start.x + 3.0 * std::cos(yaw), start.y + 3.0 * std::sin(yaw) };
+  int bins_seen = 0;
+  for (const double head_yaw : { std::nextafter(yaw, -1.0), yaw, std::nextafter(yaw, 1.0) })
+  {
+    const HeadPose head{ start.x, start.y, head_yaw };
+    Navigator navigator(NavigationConfig{}, sensor, 0.025);
+    navigator.reset(head, nothing, goal);
+    ASSERT_TRUE(navigator.plan().found());
+    const GoalSighting raw = sightGoal(head, navigator.localGoal());
+    const GoalSighting steering = steeringSighting(head, goal, &navigator);
+    EXPECT_LT(std::abs(raw.beta_deg), 1e-9);  // dead ahead, up to rounding
+    EXPECT_EQ(steering.beta_deg, 0.0);        // rounded to kSteeringBetaQuantumDeg
+    EXPECT_EQ(betaToBin(steering.beta_deg), 60);
+    EXPECT_EQ(steering.distance, raw.distance);
+    bins_seen |= 1 << (betaToBin(raw.beta_deg) - 59);
+  }
+  // Unrounded (-6.4e-15, -1.3e-14 and -1.6e-14 deg) the three yaws fall in bins 59 and 60: the case rounding
+  // is for.
+  EXPECT_EQ(bins_seen, 3);
+  // Without a navigator the goal's own beta, unrounded: the planner off is today's task.
+  const HeadPose head{ 0.0, 0.0, yaw + 1e-12 };
+  EXPECT_EQ(steeringSighting(head, goal, nullptr).beta_deg, sightGoal(head, goal).beta_deg);
+  EXPECT_NE(sightGoal(head, goal).beta_deg, 0.0);
+}
+
 }  // namespace
 }  // namespace snake_ddqn

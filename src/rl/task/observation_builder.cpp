@@ -50,7 +50,11 @@ GoalSighting sightGoal(const HeadPose& head, const PlanePoint& goal)
 
 GoalSighting steeringSighting(const HeadPose& head, const PlanePoint& goal, const Navigator* navigator)
 {
-  return sightGoal(head, navigator ? navigator->localGoal() : goal);
+  if (!navigator)
+    return sightGoal(head, goal);
+  GoalSighting sighting = sightGoal(head, navigator->localGoal());
+  sighting.beta_deg = std::round(sighting.beta_deg / kSteeringBetaQuantumDeg) * kSteeringBetaQuantumDeg;
+  return sighting;
 }
 
 ObservationBuilder::ObservationBuilder(TaskObservation observation, const RangeSensorConfig& sensor)

@@ -35,8 +35,12 @@ struct GoalSighting
 GoalSighting sightGoal(const HeadPose& head, const PlanePoint& goal);
 /// What beta is taken towards from `head`: the navigator's local goal (Navigator::localGoal, the plan's
 /// lookahead point) with the planner on, `goal` itself without a navigator (nullptr). The one rule that
-/// SnakeTask and RobotController both steer by.
+/// SnakeTask and RobotController both steer by. With the planner beta is rounded to kSteeringBetaQuantumDeg:
+/// a plan starts along the head's heading and a recovery's point lies square to it, so beta is often 0 or
+/// +-90 deg, edges of Eq. 10's bins, up to rounding; a yaw that differs in its last bits (a pose that came
+/// through a quaternion) would otherwise put it in the other bin.
 GoalSighting steeringSighting(const HeadPose& head, const PlanePoint& goal, const Navigator* navigator);
+constexpr double kSteeringBetaQuantumDeg = 1e-9;  ///< [deg]
 
 /// Keeps what the observation needs of the steps before (the last beta and distance for observation history,
 /// the last scan's nearness for observation obstacles) and makes the task's observation codes.
