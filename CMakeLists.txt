@@ -210,6 +210,7 @@ if(TARGET snake_ddqn_agent)
     src/ros/run_control.cpp
     src/ros/snake_urdf.cpp
     src/ros/snake_display.cpp
+    src/ros/navigation_messages.cpp
     src/ros/training_node.cpp
     src/ros/evaluation_node.cpp
     src/ros/node_policy.cpp
@@ -408,6 +409,10 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_snake_urdf snake_ddqn_ros GTest::gtest_main)
     target_compile_options(test_snake_urdf PRIVATE ${SNAKE_DDQN_WARNINGS})
 
+    catkin_add_gtest(test_navigation_messages test/ros/test_navigation_messages.cpp)
+    target_link_libraries(test_navigation_messages snake_ddqn_ros GTest::gtest_main)
+    target_compile_options(test_navigation_messages PRIVATE ${SNAKE_DDQN_WARNINGS})
+
     catkin_add_gtest(test_display_timing test/ros/test_display_timing.cpp)
     target_link_libraries(test_display_timing snake_ddqn_ros GTest::gtest_main)
     target_compile_options(test_display_timing PRIVATE ${SNAKE_DDQN_WARNINGS})
@@ -420,6 +425,7 @@ if(CATKIN_ENABLE_TESTING)
     # The robot controller driving the stand-in over ROS: move_base, ~reset_episode, ~stop, cancel, emergency stop.
     add_rostest(test/ros/robot_sim.test DEPENDENCIES snake_controller snake_robot_sim snake_urdf snake_evaluate)
     add_rostest(test/ros/robot_sim_faults.test DEPENDENCIES snake_controller snake_robot_sim snake_urdf)
+    add_rostest(test/ros/robot_nav.test DEPENDENCIES snake_controller snake_robot_sim snake_urdf snake_evaluate)
     # The shipped train.launch and evaluate.launch themselves, run by roslaunch.
     add_rostest(test/ros/launch_files.test DEPENDENCIES train_node evaluate_node snake_urdf)
     # /clock from the simulation (use_sim_time:=true), one clock source only.

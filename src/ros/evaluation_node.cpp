@@ -1,5 +1,6 @@
 #include "snake_ddqn/ros/evaluation_node.h"
 
+#include <array>
 #include <exception>
 
 #include "snake_ddqn/EpisodeResult.h"
@@ -40,6 +41,8 @@ EvaluationNode::EvaluationNode(const ros::NodeHandle& nh, const EvaluateNodePara
   }
   display_ = std::make_unique<SnakeDisplay>(nh_, params_);
   display_->attach(*task_);
+  if (task_->navigator())
+    navigation_ = std::make_unique<NavigationPublisher>(nh_, params_.world_frame);
   episode_pub_ = nh_.advertise<snake_ddqn::EpisodeResult>("evaluation/episode", 100);
   summary_pub_ = nh_.advertise<snake_ddqn::EvaluationReport>("evaluation/summary", 1, /*latch=*/true);
   ros::NodeHandle private_nh("~");
@@ -69,13 +72,31 @@ EvaluationSummary EvaluationNode::run(const std::function<bool()>& should_stop)
              params_.wait_for_subscribers);
   const std::vector<EpisodeOutcome> outcomes =
       evaluator.run([this](const EpisodeOutcome& outcome) { publishEpisode(outcome); },
-                    [this, &should_stop] { return control_->betweenSteps(should_stop); });
+                    [this, &should_stop] {
+                      publishNavigation();
+                      return control_->betweenSteps(should_stop);
+                    });
   const EvaluationSummary summary = summarize(outcomes);
   writeEvaluationCsv(params_.output_dir, csvStem(), params_.terrain_name, params_.policy, outcomes, summary);
   ROS_INFO("wrote %s/%s_episodes.csv and %s_summary.csv", params_.output_dir.c_str(), csvStem().c_str(),
            csvStem().c_str());
   publishSummary(summary);
   return summary;
+}
+
+void EvaluationNode::publishNavigation()
+{
+  const Navigator* navigator = task_->navigator();
+  // Asked after every action and before every episode: once per action, the map and the plan that the next
+  // action steers by (none before the first episode's reset, whose search counts as the first plan; the
+  // same action not twice, between episodes).
+  if (!navigation_ || !navigator || navigator->counts().plans == 0)
+    return;
+  const std::array<double, 3> action{ task_->simTime(), task_->goalX(), task_->goalY() };
+  if (action == published_action_)
+    return;
+  published_action_ = action;
+  navigation_->publish(*navigator, display_->stamp());
 }
 
 void EvaluationNode::publishSummary(const EvaluationSummary& s)

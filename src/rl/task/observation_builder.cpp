@@ -5,6 +5,7 @@
 #include <string>
 
 #include "snake_ddqn/common/angles.h"
+#include "snake_ddqn/rl/navigation/navigator.h"
 #include "snake_ddqn/rl/obstacles/obstacle_observation.h"
 #include "snake_ddqn/rl/task/state_encoding.h"
 
@@ -46,6 +47,15 @@ GoalSighting sightGoal(const HeadPose& head, const PlanePoint& goal)
 {
   return GoalSighting{ computeBeta(head.x, head.y, head.yaw, goal.x, goal.y),
                        std::hypot(goal.x - head.x, goal.y - head.y) };
+}
+
+GoalSighting steeringSighting(const HeadPose& head, const PlanePoint& goal, const Navigator* navigator)
+{
+  if (!navigator)
+    return sightGoal(head, goal);
+  GoalSighting sighting = sightGoal(head, navigator->localGoal());
+  sighting.beta_deg = std::round(sighting.beta_deg / kSteeringBetaQuantumDeg) * kSteeringBetaQuantumDeg;
+  return sighting;
 }
 
 ObservationBuilder::ObservationBuilder(TaskObservation observation, const RangeSensorConfig& sensor)
