@@ -94,6 +94,9 @@ add_library(snake_ddqn_sim
   src/sim/gait_generator.cpp
   src/sim/snake_world.cpp
   src/sim/momentum_correction.cpp
+  src/sim/camera.cpp
+  src/sim/camera_renderer.cpp
+  src/sim/world_camera.cpp
   src/sim/snake_simulator.cpp
   src/sim/lab_faults.cpp
 )

@@ -11,6 +11,7 @@
 #include "snake_ddqn/rl/training/agent_config.h"
 #include "snake_ddqn/rl/navigation/navigation_config.h"
 #include "snake_ddqn/rl/obstacles/obstacle_layouts.h"
+#include "snake_ddqn/sim/camera.h"
 #include "snake_ddqn/sim/gait_generator.h"
 #include "snake_ddqn/rl/task/snake_task.h"
 #include "snake_ddqn/rl/terrain/terrain_sweep.h"
@@ -90,6 +91,16 @@ TEST(ShippedConfig, EveryYamlFileLoads)
       EXPECT_EQ(std::string(file.c_str()), std::string(defaults.c_str()));
       EXPECT_FALSE(shipped.enabled);
     }
+    else if (name == "camera.yaml")
+    {
+      // The shipped file holds the defaults, the camera off.
+      const snake_ddqn::CameraConfig shipped = snake_ddqn::loadCameraConfig(path);
+      YAML::Emitter file, defaults;
+      file << snake_ddqn::cameraConfigToYaml(shipped);
+      defaults << snake_ddqn::cameraConfigToYaml(snake_ddqn::CameraConfig());
+      EXPECT_EQ(std::string(file.c_str()), std::string(defaults.c_str()));
+      EXPECT_FALSE(shipped.enabled);
+    }
     else if (name == "planner.yaml")  // the override file that switches the planner on
     {
       snake_ddqn::RunSources sources;
@@ -105,7 +116,7 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     ++loaded;
   }
   closedir(dir);
-  EXPECT_EQ(loaded, 12);
+  EXPECT_EQ(loaded, 13);
 }
 
 TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)

@@ -139,6 +139,30 @@ std::vector<double> ObstacleBodies::castRays(const RangeSensorConfig& sensor, do
   return ranges;
 }
 
+void ObstacleBodies::addToScene(CameraScene& scene) const
+{
+  for (std::size_t i = 0; i < bodies_.size(); ++i)
+  {
+    const Obstacle& o = bodies_[i]->obstacle;
+    btTransform pose;
+    bodies_[i]->motion->getWorldTransform(pose);
+    const btVector3& p = pose.getOrigin();
+    const Vec3 centre{ p.x(), p.y(), p.z() };
+    const Material material{ static_cast<std::uint16_t>(kLabelFirstObstacle + i),
+                             o.motion == ObstacleMotion::STATIC ? kStaticObstacleColour : kMovingObstacleColour };
+    if (o.shape == ObstacleShape::CYLINDER)
+    {
+      scene.cylinders.push_back(SceneCylinder{ centre, o.radius, o.height / 2, material });
+      continue;
+    }
+    const btMatrix3x3& r = pose.getBasis();  // columns: the box's axes in the world
+    std::array<Vec3, 3> rotation;
+    for (int k = 0; k < 3; ++k)
+      rotation[static_cast<std::size_t>(k)] = Vec3{ r[0][k], r[1][k], r[2][k] };
+    scene.boxes.push_back(SceneBox{ centre, rotation, Vec3{ o.length / 2, o.width / 2, o.height / 2 }, material });
+  }
+}
+
 std::vector<ObstaclePose> ObstacleBodies::poses() const
 {
   std::vector<ObstaclePose> out;

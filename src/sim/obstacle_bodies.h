@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "snake_ddqn/sim/obstacle.h"
+#include "camera_renderer.h"
 #include "snake_ddqn/sim/snake_world.h"
 
 class btCollisionObject;
@@ -44,6 +45,8 @@ public:
   /// Casts the fan of `sensor` (validateRangeSensor first) from (x, y, z) [m] with heading `yaw` [rad] against the obstacles only:
   /// the distance to the first obstacle per ray [m], +infinity when none is within range_max.
   std::vector<double> castRays(const RangeSensorConfig& sensor, double x, double y, double z, double yaw) const;
+  /// Adds every obstacle at its pose now to `scene`, obstacle i labelled kLabelFirstObstacle + i.
+  void addToScene(CameraScene& scene) const;
   /// Every obstacle's pose now: centre and heading.
   std::vector<ObstaclePose> poses() const;
 

@@ -87,6 +87,9 @@ struct SnakeWorld::Impl
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::vector<Obstacle> obstacle_list;
   std::unique_ptr<ObstacleBodies> obstacle_bodies;  ///< null without obstacles
+  bool has_plant = false;  ///< the camera's goal marker (not a Bullet body)
+  PlantConfig plant;
+  PlanePoint plant_at;
 
   int base_body = 0;              ///< body link (0 = head) that is the multibody's base
   std::vector<int> mb_of_body;    ///< multibody link index of body link b (-1 for the base)

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "snake_ddqn/sim/camera.h"
 #include "snake_ddqn/sim/obstacle.h"
 #include "snake_ddqn/sim/snake_config.h"
 #include "snake_ddqn/sim/terrain.h"
@@ -47,6 +48,15 @@ public:
   /// +infinity when none is within sensor.range_max (REP 117). Rays see obstacles only (not the ground, not
   /// the snake). Throws ConfigError for a sensor that validateRangeSensor refuses.
   std::vector<double> rangeScan(const RangeSensorConfig& sensor) const;
+  /// Puts the plant (the goal as a camera sees it) upright on the ground at (x, y) [m] from now on, through
+  /// resets, until clearPlant(). It is drawn by renderCamera only: not a Bullet body, so nothing collides with
+  /// it and rangeScan does not see it. Throws ConfigError for a plant that PlantConfig::validate refuses.
+  void setPlant(const PlantConfig& plant, double x, double y);
+  void clearPlant();
+  /// The frame of `camera` (CameraConfig::validate first, else ConfigError) mounted on the head link now:
+  /// the ground, every link (a camera inside the head does not see it), the obstacles at their poses now
+  /// and the plant; `frame` is resized and overwritten, its stamp set to time().
+  void renderCamera(const CameraConfig& camera, CameraFrame& frame) const;
   /// Sets the target angle [rad] of every joint's position motor (clamped to +-joint_limit), with zero
   /// target velocity. Throws std::invalid_argument for a wrong count or a non-finite value.
   void setJointTargets(const std::vector<double>& angles);

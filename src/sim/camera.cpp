@@ -1,0 +1,109 @@
+// The camera's and the plant's parameters (config/camera.yaml), read and checked in one place.
+#include "snake_ddqn/sim/camera.h"
+
+#include <cmath>
+
+#include "snake_ddqn/common/config_fields.h"
+
+namespace snake_ddqn
+{
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+
+const FieldTable<CameraConfig>& cameraFields()
+{
+  using C = CameraConfig;
+  static const FieldTable<C> table = {
+    field("enabled", &C::enabled, "render one frame per action"),
+    field("width", &C::width, 8, 4096, "px", "image columns"),
+    field("height", &C::height, 8, 4096, "px", "image rows"),
+    field("horizontal_fov", &C::horizontal_fov, 1.0, 170.0, "deg", "horizontal field of view"),
+    field("near", &C::near, 0.001, 10.0, "m", "nearer surfaces read depth -inf"),
+    field("far", &C::far, 0.01, 1000.0, "m", "farther surfaces are not seen"),
+  };
+  return table;
+}
+
+const FieldTable<CameraMountConfig>& mountFields()
+{
+  using M = CameraMountConfig;
+  static const FieldTable<M> table = {
+    field("x", &M::x, -1.0, 1.0, "m", "forward of the head link's centre"),
+    field("y", &M::y, -1.0, 1.0, "m", "left of the head link's centre"),
+    field("z", &M::z, -1.0, 1.0, "m", "above the head link's centre"),
+    field("pitch", &M::pitch, -90.0, 90.0, "deg", "tilt of the view, positive down"),
+  };
+  return table;
+}
+
+const FieldTable<PlantConfig>& plantFields()
+{
+  using P = PlantConfig;
+  static const FieldTable<P> table = {
+    field("radius", &P::radius, 0.005, 1.0, "m", "of the stem and its round top"),
+    field("height", &P::height, 0.005, 5.0, "m", "ground to the top of the round top"),
+  };
+  return table;
+}
+}  // namespace
+
+void CameraMountConfig::validate() const
+{
+  checkFields("mount", mountFields(), *this);
+}
+
+void PlantConfig::validate() const
+{
+  checkFields("plant", plantFields(), *this);
+  if (!(height >= radius))
+    throw ConfigError("plant: key 'height': value '" + doubleToYamlText(height) +
+                      "' is invalid: expected at least radius (" + doubleToYamlText(radius) + " m)");
+}
+
+void CameraConfig::validate() const
+{
+  checkFields("camera", cameraFields(), *this);
+  if (!(near < far))
+    throw ConfigError("camera: key 'far': value '" + doubleToYamlText(far) + "' is invalid: expected more than near (" +
+                      doubleToYamlText(near) + " m)");
+  mount.validate();
+  plant.validate();
+}
+
+CameraIntrinsics cameraIntrinsics(const CameraConfig& camera)
+{
+  const double f = camera.width / 2.0 / std::tan(camera.horizontal_fov * kPi / 360.0);
+  return CameraIntrinsics{ f, f, camera.width / 2.0 - 0.5, camera.height / 2.0 - 0.5 };
+}
+
+CameraConfig cameraConfigFromYaml(const YAML::Node& root, const std::string& source)
+{
+  ConfigReader reader(root, source);
+  CameraConfig config;
+  readFields(reader, cameraFields(), config);
+  ConfigReader mount = reader.child("mount");
+  readFields(mount, mountFields(), config.mount);
+  mount.finish();
+  ConfigReader plant = reader.child("plant");
+  readFields(plant, plantFields(), config.plant);
+  plant.finish();
+  reader.finish();
+  validateFrom(source, config);
+  return config;
+}
+
+CameraConfig loadCameraConfig(const std::string& path)
+{
+  return cameraConfigFromYaml(loadYamlFile(path), path);
+}
+
+YAML::Node cameraConfigToYaml(const CameraConfig& config)
+{
+  YAML::Node node = fieldsToYaml(cameraFields(), config);
+  node["mount"] = fieldsToYaml(mountFields(), config.mount);
+  node["plant"] = fieldsToYaml(plantFields(), config.plant);
+  return node;
+}
+
+}  // namespace snake_ddqn
