@@ -64,6 +64,24 @@ void SnakeTask::setNavigation(const NavigationConfig& navigation)
                                            simulator_.world().snakeConfig().body.link_length / 2);
 }
 
+void SnakeTask::setCamera(const CameraConfig& camera)
+{
+  camera.validate();
+  if (!camera.enabled)
+  {
+    camera_.reset();
+    simulator_.world().clearPlant();
+    return;
+  }
+  camera_ = camera;
+}
+
+void SnakeTask::takeFrame()
+{
+  if (camera_)
+    simulator_.world().renderCamera(*camera_, frame_);
+}
+
 Observation SnakeTask::reset(std::uint64_t seed)
 {
   if (randomisation_.enabled())
@@ -130,7 +148,10 @@ Observation SnakeTask::reset(std::uint64_t seed)
         obstacles.push_back(wall);
     simulator_.world().setObstacles(obstacles);
   }
+  if (camera_)
+    simulator_.world().setPlant(camera_->plant, goal_x_, goal_y_);
   readRangeSensor();
+  takeFrame();
   if (navigator_)
     navigator_->reset(headPose(), ranges_, PlanePoint{ goal_x_, goal_y_ });
   observations_.reset(steeringSighting(), usesRangeSensor() ? &ranges_ : nullptr);
@@ -175,6 +196,7 @@ StepResult SnakeTask::step(int action)
     return result;
   }
   readRangeSensor();
+  takeFrame();
   if (navigator_)
     navigator_->update(headPose(), ranges_);
   const GoalSighting steering = navigator_ ? steeringSighting() : goal;
@@ -270,6 +292,7 @@ std::unique_ptr<SnakeTask> makeTask(const RunConfig& run)
   auto task = std::make_unique<SnakeTask>(run.task, run.snake, run.gaits, run.terrain);
   task->setObstacleLayout(run.obstacle_layout);
   task->setNavigation(run.navigation);
+  task->setCamera(run.camera);
   return task;
 }
 

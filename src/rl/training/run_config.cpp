@@ -9,7 +9,8 @@ namespace snake_ddqn
 {
 const std::vector<std::string> kRunSections = { "snake",    "gaits",    "task",
                                                 "agent",    "training", "terrains",
-                                                "terrain_randomisation", "navigation" };
+                                                "terrain_randomisation", "navigation",
+                                                "camera" };
 
 namespace
 {
@@ -205,6 +206,21 @@ RunConfig loadRunConfig(const RunSources& sources)
                                               navigation_source.empty() ? "navigation (defaults)" : navigation_source);
   }
 
+  // camera.yaml likewise: without it the camera is off.
+  const std::string camera_file = baseFile(sources, run.config_dir, "camera.yaml");
+  if (std::filesystem::is_regular_file(camera_file))
+  {
+    merged = layered(camera_file, { "camera" }, layers, false, source);
+    run.camera = cameraConfigFromYaml(merged, source);
+  }
+  else
+  {
+    std::string camera_source;
+    const YAML::Node over = layeredWithoutBase("camera", layers, camera_source);
+    run.camera = cameraConfigFromYaml(over.IsDefined() ? over : YAML::Node(YAML::NodeType::Map),
+                                      camera_source.empty() ? "camera (defaults)" : camera_source);
+  }
+
   if (run.task.hasObstacles())
     run.obstacle_layout = withContext(sources.obstacles_file_context, [&] {
       ObstacleLayout layout = ObstacleLayoutLibrary::load(run.obstacles_file).get(run.task.obstacles);
@@ -234,6 +250,7 @@ YAML::Node RunConfig::effective() const
   if (obstacle_layout)
     node["obstacle_layout"] = obstacleLayoutToYaml(*obstacle_layout);
   node["navigation"] = navigationConfigToYaml(navigation);
+  node["camera"] = cameraConfigToYaml(camera);
   return node;
 }
 

@@ -53,6 +53,16 @@ public:
   /// side during a recovery); the episode still ends within goal_radius of the goal. Off (the default): the
   /// paper's beta towards the goal, bit for bit. Throws ConfigError for a config its validate() refuses.
   void setNavigation(const NavigationConfig& navigation);
+  /// From the next reset() on, with camera.enabled: the world shows the plant at the goal (SnakeWorld::setPlant)
+  /// and the camera on the head renders one frame after the reset and after every valid action, when the
+  /// head's pose is read for beta (the action's end); cameraFrame() holds it. Rendering
+  /// only reads the world: the physics, the observations and the rewards are those without the camera. Off
+  /// (the default): no plant, no frame. Throws ConfigError for a config its validate() refuses.
+  void setCamera(const CameraConfig& camera);
+  /// The camera's frame of the last reset or valid step; null with the camera off.
+  const CameraFrame* cameraFrame() const { return camera_ ? &frame_ : nullptr; }
+  /// The camera in use; null when off.
+  const CameraConfig* camera() const { return camera_ ? &*camera_ : nullptr; }
   /// Executes gait `action` (0..2, GaitConfig order). terminated: the head ended within goal_radius of the
   /// goal (reward goal_reward); otherwise reward -1 - |beta / beta_penalty_scale|; failed: the physics blew
   /// up (the episode must end; reward is the non-terminal one). collided: a link touched an obstacle after
@@ -106,6 +116,8 @@ public:
 
 private:
   void readRangeSensor();
+  /// Renders frame_ with the camera on.
+  void takeFrame();
 
   TaskConfig config_;
   SnakeSimulator simulator_;
@@ -119,6 +131,8 @@ private:
   std::vector<double> ranges_;     ///< the range sensor after the last valid step [m] (usesRangeSensor)
   std::function<void(const SnakeWorld&)> observer_;
   std::unique_ptr<Navigator> navigator_;  ///< with navigation.enabled
+  std::optional<CameraConfig> camera_;    ///< with camera.enabled
+  CameraFrame frame_;                     ///< the camera's last frame
 };
 
 /// The encoder of `task`'s observation (SnakeTask::encoder): what a policy of that task is loaded with.

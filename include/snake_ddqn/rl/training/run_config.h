@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "snake_ddqn/rl/navigation/navigation_config.h"
+#include "snake_ddqn/sim/camera.h"
 #include "snake_ddqn/rl/training/agent_config.h"
 #include "snake_ddqn/rl/obstacles/obstacle_layouts.h"
 #include "snake_ddqn/rl/task/task_config.h"
@@ -25,7 +26,8 @@ namespace snake_ddqn
 /// snake.yaml, gaits.yaml, task.yaml), agent, training (over the two sections of ddqn.yaml), terrains (a
 /// mapping of terrain names to contact parameters, merged over the terrains file's `terrains:`) and
 /// terrain_randomisation (no base file: off unless an override gives ranges; config/randomised.yaml) and
-/// navigation (merged over navigation.yaml; config/planner.yaml switches the planner on).
+/// navigation (merged over navigation.yaml; config/planner.yaml switches the planner on) and camera (merged over
+/// camera.yaml).
 extern const std::vector<std::string> kRunSections;
 
 /// The help text of every program's --model option (RunSources::model).
@@ -37,8 +39,8 @@ inline constexpr const char* kModelOptionHelp =
 /// `overrides`.
 struct RunSources
 {
-  /// snake.yaml, gaits.yaml, task.yaml, ddqn.yaml, terrains.yaml and navigation.yaml (absent: its
-  /// defaults, the planner off); made absolute.
+  /// snake.yaml, gaits.yaml, task.yaml, ddqn.yaml, terrains.yaml, navigation.yaml and camera.yaml (either
+  /// absent: its defaults, the planner or the camera off); made absolute.
   std::string config_dir;
   /// A base file in place of <config_dir>/<name>, by name ("snake.yaml", "gaits.yaml", "task.yaml",
   /// "ddqn.yaml"); e.g. snake_probe --snake FILE.
@@ -84,10 +86,12 @@ struct RunConfig
   std::optional<ObstacleLayout> obstacle_layout;
   /// The map and the plan the task steers by (navigation.enabled); off: the paper's beta towards the goal.
   NavigationConfig navigation;
+  /// The camera on the head and the plant at the goal (camera.enabled); off: no frames.
+  CameraConfig camera;
 
   /// The values in effect: config_dir, terrains_file, obstacles_file, model_file, terrain, then each section as
-  /// read (every field, the defaults included), terrain_randomisation, terrain_definition, obstacle_layout and
-  /// navigation.
+  /// read (every field, the defaults included), terrain_randomisation, terrain_definition, obstacle_layout,
+  /// navigation and camera.
   YAML::Node effective() const;
   /// effective() as YAML text, for the one log message of the values in effect.
   std::string describe() const;
