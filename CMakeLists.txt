@@ -272,6 +272,10 @@ target_include_directories(bench_bare_bullet PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(bench_bare_bullet ${BULLET_LIBRARIES} yaml-cpp)
 target_compile_options(bench_bare_bullet PRIVATE ${SNAKE_DDQN_WARNINGS})
 
+add_executable(bench_camera src/tools/bench_camera.cpp)
+target_link_libraries(bench_camera snake_ddqn_rl)
+target_compile_options(bench_camera PRIVATE ${SNAKE_DDQN_WARNINGS})
+
 add_executable(bench_physics src/tools/bench_physics.cpp)
 target_link_libraries(bench_physics snake_ddqn_rl)
 target_compile_options(bench_physics PRIVATE ${SNAKE_DDQN_WARNINGS})

@@ -133,6 +133,16 @@ for ((r = 0; r < REPS; ++r)); do
 done
 "$PY" "$REPO/scripts/bench_report.py" --obstacle-ratio "$LOG" | tee -a "$LOG"
 
+# 2c. The camera (160 x 120, one frame per action): its frame's share of a mud step without it, on the paper's task and
+# among the obstacle task's obstacles.
+section "camera: $REPS x $ENV_ACTIONS SnakeTask steps on mud with the camera, without and with obstacles" camera
+for ((r = 0; r < REPS; ++r)); do
+  run "camera_" "$BIN/bench_physics" --config "$CFG" --mode task --terrain mud --actions "$ENV_ACTIONS" --reps 1 \
+    --overrides "$CFG/camera_on.yaml"
+  run "camera_obstacles_" "$BIN/bench_physics" --config "$CFG" --mode task --terrain mud --actions "$ENV_ACTIONS" \
+    --reps 1 --overrides "$CFG/tasks/obstacles.yaml" --overrides "$CFG/camera_on.yaml"
+done
+
 # 3. Double-DQN updates: the agent, the textbook libtorch update, PyTorch; 1 and 2 threads.
 section "DDQN updates: $REPS x $UPDATES updates per configuration" ddqn
 for ((r = 0; r < REPS; ++r)); do

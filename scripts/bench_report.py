@@ -202,6 +202,18 @@ def main():
           "5 %).")
         w("")
 
+    if f.has("camera_env_camera_share"):
+        w("### Camera: one 160 x 120 frame per action (`config/camera_on.yaml`, mud)")
+        w("")
+        w("| task | frame [ms] | share of a step without the camera |")
+        w("|---|---:|---:|")
+        for label, p in (("paper's task", "camera_"), ("6 obstacles and the walls", "camera_obstacles_")):
+            w(f"| {label} | {fmt(f.med(p + 'env_camera_ms'), 2)} | {fmt(100.0 * f.med(p + 'env_camera_share'), 1)} % |")
+        w("")
+        w("- A second frame of each step's view, timed apart (the renderer: bench/README.md); the issue's budget for a "
+          "frame with its detection is 25 % of a mud step.")
+        w("")
+
     # 3. DDQN
     py1 = f.med("python_t1_updates_per_s")
     w("## 3. Double-DQN updates, batch 64, Fig. 6 network")

@@ -112,6 +112,35 @@ TEST(CameraConfig, BadValuesNameKeyValueAndExpectation)
   EXPECT_EQ(d.plant.height, 0.4);
 }
 
+// The optical frame on the head: z forward pitched down, x right, y down; the quaternion and the URDF angles
+// are the same rotation.
+TEST(CameraConfig, TheOpticalPoseIsRep103PitchedDown)
+{
+  CameraMountConfig mount;
+  mount.pitch = 30.0;
+  const OpticalPose pose = opticalPose(mount);
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  const auto& r = pose.rotation;
+  EXPECT_NEAR(r[0][2], c, 1e-12);  // z (forward) in the head frame: (cos, 0, -sin)
+  EXPECT_NEAR(r[2][2], -s, 1e-12);
+  EXPECT_NEAR(r[1][0], -1.0, 1e-12);  // x: the head's right
+  EXPECT_NEAR(r[2][1], -c, 1e-12);    // y: down
+  const std::array<double, 4> q = pose.quaternion();
+  EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-12);
+  // q rotates the optical z onto the third column.
+  const double x = q[0], y = q[1], z = q[2], w = q[3];
+  EXPECT_NEAR(2 * (x * z + w * y), r[0][2], 1e-12);
+  EXPECT_NEAR(2 * (y * z - w * x), r[1][2], 1e-12);
+  EXPECT_NEAR(1 - 2 * (x * x + y * y), r[2][2], 1e-12);
+  const std::array<double, 3> rpy = pose.rpy();
+  const double cr = std::cos(rpy[0]), sr = std::sin(rpy[0]), cp = std::cos(rpy[1]), sp = std::sin(rpy[1]);
+  const double cy = std::cos(rpy[2]), sy = std::sin(rpy[2]);
+  // Rz(yaw) Ry(pitch) Rx(roll), its third column.
+  EXPECT_NEAR(cy * sp * cr + sy * sr, r[0][2], 1e-12);
+  EXPECT_NEAR(sy * sp * cr - cy * sr, r[1][2], 1e-12);
+  EXPECT_NEAR(cp * cr, r[2][2], 1e-12);
+}
+
 // A box whose near face is 1 m straight ahead of the camera (x = 1.05), 0.4 m wide, 0.3 m tall: every pixel on
 // the face reads depth 1 m (the face is perpendicular to the optical axis), is labelled obstacle 0, and the
 // face's edges fall where the pinhole puts them: column u = fx x / z + cx, row v = fy y / z + cy (optical

@@ -101,6 +101,14 @@ TEST(ShippedConfig, EveryYamlFileLoads)
       EXPECT_EQ(std::string(file.c_str()), std::string(defaults.c_str()));
       EXPECT_FALSE(shipped.enabled);
     }
+    else if (name == "camera_on.yaml")  // the override file that switches the camera on
+    {
+      snake_ddqn::RunSources sources;
+      sources.config_dir = kConfigDir;
+      sources.terrain = "mud";
+      sources.override_files = { path };
+      EXPECT_TRUE(snake_ddqn::loadRunConfig(sources).camera.enabled);
+    }
     else if (name == "planner.yaml")  // the override file that switches the planner on
     {
       snake_ddqn::RunSources sources;
@@ -116,7 +124,7 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     ++loaded;
   }
   closedir(dir);
-  EXPECT_EQ(loaded, 13);
+  EXPECT_EQ(loaded, 14);
 }
 
 TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)

@@ -77,6 +77,65 @@ CameraIntrinsics cameraIntrinsics(const CameraConfig& camera)
   return CameraIntrinsics{ f, f, camera.width / 2.0 - 0.5, camera.height / 2.0 - 0.5 };
 }
 
+OpticalPose opticalPose(const CameraMountConfig& mount)
+{
+  const double c = std::cos(mount.pitch * kPi / 180.0), s = std::sin(mount.pitch * kPi / 180.0);
+  // Columns: x right = -left, y down = -(pitched up), z forward (pitched down), in the head frame.
+  const std::array<double, 3> x{ 0.0, -1.0, 0.0 }, y{ -s, 0.0, -c }, z{ c, 0.0, -s };
+  OpticalPose pose;
+  pose.origin = { mount.x, mount.y, mount.z };
+  for (std::size_t i = 0; i < 3; ++i)
+    pose.rotation[i] = { x[i], y[i], z[i] };
+  return pose;
+}
+
+std::array<double, 3> OpticalPose::rpy() const
+{
+  // R = Rz(yaw) Ry(pitch) Rx(roll).
+  const auto& r = rotation;
+  return { std::atan2(r[2][1], r[2][2]), std::asin(-r[2][0]), std::atan2(r[1][0], r[0][0]) };
+}
+
+std::array<double, 4> OpticalPose::quaternion() const
+{
+  const auto& r = rotation;
+  const double trace = r[0][0] + r[1][1] + r[2][2];
+  double x, y, z, w;
+  if (trace > 0.0)
+  {
+    const double s = 2.0 * std::sqrt(1.0 + trace);
+    w = 0.25 * s;
+    x = (r[2][1] - r[1][2]) / s;
+    y = (r[0][2] - r[2][0]) / s;
+    z = (r[1][0] - r[0][1]) / s;
+  }
+  else if (r[0][0] > r[1][1] && r[0][0] > r[2][2])
+  {
+    const double s = 2.0 * std::sqrt(1.0 + r[0][0] - r[1][1] - r[2][2]);
+    w = (r[2][1] - r[1][2]) / s;
+    x = 0.25 * s;
+    y = (r[0][1] + r[1][0]) / s;
+    z = (r[0][2] + r[2][0]) / s;
+  }
+  else if (r[1][1] > r[2][2])
+  {
+    const double s = 2.0 * std::sqrt(1.0 + r[1][1] - r[0][0] - r[2][2]);
+    w = (r[0][2] - r[2][0]) / s;
+    x = (r[0][1] + r[1][0]) / s;
+    y = 0.25 * s;
+    z = (r[1][2] + r[2][1]) / s;
+  }
+  else
+  {
+    const double s = 2.0 * std::sqrt(1.0 + r[2][2] - r[0][0] - r[1][1]);
+    w = (r[1][0] - r[0][1]) / s;
+    x = (r[0][2] + r[2][0]) / s;
+    y = (r[1][2] + r[2][1]) / s;
+    z = 0.25 * s;
+  }
+  return { x, y, z, w };
+}
+
 CameraConfig cameraConfigFromYaml(const YAML::Node& root, const std::string& source)
 {
   ConfigReader reader(root, source);

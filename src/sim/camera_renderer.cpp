@@ -64,6 +64,63 @@ PixelRect coveredPixels(const Rays& rays, const Vec3& eye, const Vec3& centre, d
   return all;
 }
 
+/// The pixels the box centre + s0 e0 + s1 e1 + s2 e2 (s in [-1, 1]) can cover, its nearest depth in `nearest`:
+/// the bounds of the projections of its corners in front of the camera and of the points where its edges cross
+/// the plane a hair in front of the camera (the convex hull of those is the part of the box in front of it).
+PixelRect coveredPixels(const Rays& rays, const Vec3& eye, const Vec3& centre, const std::array<Vec3, 3>& e,
+                        double far, double& nearest)
+{
+  constexpr double kFront = 1e-9;  // [m]
+  const PixelRect none{ 1, 0, 1, 0 };
+  std::array<Vec3, 8> corners;  // camera coordinates: right, down, depth
+  const Vec3 c = sub(centre, eye);
+  for (int k = 0; k < 8; ++k)
+  {
+    Vec3 p = c;
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+      const double s = (k >> a) & 1 ? 1.0 : -1.0;
+      for (std::size_t j = 0; j < 3; ++j)
+        p[j] += s * e[a][j];
+    }
+    corners[static_cast<std::size_t>(k)] = Vec3{ dot(p, rays.right), dot(p, rays.down), dot(p, rays.forward) };
+  }
+  double x0 = kInfinity, x1 = -kInfinity, y0 = kInfinity, y1 = -kInfinity;
+  nearest = kInfinity;
+  auto add = [&](const Vec3& p) {
+    x0 = std::min(x0, p[0] / p[2]);
+    x1 = std::max(x1, p[0] / p[2]);
+    y0 = std::min(y0, p[1] / p[2]);
+    y1 = std::max(y1, p[1] / p[2]);
+    nearest = std::min(nearest, p[2]);
+  };
+  for (const Vec3& p : corners)
+    if (p[2] >= kFront)
+      add(p);
+  for (int k = 0; k < 8; ++k)
+    for (int a = 0; a < 3; ++a)
+    {
+      const int m = k | (1 << a);
+      if (m == k)
+        continue;
+      const Vec3& p = corners[static_cast<std::size_t>(k)];
+      const Vec3& q = corners[static_cast<std::size_t>(m)];
+      if ((p[2] < kFront) != (q[2] < kFront))
+      {
+        const double t = (kFront - p[2]) / (q[2] - p[2]);
+        add(Vec3{ p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), kFront });
+      }
+    }
+  if (!(nearest <= far))
+    return none;
+  const double u0 = std::floor(rays.k.fx * x0 + rays.k.cx), u1 = std::ceil(rays.k.fx * x1 + rays.k.cx);
+  const double v0 = std::floor(rays.k.fy * y0 + rays.k.cy), v1 = std::ceil(rays.k.fy * y1 + rays.k.cy);
+  if (u1 < 0.0 || v1 < 0.0 || u0 > rays.width - 1 || v0 > rays.height - 1)
+    return none;
+  return PixelRect{ static_cast<int>(std::max(0.0, u0)), static_cast<int>(std::min<double>(rays.width - 1, u1)),
+                    static_cast<int>(std::max(0.0, v0)), static_cast<int>(std::min<double>(rays.height - 1, v1)) };
+}
+
 /// The nearest surface found so far per pixel.
 struct HitBuffer
 {
@@ -82,7 +139,8 @@ struct HitBuffer
 
 std::uint8_t toByte(double c)
 {
-  return static_cast<std::uint8_t>(std::lround(255.0 * std::min(1.0, std::max(0.0, c))));
+  // Round half up: the same as std::lround for c in [0, 1], without a library call per channel.
+  return static_cast<std::uint8_t>(255.0 * std::min(1.0, std::max(0.0, c)) + 0.5);
 }
 
 /// Calls hit(i, d) for every pixel i of `rect` with its ray direction d = forward + a right + b down
@@ -121,15 +179,21 @@ void renderGround(const Rays& rays, const Vec3& eye, const Material& ground, con
 
 void renderBox(const Rays& rays, const Vec3& eye, const SceneBox& box, double far, const Vec3& light, HitBuffer& hits)
 {
-  const double radius = std::sqrt(dot(box.half_extents, box.half_extents));
-  const PixelRect rect = coveredPixels(rays, eye, box.centre, radius, far);
+  const std::array<Vec3, 3>& r = box.rotation;
+  std::array<Vec3, 3> e;
+  for (std::size_t a = 0; a < 3; ++a)
+    for (std::size_t j = 0; j < 3; ++j)
+      e[a][j] = r[a][j] * box.half_extents[a];
+  double nearest = 0.0;
+  const PixelRect rect = coveredPixels(rays, eye, box.centre, e, far, nearest);
   if (rect.u0 > rect.u1 || rect.v0 > rect.v1)
     return;
-  const std::array<Vec3, 3>& r = box.rotation;
   auto local = [&](const Vec3& w) { return Vec3{ dot(r[0], w), dot(r[1], w), dot(r[2], w) }; };
   const Vec3 o = local(sub(eye, box.centre));
   const Vec3& h = box.half_extents;
   eachPixel(rays, rect, local(rays.forward), local(rays.right), local(rays.down), [&](std::size_t i, const Vec3& d) {
+    if (hits.depth[i] < nearest)
+      return;  // something nearer than all of the box
     double t_in = -kInfinity, t_out = kInfinity;
     int axis = -1;
     for (int k = 0; k < 3; ++k)
@@ -163,14 +227,18 @@ void renderBox(const Rays& rays, const Vec3& eye, const SceneBox& box, double fa
 void renderCylinder(const Rays& rays, const Vec3& eye, const SceneCylinder& cyl, double far, const Vec3& light,
                     HitBuffer& hits)
 {
-  const double radius = std::sqrt(cyl.radius * cyl.radius + cyl.half_height * cyl.half_height);
-  const PixelRect rect = coveredPixels(rays, eye, cyl.centre, radius, far);
+  const std::array<Vec3, 3> e{ Vec3{ cyl.radius, 0.0, 0.0 }, Vec3{ 0.0, cyl.radius, 0.0 },
+                               Vec3{ 0.0, 0.0, cyl.half_height } };
+  double nearest = 0.0;
+  const PixelRect rect = coveredPixels(rays, eye, cyl.centre, e, far, nearest);
   if (rect.u0 > rect.u1 || rect.v0 > rect.v1)
     return;
   const Vec3 o = sub(eye, cyl.centre);
   const double r2 = cyl.radius * cyl.radius, hh = cyl.half_height;
   const double c = o[0] * o[0] + o[1] * o[1] - r2;
   eachPixel(rays, rect, rays.forward, rays.right, rays.down, [&](std::size_t i, const Vec3& d) {
+    if (hits.depth[i] < nearest)
+      return;
     double t = kInfinity;
     Vec3 n{ 0.0, 0.0, 0.0 };
     const double a = d[0] * d[0] + d[1] * d[1];

@@ -1,6 +1,7 @@
 // SnakeWorld's camera: the plant and the frame of a camera on the head, the world described as a CameraScene.
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "camera_renderer.h"
 #include "snake_world_impl.h"
@@ -58,23 +59,69 @@ void SnakeWorld::renderCamera(const CameraConfig& camera, CameraFrame& frame) co
     scene.spheres.push_back(SceneSphere{ Vec3{ m.plant_at.x, m.plant_at.y, stem }, m.plant.radius, green });
   }
 
-  // The camera on the head: the head's axes (x forward, y left, z up), the mounting point, the pitch down.
+  // The camera on the head: the optical frame's axes on the head link (opticalPose) in the world.
   const btTransform& head = m.colliders.front()->getWorldTransform();
   const btMatrix3x3& r = head.getBasis();
-  const Vec3 hf = column(r, 0), hl = column(r, 1), hu = column(r, 2);
   const btVector3& o = head.getOrigin();
-  const CameraMountConfig& mount = camera.mount;
+  const OpticalPose optical = opticalPose(camera.mount);
+  auto inWorld = [&](const Vec3& v) {
+    Vec3 w;
+    for (int k = 0; k < 3; ++k)
+      w[static_cast<std::size_t>(k)] = r[k][0] * v[0] + r[k][1] * v[1] + r[k][2] * v[2];
+    return w;
+  };
+  auto axis = [&](std::size_t j, double sign) {
+    return inWorld(Vec3{ sign * optical.rotation[0][j], sign * optical.rotation[1][j], sign * optical.rotation[2][j] });
+  };
   CameraPose pose;
-  for (std::size_t k = 0; k < 3; ++k)
-    pose.position[k] = static_cast<double>(o[static_cast<int>(k)]) + mount.x * hf[k] + mount.y * hl[k] + mount.z * hu[k];
-  const double c = std::cos(mount.pitch * kPi / 180.0), s = std::sin(mount.pitch * kPi / 180.0);
-  for (std::size_t k = 0; k < 3; ++k)
-  {
-    pose.forward[k] = c * hf[k] - s * hu[k];
-    pose.up[k] = s * hf[k] + c * hu[k];
-    pose.left[k] = hl[k];
-  }
+  const Vec3 mount = inWorld(optical.origin);
+  pose.position = Vec3{ o.x() + mount[0], o.y() + mount[1], o.z() + mount[2] };
+  pose.forward = axis(2, 1.0);
+  pose.left = axis(0, -1.0);
+  pose.up = axis(1, -1.0);
   renderCameraScene(camera, pose, scene, frame);
+  frame.stamp = time();
+}
+
+void SnakeWorld::renderCameraWithBulletRays(const CameraConfig& camera, bool gjk, CameraFrame& frame) const
+{
+  camera.validate();
+  const Impl& m = *impl_;
+  const btTransform& head = m.colliders.front()->getWorldTransform();
+  const btMatrix3x3& r = head.getBasis();
+  const btVector3 f = r.getColumn(0), l = r.getColumn(1), u = r.getColumn(2);
+  const CameraMountConfig& mount = camera.mount;
+  const btVector3 eye = head.getOrigin() + f * static_cast<btScalar>(mount.x) + l * static_cast<btScalar>(mount.y) +
+                        u * static_cast<btScalar>(mount.z);
+  const btScalar c = static_cast<btScalar>(std::cos(mount.pitch * kPi / 180.0));
+  const btScalar s = static_cast<btScalar>(std::sin(mount.pitch * kPi / 180.0));
+  const btVector3 forward = f * c - u * s, down = -(f * s + u * c), right = -l;
+  const CameraIntrinsics k = cameraIntrinsics(camera);
+  const std::size_t n = static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height);
+  frame.width = camera.width;
+  frame.height = camera.height;
+  frame.depth.assign(n, std::numeric_limits<float>::infinity());
+  frame.labels.assign(n, kLabelNone);
+  frame.rgb.assign(3 * n, 0);
+  const btScalar far = static_cast<btScalar>(camera.far);
+  for (int v = 0; v < camera.height; ++v)
+    for (int col = 0; col < camera.width; ++col)
+    {
+      const btVector3 d = forward + right * static_cast<btScalar>((col - k.cx) / k.fx) +
+                          down * static_cast<btScalar>((v - k.cy) / k.fy);
+      const btVector3 to = eye + d * far;
+      btCollisionWorld::ClosestRayResultCallback hit(eye, to);
+      hit.m_collisionFilterGroup = kSnakeGroup | kGroundGroup;
+      hit.m_collisionFilterMask = kGroundGroup | kSnakeGroup | kObstacleGroup;
+      if (gjk)
+        hit.m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
+      m.world->rayTest(eye, to, hit);
+      if (!hit.hasHit())
+        continue;
+      const std::size_t i = frame.index(col, v);
+      frame.depth[i] = static_cast<float>(hit.m_closestHitFraction * far);
+      frame.labels[i] = hit.m_collisionObject == m.ground.get() ? kLabelGround : kLabelSnake;
+    }
   frame.stamp = time();
 }
 

@@ -9,7 +9,9 @@
 //              apart, as the share of a step it costs (a step reads the sensor once); with the planner
 //              (--overrides config/planner.yaml) the map's update and the plan of each step, redone by a second
 //              Navigator on the same scan and pose (it does the very work the task's did: deterministic), timed
-//              as the share of a step they cost.
+//              as the share of a step they cost; with the camera (--overrides config/camera_on.yaml) one more
+//              frame of the same view after each step, timed apart, as the share of a step without the camera
+//              (the step's own frame, the same work, taken out).
 //
 //   bench_physics --config DIR --mode world|simulator|task [--terrain NAME] [--actions N] [--reps R] [--gait G]
 //                 [--overrides FILE]
@@ -149,7 +151,9 @@ int main(int argc, char** argv)
     const std::unique_ptr<SnakeTask> made = makeTask(run);
     SnakeTask& task = *made;
     std::mt19937_64 rng(7);
-    std::vector<double> env_wall, env_cpu, reset_ms, scan_share, navigation_share, navigation_ms, plans_per_step;
+    std::vector<double> env_wall, env_cpu, reset_ms, scan_share, navigation_share, navigation_ms, plans_per_step,
+        camera_share, camera_ms;
+    CameraFrame frame;
     std::unique_ptr<Navigator> shadow;
     if (task.navigator())
       shadow = std::make_unique<Navigator>(task.navigator()->config(), run.task.range_sensor,
@@ -157,7 +161,8 @@ int main(int argc, char** argv)
     std::uint64_t episode_seed = 1;
     for (int r = 0; r < reps; ++r)
     {
-      double step_wall = 0.0, step_cpu = 0.0, reset_wall = 0.0, scan_wall = 0.0, navigation_wall = 0.0;
+      double step_wall = 0.0, step_cpu = 0.0, reset_wall = 0.0, scan_wall = 0.0, navigation_wall = 0.0,
+             camera_wall = 0.0;
       int resets = 0, in_episode = 0, plans = 0;
       bool need_reset = true;
       for (int s = 0; s < actions; ++s)
@@ -196,6 +201,17 @@ int main(int argc, char** argv)
           task.simulator().world().rangeScan(run.task.range_sensor);
           scan_wall += bench::wallSeconds() - s0;
         }
+        if (task.camera())
+        {
+          const double f0 = bench::wallSeconds();
+          task.simulator().world().renderCamera(*task.camera(), frame);
+          camera_wall += bench::wallSeconds() - f0;
+        }
+      }
+      if (task.camera())
+      {
+        camera_share.push_back(camera_wall / (step_wall - camera_wall));
+        camera_ms.push_back(1e3 * camera_wall / actions);
       }
       scan_share.push_back(scan_wall / step_wall);
       if (shadow)
@@ -221,6 +237,11 @@ int main(int argc, char** argv)
       bench::printResult("env_navigation_share", bench::median(navigation_share), "of a step");
       bench::printResult("env_navigation_ms", bench::median(navigation_ms), "ms");
       bench::printResult("env_plans_per_step", bench::median(plans_per_step), "plans");
+    }
+    if (task.camera())
+    {
+      bench::printResult("env_camera_share", bench::median(camera_share), "of a step without the camera");
+      bench::printResult("env_camera_ms", bench::median(camera_ms), "ms");
     }
     return kExitSuccess;
   }

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -59,6 +60,19 @@ struct CameraIntrinsics
   double fx, fy, cx, cy;  ///< [px]
 };
 CameraIntrinsics cameraIntrinsics(const CameraConfig& camera);
+
+/// The optical frame on the head link: its origin at the mount [m] and its rotation, the optical axes (x right,
+/// y down, z forward) as the columns of a matrix in the head frame (x forward, y left, z up), pitched down by
+/// mount.pitch.
+struct OpticalPose
+{
+  std::array<double, 3> origin;
+  std::array<std::array<double, 3>, 3> rotation;  ///< [row][column]
+  /// The same rotation as URDF roll-pitch-yaw (fixed axes x, y, z) [rad] and as a quaternion (x, y, z, w).
+  std::array<double, 3> rpy() const;
+  std::array<double, 4> quaternion() const;
+};
+OpticalPose opticalPose(const CameraMountConfig& mount);
 
 /// What a pixel of a label image sees. Obstacle i of SnakeWorld::obstacles() is kLabelFirstObstacle + i.
 constexpr std::uint16_t kLabelNone = 0;  ///< nothing within the far range
