@@ -1,7 +1,5 @@
 // SnakeWorld's camera: the plant and the frame of a camera on the head, the world described as a CameraScene.
 #include <array>
-#include <cmath>
-#include <limits>
 
 #include "camera_renderer.h"
 #include "snake_world_impl.h"
@@ -10,8 +8,6 @@ namespace snake_ddqn
 {
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
-
 Vec3 column(const btMatrix3x3& r, int k)
 {
   return Vec3{ r[0][k], r[1][k], r[2][k] };
@@ -80,48 +76,6 @@ void SnakeWorld::renderCamera(const CameraConfig& camera, CameraFrame& frame) co
   pose.left = axis(0, -1.0);
   pose.up = axis(1, -1.0);
   renderCameraScene(camera, pose, scene, frame);
-  frame.stamp = time();
-}
-
-void SnakeWorld::renderCameraWithBulletRays(const CameraConfig& camera, bool gjk, CameraFrame& frame) const
-{
-  camera.validate();
-  const Impl& m = *impl_;
-  const btTransform& head = m.colliders.front()->getWorldTransform();
-  const btMatrix3x3& r = head.getBasis();
-  const btVector3 f = r.getColumn(0), l = r.getColumn(1), u = r.getColumn(2);
-  const CameraMountConfig& mount = camera.mount;
-  const btVector3 eye = head.getOrigin() + f * static_cast<btScalar>(mount.x) + l * static_cast<btScalar>(mount.y) +
-                        u * static_cast<btScalar>(mount.z);
-  const btScalar c = static_cast<btScalar>(std::cos(mount.pitch * kPi / 180.0));
-  const btScalar s = static_cast<btScalar>(std::sin(mount.pitch * kPi / 180.0));
-  const btVector3 forward = f * c - u * s, down = -(f * s + u * c), right = -l;
-  const CameraIntrinsics k = cameraIntrinsics(camera);
-  const std::size_t n = static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height);
-  frame.width = camera.width;
-  frame.height = camera.height;
-  frame.depth.assign(n, std::numeric_limits<float>::infinity());
-  frame.labels.assign(n, kLabelNone);
-  frame.rgb.assign(3 * n, 0);
-  const btScalar far = static_cast<btScalar>(camera.far);
-  for (int v = 0; v < camera.height; ++v)
-    for (int col = 0; col < camera.width; ++col)
-    {
-      const btVector3 d = forward + right * static_cast<btScalar>((col - k.cx) / k.fx) +
-                          down * static_cast<btScalar>((v - k.cy) / k.fy);
-      const btVector3 to = eye + d * far;
-      btCollisionWorld::ClosestRayResultCallback hit(eye, to);
-      hit.m_collisionFilterGroup = kSnakeGroup | kGroundGroup;
-      hit.m_collisionFilterMask = kGroundGroup | kSnakeGroup | kObstacleGroup;
-      if (gjk)
-        hit.m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
-      m.world->rayTest(eye, to, hit);
-      if (!hit.hasHit())
-        continue;
-      const std::size_t i = frame.index(col, v);
-      frame.depth[i] = static_cast<float>(hit.m_closestHitFraction * far);
-      frame.labels[i] = hit.m_collisionObject == m.ground.get() ? kLabelGround : kLabelSnake;
-    }
   frame.stamp = time();
 }
 

@@ -1,8 +1,8 @@
-// Benchmark of the camera's renderers, per frame: mid-episode views of the obstacle task on mud (random
-// obstacles, moving ones among them, the plant at the goal), the same views for every renderer.
+// Benchmark of the camera's renderer, per frame: mid-episode views of the obstacle task on mud (random
+// obstacles, moving ones among them, the plant at the goal). The renderers it was chosen against (Bullet's ray
+// test per pixel) were timed on the same views at d56858b (bench/README.md).
 //
-//   bench_camera --config DIR --renderer analytic|bullet_rays|bullet_rays_gjk [--episodes E] [--frames F]
-//                [--width W --height H]
+//   bench_camera --config DIR [--episodes E] [--frames F] [--width W --height H]
 // Each of E episodes (seeds 1..E) takes 10 actions; after each, F frames of that view are rendered. Prints RESULT
 // lines (bench_common.h): the median wall and CPU time of a frame over the views [ms], and the frames rendered.
 #include <iostream>
@@ -19,11 +19,10 @@
 int main(int argc, char** argv)
 {
   using namespace snake_ddqn;
-  std::string config_dir, renderer;
+  std::string config_dir;
   int episodes = 3, frames = 20, width = 160, height = 120;
   CommandLine cli("bench_camera", "  Prints RESULT lines; exit status: 0 done, 2 bad arguments, 1 any other error");
   cli.text("--config", config_dir, "config directory", true, "DIR")
-      .choice("--renderer", renderer, { "analytic", "bullet_rays", "bullet_rays_gjk" }, "what to time", true)
       .integer("--episodes", episodes, 1, 1000, "episodes (seeds 1..E)")
       .integer("--frames", frames, 1, 100000, "frames rendered of each view")
       .integer("--width", width, 8, 4096, "image columns")
@@ -53,12 +52,7 @@ int main(int argc, char** argv)
       const double w0 = bench::wallSeconds();
       const double c0 = bench::threadCpuSeconds();
       for (int f = 0; f < frames; ++f)
-      {
-        if (renderer == "analytic")
-          world.renderCamera(run.camera, frame);
-        else
-          world.renderCameraWithBulletRays(run.camera, renderer == "bullet_rays_gjk", frame);
-      }
+        world.renderCamera(run.camera, frame);
       per_frame_cpu_ms.push_back(1e3 * (bench::threadCpuSeconds() - c0) / frames);
       per_frame_ms.push_back(1e3 * (bench::wallSeconds() - w0) / frames);
       rendered += frames;
@@ -66,8 +60,8 @@ int main(int argc, char** argv)
         break;
     }
   }
-  bench::printResult(renderer + "_frame_ms", bench::median(per_frame_ms), "ms");
-  bench::printResult(renderer + "_frame_cpu_ms", bench::median(per_frame_cpu_ms), "ms");
-  bench::printResult(renderer + "_frames", static_cast<double>(rendered), "frames");
+  bench::printResult("camera_frame_ms", bench::median(per_frame_ms), "ms");
+  bench::printResult("camera_frame_cpu_ms", bench::median(per_frame_cpu_ms), "ms");
+  bench::printResult("camera_frames", static_cast<double>(rendered), "frames");
   return kExitSuccess;
 }

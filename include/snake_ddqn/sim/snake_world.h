@@ -57,9 +57,6 @@ public:
   /// the ground, every link (a camera inside the head does not see it), the obstacles at their poses now
   /// and the plant; `frame` is resized and overwritten, its stamp set to time().
   void renderCamera(const CameraConfig& camera, CameraFrame& frame) const;
-  /// The renderer rejected by measurement (bench/README.md), kept for one commit: one btCollisionWorld::rayTest
-  /// per pixel (with `gjk`, the GJK convex cast of the range sensor); the labels and depth only, no plant.
-  void renderCameraWithBulletRays(const CameraConfig& camera, bool gjk, CameraFrame& frame) const;
   /// Sets the target angle [rad] of every joint's position motor (clamped to +-joint_limit), with zero
   /// target velocity. Throws std::invalid_argument for a wrong count or a non-finite value.
   void setJointTargets(const std::vector<double>& angles);
