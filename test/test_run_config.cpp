@@ -148,6 +148,39 @@ TEST_F(RunConfigTest, TheNavigationSectionIsOffByDefaultAndItsErrorsNameKeyValue
   EXPECT_TRUE(loadRunConfig(without).navigation.enabled);
 }
 
+// The camera section: over camera.yaml (off), switched on by config/camera_on.yaml, its errors naming the file,
+// key, value and expectation; without camera.yaml in the config directory its defaults.
+TEST_F(RunConfigTest, TheCameraSectionIsOffByDefaultAndItsErrorsNameKeyValueAndExpectation)
+{
+  EXPECT_FALSE(loadRunConfig(shipped()).camera.enabled);
+  RunSources sources = shipped();
+  sources.override_files = { kConfigDir + "/camera_on.yaml" };
+  sources.overrides = YAML::Load("{camera: {width: 80, mount: {pitch: 5}}}");
+  sources.overrides_source = "rosparam /node";
+  const RunConfig on = loadRunConfig(sources);
+  EXPECT_TRUE(on.camera.enabled);
+  EXPECT_EQ(on.camera.width, 80);
+  EXPECT_EQ(on.camera.height, 120);  // camera.yaml's, kept
+  EXPECT_DOUBLE_EQ(on.camera.mount.pitch, 5.0);
+  expectContains(on.describe(), "camera:");
+
+  sources = shipped();
+  sources.override_files = { file("far.yaml", "camera: {near: 1.0, far: 0.5}\n") };
+  const std::string e = errorOf([&] { loadRunConfig(sources); });
+  expectContains(e, "camera.yaml with " + (dir_ / "far.yaml").string());
+  expectContains(e, "key 'far': value '0.5' is invalid: expected more than near");
+
+  const std::string bare = (dir_ / "bare_camera").string();
+  std::filesystem::create_directories(bare);
+  for (const char* name : { "snake.yaml", "gaits.yaml", "task.yaml", "ddqn.yaml", "terrains.yaml" })
+    std::filesystem::copy_file(kConfigDir + "/" + name, bare + "/" + name);
+  RunSources without;
+  without.config_dir = bare;
+  EXPECT_FALSE(loadRunConfig(without).camera.enabled);
+  without.override_files = { kConfigDir + "/camera_on.yaml" };
+  EXPECT_TRUE(loadRunConfig(without).camera.enabled);
+}
+
 TEST_F(RunConfigTest, ThePreviousPhysicsModelIsSelectedByName)
 {
   const RunConfig now = loadRunConfig(shipped());

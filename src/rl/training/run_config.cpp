@@ -86,6 +86,22 @@ std::string baseFile(const RunSources& sources, const std::string& config_dir, c
   return it != sources.files.end() ? it->second : config_dir + "/" + name;
 }
 
+/// Section `section` over <config_dir>/<section>.yaml (or the file `sources` names instead), read by `fromYaml`;
+/// without that file, the section's defaults with the layers' sections merged over them.
+template <class Config>
+Config optionalSection(const RunSources& sources, const std::string& config_dir, const std::string& section,
+                       const std::vector<OverrideLayer>& layers,
+                       Config (*fromYaml)(const YAML::Node&, const std::string&))
+{
+  std::string source;
+  const std::string file = baseFile(sources, config_dir, section + ".yaml");
+  if (std::filesystem::is_regular_file(file))
+    return fromYaml(layered(file, { section }, layers, false, source), source);
+  const YAML::Node over = layeredWithoutBase(section, layers, source);
+  return fromYaml(over.IsDefined() ? over : YAML::Node(YAML::NodeType::Map),
+                  source.empty() ? section + " (defaults)" : source);
+}
+
 /// The file of a physics model given by name (a file of <config_dir>/models/) or by path ("" = none).
 std::string modelFile(const std::string& config_dir, const std::string& model)
 {
@@ -191,35 +207,10 @@ RunConfig loadRunConfig(const RunSources& sources)
   if (run.terrain_randomisation.enabled() && !run.terrain_name.empty())
     checkTerrainRandomisation(run.terrain_randomisation, run.terrain, randomisation_source);
 
-  // navigation.yaml is optional in a config directory: without it the defaults (the planner off) are the base.
-  const std::string navigation_file = baseFile(sources, run.config_dir, "navigation.yaml");
-  if (std::filesystem::is_regular_file(navigation_file))
-  {
-    merged = layered(navigation_file, { "navigation" }, layers, false, source);
-    run.navigation = navigationConfigFromYaml(merged, source);
-  }
-  else
-  {
-    std::string navigation_source;
-    const YAML::Node over = layeredWithoutBase("navigation", layers, navigation_source);
-    run.navigation = navigationConfigFromYaml(over.IsDefined() ? over : YAML::Node(YAML::NodeType::Map),
-                                              navigation_source.empty() ? "navigation (defaults)" : navigation_source);
-  }
-
-  // camera.yaml likewise: without it the camera is off.
-  const std::string camera_file = baseFile(sources, run.config_dir, "camera.yaml");
-  if (std::filesystem::is_regular_file(camera_file))
-  {
-    merged = layered(camera_file, { "camera" }, layers, false, source);
-    run.camera = cameraConfigFromYaml(merged, source);
-  }
-  else
-  {
-    std::string camera_source;
-    const YAML::Node over = layeredWithoutBase("camera", layers, camera_source);
-    run.camera = cameraConfigFromYaml(over.IsDefined() ? over : YAML::Node(YAML::NodeType::Map),
-                                      camera_source.empty() ? "camera (defaults)" : camera_source);
-  }
+  // navigation.yaml and camera.yaml are optional in a config directory: without them the defaults (the planner
+  // and the camera off) are the base.
+  run.navigation = optionalSection(sources, run.config_dir, "navigation", layers, navigationConfigFromYaml);
+  run.camera = optionalSection(sources, run.config_dir, "camera", layers, cameraConfigFromYaml);
 
   if (run.task.hasObstacles())
     run.obstacle_layout = withContext(sources.obstacles_file_context, [&] {
