@@ -21,6 +21,7 @@ endif()
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp
+  image_transport
   roslib
   xmlrpcpp
   std_msgs
@@ -65,7 +66,7 @@ set(LIBTORCH_LIBRARIES ${TORCH_LIBRARY} ${LIBTORCH_CPU_LIBRARY} ${LIBTORCH_C10_L
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent snake_ddqn_ros snake_ddqn_ros_robot
-  CATKIN_DEPENDS roscpp roslib xmlrpcpp std_msgs geometry_msgs visualization_msgs sensor_msgs rosgraph_msgs std_srvs
+  CATKIN_DEPENDS roscpp image_transport roslib xmlrpcpp std_msgs geometry_msgs visualization_msgs sensor_msgs rosgraph_msgs std_srvs
     tf2_ros actionlib actionlib_msgs move_base_msgs nav_msgs trajectory_msgs message_runtime
   DEPENDS BULLET EIGEN3 YAML_CPP LIBTORCH
 )
@@ -213,6 +214,7 @@ if(TARGET snake_ddqn_agent)
     src/ros/run_control.cpp
     src/ros/snake_urdf.cpp
     src/ros/snake_display.cpp
+    src/ros/camera_messages.cpp
     src/ros/training_node.cpp
     src/ros/evaluation_node.cpp
     src/ros/node_policy.cpp
@@ -415,6 +417,10 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_snake_urdf snake_ddqn_ros GTest::gtest_main)
     target_compile_options(test_snake_urdf PRIVATE ${SNAKE_DDQN_WARNINGS})
 
+    catkin_add_gtest(test_camera_messages test/ros/test_camera_messages.cpp)
+    target_link_libraries(test_camera_messages snake_ddqn_ros GTest::gtest_main)
+    target_compile_options(test_camera_messages PRIVATE ${SNAKE_DDQN_WARNINGS})
+
     catkin_add_gtest(test_display_timing test/ros/test_display_timing.cpp)
     target_link_libraries(test_display_timing snake_ddqn_ros GTest::gtest_main)
     target_compile_options(test_display_timing PRIVATE ${SNAKE_DDQN_WARNINGS})
@@ -431,6 +437,7 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/launch_files.test DEPENDENCIES train_node evaluate_node snake_urdf)
     # /clock from the simulation (use_sim_time:=true), one clock source only.
     add_rostest(test/ros/sim_clock.test DEPENDENCIES evaluate_node snake_urdf)
+    add_rostest(test/ros/camera.test DEPENDENCIES evaluate_node snake_urdf)
     # ~pause, ~save_checkpoint and the latched evaluation/summary.
     add_rostest(test/ros/run_control.test DEPENDENCIES train_node evaluate_node)
     # Every launch file parses, and its nodes and included files exist, with its defaults.

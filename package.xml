@@ -24,6 +24,7 @@
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>sensor_msgs</depend>
+  <depend>image_transport</depend>
   <depend>rosgraph_msgs</depend>
   <depend>std_srvs</depend>
   <depend>tf2_ros</depend>

@@ -23,7 +23,7 @@ PACKAGES=(
   python3-std-msgs python3-geometry-msgs python3-visualization-msgs
   librostest-dev ros-message-generation ros-message-runtime
   ros-std-msgs ros-geometry-msgs ros-visualization-msgs ros-tf2-msgs libtf2-ros-dev
-  ros-sensor-msgs libsensor-msgs-dev python3-sensor-msgs libstd-srvs-dev python3-std-srvs libros-rosgraph-msgs-dev python3-tf2-msgs
+  ros-sensor-msgs libsensor-msgs-dev python3-sensor-msgs libimage-transport-dev libstd-srvs-dev python3-std-srvs libros-rosgraph-msgs-dev python3-tf2-msgs
   libactionlib-dev python3-actionlib libactionlib-msgs-dev python3-actionlib-msgs libmove-base-msgs-dev
   python3-move-base-msgs libnav-msgs-dev python3-nav-msgs libtrajectory-msgs-dev python3-trajectory-msgs
   libbullet-dev libtorch-dev libeigen3-dev libyaml-cpp-dev libgtest-dev

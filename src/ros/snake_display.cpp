@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "snake_ddqn/SnakeState.h"
+#include "snake_ddqn/ros/camera_messages.h"
 #include "snake_ddqn/rl/task/state_encoding.h"
 #include "snake_ddqn/ros/snake_urdf.h"
 
@@ -74,6 +75,8 @@ SnakeDisplay::SnakeDisplay(ros::NodeHandle& nh, const CommonNodeParams& params)
   , pacer_(params.real_time_factor)
   , last_goal_x_(std::numeric_limits<double>::quiet_NaN())
   , last_goal_y_(std::numeric_limits<double>::quiet_NaN())
+  , optical_frame_(cameraOpticalFrame(params.base_frame))
+  , image_transport_(nh)
 {
   pose_pub_ = nh.advertise<geometry_msgs::PoseStamped>("snake/pose", 10);
   beta_pub_ = nh.advertise<std_msgs::Float64>("snake/beta", 10);
@@ -84,17 +87,24 @@ SnakeDisplay::SnakeDisplay(ros::NodeHandle& nh, const CommonNodeParams& params)
   goal_pub_ = nh.advertise<geometry_msgs::PointStamped>("snake/goal", 1, /*latch=*/true);
   markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("snake/markers", 2);
   scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("snake/scan", 10);
+  if (params.camera.enabled)
+  {
+    camera_pub_ = image_transport_.advertiseCamera("snake/camera/image_raw", 2);
+    depth_pub_ = image_transport_.advertise("snake/camera/depth/image_raw", 2);
+  }
 }
 
 void SnakeDisplay::attach(SnakeTask& task)
 {
   const SnakeTask* observed = &task;
   task.setPhysicsStepObserver([this, observed](const SnakeWorld& world) { onPhysicsStep(*observed, world); });
+  task.setCameraFrameObserver([this, observed](const CameraFrame& frame) { publishFrame(*observed, frame); });
 }
 
 void SnakeDisplay::detach(SnakeTask& task)
 {
   task.setPhysicsStepObserver({});
+  task.setCameraFrameObserver({});
 }
 
 void SnakeDisplay::onPhysicsStep(const SnakeTask& task, const SnakeWorld& world)
@@ -112,6 +122,18 @@ void SnakeDisplay::onPhysicsStep(const SnakeTask& task, const SnakeWorld& world)
     throttle_.force();
   if (throttle_.ready(wallNow()))
     publish(task, world);
+}
+
+void SnakeDisplay::publishFrame(const SnakeTask& task, const CameraFrame& frame)
+{
+  if (!camera_pub_ || throttle_.rateHz() <= 0.0)
+    return;
+  if (camera_pub_.getNumSubscribers() == 0 && depth_pub_.getNumSubscribers() == 0)
+    return;
+  const ros::Time stamp = clock_.stamp();  // the frame is of the world now
+  camera_pub_.publish(colourImageMessage(frame, optical_frame_, stamp),
+                      cameraInfoMessage(*task.camera(), optical_frame_, stamp));
+  depth_pub_.publish(depthImageMessage(frame, optical_frame_, stamp));
 }
 
 void SnakeDisplay::publishNow(const SnakeTask& task)

@@ -1,5 +1,6 @@
 #include "snake_ddqn/ros/snake_urdf.h"
 
+#include <array>
 #include <sstream>
 
 namespace snake_ddqn
@@ -25,12 +26,17 @@ std::string scanFrame(const std::string& base_frame)
   return framePrefix(base_frame) + "scan_link";
 }
 
+std::string cameraOpticalFrame(const std::string& base_frame)
+{
+  return framePrefix(base_frame) + "camera_optical_frame";
+}
+
 std::string jointName(int joint)
 {
   return "joint_" + std::to_string(joint + 1);
 }
 
-std::string snakeUrdf(const SnakeConfig& snake, const std::string& base_frame)
+std::string snakeUrdf(const SnakeConfig& snake, const std::string& base_frame, const CameraMountConfig& camera)
 {
   const SnakeBodyConfig& b = snake.body;
   std::ostringstream out;
@@ -80,6 +86,15 @@ std::string snakeUrdf(const SnakeConfig& snake, const std::string& base_frame)
         << b.motor_torque_limit << "\" velocity=\"" << b.motor_max_velocity << "\"/>\n"
         << "  </joint>\n";
   }
+  const OpticalPose optical = opticalPose(camera);
+  const std::array<double, 3> rpy = optical.rpy();
+  out << "  <link name=\"" << cameraOpticalFrame(base_frame) << "\"/>\n"
+      << "  <joint name=\"camera_optical_joint\" type=\"fixed\">\n"
+      << "    <parent link=\"" << base_frame << "\"/>\n"
+      << "    <child link=\"" << cameraOpticalFrame(base_frame) << "\"/>\n"
+      << "    <origin xyz=\"" << optical.origin[0] << ' ' << optical.origin[1] << ' ' << optical.origin[2] << "\" rpy=\""
+      << rpy[0] << ' ' << rpy[1] << ' ' << rpy[2] << "\"/>\n"
+      << "  </joint>\n";
   out << "</robot>\n";
   return out.str();
 }

@@ -93,7 +93,8 @@ std::array<double, 3> OpticalPose::rpy() const
 {
   // R = Rz(yaw) Ry(pitch) Rx(roll).
   const auto& r = rotation;
-  return { std::atan2(r[2][1], r[2][2]), std::asin(-r[2][0]), std::atan2(r[1][0], r[0][0]) };
+  // + 0.0: a pitch of -0 (no pitch) prints as 0 in the URDF.
+  return { std::atan2(r[2][1], r[2][2]), std::asin(-r[2][0]) + 0.0, std::atan2(r[1][0], r[0][0]) };
 }
 
 std::array<double, 4> OpticalPose::quaternion() const

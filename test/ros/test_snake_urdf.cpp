@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cmath>
 #include <regex>
 #include <string>
 #include <vector>
@@ -41,7 +42,7 @@ TEST(SnakeUrdf, OneLinkPerBodyLinkAndOneLimitedJointPerJoint)
   snake.body.joint_limit = 0.75;
   snake.body.first_joint_is_pitch = true;
   const std::string urdf = snakeUrdf(snake, "w/base_link");
-  EXPECT_EQ(count(urdf, "<link name="), 5);
+  EXPECT_EQ(count(urdf, "<link name="), 6) << "5 body links and the camera's optical frame";
   EXPECT_EQ(count(urdf, "type=\"revolute\""), 4);
   EXPECT_NE(urdf.find("<link name=\"w/base_link\">"), std::string::npos);
   EXPECT_NE(urdf.find("<link name=\"w/link_4\">"), std::string::npos);
@@ -53,6 +54,35 @@ TEST(SnakeUrdf, OneLinkPerBodyLinkAndOneLimitedJointPerJoint)
   const std::size_t joint_1 = urdf.find("<joint name=\"joint_1\"");
   ASSERT_NE(joint_1, std::string::npos);
   EXPECT_LT(urdf.find("0 -1 0", joint_1), urdf.find("0 0 -1", joint_1));
+}
+
+// The camera's optical frame (REP 103: z forward, x right, y down) on a fixed joint off the head at the mount:
+// with the view pitched 20 deg down, the URDF's rpy turns the optical z to (cos 20, 0, -sin 20) in the head frame.
+TEST(SnakeUrdf, TheCamerasOpticalFrameHangsOffTheHeadAtItsMount)
+{
+  SnakeConfig snake;
+  CameraMountConfig mount;
+  mount.x = 0.04;
+  mount.z = 0.01;
+  mount.pitch = 20.0;
+  EXPECT_EQ(cameraOpticalFrame("mud/base_link"), "mud/camera_optical_frame");
+  const std::string urdf = snakeUrdf(snake, "mud/base_link", mount);
+  const std::regex joint("<joint name=\"camera_optical_joint\" type=\"fixed\">\\s*<parent link=\"mud/base_link\"/>"
+                         "\\s*<child link=\"mud/camera_optical_frame\"/>\\s*<origin xyz=\"([^ ]+) ([^ ]+) ([^ ]+)\" "
+                         "rpy=\"([^ ]+) ([^ ]+) ([^ ]+)\"/>");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(urdf, m, joint)) << urdf;
+  EXPECT_NEAR(std::stod(m[1]), 0.04, 1e-12);
+  EXPECT_NEAR(std::stod(m[2]), 0.0, 1e-12);
+  EXPECT_NEAR(std::stod(m[3]), 0.01, 1e-12);
+  const Eigen::Matrix3d r = (Eigen::AngleAxisd(std::stod(m[6]), Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(std::stod(m[5]), Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(std::stod(m[4]), Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  const double c = std::cos(20.0 * M_PI / 180.0), s = std::sin(20.0 * M_PI / 180.0);
+  EXPECT_TRUE((r * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d(c, 0, -s), 1e-9)) << r;
+  EXPECT_TRUE((r * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d(0, -1, 0), 1e-9)) << r;
+  EXPECT_TRUE((r * Eigen::Vector3d::UnitY()).isApprox(Eigen::Vector3d(-s, 0, -c), 1e-9)) << r;
 }
 
 /// A joint of the URDF as robot_state_publisher reads it: origin in the parent's frame, axis.

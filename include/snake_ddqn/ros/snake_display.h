@@ -4,6 +4,7 @@
 #define SNAKE_DDQN_ROS_SNAKE_DISPLAY_H
 
 #include <geometry_msgs/TransformStamped.h>
+#include <image_transport/image_transport.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -32,6 +33,11 @@ namespace snake_ddqn
 /// sensor in scan_frame: the TF world_frame -> scan_frame at the head's nose, turned by the head's yaw only,
 /// as the fan is horizontal) and the obstacles in snake/markers. Every other message is in world_frame; all
 /// are stamped with the node's SimClock.
+/// With the camera (camera.enabled) and a publish_rate above 0 also each frame of the task's camera as it is
+/// taken (stamped then), when subscribed:
+/// snake/camera/image_raw (sensor_msgs/Image rgb8) with snake/camera/camera_info through image_transport, and
+/// snake/camera/depth/image_raw (32FC1 [m]), in the optical frame "<prefix>camera_optical_frame" that the URDF
+/// hangs off the head (robot_state_publisher puts it on TF).
 /// The range sensor's reading `ranges` [m] as a LaserScan in `frame` (+Inf: nothing within range_max, REP 117).
 sensor_msgs::LaserScan laserScanMessage(const RangeSensorConfig& sensor, const std::vector<double>& ranges,
                                         const std::string& frame, const ros::Time& stamp);
@@ -72,6 +78,8 @@ public:
 private:
   void publish(const SnakeTask& task, const SnakeWorld& world);
   void publishScan(const SnakeTask& task, const SnakeWorld& world, const ros::Time& stamp);
+  /// A frame of the task's camera, just taken.
+  void publishFrame(const SnakeTask& task, const CameraFrame& frame);
 
   TaskConfig task_config_;
   SnakeBodyConfig body_;
@@ -94,6 +102,10 @@ private:
   double last_goal_y_;
   double last_sim_time_ = 0.0;  ///< world time at the previous physics step [s]
   mutable std::size_t obstacle_markers_ = 0;  ///< obstacle markers shown: those beyond the current ones are deleted
+  std::string optical_frame_;
+  image_transport::ImageTransport image_transport_;
+  image_transport::CameraPublisher camera_pub_;  ///< with the camera only
+  image_transport::Publisher depth_pub_;
 };
 
 }  // namespace snake_ddqn

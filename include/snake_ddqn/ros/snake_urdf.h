@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "snake_ddqn/sim/camera.h"
 #include "snake_ddqn/sim/snake_config.h"
 
 namespace snake_ddqn
@@ -14,6 +15,9 @@ namespace snake_ddqn
 std::string linkFrame(const std::string& base_frame, int link);
 /// The range sensor's frame (snake/scan), "<prefix>scan_link" with linkFrame's prefix.
 std::string scanFrame(const std::string& base_frame);
+/// The camera's optical frame (snake/camera/*), "<prefix>camera_optical_frame" with linkFrame's prefix (REP 103:
+/// z forward, x right, y down).
+std::string cameraOpticalFrame(const std::string& base_frame);
 /// Name of joint `joint` (0 = at the head): "joint_<joint + 1>", as in sensor_msgs/JointState and the URDF.
 std::string jointName(int joint);
 
@@ -22,7 +26,9 @@ std::string jointName(int joint);
 /// SnakeWorld, limits ±joint_limit [rad], effort motor_torque_limit [N m], velocity motor_max_velocity [rad/s].
 /// The joint's positive direction is SnakeWorld::jointAngles()': the head-side link turns positively about the
 /// tail-side link's axis, so the URDF axis (tail-side child relative to head-side parent) is -y or -z.
-std::string snakeUrdf(const SnakeConfig& snake, const std::string& base_frame);
+/// The camera's optical frame hangs off the head on a fixed joint at `camera`'s mount (opticalPose).
+std::string snakeUrdf(const SnakeConfig& snake, const std::string& base_frame,
+                      const CameraMountConfig& camera = CameraMountConfig());
 
 }  // namespace snake_ddqn
 

@@ -78,8 +78,11 @@ void SnakeTask::setCamera(const CameraConfig& camera)
 
 void SnakeTask::takeFrame()
 {
-  if (camera_)
-    simulator_.world().renderCamera(*camera_, frame_);
+  if (!camera_)
+    return;
+  simulator_.world().renderCamera(*camera_, frame_);
+  if (frame_observer_)
+    frame_observer_(frame_);
 }
 
 Observation SnakeTask::reset(std::uint64_t seed)

@@ -63,6 +63,11 @@ public:
   const CameraFrame* cameraFrame() const { return camera_ ? &frame_ : nullptr; }
   /// The camera in use; null when off.
   const CameraConfig* camera() const { return camera_ ? &*camera_ : nullptr; }
+  /// Called with each frame as soon as it is taken (display).
+  void setCameraFrameObserver(std::function<void(const CameraFrame&)> observer)
+  {
+    frame_observer_ = std::move(observer);
+  }
   /// Executes gait `action` (0..2, GaitConfig order). terminated: the head ended within goal_radius of the
   /// goal (reward goal_reward); otherwise reward -1 - |beta / beta_penalty_scale|; failed: the physics blew
   /// up (the episode must end; reward is the non-terminal one). collided: a link touched an obstacle after
@@ -133,6 +138,7 @@ private:
   std::unique_ptr<Navigator> navigator_;  ///< with navigation.enabled
   std::optional<CameraConfig> camera_;    ///< with camera.enabled
   CameraFrame frame_;                     ///< the camera's last frame
+  std::function<void(const CameraFrame&)> frame_observer_;
 };
 
 /// The encoder of `task`'s observation (SnakeTask::encoder): what a policy of that task is loaded with.
