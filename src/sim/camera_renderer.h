@@ -1,6 +1,7 @@
 // The camera's renderer: one ray per pixel cast against the scene's shapes (the ground plane, boxes, upright
-// cylinders, spheres) in closed form, each shape tried only on the pixels its bounding sphere covers. No Bullet
-// here: SnakeWorld describes its bodies as a CameraScene. Private to src/sim.
+// cylinders, spheres) in closed form, each shape tried only on the pixels that its box (clipped to the part in
+// front of the camera) or, for a sphere, its bounding sphere projects to. No Bullet here: SnakeWorld describes its
+// bodies as a CameraScene. Private to src/sim.
 #ifndef SNAKE_DDQN_SIM_CAMERA_RENDERER_H
 #define SNAKE_DDQN_SIM_CAMERA_RENDERER_H
 
