@@ -16,6 +16,7 @@
 #include "snake_ddqn/ros/camera_messages.h"
 #include "snake_ddqn/rl/task/state_encoding.h"
 #include "snake_ddqn/ros/snake_urdf.h"
+#include "snake_ddqn/sim/colours.h"
 
 namespace snake_ddqn
 {
@@ -38,6 +39,12 @@ std_msgs::ColorRGBA color(float r, float g, float b, float a = 1.0f)
   c.b = b;
   c.a = a;
   return c;
+}
+
+/// A material colour of the scene (colours.h), as the camera renders it.
+std_msgs::ColorRGBA color(const Colour& colour, float a = 1.0f)
+{
+  return color(static_cast<float>(colour.r), static_cast<float>(colour.g), static_cast<float>(colour.b), a);
 }
 
 geometry_msgs::Point point(double x, double y, double z)
@@ -277,7 +284,7 @@ visualization_msgs::MarkerArray SnakeDisplay::makeMarkers(const SnakeWorld& worl
     m.scale.x = body_.link_length;
     m.scale.y = body_.link_width;
     m.scale.z = body_.link_height;
-    m.color = i == 0 ? color(0.85f, 0.15f, 0.1f) : color(0.95f, 0.6f, 0.1f);
+    m.color = i == 0 ? color(kHeadColour) : color(kBodyColour);
     array.markers.push_back(m);
   }
 
@@ -295,7 +302,7 @@ visualization_msgs::MarkerArray SnakeDisplay::makeMarkers(const SnakeWorld& worl
     m.scale.x = box ? o.length : 2.0 * o.radius;
     m.scale.y = box ? o.width : 2.0 * o.radius;
     m.scale.z = o.height;
-    m.color = o.motion == ObstacleMotion::STATIC ? color(0.45f, 0.45f, 0.55f) : color(0.3f, 0.45f, 0.9f);
+    m.color = o.motion == ObstacleMotion::STATIC ? color(kStaticObstacleColour) : color(kMovingObstacleColour);
     array.markers.push_back(m);
   }
   // The obstacles of an earlier episode that this one does not have.
@@ -310,12 +317,12 @@ visualization_msgs::MarkerArray SnakeDisplay::makeMarkers(const SnakeWorld& worl
   auto goal = baseMarker(world_frame_, "goal", 0, visualization_msgs::Marker::SPHERE, stamp);
   goal.pose.position = point(goal_x, goal_y, 0.5 * kGoalDiameter);
   goal.scale.x = goal.scale.y = goal.scale.z = kGoalDiameter;
-  goal.color = color(0.1f, 0.8f, 0.2f);
+  goal.color = color(kGoalColour);
   array.markers.push_back(goal);
 
   auto circle = baseMarker(world_frame_, "goal_circle", 0, visualization_msgs::Marker::LINE_STRIP, stamp);
   circle.scale.x = kLineWidth;
-  circle.color = color(0.1f, 0.8f, 0.2f, 0.8f);
+  circle.color = color(kGoalColour, 0.8f);
   for (int k = 0; k <= kCircleSegments; ++k)
   {
     const double angle = 2.0 * M_PI * k / kCircleSegments;

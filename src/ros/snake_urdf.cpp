@@ -3,10 +3,20 @@
 #include <array>
 #include <sstream>
 
+#include "snake_ddqn/sim/colours.h"
+
 namespace snake_ddqn
 {
 namespace
 {
+/// "r g b 1" of a material colour (colours.h).
+std::string rgba(const Colour& c)
+{
+  std::ostringstream out;
+  out << c.r << ' ' << c.g << ' ' << c.b << " 1";
+  return out.str();
+}
+
 std::string framePrefix(const std::string& base_frame)
 {
   const std::size_t slash = base_frame.rfind('/');
@@ -44,8 +54,8 @@ std::string snakeUrdf(const SnakeConfig& snake, const std::string& base_frame, c
   out << "<?xml version=\"1.0\"?>\n"
       << "<!-- Generated from the snake configuration by snake_ddqn's snake_urdf: do not edit. -->\n"
       << "<robot name=\"snake\">\n"
-      << "  <material name=\"head\"><color rgba=\"0.85 0.15 0.1 1\"/></material>\n"
-      << "  <material name=\"body\"><color rgba=\"0.95 0.6 0.1 1\"/></material>\n";
+      << "  <material name=\"head\"><color rgba=\"" << rgba(kHeadColour) << "\"/></material>\n"
+      << "  <material name=\"body\"><color rgba=\"" << rgba(kBodyColour) << "\"/></material>\n";
   const double half = 0.5 * b.link_length;
   // Box inertia about the centre [kg m^2].
   const double m = b.link_mass;
