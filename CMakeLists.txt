@@ -21,6 +21,7 @@ endif()
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp
+  image_transport
   roslib
   xmlrpcpp
   std_msgs
@@ -65,7 +66,7 @@ set(LIBTORCH_LIBRARIES ${TORCH_LIBRARY} ${LIBTORCH_CPU_LIBRARY} ${LIBTORCH_C10_L
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent snake_ddqn_ros snake_ddqn_ros_robot
-  CATKIN_DEPENDS roscpp roslib xmlrpcpp std_msgs geometry_msgs visualization_msgs sensor_msgs rosgraph_msgs std_srvs
+  CATKIN_DEPENDS roscpp image_transport roslib xmlrpcpp std_msgs geometry_msgs visualization_msgs sensor_msgs rosgraph_msgs std_srvs
     tf2_ros actionlib actionlib_msgs move_base_msgs nav_msgs trajectory_msgs message_runtime
   DEPENDS BULLET EIGEN3 YAML_CPP LIBTORCH
 )
@@ -94,6 +95,9 @@ add_library(snake_ddqn_sim
   src/sim/gait_generator.cpp
   src/sim/snake_world.cpp
   src/sim/momentum_correction.cpp
+  src/sim/camera.cpp
+  src/sim/camera_renderer.cpp
+  src/sim/world_camera.cpp
   src/sim/snake_simulator.cpp
   src/sim/lab_faults.cpp
 )
@@ -211,6 +215,7 @@ if(TARGET snake_ddqn_agent)
     src/ros/snake_urdf.cpp
     src/ros/snake_display.cpp
     src/ros/navigation_messages.cpp
+    src/ros/camera_messages.cpp
     src/ros/training_node.cpp
     src/ros/evaluation_node.cpp
     src/ros/node_policy.cpp
@@ -269,6 +274,10 @@ add_executable(bench_bare_bullet src/tools/bench_bare_bullet.cpp)
 target_include_directories(bench_bare_bullet PRIVATE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(bench_bare_bullet ${BULLET_LIBRARIES} yaml-cpp)
 target_compile_options(bench_bare_bullet PRIVATE ${SNAKE_DDQN_WARNINGS})
+
+add_executable(bench_camera src/tools/bench_camera.cpp)
+target_link_libraries(bench_camera snake_ddqn_rl)
+target_compile_options(bench_camera PRIVATE ${SNAKE_DDQN_WARNINGS})
 
 add_executable(bench_physics src/tools/bench_physics.cpp)
 target_link_libraries(bench_physics snake_ddqn_rl)
@@ -366,7 +375,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(core_test test_state_encoding test_replay_memory test_agent_config test_snake_task test_run_directory
           test_training_log test_run_config test_cli test_terrain_sweep test_terrain_randomisation
           test_obstacle_observation test_obstacle_layouts test_obstacle_task test_observation_builder
-          test_robot_controller test_occupancy_grid test_global_planner test_navigator)
+          test_robot_controller test_occupancy_grid test_global_planner test_navigator test_camera)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
     target_link_libraries(${core_test} snake_ddqn_rl GTest::gtest_main)
     target_compile_definitions(${core_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})
@@ -412,6 +421,9 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(test_navigation_messages test/ros/test_navigation_messages.cpp)
     target_link_libraries(test_navigation_messages snake_ddqn_ros GTest::gtest_main)
     target_compile_options(test_navigation_messages PRIVATE ${SNAKE_DDQN_WARNINGS})
+    catkin_add_gtest(test_camera_messages test/ros/test_camera_messages.cpp)
+    target_link_libraries(test_camera_messages snake_ddqn_ros GTest::gtest_main)
+    target_compile_options(test_camera_messages PRIVATE ${SNAKE_DDQN_WARNINGS})
 
     catkin_add_gtest(test_display_timing test/ros/test_display_timing.cpp)
     target_link_libraries(test_display_timing snake_ddqn_ros GTest::gtest_main)
@@ -430,6 +442,7 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/ros/launch_files.test DEPENDENCIES train_node evaluate_node snake_urdf)
     # /clock from the simulation (use_sim_time:=true), one clock source only.
     add_rostest(test/ros/sim_clock.test DEPENDENCIES evaluate_node snake_urdf)
+    add_rostest(test/ros/camera.test DEPENDENCIES evaluate_node snake_urdf)
     # ~pause, ~save_checkpoint and the latched evaluation/summary.
     add_rostest(test/ros/run_control.test DEPENDENCIES train_node evaluate_node)
     # Every launch file parses, and its nodes and included files exist, with its defaults.

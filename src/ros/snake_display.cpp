@@ -13,8 +13,10 @@
 #include <thread>
 
 #include "snake_ddqn/SnakeState.h"
+#include "snake_ddqn/ros/camera_messages.h"
 #include "snake_ddqn/rl/task/state_encoding.h"
 #include "snake_ddqn/ros/snake_urdf.h"
+#include "snake_ddqn/sim/colours.h"
 
 namespace snake_ddqn
 {
@@ -37,6 +39,12 @@ std_msgs::ColorRGBA color(float r, float g, float b, float a = 1.0f)
   c.b = b;
   c.a = a;
   return c;
+}
+
+/// A material colour of the scene (colours.h), as the camera renders it.
+std_msgs::ColorRGBA color(const Colour& colour, float a = 1.0f)
+{
+  return color(static_cast<float>(colour.r), static_cast<float>(colour.g), static_cast<float>(colour.b), a);
 }
 
 geometry_msgs::Point point(double x, double y, double z)
@@ -74,6 +82,8 @@ SnakeDisplay::SnakeDisplay(ros::NodeHandle& nh, const CommonNodeParams& params)
   , pacer_(params.real_time_factor)
   , last_goal_x_(std::numeric_limits<double>::quiet_NaN())
   , last_goal_y_(std::numeric_limits<double>::quiet_NaN())
+  , optical_frame_(cameraOpticalFrame(params.base_frame))
+  , image_transport_(nh)
 {
   pose_pub_ = nh.advertise<geometry_msgs::PoseStamped>("snake/pose", 10);
   beta_pub_ = nh.advertise<std_msgs::Float64>("snake/beta", 10);
@@ -84,17 +94,24 @@ SnakeDisplay::SnakeDisplay(ros::NodeHandle& nh, const CommonNodeParams& params)
   goal_pub_ = nh.advertise<geometry_msgs::PointStamped>("snake/goal", 1, /*latch=*/true);
   markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("snake/markers", 2);
   scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("snake/scan", 10);
+  if (params.camera.enabled)
+  {
+    camera_pub_ = image_transport_.advertiseCamera("snake/camera/image_raw", 2);
+    depth_pub_ = image_transport_.advertise("snake/camera/depth/image_raw", 2);
+  }
 }
 
 void SnakeDisplay::attach(SnakeTask& task)
 {
   const SnakeTask* observed = &task;
   task.setPhysicsStepObserver([this, observed](const SnakeWorld& world) { onPhysicsStep(*observed, world); });
+  task.setCameraFrameObserver([this, observed](const CameraFrame& frame) { publishFrame(*observed, frame); });
 }
 
 void SnakeDisplay::detach(SnakeTask& task)
 {
   task.setPhysicsStepObserver({});
+  task.setCameraFrameObserver({});
 }
 
 void SnakeDisplay::onPhysicsStep(const SnakeTask& task, const SnakeWorld& world)
@@ -112,6 +129,18 @@ void SnakeDisplay::onPhysicsStep(const SnakeTask& task, const SnakeWorld& world)
     throttle_.force();
   if (throttle_.ready(wallNow()))
     publish(task, world);
+}
+
+void SnakeDisplay::publishFrame(const SnakeTask& task, const CameraFrame& frame)
+{
+  if (!camera_pub_ || throttle_.rateHz() <= 0.0)
+    return;
+  if (camera_pub_.getNumSubscribers() == 0 && depth_pub_.getNumSubscribers() == 0)
+    return;
+  const ros::Time stamp = clock_.stamp();  // the frame is of the world now
+  camera_pub_.publish(colourImageMessage(frame, optical_frame_, stamp),
+                      cameraInfoMessage(*task.camera(), optical_frame_, stamp));
+  depth_pub_.publish(depthImageMessage(frame, optical_frame_, stamp));
 }
 
 void SnakeDisplay::publishNow(const SnakeTask& task)
@@ -255,7 +284,7 @@ visualization_msgs::MarkerArray SnakeDisplay::makeMarkers(const SnakeWorld& worl
     m.scale.x = body_.link_length;
     m.scale.y = body_.link_width;
     m.scale.z = body_.link_height;
-    m.color = i == 0 ? color(0.85f, 0.15f, 0.1f) : color(0.95f, 0.6f, 0.1f);
+    m.color = i == 0 ? color(kHeadColour) : color(kBodyColour);
     array.markers.push_back(m);
   }
 
@@ -273,7 +302,7 @@ visualization_msgs::MarkerArray SnakeDisplay::makeMarkers(const SnakeWorld& worl
     m.scale.x = box ? o.length : 2.0 * o.radius;
     m.scale.y = box ? o.width : 2.0 * o.radius;
     m.scale.z = o.height;
-    m.color = o.motion == ObstacleMotion::STATIC ? color(0.45f, 0.45f, 0.55f) : color(0.3f, 0.45f, 0.9f);
+    m.color = o.motion == ObstacleMotion::STATIC ? color(kStaticObstacleColour) : color(kMovingObstacleColour);
     array.markers.push_back(m);
   }
   // The obstacles of an earlier episode that this one does not have.
@@ -288,12 +317,12 @@ visualization_msgs::MarkerArray SnakeDisplay::makeMarkers(const SnakeWorld& worl
   auto goal = baseMarker(world_frame_, "goal", 0, visualization_msgs::Marker::SPHERE, stamp);
   goal.pose.position = point(goal_x, goal_y, 0.5 * kGoalDiameter);
   goal.scale.x = goal.scale.y = goal.scale.z = kGoalDiameter;
-  goal.color = color(0.1f, 0.8f, 0.2f);
+  goal.color = color(kGoalColour);
   array.markers.push_back(goal);
 
   auto circle = baseMarker(world_frame_, "goal_circle", 0, visualization_msgs::Marker::LINE_STRIP, stamp);
   circle.scale.x = kLineWidth;
-  circle.color = color(0.1f, 0.8f, 0.2f, 0.8f);
+  circle.color = color(kGoalColour, 0.8f);
   for (int k = 0; k <= kCircleSegments; ++k)
   {
     const double angle = 2.0 * M_PI * k / kCircleSegments;

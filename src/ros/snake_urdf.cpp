@@ -1,11 +1,22 @@
 #include "snake_ddqn/ros/snake_urdf.h"
 
+#include <array>
 #include <sstream>
+
+#include "snake_ddqn/sim/colours.h"
 
 namespace snake_ddqn
 {
 namespace
 {
+/// "r g b 1" of a material colour (colours.h).
+std::string rgba(const Colour& c)
+{
+  std::ostringstream out;
+  out << c.r << ' ' << c.g << ' ' << c.b << " 1";
+  return out.str();
+}
+
 std::string framePrefix(const std::string& base_frame)
 {
   const std::size_t slash = base_frame.rfind('/');
@@ -25,12 +36,17 @@ std::string scanFrame(const std::string& base_frame)
   return framePrefix(base_frame) + "scan_link";
 }
 
+std::string cameraOpticalFrame(const std::string& base_frame)
+{
+  return framePrefix(base_frame) + "camera_optical_frame";
+}
+
 std::string jointName(int joint)
 {
   return "joint_" + std::to_string(joint + 1);
 }
 
-std::string snakeUrdf(const SnakeConfig& snake, const std::string& base_frame)
+std::string snakeUrdf(const SnakeConfig& snake, const std::string& base_frame, const CameraMountConfig& camera)
 {
   const SnakeBodyConfig& b = snake.body;
   std::ostringstream out;
@@ -38,8 +54,8 @@ std::string snakeUrdf(const SnakeConfig& snake, const std::string& base_frame)
   out << "<?xml version=\"1.0\"?>\n"
       << "<!-- Generated from the snake configuration by snake_ddqn's snake_urdf: do not edit. -->\n"
       << "<robot name=\"snake\">\n"
-      << "  <material name=\"head\"><color rgba=\"0.85 0.15 0.1 1\"/></material>\n"
-      << "  <material name=\"body\"><color rgba=\"0.95 0.6 0.1 1\"/></material>\n";
+      << "  <material name=\"head\"><color rgba=\"" << rgba(kHeadColour) << "\"/></material>\n"
+      << "  <material name=\"body\"><color rgba=\"" << rgba(kBodyColour) << "\"/></material>\n";
   const double half = 0.5 * b.link_length;
   // Box inertia about the centre [kg m^2].
   const double m = b.link_mass;
@@ -80,6 +96,15 @@ std::string snakeUrdf(const SnakeConfig& snake, const std::string& base_frame)
         << b.motor_torque_limit << "\" velocity=\"" << b.motor_max_velocity << "\"/>\n"
         << "  </joint>\n";
   }
+  const OpticalPose optical = opticalPose(camera);
+  const std::array<double, 3> rpy = optical.rpy();
+  out << "  <link name=\"" << cameraOpticalFrame(base_frame) << "\"/>\n"
+      << "  <joint name=\"camera_optical_joint\" type=\"fixed\">\n"
+      << "    <parent link=\"" << base_frame << "\"/>\n"
+      << "    <child link=\"" << cameraOpticalFrame(base_frame) << "\"/>\n"
+      << "    <origin xyz=\"" << optical.origin[0] << ' ' << optical.origin[1] << ' ' << optical.origin[2] << "\" rpy=\""
+      << rpy[0] << ' ' << rpy[1] << ' ' << rpy[2] << "\"/>\n"
+      << "  </joint>\n";
   out << "</robot>\n";
   return out.str();
 }
