@@ -142,12 +142,8 @@ CameraConfig cameraConfigFromYaml(const YAML::Node& root, const std::string& sou
   ConfigReader reader(root, source);
   CameraConfig config;
   readFields(reader, cameraFields(), config);
-  ConfigReader mount = reader.child("mount");
-  readFields(mount, mountFields(), config.mount);
-  mount.finish();
-  ConfigReader plant = reader.child("plant");
-  readFields(plant, plantFields(), config.plant);
-  plant.finish();
+  readChildFields(reader, "mount", mountFields(), config.mount);
+  readChildFields(reader, "plant", plantFields(), config.plant);
   reader.finish();
   validateFrom(source, config);
   return config;

@@ -114,6 +114,16 @@ void readFields(ConfigReader& reader, const FieldTable<S>& table, S& s)
   }
 }
 
+/// Reads the sub-section `key` of `reader` (absent: every field keeps its default) into `s` with `table`, and
+/// refuses a key in it that the table does not name.
+template <class S>
+void readChildFields(ConfigReader& reader, const std::string& key, const FieldTable<S>& table, S& s)
+{
+  ConfigReader child = reader.child(key);
+  readFields(child, table, s);
+  child.finish();
+}
+
 /// Throws ConfigError "<context>: key '<key>': value '<value>' is invalid: expected <range>" for the first
 /// field of `s` outside its range (values set by a program rather than read from YAML).
 template <class S>

@@ -130,15 +130,9 @@ NavigationConfig navigationConfigFromYaml(const YAML::Node& root, const std::str
   ConfigReader reader(root, source);
   NavigationConfig config;
   readFields(reader, navigationFields(), config);
-  ConfigReader mapping = reader.child("mapping");
-  readFields(mapping, mappingFields(), config.mapping);
-  mapping.finish();
-  ConfigReader planner = reader.child("planner");
-  readFields(planner, plannerFields(), config.planner);
-  planner.finish();
-  ConfigReader following = reader.child("following");
-  readFields(following, followingFields(), config.following);
-  following.finish();
+  readChildFields(reader, "mapping", mappingFields(), config.mapping);
+  readChildFields(reader, "planner", plannerFields(), config.planner);
+  readChildFields(reader, "following", followingFields(), config.following);
   reader.finish();
   validateFrom(source, config.mapping);
   validateFrom(source, config.planner);

@@ -115,9 +115,7 @@ TaskConfig taskConfigFromYaml(const YAML::Node& root, const std::string& source)
   ConfigReader r(root, source);
   TaskConfig c;
   readFields(r, taskFields(), c);
-  ConfigReader sensor = r.child("range_sensor");
-  readFields(sensor, rangeSensorFields(), c.range_sensor);
-  sensor.finish();
+  readChildFields(r, "range_sensor", rangeSensorFields(), c.range_sensor);
   r.finish();
   validateFrom(source, c);
   return c;

@@ -179,9 +179,7 @@ S readSection(ConfigReader reader, const std::string& source, void (*read_nested
 
 void readNetwork(ConfigReader& reader, AgentConfig& a)
 {
-  ConfigReader n = reader.child("network");
-  readFields(n, networkFields(), a.network);
-  n.finish();
+  readChildFields(reader, "network", networkFields(), a.network);
 }
 
 AgentConfig readAgent(ConfigReader reader, const std::string& source)
