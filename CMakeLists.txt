@@ -105,11 +105,12 @@ target_include_directories(snake_ddqn_sim PUBLIC include ${BULLET_INCLUDE_DIRS} 
 target_link_libraries(snake_ddqn_sim PUBLIC snake_ddqn_common ${BULLET_LIBRARIES})
 target_compile_options(snake_ddqn_sim PRIVATE ${SNAKE_DDQN_WARNINGS})
 
-# snake_ddqn_rl: torch-free, so that the physics and its tests build fast. Six subjects, a folder each:
+# snake_ddqn_rl: torch-free, so that the physics and its tests build fast. Seven subjects, a folder each:
 # task/ the paper's task (state, reward, evaluation, baselines), obstacles/ the obstacle task (layouts,
 # reachability, range observation, reactive avoider), terrain/ terrain variation (randomisation, sweep),
 # training/ training bookkeeping (Table I config, run config, replay, epsilon, run directory, logs),
-# robot/ the robot controller, navigation/ the map and the global planner (below the task: sim and common only).
+# robot/ the robot controller, navigation/ the map and the global planner, perception/ goal detectors (these two
+# below the task: sim and common only).
 add_library(snake_ddqn_rl
   src/rl/task/observation.cpp
   src/rl/task/state_encoding.cpp
@@ -137,6 +138,7 @@ add_library(snake_ddqn_rl
   src/rl/navigation/map_file.cpp
   src/rl/navigation/global_planner.cpp
   src/rl/navigation/navigator.cpp
+  src/rl/perception/goal_detector.cpp
 )
 target_link_libraries(snake_ddqn_rl PUBLIC snake_ddqn_sim)
 target_compile_options(snake_ddqn_rl PRIVATE ${SNAKE_DDQN_WARNINGS})

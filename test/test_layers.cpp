@@ -1,6 +1,6 @@
 // The layers of the tree (docs/architecture.md): every header and source sits in a layer folder, includes
-// only its own layer and the ones below it, ROS only in ros/, libtorch only in agent/; rl/navigation includes
-// no other rl sub-folder.
+// only its own layer and the ones below it, ROS only in ros/, libtorch only in agent/; rl/navigation and
+// rl/perception (the goal detectors' interface and the classical detector) include no other rl sub-folder.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -83,6 +83,30 @@ bool navigationMayInclude(const std::string& header)
   return subfolder.empty() || subfolder == "navigation";
 }
 
+/// rl/perception (GoalDetector and the classical detector) sits below the task too: common/ and sim/ only. A
+/// learned detector implements GoalDetector in agent/, where libtorch may be included; ROS and libtorch stay out
+/// of rl/ by the rules below.
+bool perceptionMayInclude(const std::string& header)
+{
+  const std::string subfolder = rlSubfolder(header);
+  return subfolder.empty() || subfolder == "perception";
+}
+
+/// The rl/ files of `subfolder` (at least `min_files` of them) include only what `may_include` allows.
+void expectSubfolderIncludesOnly(const std::string& subfolder, bool (*may_include)(const std::string&), int min_files)
+{
+  int files = 0;
+  for (const SourceFile& file : layeredFiles())
+  {
+    if (rlSubfolder(file.path) != subfolder)
+      continue;
+    ++files;
+    for (const std::string& header : includes(file.path))
+      EXPECT_TRUE(may_include(header)) << file.path << " (rl/" << subfolder << ") includes " << header;
+  }
+  EXPECT_GE(files, min_files);
+}
+
 TEST(Layers, EveryFileSitsInALayerFolder)
 {
   const std::vector<SourceFile> files = layeredFiles();
@@ -131,16 +155,12 @@ TEST(Layers, TorchOnlyInTheAgentLayer)
 
 TEST(Layers, NavigationIncludesNoOtherRlSubfolder)
 {
-  int files = 0;
-  for (const SourceFile& file : layeredFiles())
-  {
-    if (rlSubfolder(file.path) != "navigation")
-      continue;
-    ++files;
-    for (const std::string& header : includes(file.path))
-      EXPECT_TRUE(navigationMayInclude(header)) << file.path << " (rl/navigation) includes " << header;
-  }
-  EXPECT_GE(files, 6);  // three headers, three sources
+  expectSubfolderIncludesOnly("navigation", navigationMayInclude, 6);  // three headers, three sources
+}
+
+TEST(Layers, PerceptionIncludesNoOtherRlSubfolder)
+{
+  expectSubfolderIncludesOnly("perception", perceptionMayInclude, 2);  // a header, a source
 }
 
 // The checks above must be able to fail: a hand-made violation of each rule is recognised.
@@ -163,6 +183,12 @@ TEST(Layers, RulesRecogniseViolations)
   EXPECT_TRUE(navigationMayInclude("snake_ddqn/rl/navigation/occupancy_grid.h"));
   EXPECT_TRUE(navigationMayInclude("snake_ddqn/sim/obstacle.h"));
   EXPECT_TRUE(navigationMayInclude("yaml-cpp/yaml.h"));
+  EXPECT_EQ(rlSubfolder("src/rl/perception/colour_goal_detector.cpp"), "perception");
+  EXPECT_FALSE(perceptionMayInclude("snake_ddqn/rl/task/snake_task.h"));
+  EXPECT_FALSE(perceptionMayInclude("snake_ddqn/rl/navigation/occupancy_grid.h"));
+  EXPECT_TRUE(perceptionMayInclude("snake_ddqn/rl/perception/goal_detector.h"));
+  EXPECT_TRUE(perceptionMayInclude("snake_ddqn/sim/camera.h"));
+  EXPECT_TRUE(perceptionMayInclude("snake_ddqn/common/config_fields.h"));
 }
 
 }  // namespace
