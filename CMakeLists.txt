@@ -139,6 +139,7 @@ add_library(snake_ddqn_rl
   src/rl/navigation/global_planner.cpp
   src/rl/navigation/navigator.cpp
   src/rl/perception/goal_detector.cpp
+  src/rl/perception/colour_goal_detector.cpp
 )
 target_link_libraries(snake_ddqn_rl PUBLIC snake_ddqn_sim)
 target_compile_options(snake_ddqn_rl PRIVATE ${SNAKE_DDQN_WARNINGS})
@@ -377,7 +378,8 @@ if(CATKIN_ENABLE_TESTING)
   foreach(core_test test_state_encoding test_replay_memory test_agent_config test_snake_task test_run_directory
           test_training_log test_run_config test_cli test_terrain_sweep test_terrain_randomisation
           test_obstacle_observation test_obstacle_layouts test_obstacle_task test_observation_builder
-          test_robot_controller test_occupancy_grid test_global_planner test_navigator test_camera)
+          test_robot_controller test_occupancy_grid test_global_planner test_navigator test_camera
+          test_goal_detector)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
     target_link_libraries(${core_test} snake_ddqn_rl GTest::gtest_main)
     target_compile_definitions(${core_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})

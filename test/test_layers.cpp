@@ -160,7 +160,7 @@ TEST(Layers, NavigationIncludesNoOtherRlSubfolder)
 
 TEST(Layers, PerceptionIncludesNoOtherRlSubfolder)
 {
-  expectSubfolderIncludesOnly("perception", perceptionMayInclude, 2);  // a header, a source
+  expectSubfolderIncludesOnly("perception", perceptionMayInclude, 4);  // two headers, two sources
 }
 
 // The checks above must be able to fail: a hand-made violation of each rule is recognised.
