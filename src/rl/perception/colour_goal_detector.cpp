@@ -75,7 +75,8 @@ GoalDetection ColourGoalDetector::detect(const CameraFrame& frame, const CameraC
     {
       const std::size_t i = stack.back();
       stack.pop_back();
-      const int u = static_cast<int>(i % static_cast<std::size_t>(w)), v = static_cast<int>(i / static_cast<std::size_t>(w));
+      const int u = static_cast<int>(i % static_cast<std::size_t>(w));
+      const int v = static_cast<int>(i / static_cast<std::size_t>(w));
       blob.pixels.push_back(i);
       blob.sum_u += u;
       blob.sum_v += v;
@@ -132,7 +133,8 @@ GoalDetection ColourGoalDetector::detect(const CameraFrame& frame, const CameraC
   std::nth_element(distances.begin(), distances.begin() + static_cast<std::ptrdiff_t>(mid), distances.end());
   double median = distances[mid];
   if (distances.size() % 2 == 0)
-    median = 0.5 * (median + *std::max_element(distances.begin(), distances.begin() + static_cast<std::ptrdiff_t>(mid)));
+    median = 0.5 * (median + *std::max_element(distances.begin(),
+                                               distances.begin() + static_cast<std::ptrdiff_t>(mid)));
   detection.range = median + camera.plant.radius;
   return detection;
 }
