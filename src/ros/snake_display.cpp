@@ -245,7 +245,7 @@ geometry_msgs::TransformStamped scanTransform(const SnakeWorld& world, const Sna
                                               const ros::Time& stamp)
 {
   const double yaw = world.headYaw();
-  const double nose = 0.5 * body.link_length;
+  const double nose = body.rangeSensorOffset();
   geometry_msgs::TransformStamped transform;
   transform.header.frame_id = world_frame;
   transform.header.stamp = stamp;

@@ -343,8 +343,7 @@ std::vector<double> SnakeWorld::rangeScan(const RangeSensorConfig& sensor) const
   const Impl& m = *impl_;
   const btTransform& head = m.colliders.front()->getWorldTransform();
   const double yaw = headYaw();
-  // The nose: the head's front face, on its axis.
-  const double reach = m.snake.body.link_length / 2;
+  const double reach = m.snake.body.rangeSensorOffset();
   const double x = head.getOrigin().x() + reach * std::cos(yaw);
   const double y = head.getOrigin().y() + reach * std::sin(yaw);
   const double z = m.snake.body.link_height / 2;

@@ -157,7 +157,7 @@ int main(int argc, char** argv)
     std::unique_ptr<Navigator> shadow;
     if (task.navigator())
       shadow = std::make_unique<Navigator>(task.navigator()->config(), run.task.range_sensor,
-                                           run.snake.body.link_length / 2);
+                                           run.snake.body.rangeSensorOffset());
     std::uint64_t episode_seed = 1;
     for (int r = 0; r < reps; ++r)
     {

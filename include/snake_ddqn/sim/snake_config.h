@@ -35,6 +35,9 @@ struct SnakeBodyConfig
   double motor_velocity_gain = 1.0; ///< Bullet joint motor velocity gain (kd) [1]
   double motor_max_velocity = 6.0;  ///< [rad/s]
   bool first_joint_is_pitch = true; ///< joint 0 (head side) pitch, then alternating yaw, pitch, ...
+
+  /// Where the range sensor sits ahead of the head link's centre, on its axis [m]: the nose, its front face.
+  double rangeSensorOffset() const { return link_length / 2; }
 };
 
 /// config/snake.yaml as a whole.

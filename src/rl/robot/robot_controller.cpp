@@ -76,7 +76,7 @@ RobotController::RobotController(const SnakeConfig& snake, const GaitConfig& gai
             JointLimits{ config.limits.position == 0.0 ? snake.body.joint_limit : config.limits.position,
                          config.limits.speed })
   , poses_(std::max(2.0, 2.0 * gaits.action_duration + config.pose_timeout))
-  , sensor_offset_(snake.body.link_length / 2)  // the nose, as SnakeWorld::rangeScan and SnakeTask take it
+  , sensor_offset_(snake.body.rangeSensorOffset())
 {
   if (steps_per_action_ < 1)
     throw ConfigError("action_duration: " + std::to_string(gaits.action_duration) +

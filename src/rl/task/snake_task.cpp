@@ -61,7 +61,7 @@ void SnakeTask::setNavigation(const NavigationConfig& navigation)
   }
   // The rays start at the nose, half a link ahead of the head's centre (SnakeWorld::rangeScan).
   navigator_ = std::make_unique<Navigator>(navigation, config_.range_sensor,
-                                           simulator_.world().snakeConfig().body.link_length / 2);
+                                           simulator_.world().snakeConfig().body.rangeSensorOffset());
 }
 
 void SnakeTask::setCamera(const CameraConfig& camera)
