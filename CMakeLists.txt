@@ -12,6 +12,11 @@ option(SNAKE_DDQN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 if(SNAKE_DDQN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # Our libraries keep their copies of Bullet's and libtorch's inline functions (btVector3's operator* and the
+  # like) to themselves: exported, they took the place of the libraries' own at run time, so that Bullet ran
+  # instrumented -O1 maths, a third of test_gait_stalls' time (perf). Without them, the physics tests
+  # take about 40% less CPU under the sanitizers.
+  add_compile_options(-fvisibility-inlines-hidden)
   # GCC's -Wmaybe-uninitialized is unreliable under the sanitizers (false reports in libtorch's headers).
   list(APPEND SNAKE_DDQN_WARNINGS -Wno-maybe-uninitialized)
   # -O1, the optimisation the sanitizers' manuals advise: the instrumented -O3 build took most of CI's time
@@ -171,9 +176,9 @@ target_precompile_headers(snake_ddqn_agent PRIVATE <torch/torch.h>)
 # built with, so this source parses torch.h itself).
 set_source_files_properties(src/agent/ddqn_agent.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno
                             SKIP_PRECOMPILE_HEADERS ON)
-# The programs and tests whose sources include torch/torch.h (through the agent's headers) share one more
-# precompiled torch.h, built as they are compiled (no -fPIC, no export macro, which GCC's checks of a
-# precompiled header require to match the library's): seven sources parsed it each, 15-20 s apiece.
+# The tests whose sources include torch/torch.h (through the agent's headers) share one more precompiled
+# torch.h, built as they are compiled (-O0, no -fPIC, no export macro, which GCC's checks of a precompiled
+# header require to match the library's): seven sources parsed it each, 15-20 s apiece.
 # file(CONFIGURE) rewrites it only when its text changes: file(WRITE) at every configure (catkin_make with -D
 # arguments configures again) made its object compile again, half a minute under the sanitizers.
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/torch_pch.cpp CONTENT "// the precompiled torch.h of snake_ddqn_reuse_torch_pch\n")
@@ -289,7 +294,6 @@ target_compile_options(bench_physics PRIVATE ${SNAKE_DDQN_WARNINGS})
 add_executable(bench_ddqn src/tools/bench_ddqn.cpp)
 target_link_libraries(bench_ddqn snake_ddqn_agent)
 target_compile_options(bench_ddqn PRIVATE ${SNAKE_DDQN_WARNINGS})
-snake_ddqn_reuse_torch_pch(bench_ddqn)
 
 add_executable(bench_protocol src/tools/bench_protocol.cpp)
 target_link_libraries(bench_protocol snake_ddqn_agent)
@@ -531,16 +535,28 @@ if(CATKIN_ENABLE_TESTING)
   endif()
 endif()
 
-# The sanitizer build's programs (the tests, the tools' mains, the shared torch.h they precompile) compile at
-# -O0, its libraries at -O1: the tests spend their time in the libraries (and in Bullet and libtorch), while
-# compiling their own sources, gtest's macros over hundreds of cases, takes twice as long at -O1
-# (test_doc_links.cpp 22 s at -O1, 10 s at -O0).
+# Optimisation where it pays for itself. The test programs compile at -O0 in every build: their sources are
+# gtest's macros over hundreds of cases, 2.7 times slower to compile at -O3 (test_obstacle_task.cpp 7.6 s of CPU
+# against 3.0 s), while the tests spend their time in the libraries (and in Bullet and libtorch), which keep the
+# build's optimisation. The floating-point results are the same at every level (x86-64 without -march: SSE2, no
+# FMA to contract into). The torch.h the tests share is precompiled at -O0 with them (a precompiled header must
+# match its users' -O: __OPTIMIZE__ is one of its macros).
+# The sanitizer build compiles every program at -O0 (test_doc_links.cpp 22 s at -O1, 10 s at -O0) and its
+# libraries at -O1, except the sources that only read configuration: their YAML field tables take 2.2 times as
+# long at -O1 under the sanitizers (snake_config.cpp 11.9 s of CPU against 5.5 s) and run once per start-up.
+get_property(snake_ddqn_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+foreach(target ${snake_ddqn_targets})
+  get_target_property(type ${target} TYPE)
+  if((type STREQUAL "EXECUTABLE" AND (SNAKE_DDQN_SANITIZE OR target MATCHES "^test_")) OR
+     target STREQUAL "snake_ddqn_torch_pch")
+    target_compile_options(${target} PRIVATE -O0)
+  endif()
+endforeach()
 if(SNAKE_DDQN_SANITIZE)
-  get_property(snake_ddqn_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
-  foreach(target ${snake_ddqn_targets})
-    get_target_property(type ${target} TYPE)
-    if(type STREQUAL "EXECUTABLE" OR target STREQUAL "snake_ddqn_torch_pch")
-      target_compile_options(${target} PRIVATE -O0)
-    endif()
-  endforeach()
+  set_source_files_properties(
+    src/common/config_reader.cpp src/common/cli.cpp
+    src/sim/snake_config.cpp src/sim/terrain.cpp src/sim/camera.cpp
+    src/rl/task/task_config.cpp src/rl/training/run_config.cpp src/rl/training/agent_config.cpp
+    src/rl/navigation/navigation_config.cpp
+    PROPERTIES COMPILE_OPTIONS -O0)
 endif()
