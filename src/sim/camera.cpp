@@ -69,10 +69,27 @@ void CameraConfig::validate() const
                       doubleToYamlText(near) + " m)");
   mount.validate();
   plant.validate();
+  if (intrinsics)
+  {
+    struct Value
+    {
+      const char* key;
+      double value;
+      bool positive;  ///< a focal length
+    };
+    const CameraIntrinsics& k = *intrinsics;
+    for (const Value& v : { Value{ "fx", k.fx, true }, Value{ "fy", k.fy, true }, Value{ "cx", k.cx, false },
+                            Value{ "cy", k.cy, false } })
+      if (!std::isfinite(v.value) || (v.positive && !(v.value > 0.0)))
+        throw ConfigError(std::string("camera: key 'intrinsics.") + v.key + "': value '" + doubleToYamlText(v.value) +
+                          "' is invalid: expected a finite number" + (v.positive ? " above 0" : "") + " [px]");
+  }
 }
 
 CameraIntrinsics cameraIntrinsics(const CameraConfig& camera)
 {
+  if (camera.intrinsics)
+    return *camera.intrinsics;
   const double f = camera.width / 2.0 / std::tan(camera.horizontal_fov * kPi / 360.0);
   return CameraIntrinsics{ f, f, camera.width / 2.0 - 0.5, camera.height / 2.0 - 0.5 };
 }

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,14 @@ struct PlantConfig
   void validate() const;
 };
 
+/// The pinhole model of a camera in ROS's CameraInfo convention: pixel (u, v) = (column, row), the centre of
+/// pixel (0, 0) at (0, 0); a point at (x, y, z) in the optical frame (REP 103: z forward, x right, y down)
+/// appears at u = fx x / z + cx, v = fy y / z + cy.
+struct CameraIntrinsics
+{
+  double fx, fy, cx, cy;  ///< [px]
+};
+
 /// config/camera.yaml: {enabled, width, height, horizontal_fov, near, far, mount: {...}, plant: {...}}; absent
 /// keys keep these defaults (a small wide-angle module on a snake's head, rendered once per action).
 struct CameraConfig
@@ -46,19 +55,18 @@ struct CameraConfig
   double far = 4.0;             ///< farther surfaces are not seen: depth +infinity, label kLabelNone [m]
   CameraMountConfig mount;
   PlantConfig plant;
+  /// A device's own pinhole model (its CameraInfo's K), which cameraIntrinsics then returns instead of the
+  /// symmetric one of width and horizontal_fov: a real camera's fx, fy and principal point differ from it. No
+  /// key of camera.yaml; the simulator never sets it. fx, fy > 0 and all finite (validate).
+  std::optional<CameraIntrinsics> intrinsics;
 
   /// Throws ConfigError "camera: key '<key>': value '<v>' is invalid: expected ..." for a field out of its
   /// table's range or near >= far.
   void validate() const;
 };
 
-/// The pinhole model of a camera in ROS's CameraInfo convention: pixel (u, v) = (column, row), the centre of
-/// pixel (0, 0) at (0, 0); a point at (x, y, z) in the optical frame (REP 103: z forward, x right, y down)
-/// appears at u = fx x / z + cx, v = fy y / z + cy.
-struct CameraIntrinsics
-{
-  double fx, fy, cx, cy;  ///< [px]
-};
+/// camera.intrinsics if set, else the symmetric model: fx = fy = width / 2 / tan(horizontal_fov / 2), the
+/// principal point at the image's centre.
 CameraIntrinsics cameraIntrinsics(const CameraConfig& camera);
 
 /// The optical frame on the head link: its origin at the mount [m] and its rotation, the optical axes (x right,
