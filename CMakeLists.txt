@@ -49,11 +49,12 @@ add_message_files(FILES
   SnakeState.msg
   RobotControllerStatus.msg
   EvaluationReport.msg
+  GoalDetectionStamped.msg
 )
 add_service_files(FILES
   ResetEpisode.srv
 )
-generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
 
 # The exported headers include yaml-cpp (common), Bullet and Eigen (sim) and torch (agent): a package that
 # uses them gets their include directories and libraries through these DEPENDS (<NAME>_INCLUDE_DIRS and
@@ -219,6 +220,9 @@ if(TARGET snake_ddqn_agent)
     src/ros/snake_display.cpp
     src/ros/navigation_messages.cpp
     src/ros/camera_messages.cpp
+    src/ros/perception_messages.cpp
+    src/ros/goal_detector_params.cpp
+    src/ros/goal_detector_node.cpp
     src/ros/training_node.cpp
     src/ros/evaluation_node.cpp
     src/ros/node_policy.cpp
@@ -254,12 +258,18 @@ if(TARGET snake_ddqn_agent)
   target_link_libraries(snake_robot_sim snake_ddqn_ros_robot)
   target_compile_options(snake_robot_sim PRIVATE ${SNAKE_DDQN_WARNINGS})
 
+  # The goal found in any camera's Image + CameraInfo and depth image, published as snake_ddqn/GoalDetection.
+  add_executable(goal_detector_node src/ros/goal_detector_main.cpp)
+  target_link_libraries(goal_detector_node snake_ddqn_ros)
+  target_compile_options(goal_detector_node PRIVATE ${SNAKE_DDQN_WARNINGS})
+
   # Prints the snake's URDF for robot_description (the launch files run it).
   add_executable(snake_urdf src/ros/snake_urdf_main.cpp)
   target_link_libraries(snake_urdf snake_ddqn_ros)
   target_compile_options(snake_urdf PRIVATE ${SNAKE_DDQN_WARNINGS})
 
   install(TARGETS snake_ddqn_ros snake_ddqn_ros_robot train_node evaluate_node snake_urdf snake_controller snake_robot_sim
+    goal_detector_node
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -428,6 +438,15 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(test_camera_messages test/ros/test_camera_messages.cpp)
     target_link_libraries(test_camera_messages snake_ddqn_ros GTest::gtest_main)
     target_compile_options(test_camera_messages PRIVATE ${SNAKE_DDQN_WARNINGS})
+    # Image + CameraInfo -> the detector's frame and camera, the detection message; the node's parameters and
+    # its pairing of colour and depth by stamp.
+    catkin_add_gtest(test_perception_messages test/ros/test_perception_messages.cpp)
+    target_link_libraries(test_perception_messages snake_ddqn_ros GTest::gtest_main)
+    target_compile_options(test_perception_messages PRIVATE ${SNAKE_DDQN_WARNINGS})
+    catkin_add_gtest(test_goal_detector_node test/ros/test_goal_detector_node.cpp)
+    target_link_libraries(test_goal_detector_node snake_ddqn_ros GTest::gtest_main)
+    target_compile_definitions(test_goal_detector_node PRIVATE ${SNAKE_DDQN_TEST_DEFS})
+    target_compile_options(test_goal_detector_node PRIVATE ${SNAKE_DDQN_WARNINGS})
 
     catkin_add_gtest(test_display_timing test/ros/test_display_timing.cpp)
     target_link_libraries(test_display_timing snake_ddqn_ros GTest::gtest_main)
