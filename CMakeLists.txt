@@ -466,12 +466,15 @@ if(CATKIN_ENABLE_TESTING)
     # /clock from the simulation (use_sim_time:=true), one clock source only.
     add_rostest(test/ros/sim_clock.test DEPENDENCIES evaluate_node snake_urdf)
     add_rostest(test/ros/camera.test DEPENDENCIES evaluate_node snake_urdf)
+    # goal_detector_node on the simulated camera: a detection per frame, the true bearing and range.
+    add_rostest(test/ros/goal_detector.test DEPENDENCIES evaluate_node snake_urdf goal_detector_node)
     # ~pause, ~save_checkpoint and the latched evaluation/summary.
     add_rostest(test/ros/run_control.test DEPENDENCIES train_node evaluate_node)
     # Every launch file parses, and its nodes and included files exist, with its defaults.
     find_package(roslaunch REQUIRED)
-    foreach(launch_file train evaluate evaluate_all view)
-      roslaunch_add_file_check(launch/${launch_file}.launch DEPENDENCIES train_node evaluate_node snake_urdf)
+    foreach(launch_file train evaluate evaluate_all view goal_detector)
+      roslaunch_add_file_check(launch/${launch_file}.launch DEPENDENCIES train_node evaluate_node snake_urdf
+                               goal_detector_node)
     endforeach()
   endif()
 

@@ -4,6 +4,7 @@
        roslaunch snake_ddqn evaluate.launch terrain:=wooden
        roslaunch snake_ddqn evaluate.launch policy:=heuristic episodes:=10 real_time_factor:=1.0
        roslaunch snake_ddqn evaluate.launch task:=obstacles map:=wall_gap real_time_factor:=1.0
+       roslaunch snake_ddqn evaluate.launch overrides:=$(rospack find snake_ddqn)/config/camera_on.yaml goal_detector:=true real_time_factor:=1.0
      Included with a namespace by evaluate_all.launch (topics and the node move into it). -->
 <launch>
   <!-- An argument left empty leaves its parameter unset: the node's default applies (the config structs'
@@ -30,6 +31,7 @@
   <arg name="use_sim_time" default="false" doc="true: set /use_sim_time and let this evaluation publish /clock, the simulated time summed over episodes"/>
   <arg name="publish_clock" default="$(arg use_sim_time)" doc="the node publishes /clock (one clock source per ROS master)"/>
   <arg name="output" default="screen" doc="roslaunch output of the node: screen or log"/>
+  <arg name="goal_detector" default="false" doc="true: goal_detector_node beside the simulated camera (switch the camera on in overrides, e.g. config/camera_on.yaml), the goal it sees on snake/goal_detection"/>
   <arg name="machine" default="" doc="roslaunch &lt;machine&gt; to run this launch file's nodes on (declared in another launch file given on the same command line, as scripts/run.sh --machines does); empty: this machine"/>
 
   <!-- ROS 1 has no authentication: by default the node is reachable from this machine only (it advertises
@@ -66,4 +68,11 @@
     <param if="$(eval arg('publish_rate') != '')" name="publish_rate" type="double" value="$(arg publish_rate)"/>
     <param if="$(eval arg('real_time_factor') != '')" name="real_time_factor" type="double" value="$(arg real_time_factor)"/>
   </node>
+  <!-- The detector reads the camera's mount from the same files as the node and snake_urdf. -->
+  <include if="$(arg goal_detector)" file="$(find snake_ddqn)/launch/goal_detector.launch">
+    <arg name="camera_overrides" value="$(arg config) $(find snake_ddqn)/config/tasks/$(arg task).yaml $(arg overrides)"/>
+    <arg name="output" value="$(arg output)"/>
+    <arg name="machine" value="$(arg machine)"/>
+    <arg name="ros_hostname" value="$(arg ros_hostname)"/>
+  </include>
 </launch>

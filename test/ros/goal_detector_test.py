@@ -1,0 +1,158 @@
+#!/usr/bin/env python3
+"""rostest checker of goal_detector_node beside the simulated camera (goal_detector.test): one detection per
+image with the image's header, and its bearing and range against the ground truth: the goal of snake/state seen
+from the head's full pose on TF (odom -> base_link), in the head frame as the detection's contract says."""
+import bisect
+import math
+import os
+import shutil
+import sys
+import tempfile
+import time
+import unittest
+
+import rospy
+import rostest
+from sensor_msgs.msg import Image
+from tf2_msgs.msg import TFMessage
+
+from snake_ddqn.msg import EpisodeResult, GoalDetectionStamped, SnakeState
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from node_runner import ChildProcess, Collector  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+# Three episodes of the heuristic from seed 3's starts: 5 frames with the plant in view, 3 out of view (seed 0's:
+# 3 in view, one of them with the head rolled 85 deg; seeds 1, 2 and 4: none or one).
+EPISODES, SEED = 3, 3
+MOUNT_X = 0.05  # [m] config/camera.yaml: the camera on the head's front face, no pitch
+# The plant's silhouette's centroid above the ground [m]: config/camera.yaml's plant (radius 0.06, height 0.3) is a
+# 0.24 m x 0.12 m stem (area 0.0288 m^2, centroid 0.12) under a half disc (0.00565 m^2, centroid 0.24 + 4 r / 3 pi).
+PLANT_CENTROID_Z = (0.0288 * 0.12 + 0.00565 * (0.24 + 4 * 0.06 / (3 * math.pi))) / (0.0288 + 0.00565)
+HALF_FOV_DEG = (50.0, 41.8)  # config/camera.yaml: 100 deg across 160 px, so 83.6 deg up 120 px
+FAR = 4.0                    # [m] config/camera.yaml
+# The plant must be seen when its centroid is inside the view by 10 deg (more than its half width, 1.7 deg at
+# the nearest goal, 2 m, and its half height) and nearer than far by 0.5 m; it cannot be when outside by 10 deg
+# or beyond far by 0.3 m (no pixel of it reaches that far).
+IN_VIEW_MARGIN_DEG, SURE_NEAR, SURE_FAR = 10.0, FAR - 0.5, FAR + 0.3
+# Tolerances (docs/vision.md): the detector's own error on rendered frames is <= 0.42 deg and +1.2 cm
+# (test_goal_detector) and a pixel 0.85 deg; the head rolls in the gait (up to 85 deg on the default terrain),
+# and then the plant lies across the image and its centroid's bearing in the head frame depends on which height
+# it shows, which the ground truth takes as the silhouette's centroid: 0.05 m off at 2.4 m and a roll of 90 deg
+# is 1.2 deg. The pose is the one the simulator published at the frame's physics step.
+BEARING_TOLERANCE_DEG = 2.0
+RANGE_TOLERANCE = 0.05   # [m] + RANGE_TOLERANCE_FRACTION x range
+RANGE_TOLERANCE_FRACTION = 0.03
+STATE_MAX_GAP = 0.05     # [s] a frame's ground truth is a snake/state at most this far from it in time
+
+
+def rotate_inverse(q, v):
+    """v rotated by the inverse of the unit quaternion q = (x, y, z, w): a world vector in the body's frame."""
+    x, y, z, w = -q[0], -q[1], -q[2], q[3]
+    ux = (y * v[2] - z * v[1], z * v[0] - x * v[2], x * v[1] - y * v[0])
+    uux = (y * ux[2] - z * ux[1], z * ux[0] - x * ux[2], x * ux[1] - y * ux[0])
+    return tuple(v[i] + 2 * w * ux[i] + 2 * uux[i] for i in range(3))
+
+
+def ground_truth(goal, head):
+    """The plant's centroid at `goal` seen from the camera on `head` (a TransformStamped odom -> base_link):
+    (bearing [rad] and horizontal range [m] in the head frame's x-y plane, the centroid's angles off the optical
+    axis across and up the image [deg])."""
+    t, r = head.transform.translation, head.transform.rotation
+    p = rotate_inverse((r.x, r.y, r.z, r.w), (goal.x - t.x, goal.y - t.y, PLANT_CENTROID_Z - t.z))
+    forward, left, up = p[0] - MOUNT_X, p[1], p[2]
+    return (math.atan2(left, forward), math.hypot(forward, left),
+            math.degrees(math.atan2(left, forward)), math.degrees(math.atan2(up, forward)))
+
+
+class GoalDetectorTest(unittest.TestCase):
+    def test_a_detection_per_frame_with_the_true_bearing_and_range(self):
+        tmp = tempfile.mkdtemp(prefix='snake_ddqn_goal_detector_test_')
+        images = Collector('/snake/camera/image_raw', Image)
+        detections = Collector('/snake/goal_detection', GoalDetectionStamped)
+        states = Collector('/snake/state', SnakeState)
+        tf = Collector('/tf', TFMessage)
+        episodes = Collector('/evaluation/episode', EpisodeResult)  # the node waits for it (goal_detector.yaml)
+        started = time.time()
+        launch = ChildProcess(['roslaunch', 'snake_ddqn', 'evaluate.launch', 'goal_detector:=true',
+                               'policy:=heuristic', 'episodes:=%d' % EPISODES, 'seed:=%d' % SEED,
+                               'real_time_factor:=1.0', 'output_dir:=' + tmp, 'overrides:=' + os.path.join(HERE, 'goal_detector.yaml')])
+        code = launch.wait(timeout=100)
+        self.assertEqual(code, 0, launch.output)
+        time.sleep(0.5)  # the last detection in flight
+        rospy.loginfo('goal_detector_test: the launch took %.1f s', time.time() - started)
+        self.assertIn('goal_detector_node', launch.output)
+
+        got = detections.snapshot()
+        frames = {m.header.stamp.to_nsec(): m for m in images.snapshot()}
+        self.assertGreaterEqual(len(frames), 2 * EPISODES, launch.output)
+        self.assertTrue(got, launch.output)
+        by_stamp = {}
+        for d in got:
+            stamp = d.header.stamp.to_nsec()
+            self.assertIn(stamp, frames, 'a detection stamped %d, no image' % stamp)
+            self.assertNotIn(stamp, by_stamp, 'two detections of the image stamped %d' % stamp)
+            self.assertEqual(d.header.frame_id, frames[stamp].header.frame_id)
+            by_stamp[stamp] = d
+        # A detection for every image since the detector's first (it may have missed the first while connecting).
+        first = min(by_stamp)
+        missing = [s for s in frames if s >= first and s not in by_stamp]
+        self.assertEqual(missing, [], 'images without a detection')
+        self.assertGreaterEqual(len(by_stamp), len(frames) - 3, 'the detector connected late')
+
+        # The head's pose with each state: the simulator sends both with the same stamp at a physics step.
+        heads = {t.header.stamp.to_nsec(): t for m in tf.snapshot() for t in m.transforms
+                 if t.child_frame_id == 'base_link'}
+        state_list = sorted(states.snapshot(), key=lambda m: m.header.stamp.to_nsec())
+        state_stamps = [m.header.stamp.to_nsec() for m in state_list]
+        in_view, out_of_view = [], []
+        for stamp, d in sorted(by_stamp.items()):
+            i = bisect.bisect_left(state_stamps, stamp)
+            before = state_list[i - 1] if i > 0 else None
+            after = state_list[i] if i < len(state_list) else None
+            if before is None or after is None or (before.goal.x, before.goal.y) != (after.goal.x, after.goal.y):
+                continue  # an episode's first or last frame: the reset lies between its states
+            state = min((before, after), key=lambda m: abs(m.header.stamp.to_nsec() - stamp))
+            head = heads.get(state.header.stamp.to_nsec())
+            if head is None or abs(state.header.stamp.to_nsec() - stamp) > STATE_MAX_GAP * 1e9:
+                continue
+            bearing, distance, across, up = ground_truth(state.goal, head)
+            if (abs(across) < HALF_FOV_DEG[0] - IN_VIEW_MARGIN_DEG and abs(up) < HALF_FOV_DEG[1] - IN_VIEW_MARGIN_DEG
+                    and distance < SURE_NEAR):
+                in_view.append((d, bearing, distance))
+            elif (abs(across) > HALF_FOV_DEG[0] + IN_VIEW_MARGIN_DEG or abs(up) > HALF_FOV_DEG[1] + IN_VIEW_MARGIN_DEG
+                  or distance > SURE_FAR):
+                out_of_view.append((d, bearing, distance))
+        rospy.loginfo('goal_detector_test: %d frames, %d detections, %d with the plant in view, %d out of view; '
+                      '(bearing error [deg], range error [m], true bearing [deg], true range [m]): %s',
+                      len(frames), len(got), len(in_view), len(out_of_view),
+                      ', '.join('(%+.2f, %+.3f, %+.1f, %.2f)' % (math.degrees(d.bearing - b), d.range - r,
+                                                                 math.degrees(b), r) for d, b, r in in_view))
+        for d, bearing, distance in in_view:
+            self.assertTrue(d.visible, 'the plant %.2f m away at %.1f deg not seen' % (distance, math.degrees(bearing)))
+            self.assertLess(abs(math.degrees(d.bearing - bearing)), BEARING_TOLERANCE_DEG, (d, bearing))
+            self.assertLess(abs(d.range - distance), RANGE_TOLERANCE + RANGE_TOLERANCE_FRACTION * distance,
+                            (d, distance))
+            self.assertGreater(d.confidence, 0.0)
+            self.assertGreater(d.box.width * d.box.height, 0)
+        for d, bearing, distance in out_of_view:
+            self.assertFalse(d.visible, (d, bearing, distance))
+            self.assertTrue(math.isnan(d.bearing) and math.isnan(d.range), d)
+        self.assertGreaterEqual(len(in_view), 3, 'too few frames with the plant in view to test')
+        for c in (images, detections, states, tf, episodes):
+            c.close()
+        shutil.rmtree(tmp, ignore_errors=True)
+
+    def test_an_unknown_detector_is_refused_by_name(self):
+        node = ChildProcess(['rosrun', 'snake_ddqn', 'goal_detector_node', '__name:=bad_goal_detector',
+                             '_detector:=learned'])
+        code = node.wait(timeout=30)
+        self.assertEqual(code, 2, node.output)  # kExitBadInput
+        self.assertIn("rosparam /bad_goal_detector: key 'detector'", node.output)
+        self.assertIn('learned', node.output)
+        self.assertIn('colour', node.output)
+
+
+if __name__ == '__main__':
+    rospy.init_node('goal_detector_test', anonymous=True)
+    rostest.rosrun('snake_ddqn', 'goal_detector', GoalDetectorTest)
