@@ -13,7 +13,7 @@ import unittest
 
 import rospy
 import rostest
-from sensor_msgs.msg import Image
+from sensor_msgs.msg import CameraInfo, Image
 from tf2_msgs.msg import TFMessage
 
 from snake_ddqn.msg import EpisodeResult, GoalDetectionStamped, SnakeState
@@ -39,11 +39,12 @@ IN_VIEW_MARGIN_DEG, SURE_NEAR, SURE_FAR = 10.0, FAR - 0.5, FAR + 0.3
 # (test_goal_detector) and a pixel 0.85 deg; the head rolls in the gait (up to 85 deg on the default terrain),
 # and then the plant lies across the image and its centroid's bearing in the head frame depends on which height
 # it shows, which the ground truth takes as the silhouette's centroid: 0.05 m off at 2.4 m and a roll of 90 deg
-# is 1.2 deg. The pose is the one the simulator published at the frame's physics step.
+# is 1.2 deg. The pose is the one the simulator published at the frame's physics step (not the next one: 8 ms
+# later a rolling head had turned the plant's bearing by 2 deg).
 BEARING_TOLERANCE_DEG = 2.0
 RANGE_TOLERANCE = 0.05   # [m] + RANGE_TOLERANCE_FRACTION x range
 RANGE_TOLERANCE_FRACTION = 0.03
-STATE_MAX_GAP = 0.05     # [s] a frame's ground truth is a snake/state at most this far from it in time
+STATE_MAX_GAP = 0.003    # [s wall] a frame's ground truth is the snake/state at most this long before it
 
 
 def rotate_inverse(q, v):
@@ -112,9 +113,11 @@ class GoalDetectorTest(unittest.TestCase):
             after = state_list[i] if i < len(state_list) else None
             if before is None or after is None or (before.goal.x, before.goal.y) != (after.goal.x, after.goal.y):
                 continue  # an episode's first or last frame: the reset lies between its states
-            state = min((before, after), key=lambda m: abs(m.header.stamp.to_nsec() - stamp))
+            # The state of the frame's own physics step: published just before the frame (0.3-0.5 ms of wall time
+            # here); a step later or earlier is 8 ms away, and a rolling head turns by degrees in it.
+            state = before
             head = heads.get(state.header.stamp.to_nsec())
-            if head is None or abs(state.header.stamp.to_nsec() - stamp) > STATE_MAX_GAP * 1e9:
+            if head is None or stamp - state.header.stamp.to_nsec() > STATE_MAX_GAP * 1e9:
                 continue
             bearing, distance, across, up = ground_truth(state.goal, head)
             if (abs(across) < HALF_FOV_DEG[0] - IN_VIEW_MARGIN_DEG and abs(up) < HALF_FOV_DEG[1] - IN_VIEW_MARGIN_DEG
@@ -142,6 +145,66 @@ class GoalDetectorTest(unittest.TestCase):
         for c in (images, detections, states, tf, episodes):
             c.close()
         shutil.rmtree(tmp, ignore_errors=True)
+
+    def test_a_real_cameras_messages_on_remapped_topics(self):
+        """goal_detector.launch on a device's topics: bgr8, depth in 16UC1 millimetres, a principal point off the
+        image's centre; a mono8 image is refused (no detection) with an error naming its encoding."""
+        width, height, fx, cx, cy = 64, 48, 40.0, 30.0, 20.0  # the centre would be (31.5, 23.5)
+        colour_pub = rospy.Publisher('/fake/color/image_raw', Image, queue_size=10)
+        info_pub = rospy.Publisher('/fake/color/camera_info', CameraInfo, queue_size=10)
+        depth_pub = rospy.Publisher('/fake/depth/image_raw', Image, queue_size=10)
+        detections = Collector('/fake/goal_detection', GoalDetectionStamped)
+        launch = ChildProcess(['roslaunch', 'snake_ddqn', 'goal_detector.launch', 'image:=/fake/color/image_raw',
+                               'depth_image:=/fake/depth/image_raw', 'detections:=/fake/goal_detection'])
+        try:
+            deadline = time.time() + 30.0
+            while time.time() < deadline and min(p.get_num_connections() for p in
+                                                 (colour_pub, info_pub, depth_pub)) == 0:
+                time.sleep(0.1)
+            time.sleep(0.5)  # the node's subscriptions to its publishers complete
+            # The plant's green (b, g, r) on columns 40-43, rows 18-21, 2000 mm away; the rest grey at 0 (no reading).
+            colour = bytearray(b'\x50\x50\x50' * width * height)
+            depth = bytearray(2 * width * height)
+            for row in range(18, 22):
+                for column in range(40, 44):
+                    colour[3 * (row * width + column):3 * (row * width + column) + 3] = b'\x28\xc8\x14'
+                    depth[2 * (row * width + column):2 * (row * width + column) + 2] = (2000).to_bytes(2, 'little')
+            stamps = [rospy.Time(100 + i) for i in range(4)]
+            for i, stamp in enumerate(stamps):
+                header = rospy.Header(stamp=stamp, frame_id='fake_color_optical_frame')
+                mono = i == len(stamps) - 1
+                image = Image(header=header, height=height, width=width, encoding='mono8' if mono else 'bgr8',
+                              step=(1 if mono else 3) * width, data=bytes(colour[:width * height] if mono else colour))
+                info = CameraInfo(header=header, height=height, width=width, distortion_model='plumb_bob',
+                                  D=[0.0] * 5, K=[fx, 0, cx, 0, fx, cy, 0, 0, 1])
+                depth_image = Image(header=header, height=height, width=width, encoding='16UC1', step=2 * width,
+                                    data=bytes(depth))
+                depth_pub.publish(depth_image)  # before its colour image: the pairing takes either order
+                colour_pub.publish(image)
+                info_pub.publish(info)
+                time.sleep(0.2)
+            detections.wait_for(len(stamps) - 1, 10.0)
+            time.sleep(0.5)  # no detection of the mono8 image is on its way
+        finally:
+            launch.interrupt()
+            launch.wait(timeout=30)
+        got = detections.snapshot()
+        self.assertEqual([d.header.stamp for d in got], stamps[:-1], launch.output)
+        # Hand-computed: the centroid (41.5, 19.5) is 11.5 px right of cx: bearing -atan(11.5 / 40) (the
+        # symmetric model's centre 31.5 would give -atan(10 / 40)); range: the median of 2 m x hypot(1, (u - cx)
+        # / fx) over the 16 pixels (4 a column, columns 10..13 px right of cx) is the mean of columns 41 and 42's,
+        # plus the plant's radius 0.06 m.
+        expected_range = (math.hypot(1, 11 / fx) + math.hypot(1, 12 / fx)) + 0.06
+        for d in got:
+            self.assertEqual(d.header.frame_id, 'fake_color_optical_frame')
+            self.assertTrue(d.visible)
+            self.assertAlmostEqual(d.bearing, -math.atan(11.5 / fx), places=9)
+            self.assertAlmostEqual(d.range, expected_range, places=5)
+            self.assertEqual((d.box.x_offset, d.box.y_offset, d.box.width, d.box.height), (40, 18, 4, 4))
+        self.assertIn("colour image: encoding 'mono8': expected rgb8 or bgr8", launch.output)
+        detections.close()
+        for p in (colour_pub, info_pub, depth_pub):
+            p.unregister()
 
     def test_an_unknown_detector_is_refused_by_name(self):
         node = ChildProcess(['rosrun', 'snake_ddqn', 'goal_detector_node', '__name:=bad_goal_detector',
