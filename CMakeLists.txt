@@ -96,6 +96,7 @@ add_library(snake_ddqn_sim
   src/sim/snake_world.cpp
   src/sim/momentum_correction.cpp
   src/sim/camera.cpp
+  src/sim/camera_appearance.cpp
   src/sim/camera_renderer.cpp
   src/sim/world_camera.cpp
   src/sim/snake_simulator.cpp
@@ -140,6 +141,9 @@ add_library(snake_ddqn_rl
   src/rl/navigation/navigator.cpp
   src/rl/perception/goal_detector.cpp
   src/rl/perception/colour_goal_detector.cpp
+  src/rl/perception/detector_dataset.cpp
+  src/rl/perception/detector_scenes.cpp
+  src/rl/perception/detector_accuracy.cpp
 )
 target_link_libraries(snake_ddqn_rl PUBLIC snake_ddqn_sim)
 target_compile_options(snake_ddqn_rl PRIVATE ${SNAKE_DDQN_WARNINGS})
@@ -160,6 +164,7 @@ add_library(snake_ddqn_agent
   src/agent/training_state.cpp
   src/agent/trainer.cpp
   src/agent/trainer_checkpoint.cpp
+  src/agent/perception/learned_goal_detector.cpp
 )
 target_include_directories(snake_ddqn_agent PUBLIC include ${TORCH_INCLUDE_DIRS})
 target_link_libraries(snake_ddqn_agent PUBLIC snake_ddqn_rl ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
@@ -321,9 +326,21 @@ target_link_libraries(snake_export_policy snake_ddqn_agent)
 target_compile_definitions(snake_export_policy PRIVATE SNAKE_DDQN_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 target_compile_options(snake_export_policy PRIVATE ${SNAKE_DDQN_WARNINGS})
 
+# The goal detectors' tools: data sets of rendered frames, the learned detector's training and the accuracy
+# report of either detector (docs/vision.md).
+add_executable(snake_detector_data src/tools/snake_detector_data.cpp)
+target_link_libraries(snake_detector_data snake_ddqn_rl)
+target_compile_options(snake_detector_data PRIVATE ${SNAKE_DDQN_WARNINGS})
+add_executable(snake_detector_train src/tools/snake_detector_train.cpp)
+target_link_libraries(snake_detector_train snake_ddqn_agent)
+target_compile_options(snake_detector_train PRIVATE ${SNAKE_DDQN_WARNINGS})
+add_executable(snake_detector_report src/tools/snake_detector_report.cpp)
+target_link_libraries(snake_detector_report snake_ddqn_agent)
+target_compile_options(snake_detector_report PRIVATE ${SNAKE_DDQN_WARNINGS})
+
 # ---------------------------------------------------------------------------------------------------------
 install(TARGETS snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent snake_probe terrain_sweep
-  snake_export_policy
+  snake_export_policy snake_detector_data snake_detector_train snake_detector_report
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -379,14 +396,14 @@ if(CATKIN_ENABLE_TESTING)
           test_training_log test_run_config test_cli test_terrain_sweep test_terrain_randomisation
           test_obstacle_observation test_obstacle_layouts test_obstacle_task test_observation_builder
           test_robot_controller test_occupancy_grid test_global_planner test_navigator test_camera
-          test_goal_detector)
+          test_goal_detector test_detector_dataset)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
     target_link_libraries(${core_test} snake_ddqn_rl GTest::gtest_main)
     target_compile_definitions(${core_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})
     target_compile_options(${core_test} PRIVATE ${SNAKE_DDQN_WARNINGS})
   endforeach()
   foreach(agent_test test_ddqn_agent test_checkpoint test_trainer test_trainer_overlap test_shipped_model
-          test_reference_run)
+          test_reference_run test_learned_goal_detector)
     catkin_add_gtest(${agent_test} test/${agent_test}.cpp)
     target_link_libraries(${agent_test} snake_ddqn_agent GTest::gtest_main)
     target_compile_definitions(${agent_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})

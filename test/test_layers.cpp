@@ -1,6 +1,7 @@
 // The layers of the tree (docs/architecture.md): every header and source sits in a layer folder, includes
 // only its own layer and the ones below it, ROS only in ros/, libtorch only in agent/; rl/navigation and
-// rl/perception (the goal detectors' interface and the classical detector) include no other rl sub-folder.
+// rl/perception (the goal detectors' interface, the classical detector, the detectors' data sets and accuracy)
+// include no other rl sub-folder; the learned detector's headers (agent/perception) are torch-free.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -160,7 +161,23 @@ TEST(Layers, NavigationIncludesNoOtherRlSubfolder)
 
 TEST(Layers, PerceptionIncludesNoOtherRlSubfolder)
 {
-  expectSubfolderIncludesOnly("perception", perceptionMayInclude, 4);  // two headers, two sources
+  expectSubfolderIncludesOnly("perception", perceptionMayInclude, 10);  // five headers, five sources
+}
+
+// The learned goal detector's headers (agent/perception) are torch-free (a pimpl): the detector node in ros/
+// and the tools include them without parsing torch.h.
+TEST(Layers, LearnedDetectorHeadersAreTorchFree)
+{
+  int headers = 0;
+  for (const SourceFile& file : layeredFiles())
+  {
+    if (file.path.rfind("include/snake_ddqn/agent/perception/", 0) != 0)
+      continue;
+    ++headers;
+    for (const std::string& header : includes(file.path))
+      EXPECT_FALSE(isTorchHeader(header)) << file.path << " includes " << header;
+  }
+  EXPECT_GE(headers, 1);
 }
 
 // The checks above must be able to fail: a hand-made violation of each rule is recognised.

@@ -9,16 +9,14 @@ namespace snake_ddqn
 namespace
 {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-// Shading: ambient light plus one distant light from above and to the side, so that a box's faces differ.
-constexpr double kAmbient = 0.45;
-constexpr double kDiffuse = 0.55;
-
 double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 Vec3 sub(const Vec3& a, const Vec3& b) { return { a[0] - b[0], a[1] - b[1], a[2] - b[2] }; }
 
-Vec3 lightDirection()
+// Shading: ambient light plus one distant light (by default from above and to the side, so that a box's faces
+// differ).
+Vec3 lightDirection(const CameraAppearance& appearance)
 {
-  const Vec3 l{ 0.4, 0.25, 0.88 };
+  const Vec3 l = appearance.light_direction;
   const double n = std::sqrt(dot(l, l));
   return { l[0] / n, l[1] / n, l[2] / n };
 }
@@ -127,15 +125,56 @@ struct HitBuffer
   std::vector<double> depth;  ///< [m], +infinity: none
   std::vector<std::uint16_t> label;
   std::vector<Colour> colour;  ///< shaded
+  double ambient = 0.0, diffuse = 0.0;  ///< [1]
 
   void take(std::size_t i, double t, const Material& m, const Vec3& normal, const Vec3& light)
   {
-    const double shade = kAmbient + kDiffuse * std::max(0.0, dot(normal, light));
+    take(i, t, m.label, m.colour, normal, light);
+  }
+  void take(std::size_t i, double t, std::uint16_t material_label, const Colour& material_colour,
+            const Vec3& normal, const Vec3& light)
+  {
+    const double shade = ambient + diffuse * std::max(0.0, dot(normal, light));
     depth[i] = t;
-    label[i] = m.label;
-    colour[i] = Colour{ m.colour.r * shade, m.colour.g * shade, m.colour.b * shade };
+    label[i] = material_label;
+    colour[i] = Colour{ material_colour.r * shade, material_colour.g * shade, material_colour.b * shade };
   }
 };
+
+/// A small integer hash of a ground square (x, y) to [0, 1): the same square gets the same shade on every CPU.
+double squareHash(long long x, long long y)
+{
+  std::uint64_t h = static_cast<std::uint64_t>(x) * 0x9E3779B97F4A7C15ull ^
+                    static_cast<std::uint64_t>(y) * 0xC2B2AE3D27D4EB4Full;
+  h ^= h >> 29;
+  h *= 0xBF58476D1CE4E5B9ull;
+  h ^= h >> 32;
+  return static_cast<double>(h >> 11) / 9007199254740992.0;  // 2^53
+}
+
+/// The ground's colour at the world point (x, y) [m].
+Colour groundColour(const CameraAppearance& appearance, double x, double y)
+{
+  const Colour& a = appearance.ground;
+  const Colour& b = appearance.ground_alternate;
+  const long long ix = static_cast<long long>(std::floor(x / appearance.ground_tile));
+  const long long iy = static_cast<long long>(std::floor(y / appearance.ground_tile));
+  switch (appearance.ground_pattern)
+  {
+    case GroundPattern::PLAIN:
+      return a;
+    case GroundPattern::CHECKER:
+      return ((ix + iy) % 2 == 0) ? a : b;
+    case GroundPattern::STRIPES:
+      return (ix % 2 == 0) ? a : b;
+    case GroundPattern::MOTTLED:
+    {
+      const double w = squareHash(ix, iy);
+      return Colour{ a.r + w * (b.r - a.r), a.g + w * (b.g - a.g), a.b + w * (b.b - a.b) };
+    }
+  }
+  return a;
+}
 
 std::uint8_t toByte(double c)
 {
@@ -161,18 +200,22 @@ void eachPixel(const Rays& rays, const PixelRect& rect, const Vec3& fl, const Ve
   }
 }
 
-void renderGround(const Rays& rays, const Vec3& eye, const Material& ground, const Vec3& light, HitBuffer& hits)
+void renderGround(const Rays& rays, const Vec3& eye, const CameraAppearance& appearance, const Vec3& light,
+                  HitBuffer& hits)
 {
   if (!(eye[2] > 0.0))
     return;  // seen from above only
   const PixelRect all{ 0, rays.width - 1, 0, rays.height - 1 };
   const Vec3 up{ 0.0, 0.0, 1.0 };
+  const bool plain = appearance.ground_pattern == GroundPattern::PLAIN;
   eachPixel(rays, all, rays.forward, rays.right, rays.down, [&](std::size_t i, const Vec3& d) {
     if (d[2] < 0.0)
     {
       const double t = -eye[2] / d[2];
       if (t < hits.depth[i])
-        hits.take(i, t, ground, up, light);
+        hits.take(i, t, kLabelGround,
+                  plain ? appearance.ground : groundColour(appearance, eye[0] + t * d[0], eye[1] + t * d[1]), up,
+                  light);
     }
   });
 }
@@ -300,8 +343,9 @@ void renderSphere(const Rays& rays, const Vec3& eye, const SceneSphere& sphere, 
 }  // namespace
 
 void renderCameraScene(const CameraConfig& camera, const CameraPose& pose, const CameraScene& scene,
-                       CameraFrame& frame)
+                       CameraFrame& frame, const CameraAppearance& appearance)
 {
+  appearance.validate();
   Rays rays;
   rays.k = cameraIntrinsics(camera);
   rays.width = camera.width;
@@ -320,10 +364,12 @@ void renderCameraScene(const CameraConfig& camera, const CameraPose& pose, const
   HitBuffer hits;
   hits.depth.assign(n, kInfinity);
   hits.label.assign(n, kLabelNone);
-  hits.colour.assign(n, kSkyColour);
-  const Vec3 light = lightDirection();
+  hits.colour.assign(n, appearance.sky);
+  hits.ambient = appearance.ambient;
+  hits.diffuse = appearance.diffuse;
+  const Vec3 light = lightDirection(appearance);
   const Vec3& eye = pose.position;
-  renderGround(rays, eye, Material{ kLabelGround, kGroundColour }, light, hits);
+  renderGround(rays, eye, appearance, light, hits);
   for (const SceneBox& box : scene.boxes)
     renderBox(rays, eye, box, camera.far, light, hits);
   for (const SceneCylinder& cylinder : scene.cylinders)
@@ -344,7 +390,7 @@ void renderCameraScene(const CameraConfig& camera, const CameraPose& pose, const
     float depth = static_cast<float>(t);
     if (t > camera.far)
     {
-      c = kSkyColour;
+      c = appearance.sky;
       label = kLabelNone;
       depth = std::numeric_limits<float>::infinity();
     }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "snake_ddqn/sim/camera.h"
+#include "snake_ddqn/sim/camera_appearance.h"
 #include "snake_ddqn/sim/colours.h"
 
 namespace snake_ddqn
@@ -65,9 +66,11 @@ struct CameraPose
 
 /// Renders `scene` from `pose` into `frame` (resized to the camera's width x height; its stamp is left as is).
 /// Each pixel sees the nearest surface in front of the camera along its ray through the pixel's centre;
-/// a shape whose surface the ray leaves without entering (the camera inside it) is not seen.
+/// a shape whose surface the ray leaves without entering (the camera inside it) is not seen. The ground's colour
+/// and pattern, the sky's colour and the light come from `appearance` (the scene's materials carry their own
+/// colours); its default draws the frames of before appearances existed.
 void renderCameraScene(const CameraConfig& camera, const CameraPose& pose, const CameraScene& scene,
-                       CameraFrame& frame);
+                       CameraFrame& frame, const CameraAppearance& appearance = CameraAppearance());
 
 }  // namespace snake_ddqn
 

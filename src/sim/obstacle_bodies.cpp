@@ -139,7 +139,7 @@ std::vector<double> ObstacleBodies::castRays(const RangeSensorConfig& sensor, do
   return ranges;
 }
 
-void ObstacleBodies::addToScene(CameraScene& scene) const
+void ObstacleBodies::addToScene(CameraScene& scene, const Colour& static_colour, const Colour& moving_colour) const
 {
   for (std::size_t i = 0; i < bodies_.size(); ++i)
   {
@@ -149,7 +149,7 @@ void ObstacleBodies::addToScene(CameraScene& scene) const
     const btVector3& p = pose.getOrigin();
     const Vec3 centre{ p.x(), p.y(), p.z() };
     const Material material{ static_cast<std::uint16_t>(kLabelFirstObstacle + i),
-                             o.motion == ObstacleMotion::STATIC ? kStaticObstacleColour : kMovingObstacleColour };
+                             o.motion == ObstacleMotion::STATIC ? static_colour : moving_colour };
     if (o.shape == ObstacleShape::CYLINDER)
     {
       scene.cylinders.push_back(SceneCylinder{ centre, o.radius, o.height / 2, material });

@@ -45,8 +45,9 @@ public:
   /// Casts the fan of `sensor` (validateRangeSensor first) from (x, y, z) [m] with heading `yaw` [rad] against the obstacles only:
   /// the distance to the first obstacle per ray [m], +infinity when none is within range_max.
   std::vector<double> castRays(const RangeSensorConfig& sensor, double x, double y, double z, double yaw) const;
-  /// Adds every obstacle at its pose now to `scene`, obstacle i labelled kLabelFirstObstacle + i.
-  void addToScene(CameraScene& scene) const;
+  /// Adds every obstacle at its pose now to `scene`, obstacle i labelled kLabelFirstObstacle + i, static ones
+  /// coloured `static_colour`, moving ones `moving_colour`.
+  void addToScene(CameraScene& scene, const Colour& static_colour, const Colour& moving_colour) const;
   /// Every obstacle's pose now: centre and heading.
   std::vector<ObstaclePose> poses() const;
 

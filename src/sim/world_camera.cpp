@@ -1,5 +1,6 @@
 // SnakeWorld's camera: the plant and the frame of a camera on the head, the world described as a CameraScene.
 #include <array>
+#include <cmath>
 
 #include "camera_renderer.h"
 #include "snake_world_impl.h"
@@ -29,7 +30,13 @@ void SnakeWorld::clearPlant()
 
 void SnakeWorld::renderCamera(const CameraConfig& camera, CameraFrame& frame) const
 {
+  renderCamera(camera, CameraAppearance(), frame);
+}
+
+void SnakeWorld::renderCamera(const CameraConfig& camera, const CameraAppearance& appearance, CameraFrame& frame) const
+{
   camera.validate();
+  appearance.validate();
   const Impl& m = *impl_;
   CameraScene scene;
   const SnakeBodyConfig& body = m.snake.body;
@@ -43,16 +50,37 @@ void SnakeWorld::renderCamera(const CameraConfig& camera, CameraFrame& frame) co
                                     Material{ kLabelSnake, b == 0 ? kHeadColour : kBodyColour } });
   }
   if (m.obstacle_bodies)
-    m.obstacle_bodies->addToScene(scene);
+    m.obstacle_bodies->addToScene(scene, appearance.static_obstacle, appearance.moving_obstacle);
   if (m.has_plant)
   {
     // A stem up to the centre of the round top, a hemisphere (the sphere's lower half inside the stem) on it.
-    const Material green{ kLabelGoal, kGoalColour };
+    const Material green{ kLabelGoal, appearance.goal };
     const double stem = m.plant.height - m.plant.radius;
     if (stem > 0.0)
       scene.cylinders.push_back(
           SceneCylinder{ Vec3{ m.plant_at.x, m.plant_at.y, stem / 2 }, m.plant.radius, stem / 2, green });
     scene.spheres.push_back(SceneSphere{ Vec3{ m.plant_at.x, m.plant_at.y, stem }, m.plant.radius, green });
+  }
+  for (const Distractor& d : appearance.distractors)
+  {
+    const Material material{ kLabelDistractor, d.colour };
+    switch (d.shape)
+    {
+      case DistractorShape::BOX:
+      {
+        const double c = std::cos(d.yaw), s = std::sin(d.yaw);
+        scene.boxes.push_back(SceneBox{ Vec3{ d.x, d.y, d.height / 2 },
+                                        { Vec3{ c, s, 0.0 }, Vec3{ -s, c, 0.0 }, Vec3{ 0.0, 0.0, 1.0 } },
+                                        Vec3{ d.length / 2, d.width / 2, d.height / 2 }, material });
+        break;
+      }
+      case DistractorShape::CYLINDER:
+        scene.cylinders.push_back(SceneCylinder{ Vec3{ d.x, d.y, d.height / 2 }, d.radius, d.height / 2, material });
+        break;
+      case DistractorShape::SPHERE:
+        scene.spheres.push_back(SceneSphere{ Vec3{ d.x, d.y, d.radius }, d.radius, material });
+        break;
+    }
   }
 
   // The camera on the head: the optical frame's axes on the head link (opticalPose) in the world.
@@ -75,7 +103,7 @@ void SnakeWorld::renderCamera(const CameraConfig& camera, CameraFrame& frame) co
   pose.forward = axis(2, 1.0);
   pose.left = axis(0, -1.0);
   pose.up = axis(1, -1.0);
-  renderCameraScene(camera, pose, scene, frame);
+  renderCameraScene(camera, pose, scene, frame, appearance);
   frame.stamp = time();
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "snake_ddqn/sim/camera.h"
+#include "snake_ddqn/sim/camera_appearance.h"
 #include "snake_ddqn/sim/obstacle.h"
 #include "snake_ddqn/sim/snake_config.h"
 #include "snake_ddqn/sim/terrain.h"
@@ -57,6 +58,10 @@ public:
   /// the ground, every link (a camera inside the head does not see it), the obstacles at their poses now
   /// and the plant; `frame` is resized and overwritten, its stamp set to time().
   void renderCamera(const CameraConfig& camera, CameraFrame& frame) const;
+  /// The same drawn as `appearance` says (CameraAppearance::validate first, else ConfigError): its ground,
+  /// light, obstacle, sky and plant colours, and its distractors (visual only, label kLabelDistractor). The
+  /// default appearance draws the frame of the overload above, bit for bit.
+  void renderCamera(const CameraConfig& camera, const CameraAppearance& appearance, CameraFrame& frame) const;
   /// Sets the target angle [rad] of every joint's position motor (clamped to +-joint_limit), with zero
   /// target velocity. Throws std::invalid_argument for a wrong count or a non-finite value.
   void setJointTargets(const std::vector<double>& angles);

@@ -1,0 +1,364 @@
+// The detectors' data sets (rl/perception): the camera's appearance options leave today's frames bit for bit and
+// draw what they say; the data generator's labels on hand-placed scenes; the file format's round trip; bad files
+// give errors naming the file, the line, the column and what was expected.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include <unistd.h>
+
+#include "snake_ddqn/rl/perception/detector_accuracy.h"
+#include "snake_ddqn/rl/perception/detector_dataset.h"
+#include "snake_ddqn/rl/perception/detector_scenes.h"
+#include "snake_ddqn/rl/training/run_config.h"
+#include "snake_ddqn/sim/snake_world.h"
+
+namespace snake_ddqn
+{
+namespace
+{
+namespace fs = std::filesystem;
+constexpr double kCameraX = 0.05;  // the default camera's x on a head at the origin heading +x [m]
+constexpr double kDeg = M_PI / 180.0;
+
+std::unique_ptr<SnakeWorld> worldAtOrigin()
+{
+  RunSources sources;
+  sources.config_dir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
+  sources.terrain = "default";
+  sources.overrides = YAML::Load("{}");
+  sources.overrides_source = "test";
+  const RunConfig run = loadRunConfig(sources);
+  auto world = std::make_unique<SnakeWorld>(run.snake, run.terrain);
+  world->reset(0.0, 0.0, 0.0);
+  return world;
+}
+
+CameraConfig cameraOn()
+{
+  CameraConfig camera;
+  camera.enabled = true;
+  return camera;
+}
+
+Obstacle staticBox(double x, double y, double length, double width, double height)
+{
+  Obstacle o;
+  o.x = x;
+  o.y = y;
+  o.length = length;
+  o.width = width;
+  o.height = height;
+  return o;
+}
+
+/// A fresh empty directory under the test's temporary directory.
+std::string scratch(const std::string& name)
+{
+  const fs::path dir =
+      fs::temp_directory_path() / ("snake_detector_dataset_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir.string();
+}
+
+std::string errorOf(const std::function<void()>& f)
+{
+  try
+  {
+    f();
+  }
+  catch (const std::exception& e)
+  {
+    return e.what();
+  }
+  return "no error";
+}
+
+// With the default appearance, the frame is the one of the overload without it, byte for byte: a world with the
+// snake, a static and a moving obstacle and the plant, rendered twice in this process.
+TEST(CameraAppearance, DefaultDrawsTodaysFrameBitForBit)
+{
+  auto world = worldAtOrigin();
+  Obstacle moving = staticBox(1.5, 0.6, 0.2, 0.3, 0.4);
+  moving.motion = ObstacleMotion::SEGMENT;
+  moving.to_x = 1.5;
+  moving.to_y = -0.6;
+  moving.speed = 0.1;
+  Obstacle post = staticBox(2.5, -0.8, 0.2, 0.2, 0.5);
+  post.shape = ObstacleShape::CYLINDER;
+  world->setObstacles({ staticBox(1.0, 0.3, 0.3, 0.2, 0.3), moving, post });
+  world->setPlant(PlantConfig(), 2.0, 0.2);
+  CameraFrame today, with_default;
+  world->renderCamera(cameraOn(), today);
+  world->renderCamera(cameraOn(), CameraAppearance(), with_default);
+  EXPECT_EQ(today.rgb, with_default.rgb);
+  EXPECT_EQ(today.labels, with_default.labels);
+  ASSERT_EQ(today.depth.size(), with_default.depth.size());
+  for (std::size_t i = 0; i < today.depth.size(); ++i)
+    ASSERT_EQ(std::memcmp(&today.depth[i], &with_default.depth[i], sizeof(float)), 0) << i;
+}
+
+// A green box distractor 2 m ahead is drawn at the image's centre (the camera 0.03 m above ground sees its front
+// face, 0.2 m tall, at the horizon row), labelled kLabelDistractor, in its own colour times the shade; the ground
+// takes the appearance's colour; a bad colour is refused naming its key.
+TEST(CameraAppearance, DrawsDistractorsGroundAndLight)
+{
+  auto world = worldAtOrigin();
+  CameraAppearance a;
+  a.ground = Colour{ 0.2, 0.2, 0.6 };
+  a.ambient = 1.0;
+  a.diffuse = 0.0;  // every surface at shade 1: the colours as given
+  Distractor d;
+  d.x = kCameraX + 2.0;
+  d.colour = Colour{ 0.0, 1.0, 0.0 };
+  a.distractors.push_back(d);
+  CameraFrame frame;
+  world->renderCamera(cameraOn(), a, frame);
+  const std::size_t centre = frame.index(80, 60);
+  EXPECT_EQ(frame.labels[centre], kLabelDistractor);
+  EXPECT_EQ(frame.rgb[3 * centre], 0);
+  EXPECT_EQ(frame.rgb[3 * centre + 1], 255);
+  EXPECT_NEAR(frame.depth[centre], 2.0 - d.length / 2, 1e-6);  // its front face, along the optical axis
+  const std::size_t ground = frame.index(80, 119);  // the bottom row sees the ground near the head
+  ASSERT_EQ(frame.labels[ground], kLabelGround);
+  EXPECT_EQ(frame.rgb[3 * ground], 51);       // 0.2 x 255
+  EXPECT_EQ(frame.rgb[3 * ground + 2], 153);  // 0.6 x 255
+
+  a.goal.g = 1.5;
+  EXPECT_NE(errorOf([&] { world->renderCamera(cameraOn(), a, frame); })
+                .find("camera_appearance: key 'goal.g': value '1.5' is invalid: expected a colour channel in [0, 1]"),
+            std::string::npos);
+}
+
+// The plant 2 m straight ahead, nothing else: visible, range 2 m and bearing 0 from the camera, its box
+// symmetric about the centre column 79.5 (the rays of columns 79 - k and 80 + k mirror each other), no
+// occlusion, not at the edge. A box whose side lies on the camera's axis (y from 0 to 0.5 m) 1 m ahead hides
+// the plant's left half in the image (columns up to 79): occlusion 0.5, box unchanged as the label image sees it
+// only on the right.
+TEST(DetectorScenes, LabelsOfHandPlacedScenes)
+{
+  auto world = worldAtOrigin();
+  const CameraConfig camera = cameraOn();
+  DetectorScene scene;
+  scene.has_plant = true;
+  scene.plant_x = kCameraX + 2.0;
+  scene.plant_y = 0.0;
+  std::mt19937_64 rng(1);
+  CameraFrame frame;
+  DetectorLabel label = renderDetectorScene(*world, camera, scene, rng, frame);
+  EXPECT_TRUE(label.visible);
+  // The head rests within a few 1e-8 m of the origin (Bullet's single-precision transforms): 1e-6 m and rad.
+  EXPECT_NEAR(label.range, 2.0, 1e-6);
+  EXPECT_NEAR(label.bearing, 0.0, 1e-6);
+  EXPECT_EQ(label.box.column_min + label.box.column_max, 159);
+  EXPECT_NEAR(label.occlusion, 0.0, 1e-12);
+  EXPECT_EQ(label.at_edge, 0);
+  EXPECT_GT(label.goal_pixels, 20);
+  const int whole = label.goal_pixels;
+
+  scene.obstacles = { staticBox(kCameraX + 1.0, 0.25, 0.1, 0.5, 0.6) };
+  label = renderDetectorScene(*world, camera, scene, rng, frame);
+  EXPECT_EQ(label.obstacles, 1);
+  EXPECT_EQ(label.goal_pixels * 2, whole);
+  EXPECT_NEAR(label.occlusion, 0.5, 1e-12);
+  EXPECT_EQ(label.box.column_min, 80);
+
+  // At 20 deg to the left the plant's bearing is 20 deg; past the field of view's side (55 deg), not visible.
+  scene.obstacles.clear();
+  scene.plant_x = kCameraX + 1.5 * std::cos(20 * kDeg);
+  scene.plant_y = 1.5 * std::sin(20 * kDeg);
+  label = renderDetectorScene(*world, camera, scene, rng, frame);
+  EXPECT_NEAR(label.bearing, 20 * kDeg, 1e-6);
+  EXPECT_NEAR(label.range, 1.5, 1e-6);
+  EXPECT_LT(label.box.column_max, 80);  // left of the centre
+  scene.plant_x = kCameraX + 1.5 * std::cos(60 * kDeg);
+  scene.plant_y = 1.5 * std::sin(60 * kDeg);
+  label = renderDetectorScene(*world, camera, scene, rng, frame);
+  EXPECT_FALSE(label.visible);
+  EXPECT_EQ(label.goal_pixels, 0);
+}
+
+// The same seed gives the same scenes; the two splits never share a ground pattern, a light range or a distractor
+// kind (train: cubes, spheres, posts; held out: barrels, slabs).
+TEST(DetectorScenes, SeededAndSplitsDisjoint)
+{
+  const CameraConfig camera = cameraOn();
+  std::mt19937_64 a(7), b(7), c(7);
+  for (int i = 0; i < 200; ++i)
+  {
+    const DetectorScene train = randomDetectorScene(DetectorSplit::TRAIN, camera, a);
+    const DetectorScene again = randomDetectorScene(DetectorSplit::TRAIN, camera, b);
+    const DetectorScene held = randomDetectorScene(DetectorSplit::HELD_OUT, camera, c);
+    EXPECT_EQ(train.plant_x, again.plant_x);
+    EXPECT_EQ(train.appearance.ground.r, again.appearance.ground.r);
+    EXPECT_TRUE(train.appearance.ground_pattern == GroundPattern::PLAIN ||
+                train.appearance.ground_pattern == GroundPattern::CHECKER);
+    EXPECT_TRUE(held.appearance.ground_pattern == GroundPattern::STRIPES ||
+                held.appearance.ground_pattern == GroundPattern::MOTTLED);
+    EXPECT_GE(train.appearance.ambient, 0.35);
+    EXPECT_LE(train.appearance.ambient, 0.55);
+    EXPECT_TRUE(held.appearance.ambient < 0.35 || held.appearance.ambient > 0.55);
+    for (const Distractor& d : train.appearance.distractors)
+    {
+      if (d.shape == DistractorShape::CYLINDER)
+      {
+        EXPECT_LE(d.radius, 0.08);  // posts, never barrels
+      }
+      if (d.shape == DistractorShape::BOX)
+      {
+        EXPECT_GE(std::min(d.length, d.width), 0.08 * 0.8);  // cubes, never slabs
+      }
+    }
+    for (const Distractor& d : held.appearance.distractors)
+    {
+      EXPECT_NE(d.shape, DistractorShape::SPHERE);  // barrels and slabs only
+      if (d.shape == DistractorShape::CYLINDER)
+      {
+        EXPECT_GE(d.radius, 0.1);
+      }
+      if (d.shape == DistractorShape::BOX)
+      {
+        EXPECT_LE(d.width, 0.06);
+      }
+    }
+  }
+}
+
+// Written and read back: the rgb byte for byte, depth to the millimetre (+infinity stays), every label field.
+TEST(DetectorDataset, RoundTrip)
+{
+  const std::string dir = scratch("round_trip");
+  CameraConfig camera = cameraOn();
+  camera.width = 16;
+  camera.height = 8;
+  createDetectorDataset(dir, camera);
+  CameraFrame frame;
+  frame.width = 16;
+  frame.height = 8;
+  for (int i = 0; i < 16 * 8 * 3; ++i)
+    frame.rgb.push_back(static_cast<std::uint8_t>(i * 7));
+  for (int i = 0; i < 16 * 8; ++i)
+    frame.depth.push_back(i == 5 ? std::numeric_limits<float>::infinity() : 0.25f + 0.0123f * i);
+  DetectorLabel label;
+  label.image = "images/a.ppm";
+  label.depth = "depth/a.pgm";
+  label.visible = true;
+  label.box = PixelBox{ 2, 5, 1, 7 };
+  label.bearing = 12.5 * kDeg;
+  label.range = 1.75;
+  label.occlusion = 0.25;
+  label.at_edge = 1;
+  label.goal_pixels = 9;
+  label.green_distractors = 2;
+  label.obstacles = 1;
+  label.noise_sigma = 3.5;
+  appendDetectorSample(dir, label, frame);
+  const DetectorDataset read = readDetectorDataset(dir);
+  EXPECT_EQ(read.camera.width, 16);
+  EXPECT_EQ(read.camera.height, 8);
+  ASSERT_EQ(read.labels.size(), 1u);
+  const DetectorLabel& r = read.labels[0];
+  EXPECT_EQ(r.image, label.image);
+  EXPECT_EQ(r.depth, label.depth);
+  EXPECT_TRUE(r.visible);
+  EXPECT_EQ(r.box.column_min, 2);
+  EXPECT_EQ(r.box.column_max, 5);
+  EXPECT_EQ(r.box.row_min, 1);
+  EXPECT_EQ(r.box.row_max, 7);
+  EXPECT_NEAR(r.bearing, label.bearing, 1e-6);
+  EXPECT_DOUBLE_EQ(r.range, 1.75);
+  EXPECT_DOUBLE_EQ(r.occlusion, 0.25);
+  EXPECT_EQ(r.at_edge, 1);
+  EXPECT_EQ(r.goal_pixels, 9);
+  EXPECT_EQ(r.green_distractors, 2);
+  EXPECT_EQ(r.obstacles, 1);
+  EXPECT_DOUBLE_EQ(r.noise_sigma, 3.5);
+  const CameraFrame back = readDetectorFrame(read, r);
+  EXPECT_EQ(back.rgb, frame.rgb);
+  for (std::size_t i = 0; i < frame.depth.size(); ++i)
+  {
+    if (i == 5)
+    {
+      EXPECT_EQ(back.depth[i], std::numeric_limits<float>::infinity());
+    }
+    else
+    {
+      EXPECT_NEAR(back.depth[i], frame.depth[i], 0.0005 + 1e-6) << i;
+    }
+  }
+  fs::remove_all(dir);
+}
+
+// A lab's minimal file: only the required columns, in another order, no depth; unknown fields read as unknown.
+TEST(DetectorDataset, MinimalLabFile)
+{
+  const std::string dir = scratch("minimal");
+  CameraConfig camera = cameraOn();
+  camera.width = 8;
+  camera.height = 8;
+  createDetectorDataset(dir, camera);
+  writePpm(dir + "/x.ppm", 8, 8, std::vector<std::uint8_t>(8 * 8 * 3, 10));
+  std::ofstream(dir + "/labels.csv") << "visible,image,depth,row_min,row_max,column_min,column_max\n0,x.ppm,,0,0,0,0\n";
+  const DetectorDataset read = readDetectorDataset(dir);
+  ASSERT_EQ(read.labels.size(), 1u);
+  EXPECT_FALSE(read.labels[0].visible);
+  EXPECT_TRUE(std::isnan(read.labels[0].range));
+  EXPECT_EQ(read.labels[0].goal_pixels, -1);
+  const CameraFrame frame = readDetectorFrame(read, read.labels[0]);
+  EXPECT_EQ(frame.depth[0], std::numeric_limits<float>::infinity());
+  fs::remove_all(dir);
+}
+
+// Bad files: each error names the file, where, and what was expected.
+TEST(DetectorDataset, BadInputGivesClearErrors)
+{
+  const std::string dir = scratch("bad");
+  EXPECT_NE(errorOf([&] { readDetectorDataset(dir); }).find(dir + "/camera.yaml: missing"), std::string::npos);
+  CameraConfig camera = cameraOn();
+  camera.width = 8;
+  camera.height = 8;
+  createDetectorDataset(dir, camera);
+  auto csv = [&](const std::string& text) {
+    std::ofstream(dir + "/labels.csv") << text;
+    return errorOf([&] { readDetectorDataset(dir); });
+  };
+  EXPECT_NE(csv("image,depth,column_min,column_max,row_min,row_max\n").find("line 1: column 'visible' is missing"),
+            std::string::npos);
+  EXPECT_NE(csv("image,depth,visible,column_min,column_max,row_min,row_max,colour\n")
+                .find("line 1: column 'colour' is unknown: expected one of image,depth,visible"),
+            std::string::npos);
+  EXPECT_NE(csv("image,depth,visible,column_min,column_max,row_min,row_max\nx.ppm,,1,2,3,x,4\n")
+                .find(dir + "/labels.csv: line 2: column 'row_min': value 'x' is invalid: expected an integer"),
+            std::string::npos);
+  EXPECT_NE(csv("image,depth,visible,column_min,column_max,row_min,row_max\nx.ppm,,2,0,0,0,0\n")
+                .find("column 'visible': value '2' is invalid: expected 0 or 1"),
+            std::string::npos);
+  EXPECT_NE(csv("image,depth,visible,column_min,column_max,row_min,row_max\nx.ppm,,1,0,8,0,0\n")
+                .find("line 2: the box [0, 8] x [0, 0] is invalid: expected 0 <= min <= max < 8 (columns)"),
+            std::string::npos);
+  EXPECT_NE(csv("image,depth,visible,column_min,column_max,row_min,row_max\nx.ppm,,1,0\n")
+                .find("line 2: 4 cells, expected 7"),
+            std::string::npos);
+  // A PPM of another size than camera.yaml's, a missing one, a PGM where a PPM belongs.
+  writePpm(dir + "/small.ppm", 4, 4, std::vector<std::uint8_t>(4 * 4 * 3, 0));
+  EXPECT_NE(errorOf([&] { readPpm(dir + "/small.ppm", 8, 8); })
+                .find("small.ppm: size 4 x 4 is invalid: expected 8 x 8"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { readPpm(dir + "/none.ppm", 8, 8); }).find("none.ppm: cannot open"), std::string::npos);
+  writeDepthPgm(dir + "/d.pgm", 8, 8, std::vector<float>(64, 1.0f));
+  EXPECT_NE(errorOf([&] { readPpm(dir + "/d.pgm", 8, 8); }).find("magic number 'P5' is invalid: expected 'P6'"),
+            std::string::npos);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace snake_ddqn

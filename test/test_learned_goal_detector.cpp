@@ -1,0 +1,214 @@
+// The learned goal detector (agent/perception) with its shipped weights (models/goal_detector.pt): it finds the
+// plant in frames the camera renders on a SnakeWorld with the default look, misses it at 1 m (a known limit),
+// rejects a frame with only a green box; bad weights files and frames give clear errors; inference is
+// deterministic.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "snake_ddqn/agent/perception/learned_goal_detector.h"
+#include "snake_ddqn/agent/torch_threads.h"
+#include "snake_ddqn/rl/training/run_config.h"
+#include "snake_ddqn/sim/snake_world.h"
+
+namespace snake_ddqn
+{
+namespace
+{
+constexpr double kCameraX = 0.05;  // the default camera's x on a head at the origin heading +x [m]
+constexpr double kDeg = M_PI / 180.0;
+// Half a beta bin (the target for the rms bearing error): a single clean frame must do as well.
+constexpr double kBearingTolerance = 1.5 * kDeg;
+
+const std::string kShippedWeights = std::string(SNAKE_DDQN_SOURCE_DIR) + "/models/goal_detector.pt";
+
+std::unique_ptr<SnakeWorld> worldAtOrigin()
+{
+  RunSources sources;
+  sources.config_dir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
+  sources.terrain = "default";
+  sources.overrides = YAML::Load("{}");
+  sources.overrides_source = "test";
+  const RunConfig run = loadRunConfig(sources);
+  auto world = std::make_unique<SnakeWorld>(run.snake, run.terrain);
+  world->reset(0.0, 0.0, 0.0);
+  return world;
+}
+
+CameraConfig cameraOn()
+{
+  CameraConfig camera;
+  camera.enabled = true;
+  return camera;
+}
+
+std::string errorOf(const std::function<void()>& f)
+{
+  try
+  {
+    f();
+  }
+  catch (const std::exception& e)
+  {
+    return e.what();
+  }
+  return "no error";
+}
+
+class ShippedDetector : public ::testing::Test
+{
+protected:
+  static void SetUpTestSuite() { configureTorchThreads(1, 1); }
+
+  /// Renders the plant at `range` [m] and `bearing` [rad, left positive] from the camera and detects it.
+  GoalDetection detectPlantAt(double range, double bearing)
+  {
+    auto world = worldAtOrigin();
+    world->setPlant(PlantConfig(), kCameraX + range * std::cos(bearing), range * std::sin(bearing));
+    CameraFrame frame;
+    world->renderCamera(cameraOn(), frame);
+    const GoalDetection d = detector_.detect(frame, cameraOn());
+    std::cout << "[measured] plant at " << range << " m, " << bearing / kDeg << " deg: visible " << d.visible
+              << ", bearing error " << (d.bearing - bearing) / kDeg << " deg, range error " << d.range - range
+              << " m, confidence " << d.confidence << "\n";
+    return d;
+  }
+
+  LearnedGoalDetector detector_ = LearnedGoalDetector::load(kShippedWeights);
+};
+
+TEST_F(ShippedDetector, LoadsForTheDefaultCamera)
+{
+  EXPECT_EQ(detector_.width(), cameraOn().width);
+  EXPECT_EQ(detector_.height(), cameraOn().height);
+  EXPECT_GT(detector_.threshold(), 0.0);
+  EXPECT_LT(std::filesystem::file_size(kShippedWeights), 1u << 20);  // small enough to ship
+}
+
+// The plant at 2 and 3 m ahead and at 20 deg either side at 1.5 m, on today's default look (its ground and light lie
+// in the training's ranges, the plant's green and the noise do not): found, its bearing within half a beta bin of
+// the true one, its range (from the depth image) within 10% of the true one.
+TEST_F(ShippedDetector, FindsThePlant)
+{
+  struct Place
+  {
+    double range, bearing;
+  };
+  for (const Place p : { Place{ 2.0, 0.0 }, Place{ 3.0, 0.0 }, Place{ 1.5, 20 * kDeg }, Place{ 1.5, -20 * kDeg } })
+  {
+    const GoalDetection d = detectPlantAt(p.range, p.bearing);
+    EXPECT_TRUE(d.visible) << p.range << " m, " << p.bearing / kDeg << " deg";
+    if (!d.visible)
+      continue;
+    EXPECT_NEAR(d.bearing, p.bearing, kBearingTolerance) << p.range << " m, " << p.bearing / kDeg << " deg";
+    EXPECT_NEAR(d.range, p.range, 0.1 * p.range) << p.range << " m, " << p.bearing / kDeg << " deg";
+    EXPECT_GE(d.confidence, detector_.threshold());
+  }
+}
+
+// Known limit of the shipped weights (docs/results/vision: about 3 in 4 plants within 1 m found): the plant 1 m
+// straight ahead on the default look is missed, its probability under the threshold. Asserted so that weights that
+// find it do not go unnoticed (then this test is to be turned round).
+TEST_F(ShippedDetector, NearPlantKnownLimit)
+{
+  const GoalDetection d = detectPlantAt(1.0, 0.0);
+  EXPECT_FALSE(d.visible) << "confidence " << d.confidence;
+}
+
+// Deterministic: the same frame, the same detection, bit for bit.
+TEST_F(ShippedDetector, Deterministic)
+{
+  const GoalDetection a = detectPlantAt(2.0, 0.0), b = detectPlantAt(2.0, 0.0);
+  EXPECT_EQ(a.visible, b.visible);
+  EXPECT_EQ(a.bearing, b.bearing);
+  EXPECT_EQ(a.confidence, b.confidence);
+  EXPECT_EQ(a.box.column_min, b.box.column_min);
+}
+
+// A green box (the colour detector's known limit) and nothing else: no detection.
+TEST_F(ShippedDetector, RejectsAGreenBox)
+{
+  for (const double range : { 1.0, 2.0 })
+  {
+    auto world = worldAtOrigin();
+    CameraAppearance look;
+    Distractor box;
+    box.x = kCameraX + range;
+    box.length = box.width = box.height = 0.2;
+    box.colour = Colour{ 0.1, 0.8, 0.2 };  // the plant's own green
+    look.distractors.push_back(box);
+    CameraFrame frame;
+    world->renderCamera(cameraOn(), look, frame);
+    EXPECT_FALSE(detector_.detect(frame, cameraOn()).visible) << range << " m";
+  }
+}
+
+TEST_F(ShippedDetector, WrongFrameSizeIsAClearError)
+{
+  CameraConfig small = cameraOn();
+  small.width = 80;
+  small.height = 64;
+  CameraFrame frame;
+  frame.width = 80;
+  frame.height = 64;
+  frame.rgb.assign(80 * 64 * 3, 0);
+  frame.depth.assign(80 * 64, 1.0f);
+  EXPECT_NE(errorOf([&] { detector_.detect(frame, small); })
+                .find("a frame of 80 x 64 px, expected the network's 160 x 120 px"),
+            std::string::npos);
+  frame.rgb.resize(10);
+  EXPECT_THROW(detector_.detect(frame, small), std::invalid_argument);
+}
+
+TEST(LearnedGoalDetector, BadWeightsFilesAreClearErrors)
+{
+  const std::string missing = "/nonexistent/goal_detector.pt";
+  EXPECT_NE(errorOf([&] { LearnedGoalDetector::load(missing); }).find(missing + ": the learned goal detector's weights "
+                                                                                "file is missing"),
+            std::string::npos);
+  const std::string text = (std::filesystem::temp_directory_path() / "snake_not_weights.pt").string();
+  std::ofstream(text) << "not weights\n";
+  EXPECT_NE(errorOf([&] { LearnedGoalDetector::load(text); }).find(text + ": cannot read the learned goal detector's"),
+            std::string::npos);
+  std::filesystem::remove(text);
+  EXPECT_NE(errorOf([] { LearnedGoalDetector(100, 120, 1); })
+                .find("image size 100 x 120 is invalid: expected positive multiples of 8 px"),
+            std::string::npos);
+}
+
+// Saved and loaded: the same outputs (weights, size and threshold travel in the file).
+TEST(LearnedGoalDetector, SaveLoadRoundTrip)
+{
+  configureTorchThreads(1, 1);
+  LearnedGoalDetector fresh(32, 24, 3);
+  fresh.setThreshold(0.01);  // an untrained network: let some cell through
+  const std::string path = (std::filesystem::temp_directory_path() / "snake_detector_round_trip.pt").string();
+  fresh.save(path);
+  const LearnedGoalDetector back = LearnedGoalDetector::load(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(back.width(), 32);
+  EXPECT_EQ(back.height(), 24);
+  EXPECT_DOUBLE_EQ(back.threshold(), 0.01);
+  CameraConfig camera = cameraOn();
+  camera.width = 32;
+  camera.height = 24;
+  CameraFrame frame;
+  frame.width = 32;
+  frame.height = 24;
+  for (int i = 0; i < 32 * 24 * 3; ++i)
+    frame.rgb.push_back(static_cast<std::uint8_t>((i * 37) % 256));
+  frame.depth.assign(32 * 24, 1.0f);
+  const GoalDetection a = fresh.detect(frame, camera), b = back.detect(frame, camera);
+  EXPECT_EQ(a.visible, b.visible);
+  EXPECT_EQ(a.confidence, b.confidence);
+  EXPECT_EQ(a.bearing, b.bearing);
+}
+
+}  // namespace
+}  // namespace snake_ddqn
