@@ -8,7 +8,8 @@
   <arg name="image" default="snake/camera/image_raw" doc="colour image (rgb8 or bgr8, image_transport); its camera_info is the topic beside it"/>
   <arg name="depth_image" default="snake/camera/depth/image_raw" doc="depth image registered to the colour image: 32FC1 [m] or 16UC1 [mm]"/>
   <arg name="detections" default="snake/goal_detection" doc="where the snake_ddqn/GoalDetectionStamped messages go"/>
-  <arg name="detector" default="colour" doc="colour (the classical ColourGoalDetector)"/>
+  <arg name="detector" default="colour" doc="colour (the classical ColourGoalDetector) or learned (LearnedGoalDetector, weights:=)"/>
+  <arg name="weights" default="$(find snake_ddqn)/models/goal_detector.pt" doc="the learned detector's weights (detector:=learned)"/>
   <arg name="camera_file" default="$(find snake_ddqn)/config/camera.yaml" doc="its mount and plant are the defaults (a CameraInfo carries neither)"/>
   <arg name="camera_overrides" default="" doc="space-separated YAML files whose camera sections merge over camera_file's (the simulator's run files: its mount); empty: none"/>
   <arg name="mount_pitch_deg" default="" doc="the camera's tilt on the head, positive down [deg]; empty: the files'"/>
@@ -28,6 +29,7 @@
     <remap from="snake/camera/depth/image_raw" to="$(arg depth_image)"/>
     <remap from="snake/goal_detection" to="$(arg detections)"/>
     <param name="detector" type="str" value="$(arg detector)"/>
+    <param name="weights" type="str" value="$(arg weights)"/>
     <param name="camera_file" type="str" value="$(arg camera_file)"/>
     <rosparam param="camera_overrides" subst_value="true">$(eval str(arg('camera_overrides').split()))</rosparam>
     <param if="$(eval arg('mount_pitch_deg') != '')" name="mount/pitch" type="double" value="$(arg mount_pitch_deg)"/>

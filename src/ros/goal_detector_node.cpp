@@ -18,7 +18,7 @@ constexpr double kErrorLogPeriod = 10.0;  ///< a frame the node cannot read is l
 
 GoalDetectorNode::GoalDetectorNode(const ros::NodeHandle& nh, const GoalDetectorNodeParams& params)
   : params_(params)
-  , detector_(makeGoalDetector(params.detector))
+  , detector_(makeGoalDetector(params))
   , pairing_(static_cast<std::size_t>(params.queue_size))
   , image_transport_(nh)
 {

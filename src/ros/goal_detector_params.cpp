@@ -1,5 +1,8 @@
 #include "snake_ddqn/ros/goal_detector_params.h"
 
+#include <stdexcept>
+
+#include "snake_ddqn/agent/perception/learned_goal_detector.h"
 #include "snake_ddqn/common/config_reader.h"
 #include "snake_ddqn/rl/perception/colour_goal_detector.h"
 
@@ -7,7 +10,7 @@ namespace snake_ddqn
 {
 const std::vector<std::string>& goalDetectorNames()
 {
-  static const std::vector<std::string> names = { "colour" };
+  static const std::vector<std::string> names = { "colour", "learned" };
   return names;
 }
 
@@ -22,6 +25,7 @@ GoalDetectorNodeParams goalDetectorNodeParamsFromYaml(const YAML::Node& ns, cons
   p.detector = reader.getString("detector", p.detector, goalDetectorNames());
   const std::string config_dir = reader.getString("config_dir", defaults.config_dir);
   p.camera_file = reader.getString("camera_file", config_dir + "/camera.yaml");
+  p.weights = reader.getString("weights", defaults.models_dir + "/goal_detector.pt");
   p.camera_overrides = reader.getStringList("camera_overrides", p.camera_overrides);
   p.queue_size = reader.getInt("queue_size", p.queue_size, 1, 100);
   reader.child("mount");  // read below, over the camera files'; marks the keys as known
@@ -55,6 +59,8 @@ std::string GoalDetectorNodeParams::describe() const
 {
   YAML::Node all(YAML::NodeType::Map);
   all["detector"] = detector;
+  if (detector == "learned")
+    all["weights"] = weights;
   all["camera_file"] = camera_file;
   all["camera_overrides"] = camera_overrides;
   const YAML::Node camera = cameraConfigToYaml(mount_and_plant);
@@ -66,11 +72,23 @@ std::string GoalDetectorNodeParams::describe() const
   return out.c_str();
 }
 
-std::unique_ptr<GoalDetector> makeGoalDetector(const std::string& name)
+std::unique_ptr<GoalDetector> makeGoalDetector(const GoalDetectorNodeParams& params)
 {
-  if (name == "colour")
+  if (params.detector == "colour")
     return std::make_unique<ColourGoalDetector>();
-  throw unknownNameError("goal_detector_node: key 'detector'", "detector", name, goalDetectorNames());
+  if (params.detector == "learned")
+  {
+    try
+    {
+      return std::make_unique<LearnedGoalDetector>(LearnedGoalDetector::load(params.weights));
+    }
+    catch (const std::runtime_error& e)
+    {
+      throw ConfigError("goal_detector_node: key 'weights': value '" + params.weights +
+                        "' is invalid: expected a learned goal detector's weights file (" + e.what() + ")");
+    }
+  }
+  throw unknownNameError("goal_detector_node: key 'detector'", "detector", params.detector, goalDetectorNames());
 }
 
 }  // namespace snake_ddqn

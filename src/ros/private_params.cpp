@@ -25,6 +25,7 @@ NodeDefaults packageDefaults()
   NodeDefaults defaults;
   defaults.config_dir = package + "/config";
   defaults.default_checkpoint = package + "/models/best.pt";
+  defaults.models_dir = package + "/models";
   return defaults;
 }
 

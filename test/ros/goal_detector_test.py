@@ -208,12 +208,19 @@ class GoalDetectorTest(unittest.TestCase):
 
     def test_an_unknown_detector_is_refused_by_name(self):
         node = ChildProcess(['rosrun', 'snake_ddqn', 'goal_detector_node', '__name:=bad_goal_detector',
-                             '_detector:=learned'])
+                             '_detector:=yolo'])
         code = node.wait(timeout=30)
         self.assertEqual(code, 2, node.output)  # kExitBadInput
         self.assertIn("rosparam /bad_goal_detector: key 'detector'", node.output)
-        self.assertIn('learned', node.output)
+        self.assertIn('yolo', node.output)
         self.assertIn('colour', node.output)
+        self.assertIn('learned', node.output)
+        # The learned detector without its weights: the key and the file named, the same exit status.
+        node = ChildProcess(['rosrun', 'snake_ddqn', 'goal_detector_node', '__name:=bad_goal_detector',
+                             '_detector:=learned', '_weights:=/no/such/detector.pt'])
+        code = node.wait(timeout=30)
+        self.assertEqual(code, 2, node.output)
+        self.assertIn("key 'weights': value '/no/such/detector.pt'", node.output)
 
 
 if __name__ == '__main__':

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
+#include "snake_ddqn/agent/perception/learned_goal_detector.h"
 #include "snake_ddqn/common/config_reader.h"
 #include "snake_ddqn/rl/perception/colour_goal_detector.h"
 #include "snake_ddqn/ros/goal_detector_params.h"
@@ -17,6 +19,7 @@ NodeDefaults defaults()
 {
   NodeDefaults d;
   d.config_dir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
+  d.models_dir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/models";
   return d;
 }
 
@@ -96,10 +99,31 @@ TEST(GoalDetectorNodeParams, ErrorsNameTheKeyTheValueAndWhatWasExpected)
 
 TEST(GoalDetectorNodeParams, TheFactoryBuildsEachNamedDetector)
 {
-  for (const std::string& name : goalDetectorNames())
-    EXPECT_NE(makeGoalDetector(name), nullptr) << name;
-  EXPECT_NE(dynamic_cast<ColourGoalDetector*>(makeGoalDetector("colour").get()), nullptr);
-  EXPECT_THROW(makeGoalDetector("learned"), ConfigError);
+  EXPECT_EQ(goalDetectorNames(), (std::vector<std::string>{ "colour", "learned" }));
+  EXPECT_NE(dynamic_cast<ColourGoalDetector*>(makeGoalDetector(read("")).get()), nullptr);
+  // The learned one from the shipped weights by default, its network at their 160 x 120.
+  const GoalDetectorNodeParams learned = read("detector: learned\n");
+  EXPECT_EQ(learned.weights, std::string(SNAKE_DDQN_SOURCE_DIR) + "/models/goal_detector.pt");
+  const auto detector = makeGoalDetector(learned);
+  const auto* network = dynamic_cast<LearnedGoalDetector*>(detector.get());
+  ASSERT_NE(network, nullptr);
+  EXPECT_EQ(network->width(), 160);
+  EXPECT_EQ(network->height(), 120);
+  // Weights that cannot be read: the key and the file named.
+  GoalDetectorNodeParams missing = learned;
+  missing.weights = "/no/such/detector.pt";
+  try
+  {
+    makeGoalDetector(missing);
+    ADD_FAILURE() << "no error for " << missing.weights;
+  }
+  catch (const ConfigError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("key 'weights': value '/no/such/detector.pt'"), std::string::npos) << e.what();
+  }
+  GoalDetectorNodeParams unknown = learned;
+  unknown.detector = "yolo";
+  EXPECT_THROW(makeGoalDetector(unknown), ConfigError);
 }
 
 TEST(StampPairing, PairsIdenticalStampsInEitherOrder)

@@ -21,7 +21,11 @@ const std::vector<std::string>& goalDetectorNames();
 /// goal_detector_node: a detector over any camera's Image + CameraInfo and registered depth image.
 struct GoalDetectorNodeParams
 {
-  std::string detector = "colour";  ///< ~detector: one of goalDetectorNames() (colour: ColourGoalDetector)
+  /// ~detector: one of goalDetectorNames() (colour: ColourGoalDetector; learned: LearnedGoalDetector)
+  std::string detector = "colour";
+  /// ~weights: the learned detector's file (default NodeDefaults::models_dir/goal_detector.pt); read with detector
+  /// learned only. Its network takes images of the size it was trained on (160 x 120 for the shipped one).
+  std::string weights;
   /// ~camera_file (default <config_dir>/camera.yaml, ~config_dir the package's config/): its mount and plant are
   /// the defaults of ~mount and ~plant; its image size and field of view are not used (the CameraInfo's are).
   std::string camera_file;
@@ -44,9 +48,10 @@ struct GoalDetectorNodeParams
 GoalDetectorNodeParams goalDetectorNodeParamsFromYaml(const YAML::Node& ns, const std::string& ns_name,
                                                       const NodeDefaults& defaults);
 
-/// The detector `name` (one of goalDetectorNames(); else ConfigError naming ~detector). The one place a new
-/// detector (a learned one) is added.
-std::unique_ptr<GoalDetector> makeGoalDetector(const std::string& name);
+/// The detector `params.detector` names (one of goalDetectorNames(); else ConfigError naming ~detector), the
+/// learned one loaded from params.weights (ConfigError naming ~weights when it cannot be read). The one place a
+/// new detector is added.
+std::unique_ptr<GoalDetector> makeGoalDetector(const GoalDetectorNodeParams& params);
 
 }  // namespace snake_ddqn
 

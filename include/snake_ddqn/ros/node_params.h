@@ -23,6 +23,7 @@ struct NodeDefaults
   /// The package's config/ (snake.yaml, gaits.yaml, task.yaml, ddqn.yaml, terrains.yaml).
   std::string config_dir;
   std::string default_checkpoint;  ///< the package's models/best.pt
+  std::string models_dir;          ///< the package's models/ (the shipped policies and goal_detector.pt)
 };
 
 /// What both nodes read. The run (RunConfig, loadRunConfig) comes from ~config_dir, ~terrains_file (default
