@@ -109,6 +109,16 @@ TEST(ShippedConfig, EveryYamlFileLoads)
       sources.override_files = { path };
       EXPECT_TRUE(snake_ddqn::loadRunConfig(sources).camera.enabled);
     }
+    else if (name == "camera_sensing.yaml")  // the camera on and the observation's beta from its detections
+    {
+      snake_ddqn::RunSources sources;
+      sources.config_dir = kConfigDir;
+      sources.terrain = "mud";
+      sources.override_files = { path };
+      const snake_ddqn::RunConfig run = snake_ddqn::loadRunConfig(sources);
+      EXPECT_TRUE(run.camera.enabled);
+      EXPECT_EQ(run.task.goal_sensing, snake_ddqn::GoalSensing::CAMERA);
+    }
     else if (name == "planner.yaml")  // the override file that switches the planner on
     {
       snake_ddqn::RunSources sources;
@@ -124,7 +134,7 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     ++loaded;
   }
   closedir(dir);
-  EXPECT_EQ(loaded, 14);
+  EXPECT_EQ(loaded, 15);
 }
 
 TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)

@@ -16,6 +16,7 @@ namespace
   v << value;
   throw ConfigError("task: key '" + key + "': value '" + v.str() + "' is invalid: expected " + expected);
 }
+const FieldTable<CameraSensingConfig>& cameraSensingFields();
 }  // namespace
 
 void TaskConfig::validate() const
@@ -46,8 +47,32 @@ void TaskConfig::validate() const
   if (!(collision_penalty >= 0.0) || !std::isfinite(collision_penalty))
     failTask("collision_penalty", collision_penalty, "a finite reward >= 0");
   validateRangeSensor(range_sensor, "task: range_sensor");
+  checkFields("task: camera_sensing", cameraSensingFields(), camera_sensing);
+  if (goal_sensing == GoalSensing::CAMERA && observation != TaskObservation::PAPER)
+    throw ConfigError(std::string("task: key 'goal_sensing': value 'camera' with observation '") +
+                      taskObservationName(observation) +
+                      "' is invalid: expected observation paper (history and obstacles use all six rows of the "
+                      "input; camera sensing on them is not built)");
   if (obstacles.empty())
     throw ConfigError("task: key 'obstacles': value '' is invalid: expected a layout name or none");
+}
+
+void checkGoalSensing(const TaskConfig& task, bool camera_enabled, bool navigation_enabled)
+{
+  if (task.goal_sensing != GoalSensing::CAMERA)
+    return;
+  const std::string key = "task: key 'goal_sensing': value 'camera' ";
+  if (!camera_enabled)
+    throw ConfigError(key + "needs the camera: expected camera.enabled true (e.g. --overrides "
+                            "config/camera_sensing.yaml), or goal_sensing simulator");
+  if (navigation_enabled)
+    throw ConfigError(key + "with navigation.enabled: expected the planner off (it plans towards the goal's "
+                            "position, which camera sensing does not know), or goal_sensing simulator");
+}
+
+const char* goalSensingName(GoalSensing sensing)
+{
+  return sensing == GoalSensing::CAMERA ? "camera" : "simulator";
 }
 
 const char* taskObservationName(TaskObservation observation)
@@ -67,6 +92,17 @@ const char* taskObservationName(TaskObservation observation)
 namespace
 {
 const std::vector<std::string> kObservationNames = { "paper", "history", "obstacles" };
+const std::vector<std::string> kGoalSensingNames = { "simulator", "camera" };
+
+const FieldTable<CameraSensingConfig>& cameraSensingFields()
+{
+  using C = CameraSensingConfig;
+  static const FieldTable<C> table = {
+    field("latency", &C::latency, 0, 100, "actions", "the observation uses the detection of this many actions ago"),
+    field("drop_probability", &C::drop_probability, 0.0, 1.0, "", "a frame's detection is lost with this probability"),
+  };
+  return table;
+}
 
 const FieldTable<RangeSensorConfig>& rangeSensorFields()
 {
@@ -105,6 +141,12 @@ const FieldTable<TaskConfig>& taskFields()
     field("map_start_jitter", &T::map_start_jitter, 0.0, 10.0, "m", "a map's start and goal move by up to"),
     field("map_heading_jitter", &T::map_heading_jitter, 0.0, 180.0, "deg", "a map's start heading turns by up to"),
     field("arena_walls", &T::arena_walls, "with obstacles, wall the arena's edge"),
+    field("goal_sensing",
+          NamedMember<T>{ [](const T& t) { return std::string(goalSensingName(t.goal_sensing)); },
+                          [](T& t, const std::string& v) {
+                            t.goal_sensing = v == "camera" ? GoalSensing::CAMERA : GoalSensing::SIMULATOR;
+                          } },
+          kGoalSensingNames, "simulator (the paper's beta) or camera (the head camera's goal detection)"),
   };
   return table;
 }
@@ -116,6 +158,7 @@ TaskConfig taskConfigFromYaml(const YAML::Node& root, const std::string& source)
   TaskConfig c;
   readFields(r, taskFields(), c);
   readChildFields(r, "range_sensor", rangeSensorFields(), c.range_sensor);
+  readChildFields(r, "camera_sensing", cameraSensingFields(), c.camera_sensing);
   r.finish();
   validateFrom(source, c);
   return c;
@@ -125,6 +168,7 @@ YAML::Node taskConfigToYaml(const TaskConfig& config)
 {
   YAML::Node node = fieldsToYaml(taskFields(), config);
   node["range_sensor"] = fieldsToYaml(rangeSensorFields(), config.range_sensor);
+  node["camera_sensing"] = fieldsToYaml(cameraSensingFields(), config.camera_sensing);
   return node;
 }
 

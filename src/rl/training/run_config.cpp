@@ -211,6 +211,7 @@ RunConfig loadRunConfig(const RunSources& sources)
   // and the camera off) are the base.
   run.navigation = optionalSection(sources, run.config_dir, "navigation", layers, navigationConfigFromYaml);
   run.camera = optionalSection(sources, run.config_dir, "camera", layers, cameraConfigFromYaml);
+  checkGoalSensing(run.task, run.camera.enabled, run.navigation.enabled);
 
   if (run.task.hasObstacles())
     run.obstacle_layout = withContext(sources.obstacles_file_context, [&] {

@@ -21,6 +21,26 @@ enum class TaskObservation
 /// "paper", "history", "obstacles"
 const char* taskObservationName(TaskObservation observation);
 
+/// Where the observation's beta comes from (TaskConfig::goal_sensing).
+enum class GoalSensing
+{
+  SIMULATOR,  ///< the paper's: Eq. 8 from the simulator's exact head pose and goal
+  CAMERA,     ///< the goal detector's bearing in the frame taken after each action (snake_task.h)
+};
+/// "simulator", "camera"
+const char* goalSensingName(GoalSensing sensing);
+
+/// How camera sensing delivers detections (TaskConfig::camera_sensing): late by a number of actions, some lost.
+struct CameraSensingConfig
+{
+  /// The observation after action t uses the detection of the frame of action t - latency [actions]; before
+  /// that frame exists the goal reads "not seen".
+  int latency = 0;
+  /// Each frame's detection is lost (reads "not seen") with this probability [1], drawn from the episode
+  /// seed's own generator stream.
+  double drop_probability = 0.0;
+};
+
 /// config/task.yaml (or the `task` section of the node parameters).
 struct TaskConfig
 {
@@ -47,6 +67,10 @@ struct TaskConfig
   /// With obstacles, the arena's edge is walled (arenaWalls): without walls a policy went around a map's wall
   /// outside the arena.
   bool arena_walls = true;
+  /// The source of the observation's beta: the simulator (the paper, the default) or the head camera's goal
+  /// detector, which needs camera.enabled, observation paper and the planner off (checkGoalSensing).
+  GoalSensing goal_sensing = GoalSensing::SIMULATOR;
+  CameraSensingConfig camera_sensing;  ///< used with goal_sensing camera
 
   bool hasObstacles() const { return obstacles != "none"; }
   ArenaBox arena() const { return { arena_length / 2.0, arena_width / 2.0 }; }
@@ -59,9 +83,15 @@ struct TaskConfig
   }
 
   /// Throws ConfigError when the goal cannot be placed (min_goal_distance longer than the usable arena's
-  /// diagonal, margins wider than the arena).
+  /// diagonal, margins wider than the arena), for camera_sensing out of range, and for goal_sensing camera
+  /// with another observation than paper (the only encoding with rows left for "not seen" and the age).
   void validate() const;
 };
+
+/// Throws ConfigError when `task`'s goal_sensing cannot run with the other sections: camera sensing needs
+/// `camera_enabled` (the frames it detects in) and the planner off (`navigation_enabled`: it plans towards the goal's
+/// position, which camera sensing does not know). Nothing to check with the simulator's beta.
+void checkGoalSensing(const TaskConfig& task, bool camera_enabled, bool navigation_enabled);
 
 /// Reads a task mapping: the whole of `root` (config/task.yaml) with its keys at the top level.
 /// Unknown keys are errors; every value is range-checked; then TaskConfig::validate.
