@@ -58,17 +58,64 @@ GoalSighting steeringSighting(const HeadPose& head, const PlanePoint& goal, cons
   return sighting;
 }
 
-ObservationBuilder::ObservationBuilder(TaskObservation observation, const RangeSensorConfig& sensor)
+ObservationBuilder::ObservationBuilder(TaskObservation observation, const RangeSensorConfig& sensor,
+                                       GoalSensing sensing)
   : observation_(observation)
   , sensor_(sensor)
+  , sensing_(sensing)
   , bin_(kStateBins / 2)
   , nearness_(kStateBins, 0)
   , previous_nearness_(kStateBins, 0)
 {
+  if (sensing_ == GoalSensing::CAMERA && observation_ != TaskObservation::PAPER)
+    throw std::invalid_argument(std::string("ObservationBuilder: camera sensing with observation ") +
+                                taskObservationName(observation_) + ": only observation paper has rows for it");
+}
+
+void ObservationBuilder::requireSensing(GoalSensing sensing, const char* where) const
+{
+  if (sensing_ != sensing)
+    throw std::invalid_argument(std::string("ObservationBuilder::") + where + ": the builder's goal sensing is " +
+                                goalSensingName(sensing_));
+}
+
+void ObservationBuilder::resetDetected(std::optional<double> bearing_deg, const std::vector<double>* ranges)
+{
+  requireSensing(GoalSensing::CAMERA, "resetDetected");
+  actions_since_seen_ = -1;
+  beta_deg_ = 0.0;
+  bin_ = betaToBin(0.0);
+  distance_ = 0.0;
+  readDetection(bearing_deg, "resetDetected");
+  readScan(ranges);
+  previous_nearness_ = nearness_;
+}
+
+void ObservationBuilder::updateDetected(int, std::optional<double> bearing_deg, const std::vector<double>* ranges)
+{
+  requireSensing(GoalSensing::CAMERA, "updateDetected");
+  if (actions_since_seen_ >= 0)
+    ++actions_since_seen_;
+  readDetection(bearing_deg, "updateDetected");
+  previous_nearness_ = nearness_;
+  readScan(ranges);
+}
+
+void ObservationBuilder::readDetection(std::optional<double> bearing_deg, const char* where)
+{
+  if (!bearing_deg)
+    return;
+  if (!std::isfinite(*bearing_deg))
+    throw std::invalid_argument(std::string("ObservationBuilder::") + where + ": the detected bearing (" +
+                                std::to_string(*bearing_deg) + " deg) is not finite");
+  beta_deg_ = wrapDegrees(*bearing_deg);
+  bin_ = betaToBin(beta_deg_);
+  actions_since_seen_ = 0;
 }
 
 void ObservationBuilder::reset(const GoalSighting& goal, const std::vector<double>* ranges)
 {
+  requireSensing(GoalSensing::SIMULATOR, "reset");
   requireFinite(goal, "reset");
   beta_deg_ = goal.beta_deg;
   bin_ = betaToBin(beta_deg_);
@@ -80,6 +127,7 @@ void ObservationBuilder::reset(const GoalSighting& goal, const std::vector<doubl
 
 void ObservationBuilder::update(int action, const GoalSighting& goal, const std::vector<double>* ranges)
 {
+  requireSensing(GoalSensing::SIMULATOR, "update");
   requireFinite(goal, "update");
   const int bin = betaToBin(goal.beta_deg);
   history_ = historyObservation(bin, distance_ - goal.distance, actionCode(action),
@@ -99,6 +147,13 @@ void ObservationBuilder::readScan(const std::vector<double>* ranges)
 
 Observation ObservationBuilder::observe() const
 {
+  if (sensing_ == GoalSensing::CAMERA)
+  {
+    const int age = actions_since_seen_ < 0
+                        ? kNeverSeenCode
+                        : std::min(kOldestAgeCode, kSeenNowCode + kAgeColumnsPerAction * actions_since_seen_);
+    return Observation({ bin_, bin_, bin_, age, age, age });
+  }
   switch (observation_)
   {
     case TaskObservation::HISTORY:
@@ -113,11 +168,20 @@ Observation ObservationBuilder::observe() const
 
 std::shared_ptr<const ObservationEncoder> ObservationBuilder::encoder() const
 {
-  return observationEncoder(observation_);
+  return observationEncoder(observation_, sensing_);
 }
 
-std::shared_ptr<const ObservationEncoder> observationEncoder(TaskObservation observation)
+std::shared_ptr<const ObservationEncoder> observationEncoder(TaskObservation observation, GoalSensing sensing)
 {
+  static const std::shared_ptr<const ObservationEncoder> paper_camera =
+      std::make_shared<BinRowsEncoder>(kStateRows, "paper_camera");
+  if (sensing == GoalSensing::CAMERA)
+  {
+    if (observation != TaskObservation::PAPER)
+      throw std::invalid_argument(std::string("observationEncoder: camera sensing with observation ") +
+                                  taskObservationName(observation) + ": only observation paper has rows for it");
+    return paper_camera;
+  }
   static const std::shared_ptr<const ObservationEncoder> history =
       std::make_shared<BinRowsEncoder>(kStateRows, taskObservationName(TaskObservation::HISTORY));
   static const std::shared_ptr<const ObservationEncoder> obstacles = std::make_shared<ObstacleScanEncoder>();

@@ -11,9 +11,11 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "snake_ddqn/rl/task/observation.h"
+#include "snake_ddqn/rl/task/state_encoding.h"
 #include "snake_ddqn/rl/task/task_config.h"
 #include "snake_ddqn/sim/obstacle.h"
 
@@ -42,14 +44,30 @@ GoalSighting sightGoal(const HeadPose& head, const PlanePoint& goal);
 GoalSighting steeringSighting(const HeadPose& head, const PlanePoint& goal, const Navigator* navigator);
 constexpr double kSteeringBetaQuantumDeg = 1e-9;  ///< [deg]
 
+/// Camera sensing's rows 3-5 (observation paper, goal_sensing camera): the age of the bearing in rows 0-2.
+constexpr int kSeenNowCode = 0;             ///< the detection used now sees the goal
+constexpr int kAgeColumnsPerAction = 4;     ///< last seen k actions ago: code 4 k (peaks 4 columns apart)
+constexpr int kOldestAgeCode = 116;         ///< ... up to 29 actions ago; older ones read 116
+constexpr int kNeverSeenCode = kStateBins - 1;  ///< not seen since the episode's reset: 120, rows 0-2 bin 60
+
 /// Keeps what the observation needs of the steps before (the last beta and distance for observation history,
-/// the last scan's nearness for observation obstacles) and makes the task's observation codes.
+/// the last scan's nearness for observation obstacles, the last bearing seen and its age for camera sensing)
+/// and makes the task's observation codes.
+///
+/// Camera sensing (goal_sensing camera, observation paper; resetDetected/updateDetected): six codes, each row
+/// encoded as Eq. 11 (BinRowsEncoder, name "paper_camera"). Rows 0-2: the bin (Eq. 10) of the last bearing
+/// seen, the one of now when the goal is seen now; rows 3-5 its age: kSeenNowCode 0 when seen now,
+/// kAgeColumnsPerAction x k (at most kOldestAgeCode) when last seen k actions ago, kNeverSeenCode 120 (rows 0-2
+/// then bin 60, straight ahead) when not seen since the reset. Worked example: seen at -6.5 deg (bin 57), then
+/// not seen for two actions: {57, 57, 57, 0, 0, 0}, {57, 57, 57, 4, 4, 4}, {57, 57, 57, 8, 8, 8}.
 class ObservationBuilder
 {
 public:
   /// `observation` chooses the codes (TaskConfig::observation); `sensor` is the range sensor whose scans
-  /// update() gets (used by observation obstacles).
-  ObservationBuilder(TaskObservation observation, const RangeSensorConfig& sensor);
+  /// update() gets (used by observation obstacles); `sensing` camera takes resetDetected/updateDetected instead
+  /// of reset/update (observation paper only: else std::invalid_argument; checkGoalSensing says it in config).
+  ObservationBuilder(TaskObservation observation, const RangeSensorConfig& sensor,
+                     GoalSensing sensing = GoalSensing::SIMULATOR);
 
   /// An episode's start: the goal as seen before the first action and, when the robot has a range sensor,
   /// its scan (nullptr: none; the nearness stays as it was, zero at first). Throws std::invalid_argument for
@@ -59,9 +77,18 @@ public:
   /// std::invalid_argument for a sighting that is not finite (the caller keeps the last observation).
   void update(int action, const GoalSighting& goal, const std::vector<double>* ranges = nullptr);
 
+  /// Camera sensing: an episode's start, `bearing_deg` the goal's bearing as the detection used now gives it
+  /// [deg, positive left as beta], nullopt when it does not see the goal. Throws std::invalid_argument for a
+  /// bearing that is not finite, or without camera sensing.
+  void resetDetected(std::optional<double> bearing_deg, const std::vector<double>* ranges = nullptr);
+  /// Camera sensing: after action `action`, as resetDetected.
+  void updateDetected(int action, std::optional<double> bearing_deg, const std::vector<double>* ranges = nullptr);
+  /// Camera sensing: actions since the goal was last seen (0: seen now); -1 when not seen since the reset.
+  int actionsSinceSeen() const { return actions_since_seen_; }
+
   /// The observation of the last reset() or update().
   Observation observe() const;
-  double beta() const { return beta_deg_; }     ///< [deg] of the last sighting
+  double beta() const { return beta_deg_; }     ///< [deg] of the last sighting (camera: the last bearing seen)
   double distance() const { return distance_; }  ///< [m] of the last sighting
   int betaBin() const { return bin_; }           ///< Eq. 10 of the last sighting
   /// True when the codes use the range sensor's scan (observation obstacles).
@@ -72,8 +99,13 @@ public:
 private:
   void readScan(const std::vector<double>* ranges);
 
+  void requireSensing(GoalSensing sensing, const char* where) const;
+  void readDetection(std::optional<double> bearing_deg, const char* where);
+
   TaskObservation observation_;
   RangeSensorConfig sensor_;
+  GoalSensing sensing_;
+  int actions_since_seen_ = -1;  ///< camera sensing
   double beta_deg_ = 0.0;
   double distance_ = 0.0;
   int bin_ = 0;
@@ -82,8 +114,12 @@ private:
   std::vector<int> previous_nearness_;  ///< ... of the scan before
 };
 
-/// The encoder of observation `observation` (SnakeTask::encoder, ObservationBuilder::encoder).
-std::shared_ptr<const ObservationEncoder> observationEncoder(TaskObservation observation);
+/// The encoder of observation `observation` with beta from `sensing` (SnakeTask::encoder,
+/// ObservationBuilder::encoder): camera sensing's is BinRowsEncoder(6, "paper_camera"), so that a policy trained
+/// on the simulator's beta is never loaded for the camera's, nor the reverse. Throws std::invalid_argument for
+/// camera sensing with another observation than paper.
+std::shared_ptr<const ObservationEncoder> observationEncoder(TaskObservation observation,
+                                                             GoalSensing sensing = GoalSensing::SIMULATOR);
 
 }  // namespace snake_ddqn
 
