@@ -122,6 +122,7 @@ add_library(snake_ddqn_rl
   src/rl/task/state_encoding.cpp
   src/rl/task/task_config.cpp
   src/rl/task/observation_builder.cpp
+  src/rl/task/detection_channel.cpp
   src/rl/task/snake_task.cpp
   src/rl/task/evaluator.cpp
   src/rl/obstacles/obstacle_observation.cpp
@@ -393,7 +394,7 @@ if(CATKIN_ENABLE_TESTING)
           test_training_log test_run_config test_cli test_terrain_sweep test_terrain_randomisation
           test_obstacle_observation test_obstacle_layouts test_obstacle_task test_observation_builder
           test_robot_controller test_occupancy_grid test_global_planner test_navigator test_camera
-          test_goal_detector)
+          test_goal_detector test_camera_sensing)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
     target_link_libraries(${core_test} snake_ddqn_rl GTest::gtest_main)
     target_compile_definitions(${core_test} PRIVATE ${SNAKE_DDQN_TEST_DEFS})

@@ -49,6 +49,10 @@ void validateRobotControllerConfig(const RobotControllerConfig& config, const Ta
          << "trained with, " << task.goal_radius << " m (it never learned to come closer), or 0 for that radius";
     throw ConfigError(text.str());
   }
+  if (task.goal_sensing != GoalSensing::SIMULATOR)
+    throw ConfigError(std::string("task: key 'goal_sensing': value '") + goalSensingName(task.goal_sensing) +
+                      "' is invalid for the robot controller: expected simulator (it steers by the pose "
+                      "estimate and the goal; a policy of camera sensing needs its detections, not built here)");
   if (config.max_actions < 1)
     throw ConfigError("max_actions: " + std::to_string(config.max_actions) + ", expected >= 1");
   positive(config.pose_timeout, "pose_timeout", "s");

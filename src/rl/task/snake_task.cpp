@@ -8,6 +8,7 @@
 
 #include "snake_ddqn/common/random_utils.h"
 #include "snake_ddqn/rl/obstacles/obstacle_observation.h"
+#include "snake_ddqn/rl/perception/colour_goal_detector.h"
 
 namespace snake_ddqn
 {
@@ -22,12 +23,12 @@ constexpr std::uint64_t kMapJitterStream = 3;
 
 SnakeTask::SnakeTask(const TaskConfig& task, const SnakeConfig& snake, const GaitConfig& gaits,
                      const TerrainConfig& terrain)
-  : config_(task)
+  : config_((task.validate(), task))
   , simulator_(snake, gaits, terrain)
   , base_terrain_(terrain)
-  , observations_(task.observation, task.range_sensor)
+  , observations_(task.observation, task.range_sensor, task.goal_sensing)
+  , detection_channel_(task.camera_sensing)
 {
-  config_.validate();
   if (static_cast<int>(gaits.gaits.size()) != kGaitCount)
     throw ConfigError("SnakeTask: the gait config defines " + std::to_string(gaits.gaits.size()) +
                       " gaits: expected " + std::to_string(kGaitCount) + " (the action space)");
@@ -76,6 +77,19 @@ void SnakeTask::setCamera(const CameraConfig& camera)
   camera_ = camera;
 }
 
+void SnakeTask::setGoalDetector(std::shared_ptr<const GoalDetector> detector)
+{
+  detector_ = std::move(detector);
+}
+
+std::optional<double> SnakeTask::detectedBearing()
+{
+  if (!detector_)
+    detector_ = std::make_shared<ColourGoalDetector>();
+  detection_ = detector_->detect(frame_, *camera_);
+  return detection_channel_.push(detection_);
+}
+
 void SnakeTask::takeFrame()
 {
   if (!camera_)
@@ -87,6 +101,7 @@ void SnakeTask::takeFrame()
 
 Observation SnakeTask::reset(std::uint64_t seed)
 {
+  checkGoalSensing(config_, camera_.has_value(), navigator_ != nullptr);
   if (randomisation_.enabled())
     simulator_.world().setTerrain(drawTerrain(randomisation_, base_terrain_, seed));
   std::mt19937_64 rng(seed);
@@ -157,7 +172,15 @@ Observation SnakeTask::reset(std::uint64_t seed)
   takeFrame();
   if (navigator_)
     navigator_->reset(headPose(), ranges_, PlanePoint{ goal_x_, goal_y_ });
-  observations_.reset(steeringSighting(), usesRangeSensor() ? &ranges_ : nullptr);
+  const GoalSighting steering = steeringSighting();
+  reward_beta_deg_ = steering.beta_deg;
+  if (config_.goal_sensing == GoalSensing::CAMERA)
+  {
+    detection_channel_.reset(seed);
+    observations_.resetDetected(detectedBearing(), usesRangeSensor() ? &ranges_ : nullptr);
+  }
+  else
+    observations_.reset(steering, usesRangeSensor() ? &ranges_ : nullptr);
   return observe();
 }
 
@@ -168,7 +191,7 @@ std::shared_ptr<const ObservationEncoder> SnakeTask::encoder() const
 
 std::shared_ptr<const ObservationEncoder> observationEncoder(const TaskConfig& task)
 {
-  return observationEncoder(task.observation);
+  return observationEncoder(task.observation, task.goal_sensing);
 }
 
 StepResult SnakeTask::step(int action)
@@ -195,7 +218,7 @@ StepResult SnakeTask::step(int action)
     result.failed = true;
     result.next_observation = observe();
     result.reward =
-        stepReward(observations_.beta(), config_.beta_penalty_scale) - (touched ? config_.collision_penalty : 0.0);
+        stepReward(reward_beta_deg_, config_.beta_penalty_scale) - (touched ? config_.collision_penalty : 0.0);
     return result;
   }
   readRangeSensor();
@@ -203,7 +226,11 @@ StepResult SnakeTask::step(int action)
   if (navigator_)
     navigator_->update(headPose(), ranges_);
   const GoalSighting steering = navigator_ ? steeringSighting() : goal;
-  observations_.update(action, steering, usesRangeSensor() ? &ranges_ : nullptr);
+  reward_beta_deg_ = steering.beta_deg;
+  if (config_.goal_sensing == GoalSensing::CAMERA)
+    observations_.updateDetected(action, detectedBearing(), usesRangeSensor() ? &ranges_ : nullptr);
+  else
+    observations_.update(action, steering, usesRangeSensor() ? &ranges_ : nullptr);
   result.next_observation = observe();
   if (goal.distance <= config_.goal_radius)
   {

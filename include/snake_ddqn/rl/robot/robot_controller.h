@@ -53,7 +53,7 @@ struct RobotControllerConfig
 };
 
 /// Throws ConfigError naming the setting, its value and what was expected (tolerance under the task's
-/// goal_radius among them).
+/// goal_radius among them; a task of goal_sensing camera: the controller steers by a pose estimate and a goal).
 void validateRobotControllerConfig(const RobotControllerConfig& config, const TaskConfig& task);
 
 enum class ControllerState

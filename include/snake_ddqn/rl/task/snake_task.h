@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "snake_ddqn/rl/navigation/navigator.h"
+#include "snake_ddqn/rl/perception/goal_detector.h"
+#include "snake_ddqn/rl/task/detection_channel.h"
 #include "snake_ddqn/rl/task/environment.h"
 #include "snake_ddqn/rl/task/observation_builder.h"
 #include "snake_ddqn/rl/obstacles/obstacle_layouts.h"
@@ -59,6 +61,11 @@ public:
   /// only reads the world: the physics, the observations and the rewards are those without the camera. Off
   /// (the default): no plant, no frame. Throws ConfigError for a config its validate() refuses.
   void setCamera(const CameraConfig& camera);
+  /// The detector of goal_sensing camera (null: the classical ColourGoalDetector, the default); a learned one
+  /// from agent/ is injected here by the tools. Used from the next reset() on.
+  void setGoalDetector(std::shared_ptr<const GoalDetector> detector);
+  /// With goal_sensing camera, what the detector found in the last frame, before latency and drops.
+  const GoalDetection& lastDetection() const { return detection_; }
   /// The camera's frame of the last reset or valid step; null with the camera off.
   const CameraFrame* cameraFrame() const { return camera_ ? &frame_ : nullptr; }
   /// The camera in use; null when off.
@@ -69,7 +76,8 @@ public:
     frame_observer_ = std::move(observer);
   }
   /// Executes gait `action` (0..2, GaitConfig order). terminated: the head ended within goal_radius of the
-  /// goal (reward goal_reward); otherwise reward -1 - |beta / beta_penalty_scale|; failed: the physics blew
+  /// goal (reward goal_reward); otherwise reward -1 - |beta / beta_penalty_scale| (beta the simulator's, also
+  /// with goal_sensing camera: the environment's reward, as the paper's; only the observation is the camera's); failed: the physics blew
   /// up (the episode must end; reward is the non-terminal one). collided: a link touched an obstacle after
   /// one of the action's physics steps; the reward then loses collision_penalty, and with
   /// terminate_on_contact the episode ends (terminated and ended_by_contact, unless the goal was reached).
@@ -85,6 +93,11 @@ public:
   /// {57, 57, 57, 68, 60, 64}.
   /// observation obstacles: the beta bin and the range sensor's nearness now and one step before
   /// (obstacle_observation.h, with its worked example).
+  /// goal_sensing camera (observation paper): rows 0-2 the bin of the last bearing the detection channel
+  /// delivered, rows 3-5 its age (ObservationBuilder, with its worked example). After the reset and after
+  /// each valid action the frame goes to the goal detector, its detection through the DetectionChannel
+  /// (latency, drops; the drops drawn from the reset's seed); setCamera must have enabled the camera and the
+  /// planner be off (reset() throws ConfigError, checkGoalSensing).
   std::shared_ptr<const ObservationEncoder> encoder() const override;
   int actionCount() const override { return kGaitCount; }
   /// Simulated time, beta, distance to the goal, the episode's terrain, (with obstacles, observation
@@ -123,6 +136,8 @@ private:
   void readRangeSensor();
   /// Renders frame_ with the camera on.
   void takeFrame();
+  /// goal_sensing camera: detects the goal in frame_ and passes it through the channel.
+  std::optional<double> detectedBearing();
 
   TaskConfig config_;
   SnakeSimulator simulator_;
@@ -139,6 +154,10 @@ private:
   std::optional<CameraConfig> camera_;    ///< with camera.enabled
   CameraFrame frame_;                     ///< the camera's last frame
   std::function<void(const CameraFrame&)> frame_observer_;
+  std::shared_ptr<const GoalDetector> detector_;  ///< goal_sensing camera
+  DetectionChannel detection_channel_;
+  GoalDetection detection_;      ///< the detector's result on the last frame
+  double reward_beta_deg_ = 0.0;  ///< the simulator's steering beta of the last valid state [deg]
 };
 
 /// The encoder of `task`'s observation (SnakeTask::encoder): what a policy of that task is loaded with.
