@@ -1,0 +1,431 @@
+// The task with the goal seen, not told (task.goal_sensing camera): the observation's "not seen" and last-seen
+// codes on hand-made detections, the detection channel's latency and drops, the config's rules, the simulator's
+// sensing bit for bit today's, and the task on rendered frames: the plant in view gives the true beta's bin
+// within one, a green box as the only green object leads the observation to the box.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <ctime>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config_test_util.h"
+#include "snake_ddqn/rl/perception/colour_goal_detector.h"
+#include "snake_ddqn/rl/robot/robot_controller.h"
+#include "snake_ddqn/rl/task/detection_channel.h"
+#include "snake_ddqn/rl/task/snake_task.h"
+#include "snake_ddqn/sim/colours.h"
+
+namespace snake_ddqn
+{
+namespace
+{
+using test::errorOf;
+using test::expectContains;
+
+const std::string kConfigDir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
+
+RunConfig runWith(const std::string& overrides, const std::vector<std::string>& files = {})
+{
+  RunSources sources;
+  sources.config_dir = kConfigDir;
+  sources.terrain = "mud";
+  for (const std::string& file : files)
+    sources.override_files.push_back(kConfigDir + "/" + file);
+  sources.overrides = YAML::Load(overrides);
+  sources.overrides_source = "test";
+  return loadRunConfig(sources);
+}
+
+GoalDetection seenAt(double bearing_rad)
+{
+  GoalDetection d;
+  d.visible = true;
+  d.bearing = bearing_rad;
+  d.range = 1.0;
+  return d;
+}
+
+Observation codes(int bin, int age)
+{
+  return Observation({ bin, bin, bin, age, age, age });
+}
+
+// The encoding of ObservationBuilder's worked example, and the ends of the age scale.
+TEST(CameraObservation, NotSeenAndLastSeenOnHandMadeDetections)
+{
+  ObservationBuilder builder(TaskObservation::PAPER, RangeSensorConfig{}, GoalSensing::CAMERA);
+  builder.resetDetected(std::nullopt);
+  EXPECT_EQ(builder.observe(), codes(60, 120)) << "never seen: bin 60, age code 120";
+  EXPECT_EQ(builder.actionsSinceSeen(), -1);
+  builder.updateDetected(1, std::nullopt);
+  EXPECT_EQ(builder.observe(), codes(60, 120)) << "still never seen";
+  builder.updateDetected(1, -6.5);  // floor(-6.5 / 3 + 60) = 57
+  EXPECT_EQ(builder.observe(), codes(57, 0));
+  builder.updateDetected(0, std::nullopt);
+  EXPECT_EQ(builder.observe(), codes(57, 4));
+  builder.updateDetected(2, std::nullopt);
+  EXPECT_EQ(builder.observe(), codes(57, 8));
+  EXPECT_DOUBLE_EQ(builder.beta(), -6.5) << "the last bearing seen";
+  for (int k = 3; k <= 29; ++k)
+    builder.updateDetected(1, std::nullopt);
+  EXPECT_EQ(builder.observe(), codes(57, 116)) << "29 actions: 4 x 29 = 116";
+  builder.updateDetected(1, std::nullopt);
+  EXPECT_EQ(builder.observe(), codes(57, 116)) << "older ones stay at 116, below never seen";
+  builder.updateDetected(1, 190.0);  // wrapped to -170 deg: floor(-170 / 3 + 60) = 3
+  EXPECT_EQ(builder.observe(), codes(3, 0));
+  builder.resetDetected(30.0);  // a new episode seeing the goal at once: bin 70
+  EXPECT_EQ(builder.observe(), codes(70, 0));
+  builder.resetDetected(std::nullopt);
+  EXPECT_EQ(builder.observe(), codes(60, 120)) << "reset forgets the last episode's bearing";
+
+  EXPECT_THROW(builder.updateDetected(1, std::nan("")), std::invalid_argument);
+  EXPECT_EQ(builder.observe(), codes(60, 120)) << "the last observation kept";
+  EXPECT_THROW(builder.reset(GoalSighting{ 0.0, 1.0 }), std::invalid_argument) << "the simulator's input refused";
+  ObservationBuilder simulator(TaskObservation::PAPER, RangeSensorConfig{});
+  EXPECT_THROW(simulator.resetDetected(0.0), std::invalid_argument);
+  EXPECT_THROW(ObservationBuilder(TaskObservation::HISTORY, RangeSensorConfig{}, GoalSensing::CAMERA),
+               std::invalid_argument);
+
+  const auto encoder = builder.encoder();
+  EXPECT_EQ(encoder->name(), "paper_camera") << "a paper policy is not loaded for camera sensing";
+  EXPECT_EQ(encoder->codeCount(), 6);
+  EXPECT_EQ(encoder->rows(), 6);
+  EXPECT_EQ(encoder->columns(), 121);
+  EXPECT_EQ(encoder->rowReplicatedCodes(), 0);
+  const std::vector<float> input = encoder->input(codes(57, 4));
+  EXPECT_EQ(input[2 * 121 + 57], 1.0f);   // row 2: V^57
+  EXPECT_EQ(input[3 * 121 + 4], 1.0f);    // row 3: V^4
+  EXPECT_EQ(input[3 * 121 + 6], 0.5f);
+  EXPECT_EQ(input[3 * 121 + 57], 0.0f);
+}
+
+TEST(DetectionChannel, LatencyDeliversTheDetectionOfKActionsAgo)
+{
+  CameraSensingConfig config;
+  config.latency = 2;
+  DetectionChannel channel(config);
+  channel.reset(7);
+  EXPECT_EQ(channel.push(seenAt(0.1)), std::nullopt) << "no frame two actions old yet";
+  EXPECT_EQ(channel.push(seenAt(0.2)), std::nullopt);
+  GoalDetection unseen;
+  unseen.bearing = 0.4;  // meaningless when not visible
+  const std::optional<double> third = channel.push(unseen);
+  ASSERT_TRUE(third.has_value());
+  EXPECT_DOUBLE_EQ(*third, 0.1 * 180.0 / M_PI) << "the first frame's, in degrees";
+  EXPECT_DOUBLE_EQ(*channel.push(seenAt(-0.3)), 0.2 * 180.0 / M_PI);
+  EXPECT_EQ(channel.push(seenAt(0.5)), std::nullopt) << "the third frame did not see the goal";
+  EXPECT_DOUBLE_EQ(*channel.push(seenAt(0.6)), -0.3 * 180.0 / M_PI);
+  channel.reset(7);
+  EXPECT_EQ(channel.push(seenAt(0.1)), std::nullopt) << "reset forgets the detections in flight";
+
+  DetectionChannel now(CameraSensingConfig{});
+  now.reset(1);
+  EXPECT_DOUBLE_EQ(*now.push(seenAt(-0.25)), -0.25 * 180.0 / M_PI) << "latency 0: this frame's";
+  GoalDetection no_bearing = seenAt(std::nan(""));
+  EXPECT_EQ(now.push(no_bearing), std::nullopt);
+}
+
+TEST(DetectionChannel, DropProbabilityOneNeverSeesZeroNeverDrops)
+{
+  CameraSensingConfig config;
+  config.drop_probability = 1.0;
+  DetectionChannel always(config);
+  config.drop_probability = 0.0;
+  DetectionChannel never(config);
+  config.drop_probability = 0.25;
+  DetectionChannel some(config);
+  DetectionChannel same(config);
+  int kept = 0;
+  std::vector<bool> first_pass;
+  for (std::uint64_t seed : { 1u, 2u })
+  {
+    always.reset(seed);
+    never.reset(seed);
+    some.reset(seed);
+    for (int i = 0; i < 1000; ++i)
+    {
+      EXPECT_EQ(always.push(seenAt(0.1)), std::nullopt);
+      EXPECT_TRUE(never.push(seenAt(0.1)).has_value());
+      const bool delivered = some.push(seenAt(0.1)).has_value();
+      kept += delivered;
+      if (seed == 1)
+        first_pass.push_back(delivered);
+    }
+  }
+  // 2000 draws of p = 0.75: the standard deviation of the kept count is sqrt(2000 * 0.75 * 0.25) = 19.
+  EXPECT_NEAR(kept, 1500, 100);
+  same.reset(1);
+  for (int i = 0; i < 1000; ++i)
+    ASSERT_EQ(same.push(seenAt(0.1)).has_value(), first_pass[static_cast<std::size_t>(i)])
+        << "the episode seed repeats the drops, at " << i;
+}
+
+TEST(CameraSensingConfig, DefaultsAndErrorsNameKeyValueAndExpectation)
+{
+  const TaskConfig shipped = loadTaskConfig(kConfigDir + "/task.yaml");
+  EXPECT_EQ(shipped.goal_sensing, GoalSensing::SIMULATOR);
+  EXPECT_EQ(shipped.camera_sensing.latency, 0);
+  EXPECT_EQ(shipped.camera_sensing.drop_probability, 0.0);
+  auto taskError = [](const std::string& yaml) {
+    return errorOf([&] { taskConfigFromYaml(YAML::Load(yaml), "task.yaml"); });
+  };
+  std::string e = taskError("{goal_sensing: sonar}");
+  expectContains(e, "'goal_sensing'");
+  expectContains(e, "'sonar'");
+  expectContains(e, "simulator");
+  expectContains(e, "camera");
+  e = taskError("{camera_sensing: {latency: -1}}");
+  expectContains(e, "'latency'");
+  expectContains(e, "'-1'");
+  e = taskError("{camera_sensing: {drop_probability: 1.5}}");
+  expectContains(e, "'drop_probability'");
+  expectContains(e, "'1.5'");
+  e = taskError("{camera_sensing: {latncy: 1}}");
+  expectContains(e, "latency");
+  e = taskError("{goal_sensing: camera, observation: history}");
+  expectContains(e, "'goal_sensing'");
+  expectContains(e, "observation paper");
+  EXPECT_EQ(taskError("{goal_sensing: camera, camera_sensing: {latency: 2, drop_probability: 0.1}}"), "");
+  const TaskConfig read =
+      taskConfigFromYaml(YAML::Load("{goal_sensing: camera, camera_sensing: {latency: 2, drop_probability: 0.1}}"),
+                         "task.yaml");
+  const TaskConfig back = taskConfigFromYaml(taskConfigToYaml(read), "round trip");
+  EXPECT_EQ(back.goal_sensing, GoalSensing::CAMERA);
+  EXPECT_EQ(back.camera_sensing.latency, 2);
+  EXPECT_EQ(back.camera_sensing.drop_probability, 0.1);
+
+  // Between sections (loadRunConfig, and SnakeTask::reset for a task built by hand).
+  e = errorOf([] { runWith("{task: {goal_sensing: camera}}"); });
+  expectContains(e, "'goal_sensing'");
+  expectContains(e, "camera.enabled");
+  e = errorOf([] { runWith("{}", { "camera_sensing.yaml", "planner.yaml" }); });
+  expectContains(e, "'goal_sensing'");
+  expectContains(e, "navigation.enabled");
+  const RunConfig run = runWith("{}", { "camera_sensing.yaml" });
+  EXPECT_EQ(run.task.goal_sensing, GoalSensing::CAMERA);
+  EXPECT_TRUE(run.camera.enabled);
+  SnakeTask by_hand(run.task, run.snake, run.gaits, run.terrain);
+  e = errorOf([&] { by_hand.reset(1); });
+  expectContains(e, "camera.enabled");
+  e = errorOf([&] { validateRobotControllerConfig(RobotControllerConfig{}, run.task); });
+  expectContains(e, "'goal_sensing'");
+}
+
+struct Trace
+{
+  std::vector<Observation> observations;
+  std::vector<double> rewards;
+  std::vector<double> heads;
+};
+
+Trace traceOf(SnakeTask& task, std::uint64_t seed, int steps)
+{
+  Trace t;
+  t.observations.push_back(task.reset(seed));
+  for (int step = 0; step < steps; ++step)
+  {
+    const StepResult r = task.step(step % 3);
+    t.observations.push_back(r.next_observation);
+    t.rewards.push_back(r.reward);
+    const HeadPose h = task.headPose();
+    t.heads.insert(t.heads.end(), { h.x, h.y, h.yaw });
+    if (r.terminated || r.failed)
+      break;
+  }
+  return t;
+}
+
+void expectSameBytes(const Trace& a, const Trace& b)
+{
+  EXPECT_EQ(a.observations, b.observations);
+  ASSERT_EQ(a.rewards.size(), b.rewards.size());
+  EXPECT_EQ(std::memcmp(a.rewards.data(), b.rewards.data(), a.rewards.size() * sizeof(double)), 0);
+  ASSERT_EQ(a.heads.size(), b.heads.size());
+  EXPECT_EQ(std::memcmp(a.heads.data(), b.heads.data(), a.heads.size() * sizeof(double)), 0);
+}
+
+// The option absent, written as simulator, with camera_sensing settings that simulator sensing ignores, and with
+// the camera on: the same episode byte for byte, in one process.
+TEST(CameraSensingTask, SimulatorSensingIsTodaysTaskBitForBit)
+{
+  constexpr int kSteps = 12;
+  const std::unique_ptr<SnakeTask> absent = makeTask(runWith("{}"));
+  const std::unique_ptr<SnakeTask> simulator = makeTask(runWith("{task: {goal_sensing: simulator}}"));
+  const std::unique_ptr<SnakeTask> ignored = makeTask(
+      runWith("{task: {goal_sensing: simulator, camera_sensing: {latency: 3, drop_probability: 0.5}}}"));
+  const std::unique_ptr<SnakeTask> camera_on =
+      makeTask(runWith("{task: {goal_sensing: simulator}, camera: {enabled: true}}"));
+  EXPECT_EQ(absent->encoder()->name(), "paper");
+  EXPECT_EQ(camera_on->encoder()->name(), "paper");
+  const Trace today = traceOf(*absent, 5, kSteps);
+  EXPECT_EQ(today.rewards.size(), static_cast<std::size_t>(kSteps));
+  expectSameBytes(today, traceOf(*simulator, 5, kSteps));
+  expectSameBytes(today, traceOf(*ignored, 5, kSteps));
+  expectSameBytes(today, traceOf(*camera_on, 5, kSteps));
+}
+
+// The plant in view, the latest frame's detection, no drops: the observation's bin is the true beta's within
+// one. Why one bin (3 deg) is enough: the camera sits 0.05 m ahead of the head link's centre, from which beta is
+// taken, so with the goal at least 1 m away (closer ends the episode) and within the +-50 deg field of view the
+// two bearings differ by at most asin(0.05 sin 50 deg / 1 m) = 2.2 deg; the detector's bearing error on
+// rendered frames is below 0.5 deg (test_goal_detector); and beta near a bin's edge may fall either side.
+TEST(CameraSensingTask, ThePlantInViewGivesTheTrueBetasBinWithinOne)
+{
+  const RunConfig run = runWith("{}", { "camera_sensing.yaml" });
+  const std::unique_ptr<SnakeTask> task = makeTask(run);
+  EXPECT_EQ(task->encoder()->name(), "paper_camera");
+  const std::unique_ptr<SnakeTask> truth = makeTask(runWith("{}"));
+  int seen = 0, unseen = 0;
+  double worst = 0.0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed)
+  {
+    Observation o = task->reset(seed);
+    truth->reset(seed);
+    for (int step = 0;; ++step)
+    {
+      const double beta = task->beta();  // the simulator's, also the reward's
+      const int true_bin = betaToBin(beta);
+      if (task->lastDetection().visible)
+      {
+        ++seen;
+        EXPECT_EQ(o[3], kSeenNowCode) << seed << " " << step;
+        EXPECT_LE(std::abs(o[0] - true_bin), 1) << "seed " << seed << " step " << step << " beta " << beta;
+        worst = std::max(worst, std::abs(task->lastDetection().bearing * 180.0 / M_PI - beta));
+      }
+      else
+      {
+        ++unseen;
+        EXPECT_NE(o[3], kSeenNowCode);
+        EXPECT_TRUE(std::abs(beta) > 40.0 || task->distanceToGoal() > 3.5)
+            << "a goal well inside the view and range is seen; seed " << seed << " beta " << beta;
+      }
+      if (step == 8)
+        break;
+      const StepResult r = task->step(1);
+      const StepResult t = truth->step(1);
+      EXPECT_EQ(r.reward, t.reward) << "the reward is the simulator's, bit for bit";
+      o = r.next_observation;
+      if (r.terminated || r.failed)
+        break;
+    }
+  }
+  std::cout << "[measured] " << seen << " frames with the plant detected (worst bearing - beta "
+            << worst << " deg), " << unseen << " without\n";
+  EXPECT_GT(seen, 5);
+  EXPECT_GT(unseen, 0) << "random start headings leave the goal out of view in some episodes";
+  // What detection adds to a step (the library's build, not this -O0 test's): CPU time of the detector a frame.
+  const ColourGoalDetector detector;
+  constexpr int kFrames = 50;
+  const bool last_visible = task->lastDetection().visible;
+  const std::clock_t start = std::clock();
+  for (int i = 0; i < kFrames; ++i)
+    EXPECT_EQ(detector.detect(*task->cameraFrame(), *task->camera()).visible, last_visible);
+  std::cout << "[measured] the colour detector: "
+            << 1000.0 * static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC / kFrames
+            << " ms of CPU a 160 x 120 frame\n";
+}
+
+// Latency 2 and drops on the rendered task: the observation is the detection of two actions ago; with drop
+// probability 1 the goal is never seen, whatever the frames show.
+TEST(CameraSensingTask, LatencyAndDropsOnTheTask)
+{
+  const std::unique_ptr<SnakeTask> late =
+      makeTask(runWith("{task: {camera_sensing: {latency: 2}}}", { "camera_sensing.yaml" }));
+  const std::unique_ptr<SnakeTask> dropped =
+      makeTask(runWith("{task: {camera_sensing: {drop_probability: 1.0}}}", { "camera_sensing.yaml" }));
+  std::vector<GoalDetection> detections;
+  std::vector<Observation> observations;
+  std::uint64_t seed = 1;  // the first episode that starts with the plant in view
+  observations.push_back(late->reset(seed));
+  while (!late->lastDetection().visible && seed < 20)
+    observations.back() = late->reset(++seed);
+  detections.push_back(late->lastDetection());
+  Observation d = dropped->reset(seed);
+  EXPECT_EQ(d, codes(60, kNeverSeenCode));
+  int visible = 0;
+  for (int step = 0; step < 8; ++step)
+  {
+    observations.push_back(late->step(step % 2 ? 1 : 2).next_observation);
+    detections.push_back(late->lastDetection());
+    EXPECT_EQ(dropped->step(step % 2 ? 1 : 2).next_observation, codes(60, kNeverSeenCode));
+    EXPECT_TRUE(dropped->lastDetection().visible == late->lastDetection().visible) << "the same frames";
+  }
+  ASSERT_EQ(observations.size(), detections.size());
+  for (std::size_t t = 0; t < observations.size(); ++t)
+  {
+    if (t < 2)
+    {
+      EXPECT_EQ(observations[t], codes(60, kNeverSeenCode)) << "no detection two actions old yet";
+      continue;
+    }
+    const GoalDetection& used = detections[t - 2];
+    if (used.visible)
+    {
+      ++visible;
+      EXPECT_EQ(observations[t], codes(betaToBin(used.bearing * 180.0 / M_PI), kSeenNowCode)) << t;
+    }
+    else
+      EXPECT_NE(observations[t][3], kSeenNowCode) << t;
+  }
+  EXPECT_GT(visible, 2) << "seed " << seed << " starts with the plant in view";
+}
+
+/// The classical detector on a frame whose obstacle 0 is painted the plant's green at its shade (the renderer
+/// draws obstacles grey; this stands in for a green box in the scene). Reads labels only to paint: the
+/// detection itself is ColourGoalDetector's on rgb and depth.
+class GreenObstacleDetector : public GoalDetector
+{
+public:
+  GoalDetection detect(const CameraFrame& frame, const CameraConfig& camera) const override
+  {
+    CameraFrame painted = frame;
+    for (std::size_t i = 0; i < painted.labels.size(); ++i)
+      if (painted.labels[i] == kLabelFirstObstacle)
+      {
+        const double shade = painted.rgb[3 * i] / (255.0 * kStaticObstacleColour.r);
+        painted.rgb[3 * i] = static_cast<std::uint8_t>(std::floor(255.0 * kGoalColour.r * shade + 0.5));
+        painted.rgb[3 * i + 1] = static_cast<std::uint8_t>(std::floor(255.0 * kGoalColour.g * shade + 0.5));
+        painted.rgb[3 * i + 2] = static_cast<std::uint8_t>(std::floor(255.0 * kGoalColour.b * shade + 0.5));
+      }
+    return ColourGoalDetector().detect(painted, camera);
+  }
+};
+
+// A green box as the only green object in view (the plant removed): the observation points at the box, as a
+// false detection would mislead a robot; the reward stays the simulator's towards the true goal.
+TEST(CameraSensingTask, AGreenBoxAloneLeadsTheObservationToTheBox)
+{
+  const std::unique_ptr<SnakeTask> task = makeTask(runWith("{}", { "camera_sensing.yaml" }));
+  task->setGoalDetector(std::make_shared<GreenObstacleDetector>());
+  task->reset(4);
+  SnakeWorld& world = task->worldForExternalControl();
+  world.clearPlant();
+  const HeadPose head = task->headPose();
+  // The box 1.2 m from the head, 25 deg to the side away from the goal.
+  const double side = task->beta() > 0.0 ? -1.0 : 1.0;
+  const double box_bearing = head.yaw + side * 25.0 * M_PI / 180.0;
+  Obstacle box;
+  box.length = box.width = box.height = 0.2;
+  box.x = head.x + 1.2 * std::cos(box_bearing);
+  box.y = head.y + 1.2 * std::sin(box_bearing);
+  world.setObstacles({ box });
+  const StepResult r = task->step(1);
+  ASSERT_FALSE(r.failed);
+  ASSERT_TRUE(task->lastDetection().visible);
+  const HeadPose now = task->headPose();
+  const double to_box = computeBeta(now.x, now.y, now.yaw, box.x, box.y);
+  std::cout << "[measured] box at beta " << to_box << " deg, goal at " << task->beta() << " deg, observed bin "
+            << r.next_observation[0] << "\n";
+  EXPECT_LE(std::abs(r.next_observation[0] - betaToBin(to_box)), 1) << "the box is taken for the goal";
+  EXPECT_EQ(r.next_observation[3], kSeenNowCode);
+  EXPECT_GT(std::abs(r.next_observation[0] - betaToBin(task->beta())), 5) << "not the true goal's bin";
+  EXPECT_DOUBLE_EQ(r.reward, stepReward(task->beta(), task->config().beta_penalty_scale));
+}
+
+}  // namespace
+}  // namespace snake_ddqn
