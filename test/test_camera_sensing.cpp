@@ -375,6 +375,35 @@ TEST(CameraSensingTask, LatencyAndDropsOnTheTask)
   EXPECT_GT(visible, 2) << "seed " << seed << " starts with the plant in view";
 }
 
+// The episode ends at the true goal whatever the camera sees: never seeing it (drop probability 1), the task ends
+// at the same step as the simulator's, steered by the simulator's beta (a goal radius of 2.5 m, 2.6 m away at the
+// start, to end within a few actions).
+TEST(CameraSensingTask, TheEpisodeEndsAtTheTrueGoal)
+{
+  const std::string task = "{task: {goal_radius: 2.5, min_goal_distance: 2.6, camera_sensing: {drop_probability: 1.0}}}";
+  const std::unique_ptr<SnakeTask> blind = makeTask(runWith(task, { "camera_sensing.yaml" }));
+  const std::unique_ptr<SnakeTask> truth = makeTask(runWith("{task: {goal_radius: 2.5, min_goal_distance: 2.6}}"));
+  blind->reset(2);
+  truth->reset(2);
+  bool ended = false;
+  int steps = 0;
+  for (; steps < 40 && !ended; ++steps)
+  {
+    const double beta = truth->beta();
+    const int action = beta > 10.0 ? 1 : beta < -10.0 ? 2 : 0;
+    const StepResult b = blind->step(action);
+    const StepResult t = truth->step(action);
+    ASSERT_FALSE(t.failed);
+    EXPECT_EQ(b.next_observation[3], kNeverSeenCode);
+    EXPECT_EQ(b.terminated, t.terminated) << steps;
+    EXPECT_EQ(b.reward, t.reward) << steps;
+    ended = t.terminated;
+  }
+  EXPECT_TRUE(ended) << "the head came within 2.5 m of the goal";
+  EXPECT_GT(steps, 1) << "not at the first action: the steps before it were not terminal in either";
+  EXPECT_LE(blind->distanceToGoal(), 2.5);
+}
+
 /// The classical detector on a frame whose obstacle 0 is painted the plant's green at its shade (the renderer
 /// draws obstacles grey; this stands in for a green box in the scene). Reads labels only to paint: the
 /// detection itself is ColourGoalDetector's on rgb and depth.
