@@ -13,6 +13,8 @@
 #include "snake_ddqn/sim/camera.h"
 #include "snake_ddqn/sim/colours.h"
 
+#include "camera_test_util.h"
+
 namespace snake_ddqn
 {
 namespace
@@ -39,16 +41,7 @@ std::unique_ptr<SnakeWorld> worldAtOrigin()
   return world;
 }
 
-Obstacle box(double x, double y, double length, double width, double height)
-{
-  Obstacle o;
-  o.x = x;
-  o.y = y;
-  o.length = length;
-  o.width = width;
-  o.height = height;
-  return o;
-}
+using test::boxOfHeight;
 
 CameraConfig cameraOn()
 {
@@ -150,8 +143,8 @@ TEST(CameraConfig, TheOpticalPoseIsRep103PitchedDown)
 TEST(CameraFrame, ABoxStraightAheadIsAtTheHandComputedPixelsAndDepth)
 {
   auto world = worldAtOrigin();
-  Obstacle far_post = box(3.0, 1.2, 0.2, 0.2, 0.5);  // obstacle 1: ahead, to the left
-  world->setObstacles({ box(1.05 + 0.1, 0.0, 0.2, 0.4, 0.3), far_post });
+  Obstacle far_post = boxOfHeight(3.0, 1.2, 0.2, 0.2, 0.5);  // obstacle 1: ahead, to the left
+  world->setObstacles({ boxOfHeight(1.05 + 0.1, 0.0, 0.2, 0.4, 0.3), far_post });
   CameraFrame frame;
   world->renderCamera(cameraOn(), frame);
   ASSERT_EQ(frame.width, 160);
@@ -189,7 +182,7 @@ TEST(CameraFrame, ABoxStraightAheadIsAtTheHandComputedPixelsAndDepth)
 TEST(CameraFrame, ShadingMakesFacesDiffer)
 {
   auto world = worldAtOrigin();
-  world->setObstacles({ box(kCameraX + 0.5, 0.0, 0.4, 0.6, 0.02) });
+  world->setObstacles({ boxOfHeight(kCameraX + 0.5, 0.0, 0.4, 0.6, 0.02) });
   CameraFrame frame;
   world->renderCamera(cameraOn(), frame);
   const double lz = 0.88 / std::sqrt(0.4 * 0.4 + 0.25 * 0.25 + 0.88 * 0.88);
@@ -258,8 +251,8 @@ TEST(CameraFrame, BodiesOutsideTheFieldOfViewOrRangeAreNotSeen)
 {
   auto world = worldAtOrigin();
   const double a = 60.0 * M_PI / 180.0;
-  world->setObstacles({ box(kCameraX + 2.0 * std::cos(a), 2.0 * std::sin(a), 0.1, 0.1, 0.1),
-                        box(-2.0, 0.0, 0.3, 0.3, 0.5), box(5.1, 0.0, 0.2, 0.2, 0.3) });
+  world->setObstacles({ boxOfHeight(kCameraX + 2.0 * std::cos(a), 2.0 * std::sin(a), 0.1, 0.1, 0.1),
+                        boxOfHeight(-2.0, 0.0, 0.3, 0.3, 0.5), boxOfHeight(5.1, 0.0, 0.2, 0.2, 0.3) });
   CameraFrame frame;
   world->renderCamera(cameraOn(), frame);
   EXPECT_EQ(countLabel(frame, kLabelFirstObstacle), 0);
@@ -268,7 +261,7 @@ TEST(CameraFrame, BodiesOutsideTheFieldOfViewOrRangeAreNotSeen)
   EXPECT_EQ(countLabel(frame, kLabelSnake), 0) << "the straight body is behind the camera";
   // The same box at 40 deg is in view.
   const double b = 40.0 * M_PI / 180.0;
-  world->setObstacles({ box(kCameraX + 2.0 * std::cos(b), 2.0 * std::sin(b), 0.1, 0.1, 0.1) });
+  world->setObstacles({ boxOfHeight(kCameraX + 2.0 * std::cos(b), 2.0 * std::sin(b), 0.1, 0.1, 0.1) });
   world->renderCamera(cameraOn(), frame);
   EXPECT_GT(countLabel(frame, kLabelFirstObstacle), 0);
 }

@@ -22,6 +22,8 @@
 #include "snake_ddqn/rl/training/run_config.h"
 #include "snake_ddqn/sim/snake_world.h"
 
+#include "camera_test_util.h"
+
 namespace snake_ddqn
 {
 namespace
@@ -30,36 +32,8 @@ namespace fs = std::filesystem;
 constexpr double kCameraX = 0.05;  // the default camera's x on a head at the origin heading +x [m]
 constexpr double kDeg = M_PI / 180.0;
 
-std::unique_ptr<SnakeWorld> worldAtOrigin()
-{
-  RunSources sources;
-  sources.config_dir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
-  sources.terrain = "default";
-  sources.overrides = YAML::Load("{}");
-  sources.overrides_source = "test";
-  const RunConfig run = loadRunConfig(sources);
-  auto world = std::make_unique<SnakeWorld>(run.snake, run.terrain);
-  world->reset(0.0, 0.0, 0.0);
-  return world;
-}
-
-CameraConfig cameraOn()
-{
-  CameraConfig camera;
-  camera.enabled = true;
-  return camera;
-}
-
-Obstacle staticBox(double x, double y, double length, double width, double height)
-{
-  Obstacle o;
-  o.x = x;
-  o.y = y;
-  o.length = length;
-  o.width = width;
-  o.height = height;
-  return o;
-}
+using test::cameraOn;
+using test::worldAtOrigin;
 
 /// A fresh empty directory under the test's temporary directory.
 std::string scratch(const std::string& name)
@@ -88,14 +62,14 @@ std::string errorOf(const std::function<void()>& f)
 TEST(CameraAppearance, DefaultDrawsTodaysFrameBitForBit)
 {
   auto world = worldAtOrigin();
-  Obstacle moving = staticBox(1.5, 0.6, 0.2, 0.3, 0.4);
+  Obstacle moving = test::boxOfHeight(1.5, 0.6, 0.2, 0.3, 0.4);
   moving.motion = ObstacleMotion::SEGMENT;
   moving.to_x = 1.5;
   moving.to_y = -0.6;
   moving.speed = 0.1;
-  Obstacle post = staticBox(2.5, -0.8, 0.2, 0.2, 0.5);
+  Obstacle post = test::boxOfHeight(2.5, -0.8, 0.2, 0.2, 0.5);
   post.shape = ObstacleShape::CYLINDER;
-  world->setObstacles({ staticBox(1.0, 0.3, 0.3, 0.2, 0.3), moving, post });
+  world->setObstacles({ test::boxOfHeight(1.0, 0.3, 0.3, 0.2, 0.3), moving, post });
   world->setPlant(PlantConfig(), 2.0, 0.2);
   CameraFrame today, with_default;
   world->renderCamera(cameraOn(), today);
@@ -165,7 +139,7 @@ TEST(DetectorScenes, LabelsOfHandPlacedScenes)
   EXPECT_GT(label.goal_pixels, 20);
   const int whole = label.goal_pixels;
 
-  scene.obstacles = { staticBox(kCameraX + 1.0, 0.25, 0.1, 0.5, 0.6) };
+  scene.obstacles = { test::boxOfHeight(kCameraX + 1.0, 0.25, 0.1, 0.5, 0.6) };
   label = renderDetectorScene(*world, camera, scene, rng, frame);
   EXPECT_EQ(label.obstacles, 1);
   EXPECT_EQ(label.goal_pixels * 2, whole);

@@ -17,6 +17,8 @@
 #include "snake_ddqn/sim/colours.h"
 #include "snake_ddqn/sim/snake_world.h"
 
+#include "camera_test_util.h"
+
 namespace snake_ddqn
 {
 namespace
@@ -24,25 +26,8 @@ namespace
 constexpr double kCameraX = 0.05;  // the default camera's x on a head at the origin heading +x [m]
 constexpr double kDeg = M_PI / 180.0;
 
-std::unique_ptr<SnakeWorld> worldAtOrigin()
-{
-  RunSources sources;
-  sources.config_dir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
-  sources.terrain = "default";
-  sources.overrides = YAML::Load("{}");
-  sources.overrides_source = "test";
-  const RunConfig run = loadRunConfig(sources);
-  auto world = std::make_unique<SnakeWorld>(run.snake, run.terrain);
-  world->reset(0.0, 0.0, 0.0);
-  return world;
-}
-
-CameraConfig cameraOn()
-{
-  CameraConfig camera;
-  camera.enabled = true;
-  return camera;
-}
+using test::cameraOn;
+using test::worldAtOrigin;
 
 /// One pixel's angle at the image's centre [rad]: 1 / fx.
 double pixelAngle(const CameraConfig& camera)

@@ -17,6 +17,8 @@
 #include "snake_ddqn/rl/training/run_config.h"
 #include "snake_ddqn/sim/snake_world.h"
 
+#include "camera_test_util.h"
+
 namespace snake_ddqn
 {
 namespace
@@ -28,25 +30,8 @@ constexpr double kBearingTolerance = 1.5 * kDeg;
 
 const std::string kShippedWeights = std::string(SNAKE_DDQN_SOURCE_DIR) + "/models/goal_detector.pt";
 
-std::unique_ptr<SnakeWorld> worldAtOrigin()
-{
-  RunSources sources;
-  sources.config_dir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
-  sources.terrain = "default";
-  sources.overrides = YAML::Load("{}");
-  sources.overrides_source = "test";
-  const RunConfig run = loadRunConfig(sources);
-  auto world = std::make_unique<SnakeWorld>(run.snake, run.terrain);
-  world->reset(0.0, 0.0, 0.0);
-  return world;
-}
-
-CameraConfig cameraOn()
-{
-  CameraConfig camera;
-  camera.enabled = true;
-  return camera;
-}
+using test::cameraOn;
+using test::worldAtOrigin;
 
 std::string errorOf(const std::function<void()>& f)
 {

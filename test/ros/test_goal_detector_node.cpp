@@ -79,11 +79,12 @@ TEST(GoalDetectorNodeParams, TheRunFilesCameraSectionsThenTheParameters)
 
 TEST(GoalDetectorNodeParams, ErrorsNameTheKeyTheValueAndWhatWasExpected)
 {
-  const std::string detector = error("detector: learned\n");
+  const std::string detector = error("detector: yolo\n");
   EXPECT_NE(detector.find("rosparam /goal_detector_node"), std::string::npos) << detector;
   EXPECT_NE(detector.find("'detector'"), std::string::npos) << detector;
-  EXPECT_NE(detector.find("learned"), std::string::npos) << detector;
+  EXPECT_NE(detector.find("yolo"), std::string::npos) << detector;
   EXPECT_NE(detector.find("colour"), std::string::npos) << detector;
+  EXPECT_NE(detector.find("learned"), std::string::npos) << detector;
   const std::string queue = error("queue_size: 0\n");
   EXPECT_NE(queue.find("'queue_size'"), std::string::npos) << queue;
   EXPECT_NE(queue.find("[1, 100]"), std::string::npos) << queue;

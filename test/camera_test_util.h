@@ -1,0 +1,52 @@
+// Scenes for the camera and goal detector tests: the world on the default terrain with the snake's head at the
+// origin heading +x, the camera switched on (camera.yaml's defaults otherwise), boxes of a chosen height.
+#ifndef SNAKE_DDQN_TEST_CAMERA_TEST_UTIL_H
+#define SNAKE_DDQN_TEST_CAMERA_TEST_UTIL_H
+
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <string>
+
+#include "obstacle_test_util.h"
+#include "snake_ddqn/rl/training/run_config.h"
+#include "snake_ddqn/sim/camera.h"
+#include "snake_ddqn/sim/snake_world.h"
+
+namespace snake_ddqn
+{
+namespace test
+{
+/// The package's run on the default terrain, its world reset at (0, 0) heading 0.
+inline std::unique_ptr<SnakeWorld> worldAtOrigin()
+{
+  RunSources sources;
+  sources.config_dir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
+  sources.terrain = "default";
+  sources.overrides = YAML::Load("{}");
+  sources.overrides_source = "test";
+  const RunConfig run = loadRunConfig(sources);
+  auto world = std::make_unique<SnakeWorld>(run.snake, run.terrain);
+  world->reset(0.0, 0.0, 0.0);
+  return world;
+}
+
+/// camera.yaml's defaults, enabled.
+inline CameraConfig cameraOn()
+{
+  CameraConfig camera;
+  camera.enabled = true;
+  return camera;
+}
+
+/// A static box centred at (x, y) [m], `length` along x, `width` along y, `height` high [m].
+inline Obstacle boxOfHeight(double x, double y, double length, double width, double height)
+{
+  Obstacle o = box(x, y, length, width);
+  o.height = height;
+  return o;
+}
+}  // namespace test
+}  // namespace snake_ddqn
+
+#endif  // SNAKE_DDQN_TEST_CAMERA_TEST_UTIL_H
