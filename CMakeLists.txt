@@ -581,22 +581,25 @@ endif()
 # build's optimisation. The floating-point results are the same at every level (x86-64 without -march: SSE2, no
 # FMA to contract into). The torch.h the tests share is precompiled at -O0 with them (a precompiled header must
 # match its users' -O: __OPTIMIZE__ is one of its macros).
-# The sanitizer build compiles every program at -O0 (test_doc_links.cpp 22 s at -O1, 10 s at -O0) and its
-# libraries at -O1, except the sources that only read configuration: their YAML field tables take 2.2 times as
-# long at -O1 under the sanitizers (snake_config.cpp 11.9 s of CPU against 5.5 s) and run once per start-up.
+# The sanitizer build compiles every program at -O0 (test_doc_links.cpp 22 s at -O1, 10 s at -O0), and at -O1
+# only the code the long tests spend their time in: the simulator, the task and the agent. The ROS layer (its
+# gtests convert a few messages) and the sources that only read configuration or write files are -O0: their
+# YAML field tables and roscpp's templates take about twice as long at -O1 under the sanitizers (snake_config.cpp
+# 11.9 s of CPU against 5.5 s), and the sanitizers check more at -O0, not less.
 get_property(snake_ddqn_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
 foreach(target ${snake_ddqn_targets})
   get_target_property(type ${target} TYPE)
   if((type STREQUAL "EXECUTABLE" AND (SNAKE_DDQN_SANITIZE OR target MATCHES "^test_")) OR
-     target STREQUAL "snake_ddqn_torch_pch")
+     target STREQUAL "snake_ddqn_torch_pch" OR
+     (SNAKE_DDQN_SANITIZE AND target MATCHES "^snake_ddqn_(common|ros|ros_robot)$"))
     target_compile_options(${target} PRIVATE -O0)
   endif()
 endforeach()
 if(SNAKE_DDQN_SANITIZE)
   set_source_files_properties(
-    src/common/config_reader.cpp src/common/cli.cpp
     src/sim/snake_config.cpp src/sim/terrain.cpp src/sim/camera.cpp
     src/rl/task/task_config.cpp src/rl/training/run_config.cpp src/rl/training/agent_config.cpp
-    src/rl/navigation/navigation_config.cpp
+    src/rl/navigation/navigation_config.cpp src/rl/perception/detector_dataset.cpp
+    src/rl/perception/detector_accuracy.cpp
     PROPERTIES COMPILE_OPTIONS -O0)
 endif()
