@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <functional>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -23,6 +22,7 @@
 #include "snake_ddqn/sim/snake_world.h"
 
 #include "camera_test_util.h"
+#include "config_test_util.h"
 
 namespace snake_ddqn
 {
@@ -44,18 +44,6 @@ std::string scratch(const std::string& name)
   return dir.string();
 }
 
-std::string errorOf(const std::function<void()>& f)
-{
-  try
-  {
-    f();
-  }
-  catch (const std::exception& e)
-  {
-    return e.what();
-  }
-  return "no error";
-}
 
 // With the default appearance, the frame is the one of the overload without it, byte for byte: a world with the
 // snake, a static and a moving obstacle and the plant, rendered twice in this process.
@@ -108,7 +96,7 @@ TEST(CameraAppearance, DrawsDistractorsGroundAndLight)
   EXPECT_EQ(frame.rgb[3 * ground + 2], 153);  // 0.6 x 255
 
   a.goal.g = 1.5;
-  EXPECT_NE(errorOf([&] { world->renderCamera(cameraOn(), a, frame); })
+  EXPECT_NE(test::exceptionMessageOf([&] { world->renderCamera(cameraOn(), a, frame); })
                 .find("camera_appearance: key 'goal.g': value '1.5' is invalid: expected a colour channel in [0, 1]"),
             std::string::npos);
 }
@@ -296,14 +284,14 @@ TEST(DetectorDataset, MinimalLabFile)
 TEST(DetectorDataset, BadInputGivesClearErrors)
 {
   const std::string dir = scratch("bad");
-  EXPECT_NE(errorOf([&] { readDetectorDataset(dir); }).find(dir + "/camera.yaml: missing"), std::string::npos);
+  EXPECT_NE(test::exceptionMessageOf([&] { readDetectorDataset(dir); }).find(dir + "/camera.yaml: missing"), std::string::npos);
   CameraConfig camera = cameraOn();
   camera.width = 8;
   camera.height = 8;
   createDetectorDataset(dir, camera);
   auto csv = [&](const std::string& text) {
     std::ofstream(dir + "/labels.csv") << text;
-    return errorOf([&] { readDetectorDataset(dir); });
+    return test::exceptionMessageOf([&] { readDetectorDataset(dir); });
   };
   EXPECT_NE(csv("image,depth,column_min,column_max,row_min,row_max\n").find("line 1: column 'visible' is missing"),
             std::string::npos);
@@ -324,12 +312,12 @@ TEST(DetectorDataset, BadInputGivesClearErrors)
             std::string::npos);
   // A PPM of another size than camera.yaml's, a missing one, a PGM where a PPM belongs.
   writePpm(dir + "/small.ppm", 4, 4, std::vector<std::uint8_t>(4 * 4 * 3, 0));
-  EXPECT_NE(errorOf([&] { readPpm(dir + "/small.ppm", 8, 8); })
+  EXPECT_NE(test::exceptionMessageOf([&] { readPpm(dir + "/small.ppm", 8, 8); })
                 .find("small.ppm: size 4 x 4 is invalid: expected 8 x 8"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { readPpm(dir + "/none.ppm", 8, 8); }).find("none.ppm: cannot open"), std::string::npos);
+  EXPECT_NE(test::exceptionMessageOf([&] { readPpm(dir + "/none.ppm", 8, 8); }).find("none.ppm: cannot open"), std::string::npos);
   writeDepthPgm(dir + "/d.pgm", 8, 8, std::vector<float>(64, 1.0f));
-  EXPECT_NE(errorOf([&] { readPpm(dir + "/d.pgm", 8, 8); }).find("magic number 'P5' is invalid: expected 'P6'"),
+  EXPECT_NE(test::exceptionMessageOf([&] { readPpm(dir + "/d.pgm", 8, 8); }).find("magic number 'P5' is invalid: expected 'P6'"),
             std::string::npos);
   fs::remove_all(dir);
 }

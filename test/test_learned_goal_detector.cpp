@@ -18,6 +18,7 @@
 #include "snake_ddqn/sim/snake_world.h"
 
 #include "camera_test_util.h"
+#include "config_test_util.h"
 
 namespace snake_ddqn
 {
@@ -33,18 +34,6 @@ const std::string kShippedWeights = std::string(SNAKE_DDQN_SOURCE_DIR) + "/model
 using test::cameraOn;
 using test::worldAtOrigin;
 
-std::string errorOf(const std::function<void()>& f)
-{
-  try
-  {
-    f();
-  }
-  catch (const std::exception& e)
-  {
-    return e.what();
-  }
-  return "no error";
-}
 
 class ShippedDetector : public ::testing::Test
 {
@@ -144,7 +133,7 @@ TEST_F(ShippedDetector, WrongFrameSizeIsAClearError)
   frame.height = 64;
   frame.rgb.assign(80 * 64 * 3, 0);
   frame.depth.assign(80 * 64, 1.0f);
-  EXPECT_NE(errorOf([&] { detector_.detect(frame, small); })
+  EXPECT_NE(test::exceptionMessageOf([&] { detector_.detect(frame, small); })
                 .find("a frame of 80 x 64 px, expected the network's 160 x 120 px"),
             std::string::npos);
   frame.rgb.resize(10);
@@ -154,15 +143,15 @@ TEST_F(ShippedDetector, WrongFrameSizeIsAClearError)
 TEST(LearnedGoalDetector, BadWeightsFilesAreClearErrors)
 {
   const std::string missing = "/nonexistent/goal_detector.pt";
-  EXPECT_NE(errorOf([&] { LearnedGoalDetector::load(missing); }).find(missing + ": the learned goal detector's weights "
+  EXPECT_NE(test::exceptionMessageOf([&] { LearnedGoalDetector::load(missing); }).find(missing + ": the learned goal detector's weights "
                                                                                 "file is missing"),
             std::string::npos);
   const std::string text = (std::filesystem::temp_directory_path() / "snake_not_weights.pt").string();
   std::ofstream(text) << "not weights\n";
-  EXPECT_NE(errorOf([&] { LearnedGoalDetector::load(text); }).find(text + ": cannot read the learned goal detector's"),
+  EXPECT_NE(test::exceptionMessageOf([&] { LearnedGoalDetector::load(text); }).find(text + ": cannot read the learned goal detector's"),
             std::string::npos);
   std::filesystem::remove(text);
-  EXPECT_NE(errorOf([] { LearnedGoalDetector(100, 120, 1); })
+  EXPECT_NE(test::exceptionMessageOf([] { LearnedGoalDetector(100, 120, 1); })
                 .find("image size 100 x 120 is invalid: expected positive multiples of 8 px"),
             std::string::npos);
 }
