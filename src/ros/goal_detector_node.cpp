@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 #include <thread>
 
 #include "snake_ddqn/GoalDetectionStamped.h"
@@ -53,6 +54,11 @@ void GoalDetectorNode::detect(const Colour& colour, const sensor_msgs::ImageCons
   if (std::any_of(info.D.begin(), info.D.end(), [](double d) { return d != 0.0; }))
     ROS_WARN_ONCE("goal_detector_node: the camera info has distortion (%s), which the detector does not undo: "
                   "feed it rectified images (image_proc's image_rect_color)", info.distortion_model.c_str());
+  const auto reject = [&](const std::exception& e) {
+    ++rejected_;
+    ROS_ERROR_THROTTLE(kErrorLogPeriod, "goal_detector_node: frame %.9f not detected (%lld so far): %s",
+                       image.header.stamp.toSec(), rejected_, e.what());
+  };
   try
   {
     const CameraConfig camera = cameraConfigFromInfo(info, params_.mount_and_plant);
@@ -62,9 +68,13 @@ void GoalDetectorNode::detect(const Colour& colour, const sensor_msgs::ImageCons
   }
   catch (const CameraMessageError& e)
   {
-    ++rejected_;
-    ROS_ERROR_THROTTLE(kErrorLogPeriod, "goal_detector_node: frame %.9f not detected (%lld so far): %s",
-                       image.header.stamp.toSec(), rejected_, e.what());
+    reject(e);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    // The detector's refusal of a frame it cannot read: the learned network takes only the image size it was
+    // trained on, and a robot's camera may send another. Counted like an unreadable message, never a crash.
+    reject(e);
   }
 }
 
