@@ -8,12 +8,14 @@
 #include <ctime>
 #include <cstring>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "config_test_util.h"
+#include "snake_ddqn/rl/obstacles/obstacle_observation.h"
 #include "snake_ddqn/rl/perception/colour_goal_detector.h"
 #include "snake_ddqn/rl/robot/robot_controller.h"
 #include "snake_ddqn/rl/task/detection_channel.h"
@@ -102,6 +104,58 @@ TEST(CameraObservation, NotSeenAndLastSeenOnHandMadeDetections)
   EXPECT_EQ(input[3 * 121 + 4], 1.0f);    // row 3: V^4
   EXPECT_EQ(input[3 * 121 + 6], 0.5f);
   EXPECT_EQ(input[3 * 121 + 57], 0.0f);
+}
+
+// Camera sensing among obstacles: the last bearing seen and its age beside the range sensor's nearness, in
+// the 8 x 121 input (ObstacleCameraEncoder). The scan is obstacle_observation.h's worked example: a post 0.5 m
+// straight ahead now (nearness round(20 (1 - 0.5 / 2)) = 15 at bin 60), 0.7 m one action before (13).
+TEST(CameraObservation, AmongObstaclesTheAgeAndTheScanInEightRows)
+{
+  const RangeSensorConfig sensor;  // 121 rays all around, 2 m
+  const double none = std::numeric_limits<double>::infinity();
+  std::vector<double> before(121, none), now(121, none);
+  before[60] = 0.7;
+  now[60] = 0.5;
+  ObservationBuilder builder(TaskObservation::OBSTACLES, sensor, GoalSensing::CAMERA);
+  builder.resetDetected(-6.5, &before);  // seen at once: bin 57, age 0
+  Observation o = builder.observe();
+  ASSERT_EQ(o.size(), 244) << "bearing bin, age code, 121 nearness codes now, 121 before";
+  EXPECT_EQ(o[0], 57);
+  EXPECT_EQ(o[1], kSeenNowCode);
+  EXPECT_EQ(o[2 + 60], 13);
+  EXPECT_EQ(o[2 + 121 + 60], 13) << "after a reset the step before is the reset's scan";
+  builder.updateDetected(1, std::nullopt, &now);  // not seen now: last seen one action ago
+  o = builder.observe();
+  EXPECT_EQ(o[0], 57);
+  EXPECT_EQ(o[1], 4);
+  EXPECT_EQ(o[2 + 60], 15);
+  EXPECT_EQ(o[2 + 121 + 60], 13);
+  builder.resetDetected(std::nullopt, &now);
+  EXPECT_EQ(builder.observe()[0], 60) << "never seen: straight ahead";
+  EXPECT_EQ(builder.observe()[1], kNeverSeenCode);
+
+  const auto encoder = builder.encoder();
+  EXPECT_EQ(encoder->name(), "obstacles_camera") << "neither an obstacles nor a paper_camera policy loads for it";
+  EXPECT_EQ(encoder->codeCount(), 244);
+  EXPECT_EQ(encoder->rows(), 8);
+  EXPECT_EQ(encoder->columns(), 121);
+  EXPECT_EQ(encoder->rowReplicatedCodes(), 0);
+  ASSERT_TRUE(encoder->valid(o));
+  const std::vector<float> input = encoder->input(o);
+  ASSERT_EQ(input.size(), 8u * 121u);
+  for (int r : { 0, 1, 2, 4 })
+  {
+    EXPECT_EQ(input[r * 121 + 57], 1.0f) << "row " << r << ": V^57";
+    EXPECT_EQ(input[r * 121 + 59], 0.5f) << "row " << r;
+    EXPECT_EQ(input[r * 121 + 60], 0.0f) << "row " << r << ": no nearness in a bearing row";
+  }
+  EXPECT_EQ(input[3 * 121 + 4], 1.0f) << "row 3: V^4, the age";
+  EXPECT_EQ(input[3 * 121 + 6], 0.5f);
+  EXPECT_EQ(input[3 * 121 + 57], 0.0f);
+  EXPECT_FLOAT_EQ(input[5 * 121 + 60], 0.75f) << "rows 5-6: nearness now / 20";
+  EXPECT_FLOAT_EQ(input[6 * 121 + 60], 0.75f);
+  EXPECT_FLOAT_EQ(input[7 * 121 + 60], 0.65f) << "row 7: the step before's";
+  EXPECT_EQ(input[5 * 121 + 57], 0.0f);
 }
 
 TEST(DetectionChannel, LatencyDeliversTheDetectionOfKActionsAgo)
@@ -328,6 +382,49 @@ TEST(CameraSensingTask, ThePlantInViewGivesTheTrueBetasBinWithinOne)
   std::cout << "[measured] the colour detector: "
             << 1000.0 * static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC / kFrames
             << " ms of CPU a 160 x 120 frame\n";
+}
+
+// The obstacle task with camera sensing: the same actions give the same physics as with the simulator's beta,
+// so the scan's codes equal the simulator-sensing task's code for code; only the goal's codes are the camera's.
+TEST(CameraSensingTask, AmongObstaclesTheScanIsTheSimulatorSensingTasks)
+{
+  const std::unique_ptr<SnakeTask> task = makeTask(runWith("{}", { "tasks/obstacles.yaml", "camera_sensing.yaml" }));
+  const std::unique_ptr<SnakeTask> truth = makeTask(runWith("{}", { "tasks/obstacles.yaml" }));
+  EXPECT_EQ(task->encoder()->name(), "obstacles_camera");
+  EXPECT_EQ(truth->encoder()->name(), "obstacles");
+  int seen = 0, near_codes = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed)
+  {
+    Observation o = task->reset(seed);
+    Observation t = truth->reset(seed);
+    for (int step = 0;; ++step)
+    {
+      ASSERT_EQ(o.size(), t.size() + 1);
+      for (int c = 1; c < t.size(); ++c)
+      {
+        ASSERT_EQ(o[c + 1], t[c]) << "seed " << seed << " step " << step << " code " << c;
+        near_codes += t[c] > 0 ? 1 : 0;
+      }
+      if (task->lastDetection().visible)
+      {
+        ++seen;
+        EXPECT_EQ(o[1], kSeenNowCode);
+        EXPECT_LE(std::abs(o[0] - t[0]), 1) << "seed " << seed << " step " << step;
+      }
+      if (step == 8)
+        break;
+      const StepResult r = task->step(step % 3);
+      const StepResult s = truth->step(step % 3);
+      EXPECT_EQ(r.reward, s.reward) << "the reward is the simulator's, bit for bit";
+      o = r.next_observation;
+      t = s.next_observation;
+      if (r.terminated || r.failed)
+        break;
+    }
+  }
+  std::cout << "[measured] among obstacles: " << seen << " frames with the plant detected, " << near_codes
+            << " nearness codes above 0\n";
+  EXPECT_GT(near_codes, 0) << "the arena's walls and obstacles are in the scans";
 }
 
 // Latency 2 and drops on the rendered task: the observation is the detection of two actions ago; with drop

@@ -28,33 +28,69 @@ std::vector<int> nearnessByBearing(const std::vector<double>& ranges, const Rang
   return nearness;
 }
 
-Observation obstacleObservation(int beta_bin, const std::vector<int>& nearness, const std::vector<int>& previous)
+namespace
+{
+Observation scanObservation(std::vector<int> goal_codes, const std::vector<int>& nearness,
+                            const std::vector<int>& previous, const char* where)
 {
   if (nearness.size() != kStateBins || previous.size() != kStateBins)
-    throw std::invalid_argument("obstacleObservation: expected two rows of " + std::to_string(kStateBins) + " codes");
+    throw std::invalid_argument(std::string(where) + ": expected two rows of " + std::to_string(kStateBins) +
+                                " codes");
   std::vector<ObservationCode> codes;
-  codes.reserve(kObstacleObservationCodes);
-  codes.push_back(static_cast<ObservationCode>(beta_bin));
+  codes.reserve(goal_codes.size() + 2 * kStateBins);
+  for (int code : goal_codes)
+    codes.push_back(static_cast<ObservationCode>(code));
   for (const std::vector<int>* row : { &nearness, &previous })
     for (int level : *row)
       codes.push_back(static_cast<ObservationCode>(level));
   return Observation(std::move(codes));
 }
 
+void encodeNearness(const ObservationCode* codes, float* row)
+{
+  for (int c = 0; c < kStateBins; ++c)
+    row[c] = static_cast<float>(codes[c]) / kNearnessLevels;
+}
+
+void encodeBinRow(ObservationCode code, float* row)
+{
+  const auto values = encodeBin(code);
+  std::copy(values.begin(), values.end(), row);
+}
+}  // namespace
+
+Observation obstacleObservation(int beta_bin, const std::vector<int>& nearness, const std::vector<int>& previous)
+{
+  return scanObservation({ beta_bin }, nearness, previous, "obstacleObservation");
+}
+
+Observation obstacleCameraObservation(int bearing_bin, int age_code, const std::vector<int>& nearness,
+                                      const std::vector<int>& previous)
+{
+  return scanObservation({ bearing_bin, age_code }, nearness, previous, "obstacleCameraObservation");
+}
+
 void ObstacleScanEncoder::encode(const ObservationCode* codes, float* out) const
 {
-  const auto goal = encodeBin(codes[0]);
+  const auto row = [out](int r) { return out + static_cast<std::size_t>(r) * kStateBins; };
   for (int r = 0; r < 3; ++r)
-    std::copy(goal.begin(), goal.end(), out + static_cast<std::size_t>(r) * kStateBins);
+    encodeBinRow(codes[0], row(r));
   const ObservationCode* now = codes + 1;
-  const ObservationCode* before = codes + 1 + kStateBins;
-  for (int c = 0; c < kStateBins; ++c)
-  {
-    const float nearness = static_cast<float>(now[c]) / kNearnessLevels;
-    out[3 * kStateBins + c] = nearness;
-    out[4 * kStateBins + c] = nearness;
-    out[5 * kStateBins + c] = static_cast<float>(before[c]) / kNearnessLevels;
-  }
+  encodeNearness(now, row(3));
+  encodeNearness(now, row(4));
+  encodeNearness(now + kStateBins, row(5));
+}
+
+void ObstacleCameraEncoder::encode(const ObservationCode* codes, float* out) const
+{
+  const auto row = [out](int r) { return out + static_cast<std::size_t>(r) * kStateBins; };
+  for (int r : { 0, 1, 2, 4 })
+    encodeBinRow(codes[0], row(r));
+  encodeBinRow(codes[1], row(3));
+  const ObservationCode* now = codes + 2;
+  encodeNearness(now, row(5));
+  encodeNearness(now, row(6));
+  encodeNearness(now + kStateBins, row(7));
 }
 
 }  // namespace snake_ddqn

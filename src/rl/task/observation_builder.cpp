@@ -67,9 +67,9 @@ ObservationBuilder::ObservationBuilder(TaskObservation observation, const RangeS
   , nearness_(kStateBins, 0)
   , previous_nearness_(kStateBins, 0)
 {
-  if (sensing_ == GoalSensing::CAMERA && observation_ != TaskObservation::PAPER)
-    throw std::invalid_argument(std::string("ObservationBuilder: camera sensing with observation ") +
-                                taskObservationName(observation_) + ": only observation paper has rows for it");
+  if (sensing_ == GoalSensing::CAMERA && observation_ == TaskObservation::HISTORY)
+    throw std::invalid_argument("ObservationBuilder: camera sensing with observation history: only observations "
+                                "paper and obstacles have rows for it");
 }
 
 void ObservationBuilder::requireSensing(GoalSensing sensing, const char* where) const
@@ -152,6 +152,8 @@ Observation ObservationBuilder::observe() const
     const int age = actions_since_seen_ < 0
                         ? kNeverSeenCode
                         : std::min(kOldestAgeCode, kSeenNowCode + kAgeColumnsPerAction * actions_since_seen_);
+    if (observation_ == TaskObservation::OBSTACLES)
+      return obstacleCameraObservation(bin_, age, nearness_, previous_nearness_);
     return Observation({ bin_, bin_, bin_, age, age, age });
   }
   switch (observation_)
@@ -175,12 +177,13 @@ std::shared_ptr<const ObservationEncoder> observationEncoder(TaskObservation obs
 {
   static const std::shared_ptr<const ObservationEncoder> paper_camera =
       std::make_shared<BinRowsEncoder>(kStateRows, "paper_camera");
+  static const std::shared_ptr<const ObservationEncoder> obstacles_camera = std::make_shared<ObstacleCameraEncoder>();
   if (sensing == GoalSensing::CAMERA)
   {
-    if (observation != TaskObservation::PAPER)
-      throw std::invalid_argument(std::string("observationEncoder: camera sensing with observation ") +
-                                  taskObservationName(observation) + ": only observation paper has rows for it");
-    return paper_camera;
+    if (observation == TaskObservation::HISTORY)
+      throw std::invalid_argument("observationEncoder: camera sensing with observation history: only observations "
+                                  "paper and obstacles have rows for it");
+    return observation == TaskObservation::OBSTACLES ? obstacles_camera : paper_camera;
   }
   static const std::shared_ptr<const ObservationEncoder> history =
       std::make_shared<BinRowsEncoder>(kStateRows, taskObservationName(TaskObservation::HISTORY));

@@ -48,11 +48,10 @@ void TaskConfig::validate() const
     failTask("collision_penalty", collision_penalty, "a finite reward >= 0");
   validateRangeSensor(range_sensor, "task: range_sensor");
   checkFields("task: camera_sensing", cameraSensingFields(), camera_sensing);
-  if (goal_sensing == GoalSensing::CAMERA && observation != TaskObservation::PAPER)
-    throw ConfigError(std::string("task: key 'goal_sensing': value 'camera' with observation '") +
-                      taskObservationName(observation) +
-                      "' is invalid: expected observation paper (history and obstacles use all six rows of the "
-                      "input; camera sensing on them is not built)");
+  if (goal_sensing == GoalSensing::CAMERA && observation == TaskObservation::HISTORY)
+    throw ConfigError("task: key 'goal_sensing': value 'camera' with observation 'history' is invalid: expected "
+                      "observation paper or obstacles (history uses all six rows of the input; camera sensing on "
+                      "it is not built)");
   if (obstacles.empty())
     throw ConfigError("task: key 'obstacles': value '' is invalid: expected a layout name or none");
 }

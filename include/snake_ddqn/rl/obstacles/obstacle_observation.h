@@ -50,6 +50,33 @@ public:
   std::string name() const override { return "obstacles"; }
 };
 
+/// Codes of the obstacle observation with camera sensing: the bin of the last bearing seen, its age code
+/// (ObservationBuilder: 0 seen now, 4 per action since, 120 never seen), then the two nearness rows.
+constexpr int kObstacleCameraObservationCodes = 2 + 2 * kStateBins;
+/// Its input rows: two more than the paper's six, because camera sensing needs a row for the age and the
+/// obstacle observation already uses all six.
+constexpr int kObstacleCameraRows = 8;
+
+/// The observation of the last bearing seen (`bearing_bin`, Eq. 10), its age code and two nearness rows.
+Observation obstacleCameraObservation(int bearing_bin, int age_code, const std::vector<int>& nearness,
+                                      const std::vector<int>& previous);
+
+/// The 8 x 121 input of camera sensing among obstacles: rows 0-2 V^(bearing bin) (Eq. 11), row 3 V^(age code),
+/// row 4 V^(bearing bin) again, rows 5-6 this step's nearness / kNearnessLevels, row 7 the step before's. The
+/// convolution's 2 x 2 kernel, stride 2, sees rows 2-3 (the bearing next to its age, as paper_camera's), rows
+/// 4-5 (the bearing next to the obstacles at the same bearings, as "obstacles"' rows 2-3) and rows 6-7 (the
+/// scan now next to the one before, as "obstacles"' rows 4-5). Name "obstacles_camera".
+class ObstacleCameraEncoder : public ObservationEncoder
+{
+public:
+  int codeCount() const override { return kObstacleCameraObservationCodes; }
+  int codeRange() const override { return kStateBins; }
+  int rows() const override { return kObstacleCameraRows; }
+  int columns() const override { return kStateBins; }
+  void encode(const ObservationCode* codes, float* out) const override;
+  std::string name() const override { return "obstacles_camera"; }
+};
+
 }  // namespace snake_ddqn
 
 #endif  // SNAKE_DDQN_RL_OBSTACLE_OBSERVATION_H

@@ -44,7 +44,7 @@ GoalSighting sightGoal(const HeadPose& head, const PlanePoint& goal);
 GoalSighting steeringSighting(const HeadPose& head, const PlanePoint& goal, const Navigator* navigator);
 constexpr double kSteeringBetaQuantumDeg = 1e-9;  ///< [deg]
 
-/// Camera sensing's rows 3-5 (observation paper, goal_sensing camera): the age of the bearing in rows 0-2.
+/// Camera sensing's age codes (observation paper: rows 3-5; obstacles: row 3): the age of the last bearing seen.
 constexpr int kSeenNowCode = 0;             ///< the detection used now sees the goal
 constexpr int kAgeColumnsPerAction = 4;     ///< last seen k actions ago: code 4 k (peaks 4 columns apart)
 constexpr int kOldestAgeCode = 116;         ///< ... up to 29 actions ago; older ones read 116
@@ -54,7 +54,9 @@ constexpr int kNeverSeenCode = kStateBins - 1;  ///< not seen since the episode'
 /// the last scan's nearness for observation obstacles, the last bearing seen and its age for camera sensing)
 /// and makes the task's observation codes.
 ///
-/// Camera sensing (goal_sensing camera, observation paper; resetDetected/updateDetected): six codes, each row
+/// Camera sensing (goal_sensing camera, observation paper or obstacles; resetDetected/updateDetected). Among
+/// obstacles: {bearing bin, age code, nearness now, nearness before} (obstacleCameraObservation, 8 input rows).
+/// Observation paper: six codes, each row
 /// encoded as Eq. 11 (BinRowsEncoder, name "paper_camera"). Rows 0-2: the bin (Eq. 10) of the last bearing
 /// seen, the one of now when the goal is seen now; rows 3-5 its age: kSeenNowCode 0 when seen now,
 /// kAgeColumnsPerAction x k (at most kOldestAgeCode) when last seen k actions ago, kNeverSeenCode 120 (rows 0-2
@@ -65,7 +67,7 @@ class ObservationBuilder
 public:
   /// `observation` chooses the codes (TaskConfig::observation); `sensor` is the range sensor whose scans
   /// update() gets (used by observation obstacles); `sensing` camera takes resetDetected/updateDetected instead
-  /// of reset/update (observation paper only: else std::invalid_argument; checkGoalSensing says it in config).
+  /// of reset/update (observation paper or obstacles: history throws std::invalid_argument, as the config does).
   ObservationBuilder(TaskObservation observation, const RangeSensorConfig& sensor,
                      GoalSensing sensing = GoalSensing::SIMULATOR);
 
@@ -115,9 +117,9 @@ private:
 };
 
 /// The encoder of observation `observation` with beta from `sensing` (SnakeTask::encoder,
-/// ObservationBuilder::encoder): camera sensing's is BinRowsEncoder(6, "paper_camera"), so that a policy trained
-/// on the simulator's beta is never loaded for the camera's, nor the reverse. Throws std::invalid_argument for
-/// camera sensing with another observation than paper.
+/// ObservationBuilder::encoder): camera sensing's is BinRowsEncoder(6, "paper_camera") or, among obstacles,
+/// ObstacleCameraEncoder ("obstacles_camera"), so that a policy trained on the simulator's beta is never loaded
+/// for the camera's, nor the reverse. Throws std::invalid_argument for camera sensing with observation history.
 std::shared_ptr<const ObservationEncoder> observationEncoder(TaskObservation observation,
                                                              GoalSensing sensing = GoalSensing::SIMULATOR);
 

@@ -93,8 +93,9 @@ public:
   /// {57, 57, 57, 68, 60, 64}.
   /// observation obstacles: the beta bin and the range sensor's nearness now and one step before
   /// (obstacle_observation.h, with its worked example).
-  /// goal_sensing camera (observation paper): rows 0-2 the bin of the last bearing the detection channel
-  /// delivered, rows 3-5 its age (ObservationBuilder, with its worked example). After the reset and after
+  /// goal_sensing camera, observation paper: rows 0-2 the bin of the last bearing the detection channel
+  /// delivered, rows 3-5 its age (ObservationBuilder, with its worked example); observation obstacles: that bin
+  /// and age beside the two nearness rows in 8 rows (ObstacleCameraEncoder). After the reset and after
   /// each valid action the frame goes to the goal detector, its detection through the DetectionChannel
   /// (latency, drops; the drops drawn from the reset's seed); setCamera must have enabled the camera and the
   /// planner be off (reset() throws ConfigError, checkGoalSensing).

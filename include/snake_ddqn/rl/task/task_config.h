@@ -68,7 +68,7 @@ struct TaskConfig
   /// outside the arena.
   bool arena_walls = true;
   /// The source of the observation's beta: the simulator (the paper, the default) or the head camera's goal
-  /// detector, which needs camera.enabled, observation paper and the planner off (checkGoalSensing).
+  /// detector, which needs camera.enabled, observation paper or obstacles and the planner off (checkGoalSensing).
   GoalSensing goal_sensing = GoalSensing::SIMULATOR;
   CameraSensingConfig camera_sensing;  ///< used with goal_sensing camera
 
