@@ -7,6 +7,8 @@
 #include <cmath>
 #include <ctime>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -14,13 +16,17 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "config_test_util.h"
 #include "snake_ddqn/rl/obstacles/obstacle_observation.h"
 #include "snake_ddqn/rl/perception/colour_goal_detector.h"
 #include "snake_ddqn/rl/robot/robot_controller.h"
+#include "snake_ddqn/rl/task/evaluator.h"
 #include "snake_ddqn/rl/task/detection_channel.h"
 #include "snake_ddqn/rl/task/snake_task.h"
 #include "snake_ddqn/sim/colours.h"
+#include "snake_ddqn/sim/gait_generator.h"
 
 namespace snake_ddqn
 {
@@ -425,6 +431,98 @@ TEST(CameraSensingTask, AmongObstaclesTheScanIsTheSimulatorSensingTasks)
   std::cout << "[measured] among obstacles: " << seen << " frames with the plant detected, " << near_codes
             << " nearness codes above 0\n";
   EXPECT_GT(near_codes, 0) << "the arena's walls and obstacles are in the scans";
+}
+
+EnvironmentInfo sensedInfo(double true_beta_deg, std::optional<double> sensed_beta_deg, int actions_since_seen)
+{
+  EnvironmentInfo info;
+  info.beta_deg = true_beta_deg;
+  info.goal_distance = 2.0;
+  info.sensed_goal = SensedGoal{ sensed_beta_deg, actions_since_seen };
+  return info;
+}
+
+// The baselines on camera sensing's footing steer by the goal as the observation has it, never the
+// simulator's beta; the search rule turns the way it was last seen, else left.
+TEST(SensedGoalPolicy, SteersByTheLastBearingSeenElseSearchesLeft)
+{
+  const int left = static_cast<int>(Gait::LEFT_SERPENTINE), right = static_cast<int>(Gait::RIGHT_SERPENTINE),
+            straight = static_cast<int>(Gait::RECTILINEAR);
+  const std::unique_ptr<Policy> heuristic = makeBaselinePolicy("heuristic", 3, 15.0, GoalSensing::CAMERA);
+  EXPECT_EQ(heuristic->name(), "heuristic");
+  const Observation any(60);
+  EXPECT_EQ(heuristic->selectAction(any, sensedInfo(-40.0, 30.0, 0)), left) << "seen now at +30 deg";
+  EXPECT_EQ(heuristic->selectAction(any, sensedInfo(40.0, -20.0, 3)), right) << "last seen at -20 deg";
+  EXPECT_EQ(heuristic->selectAction(any, sensedInfo(-40.0, 5.0, 2)), straight) << "last seen ahead";
+  EXPECT_EQ(heuristic->selectAction(any, sensedInfo(-40.0, std::nullopt, -1)), left) << "never seen: search left";
+  EXPECT_THROW(heuristic->selectAction(any, EnvironmentInfo{}), std::logic_error) << "no camera sensing";
+  EXPECT_EQ(makeBaselinePolicy("heuristic", 3, 15.0)->selectAction(any, sensedInfo(-40.0, 30.0, 0)), right)
+      << "simulator sensing: the simulator's beta, as today";
+  EXPECT_NE(dynamic_cast<RandomPolicy*>(makeBaselinePolicy("random", 3, 15.0, GoalSensing::CAMERA).get()), nullptr);
+
+  // The avoider: a wall 0.3 m away on every bearing from -60 to +60 deg (sensor of 121 rays all around, 3 deg
+  // apart; ray 60 ahead). The goal last seen straight ahead: the nearest free bearing is +-63 deg (ties: the
+  // lower, -63), so it turns right; never seen, the search's +90 deg is free: left.
+  const std::unique_ptr<Policy> avoider = makeBaselinePolicy("avoider", 3, 15.0, GoalSensing::CAMERA);
+  EXPECT_EQ(avoider->name(), "avoider");
+  RangeReading reading;
+  reading.ranges.assign(121, std::numeric_limits<double>::infinity());
+  for (int ray = 40; ray <= 80; ++ray)
+    reading.ranges[static_cast<std::size_t>(ray)] = 0.3;
+  EnvironmentInfo info = sensedInfo(0.0, 0.0, 1);
+  info.ranges = reading;
+  EXPECT_EQ(avoider->selectAction(any, info), right);
+  info.sensed_goal = SensedGoal{ std::nullopt, -1 };
+  EXPECT_EQ(avoider->selectAction(any, info), left);
+}
+
+// An evaluation with camera sensing counts when the goal was in view, the counts agree with the task's own
+// detections, and the sensing CSV is written beside the episodes'.
+TEST(CameraSensingTask, TheEvaluationCountsWhenTheGoalWasSeen)
+{
+  const std::unique_ptr<SnakeTask> task = makeTask(runWith("{}", { "camera_sensing.yaml" }));
+  const std::unique_ptr<Policy> heuristic = makeBaselinePolicy("heuristic", 3, 15.0, GoalSensing::CAMERA);
+  EvaluationConfig config;
+  config.episodes = 4;
+  config.max_episode_steps = 12;
+  Evaluator evaluator(*task, *heuristic, config);
+  int decisions_seen = 0;
+  FunctionPolicy watcher("watch", [&](const Observation& o, const EnvironmentInfo& info) {
+    EXPECT_EQ(info.sensed_goal->actions_since_seen == 0, task->lastDetection().visible);
+    decisions_seen += task->lastDetection().visible ? 1 : 0;
+    return heuristic->selectAction(o, info);
+  });
+  Evaluator watched(*task, watcher, config);
+  std::vector<EpisodeOutcome> outcomes = evaluator.run();
+  const std::vector<EpisodeOutcome> again = watched.run();
+  ASSERT_EQ(outcomes.size(), again.size());
+  int counted = 0, started_unseen = 0;
+  for (std::size_t i = 0; i < outcomes.size(); ++i)
+  {
+    ASSERT_TRUE(outcomes[i].sensing);
+    EXPECT_EQ(outcomes[i].actions, again[i].actions) << "the same episode, the same decisions";
+    EXPECT_EQ(outcomes[i].sensing->actions_seen, again[i].sensing->actions_seen);
+    EXPECT_LE(outcomes[i].sensing->actions_seen, outcomes[i].steps);
+    EXPECT_EQ(outcomes[i].sensing->seen_at_start, outcomes[i].sensing->first_seen_action == 0);
+    counted += outcomes[i].sensing->actions_seen;
+    started_unseen += outcomes[i].sensing->seen_at_start ? 0 : 1;
+  }
+  EXPECT_EQ(counted, decisions_seen);
+  std::cout << "[measured] " << counted << " decisions with the goal seen, " << started_unseen << " of "
+            << outcomes.size() << " episodes started with it out of view\n";
+
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("snake_ddqn_test_camera_sensing_" + std::to_string(::getpid()));
+  writeEvaluationCsv(dir.string(), "mud", "mud", "heuristic", outcomes, summarize(outcomes));
+  std::ifstream in(dir / "mud_sensing.csv");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "terrain,policy,episode,seed,seen_at_start,first_seen_action,actions_seen");
+  std::getline(in, line);
+  EXPECT_EQ(line, sensingCsvRow("mud", "heuristic", outcomes[0]));
+  std::filesystem::remove_all(dir);
+  outcomes[0].sensing.reset();
+  EXPECT_THROW(sensingCsvRow("mud", "heuristic", outcomes[0]), std::invalid_argument);
 }
 
 // Latency 2 and drops on the rendered task: the observation is the detection of two actions ago; with drop

@@ -14,7 +14,7 @@ std::unique_ptr<Policy> loadNodePolicy(const std::string& policy, const std::str
                                        const RunConfig& run)
 {
   if (policy != "checkpoint")
-    return makeBaselinePolicy(policy, action_count, heuristic_threshold_deg);
+    return makeBaselinePolicy(policy, action_count, heuristic_threshold_deg, run.task.goal_sensing);
   std::unique_ptr<GreedyPolicy> greedy;
   try
   {

@@ -172,7 +172,8 @@ int main(int argc, char** argv)
         policies.push_back(std::move(greedy));
       }
       else
-        policies.push_back(makeBaselinePolicy(name, task->actionCount(), args.heuristic_threshold_deg));
+        policies.push_back(
+            makeBaselinePolicy(name, task->actionCount(), args.heuristic_threshold_deg, run.task.goal_sensing));
     }
     checkEvaluationOutputDir(args.out);
   }

@@ -95,10 +95,11 @@ std::vector<SweepPolicy> makePolicies(const Args& args, int action_count, const 
     }
     else
     {
-      makeBaselinePolicy(name, action_count, args.heuristic_threshold_deg);  // an unknown name fails here
+      const GoalSensing sensing = run.task.goal_sensing;
+      makeBaselinePolicy(name, action_count, args.heuristic_threshold_deg, sensing);  // an unknown name fails here
       const double threshold = args.heuristic_threshold_deg;
-      policies.push_back({ name, [name, action_count, threshold] {
-                            return makeBaselinePolicy(name, action_count, threshold);
+      policies.push_back({ name, [name, action_count, threshold, sensing] {
+                            return makeBaselinePolicy(name, action_count, threshold, sensing);
                           } });
     }
   }

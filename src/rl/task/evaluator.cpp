@@ -39,6 +39,22 @@ int HeuristicPolicy::selectAction(const Observation& observation, const Environm
   return static_cast<int>(Gait::RECTILINEAR);
 }
 
+SensedGoalPolicy::SensedGoalPolicy(std::unique_ptr<Policy> inner) : inner_(std::move(inner))
+{
+  if (!inner_)
+    throw std::invalid_argument("SensedGoalPolicy: no policy to steer");
+}
+
+int SensedGoalPolicy::selectAction(const Observation& observation, const EnvironmentInfo& info)
+{
+  if (!info.sensed_goal)
+    throw std::logic_error("policy '" + name() + "' steers by camera sensing, which the environment does not have");
+  EnvironmentInfo sensed = info;
+  sensed.beta_deg = info.sensed_goal->beta_deg.value_or(kSearchBetaDeg);
+  sensed.goal_distance = std::numeric_limits<double>::infinity();
+  return inner_->selectAction(observation, sensed);
+}
+
 RandomPolicy::RandomPolicy(int action_count) : action_count_(action_count)
 {
   if (action_count < 1)
@@ -130,10 +146,23 @@ EpisodeOutcome Evaluator::runSeededEpisode(std::uint64_t seed, const StopPredica
   const auto wall_start = Clock::now();
   policy_.beginEpisode(outcome.seed);
   Observation observation = environment_.reset(outcome.seed);
-  const std::optional<double> sim_start = environment_.info().sim_time;
+  const EnvironmentInfo start = environment_.info();
+  const std::optional<double> sim_start = start.sim_time;
+  if (start.sensed_goal)
+  {
+    outcome.sensing = SensingCounts{};
+    outcome.sensing->seen_at_start = start.sensed_goal->actions_since_seen == 0;
+  }
   while (outcome.steps < config_.max_episode_steps)
   {
-    const int action = policy_.selectAction(observation, environment_.info());
+    const EnvironmentInfo info = outcome.steps == 0 ? start : environment_.info();
+    if (outcome.sensing && info.sensed_goal && info.sensed_goal->actions_since_seen == 0)
+    {
+      ++outcome.sensing->actions_seen;
+      if (outcome.sensing->first_seen_action < 0)
+        outcome.sensing->first_seen_action = outcome.steps;
+    }
+    const int action = policy_.selectAction(observation, info);
     if (action < 0 || action >= environment_.actionCount())
       throw std::logic_error("policy '" + policy_.name() + "' chose action " + std::to_string(action) +
                              " outside [0, " + std::to_string(environment_.actionCount()) + ")");
@@ -187,15 +216,21 @@ std::vector<EpisodeOutcome> Evaluator::run(const EpisodeCallback& on_episode, co
   return outcomes;
 }
 
-std::unique_ptr<Policy> makeBaselinePolicy(const std::string& name, int action_count, double heuristic_threshold_deg)
+std::unique_ptr<Policy> makeBaselinePolicy(const std::string& name, int action_count, double heuristic_threshold_deg,
+                                           GoalSensing sensing)
 {
+  std::unique_ptr<Policy> steering;
   if (name == "heuristic")
-    return std::make_unique<HeuristicPolicy>(heuristic_threshold_deg);
-  if (name == "random")
+    steering = std::make_unique<HeuristicPolicy>(heuristic_threshold_deg);
+  else if (name == "avoider")
+    steering = std::make_unique<ReactiveAvoiderPolicy>(heuristic_threshold_deg);
+  else if (name == "random")
     return std::make_unique<RandomPolicy>(action_count);
-  if (name == "avoider")
-    return std::make_unique<ReactiveAvoiderPolicy>(heuristic_threshold_deg);
-  throw ConfigError("policy '" + name + "' is not a baseline: expected heuristic, avoider or random");
+  else
+    throw ConfigError("policy '" + name + "' is not a baseline: expected heuristic, avoider or random");
+  if (sensing == GoalSensing::CAMERA)
+    return std::make_unique<SensedGoalPolicy>(std::move(steering));
+  return steering;
 }
 
 namespace
@@ -278,6 +313,23 @@ std::string navigationCsvRow(const std::string& terrain, const std::string& poli
   return row.str();
 }
 
+std::string sensingCsvHeader()
+{
+  return "terrain,policy,episode,seed,seen_at_start,first_seen_action,actions_seen";
+}
+
+std::string sensingCsvRow(const std::string& terrain, const std::string& policy, const EpisodeOutcome& outcome)
+{
+  if (!outcome.sensing)
+    throw std::invalid_argument("sensingCsvRow: episode " + std::to_string(outcome.episode) +
+                                " has no sensing counts (goal_sensing simulator)");
+  std::ostringstream row;
+  row << terrain << ',' << policy << ',' << outcome.episode << ',' << outcome.seed << ','
+      << (outcome.sensing->seen_at_start ? 1 : 0) << ',' << outcome.sensing->first_seen_action << ','
+      << outcome.sensing->actions_seen;
+  return row.str();
+}
+
 void checkEvaluationOutputDir(const std::string& dir)
 {
   std::error_code error;
@@ -312,6 +364,13 @@ void writeEvaluationCsv(const std::string& dir, const std::string& stem, const s
     for (const auto& outcome : outcomes)
       navigation += navigationCsvRow(terrain, policy, outcome) + "\n";
     writeAtomically(std::filesystem::path(dir) / (stem + "_navigation.csv"), navigation);
+  }
+  if (!outcomes.empty() && outcomes.front().sensing)
+  {
+    std::string sensing = sensingCsvHeader() + "\n";
+    for (const auto& outcome : outcomes)
+      sensing += sensingCsvRow(terrain, policy, outcome) + "\n";
+    writeAtomically(std::filesystem::path(dir) / (stem + "_sensing.csv"), sensing);
   }
 }
 

@@ -283,6 +283,14 @@ EnvironmentInfo SnakeTask::info() const
     info.local_goal = navigator_->localGoal();
     info.navigation = navigator_->counts();
   }
+  if (config_.goal_sensing == GoalSensing::CAMERA)
+  {
+    SensedGoal sensed;
+    sensed.actions_since_seen = observations_.actionsSinceSeen();
+    if (sensed.actions_since_seen >= 0)
+      sensed.beta_deg = observations_.beta();
+    info.sensed_goal = sensed;
+  }
   return info;
 }
 

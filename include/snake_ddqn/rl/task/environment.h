@@ -34,6 +34,14 @@ struct RangeReading
   std::vector<double> ranges;  ///< per ray [m], +infinity: nothing within sensor.range_max
 };
 
+/// The goal as camera sensing gives it to the observation (goal_sensing camera): what a baseline on the same
+/// footing steers by.
+struct SensedGoal
+{
+  std::optional<double> beta_deg;  ///< the last bearing the detections delivered [deg]; unset: not seen yet
+  int actions_since_seen = -1;     ///< 0: seen now; -1: not seen since the reset
+};
+
 /// What an environment can tell beyond its observation, for reports and baseline policies; each field is
 /// empty when the environment does not know it.
 struct EnvironmentInfo
@@ -47,6 +55,7 @@ struct EnvironmentInfo
   std::optional<RangeReading> ranges;   ///< the head's range sensor now (tasks with obstacles)
   std::optional<PlanePoint> local_goal;  ///< with the planner: the point beta is taken towards [m]
   std::optional<NavigationCounts> navigation;  ///< with the planner: its counts since the episode's start
+  std::optional<SensedGoal> sensed_goal;  ///< with camera sensing: the goal as the observation has it
 };
 
 class Environment

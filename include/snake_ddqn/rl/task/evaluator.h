@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "snake_ddqn/rl/task/environment.h"
+#include "snake_ddqn/rl/task/task_config.h"
 
 namespace snake_ddqn
 {
@@ -57,6 +58,25 @@ private:
   double threshold_deg_;
 };
 
+/// A baseline on camera sensing's footing: `inner` (the heuristic or the avoider) steered by the goal as the
+/// observation has it (EnvironmentInfo::sensed_goal), never the simulator's beta. The search rule: turn the way
+/// the goal was last seen (its last bearing), else left (kSearchBetaDeg until it is first seen). The camera's
+/// detections carry no range into the task, so the goal's distance reads +infinity: the avoider's room is then
+/// its clearance (0.6 m), which the true distance never undercuts before the goal radius (1 m) ends the episode.
+/// Throws std::logic_error for an environment without sensed_goal (a task without camera sensing).
+class SensedGoalPolicy : public Policy
+{
+public:
+  static constexpr double kSearchBetaDeg = 90.0;  ///< [deg]: the goal taken to lie left until first seen
+  explicit SensedGoalPolicy(std::unique_ptr<Policy> inner);
+  void beginEpisode(std::uint64_t episode_seed) override { inner_->beginEpisode(episode_seed); }
+  int selectAction(const Observation& observation, const EnvironmentInfo& info) override;
+  std::string name() const override { return inner_->name(); }
+
+private:
+  std::unique_ptr<Policy> inner_;
+};
+
 /// Uniformly random actions from a generator re-seeded at every episode.
 class RandomPolicy : public Policy
 {
@@ -95,6 +115,15 @@ struct EvaluationConfig
   int max_episode_steps = 100;  ///< an episode is truncated after this many actions (Table I), >= 1
 };
 
+/// When camera sensing had the goal in view during an episode, counted at the policy's decisions (the reset's
+/// frame and each action's but the last).
+struct SensingCounts
+{
+  bool seen_at_start = false;  ///< the reset's frame saw the goal
+  int first_seen_action = -1;  ///< the decision (0-based action index) at which it was first seen; -1: never
+  int actions_seen = 0;        ///< decisions taken with the goal seen now
+};
+
 /// One evaluation episode.
 struct EpisodeOutcome
 {
@@ -113,6 +142,8 @@ struct EpisodeOutcome
   std::vector<int> actions;    ///< the actions taken, in order
   /// With the planner (EnvironmentInfo::navigation at the episode's end): its plans, fallbacks, recoveries.
   std::optional<NavigationCounts> navigation;
+  /// With camera sensing (EnvironmentInfo::sensed_goal): when the goal was in view.
+  std::optional<SensingCounts> sensing;
 };
 
 /// The paper's Table II row of one terrain and policy.
@@ -170,8 +201,10 @@ private:
 };
 
 /// Makes a baseline by name: "heuristic", "avoider" (ReactiveAvoiderPolicy, the same dead band) or "random";
-/// throws ConfigError otherwise.
-std::unique_ptr<Policy> makeBaselinePolicy(const std::string& name, int action_count, double heuristic_threshold_deg);
+/// throws ConfigError otherwise. With `sensing` camera the heuristic and the avoider steer by what the camera
+/// gives the task (SensedGoalPolicy, the same names), so that they meet the learned policy on its footing.
+std::unique_ptr<Policy> makeBaselinePolicy(const std::string& name, int action_count, double heuristic_threshold_deg,
+                                           GoalSensing sensing = GoalSensing::SIMULATOR);
 
 /// Header of the per-episode CSV: terrain,policy,episode,seed,reached_goal,failed,steps,reward,sim_time,
 /// wall_time,final_distance,collision_steps.
@@ -188,6 +221,12 @@ std::string navigationCsvHeader();
 /// Throws std::invalid_argument for an outcome without navigation counts.
 std::string navigationCsvRow(const std::string& terrain, const std::string& policy, const EpisodeOutcome& outcome);
 
+/// Header of camera sensing's per-episode CSV: terrain,policy,episode,seed,seen_at_start,first_seen_action,
+/// actions_seen (SensingCounts).
+std::string sensingCsvHeader();
+/// Throws std::invalid_argument for an outcome without sensing counts.
+std::string sensingCsvRow(const std::string& terrain, const std::string& policy, const EpisodeOutcome& outcome);
+
 /// Creates `dir` and writes, then removes, a small probe file in it, so that an unwritable output directory
 /// is reported before the episodes run rather than after. Throws std::runtime_error naming `dir`.
 void checkEvaluationOutputDir(const std::string& dir);
@@ -196,7 +235,7 @@ void checkEvaluationOutputDir(const std::string& dir);
 /// creating `dir` (the nodes use stem = terrain and one directory per policy, as scripts/make_table2.py and
 /// scripts/plot_results.py read them); when the outcomes have navigation counts (the planner on), also
 /// `<dir>/<stem>_navigation.csv`, one row per episode (a file of its own: the episodes' columns stay as the
-/// scripts read them). Each file is written to a temporary name and renamed, so a reader
+/// scripts read them); with sensing counts (camera sensing) `<dir>/<stem>_sensing.csv` the same way. Each file is written to a temporary name and renamed, so a reader
 /// never sees half a file. Throws std::runtime_error naming the file on an I/O error.
 void writeEvaluationCsv(const std::string& dir, const std::string& stem, const std::string& terrain,
                         const std::string& policy, const std::vector<EpisodeOutcome>& outcomes,
