@@ -390,6 +390,32 @@ TEST(CameraSensingTask, ThePlantInViewGivesTheTrueBetasBinWithinOne)
             << " ms of CPU a 160 x 120 frame\n";
 }
 
+// What a policy trained on the task records of its sensing: nothing of a camera for the simulator's beta; the
+// camera's size, field of view, mount and plant and the detector's kind and thresholds for camera sensing.
+TEST(CameraSensingTask, TheSensingRecordNamesTheCameraAndTheDetector)
+{
+  EXPECT_EQ(makeTask(runWith("{}"))->sensingRecord(), "goal_sensing: simulator");
+  EXPECT_EQ(makeTask(runWith("{camera: {enabled: true}}"))->sensingRecord(), "goal_sensing: simulator")
+      << "frames taken but not steered by";
+  const std::unique_ptr<SnakeTask> task = makeTask(runWith("{}", { "camera_sensing.yaml" }));
+  const YAML::Node record = YAML::Load(task->sensingRecord());
+  EXPECT_EQ(record["goal_sensing"].as<std::string>(), "camera");
+  EXPECT_EQ(record["camera"]["width"].as<int>(), 160);
+  EXPECT_EQ(record["camera"]["horizontal_fov"].as<double>(), 100.0);
+  EXPECT_EQ(record["camera"]["mount"]["x"].as<double>(), 0.05);
+  EXPECT_EQ(record["camera"]["plant"]["height"].as<double>(), 0.3);
+  EXPECT_FALSE(record["camera"]["enabled"].IsDefined());
+  EXPECT_EQ(record["detector"]["kind"].as<std::string>(), "colour");
+  EXPECT_EQ(record["detector"]["min_green"].as<int>(), 80);
+  EXPECT_EQ(makeTask(runWith("{task: {camera_sensing: {latency: 2, drop_probability: 0.5}}}", { "camera_sensing.yaml" }))
+                ->sensingRecord(),
+            task->sensingRecord())
+      << "latency and drops are conditions of an evaluation, not recorded";
+  EXPECT_NE(makeTask(runWith("{camera: {horizontal_fov: 90}}", { "camera_sensing.yaml" }))->sensingRecord(),
+            task->sensingRecord());
+  EXPECT_EQ(sensingRecordOf(GoalSensing::SIMULATOR), "goal_sensing: simulator");
+}
+
 // The obstacle task with camera sensing: the same actions give the same physics as with the simulator's beta,
 // so the scan's codes equal the simulator-sensing task's code for code; only the goal's codes are the camera's.
 TEST(CameraSensingTask, AmongObstaclesTheScanIsTheSimulatorSensingTasks)
@@ -618,6 +644,12 @@ public:
       }
     return ColourGoalDetector().detect(painted, camera);
   }
+  YAML::Node describe() const override
+  {
+    YAML::Node node;
+    node["kind"] = "green_obstacle";  // a test's: the colour detector on frames whose first obstacle is painted
+    return node;
+  }
 };
 
 // A green box as the only green object in view (the plant removed): the observation points at the box, as a
@@ -625,7 +657,10 @@ public:
 TEST(CameraSensingTask, AGreenBoxAloneLeadsTheObservationToTheBox)
 {
   const std::unique_ptr<SnakeTask> task = makeTask(runWith("{}", { "camera_sensing.yaml" }));
+  const std::string colour_record = task->sensingRecord();
   task->setGoalDetector(std::make_shared<GreenObstacleDetector>());
+  EXPECT_NE(task->sensingRecord(), colour_record) << "the record is the detector in use";
+  EXPECT_EQ(YAML::Load(task->sensingRecord())["detector"]["kind"].as<std::string>(), "green_obstacle");
   task->reset(4);
   SnakeWorld& world = task->worldForExternalControl();
   world.clearPlant();

@@ -182,6 +182,15 @@ TEST(LearnedGoalDetector, SaveLoadRoundTrip)
   EXPECT_EQ(a.visible, b.visible);
   EXPECT_EQ(a.confidence, b.confidence);
   EXPECT_EQ(a.bearing, b.bearing);
+  // What a policy trained with it records: the same weights read back give the same digest, others another.
+  const YAML::Node described = back.describe();
+  EXPECT_EQ(described["kind"].as<std::string>(), "learned");
+  EXPECT_EQ(described["width"].as<int>(), 32);
+  EXPECT_EQ(described["threshold"].as<double>(), 0.01);
+  EXPECT_EQ(described["weights_fnv1a64"].as<std::string>().size(), 16u);
+  EXPECT_EQ(described["weights_fnv1a64"].as<std::string>(), fresh.describe()["weights_fnv1a64"].as<std::string>());
+  EXPECT_NE(described["weights_fnv1a64"].as<std::string>(),
+            LearnedGoalDetector(32, 24, 4).describe()["weights_fnv1a64"].as<std::string>());
 }
 
 }  // namespace

@@ -200,6 +200,65 @@ TEST_F(PolicyFileTest, CorruptOrTruncatedPolicyFilesAreClearErrors)
                        "trained on the observation 'paper': expected 'history'"));
 }
 
+/// The tiny environment seen through a sensing record of a test's choosing (a camera task's stands in).
+class SensedTinyEnvironment : public TinyEnvironment
+{
+public:
+  explicit SensedTinyEnvironment(std::string record) : record_(std::move(record)) {}
+  std::string sensingRecord() const override { return record_; }
+
+private:
+  std::string record_;
+};
+
+std::string cameraRecord(int fov_deg, const std::string& detector)
+{
+  return "goal_sensing: camera\ncamera: {width: 160, height: 120, horizontal_fov: " + std::to_string(fov_deg) +
+         ", mount: {x: 0.05, pitch: 0}}\ndetector: {kind: " + detector + ", min_green: 80}";
+}
+
+// A checkpoint and its policy file record the camera and detector the policy was trained to see through, and
+// load (and resume) only with the same; a checkpoint that predates the record loads as before.
+TEST(PolicySensing, LoadsOnlyWithTheCameraAndDetectorItWasTrainedWith)
+{
+  TempDir dir("policy_sensing");
+  SensedTinyEnvironment env(cameraRecord(100, "colour"));
+  Trainer trainer(test::smallAgent(), test::smallTraining(dir.file("run"), 3), env);
+  trainer.run();
+  const std::string checkpoint = dir.file("run/latest.pt");
+  EXPECT_EQ(readCheckpointInfo(checkpoint).sensing, cameraRecord(100, "colour"));
+  PolicyExport e;
+  e.checkpoint = checkpoint;
+  e.output = dir.file("policy.pt");
+  e.run_config_yaml = packageRun().describe();
+  const CheckpointInfo exported = exportPolicy(e);
+  EXPECT_EQ(exported.sensing, cameraRecord(100, "colour")) << "the policy file keeps the record";
+
+  for (const std::string& file : { checkpoint, e.output })
+  {
+    EXPECT_NO_THROW(loadGreedyPolicy(file, env.encoder(), 3, cameraRecord(100, "colour")));
+    std::string error = checkpointErrorOf([&] { loadGreedyPolicy(file, env.encoder(), 3, cameraRecord(90, "colour")); });
+    EXPECT_TRUE(contains(error, file + ": the policy was trained to see through another sensing")) << error;
+    EXPECT_TRUE(contains(error, "camera.horizontal_fov: 100 at training, 90 now")) << error;
+    error = checkpointErrorOf([&] { loadGreedyPolicy(file, env.encoder(), 3, cameraRecord(100, "learned")); });
+    EXPECT_TRUE(contains(error, "detector.kind: colour at training, learned now")) << error;
+    error = checkpointErrorOf([&] { loadGreedyPolicy(file, env.encoder(), 3, "goal_sensing: simulator"); });
+    EXPECT_TRUE(contains(error, "goal_sensing: camera at training, simulator now")) << error;
+    EXPECT_TRUE(contains(error, "camera: at training, none now")) << error;
+  }
+
+  SensedTinyEnvironment other(cameraRecord(90, "colour"));
+  Trainer resumed(test::smallAgent(), test::smallTraining(dir.file("run"), 6), other);
+  EXPECT_TRUE(contains(checkpointErrorOf([&] { resumed.resume(checkpoint); }), "camera.horizontal_fov"));
+
+  TempDir old_dir("policy_sensing_old");
+  TinyEnvironment unrecorded;  // Environment::sensingRecord "": as every checkpoint written before the record
+  Trainer old(test::smallAgent(), test::smallTraining(old_dir.file("run"), 3), unrecorded);
+  old.run();
+  EXPECT_EQ(readCheckpointInfo(old_dir.file("run/latest.pt")).sensing, "");
+  EXPECT_NO_THROW(loadGreedyPolicy(old_dir.file("run/latest.pt"), env.encoder(), 3, cameraRecord(90, "colour")));
+}
+
 TEST_F(PolicyFileTest, AnExportNeedsATrainingCheckpointOfTheRunConfigsObservation)
 {
   PolicyExport e;
@@ -332,7 +391,7 @@ TEST(ShippedPolicyFiles, GiveTheGreedyActionsOfTheCheckpointsTheyWereExportedFro
     const RunConfig run = packageRun(m.model, overrides, m.terrain);
     const std::unique_ptr<SnakeTask> task = makeTask(run);
     const GreedyPolicy policy =
-        loadGreedyPolicy(kSourceDir + "/models/" + m.file, task->encoder(), task->actionCount());
+        loadGreedyPolicy(kSourceDir + "/models/" + m.file, task->encoder(), task->actionCount(), task->sensingRecord());
     const CheckpointInfo& info = policy.info();
     EXPECT_EQ(info.kind, CheckpointKind::POLICY);
     EXPECT_EQ(info.observation, m.observation);

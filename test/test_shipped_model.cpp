@@ -111,7 +111,8 @@ TEST(ShippedModel, TheObstacleModelSteersAroundABoxBetweenStartAndGoal)
   const snake_ddqn::RunConfig run = snake_ddqn::loadRunConfig(sources);
   std::unique_ptr<snake_ddqn::SnakeTask> task = snake_ddqn::makeTask(run);
   EXPECT_THROW(snake_ddqn::GreedyPolicy::load(kSourceDir + "/models/obstacles.pt"), snake_ddqn::CheckpointError);
-  auto policy = snake_ddqn::loadGreedyPolicy(kSourceDir + "/models/obstacles.pt", task->encoder(), task->actionCount());
+  auto policy = snake_ddqn::loadGreedyPolicy(kSourceDir + "/models/obstacles.pt", task->encoder(), task->actionCount(),
+                                              task->sensingRecord());
   EXPECT_EQ(policy.info().observation, "obstacles");
   // A box 0.4 m deep and 1.0 m wide halfway on the straight line from the start to a goal 3.6 m ahead.
   snake_ddqn::FixedMap map;

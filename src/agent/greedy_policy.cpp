@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "snake_ddqn/agent/checkpoint_io.h"
+#include "snake_ddqn/agent/policy_file.h"
 #include "snake_ddqn/agent/q_network.h"
 #include "snake_ddqn/rl/task/state_encoding.h"
 
@@ -140,9 +141,10 @@ const CheckpointInfo& GreedyPolicy::info() const
 }
 
 GreedyPolicy loadGreedyPolicy(const std::string& checkpoint_path, std::shared_ptr<const ObservationEncoder> encoder,
-                              int action_count)
+                              int action_count, const std::string& sensing_record)
 {
   GreedyPolicy policy = GreedyPolicy::load(checkpoint_path, std::move(encoder));
+  checkSensing(checkpoint_path, policy.info().sensing, sensing_record);
   if (policy.actionCount() != action_count)
     throw CheckpointError(checkpoint_path + ": a network of " + std::to_string(policy.actionCount()) +
                           " actions: expected " + std::to_string(action_count) + " (one per gait)");

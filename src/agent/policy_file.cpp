@@ -193,6 +193,36 @@ std::vector<std::string> physicsDifferences(const CheckpointInfo& info, const Ru
   return out;
 }
 
+void checkSensing(const std::string& path, const std::string& trained, const std::string& now)
+{
+  if (trained.empty() || trained == now)
+    return;
+  std::vector<std::string> differences;
+  try
+  {
+    const YAML::Node a = YAML::Load(trained), b = YAML::Load(now);
+    for (const char* key : { "goal_sensing", "camera", "detector" })
+    {
+      if (a[key].IsDefined() != b[key].IsDefined())
+        differences.push_back(std::string(key) + (a[key].IsDefined() ? ": at training, none now" : ": none at training"));
+      else
+        collectDifferences(a[key], b[key], key, differences);
+    }
+  }
+  catch (const YAML::Exception& e)
+  {
+    throw CheckpointError(path + ": the checkpoint's sensing record is not YAML: " + e.what());
+  }
+  std::ostringstream msg;
+  msg << path << ": the policy was trained to see through another sensing (";
+  if (differences.empty())
+    msg << "'" << trained << "' at training, '" << now << "' now";
+  for (std::size_t i = 0; i < differences.size(); ++i)
+    msg << (i ? "; " : "") << differences[i];
+  msg << "): expected the camera and detector it was trained with (its run_config.yaml's camera section)";
+  throw CheckpointError(msg.str());
+}
+
 std::string physicsMismatchWarning(const CheckpointInfo& info, const RunConfig& run)
 {
   const std::vector<std::string> differences = physicsDifferences(info, run);

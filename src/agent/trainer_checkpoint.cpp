@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "snake_ddqn/agent/checkpoint_io.h"
+#include "snake_ddqn/agent/policy_file.h"
 #include "snake_ddqn/common/random_utils.h"
 #include "snake_ddqn/agent/replay_archive.h"
 #include "trainer_impl.h"
@@ -52,6 +53,7 @@ void Trainer::Impl::save(const std::string& file)
   state.replay_next_slot = memory.nextSlot();
   state.config_yaml = ddqnConfigToYaml(agent_config, training);
   state.observation = env.encoder()->name();
+  state.sensing = env.sensingRecord();
   torch::serialize::OutputArchive meta;
   writeTrainingState(state, meta);
   archive.write("meta", meta);
@@ -100,6 +102,7 @@ void Trainer::Impl::resume(const std::string& checkpoint_path)
 
     const TrainingState state = readTrainingState(meta, checkpoint_path);
     checkObservation(checkpoint_path, state.observation, *env.encoder());
+    checkSensing(checkpoint_path, state.sensing, env.sensingRecord());
 
     std::mt19937_64 env_gen, explore_gen, replay_gen;
     try

@@ -36,6 +36,7 @@ void forEachKey(State& s, Visit&& visit)
   visit("observation", s.observation, OPTIONAL);  // absent before other observations than the paper's
   visit("best_validation_reward", s.best_validation_reward, OPTIONAL);  // absent before model selection by validation
   visit("best_validation_episode", s.best_validation_episode, OPTIONAL);
+  visit("sensing", s.sensing, OPTIONAL);  // absent before the sensing was recorded
 }
 
 c10::IValue toValue(int v)

@@ -30,7 +30,7 @@ EvaluationNode::EvaluationNode(const ros::NodeHandle& nh, const EvaluateNodePara
   requireFixedTerrain(params_, "rosparam " + ros::names::resolve("~"));
   task_ = makeTask(params_);
   policy_ = loadNodePolicy(params_.policy, params_.checkpoint, params_.heuristic_threshold, task_->encoder(),
-                           task_->actionCount(), params_);
+                           task_->actionCount(), task_->sensingRecord(), params_);
   try
   {
     checkEvaluationOutputDir(params_.output_dir);  // fails now, not after every episode has run

@@ -11,7 +11,7 @@ namespace snake_ddqn
 std::unique_ptr<Policy> loadNodePolicy(const std::string& policy, const std::string& checkpoint,
                                        double heuristic_threshold_deg,
                                        std::shared_ptr<const ObservationEncoder> encoder, int action_count,
-                                       const RunConfig& run)
+                                       const std::string& sensing_record, const RunConfig& run)
 {
   if (policy != "checkpoint")
     return makeBaselinePolicy(policy, action_count, heuristic_threshold_deg, run.task.goal_sensing);
@@ -19,7 +19,7 @@ std::unique_ptr<Policy> loadNodePolicy(const std::string& policy, const std::str
   try
   {
     // The load checks that the network's input is the task's encoded observation and its outputs the gaits.
-    greedy = std::make_unique<GreedyPolicy>(loadGreedyPolicy(checkpoint, std::move(encoder), action_count));
+    greedy = std::make_unique<GreedyPolicy>(loadGreedyPolicy(checkpoint, std::move(encoder), action_count, sensing_record));
   }
   catch (const ConfigError& e)
   {

@@ -165,7 +165,8 @@ int main(int argc, char** argv)
       if (name == "checkpoint")
       {
         auto greedy =
-            std::make_unique<GreedyPolicy>(loadGreedyPolicy(args.checkpoint, task->encoder(), task->actionCount()));
+            std::make_unique<GreedyPolicy>(
+            loadGreedyPolicy(args.checkpoint, task->encoder(), task->actionCount(), task->sensingRecord()));
         const std::string warning = physicsMismatchWarning(greedy->info(), run);
         if (!warning.empty())
           std::cerr << "snake_evaluate: warning: " << warning << std::endl;

@@ -82,7 +82,8 @@ std::vector<SweepPolicy> makePolicies(const Args& args, int action_count, const 
     if (name == "checkpoint")
     {
       greedy = std::make_shared<const GreedyPolicy>(
-          loadGreedyPolicy(args.checkpoint, observationEncoder(run.task), action_count));
+          loadGreedyPolicy(args.checkpoint, observationEncoder(run.task), action_count,
+                           makeTask(run)->sensingRecord()));  // the sweep's tasks see as makeTask's
       const std::string warning = physicsMismatchWarning(greedy->info(), run);
       if (!warning.empty())
         std::cerr << "terrain_sweep: warning: " << warning << std::endl;

@@ -14,7 +14,7 @@
 //
 // A policy file (snake_export_policy, policy_file.h) is the same container with the magic SNAKE_DDQN_POLICY:
 // what a greedy policy needs to act and nothing a training resumes from. Its payload holds
-//   meta    the TrainingState of the checkpoint it was exported from (episode, observation, config_yaml...)
+//   meta    the TrainingState of the checkpoint it was exported from (episode, observation, sensing, config_yaml...)
 //   online  the online network's weights (no target network, no Adam moments, no replay memory, no generators)
 //   policy  texts: observation, physics_model, run_config_yaml (RunConfig::effective() of the training),
 //           source_checkpoint, source_fnv1a64, source_episode, exported_utc, note, settings_yaml (empty: room for

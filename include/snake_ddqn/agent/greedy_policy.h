@@ -52,10 +52,12 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
-/// GreedyPolicy::load of a policy that must choose among `action_count` actions: also throws CheckpointError
-/// naming the checkpoint when its network has another number of outputs.
+/// GreedyPolicy::load of a policy that must choose among `action_count` actions and see through the sensing
+/// `sensing_record` (the task's Environment::sensingRecord): also throws CheckpointError naming the checkpoint
+/// when its network has another number of outputs, or it was trained with another camera or detector
+/// (checkSensing).
 GreedyPolicy loadGreedyPolicy(const std::string& checkpoint_path, std::shared_ptr<const ObservationEncoder> encoder,
-                              int action_count);
+                              int action_count, const std::string& sensing_record);
 
 }  // namespace snake_ddqn
 

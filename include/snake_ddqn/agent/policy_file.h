@@ -43,6 +43,12 @@ std::string physicsModelName(const RunConfig& run);
 /// physics). Settings only one side knows are skipped.
 std::vector<std::string> physicsDifferences(const CheckpointInfo& info, const RunConfig& run);
 
+/// Throws CheckpointError naming `path` unless the policy was trained with the sensing `now`
+/// (Environment::sensingRecord, e.g. the camera and detector of goal_sensing camera): the message lists the
+/// differing settings, e.g. "camera.horizontal_fov: 100 at training, 90 now". A checkpoint that predates the
+/// record (`trained` "") passes: it loads as the run's, as before.
+void checkSensing(const std::string& path, const std::string& trained, const std::string& now);
+
 /// "" when physicsDifferences is empty, else one warning naming the file, the physics model it was trained
 /// with, the first differing settings and the fix (model:= / --model).
 std::string physicsMismatchWarning(const CheckpointInfo& info, const RunConfig& run);

@@ -39,6 +39,9 @@ struct TrainingState
   /// the first one and in checkpoints that predate it.
   double best_validation_reward = -std::numeric_limits<double>::infinity();
   int best_validation_episode = 0;  ///< the episode after which it was measured (best.pt); 0 none
+  /// Environment::sensingRecord() of the environment trained on (the camera and the detector of goal_sensing
+  /// camera); "" in checkpoints that predate it, which load as the run's.
+  std::string sensing;
 };
 
 /// Writes every key of `state` into `meta`.

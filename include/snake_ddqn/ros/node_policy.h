@@ -12,12 +12,13 @@
 
 namespace snake_ddqn
 {
-/// `policy` checkpoint: GreedyPolicy of `checkpoint` for observations of `encoder` and `action_count` actions
-/// (a ConfigError naming ~checkpoint when it does not fit); else makeBaselinePolicy(policy, ...).
+/// `policy` checkpoint: GreedyPolicy of `checkpoint` for observations of `encoder`, `action_count` actions and
+/// the sensing `sensing_record` (Environment::sensingRecord; a ConfigError naming ~checkpoint when it does not
+/// fit); else makeBaselinePolicy(policy, ...) with the run's goal sensing.
 std::unique_ptr<Policy> loadNodePolicy(const std::string& policy, const std::string& checkpoint,
                                        double heuristic_threshold_deg,
                                        std::shared_ptr<const ObservationEncoder> encoder, int action_count,
-                                       const RunConfig& run);
+                                       const std::string& sensing_record, const RunConfig& run);
 }  // namespace snake_ddqn
 
 #endif  // SNAKE_DDQN_ROS_NODE_POLICY_H

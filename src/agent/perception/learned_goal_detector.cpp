@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <numeric>
@@ -12,6 +13,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "snake_ddqn/agent/checkpoint_io.h"
 #include "snake_ddqn/rl/perception/detector_accuracy.h"
 
 namespace snake_ddqn
@@ -114,6 +116,25 @@ LearnedGoalDetector::LearnedGoalDetector(int width, int height, std::uint64_t se
 LearnedGoalDetector::~LearnedGoalDetector() = default;
 LearnedGoalDetector::LearnedGoalDetector(LearnedGoalDetector&&) noexcept = default;
 LearnedGoalDetector& LearnedGoalDetector::operator=(LearnedGoalDetector&&) noexcept = default;
+
+YAML::Node LearnedGoalDetector::describe() const
+{
+  std::string bytes;
+  for (const torch::Tensor& parameter : impl_->net->parameters())
+  {
+    const torch::Tensor values = parameter.detach().contiguous().to(torch::kFloat32);
+    bytes.append(static_cast<const char*>(values.data_ptr()), values.numel() * sizeof(float));
+  }
+  char digest[17];
+  std::snprintf(digest, sizeof(digest), "%016llx", static_cast<unsigned long long>(fnv1a64(bytes.data(), bytes.size())));
+  YAML::Node node;
+  node["kind"] = "learned";
+  node["width"] = impl_->width;
+  node["height"] = impl_->height;
+  node["threshold"] = impl_->threshold;
+  node["weights_fnv1a64"] = std::string(digest);
+  return node;
+}
 
 int LearnedGoalDetector::width() const { return impl_->width; }
 int LearnedGoalDetector::height() const { return impl_->height; }

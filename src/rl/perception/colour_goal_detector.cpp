@@ -139,4 +139,16 @@ GoalDetection ColourGoalDetector::detect(const CameraFrame& frame, const CameraC
   return detection;
 }
 
+YAML::Node ColourGoalDetector::describe() const
+{
+  YAML::Node node;
+  node["kind"] = "colour";
+  node["min_green"] = config_.min_green;
+  node["green_over_red"] = config_.green_over_red;
+  node["green_over_blue"] = config_.green_over_blue;
+  node["min_pixels"] = config_.min_pixels;
+  node["full_confidence_pixels"] = config_.full_confidence_pixels;
+  return node;
+}
+
 }  // namespace snake_ddqn

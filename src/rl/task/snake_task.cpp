@@ -82,11 +82,16 @@ void SnakeTask::setGoalDetector(std::shared_ptr<const GoalDetector> detector)
   detector_ = std::move(detector);
 }
 
-std::optional<double> SnakeTask::detectedBearing()
+const GoalDetector& SnakeTask::goalDetector() const
 {
   if (!detector_)
     detector_ = std::make_shared<ColourGoalDetector>();
-  detection_ = detector_->detect(frame_, *camera_);
+  return *detector_;
+}
+
+std::optional<double> SnakeTask::detectedBearing()
+{
+  detection_ = goalDetector().detect(frame_, *camera_);
   return detection_channel_.push(detection_);
 }
 
@@ -292,6 +297,33 @@ EnvironmentInfo SnakeTask::info() const
     info.sensed_goal = sensed;
   }
   return info;
+}
+
+std::string SnakeTask::sensingRecord() const
+{
+  if (config_.goal_sensing != GoalSensing::CAMERA)
+    return sensingRecordOf(config_.goal_sensing);
+  return sensingRecordOf(config_.goal_sensing, camera_ ? &*camera_ : nullptr, &goalDetector());
+}
+
+std::string sensingRecordOf(GoalSensing sensing, const CameraConfig* camera, const GoalDetector* detector)
+{
+  YAML::Node record;
+  record["goal_sensing"] = goalSensingName(sensing);
+  if (sensing == GoalSensing::CAMERA)
+  {
+    if (camera)
+    {
+      YAML::Node node = cameraConfigToYaml(*camera);
+      node.remove("enabled");
+      record["camera"] = node;
+    }
+    if (detector)
+      record["detector"] = detector->describe();
+  }
+  YAML::Emitter out;
+  out << record;
+  return out.c_str();
 }
 
 HeadPose SnakeTask::headPose() const

@@ -26,7 +26,8 @@ ControllerNode::ControllerNode(const ros::NodeHandle& nh, const ControllerNodePa
   : nh_(nh), params_(params)
 {
   policy_ = loadNodePolicy(params_.policy, params_.checkpoint, params_.heuristic_threshold,
-                           observationEncoder(params_.task), kGaitCount, params_);
+                           observationEncoder(params_.task), kGaitCount, sensingRecordOf(params_.task.goal_sensing),
+                           params_);
   controller_ = std::make_unique<RobotController>(params_.snake, params_.gaits, params_.task, *policy_,
                                                   params_.controller, params_.joints);
   controller_->setNavigation(params_.navigation);  // before the scan's subscription: the planner reads it

@@ -41,6 +41,8 @@ public:
   /// Throws std::invalid_argument when the frame does not match `camera` (checkFrameMatches) or its size is not
   /// the network's (the message names both).
   GoalDetection detect(const CameraFrame& frame, const CameraConfig& camera) const override;
+  /// {kind: learned, width, height, threshold, weights_fnv1a64: FNV-1a of the parameters' bytes, 16 hex digits}
+  YAML::Node describe() const override;
   /// Writes the weights, the image size and the threshold to `path` (std::runtime_error naming it on failure).
   void save(const std::string& path) const;
 

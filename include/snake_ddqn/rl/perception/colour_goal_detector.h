@@ -40,6 +40,8 @@ public:
   /// Validates `config` (ConfigError).
   explicit ColourGoalDetector(const ColourGoalDetectorConfig& config = ColourGoalDetectorConfig());
   GoalDetection detect(const CameraFrame& frame, const CameraConfig& camera) const override;
+  /// {kind: colour, and the config's five keys}
+  YAML::Node describe() const override;
   const ColourGoalDetectorConfig& config() const { return config_; }
 
 private:

@@ -36,6 +36,10 @@ public:
   virtual ~GoalDetector() = default;
   /// `frame` as taken by `camera` (its size must match: else std::invalid_argument).
   virtual GoalDetection detect(const CameraFrame& frame, const CameraConfig& camera) const = 0;
+  /// What the detector is, as a mapping whose `kind` names it and whose other keys are what changes its
+  /// detections (thresholds, image size, a digest of its weights): what a policy trained with it records
+  /// (SnakeTask::sensingRecord), so that it is loaded only with the same.
+  virtual YAML::Node describe() const = 0;
 };
 
 /// The horizontal bearing [rad, positive left] of the ray through pixel (u, v) [px, ROS convention], in the

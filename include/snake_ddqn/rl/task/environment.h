@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "snake_ddqn/rl/navigation/navigator.h"
@@ -74,6 +75,9 @@ public:
   /// True if reset(seed) followed by the same actions reproduces the same step results bit for bit, whatever
   /// ran before. The trainer's overlapped loop needs it to redo a step it started with a speculative action.
   virtual bool deterministicReplay() const { return false; }
+  /// What the observation is sensed with beyond its encoder, as YAML text: what a policy trained here records
+  /// and is loaded only with (loadGreedyPolicy, Trainer::resume). "" when nothing needs recording.
+  virtual std::string sensingRecord() const { return ""; }
 };
 
 }  // namespace snake_ddqn

@@ -106,6 +106,11 @@ public:
   EnvironmentInfo info() const override;
   /// reset() rebuilds the Bullet world from scratch: a replay repeats the physics bit for bit (tested).
   bool deterministicReplay() const override { return true; }
+  /// "goal_sensing: simulator" for the simulator's beta; with goal_sensing camera a mapping of goal_sensing,
+  /// the camera (cameraConfigToYaml without `enabled`: size, field of view, range, mount, plant) and the
+  /// detector (GoalDetector::describe): a policy trained to see through one camera and detector is loaded only
+  /// with the same. Latency and drops are not recorded: they are the conditions a policy is evaluated under.
+  std::string sensingRecord() const override;
 
   /// The head's pose in the arena, from the simulator.
   HeadPose headPose() const;
@@ -138,6 +143,8 @@ private:
   /// Renders frame_ with the camera on.
   void takeFrame();
   /// goal_sensing camera: detects the goal in frame_ and passes it through the channel.
+  /// The detector set by setGoalDetector, else a ColourGoalDetector made here.
+  const GoalDetector& goalDetector() const;
   std::optional<double> detectedBearing();
 
   TaskConfig config_;
@@ -155,7 +162,8 @@ private:
   std::optional<CameraConfig> camera_;    ///< with camera.enabled
   CameraFrame frame_;                     ///< the camera's last frame
   std::function<void(const CameraFrame&)> frame_observer_;
-  std::shared_ptr<const GoalDetector> detector_;  ///< goal_sensing camera
+  /// goal_sensing camera; made on first use (goalDetector), hence mutable
+  mutable std::shared_ptr<const GoalDetector> detector_;
   DetectionChannel detection_channel_;
   GoalDetection detection_;      ///< the detector's result on the last frame
   double reward_beta_deg_ = 0.0;  ///< the simulator's steering beta of the last valid state [deg]
@@ -163,6 +171,12 @@ private:
 
 /// The encoder of `task`'s observation (SnakeTask::encoder): what a policy of that task is loaded with.
 std::shared_ptr<const ObservationEncoder> observationEncoder(const TaskConfig& task);
+
+/// The sensing record (SnakeTask::sensingRecord) of goal sensing `sensing`, with camera sensing of `camera` and
+/// `detector` (each left out when null): the one text a policy's record is compared with, e.g.
+/// "goal_sensing: simulator" for the simulator's beta (the robot controller's, which refuses the camera).
+std::string sensingRecordOf(GoalSensing sensing, const CameraConfig* camera = nullptr,
+                            const GoalDetector* detector = nullptr);
 
 /// The environment of `run`: its task on its terrain among its obstacle layout's obstacles, steered by its
 /// navigation.
