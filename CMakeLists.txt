@@ -304,7 +304,7 @@ target_link_libraries(bench_camera snake_ddqn_rl)
 target_compile_options(bench_camera PRIVATE ${SNAKE_DDQN_WARNINGS})
 
 add_executable(bench_physics src/tools/bench_physics.cpp)
-target_link_libraries(bench_physics snake_ddqn_rl)
+target_link_libraries(bench_physics snake_ddqn_agent)
 target_compile_options(bench_physics PRIVATE ${SNAKE_DDQN_WARNINGS})
 
 add_executable(bench_ddqn src/tools/bench_ddqn.cpp)

@@ -138,7 +138,7 @@ done
 section "camera: $REPS x $ENV_ACTIONS SnakeTask steps on mud with the camera, without and with obstacles" camera
 for ((r = 0; r < REPS; ++r)); do
   run "camera_" "$BIN/bench_physics" --config "$CFG" --mode task --terrain mud --actions "$ENV_ACTIONS" --reps 1 \
-    --overrides "$CFG/camera_on.yaml"
+    --overrides "$CFG/camera_on.yaml" --detector-weights "$REPO/models/goal_detector.pt"
   run "camera_obstacles_" "$BIN/bench_physics" --config "$CFG" --mode task --terrain mud --actions "$ENV_ACTIONS" \
     --reps 1 --overrides "$CFG/tasks/obstacles.yaml" --overrides "$CFG/camera_on.yaml"
 done

@@ -212,6 +212,13 @@ def main():
         w("")
         w("- A second frame of each step's view, timed apart (the renderer: bench/README.md); the issue's budget for a "
           "frame with its detection is 25 % of a mud step.")
+        if f.has("camera_env_learned_frame_share"):
+            w("")
+            w("| paper's task, a frame with its detection | detection [ms] | render + detection, share of a step |")
+            w("|---|---:|---:|")
+            for label, key in (("colour detector", "colour"), ("learned detector (models/goal_detector.pt)", "learned")):
+                w(f"| {label} | {fmt(f.med(f'camera_env_{key}_detect_ms'), 2)} | "
+                  f"{fmt(100.0 * f.med(f'camera_env_{key}_frame_share'), 1)} % |")
         w("")
 
     # 3. DDQN

@@ -11,10 +11,11 @@
 //              Navigator on the same scan and pose (it does the very work the task's did: deterministic), timed
 //              as the share of a step they cost; with the camera (--overrides config/camera_on.yaml) one more
 //              frame of the same view after each step, timed apart, as the share of a step without the camera
-//              (the step's own frame, the same work, taken out).
+//              (the step's own frame, the same work, taken out), and the goal detectors on that frame: the
+//              colour one, and the learned one with --detector-weights (a frame = render + detection).
 //
 //   bench_physics --config DIR --mode world|simulator|task [--terrain NAME] [--actions N] [--reps R] [--gait G]
-//                 [--overrides FILE]
+//                 [--overrides FILE] [--detector-weights FILE]
 // (--gait 0..2: world and simulator run that gait only; default: the sequence bench::gaitOfAction).
 // Prints RESULT lines (see bench_common.h) with medians over the repetitions.
 #include <cmath>
@@ -25,8 +26,11 @@
 #include <vector>
 
 #include "bench_common.h"
+#include "snake_ddqn/agent/perception/learned_goal_detector.h"
+#include "snake_ddqn/agent/torch_threads.h"
 #include "snake_ddqn/common/cli.h"
 #include "snake_ddqn/common/exit_codes.h"
+#include "snake_ddqn/rl/perception/colour_goal_detector.h"
 #include "snake_ddqn/rl/training/run_config.h"
 #include "snake_ddqn/rl/task/snake_task.h"
 #include "snake_ddqn/sim/snake_simulator.h"
@@ -59,6 +63,7 @@ int main(int argc, char** argv)
   sources.terrain = "default";
   std::string mode;
   int actions = 20, reps = 7, only_gait = -1;
+  std::string detector_weights;
   CommandLine cli("bench_physics", "  Prints RESULT lines; exit status: 0 done, 2 bad arguments or configuration, 1 any other error");
   cli.text("--config", sources.config_dir, "config directory", true, "DIR")
       .choice("--mode", mode, { "world", "simulator", "task" }, "what to time", true)
@@ -67,7 +72,9 @@ int main(int argc, char** argv)
       .integer("--actions", actions, 1, 100000000, "actions per repetition")
       .integer("--reps", reps, 1, 100000, "repetitions (the median is printed)")
       .integer("--gait", only_gait, -1, 2, "world and simulator: only this gait; -1 = the benchmark sequence")
-      .list("--overrides", sources.override_files, "YAML file of run sections merged over the config (repeatable)");
+      .list("--overrides", sources.override_files, "YAML file of run sections merged over the config (repeatable)")
+      .text("--detector-weights", detector_weights,
+            "task with the camera: also time the learned goal detector of these weights on each frame", false, "FILE");
   cli.parse(argc, argv);
   RunConfig run;
   try
@@ -150,9 +157,31 @@ int main(int argc, char** argv)
     // after 100 steps; resets are timed apart from the steps.
     const std::unique_ptr<SnakeTask> made = makeTask(run);
     SnakeTask& task = *made;
+    // With the camera: the detectors are timed on each step's extra frame, the colour one always, the learned
+    // one with --detector-weights (one torch thread: the detector's own inference, beside nothing else).
+    const ColourGoalDetector colour;
+    std::unique_ptr<LearnedGoalDetector> learned;
+    if (!detector_weights.empty())
+    {
+      if (!task.camera())
+      {
+        std::cerr << "bench_physics: --detector-weights needs the camera (--overrides config/camera_on.yaml)\n";
+        return kExitBadInput;
+      }
+      configureTorchThreads(1, 1);
+      try
+      {
+        learned = std::make_unique<LearnedGoalDetector>(LearnedGoalDetector::load(detector_weights));
+      }
+      catch (const std::exception& e)
+      {
+        std::cerr << "bench_physics: " << e.what() << "\n";
+        return kExitBadInput;
+      }
+    }
     std::mt19937_64 rng(7);
     std::vector<double> env_wall, env_cpu, reset_ms, scan_share, navigation_share, navigation_ms, plans_per_step,
-        camera_share, camera_ms;
+        camera_share, camera_ms, colour_ms, colour_share, learned_ms, learned_share;
     CameraFrame frame;
     std::unique_ptr<Navigator> shadow;
     if (task.navigator())
@@ -162,7 +191,7 @@ int main(int argc, char** argv)
     for (int r = 0; r < reps; ++r)
     {
       double step_wall = 0.0, step_cpu = 0.0, reset_wall = 0.0, scan_wall = 0.0, navigation_wall = 0.0,
-             camera_wall = 0.0;
+             camera_wall = 0.0, colour_wall = 0.0, learned_wall = 0.0;
       int resets = 0, in_episode = 0, plans = 0;
       bool need_reset = true;
       for (int s = 0; s < actions; ++s)
@@ -206,12 +235,27 @@ int main(int argc, char** argv)
           const double f0 = bench::wallSeconds();
           task.simulator().world().renderCamera(*task.camera(), frame);
           camera_wall += bench::wallSeconds() - f0;
+          const double d0 = bench::wallSeconds();
+          colour.detect(frame, *task.camera());
+          colour_wall += bench::wallSeconds() - d0;
+          if (learned)
+          {
+            const double l0 = bench::wallSeconds();
+            learned->detect(frame, *task.camera());
+            learned_wall += bench::wallSeconds() - l0;
+          }
         }
       }
       if (task.camera())
       {
-        camera_share.push_back(camera_wall / (step_wall - camera_wall));
+        // Shares of a step without the camera (with camera_on.yaml the step renders a frame and detects nothing).
+        const double without = step_wall - camera_wall;
+        camera_share.push_back(camera_wall / without);
         camera_ms.push_back(1e3 * camera_wall / actions);
+        colour_share.push_back((camera_wall + colour_wall) / without);
+        colour_ms.push_back(1e3 * colour_wall / actions);
+        learned_share.push_back((camera_wall + learned_wall) / without);
+        learned_ms.push_back(1e3 * learned_wall / actions);
       }
       scan_share.push_back(scan_wall / step_wall);
       if (shadow)
@@ -242,6 +286,14 @@ int main(int argc, char** argv)
     {
       bench::printResult("env_camera_share", bench::median(camera_share), "of a step without the camera");
       bench::printResult("env_camera_ms", bench::median(camera_ms), "ms");
+      bench::printResult("env_colour_detect_ms", bench::median(colour_ms), "ms");
+      bench::printResult("env_colour_frame_share", bench::median(colour_share), "of a step: render + colour detector");
+      if (learned)
+      {
+        bench::printResult("env_learned_detect_ms", bench::median(learned_ms), "ms");
+        bench::printResult("env_learned_frame_share", bench::median(learned_share),
+                           "of a step: render + learned detector");
+      }
     }
     return kExitSuccess;
   }
