@@ -172,6 +172,7 @@ add_library(snake_ddqn_agent
   src/agent/trainer.cpp
   src/agent/trainer_checkpoint.cpp
   src/agent/perception/learned_goal_detector.cpp
+  src/agent/perception/task_goal_detector.cpp
 )
 target_include_directories(snake_ddqn_agent PUBLIC include ${TORCH_INCLUDE_DIRS})
 target_link_libraries(snake_ddqn_agent PUBLIC snake_ddqn_rl ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})

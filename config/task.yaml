@@ -29,10 +29,12 @@ range_sensor:                # on the head's nose, horizontal (observation obsta
   field_of_view: 360.0       # [deg], centred on the heading
   range_max: 2.0             # a ray sees nothing beyond [m]
 # Where the observation's beta comes from: simulator (the paper: Eq. 8 from the exact pose and goal) or camera
-# (the goal detector on the head camera's frame after each action; needs camera.enabled, observation paper and
-# the planner off; rows 3-5 then say how many actions ago the goal was last seen: docs/vision.md).
-# config/camera_sensing.yaml switches it on.
+# (the goal detector on the head camera's frame after each action; needs camera.enabled, observation paper or
+# obstacles and the planner off; the observation then also says how many actions ago the goal was last seen:
+# docs/vision.md). config/camera_sensing.yaml switches it on.
 goal_sensing: simulator
 camera_sensing:              # used with goal_sensing camera
   latency: 0                 # the observation uses the detection of this many actions ago [actions]
   drop_probability: 0.0      # a frame's detection is lost with this probability [1] (the episode seed's stream)
+  detector: colour           # colour, or learned (models/goal_detector.pt: config/camera_sensing_learned.yaml)
+  detector_weights: ""       # the learned detector's weights; "": the package's models/goal_detector.pt

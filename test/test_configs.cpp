@@ -118,6 +118,19 @@ TEST(ShippedConfig, EveryYamlFileLoads)
       const snake_ddqn::RunConfig run = snake_ddqn::loadRunConfig(sources);
       EXPECT_TRUE(run.camera.enabled);
       EXPECT_EQ(run.task.goal_sensing, snake_ddqn::GoalSensing::CAMERA);
+      EXPECT_EQ(run.task.camera_sensing.detector, snake_ddqn::GoalDetectorKind::COLOUR);
+    }
+    else if (name == "camera_sensing_learned.yaml")  // the same with the learned detector
+    {
+      snake_ddqn::RunSources sources;
+      sources.config_dir = kConfigDir;
+      sources.terrain = "mud";
+      sources.override_files = { path };
+      const snake_ddqn::RunConfig run = snake_ddqn::loadRunConfig(sources);
+      EXPECT_TRUE(run.camera.enabled);
+      EXPECT_EQ(run.task.goal_sensing, snake_ddqn::GoalSensing::CAMERA);
+      EXPECT_EQ(run.task.camera_sensing.detector, snake_ddqn::GoalDetectorKind::LEARNED);
+      EXPECT_EQ(run.task.camera_sensing.detector_weights, "");
     }
     else if (name == "planner.yaml")  // the override file that switches the planner on
     {
@@ -134,7 +147,7 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     ++loaded;
   }
   closedir(dir);
-  EXPECT_EQ(loaded, 15);
+  EXPECT_EQ(loaded, 16);
 }
 
 TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)

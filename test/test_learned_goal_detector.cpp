@@ -13,7 +13,9 @@
 #include <string>
 
 #include "snake_ddqn/agent/perception/learned_goal_detector.h"
+#include "snake_ddqn/agent/perception/task_goal_detector.h"
 #include "snake_ddqn/agent/torch_threads.h"
+#include "snake_ddqn/rl/task/snake_task.h"
 #include "snake_ddqn/rl/training/run_config.h"
 #include "snake_ddqn/sim/snake_world.h"
 
@@ -191,6 +193,75 @@ TEST(LearnedGoalDetector, SaveLoadRoundTrip)
   EXPECT_EQ(described["weights_fnv1a64"].as<std::string>(), fresh.describe()["weights_fnv1a64"].as<std::string>());
   EXPECT_NE(described["weights_fnv1a64"].as<std::string>(),
             LearnedGoalDetector(32, 24, 4).describe()["weights_fnv1a64"].as<std::string>());
+}
+
+RunConfig cameraSensingRun(const std::string& overrides)
+{
+  RunSources sources;
+  sources.config_dir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
+  sources.terrain = "mud";
+  sources.override_files = { sources.config_dir + "/camera_sensing.yaml" };
+  sources.overrides = YAML::Load(overrides);
+  sources.overrides_source = "test";
+  return loadRunConfig(sources);
+}
+
+// task.camera_sensing.detector learned: the task steers by the learned detector's detections, which only the
+// agent layer installs; its record names it; wrong weights are clear errors naming the key and the file.
+TEST(LearnedDetectorInTheTask, InstalledByTheAgentLayerAndRecorded)
+{
+  configureTorchThreads(1, 1);
+  const RunConfig run = cameraSensingRun("{task: {camera_sensing: {detector: learned}}}");
+  EXPECT_EQ(goalDetectorWeightsPath(run), std::string(SNAKE_DDQN_SOURCE_DIR) + "/models/goal_detector.pt");
+  const std::unique_ptr<SnakeTask> bare = makeTask(run);
+  const std::string refused = test::exceptionMessageOf([&] { bare->reset(1); });
+  EXPECT_NE(refused.find("'learned' needs the learned detector"), std::string::npos) << refused;
+
+  const std::unique_ptr<SnakeTask> task = makeTask(run);
+  installGoalDetector(*task, run);
+  EXPECT_EQ(YAML::Load(task->sensingRecord())["detector"]["kind"].as<std::string>(), "learned");
+  EXPECT_EQ(YAML::Load(task->sensingRecord())["detector"]["weights_fnv1a64"].as<std::string>(),
+            LearnedGoalDetector::load(kShippedWeights).describe()["weights_fnv1a64"].as<std::string>());
+  const std::unique_ptr<SnakeTask> colour = makeTask(cameraSensingRun("{}"));
+  installGoalDetector(*colour, cameraSensingRun("{}"));  // the colour default: left as it is
+  EXPECT_EQ(YAML::Load(colour->sensingRecord())["detector"]["kind"].as<std::string>(), "colour");
+
+  // The same episode with each detector: the physics and the reward are the simulator's, so they agree action
+  // for action; only what the observation says of the goal may differ.
+  int seen = 0, seen_by_colour = 0, frames = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed)
+  {
+    task->reset(seed);
+    colour->reset(seed);
+    for (int step = 0; step < 6; ++step)
+    {
+      const StepResult a = task->step(1), b = colour->step(1);
+      ASSERT_FALSE(a.failed);
+      EXPECT_EQ(a.reward, b.reward) << "seed " << seed << " step " << step;
+      ++frames;
+      seen += task->lastDetection().visible ? 1 : 0;
+      seen_by_colour += colour->lastDetection().visible ? 1 : 0;
+      if (a.terminated)
+        break;
+    }
+  }
+  std::cout << "[measured] in " << frames << " frames the learned detector saw the goal in " << seen
+            << ", the colour one in " << seen_by_colour << "\n";
+  EXPECT_GT(seen, 0) << "the learned detector steers the task";
+
+  std::string e = test::exceptionMessageOf(
+      [&] { installGoalDetector(*task, cameraSensingRun("{task: {camera_sensing: {detector: learned, "
+                                                        "detector_weights: /nonexistent/w.pt}}}")); });
+  EXPECT_NE(e.find("key 'detector_weights': value '/nonexistent/w.pt'"), std::string::npos) << e;
+  e = test::exceptionMessageOf(
+      [&] { installGoalDetector(*task, cameraSensingRun("{task: {camera_sensing: {detector: learned}}, "
+                                                        "camera: {width: 80, height: 64}}")); });
+  EXPECT_NE(e.find("expected weights for the camera's 80 x 64 px images; they are for 160 x 120 px"),
+            std::string::npos)
+      << e;
+  e = test::exceptionMessageOf([&] { cameraSensingRun("{task: {camera_sensing: {detector: neural}}}"); });
+  EXPECT_NE(e.find("'detector'"), std::string::npos) << e;
+  EXPECT_NE(e.find("'neural'"), std::string::npos) << e;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "snake_ddqn/EpisodeResult.h"
 #include "snake_ddqn/EvaluationReport.h"
 #include "snake_ddqn/agent/checkpoint.h"
+#include "snake_ddqn/agent/perception/task_goal_detector.h"
 #include "snake_ddqn/ros/node_policy.h"
 #include "snake_ddqn/ros/node_main.h"
 
@@ -29,6 +30,7 @@ EvaluationNode::EvaluationNode(const ros::NodeHandle& nh, const EvaluateNodePara
 {
   requireFixedTerrain(params_, "rosparam " + ros::names::resolve("~"));
   task_ = makeTask(params_);
+  installGoalDetector(*task_, params_);
   policy_ = loadNodePolicy(params_.policy, params_.checkpoint, params_.heuristic_threshold, task_->encoder(),
                            task_->actionCount(), task_->sensingRecord(), params_);
   try

@@ -5,6 +5,7 @@
 
 #include "snake_ddqn/TrainingProgress.h"
 #include "snake_ddqn/agent/checkpoint.h"
+#include "snake_ddqn/agent/perception/task_goal_detector.h"
 #include "snake_ddqn/ros/node_main.h"
 
 namespace snake_ddqn
@@ -13,6 +14,8 @@ TrainingNode::TrainingNode(const ros::NodeHandle& nh, const TrainNodeParams& par
 {
   task_ = makeTrainingTask(params_);
   validation_task_ = makeValidationTask(params_);
+  installGoalDetector(*task_, params_);
+  installGoalDetector(*validation_task_, params_);
   trainer_ = std::make_unique<Trainer>(params_.agent, params_.training, *task_, validation_task_.get());
   if (params_.resume)
   {

@@ -27,6 +27,7 @@
 
 #include "bench_common.h"
 #include "snake_ddqn/agent/perception/learned_goal_detector.h"
+#include "snake_ddqn/agent/perception/task_goal_detector.h"
 #include "snake_ddqn/agent/torch_threads.h"
 #include "snake_ddqn/common/cli.h"
 #include "snake_ddqn/common/exit_codes.h"
@@ -157,6 +158,7 @@ int main(int argc, char** argv)
     // after 100 steps; resets are timed apart from the steps.
     const std::unique_ptr<SnakeTask> made = makeTask(run);
     SnakeTask& task = *made;
+    installGoalDetector(task, run);
     // With the camera: the detectors are timed on each step's extra frame, the colour one always, the learned
     // one with --detector-weights (one torch thread: the detector's own inference, beside nothing else).
     const ColourGoalDetector colour;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "snake_ddqn/agent/greedy_policy.h"
+#include "snake_ddqn/agent/perception/task_goal_detector.h"
 #include "snake_ddqn/agent/policy_file.h"
 #include "snake_ddqn/common/cli.h"
 #include "snake_ddqn/common/exit_codes.h"
@@ -160,6 +161,7 @@ int main(int argc, char** argv)
     requireFixedTerrain(run, "snake_evaluate");
     evaluation.max_episode_steps = run.training.max_episode_steps;
     task = makeTask(run);
+    installGoalDetector(*task, run);
     for (const std::string& name : args.policies)
     {
       if (name == "checkpoint")

@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "snake_ddqn/agent/perception/task_goal_detector.h"
 #include "snake_ddqn/agent/trainer.h"
 #include "snake_ddqn/common/cli.h"
 #include "snake_ddqn/common/exit_codes.h"
@@ -95,6 +96,8 @@ int main(int argc, char** argv)
     run.training.output_dir = args.output_dir;
     task = makeTrainingTask(run);
     validation_task = makeValidationTask(run);
+    installGoalDetector(*task, run);
+    installGoalDetector(*validation_task, run);
     trainer = std::make_unique<Trainer>(run.agent, run.training, *task, validation_task.get());
     if (args.resume)
     {

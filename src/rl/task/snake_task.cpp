@@ -85,7 +85,13 @@ void SnakeTask::setGoalDetector(std::shared_ptr<const GoalDetector> detector)
 const GoalDetector& SnakeTask::goalDetector() const
 {
   if (!detector_)
+  {
+    if (config_.camera_sensing.detector == GoalDetectorKind::LEARNED)
+      throw ConfigError("task: camera_sensing: key 'detector': value 'learned' needs the learned detector, which "
+                        "only a program linked with the agent layer installs (installGoalDetector: snake_train, "
+                        "snake_evaluate, the training and evaluation nodes): expected colour here");
     detector_ = std::make_shared<ColourGoalDetector>();
+  }
   return *detector_;
 }
 

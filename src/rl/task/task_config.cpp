@@ -69,6 +69,11 @@ void checkGoalSensing(const TaskConfig& task, bool camera_enabled, bool navigati
                             "position, which camera sensing does not know), or goal_sensing simulator");
 }
 
+const char* goalDetectorKindName(GoalDetectorKind kind)
+{
+  return kind == GoalDetectorKind::LEARNED ? "learned" : "colour";
+}
+
 const char* goalSensingName(GoalSensing sensing)
 {
   return sensing == GoalSensing::CAMERA ? "camera" : "simulator";
@@ -92,6 +97,7 @@ namespace
 {
 const std::vector<std::string> kObservationNames = { "paper", "history", "obstacles" };
 const std::vector<std::string> kGoalSensingNames = { "simulator", "camera" };
+const std::vector<std::string> kGoalDetectorNames = { "colour", "learned" };
 
 const FieldTable<CameraSensingConfig>& cameraSensingFields()
 {
@@ -99,6 +105,13 @@ const FieldTable<CameraSensingConfig>& cameraSensingFields()
   static const FieldTable<C> table = {
     field("latency", &C::latency, 0, 100, "actions", "the observation uses the detection of this many actions ago"),
     field("drop_probability", &C::drop_probability, 0.0, 1.0, "", "a frame's detection is lost with this probability"),
+    field("detector",
+          NamedMember<C>{ [](const C& c) { return std::string(goalDetectorKindName(c.detector)); },
+                          [](C& c, const std::string& v) {
+                            c.detector = v == "learned" ? GoalDetectorKind::LEARNED : GoalDetectorKind::COLOUR;
+                          } },
+          kGoalDetectorNames, "colour (the classical detector) or learned (models/goal_detector.pt's network)"),
+    field("detector_weights", &C::detector_weights, "the learned detector's weights file; empty: the package's"),
   };
   return table;
 }

@@ -31,6 +31,16 @@ enum class GoalSensing
 const char* goalSensingName(GoalSensing sensing);
 
 /// How camera sensing delivers detections (TaskConfig::camera_sensing): late by a number of actions, some lost.
+/// Which goal detector camera sensing runs (CameraSensingConfig::detector).
+enum class GoalDetectorKind
+{
+  COLOUR,   ///< the classical ColourGoalDetector (rl/perception), the default
+  LEARNED,  ///< the learned LearnedGoalDetector (agent/perception): a program linked with the agent layer
+            ///< installs it (installGoalDetector); others refuse it at the task's reset
+};
+/// "colour", "learned"
+const char* goalDetectorKindName(GoalDetectorKind kind);
+
 struct CameraSensingConfig
 {
   /// The observation after action t uses the detection of the frame of action t - latency [actions]; before
@@ -39,6 +49,10 @@ struct CameraSensingConfig
   /// Each frame's detection is lost (reads "not seen") with this probability [1], drawn from the episode
   /// seed's own generator stream.
   double drop_probability = 0.0;
+  GoalDetectorKind detector = GoalDetectorKind::COLOUR;
+  /// The learned detector's weights file; "" = the package's models/goal_detector.pt (next to the config
+  /// directory); a relative path is taken from the working directory.
+  std::string detector_weights;
 };
 
 /// config/task.yaml (or the `task` section of the node parameters).
