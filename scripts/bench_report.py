@@ -216,7 +216,8 @@ def main():
             w("")
             w("| paper's task, a frame with its detection | detection [ms] | render + detection, share of a step |")
             w("|---|---:|---:|")
-            for label, key in (("colour detector", "colour"), ("learned detector (models/goal_detector.pt)", "learned")):
+            detectors = (("colour detector", "colour"), ("learned detector (models/goal_detector.pt)", "learned"))
+            for label, key in detectors:
                 w(f"| {label} | {fmt(f.med(f'camera_env_{key}_detect_ms'), 2)} | "
                   f"{fmt(100.0 * f.med(f'camera_env_{key}_frame_share'), 1)} % |")
         w("")

@@ -36,13 +36,15 @@ while [[ $# -gt 0 ]]; do
     *) echo "camera_sensing_results.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
-[[ -n "$RUN" && -d "$RUN" ]] || { echo "camera_sensing_results.sh: --run '$RUN': expected a run directory" >&2; exit 2; }
+[[ -n "$RUN" && -d "$RUN" ]] ||
+  { echo "camera_sensing_results.sh: --run '$RUN': expected a run directory" >&2; exit 2; }
 RUN="$(realpath "$RUN")"
 [[ "$TASK" == paper || "$TASK" == obstacles ]] ||
   { echo "camera_sensing_results.sh: --task '$TASK': expected paper or obstacles" >&2; exit 2; }
 [[ "$EPISODES" =~ ^[1-9][0-9]*$ ]] ||
   { echo "camera_sensing_results.sh: --episodes '$EPISODES': expected a positive integer" >&2; exit 2; }
-[[ "$JOBS" =~ ^[1-9][0-9]*$ ]] || { echo "camera_sensing_results.sh: --jobs '$JOBS': expected a positive integer" >&2; exit 2; }
+[[ "$JOBS" =~ ^[1-9][0-9]*$ ]] ||
+  { echo "camera_sensing_results.sh: --jobs '$JOBS': expected a positive integer" >&2; exit 2; }
 if [[ "$TASK" == paper ]]; then
   TERRAINS="${TERRAINS:-concrete default metallic mud wooden}"
   POLICIES="${POLICIES:-checkpoint heuristic}"

@@ -11,7 +11,11 @@ RUN/baselines/eval[/<layout>]/<policy>/<terrain>_... (the layout of scripts/run.
 lacks is an error (exit 1), never averaged over fewer runs.
 
   make_camera_table.py --run DIR --task paper|obstacles [--terrains "..."] [--layouts "..."] [--maps "..."]
-                       [--out-md FILE] [--out-csv FILE]
+                       [--truth-csv FILE] [--out-md FILE] [--out-csv FILE]
+
+--truth-csv: a table of scripts/make_obstacle_table.py (layout,terrain,policy,...,success_mean) of the policies
+trained and evaluated with the simulator's beta on the same episodes: their success goes beside the camera's, per
+row it has (a row it lacks stays empty).
 """
 import argparse
 import csv
@@ -49,6 +53,7 @@ def main():
     parser.add_argument("--terrains", default="")
     parser.add_argument("--layouts", default="random_static random_blocking")
     parser.add_argument("--maps", default="")
+    parser.add_argument("--truth-csv", type=Path)
     parser.add_argument("--out-md", type=Path)
     parser.add_argument("--out-csv", type=Path)
     args = parser.parse_args()
@@ -61,6 +66,10 @@ def main():
         rows = [(layout, t) for layout in args.layouts.split() for t in terrains]
         rows += [(m, "mud") for m in args.maps.split()]
         baselines = ["heuristic", "avoider"]
+    truth = {}
+    if args.truth_csv:
+        for t in read_rows(args.truth_csv):
+            truth[(t["layout"], t["terrain"], t["policy"])] = float(t["success_mean"])
     seeds = sorted(p.name for p in args.run.glob("seed_*"))
     if not seeds:
         print(f"make_camera_table.py: no seed_* in {args.run}", file=sys.stderr)
@@ -80,6 +89,9 @@ def main():
             record["learned_steps"] = statistics.mean(reached_steps) if reached_steps else float("nan")
             for p in baselines:
                 record[f"{p}_success"], record[f"{p}_steps"] = success_and_steps(base[p])
+            if args.truth_csv:
+                for p in ["checkpoint"] + baselines:
+                    record[f"truth_{p}_success"] = truth.get((layout or "-", terrain, p), float("nan"))
             heuristic = base["heuristic"]
             unseen = [i for i, (_, _, seen) in heuristic.items() if not seen]
             for e in learned:
@@ -106,15 +118,20 @@ def main():
                 writer.writerow({k: (f"{v:.4f}" if isinstance(v, float) else v) for k, v in r.items()})
     header = ["layout", "terrain", "learned (seeds)", "steps"] + [f"{p} (search)" for p in baselines]
     header += ["out of view at start", "learned steps / heuristic steps there"]
+    if args.truth_csv:
+        header += ["simulator's beta: " + " / ".join(["learned"] + baselines)]
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for r in table:
-        cells = [r["layout"], r["terrain"],
-                 f"{100 * r['learned_success']:.0f}% ({' / '.join(str(round(100 * float(x))) for x in r['learned_success_per_seed'].split())})",
+        per_seed = " / ".join(str(round(100 * float(x))) for x in r["learned_success_per_seed"].split())
+        cells = [r["layout"], r["terrain"], f"{100 * r['learned_success']:.0f}% ({per_seed})",
                  f"{r['learned_steps']:.1f}"]
         cells += [f"{100 * r[f'{p}_success']:.0f}% [{r[f'{p}_steps']:.1f}]" for p in baselines]
         cells += [f"{r['out_of_view_episodes']} of {r['episodes']}",
                   f"{r['out_of_view_learned_steps']:.1f} / {r['out_of_view_heuristic_steps']:.1f} = "
                   f"{r['out_of_view_ratio']:.2f} ({r['out_of_view_pairs']} pairs)"]
+        if args.truth_csv:
+            cells.append(" / ".join("" if r[f"truth_{p}_success"] != r[f"truth_{p}_success"]
+                                    else f"{100 * r[f'truth_{p}_success']:.0f}%" for p in ["checkpoint"] + baselines))
         lines.append("| " + " | ".join(cells) + " |")
     text = "\n".join(lines) + "\n"
     if args.out_md:

@@ -29,6 +29,16 @@ using snake_ddqn::test::errorOf;
 using snake_ddqn::test::expectContains;
 const std::string kConfigDir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
 
+/// The package's run on `terrain` with the override file `path` merged over it.
+snake_ddqn::RunConfig runWithOverrideFile(const std::string& path, const std::string& terrain = "mud")
+{
+  snake_ddqn::RunSources sources;
+  sources.config_dir = kConfigDir;
+  sources.terrain = terrain;
+  sources.override_files = { path };
+  return snake_ddqn::loadRunConfig(sources);
+}
+
 }  // namespace
 
 // Every YAML file shipped in config/ is loaded by its own loader: a new file without a loader fails here.
@@ -65,11 +75,7 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     else if (name == "randomised.yaml" || name == "observation_history.yaml" ||
              name == "generalising.yaml")  // override files of a run
     {
-      snake_ddqn::RunSources sources;
-      sources.config_dir = kConfigDir;
-      sources.terrain = "default";
-      sources.override_files = { path };
-      const snake_ddqn::RunConfig run = snake_ddqn::loadRunConfig(sources);
+      const snake_ddqn::RunConfig run = runWithOverrideFile(path, "default");
       if (name == "randomised.yaml")
         EXPECT_TRUE(run.terrain_randomisation.enabled());
       else
@@ -103,30 +109,18 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     }
     else if (name == "camera_on.yaml")  // the override file that switches the camera on
     {
-      snake_ddqn::RunSources sources;
-      sources.config_dir = kConfigDir;
-      sources.terrain = "mud";
-      sources.override_files = { path };
-      EXPECT_TRUE(snake_ddqn::loadRunConfig(sources).camera.enabled);
+      EXPECT_TRUE(runWithOverrideFile(path).camera.enabled);
     }
     else if (name == "camera_sensing.yaml")  // the camera on and the observation's beta from its detections
     {
-      snake_ddqn::RunSources sources;
-      sources.config_dir = kConfigDir;
-      sources.terrain = "mud";
-      sources.override_files = { path };
-      const snake_ddqn::RunConfig run = snake_ddqn::loadRunConfig(sources);
+      const snake_ddqn::RunConfig run = runWithOverrideFile(path);
       EXPECT_TRUE(run.camera.enabled);
       EXPECT_EQ(run.task.goal_sensing, snake_ddqn::GoalSensing::CAMERA);
       EXPECT_EQ(run.task.camera_sensing.detector, snake_ddqn::GoalDetectorKind::COLOUR);
     }
     else if (name == "camera_sensing_learned.yaml")  // the same with the learned detector
     {
-      snake_ddqn::RunSources sources;
-      sources.config_dir = kConfigDir;
-      sources.terrain = "mud";
-      sources.override_files = { path };
-      const snake_ddqn::RunConfig run = snake_ddqn::loadRunConfig(sources);
+      const snake_ddqn::RunConfig run = runWithOverrideFile(path);
       EXPECT_TRUE(run.camera.enabled);
       EXPECT_EQ(run.task.goal_sensing, snake_ddqn::GoalSensing::CAMERA);
       EXPECT_EQ(run.task.camera_sensing.detector, snake_ddqn::GoalDetectorKind::LEARNED);
@@ -134,11 +128,7 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     }
     else if (name == "planner.yaml")  // the override file that switches the planner on
     {
-      snake_ddqn::RunSources sources;
-      sources.config_dir = kConfigDir;
-      sources.terrain = "mud";
-      sources.override_files = { path };
-      EXPECT_TRUE(snake_ddqn::loadRunConfig(sources).navigation.enabled);
+      EXPECT_TRUE(runWithOverrideFile(path).navigation.enabled);
     }
     else if (name == "machines.example.yaml")
       continue;  // scripts/machines.py reads it; test_run_machines loads it

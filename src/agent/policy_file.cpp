@@ -204,7 +204,8 @@ void checkSensing(const std::string& path, const std::string& trained, const std
     for (const char* key : { "goal_sensing", "camera", "detector" })
     {
       if (a[key].IsDefined() != b[key].IsDefined())
-        differences.push_back(std::string(key) + (a[key].IsDefined() ? ": at training, none now" : ": none at training"));
+        differences.push_back(std::string(key) +
+                              (a[key].IsDefined() ? ": at training, none now" : ": none at training"));
       else
         collectDifferences(a[key], b[key], key, differences);
     }

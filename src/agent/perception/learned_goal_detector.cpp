@@ -126,7 +126,8 @@ YAML::Node LearnedGoalDetector::describe() const
     bytes.append(static_cast<const char*>(values.data_ptr()), values.numel() * sizeof(float));
   }
   char digest[17];
-  std::snprintf(digest, sizeof(digest), "%016llx", static_cast<unsigned long long>(fnv1a64(bytes.data(), bytes.size())));
+  std::snprintf(digest, sizeof(digest), "%016llx",
+                static_cast<unsigned long long>(fnv1a64(bytes.data(), bytes.size())));
   YAML::Node node;
   node["kind"] = "learned";
   node["width"] = impl_->width;

@@ -244,6 +244,15 @@ std::string number(double value)
   return text;
 }
 
+/// The columns every per-episode CSV starts with: terrain,policy,episode,seed, and the comma after them.
+std::ostringstream episodeRowStart(const std::string& terrain, const std::string& policy,
+                                   const EpisodeOutcome& outcome)
+{
+  std::ostringstream row;
+  row << terrain << ',' << policy << ',' << outcome.episode << ',' << outcome.seed << ',';
+  return row;
+}
+
 void writeAtomically(const std::filesystem::path& path, const std::string& text)
 {
   const std::filesystem::path temporary = path.string() + ".tmp";
@@ -271,9 +280,8 @@ std::string episodeCsvHeader()
 
 std::string episodeCsvRow(const std::string& terrain, const std::string& policy, const EpisodeOutcome& outcome)
 {
-  std::ostringstream row;
-  row << terrain << ',' << policy << ',' << outcome.episode << ',' << outcome.seed << ','
-      << (outcome.reached_goal ? 1 : 0) << ',' << (outcome.failed ? 1 : 0) << ',' << outcome.steps << ','
+  std::ostringstream row = episodeRowStart(terrain, policy, outcome);
+  row << (outcome.reached_goal ? 1 : 0) << ',' << (outcome.failed ? 1 : 0) << ',' << outcome.steps << ','
       << number(outcome.reward) << ',' << number(outcome.sim_time) << ',' << number(outcome.wall_time) << ','
       << number(outcome.final_distance) << ',' << outcome.collision_steps;
   return row.str();
@@ -306,9 +314,8 @@ std::string navigationCsvRow(const std::string& terrain, const std::string& poli
   if (!outcome.navigation)
     throw std::invalid_argument("navigationCsvRow: episode " + std::to_string(outcome.episode) +
                                 " has no navigation counts (the planner was off)");
-  std::ostringstream row;
-  row << terrain << ',' << policy << ',' << outcome.episode << ',' << outcome.seed << ','
-      << outcome.navigation->plans << ',' << outcome.navigation->fallback_actions << ','
+  std::ostringstream row = episodeRowStart(terrain, policy, outcome);
+  row << outcome.navigation->plans << ',' << outcome.navigation->fallback_actions << ','
       << outcome.navigation->recoveries << ',' << outcome.navigation->grid_path_actions;
   return row.str();
 }
@@ -323,9 +330,8 @@ std::string sensingCsvRow(const std::string& terrain, const std::string& policy,
   if (!outcome.sensing)
     throw std::invalid_argument("sensingCsvRow: episode " + std::to_string(outcome.episode) +
                                 " has no sensing counts (goal_sensing simulator)");
-  std::ostringstream row;
-  row << terrain << ',' << policy << ',' << outcome.episode << ',' << outcome.seed << ','
-      << (outcome.sensing->seen_at_start ? 1 : 0) << ',' << outcome.sensing->first_seen_action << ','
+  std::ostringstream row = episodeRowStart(terrain, policy, outcome);
+  row << (outcome.sensing->seen_at_start ? 1 : 0) << ',' << outcome.sensing->first_seen_action << ','
       << outcome.sensing->actions_seen;
   return row.str();
 }
@@ -358,20 +364,17 @@ void writeEvaluationCsv(const std::string& dir, const std::string& stem, const s
   writeAtomically(std::filesystem::path(dir) / (stem + "_episodes.csv"), episodes);
   writeAtomically(std::filesystem::path(dir) / (stem + "_summary.csv"),
                   summaryCsvHeader() + "\n" + summaryCsvRow(terrain, policy, summary) + "\n");
+  using RowOf = std::string (*)(const std::string&, const std::string&, const EpisodeOutcome&);
+  const auto write_rows = [&](const char* suffix, const std::string& header, RowOf row_of) {
+    std::string text = header + "\n";
+    for (const auto& outcome : outcomes)
+      text += row_of(terrain, policy, outcome) + "\n";
+    writeAtomically(std::filesystem::path(dir) / (stem + suffix), text);
+  };
   if (!outcomes.empty() && outcomes.front().navigation)
-  {
-    std::string navigation = navigationCsvHeader() + "\n";
-    for (const auto& outcome : outcomes)
-      navigation += navigationCsvRow(terrain, policy, outcome) + "\n";
-    writeAtomically(std::filesystem::path(dir) / (stem + "_navigation.csv"), navigation);
-  }
+    write_rows("_navigation.csv", navigationCsvHeader(), navigationCsvRow);
   if (!outcomes.empty() && outcomes.front().sensing)
-  {
-    std::string sensing = sensingCsvHeader() + "\n";
-    for (const auto& outcome : outcomes)
-      sensing += sensingCsvRow(terrain, policy, outcome) + "\n";
-    writeAtomically(std::filesystem::path(dir) / (stem + "_sensing.csv"), sensing);
-  }
+    write_rows("_sensing.csv", sensingCsvHeader(), sensingCsvRow);
 }
 
 }  // namespace snake_ddqn

@@ -235,7 +235,8 @@ void checkEvaluationOutputDir(const std::string& dir);
 /// creating `dir` (the nodes use stem = terrain and one directory per policy, as scripts/make_table2.py and
 /// scripts/plot_results.py read them); when the outcomes have navigation counts (the planner on), also
 /// `<dir>/<stem>_navigation.csv`, one row per episode (a file of its own: the episodes' columns stay as the
-/// scripts read them); with sensing counts (camera sensing) `<dir>/<stem>_sensing.csv` the same way. Each file is written to a temporary name and renamed, so a reader
+/// scripts read them); with sensing counts (camera sensing) `<dir>/<stem>_sensing.csv` the same way. Each file
+/// is written to a temporary name and renamed, so a reader
 /// never sees half a file. Throws std::runtime_error naming the file on an I/O error.
 void writeEvaluationCsv(const std::string& dir, const std::string& stem, const std::string& terrain,
                         const std::string& policy, const std::vector<EpisodeOutcome>& outcomes,
