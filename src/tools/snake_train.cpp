@@ -97,7 +97,8 @@ int main(int argc, char** argv)
     task = makeTrainingTask(run);
     validation_task = makeValidationTask(run);
     installGoalDetector(*task, run);
-    installGoalDetector(*validation_task, run);
+    if (validation_task)  // none without validation episodes
+      installGoalDetector(*validation_task, run);
     trainer = std::make_unique<Trainer>(run.agent, run.training, *task, validation_task.get());
     if (args.resume)
     {
