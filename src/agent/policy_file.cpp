@@ -201,11 +201,16 @@ void checkSensing(const std::string& path, const std::string& trained, const std
   try
   {
     const YAML::Node a = YAML::Load(trained), b = YAML::Load(now);
-    for (const char* key : { "goal_sensing", "camera", "detector" })
+    // Every section either record has (sensingRecordOf writes them), those of the training's first.
+    std::vector<std::string> keys;
+    for (const YAML::Node& record : { a, b })
+      for (const auto& entry : record)
+        if (std::find(keys.begin(), keys.end(), entry.first.as<std::string>()) == keys.end())
+          keys.push_back(entry.first.as<std::string>());
+    for (const std::string& key : keys)
     {
       if (a[key].IsDefined() != b[key].IsDefined())
-        differences.push_back(std::string(key) +
-                              (a[key].IsDefined() ? ": at training, none now" : ": none at training"));
+        differences.push_back(key + (a[key].IsDefined() ? ": at training, none now" : ": none at training"));
       else
         collectDifferences(a[key], b[key], key, differences);
     }

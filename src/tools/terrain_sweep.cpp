@@ -83,7 +83,7 @@ std::vector<SweepPolicy> makePolicies(const Args& args, int action_count, const 
     {
       greedy = std::make_shared<const GreedyPolicy>(
           loadGreedyPolicy(args.checkpoint, observationEncoder(run.task), action_count,
-                           makeTask(run)->sensingRecord()));  // the sweep's tasks see as makeTask's
+                           sensingRecordOf(run.task.goal_sensing)));  // the sweep's tasks have no camera
       const std::string warning = physicsMismatchWarning(greedy->info(), run);
       if (!warning.empty())
         std::cerr << "terrain_sweep: warning: " << warning << std::endl;
