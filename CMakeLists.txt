@@ -71,7 +71,8 @@ set(LIBTORCH_INCLUDE_DIRS ${TORCH_INCLUDE_DIRS})
 set(LIBTORCH_LIBRARIES ${TORCH_LIBRARY} ${LIBTORCH_CPU_LIBRARY} ${LIBTORCH_C10_LIBRARY})
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent snake_ddqn_ros snake_ddqn_ros_robot
+  LIBRARIES snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent snake_ddqn_urdf snake_ddqn_ros
+    snake_ddqn_ros_robot
   CATKIN_DEPENDS roscpp image_transport roslib xmlrpcpp std_msgs geometry_msgs visualization_msgs sensor_msgs rosgraph_msgs std_srvs
     tf2_ros actionlib actionlib_msgs move_base_msgs nav_msgs trajectory_msgs message_runtime
   DEPENDS BULLET EIGEN3 YAML_CPP LIBTORCH
@@ -219,6 +220,11 @@ target_compile_definitions(gait_tuner PRIVATE SNAKE_DDQN_SOURCE_DIR="${CMAKE_CUR
 # snake_ddqn_ros: rosparam -> YAML -> the core's config structs, the display publishers and the two node
 # classes; each node's main is a few lines. It needs the agent library (the Trainer, the greedy policy).
 if(TARGET snake_ddqn_agent)
+  # The URDF of the snake, from its model config alone: snake_urdf (which every launch file runs for
+  # robot_description) links it without roscpp and libtorch, whose loading took 0.6 s of its 0.7 s of CPU.
+  add_library(snake_ddqn_urdf src/ros/snake_urdf.cpp)
+  target_link_libraries(snake_ddqn_urdf PUBLIC snake_ddqn_sim)
+  target_compile_options(snake_ddqn_urdf PRIVATE ${SNAKE_DDQN_WARNINGS})
   add_library(snake_ddqn_ros
     src/ros/xmlrpc_yaml.cpp
     src/ros/node_params.cpp
@@ -228,7 +234,6 @@ if(TARGET snake_ddqn_agent)
     src/ros/stop_signal.cpp
     src/ros/sim_clock.cpp
     src/ros/run_control.cpp
-    src/ros/snake_urdf.cpp
     src/ros/snake_display.cpp
     src/ros/navigation_messages.cpp
     src/ros/camera_messages.cpp
@@ -242,7 +247,7 @@ if(TARGET snake_ddqn_agent)
   add_dependencies(snake_ddqn_ros ${PROJECT_NAME}_generate_messages_cpp)
   target_include_directories(snake_ddqn_ros PUBLIC include ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_INCLUDE_DESTINATION}
     ${catkin_INCLUDE_DIRS})
-  target_link_libraries(snake_ddqn_ros PUBLIC snake_ddqn_agent ${catkin_LIBRARIES})
+  target_link_libraries(snake_ddqn_ros PUBLIC snake_ddqn_agent snake_ddqn_urdf ${catkin_LIBRARIES})
   target_compile_definitions(snake_ddqn_ros PRIVATE SNAKE_DDQN_PACKAGE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_options(snake_ddqn_ros PRIVATE ${SNAKE_DDQN_WARNINGS})
 
@@ -277,10 +282,10 @@ if(TARGET snake_ddqn_agent)
 
   # Prints the snake's URDF for robot_description (the launch files run it).
   add_executable(snake_urdf src/ros/snake_urdf_main.cpp)
-  target_link_libraries(snake_urdf snake_ddqn_ros)
+  target_link_libraries(snake_urdf snake_ddqn_urdf snake_ddqn_rl)
   target_compile_options(snake_urdf PRIVATE ${SNAKE_DDQN_WARNINGS})
 
-  install(TARGETS snake_ddqn_ros snake_ddqn_ros_robot train_node evaluate_node snake_urdf snake_controller snake_robot_sim
+  install(TARGETS snake_ddqn_urdf snake_ddqn_ros snake_ddqn_ros_robot train_node evaluate_node snake_urdf snake_controller snake_robot_sim
     goal_detector_node
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -452,7 +457,7 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_options(test_xmlrpc_yaml PRIVATE ${SNAKE_DDQN_WARNINGS})
 
     catkin_add_gtest(test_snake_urdf test/ros/test_snake_urdf.cpp)
-    target_link_libraries(test_snake_urdf snake_ddqn_ros GTest::gtest_main)
+    target_link_libraries(test_snake_urdf snake_ddqn_urdf GTest::gtest_main)
     target_compile_options(test_snake_urdf PRIVATE ${SNAKE_DDQN_WARNINGS})
 
     catkin_add_gtest(test_navigation_messages test/ros/test_navigation_messages.cpp)
