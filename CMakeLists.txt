@@ -188,17 +188,20 @@ set_source_files_properties(src/agent/ddqn_agent.cpp PROPERTIES COMPILE_OPTIONS 
 # The tests whose sources include torch/torch.h (through the agent's headers) share one more precompiled
 # torch.h, built as they are compiled (-O0, no -fPIC, no export macro, which GCC's checks of a precompiled
 # header require to match the library's): seven sources parsed it each, 15-20 s apiece.
-# file(CONFIGURE) rewrites it only when its text changes: file(WRITE) at every configure (catkin_make with -D
-# arguments configures again) made its object compile again, half a minute under the sanitizers.
-file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/torch_pch.cpp CONTENT "// the precompiled torch.h of snake_ddqn_reuse_torch_pch\n")
-add_library(snake_ddqn_torch_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/torch_pch.cpp)
-# Only usage requirements: the definitions and include directories libtorch gives its users.
-target_link_libraries(snake_ddqn_torch_pch PRIVATE ${TORCH_LIBRARIES})
-target_compile_options(snake_ddqn_torch_pch PRIVATE ${SNAKE_DDQN_WARNINGS})
-target_precompile_headers(snake_ddqn_torch_pch PRIVATE <torch/torch.h>)
+# A precompiled header that several targets share (REUSE_FROM): an object library compiling an empty source with
+# it, linked PRIVATE to the libraries whose usage requirements (definitions, include directories) its users have.
+# file(CONFIGURE) rewrites the source only when its text changes: file(WRITE) at every configure (catkin_make with
+# -D arguments configures again) made its object compile again, half a minute under the sanitizers.
+function(snake_ddqn_shared_pch name header)
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${name}.cpp CONTENT "// the precompiled ${header} of ${name}\n")
+  add_library(${name} OBJECT ${CMAKE_CURRENT_BINARY_DIR}/${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_compile_options(${name} PRIVATE ${SNAKE_DDQN_WARNINGS})
+  target_precompile_headers(${name} PRIVATE ${header})
+endfunction()
+snake_ddqn_shared_pch(snake_ddqn_torch_pch <torch/torch.h> ${TORCH_LIBRARIES})
+# Marks a test for snake_ddqn_torch_pch; the other tests get the precompiled gtest.h (at the end of this file).
 function(snake_ddqn_reuse_torch_pch target)
-  # -Winvalid-pch: a header that cannot be used is an error (with -Werror), not a silent slow parse.
-  target_compile_options(${target} PRIVATE -Winvalid-pch)
   target_precompile_headers(${target} REUSE_FROM snake_ddqn_torch_pch)
 endfunction()
 
@@ -381,8 +384,23 @@ install(FILES ${package_xml_source} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATI
 
 # ---------------------------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
+  # The tests that do not share the precompiled torch.h share a precompiled gtest.h, compiled as they are (-O0):
+  # it took about a second of each test source's 1.5-4 s. Two of them: the tests over the agent or the ROS layer
+  # compile with libtorch's definitions (_GLIBCXX_USE_CXX11_ABI), which a precompiled header must match.
+  snake_ddqn_shared_pch(snake_ddqn_gtest_pch <gtest/gtest.h> GTest::gtest)
+  snake_ddqn_shared_pch(snake_ddqn_gtest_torch_pch <gtest/gtest.h> GTest::gtest ${TORCH_LIBRARIES})
+
   # Tests of the core run without a ROS master. SNAKE_DDQN_SOURCE_DIR lets them load the shipped config.
   set(SNAKE_DDQN_TEST_DEFS SNAKE_DDQN_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  # A gtest (test/<name>.cpp) that runs the package's program `program` as a process: built after it, its path in
+  # the macro `path_macro`; further arguments are libraries it links besides gtest_main.
+  function(snake_ddqn_add_program_test name program path_macro)
+    catkin_add_gtest(${name} test/${name}.cpp)
+    target_link_libraries(${name} ${ARGN} GTest::gtest_main)
+    add_dependencies(${name} ${program})
+    target_compile_definitions(${name} PRIVATE ${SNAKE_DDQN_TEST_DEFS} ${path_macro}="$<TARGET_FILE:${program}>")
+    target_compile_options(${name} PRIVATE ${SNAKE_DDQN_WARNINGS})
+  endfunction()
 
   catkin_add_gtest(test_config_reader test/test_config_reader.cpp)
   target_link_libraries(test_config_reader snake_ddqn_rl)
@@ -581,6 +599,19 @@ if(CATKIN_ENABLE_TESTING)
   endif()
 endif()
 
+# The libraries compile as unity sources (eight of their .cpp files in one translation unit): their files share
+# most headers (Bullet's, yaml-cpp's, roscpp's, libtorch's templates instantiated again in each), so the build
+# took 785 s of CPU at -j2 without, 611 s with (agent 210 -> 124 s, rl 82 -> 41, ros 67 -> 30, sim 30 -> 15).
+# Sources with options of their own (ddqn_agent.cpp, the -O0 ones below) stay apart, as CMake does by itself; so
+# does the learned detector, whose network type in an anonymous namespace cannot be a member of its Impl in a
+# unity file (GCC's -Wsubobject-linkage). A name in an anonymous namespace must be unique within its library.
+set_source_files_properties(src/agent/perception/learned_goal_detector.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+foreach(library snake_ddqn_common snake_ddqn_sim snake_ddqn_rl snake_ddqn_agent snake_ddqn_ros snake_ddqn_ros_robot)
+  if(TARGET ${library})
+    set_target_properties(${library} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+endforeach()
+
 # Optimisation where it pays for itself. The test programs compile at -O0 in every build: their sources are
 # gtest's macros over hundreds of cases, 2.7 times slower to compile at -O3 (test_obstacle_task.cpp 7.6 s of CPU
 # against 3.0 s), while the tests spend their time in the libraries (and in Bullet and libtorch), which keep the
@@ -595,9 +626,22 @@ endif()
 get_property(snake_ddqn_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
 foreach(target ${snake_ddqn_targets})
   get_target_property(type ${target} TYPE)
+  get_target_property(reused_pch ${target} PRECOMPILE_HEADERS_REUSE_FROM)
+  if(type STREQUAL "EXECUTABLE" AND target MATCHES "^test_")
+    # Every test shares a precompiled header; one that cannot be used is an error, not a silent slow parse.
+    target_compile_options(${target} PRIVATE -Werror=invalid-pch)
+  endif()
+  if(type STREQUAL "EXECUTABLE" AND target MATCHES "^test_" AND NOT reused_pch)
+    get_target_property(libraries ${target} LINK_LIBRARIES)
+    if(libraries MATCHES "snake_ddqn_(agent|ros)")
+      target_precompile_headers(${target} REUSE_FROM snake_ddqn_gtest_torch_pch)
+    else()
+      target_precompile_headers(${target} REUSE_FROM snake_ddqn_gtest_pch)
+    endif()
+  endif()
   if((type STREQUAL "EXECUTABLE" AND (SNAKE_DDQN_SANITIZE OR target MATCHES "^test_")) OR
-     target STREQUAL "snake_ddqn_torch_pch" OR
-     (SNAKE_DDQN_SANITIZE AND target MATCHES "^snake_ddqn_(common|ros|ros_robot)$"))
+     target MATCHES "^snake_ddqn_(torch|gtest|gtest_torch)_pch$" OR
+     (SNAKE_DDQN_SANITIZE AND target MATCHES "^snake_ddqn_(common|urdf|ros|ros_robot)$"))
     target_compile_options(${target} PRIVATE -O0)
   endif()
 endforeach()
