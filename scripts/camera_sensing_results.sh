@@ -9,9 +9,13 @@
 #
 #   scripts/camera_sensing_results.sh --run DIR [--task paper|obstacles] [--episodes 50] [--jobs 2]
 #                                     [--terrains "..."] [--layouts "..."] [--maps "..."] [--policies "..."]
+#                                     [--faults FILE]
 # DIR is a run of `scripts/run.sh [--task obstacles] --overrides config/camera_sensing.yaml`. The paper task's
 # rows are the five terrains; the obstacle task's the layouts (default random_static random_blocking) on the
 # terrains (default mud) and the named maps (default the nine of run.sh) on mud. Writes DIR/camera_table.{md,csv}.
+# --faults FILE: a task override merged last over every evaluation (detection latency or drops, for example
+# config/camera_faults/latency_1.yaml); the evaluations and the table go into DIR/faults/<FILE's name>/ in the
+# same layout, the policies still DIR's. SNAKE_DDQN_EVALUATE: the snake_evaluate to run (default the workspace's).
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 RUN=""
@@ -22,6 +26,7 @@ TERRAINS=""
 LAYOUTS="random_static random_blocking"
 MAPS="wall_gap pegboard corridor_bend crossing dead_end_line dead_end_angle maze_two_turns far_gap zig_zag"
 POLICIES=""
+FAULTS=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --run) RUN="$2"; shift 2 ;;
@@ -32,6 +37,7 @@ while [[ $# -gt 0 ]]; do
     --layouts) LAYOUTS="$2"; shift 2 ;;
     --maps) MAPS="$2"; shift 2 ;;
     --policies) POLICIES="$2"; shift 2 ;;
+    --faults) FAULTS="$2"; shift 2 ;;
     -h|--help) sed -n '2,/^[^#]/{/^#/p}' "$0"; exit 0 ;;
     *) echo "camera_sensing_results.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -39,6 +45,12 @@ done
 [[ -n "$RUN" && -d "$RUN" ]] ||
   { echo "camera_sensing_results.sh: --run '$RUN': expected a run directory" >&2; exit 2; }
 RUN="$(realpath "$RUN")"
+OUT_ROOT="$RUN"
+if [[ -n "$FAULTS" ]]; then
+  [[ -f "$FAULTS" ]] || { echo "camera_sensing_results.sh: --faults '$FAULTS': expected a YAML file" >&2; exit 2; }
+  FAULTS="$(realpath "$FAULTS")"
+  OUT_ROOT="$RUN/faults/$(basename "$FAULTS" .yaml)"
+fi
 [[ "$TASK" == paper || "$TASK" == obstacles ]] ||
   { echo "camera_sensing_results.sh: --task '$TASK': expected paper or obstacles" >&2; exit 2; }
 [[ "$EPISODES" =~ ^[1-9][0-9]*$ ]] ||
@@ -56,26 +68,26 @@ for policy in $POLICIES; do
   [[ " checkpoint heuristic avoider " == *" $policy "* ]] ||
     { echo "camera_sensing_results.sh: --policies: '$policy': expected checkpoint, heuristic or avoider" >&2; exit 2; }
 done
-EVALUATE="$REPO/.catkin_ws/devel/lib/snake_ddqn/snake_evaluate"
+EVALUATE="${SNAKE_DDQN_EVALUATE:-$REPO/.catkin_ws/devel/lib/snake_ddqn/snake_evaluate}"  # the tests' build's own
 [[ -x "$EVALUATE" ]] || { echo "camera_sensing_results.sh: $EVALUATE missing: run scripts/setup.sh first" >&2; exit 2; }
 SEEDS=$(cd "$RUN" && ls -d seed_* 2>/dev/null | sed 's/seed_//' | sort -n | tr '\n' ' ')
 [[ -n "$SEEDS" ]] || { echo "camera_sensing_results.sh: no seed_* in $RUN" >&2; exit 2; }
-mkdir -p "$RUN/logs" "$RUN/camera_maps"
+mkdir -p "$RUN/logs" "$RUN/camera_maps" "$OUT_ROOT"
 
 # One line per evaluation: the output directory, the terrain, the policy, then snake_evaluate's own arguments.
-jobs_file="$RUN/camera_jobs.txt"
+jobs_file="$OUT_ROOT/camera_jobs.txt"
 : > "$jobs_file"
 add_row() {  # add_row ROW_NAME TERRAIN [extra snake_evaluate arguments]
   local row="$1" terrain="$2"; shift 2
   for policy in $POLICIES; do
     if [[ "$policy" == checkpoint ]]; then
       for seed in $SEEDS; do
-        local out="$RUN/seed_$seed/eval${row:+/$row}"
+        local out="$OUT_ROOT/seed_$seed/eval${row:+/$row}"
         printf '%s\t%s\t%s\t--policy checkpoint --checkpoint %s %s\n' "$out" "$terrain" checkpoint \
           "$RUN/seed_$seed/train/best.pt" "$*" >> "$jobs_file"
       done
     else
-      printf '%s\t%s\t%s\t--policy %s %s\n' "$RUN/baselines/eval${row:+/$row}" "$terrain" "$policy" "$policy" "$*" \
+      printf '%s\t%s\t%s\t--policy %s %s\n' "$OUT_ROOT/baselines/eval${row:+/$row}" "$terrain" "$policy" "$policy" "$*" \
         >> "$jobs_file"
     fi
   done
@@ -101,15 +113,21 @@ run_one() {
   local out="$1" terrain="$2" policy="$3" args="$4"
   [[ -f "$out/$policy/${terrain}_sensing.csv" ]] && return 0
   echo "[camera] $policy on ${out#"$RUN"/} / $terrain"
+  local faults=()
+  [[ -n "$FAULTS" ]] && faults=(--overrides "$FAULTS")
   # shellcheck disable=SC2086
   "$EVALUATE" --out "$out" --terrain "$terrain" --stem "$terrain" $args --episodes "$EPISODES" \
-    --overrides "$REPO/config/camera_sensing.yaml" >> "$RUN/logs/camera_evaluate.log" 2>&1
+    --overrides "$REPO/config/camera_sensing.yaml" "${faults[@]}" >> "$RUN/logs/camera_evaluate.log" 2>&1
 }
 export -f run_one
-export EVALUATE EPISODES REPO RUN
+export EVALUATE EPISODES REPO RUN FAULTS
 tr '\t' '\n' < "$jobs_file" | xargs -d '\n' -n 4 -P "$JOBS" bash -c 'run_one "$@"' _
 echo "camera sensing results, scripts/camera_sensing_results.sh at $(git -C "$REPO" rev-parse --short HEAD)" \
-  > "$RUN/CAMERA_COMMIT"
-/usr/bin/python3 "$REPO/scripts/make_camera_table.py" --run "$RUN" --task "$TASK" --terrains "$TERRAINS" \
-  --layouts "$LAYOUTS" --maps "$MAPS" --out-md "$RUN/camera_table.md" --out-csv "$RUN/camera_table.csv"
-echo "[camera] $RUN/camera_table.md"
+  > "$OUT_ROOT/CAMERA_COMMIT"
+if [[ " $POLICIES " != *" checkpoint "* ]]; then
+  echo "[camera] no table: it compares the seeds' policies with the baselines (--policies without checkpoint)"
+  exit 0
+fi
+/usr/bin/python3 "$REPO/scripts/make_camera_table.py" --run "$OUT_ROOT" --task "$TASK" --terrains "$TERRAINS" \
+  --layouts "$LAYOUTS" --maps "$MAPS" --out-md "$OUT_ROOT/camera_table.md" --out-csv "$OUT_ROOT/camera_table.csv"
+echo "[camera] $OUT_ROOT/camera_table.md"
