@@ -525,29 +525,17 @@ if(CATKIN_ENABLE_TESTING)
   endif()
 
   # snake_probe run as a process: exit status and the one message of every kind of bad input.
-  catkin_add_gtest(test_probe_cli test/test_probe_cli.cpp)
-  target_link_libraries(test_probe_cli GTest::gtest_main)
-  add_dependencies(test_probe_cli snake_probe)
-  target_compile_definitions(test_probe_cli PRIVATE ${SNAKE_DDQN_TEST_DEFS}
-    SNAKE_PROBE_EXECUTABLE="$<TARGET_FILE:snake_probe>")
-  target_compile_options(test_probe_cli PRIVATE ${SNAKE_DDQN_WARNINGS})
+  snake_ddqn_add_program_test(test_probe_cli snake_probe SNAKE_PROBE_EXECUTABLE)
   # The terrain sweep tool and its plot script end to end on a small grid.
-  catkin_add_gtest(test_terrain_sweep_cli test/test_terrain_sweep_cli.cpp)
-  target_link_libraries(test_terrain_sweep_cli GTest::gtest_main)
-  add_dependencies(test_terrain_sweep_cli terrain_sweep)
-  target_compile_definitions(test_terrain_sweep_cli PRIVATE ${SNAKE_DDQN_TEST_DEFS}
-    TERRAIN_SWEEP_EXECUTABLE="$<TARGET_FILE:terrain_sweep>")
-  target_compile_options(test_terrain_sweep_cli PRIVATE ${SNAKE_DDQN_WARNINGS})
+  snake_ddqn_add_program_test(test_terrain_sweep_cli terrain_sweep TERRAIN_SWEEP_EXECUTABLE)
   # The main job's Table II script: mean and spread over seeds, a missing evaluation fails.
   catkin_add_gtest(test_table2_script test/test_table2_script.cpp)
   target_link_libraries(test_table2_script GTest::gtest_main)
   target_compile_definitions(test_table2_script PRIVATE ${SNAKE_DDQN_TEST_DEFS})
   target_compile_options(test_table2_script PRIVATE ${SNAKE_DDQN_WARNINGS})
-  # The main job's progress line: the estimate of the time left (test/test_progress.py).
-  catkin_add_gtest(test_progress_script test/test_progress_script.cpp)
-  target_link_libraries(test_progress_script GTest::gtest_main)
-  target_compile_definitions(test_progress_script PRIVATE ${SNAKE_DDQN_TEST_DEFS})
-  target_compile_options(test_progress_script PRIVATE ${SNAKE_DDQN_WARNINGS})
+  # The scripts' Python unit tests: the main job's progress line (test/test_progress.py), the tests' summary
+  # (test/test_count_test_results.py), the camera-sensing table and its fault overrides (with snake_evaluate).
+  snake_ddqn_add_program_test(test_python_checks snake_evaluate SNAKE_EVALUATE_EXECUTABLE)
   catkin_add_gtest(test_obstacle_table_script test/test_obstacle_table_script.cpp)
   target_link_libraries(test_obstacle_table_script GTest::gtest_main)
   target_compile_definitions(test_obstacle_table_script PRIVATE ${SNAKE_DDQN_TEST_DEFS})
@@ -567,12 +555,7 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_options(test_run_machines PRIVATE ${SNAKE_DDQN_WARNINGS})
   endif()
   # Policy files: export, load, the shipped models' greedy actions, snake_export_policy's exit status.
-  catkin_add_gtest(test_policy_file test/test_policy_file.cpp)
-  target_link_libraries(test_policy_file snake_ddqn_agent GTest::gtest_main)
-  add_dependencies(test_policy_file snake_export_policy)
-  target_compile_definitions(test_policy_file PRIVATE ${SNAKE_DDQN_TEST_DEFS}
-    SNAKE_EXPORT_POLICY_EXECUTABLE="$<TARGET_FILE:snake_export_policy>")
-  target_compile_options(test_policy_file PRIVATE ${SNAKE_DDQN_WARNINGS})
+  snake_ddqn_add_program_test(test_policy_file snake_export_policy SNAKE_EXPORT_POLICY_EXECUTABLE snake_ddqn_agent)
   snake_ddqn_reuse_torch_pch(test_policy_file)
   # The trainer under faults: blow-ups, divergence, existing/locked/unwritable/full run directories, resume.
   catkin_add_gtest(test_trainer_faults test/test_trainer_faults.cpp)
@@ -581,12 +564,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_options(test_trainer_faults PRIVATE ${SNAKE_DDQN_WARNINGS})
   snake_ddqn_reuse_torch_pch(test_trainer_faults)
   # kill -9 of snake_train at random moments, 22 times in a row; SIGINT/SIGTERM; refusal without resume.
-  catkin_add_gtest(test_crash_resume test/test_crash_resume.cpp)
-  target_link_libraries(test_crash_resume snake_ddqn_agent GTest::gtest_main)
-  add_dependencies(test_crash_resume snake_train)
-  target_compile_definitions(test_crash_resume PRIVATE ${SNAKE_DDQN_TEST_DEFS}
-    SNAKE_TRAIN_EXECUTABLE="$<TARGET_FILE:snake_train>")
-  target_compile_options(test_crash_resume PRIVATE ${SNAKE_DDQN_WARNINGS})
+  snake_ddqn_add_program_test(test_crash_resume snake_train SNAKE_TRAIN_EXECUTABLE snake_ddqn_agent)
   # The inputs of the config fuzzer (scripts/fuzz_config.sh), seeds and found crashes, replayed.
   catkin_add_gtest(test_fuzz_corpus test/test_fuzz_corpus.cpp)
   target_link_libraries(test_fuzz_corpus snake_ddqn_rl GTest::gtest_main)

@@ -3,7 +3,7 @@
 episodes.csv, and the replay of recorded trainings (test/data/progress_run: three seeds side by side on 2
 cores as in scripts/run.sh, Table I's schedule shortened to 200 episodes; test/data/progress_run_1223: a
 main job at the full schedule) within the bounds measured on them, on their wall times and on an idle
-machine's. Run by test/test_progress_script.cpp
+machine's. Run by test/test_python_checks.cpp
 with Debian's /usr/bin/python3 (PyYAML)."""
 import functools
 import importlib.util
