@@ -3,6 +3,7 @@
 # workspace .catkin_ws/ inside the repository. Idempotent; works on a fresh Debian 12 machine.
 #   scripts/setup.sh            install + build
 #   SNAKE_DDQN_SKIP_APT=1 ...   build only (packages known to be there)
+#   SNAKE_DDQN_PACKAGES_ONLY=1 ...  install only, build nothing (CI, before its two workspaces build side by side)
 #   SNAKE_DDQN_SANITIZE=1 ...   build the sanitizer variant in .catkin_ws_asan/
 #   SNAKE_DDQN_INSTALL=1 ...    build and install (catkin_make install) in .catkin_ws/, the install space in
 #                               .catkin_ws/install/ (the tests' build, so CI compiles the package once)
@@ -48,6 +49,8 @@ if [[ "${SNAKE_DDQN_SKIP_APT:-0}" != "1" ]]; then
     echo "[setup] all ${#PACKAGES[@]} Debian packages present"
   fi
 fi
+
+[[ "${SNAKE_DDQN_PACKAGES_ONLY:-0}" == "1" ]] && exit 0
 
 # catkin's Python modules live in Debian's python3, not in a pyenv interpreter that may be first on PATH.
 export PATH="/usr/bin:$PATH"
