@@ -59,11 +59,18 @@ export ROS_HOSTNAME=localhost
 # 35-115 s of the 330 s all gtests take (the rest under 15 s each). test_run_machines runs separately.
 LONGEST_FIRST="test_gait_stalls test_trainer test_reference_run test_crash_resume test_snake_world test_checkpoint
   test_trainer_overlap test_policy_file"
+# Under the sanitizers, the cases whose point is an outcome of long runs (what the learning reaches, how often
+# a gait stalls over 150 probe runs, that the reference tolerance catches a change) and whose code shorter cases
+# run under the sanitizers too (Trainer.ShortRunOnTheSnakeTask, SnakeWorldTest's ten minutes of random gaits,
+# the other ReferenceRun cases) run in the normal build only: they took 187 of the sanitizer run's 597 CPU-s.
+SANITIZER_SKIPS="Trainer.LearnsTheTinyEnvironmentsOptimalPolicy:GaitStallTest.SoftServoModelNeverStalls
+GaitStallTest.DefaultModelStallsOnlyRectilinearOnConcreteFromSeed3:ReferenceRun.TheToleranceCatchesASmallChangeOfTheLearning"
 # One binary: its JUnit file, its log and its verdict (a sanitizer report or a non-zero exit) in $WS.
 run_gtest() {
-  local test_binary="$1" name rc
+  local test_binary="$1" name rc filter=()
   name="$(basename "$test_binary")"
-  "$test_binary" --gtest_output="xml:$RESULTS/snake_ddqn/gtest-$name.xml" > "$WS/$name.log" 2>&1
+  ((SANITIZE)) && filter=("--gtest_filter=-${SANITIZER_SKIPS//$'\n'/:}")
+  "$test_binary" "${filter[@]}" --gtest_output="xml:$RESULTS/snake_ddqn/gtest-$name.xml" > "$WS/$name.log" 2>&1
   rc=$?
   if ((SANITIZE)) && grep -qE "ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:" "$WS/$name.log"; then
     echo "$name: sanitizer report (see $WS/$name.log)" > "$WS/$name.verdict"
