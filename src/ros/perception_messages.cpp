@@ -13,7 +13,6 @@ namespace snake_ddqn
 {
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
 
 [[noreturn]] void fail(const std::string& what)
 {
@@ -75,7 +74,7 @@ CameraConfig cameraConfigFromInfo(const sensor_msgs::CameraInfo& info, const Cam
   CameraConfig camera = mount_and_plant;
   camera.width = static_cast<int>(info.width);
   camera.height = static_cast<int>(info.height);
-  camera.horizontal_fov = 2.0 * std::atan(info.width / 2.0 / fx) * 180.0 / kPi;
+  camera.horizontal_fov = 2.0 * std::atan(info.width / 2.0 / fx) * 180.0 / M_PI;
   camera.intrinsics = CameraIntrinsics{ fx, fy, cx, cy };
   try
   {

@@ -9,7 +9,6 @@ namespace snake_ddqn
 {
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
 
 const FieldTable<CameraConfig>& cameraFields()
 {
@@ -90,13 +89,13 @@ CameraIntrinsics cameraIntrinsics(const CameraConfig& camera)
 {
   if (camera.intrinsics)
     return *camera.intrinsics;
-  const double f = camera.width / 2.0 / std::tan(camera.horizontal_fov * kPi / 360.0);
+  const double f = camera.width / 2.0 / std::tan(camera.horizontal_fov * M_PI / 360.0);
   return CameraIntrinsics{ f, f, camera.width / 2.0 - 0.5, camera.height / 2.0 - 0.5 };
 }
 
 OpticalPose opticalPose(const CameraMountConfig& mount)
 {
-  const double c = std::cos(mount.pitch * kPi / 180.0), s = std::sin(mount.pitch * kPi / 180.0);
+  const double c = std::cos(mount.pitch * M_PI / 180.0), s = std::sin(mount.pitch * M_PI / 180.0);
   // Columns: x right = -left, y down = -(pitched up), z forward (pitched down), in the head frame.
   const std::array<double, 3> x{ 0.0, -1.0, 0.0 }, y{ -s, 0.0, -c }, z{ c, 0.0, -s };
   OpticalPose pose;

@@ -10,7 +10,6 @@ namespace snake_ddqn
 {
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
 
 btTransform poseAt(const Obstacle& o, double t)
 {
@@ -117,7 +116,7 @@ std::vector<double> ObstacleBodies::castRays(const RangeSensorConfig& sensor, do
                                              double yaw) const
 {
   std::vector<double> ranges(static_cast<std::size_t>(sensor.rays), std::numeric_limits<double>::infinity());
-  const double fov = sensor.field_of_view * kPi / 180.0;
+  const double fov = sensor.field_of_view * M_PI / 180.0;
   const double increment = fov / (sensor.rays - 1);
   const btVector3 from(static_cast<btScalar>(x), static_cast<btScalar>(y), static_cast<btScalar>(z));
   for (int i = 0; i < sensor.rays; ++i)

@@ -14,7 +14,6 @@ namespace snake_ddqn
 {
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
 
 // Collision groups (obstacle_bodies.h): the ground and the obstacles collide with the snake, the snake's
 // links not with each other (self collision is off in the multibody as well; adjacent links touch at their
@@ -410,8 +409,8 @@ double SnakeWorld::headYaw() const
 {
   const btMatrix3x3& r = impl_->colliders.front()->getWorldTransform().getBasis();
   double yaw = std::atan2(static_cast<double>(r[1][0]), static_cast<double>(r[0][0]));
-  if (yaw <= -kPi)
-    yaw = kPi;
+  if (yaw <= -M_PI)
+    yaw = M_PI;
   return yaw;
 }
 

@@ -20,14 +20,13 @@
 namespace
 {
 using namespace snake_ddqn;
-constexpr double kPi = 3.14159265358979323846;
 
 double wrap(double a)
 {
-  while (a > kPi)
-    a -= 2 * kPi;
-  while (a <= -kPi)
-    a += 2 * kPi;
+  while (a > M_PI)
+    a -= 2 * M_PI;
+  while (a <= -M_PI)
+    a += 2 * M_PI;
   return a;
 }
 
@@ -121,7 +120,7 @@ int main(int argc, char** argv)
       .flag("--trace", trace, "print the head after every action")
       .integer("--fine", fine, 0, 1000000, "print the body every N physics steps (with --sequence)")
       .integer("--bench", bench, 0, 100000000, "only time N random actions per terrain")
-      .number("--yaw", yaw_start, -kPi, kPi, "start heading [rad]")
+      .number("--yaw", yaw_start, -M_PI, M_PI, "start heading [rad]")
       .text("--sequence", sequence, "run this gait sequence: S straight, L left, R right")
       .integer("--policy", policy_episodes, 0, 1000000, "episodes of a bang-bang heading policy")
       .number("--threshold", policy_threshold, 0.0, 180.0, "|beta| above which the policy turns [deg]")
@@ -164,8 +163,8 @@ int main(int argc, char** argv)
           const LinkPose& h = poses.front();
           const LinkPose& t = poses.back();
           std::printf("%s t=%6.3f head=(%6.3f,%6.3f) yaw=%7.1f chord=%7.1f roll head %5.0f mean %5.0f\n", tag, w.time(),
-                      h.x, h.y, w.headYaw() * 180 / kPi, std::atan2(h.y - t.y, h.x - t.x) * 180 / kPi,
-                      linkRoll(h) * 180 / kPi, meanRoll(poses) * 180 / kPi);
+                      h.x, h.y, w.headYaw() * 180 / M_PI, std::atan2(h.y - t.y, h.x - t.x) * 180 / M_PI,
+                      linkRoll(h) * 180 / M_PI, meanRoll(poses) * 180 / M_PI);
         };
         auto observer = [&](const SnakeWorld& w) {
           if (fine > 0 && ++counter % fine == 0)
@@ -189,7 +188,7 @@ int main(int argc, char** argv)
       for (const auto& tn : terrain_names)
       {
         std::mt19937 rng(7);
-        std::uniform_real_distribution<double> ux(-2.5, 2.5), uy(-1.5, 1.5), uyaw(-kPi, kPi);
+        std::uniform_real_distribution<double> ux(-2.5, 2.5), uy(-1.5, 1.5), uyaw(-M_PI, M_PI);
         SnakeSimulator sim(snake, gaits, terrains[tn]);
         int successes = 0, within40 = 0;
         long long steps_sum = 0;
@@ -210,7 +209,7 @@ int main(int argc, char** argv)
           while (n < 100 && !done)
           {
             const SnakeWorld& w = sim.world();
-            const double beta = wrap(std::atan2(gy - w.headY(), gx - w.headX()) - w.headYaw()) * 180 / kPi;
+            const double beta = wrap(std::atan2(gy - w.headY(), gx - w.headX()) - w.headYaw()) * 180 / M_PI;
             const Gait g = beta > policy_threshold    ? Gait::LEFT_SERPENTINE
                            : beta < -policy_threshold ? Gait::RIGHT_SERPENTINE
                                                       : Gait::RECTILINEAR;
@@ -225,8 +224,8 @@ int main(int argc, char** argv)
                 zmax = std::max(zmax, p.z);
               }
               std::printf("  ep %d n %d %-16s beta %7.1f -> head (%6.2f,%6.2f) yaw %7.1f dist %5.2f roll %4.0f zmax %.2f\n", e, n,
-                          gaitName(g), beta, sim.world().headX(), sim.world().headY(), sim.world().headYaw() * 180 / kPi,
-                          std::hypot(gx - sim.world().headX(), gy - sim.world().headY()), roll * 180 / kPi, zmax);
+                          gaitName(g), beta, sim.world().headX(), sim.world().headY(), sim.world().headYaw() * 180 / M_PI,
+                          std::hypot(gx - sim.world().headX(), gy - sim.world().headY()), roll * 180 / M_PI, zmax);
             }
             done = std::hypot(gx - sim.world().headX(), gy - sim.world().headY()) < 1.0;
           }
@@ -330,7 +329,7 @@ int main(int argc, char** argv)
               z_min = std::min(z_min, p.z);
               // Roll of the link: elevation of its sideways (y) axis [deg]; pitch and yaw leave it horizontal.
               const double side_z = 2.0 * (p.qy * p.qz + p.qw * p.qx);
-              tilt_max = std::max(tilt_max, std::abs(std::asin(std::max(-1.0, std::min(1.0, side_z)))) * 180 / kPi);
+              tilt_max = std::max(tilt_max, std::abs(std::asin(std::max(-1.0, std::min(1.0, side_z)))) * 180 / M_PI);
             }
             if (fine <= 0 || ++counter % fine != 0)
               return;
@@ -346,13 +345,13 @@ int main(int argc, char** argv)
               zmax = std::max(zmax, p.z);
             }
             std::printf("      t=%6.3f head=(%6.3f,%6.3f) yaw=%7.1f body_dir=%7.1f com=(%6.3f,%6.3f,%5.3f) zmax=%5.3f\n",
-                        w.time(), h.x, h.y, w.headYaw() * 180 / kPi, std::atan2(h.y - t.y, h.x - t.x) * 180 / kPi,
+                        w.time(), h.x, h.y, w.headYaw() * 180 / M_PI, std::atan2(h.y - t.y, h.x - t.x) * 180 / M_PI,
                         cx, cy, cz, zmax);
           };
           ok = sim.executeAction(gait, observer);
           const SnakeWorld& w = sim.world();
-          const double dyaw = wrap(w.headYaw() - yaw_prev) * 180 / kPi;
-          turned += dyaw * kPi / 180;
+          const double dyaw = wrap(w.headYaw() - yaw_prev) * 180 / M_PI;
+          turned += dyaw * M_PI / 180;
           turn_min = std::min(turn_min, dyaw);
           turn_max = std::max(turn_max, dyaw);
           turn_sq += dyaw * dyaw;
@@ -365,7 +364,7 @@ int main(int argc, char** argv)
           py = w.headY();
           if (trace)
             std::printf("    t=%6.2f x=%7.3f y=%7.3f yaw=%7.1f deg\n", w.time(), w.headX(), w.headY(),
-                        w.headYaw() * 180 / kPi);
+                        w.headYaw() * 180 / M_PI);
         }
         total_seconds += static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;  // CPU time of this thread
         total_steps += static_cast<long long>(sim.stepsPerAction()) * (actions + warmup);
@@ -375,7 +374,7 @@ int main(int argc, char** argv)
         r.forward_speed = (dx * std::cos(yaw0) + dy * std::sin(yaw0)) / T;
         r.lateral = -dx * std::sin(yaw0) + dy * std::cos(yaw0);
         r.path_speed = path / T;
-        r.turn_rate = turned / T * 180 / kPi;
+        r.turn_rate = turned / T * 180 / M_PI;
         r.blown_up = !ok;
         std::printf("%-10s %-17s %9.3f %9.3f %9.1f %9.3f | %6.1f..%6.1f  %5.3f..%5.3f  %5.1f | %6.3f %6.1f %5.0f | %6.3f %6.3f %6.2f%s\n",
                     tn.c_str(), gaitName(gait), r.forward_speed, r.path_speed, r.turn_rate, r.lateral, turn_min, turn_max,

@@ -6,6 +6,9 @@
 
 namespace snake_ddqn
 {
+/// Radians in one degree.
+constexpr double kRadiansPerDegree = M_PI / 180.0;
+
 /// Wraps an angle [deg] into [-180, 180]; values already in that range (both ends included) are unchanged,
 /// others map into [-180, 180). The paper's beta (Eq. 8) keeps +-180 as they are.
 inline double wrapDegrees(double angle_deg)

@@ -30,7 +30,7 @@ std::vector<int> nearnessByBearing(const std::vector<double>& ranges, const Rang
 
 namespace
 {
-Observation scanObservation(std::vector<int> goal_codes, const std::vector<int>& nearness,
+Observation scanObservation(const std::vector<int>& goal_codes, const std::vector<int>& nearness,
                             const std::vector<int>& previous, const char* where)
 {
   if (nearness.size() != kStateBins || previous.size() != kStateBins)

@@ -7,11 +7,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "snake_ddqn/common/angles.h"
+
 namespace snake_ddqn
 {
 namespace
 {
-constexpr double kDeg = M_PI / 180.0;
 constexpr double kNoisySigma = 5.0;  // noise sigma from which a frame counts as noisy [0, 255 units]
 
 void add(DetectionRow& row, const DetectorLabel& label, const GoalDetection& d)
@@ -137,8 +138,8 @@ std::string accuracyMarkdown(const std::string& title, const DetectorAccuracy& a
         << "bearing max [deg] | range mean abs error [m] |\n|---|---|---|---|---|---|---|\n";
     for (const DetectionRow& r : rows)
       out << "| " << r.name << " | " << r.frames << " | " << percent(r.on_goal, r.frames) << " | "
-          << percent(r.elsewhere, r.frames) << " | " << fixed(r.bearingRms() / kDeg, 2) << " | "
-          << (r.on_goal > 0 ? fixed(r.bearing_max / kDeg, 2) : "-") << " | "
+          << percent(r.elsewhere, r.frames) << " | " << fixed(r.bearingRms() / kRadiansPerDegree, 2) << " | "
+          << (r.on_goal > 0 ? fixed(r.bearing_max / kRadiansPerDegree, 2) : "-") << " | "
           << (r.range_count > 0 ? fixed(r.range_abs_sum / r.range_count, 3) : "-") << " |\n";
     out << "\n";
   };

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "snake_ddqn/common/angles.h"
 #include "snake_ddqn/common/config_reader.h"
 
 namespace snake_ddqn
@@ -17,7 +18,6 @@ namespace
 {
 namespace fs = std::filesystem;
 
-constexpr double kDeg = M_PI / 180.0;
 constexpr double kMillimetre = 0.001;  // [m] the PGM's depth unit
 constexpr int kMaxDepthCode = 65535;
 
@@ -233,7 +233,7 @@ void appendDetectorSample(const std::string& directory, const DetectorLabel& lab
   std::ofstream out(directory + "/labels.csv", std::ios::app);
   out << label.image << ',' << label.depth << ',' << (label.visible ? 1 : 0) << ',' << label.box.column_min << ','
       << label.box.column_max << ',' << label.box.row_min << ',' << label.box.row_max << ','
-      << number(label.bearing / kDeg) << ',' << number(label.range) << ',' << number(label.occlusion) << ','
+      << number(label.bearing / kRadiansPerDegree) << ',' << number(label.range) << ',' << number(label.occlusion) << ','
       << label.at_edge << ',' << label.goal_pixels << ',' << label.green_distractors << ',' << label.obstacles << ','
       << number(label.noise_sigma) << '\n';
   if (!out)
@@ -309,7 +309,7 @@ DetectorDataset readDetectorDataset(const std::string& directory)
       throw std::runtime_error(where_line + ": the box [" + cell("column_min") + ", " + cell("column_max") + "] x [" +
                                cell("row_min") + ", " + cell("row_max") + "] is invalid: expected 0 <= min <= max < " +
                                std::to_string(width) + " (columns) and " + std::to_string(height) + " (rows)");
-    label.bearing = parseDouble(cell("bearing_deg"), where("bearing_deg")) * kDeg;
+    label.bearing = parseDouble(cell("bearing_deg"), where("bearing_deg")) * kRadiansPerDegree;
     label.range = parseDouble(cell("range_m"), where("range_m"));
     label.occlusion = parseDouble(cell("occlusion"), where("occlusion"));
     label.at_edge = parseInt(cell("at_edge"), where("at_edge"), -1);

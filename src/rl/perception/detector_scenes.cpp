@@ -12,13 +12,12 @@ namespace snake_ddqn
 {
 namespace
 {
-constexpr double kDeg = M_PI / 180.0;
 constexpr double kPlantProbability = 0.7;
 constexpr double kGreenDistractorProbability = 0.5;
 constexpr double kOccluderProbability = 0.3;
 constexpr double kNearest = 0.25;   // the plant's and distractors' nearest range [m]
 constexpr double kFarthest = 4.2;   // a little beyond the default far (4 m): some frames show nothing [m]
-constexpr double kBeyondView = 5.0 * kDeg;  // the plant's bearing reaches this far past the view's sides [rad]
+constexpr double kBeyondView = 5.0 * kRadiansPerDegree;  // the plant's bearing reaches this far past the view's sides [rad]
 constexpr double kMaxNoiseSigma = 10.0;     // [0, 255 units]
 
 /// HSV (hue [deg], saturation, value in [0, 1]) to linear RGB.
@@ -156,7 +155,7 @@ DetectorScene randomDetectorScene(DetectorSplit split, const CameraConfig& camer
   a.ground_tile = uniformReal(rng, 0.1, 0.6);
   a.sky = hsv(uniformReal(rng, 180.0, 240.0), uniformReal(rng, 0.0, 0.35), uniformReal(rng, 0.7, 1.0));
   // Light.
-  const double elevation = (train ? uniformReal(rng, 50.0, 80.0) : uniformReal(rng, 25.0, 50.0)) * kDeg;
+  const double elevation = (train ? uniformReal(rng, 50.0, 80.0) : uniformReal(rng, 25.0, 50.0)) * kRadiansPerDegree;
   const double azimuth = uniformReal(rng, -M_PI, M_PI);
   a.light_direction = { std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
                         std::sin(elevation) };
@@ -167,7 +166,7 @@ DetectorScene randomDetectorScene(DetectorSplit split, const CameraConfig& camer
   a.goal = greenColour(rng);
 
   const double camera_x = camera.mount.x;
-  const double half_view = 0.5 * camera.horizontal_fov * kDeg;
+  const double half_view = 0.5 * camera.horizontal_fov * kRadiansPerDegree;
   double plant_range = 0.0, plant_bearing = 0.0;
   scene.has_plant = uniform01(rng) < kPlantProbability;
   if (scene.has_plant)
