@@ -217,13 +217,14 @@ TEST(LearnedDetectorInTheTask, InstalledByTheAgentLayerAndRecorded)
   const std::string refused = test::exceptionMessageOf([&] { bare->reset(1); });
   EXPECT_NE(refused.find("'learned' needs the learned detector"), std::string::npos) << refused;
 
-  const std::unique_ptr<SnakeTask> task = makeTask(run);
-  installGoalDetector(*task, run);
+  const std::unique_ptr<SnakeTask> task = makeTask(run), validation = makeTask(run);
+  installGoalDetector(run, { task.get(), nullptr, validation.get() });
+  EXPECT_EQ(validation->sensingRecord(), task->sensingRecord()) << "every task given gets the learned detector";
   EXPECT_EQ(YAML::Load(task->sensingRecord())["detector"]["kind"].as<std::string>(), "learned");
   EXPECT_EQ(YAML::Load(task->sensingRecord())["detector"]["weights_fnv1a64"].as<std::string>(),
             LearnedGoalDetector::load(kShippedWeights).describe()["weights_fnv1a64"].as<std::string>());
   const std::unique_ptr<SnakeTask> colour = makeTask(cameraSensingRun("{}"));
-  installGoalDetector(*colour, cameraSensingRun("{}"));  // the colour default: left as it is
+  installGoalDetector(cameraSensingRun("{}"), { colour.get() });  // the colour default: left as it is
   EXPECT_EQ(YAML::Load(colour->sensingRecord())["detector"]["kind"].as<std::string>(), "colour");
 
   // The same episode with each detector: the physics and the reward are the simulator's, so they agree action
@@ -250,12 +251,14 @@ TEST(LearnedDetectorInTheTask, InstalledByTheAgentLayerAndRecorded)
   EXPECT_GT(seen, 0) << "the learned detector steers the task";
 
   std::string e = test::exceptionMessageOf(
-      [&] { installGoalDetector(*task, cameraSensingRun("{task: {camera_sensing: {detector: learned, "
-                                                        "detector_weights: /nonexistent/w.pt}}}")); });
+      [&] { installGoalDetector(cameraSensingRun("{task: {camera_sensing: {detector: learned, "
+                                                   "detector_weights: /nonexistent/w.pt}}}"),
+                                  { task.get() }); });
   EXPECT_NE(e.find("key 'detector_weights': value '/nonexistent/w.pt'"), std::string::npos) << e;
   e = test::exceptionMessageOf(
-      [&] { installGoalDetector(*task, cameraSensingRun("{task: {camera_sensing: {detector: learned}}, "
-                                                        "camera: {width: 80, height: 64}}")); });
+      [&] { installGoalDetector(cameraSensingRun("{task: {camera_sensing: {detector: learned}}, "
+                                                   "camera: {width: 80, height: 64}}"),
+                                  { task.get() }); });
   EXPECT_NE(e.find("expected weights for the camera's 80 x 64 px images; they are for 160 x 120 px"),
             std::string::npos)
       << e;

@@ -30,7 +30,7 @@ EvaluationNode::EvaluationNode(const ros::NodeHandle& nh, const EvaluateNodePara
 {
   requireFixedTerrain(params_, "rosparam " + ros::names::resolve("~"));
   task_ = makeTask(params_);
-  installGoalDetector(*task_, params_);
+  installGoalDetector(params_, { task_.get() });
   policy_ = loadNodePolicy(params_.policy, params_.checkpoint, params_.heuristic_threshold, task_->encoder(),
                            task_->actionCount(), task_->sensingRecord(), params_);
   try

@@ -14,9 +14,7 @@ TrainingNode::TrainingNode(const ros::NodeHandle& nh, const TrainNodeParams& par
 {
   task_ = makeTrainingTask(params_);
   validation_task_ = makeValidationTask(params_);
-  installGoalDetector(*task_, params_);
-  if (validation_task_)  // none without validation episodes
-    installGoalDetector(*validation_task_, params_);
+  installGoalDetector(params_, { task_.get(), validation_task_.get() });
   trainer_ = std::make_unique<Trainer>(params_.agent, params_.training, *task_, validation_task_.get());
   if (params_.resume)
   {

@@ -158,7 +158,7 @@ int main(int argc, char** argv)
     // after 100 steps; resets are timed apart from the steps.
     const std::unique_ptr<SnakeTask> made = makeTask(run);
     SnakeTask& task = *made;
-    installGoalDetector(task, run);
+    installGoalDetector(run, { &task });
     // With the camera: the detectors are timed on each step's extra frame, the colour one always, the learned
     // one with --detector-weights (one torch thread: the detector's own inference, beside nothing else).
     const ColourGoalDetector colour;

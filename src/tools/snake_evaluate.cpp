@@ -161,7 +161,7 @@ int main(int argc, char** argv)
     requireFixedTerrain(run, "snake_evaluate");
     evaluation.max_episode_steps = run.training.max_episode_steps;
     task = makeTask(run);
-    installGoalDetector(*task, run);
+    installGoalDetector(run, { task.get() });
     for (const std::string& name : args.policies)
     {
       if (name == "checkpoint")

@@ -96,9 +96,7 @@ int main(int argc, char** argv)
     run.training.output_dir = args.output_dir;
     task = makeTrainingTask(run);
     validation_task = makeValidationTask(run);
-    installGoalDetector(*task, run);
-    if (validation_task)  // none without validation episodes
-      installGoalDetector(*validation_task, run);
+    installGoalDetector(run, { task.get(), validation_task.get() });
     trainer = std::make_unique<Trainer>(run.agent, run.training, *task, validation_task.get());
     if (args.resume)
     {

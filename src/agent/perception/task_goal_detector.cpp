@@ -16,7 +16,7 @@ std::string goalDetectorWeightsPath(const RunConfig& run)
   return (std::filesystem::path(run.config_dir).parent_path() / "models" / "goal_detector.pt").string();
 }
 
-void installGoalDetector(SnakeTask& task, const RunConfig& run)
+void installGoalDetector(const RunConfig& run, std::initializer_list<SnakeTask*> tasks)
 {
   if (run.task.goal_sensing != GoalSensing::CAMERA || run.task.camera_sensing.detector != GoalDetectorKind::LEARNED)
     return;
@@ -35,7 +35,9 @@ void installGoalDetector(SnakeTask& task, const RunConfig& run)
     throw ConfigError(key + "expected weights for the camera's " + std::to_string(run.camera.width) + " x " +
                       std::to_string(run.camera.height) + " px images; they are for " +
                       std::to_string(detector->width()) + " x " + std::to_string(detector->height()) + " px");
-  task.setGoalDetector(detector);
+  for (SnakeTask* task : tasks)
+    if (task)
+      task->setGoalDetector(detector);
 }
 
 }  // namespace snake_ddqn
