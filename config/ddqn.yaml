@@ -49,3 +49,5 @@ training:
   demonstration_episodes: 0     # the first ones acted by `demonstrator` and learned from; never best.pt; 0: the
                                 # paper (epsilon-greedy throughout); not with overlap_physics [episodes]
   demonstrator: heuristic       # heuristic (the 15-degree baseline) | avoider (the obstacle task's reactive one)
+  init_weights: ""              # a warm start: a checkpoint or policy file whose online net starts both nets
+                                # (Adam, epsilon, replay and counters fresh); "": the paper's drawn weights

@@ -1,7 +1,8 @@
 // kill -9 of a training process at random moments, many times in a row (snake_train: train_node's training
 // without ROS, the same Trainer, SnakeTask and checkpoints): after every kill latest.pt and best.pt load,
 // resuming continues from latest.pt with its counters and epsilon, no CSV row of a checkpointed episode is
-// lost, and the run ends exactly like one that was never killed. SIGINT and SIGTERM stop cleanly.
+// lost, and the run ends exactly like one that was never killed. SIGINT and SIGTERM stop cleanly. A warm start
+// (--init-weights) from another run.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -231,6 +232,33 @@ TEST_F(CrashResumeTest, ARunDirectoryIsRefusedWithoutResume)
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.err.find("already holds a run"), std::string::npos) << again.err;
   EXPECT_EQ(test::readFile(dir_.file("short/episodes.csv")), csv);
+}
+
+// snake_train --init-weights: a new run starts from another run's weights and records the file; a file of another
+// network is refused with exit status 2 naming it, before the run directory is made.
+TEST_F(CrashResumeTest, InitWeightsStartsANewRunFromAnotherRunsWeights)
+{
+  test::writeFile(dir_.file("short.yaml"), tinyOverrides(2));
+  ASSERT_EQ(test::runProcess(command("source", "short.yaml", false), 60.0).exit_code, 0);
+  const std::string weights = dir_.file("source/latest.pt");
+
+  std::vector<std::string> warm = command("warm", "short.yaml", false);
+  warm.insert(warm.end(), { "--init-weights", weights });
+  const test::ProcessResult started = test::runProcess(warm, 60.0);
+  ASSERT_EQ(started.exit_code, 0) << started.err;
+  const CheckpointInfo info = readCheckpointInfo(dir_.file("warm/latest.pt"));
+  EXPECT_EQ(info.episode, 2);
+  EXPECT_NE(info.config_yaml.find(weights), std::string::npos) << info.config_yaml;
+
+  std::string wide = tinyOverrides(2);
+  wide.replace(wide.find("hidden_units: 8"), 15, "hidden_units: 16");
+  test::writeFile(dir_.file("wide.yaml"), wide);
+  std::vector<std::string> refused = command("refused", "wide.yaml", false);
+  refused.insert(refused.end(), { "--init-weights", weights });
+  const test::ProcessResult refusal = test::runProcess(refused, 60.0);
+  EXPECT_EQ(refusal.exit_code, 2);
+  EXPECT_NE(refusal.err.find(weights + ": the checkpoint's network ("), std::string::npos) << refusal.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_.file("refused")));
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // The Trainer: episodes, records, CSV logs, best/latest checkpoints, target sync every N episodes, stop
 // conditions, exact reproducibility from one seed, learning the tiny environment, a short SnakeTask run,
-// model selection by validation, demonstration episodes.
+// model selection by validation, demonstration episodes, warm starts.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <filesystem>
@@ -310,6 +311,76 @@ TEST(Trainer, LearnsTheTinyEnvironmentsOptimalPolicy)
     EXPECT_TRUE(e.reached_goal) << "seed " << seed;
     EXPECT_LE(e.steps, 8);  // at most 60 / 8 moves from any start
   }
+}
+
+TEST(Trainer, AWarmStartTakesAnotherRunsWeightsAndNothingElse)
+{
+  TempDir source_dir("trainer_warm_source"), dir("trainer_warm"), fresh_dir("trainer_warm_fresh");
+  TinyEnvironment env;
+  Trainer source(test::smallAgent(), test::smallTraining(source_dir.path(), 10), env);
+  source.run();
+  ASSERT_GT(source.gradientSteps(), 0);  // its weights are not the drawn ones
+  const std::string weights = source_dir.file("latest.pt");
+
+  TrainingConfig training = test::smallTraining(dir.path(), 3);  // the source's seed: only the file differs
+  training.init_weights = weights;
+  {
+    Trainer warm(test::smallAgent(), training, env);
+    warm.openOutputDir();
+    EXPECT_EQ(warm.episode(), 0);
+    EXPECT_EQ(warm.totalSteps(), 0);
+    EXPECT_EQ(warm.gradientSteps(), 0);
+    EXPECT_EQ(warm.epsilon(), test::smallAgent().epsilon_initial);
+    warm.saveCheckpoint(dir.file("start.pt"));
+    // Both nets are the source's online net; a run without the warm start begins from other weights.
+    EXPECT_TRUE(equalNets(storedNet(dir.file("start.pt"), "online"), storedNet(weights, "online")));
+    EXPECT_TRUE(equalNets(storedNet(dir.file("start.pt"), "target"), storedNet(weights, "online")));
+    Trainer fresh(test::smallAgent(), test::smallTraining(fresh_dir.path(), 3), env);
+    fresh.saveCheckpoint(fresh_dir.file("start.pt"));
+    EXPECT_FALSE(equalNets(storedNet(fresh_dir.file("start.pt"), "online"), storedNet(weights, "online")));
+    // An empty replay memory, and the file it started from in the checkpoint's config.
+    const CheckpointInfo start = readCheckpointInfo(dir.file("start.pt"));
+    EXPECT_EQ(start.replay_size, 0);
+    AgentConfig recorded_agent;
+    TrainingConfig recorded;
+    ddqnConfigFromYaml(YAML::Load(start.config_yaml), "start.pt", recorded_agent, recorded);
+    EXPECT_EQ(recorded.init_weights, weights);
+
+    warm.run();
+    EXPECT_EQ(warm.episode(), 3);
+  }  // its lock on the run directory released
+  // A resume reads its own checkpoint's weights, not the warm start's file (gone now).
+  std::filesystem::remove_all(source_dir.path());
+  training.episodes = 5;
+  Trainer resumed(test::smallAgent(), training, env);
+  resumed.resume(dir.file("latest.pt"));
+  resumed.run();
+  EXPECT_EQ(resumed.episode(), 5);
+}
+
+TEST(Trainer, AWarmStartThatDoesNotFitIsRefusedBeforeTheRunDirectoryIsMade)
+{
+  TempDir source_dir("trainer_warm_other"), dir("trainer_warm_refused");
+  TinyEnvironment env;
+  AgentConfig narrow = test::smallAgent();
+  narrow.network.hidden_units = 32;
+  Trainer source(narrow, test::smallTraining(source_dir.path(), 1), env);
+  source.run();
+
+  TrainingConfig training = test::smallTraining(dir.file("run"), 1);
+  training.init_weights = source_dir.file("latest.pt");
+  Trainer warm(test::smallAgent(), training, env);
+  std::string error = test::checkpointErrorOf([&] { warm.openOutputDir(); });
+  EXPECT_EQ(error.rfind(source_dir.file("latest.pt") + ": the checkpoint's network (", 0), 0u) << error;
+  EXPECT_NE(error.find("fc 32"), std::string::npos) << error;
+  EXPECT_NE(error.find("fc 64"), std::string::npos) << error;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("run")));
+
+  training.init_weights = dir.file("missing.pt");
+  Trainer missing(test::smallAgent(), training, env);
+  error = test::checkpointErrorOf([&] { missing.run(); });
+  EXPECT_NE(error.find(dir.file("missing.pt")), std::string::npos) << error;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("run")));
 }
 
 TEST(Trainer, ShortRunOnTheSnakeTask)

@@ -120,8 +120,16 @@ torch::serialize::InputArchive checkpointSection(torch::serialize::InputArchive&
                                                  const std::string& path)
 {
   torch::serialize::InputArchive section;
-  if (!archive.try_read(key, section))
-    throw CheckpointError(path + ": the checkpoint has no '" + key + "' section");
+  try
+  {
+    if (!archive.try_read(key, section))
+      throw CheckpointError(path + ": the checkpoint has no '" + key + "' section");
+  }
+  catch (const c10::Error& e)
+  {
+    throw CheckpointError(path + ": the checkpoint's '" + key + "' section cannot be read: " +
+                          e.what_without_backtrace());
+  }
   return section;
 }
 

@@ -75,16 +75,7 @@ GreedyPolicy GreedyPolicy::load(const std::string& checkpoint_path, std::shared_
     throw CheckpointError(checkpoint_path + ": the checkpoint's network is invalid: " + shape.describe());
 
   QNetwork net(shape);
-  torch::serialize::InputArchive online;
-  try
-  {
-    if (!archive.try_read("online", online))
-      throw CheckpointError(checkpoint_path + ": the checkpoint has no online network");
-  }
-  catch (const c10::Error& e)
-  {
-    throw CheckpointError(checkpoint_path + ": the online network cannot be read: " + e.what_without_backtrace());
-  }
+  torch::serialize::InputArchive online = checkpointSection(archive, "online", checkpoint_path);
   loadParameters(*net, online, checkpoint_path);
   net->eval();
   p.actions = shape.actions;

@@ -283,6 +283,9 @@ void Trainer::Impl::diverge(const std::string& what)
 OutputDirReport Trainer::Impl::openOutputDir()
 {
   const bool was_open = run_dir.isOpen();
+  // The warm start before the directory is touched, so that a file that does not fit fails at start-up.
+  if (!was_open && !resumed && !training.init_weights.empty())
+    initWeights(training.init_weights);
   const ResumePoint point{ progress.episode, progress.total_steps };
   OutputDirReport report = run_dir.open(
       resumed ? &point : nullptr, training.step_log, [this](const std::string& probe) { save(probe); },

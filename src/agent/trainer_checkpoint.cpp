@@ -78,6 +78,18 @@ void Trainer::Impl::save(const std::string& file)
   writeCheckpointFile(file, agent->shape(), archive);
 }
 
+void Trainer::Impl::initWeights(const std::string& path)
+{
+  torch::serialize::InputArchive archive;
+  const CheckpointInfo info = readCheckpointInfo(path, archive);
+  checkShape(path, info.shape, agent->shape());
+  checkObservation(path, info.observation, *env.encoder());
+  checkSensing(path, info.sensing, env.sensingRecord());
+  torch::serialize::InputArchive online = checkpointSection(archive, "online", path);
+  loadParameters(agent->online(), online, path + " (online net)");
+  agent->syncTarget();
+}
+
 void Trainer::Impl::resume(const std::string& checkpoint_path)
 {
   if (run_dir.isOpen())

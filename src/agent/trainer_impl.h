@@ -63,6 +63,9 @@ struct Trainer::Impl
   /// Whether episode `episode` (1-based) is acted by the demonstrator.
   bool demonstrates(int episode) const { return episode <= training.demonstration_episodes; }
 
+  /// Both nets <- the online net of `path` (training.init_weights), after checking its network shape,
+  /// observation and sensing; CheckpointError naming `path` leaves the agent unchanged.
+  void initWeights(const std::string& path);
   /// The run directory, opened once (resume() before it).
   OutputDirReport openOutputDir();
   /// Runs one episode; returns true when it was cut short by should_stop.

@@ -27,6 +27,7 @@ struct Args
   snake_ddqn::RunSources run;
   std::string output_dir;
   bool resume = false;
+  std::string init_weights;  ///< "" = the config's training.init_weights
   long long report_every = 0;
 };
 
@@ -39,12 +40,14 @@ Args parseArgs(int argc, char** argv)
       "  Trains on TERRAIN with DIR/{snake,gaits,task,ddqn,terrains}.yaml of --config-dir (default the package's\n"
       "  config/); --overrides is a YAML file of sections snake, gaits, task, agent, training, terrains,\n"
       "  terrain_randomisation merged over them in order (config/randomised.yaml: terrain randomisation).\n"
-      "  --resume continues from DIR/latest.pt; without it a DIR holding a run is refused.\n"
+      "  --resume continues from DIR/latest.pt; without it a DIR holding a run is refused. --init-weights starts\n"
+      "  a new run from another run's or a policy file's weights (training.init_weights).\n"
       "  exit status: 0 done or stopped by SIGINT/SIGTERM, 2 bad arguments or configuration, 1 runtime error\n"
       "  (learning diverged, a checkpoint or log could not be written)");
   cli.text("--output-dir", args.output_dir, "run directory: best.pt, latest.pt, episodes.csv, steps.csv, run_config.yaml",
            true, "DIR")
       .flag("--resume", args.resume, "continue from DIR/latest.pt")
+      .text("--init-weights", args.init_weights, "checkpoint or policy file whose weights start the run", false, "FILE")
       .text("--terrain", args.run.terrain, "terrain name in terrains.yaml (default " + args.run.terrain + ")", false, "NAME")
       .text("--model", args.run.model, snake_ddqn::kModelOptionHelp, false, "NAME|FILE")
       .text("--config-dir", args.run.config_dir, "directory of the config files", false, "DIR")
@@ -94,6 +97,8 @@ int main(int argc, char** argv)
   {
     RunConfig run = loadRunConfig(args.run);
     run.training.output_dir = args.output_dir;
+    if (!args.init_weights.empty())
+      run.training.init_weights = args.init_weights;
     task = makeTrainingTask(run);
     validation_task = makeValidationTask(run);
     installGoalDetector(run, { task.get(), validation_task.get() });

@@ -107,6 +107,8 @@ public:
   /// killed writer, writes and removes a probe checkpoint of full size (an unwritable directory or a full
   /// disk fails here), trims the CSV logs of a resumed run to its checkpoint and opens them. Throws
   /// ConfigError naming output_dir. run() calls it when it has not been called; later calls do nothing.
+  /// Before the directory, a run not resumed loads TrainingConfig::init_weights when set: CheckpointError
+  /// naming the file when it cannot be read or does not fit the network, observation or sensing.
   OutputDirReport openOutputDir();
 
   /// Runs episodes until TrainingConfig::episodes or max_total_steps is reached, or `should_stop` returns

@@ -109,6 +109,7 @@ const FieldTable<TrainingConfig>& trainingFields()
           NamedMember<T>{ [](const T& t) { return t.demonstrator; },
                           [](T& t, const std::string& v) { t.demonstrator = v; } },
           kDemonstratorNames, "the baseline policy of the demonstration episodes"),
+    field("init_weights", &T::init_weights, "checkpoint or policy file whose weights start the run; \"\" = drawn"),
   };
   return table;
 }

@@ -102,6 +102,11 @@ struct TrainingConfig
   /// overlap_physics (its early step acts before the demonstrator could).
   int demonstration_episodes = 0;
   std::string demonstrator = "heuristic";
+  /// A warm start: "" (the paper) draws the first weights; else a checkpoint or policy file (path absolute or
+  /// relative to the working directory) whose online net becomes both nets (Trainer::openOutputDir). Only the
+  /// weights: Adam, epsilon, the replay memory and the counters start as in a fresh run. Its network shape,
+  /// observation and sensing must be this run's. Not read when the run is resumed (the checkpoint's weights).
+  std::string init_weights;
 
   void validate() const;
 };
