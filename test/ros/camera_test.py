@@ -46,7 +46,9 @@ class CameraTest(unittest.TestCase):
         static = Collector('/tf_static', TFMessage)
         episodes = Collector('/evaluation/episode', EpisodeResult)  # the node waits for it (camera_on.yaml)
         bag_path = os.path.join(tmp, 'camera.bag')
-        bag = subprocess.Popen(['rosbag', 'record', '-O', bag_path, '/snake/camera/image_raw',
+        # The recorder itself, not the rosbag wrapper: the wrapper exits on SIGINT before its child has closed
+        # the bag (renamed camera.bag.active to camera.bag), so waiting for the wrapper does not wait for the bag.
+        bag = subprocess.Popen(['rosrun', 'rosbag', 'record', '-O', bag_path, '/snake/camera/image_raw',
                                 '/snake/camera/camera_info', '/snake/camera/depth/image_raw'],
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         try:
@@ -58,7 +60,7 @@ class CameraTest(unittest.TestCase):
                 if any(n.startswith('/record') for n in subscribers):
                     break
                 time.sleep(0.2)
-            launch = ChildProcess(['roslaunch', 'snake_ddqn', 'evaluate.launch', 'policy:=heuristic', 'episodes:=2',
+            launch = ChildProcess(['roslaunch', 'snake_ddqn', 'evaluate.launch', 'policy:=heuristic', 'episodes:=4',
                                    'publish_rate:=50.0', 'real_time_factor:=1.0', 'output_dir:=' + tmp,
                                    'overrides:=' + os.path.join(HERE, 'camera_on.yaml')])
             code = launch.wait(timeout=200)
@@ -68,9 +70,10 @@ class CameraTest(unittest.TestCase):
             bag.send_signal(subprocess.signal.SIGINT)
             bag.wait(timeout=30)
 
-        # One frame after each reset and each action: at least 2 episodes x (1 + 1).
+        # One frame after each reset and each action: 4 episodes x (1 + 4). The node waits for the episode topic's
+        # subscriber only; on a loaded machine the camera topics' connections may come some frames later.
         got = images.snapshot()
-        self.assertGreaterEqual(len(got), 4, launch.output)
+        self.assertGreaterEqual(len(got), 8, launch.output)
         for m in got:
             self.assertEqual(m.encoding, 'rgb8')
             self.assertEqual((m.width, m.height, m.step), (WIDTH, HEIGHT, 3 * WIDTH))
@@ -86,14 +89,15 @@ class CameraTest(unittest.TestCase):
             self.assertEqual((m.K[2], m.K[5]), (WIDTH / 2.0 - 0.5, HEIGHT / 2.0 - 0.5))
             self.assertEqual(m.distortion_model, 'plumb_bob')
             info_stamps.add(m.header.stamp.to_nsec())
-        # CameraPublisher sends an image and its info with the same stamp (the first ones may reach one
-        # subscriber before the other has connected).
-        image_stamps = [m.header.stamp.to_nsec() for m in got]
-        paired = [s for s in image_stamps if s in info_stamps]
-        self.assertGreaterEqual(len(paired), len(image_stamps) - 2, (image_stamps, sorted(info_stamps)))
-        self.assertGreaterEqual(len(paired), 3)
+        # CameraPublisher sends an image and its info with the same stamp. Either subscription may connect some
+        # frames after the other; from the later one's first message on, the two streams pair one to one.
+        image_stamps = set(m.header.stamp.to_nsec() for m in got)
+        both_from = max(min(image_stamps), min(info_stamps))
+        self.assertEqual(sorted(s for s in image_stamps if s >= both_from),
+                         sorted(s for s in info_stamps if s >= both_from))
+        self.assertGreaterEqual(len([s for s in image_stamps if s >= both_from]), 6, (image_stamps, info_stamps))
         depth = depths.snapshot()
-        self.assertGreaterEqual(len(depth), 4)
+        self.assertGreaterEqual(len(depth), 8)
         for m in depth:
             self.assertEqual(m.encoding, '32FC1')
             self.assertEqual((m.width, m.height, m.step), (WIDTH, HEIGHT, 4 * WIDTH))
@@ -107,8 +111,13 @@ class CameraTest(unittest.TestCase):
 
         # robot_state_publisher's static transform of the URDF's fixed joint: at the head's front face, the
         # optical z pitched 10 deg down from the head's x, x to the head's right, y down.
+        # A latched message comes once per connection, and on CI's loaded machine this subscriber once got it twice
+        # from the one robot_state_publisher: the frame must have one definition, however often it arrives.
         joints = [t for m in static.snapshot() for t in m.transforms if t.child_frame_id == OPTICAL]
-        self.assertEqual(len(joints), 1, static.snapshot())
+        definitions = set((t.header.frame_id, t.transform.translation.x, t.transform.translation.y,
+                           t.transform.translation.z, t.transform.rotation.x, t.transform.rotation.y,
+                           t.transform.rotation.z, t.transform.rotation.w) for t in joints)
+        self.assertEqual(len(definitions), 1, static.snapshot())
         t = joints[0]
         self.assertEqual(t.header.frame_id, 'base_link')
         self.assertAlmostEqual(t.transform.translation.x, 0.05, places=9)
@@ -121,6 +130,7 @@ class CameraTest(unittest.TestCase):
             for a, b in zip(rotate(q, axis), expected):
                 self.assertAlmostEqual(a, b, places=6)
 
+        self.assertTrue(os.path.exists(bag_path), os.listdir(tmp))
         with rosbag.Bag(bag_path) as recorded:
             counts = recorded.get_type_and_topic_info().topics
         self.assertGreaterEqual(counts['/snake/camera/image_raw'].message_count, 4)
