@@ -66,6 +66,55 @@ def ground_truth(goal, head):
             math.degrees(math.atan2(left, forward)), math.degrees(math.atan2(up, forward)))
 
 
+class FakeCamera(object):
+    """A device's colour, camera info and 16UC1 depth topics under /<name>/, and the detections the node sends
+    to /<name>/goal_detection."""
+
+    def __init__(self, name):
+        self.name = name
+        self.colour = rospy.Publisher('/%s/color/image_raw' % name, Image, queue_size=10)
+        self.info = rospy.Publisher('/%s/color/camera_info' % name, CameraInfo, queue_size=10)
+        self.depth = rospy.Publisher('/%s/depth/image_raw' % name, Image, queue_size=10)
+        self.detections = Collector('/%s/goal_detection' % name, GoalDetectionStamped)
+
+    def launch_args(self):
+        return ['image:=/%s/color/image_raw' % self.name, 'depth_image:=/%s/depth/image_raw' % self.name,
+                'detections:=/%s/goal_detection' % self.name]
+
+    def wait_for_the_node(self, timeout=30.0):
+        deadline = time.time() + timeout
+        while time.time() < deadline and min(p.get_num_connections() for p in (self.colour, self.info, self.depth)) == 0:
+            time.sleep(0.1)
+        time.sleep(0.5)  # the node's subscriptions to these publishers complete
+
+    def publish(self, stamp, width, height, fx, cx, cy, box, depth_mm, encoding='bgr8'):
+        """One frame: grey with no depth reading, the plant's green (b, g, r) over `box` (x, y, width, height)
+        `depth_mm` away; the depth first (the pairing takes either order); then 0.2 s for it to be detected."""
+        colour = bytearray(b'\x50\x50\x50' * width * height)
+        depth = bytearray(2 * width * height)
+        x0, y0, w, h = box
+        for row in range(y0, y0 + h):
+            for column in range(x0, x0 + w):
+                colour[3 * (row * width + column):3 * (row * width + column) + 3] = b'\x28\xc8\x14'
+                depth[2 * (row * width + column):2 * (row * width + column) + 2] = depth_mm.to_bytes(2, 'little')
+        header = rospy.Header(stamp=stamp, frame_id='%s_color_optical_frame' % self.name)
+        mono = encoding == 'mono8'
+        image = Image(header=header, height=height, width=width, encoding=encoding, step=(1 if mono else 3) * width,
+                      data=bytes(colour[:width * height] if mono else colour))
+        info = CameraInfo(header=header, height=height, width=width, distortion_model='plumb_bob', D=[0.0] * 5,
+                          K=[fx, 0, cx, 0, fx, cy, 0, 0, 1])
+        self.depth.publish(Image(header=header, height=height, width=width, encoding='16UC1', step=2 * width,
+                                 data=bytes(depth)))
+        self.colour.publish(image)
+        self.info.publish(info)
+        time.sleep(0.2)
+
+    def close(self):
+        self.detections.close()
+        for p in (self.colour, self.info, self.depth):
+            p.unregister()
+
+
 class GoalDetectorTest(unittest.TestCase):
     def test_a_detection_per_frame_with_the_true_bearing_and_range(self):
         tmp = tempfile.mkdtemp(prefix='snake_ddqn_goal_detector_test_')
@@ -150,45 +199,22 @@ class GoalDetectorTest(unittest.TestCase):
         """goal_detector.launch on a device's topics: bgr8, depth in 16UC1 millimetres, a principal point off the
         image's centre; a mono8 image is refused (no detection) with an error naming its encoding."""
         width, height, fx, cx, cy = 64, 48, 40.0, 30.0, 20.0  # the centre would be (31.5, 23.5)
-        colour_pub = rospy.Publisher('/fake/color/image_raw', Image, queue_size=10)
-        info_pub = rospy.Publisher('/fake/color/camera_info', CameraInfo, queue_size=10)
-        depth_pub = rospy.Publisher('/fake/depth/image_raw', Image, queue_size=10)
-        detections = Collector('/fake/goal_detection', GoalDetectionStamped)
-        launch = ChildProcess(['roslaunch', 'snake_ddqn', 'goal_detector.launch', 'image:=/fake/color/image_raw',
-                               'depth_image:=/fake/depth/image_raw', 'detections:=/fake/goal_detection'])
+        camera = FakeCamera('fake')
+        launch = ChildProcess(['roslaunch', 'snake_ddqn', 'goal_detector.launch'] + camera.launch_args())
         try:
-            deadline = time.time() + 30.0
-            while time.time() < deadline and min(p.get_num_connections() for p in
-                                                 (colour_pub, info_pub, depth_pub)) == 0:
-                time.sleep(0.1)
-            time.sleep(0.5)  # the node's subscriptions to its publishers complete
-            # The plant's green (b, g, r) on columns 40-43, rows 18-21, 2000 mm away; the rest grey at 0 (no reading).
-            colour = bytearray(b'\x50\x50\x50' * width * height)
-            depth = bytearray(2 * width * height)
-            for row in range(18, 22):
-                for column in range(40, 44):
-                    colour[3 * (row * width + column):3 * (row * width + column) + 3] = b'\x28\xc8\x14'
-                    depth[2 * (row * width + column):2 * (row * width + column) + 2] = (2000).to_bytes(2, 'little')
+            camera.wait_for_the_node()
+            # The plant's green on columns 40-43, rows 18-21, 2000 mm away; the rest grey at 0 (no reading).
             stamps = [rospy.Time(100 + i) for i in range(4)]
             for i, stamp in enumerate(stamps):
-                header = rospy.Header(stamp=stamp, frame_id='fake_color_optical_frame')
-                mono = i == len(stamps) - 1
-                image = Image(header=header, height=height, width=width, encoding='mono8' if mono else 'bgr8',
-                              step=(1 if mono else 3) * width, data=bytes(colour[:width * height] if mono else colour))
-                info = CameraInfo(header=header, height=height, width=width, distortion_model='plumb_bob',
-                                  D=[0.0] * 5, K=[fx, 0, cx, 0, fx, cy, 0, 0, 1])
-                depth_image = Image(header=header, height=height, width=width, encoding='16UC1', step=2 * width,
-                                    data=bytes(depth))
-                depth_pub.publish(depth_image)  # before its colour image: the pairing takes either order
-                colour_pub.publish(image)
-                info_pub.publish(info)
-                time.sleep(0.2)
-            detections.wait_for(len(stamps) - 1, 10.0)
+                camera.publish(stamp, width, height, fx, cx, cy, (40, 18, 4, 4), 2000,
+                               encoding='mono8' if i == len(stamps) - 1 else 'bgr8')
+            camera.detections.wait_for(len(stamps) - 1, 10.0)
             time.sleep(0.5)  # no detection of the mono8 image is on its way
         finally:
             launch.interrupt()
             launch.wait(timeout=30)
-        got = detections.snapshot()
+            camera.close()
+        got = camera.detections.snapshot()
         self.assertEqual([d.header.stamp for d in got], stamps[:-1], launch.output)
         # Hand-computed: the centroid (41.5, 19.5) is 11.5 px right of cx: bearing -atan(11.5 / 40) (the
         # symmetric model's centre 31.5 would give -atan(10 / 40)); range: the median of 2 m x hypot(1, (u - cx)
@@ -202,9 +228,39 @@ class GoalDetectorTest(unittest.TestCase):
             self.assertAlmostEqual(d.range, expected_range, places=5)
             self.assertEqual((d.box.x_offset, d.box.y_offset, d.box.width, d.box.height), (40, 18, 4, 4))
         self.assertIn("colour image: encoding 'mono8': expected rgb8 or bgr8", launch.output)
-        detections.close()
-        for p in (colour_pub, info_pub, depth_pub):
-            p.unregister()
+
+    def test_the_learned_detector_refuses_another_image_size_and_goes_on(self):
+        """goal_detector.launch detector:=learned (the shipped weights, trained on 160 x 120 frames) on a camera
+        of another size: each such frame is refused with an error naming both sizes, no detection and no crash;
+        the frames of its own size that come after get one detection each."""
+        camera = FakeCamera('fake_learned')
+        launch = ChildProcess(['roslaunch', 'snake_ddqn', 'goal_detector.launch', 'detector:=learned']
+                              + camera.launch_args())
+        try:
+            camera.wait_for_the_node()
+            wrong = [rospy.Time(200 + i) for i in range(2)]
+            right = [rospy.Time(300 + i) for i in range(2)]
+            # A 320 x 240 camera (a common VGA half) and then one of the network's size, the plant 2 m away on both.
+            for stamp in wrong:
+                camera.publish(stamp, 320, 240, 134.2, 159.5, 119.5, (200, 90, 12, 30), 2000)
+            for stamp in right:
+                camera.publish(stamp, 160, 120, 67.1, 79.5, 59.5, (100, 45, 6, 15), 2000)
+            camera.detections.wait_for(len(right), 20.0)
+            time.sleep(0.5)  # nothing else on its way
+            self.assertIsNone(launch.process.poll(), launch.output)  # still running
+        finally:
+            launch.interrupt()
+            code = launch.wait(timeout=30)
+            camera.close()
+        got = camera.detections.snapshot()
+        self.assertEqual([d.header.stamp for d in got], right, launch.output)
+        for d in got:
+            self.assertEqual(d.header.frame_id, 'fake_learned_color_optical_frame')
+            # Either way a well-formed detection: seen with a bearing, or not seen with NaNs.
+            self.assertTrue(d.visible or (math.isnan(d.bearing) and math.isnan(d.range)), d)
+        self.assertIn('a frame of 320 x 240 px, expected the network\'s 160 x 120 px', launch.output)
+        self.assertIn('frames unreadable', launch.output)
+        self.assertEqual(code, 0, launch.output)
 
     def test_an_unknown_detector_is_refused_by_name(self):
         node = ChildProcess(['rosrun', 'snake_ddqn', 'goal_detector_node', '__name:=bad_goal_detector',
