@@ -1,7 +1,7 @@
 // The learned goal detector (agent/perception) with its shipped weights (models/goal_detector.pt): it finds the
-// plant in frames the camera renders on a SnakeWorld with the default look, misses it at 1 m (a known limit),
-// rejects a frame with only a green box; bad weights files and frames give clear errors; inference is
-// deterministic.
+// plant at most places of a grid in frames the camera renders on a SnakeWorld with the default look, and a known
+// share of them; rejects a frame with only a green box; bad weights files and frames give clear errors; inference
+// is deterministic.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -67,34 +67,30 @@ TEST_F(ShippedDetector, LoadsForTheDefaultCamera)
   EXPECT_LT(std::filesystem::file_size(kShippedWeights), 1u << 20);  // small enough to ship
 }
 
-// The plant at 2 and 3 m ahead and at 20 deg either side at 1.5 m, on today's default look (its ground and light lie
-// in the training's ranges, the plant's green and the noise do not): found, its bearing within half a beta bin of
-// the true one, its range (from the depth image) within 10% of the true one.
-TEST_F(ShippedDetector, FindsThePlant)
+// The plant on a grid of 63 places on today's default look (its ground and light lie in the training's ranges, the
+// plant's green and the noise do not): 0.5-3.5 m from the camera, -30 to 30 deg in steps of 10. The shipped
+// weights (36000 training frames) find 62 of the 63; the ones before them found 55 (18000 frames) and 54 (6000).
+// At least 58 (a margin for another CPU's arithmetic near the threshold), each found one with its bearing within
+// half a beta bin and its range (from the depth image) within 10% of the true ones.
+TEST_F(ShippedDetector, FindsThePlantOnAGridOfPlaces)
 {
-  struct Place
-  {
-    double range, bearing;
-  };
-  for (const Place p : { Place{ 2.0, 0.0 }, Place{ 3.0, 0.0 }, Place{ 1.5, 20 * kDeg }, Place{ 1.5, -20 * kDeg } })
-  {
-    const GoalDetection d = detectPlantAt(p.range, p.bearing);
-    EXPECT_TRUE(d.visible) << p.range << " m, " << p.bearing / kDeg << " deg";
-    if (!d.visible)
-      continue;
-    EXPECT_NEAR(d.bearing, p.bearing, kBearingTolerance) << p.range << " m, " << p.bearing / kDeg << " deg";
-    EXPECT_NEAR(d.range, p.range, 0.1 * p.range) << p.range << " m, " << p.bearing / kDeg << " deg";
-    EXPECT_GE(d.confidence, detector_.threshold());
-  }
-}
-
-// Known limit of the shipped weights (docs/results/vision: about 3 in 4 plants within 1 m found): the plant 1 m
-// straight ahead on the default look is missed, its probability under the threshold. Asserted so that weights that
-// find it do not go unnoticed (then this test is to be turned round).
-TEST_F(ShippedDetector, NearPlantKnownLimit)
-{
-  const GoalDetection d = detectPlantAt(1.0, 0.0);
-  EXPECT_FALSE(d.visible) << "confidence " << d.confidence;
+  int places = 0, found = 0;
+  for (const double range : { 0.5, 0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 3.5 })
+    for (const double bearing_deg : { -30.0, -20.0, -10.0, 0.0, 10.0, 20.0, 30.0 })
+    {
+      const double bearing = bearing_deg * kDeg;
+      const GoalDetection d = detectPlantAt(range, bearing);
+      ++places;
+      if (!d.visible)
+        continue;
+      ++found;
+      EXPECT_NEAR(d.bearing, bearing, kBearingTolerance) << range << " m, " << bearing_deg << " deg";
+      EXPECT_NEAR(d.range, range, 0.1 * range) << range << " m, " << bearing_deg << " deg";
+      EXPECT_GE(d.confidence, detector_.threshold());
+    }
+  ASSERT_EQ(places, 63);
+  std::cout << "[measured] found " << found << " of " << places << " places\n";
+  EXPECT_GE(found, 58);
 }
 
 // Deterministic: the same frame, the same detection, bit for bit.
