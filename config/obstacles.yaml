@@ -115,6 +115,20 @@ layouts:
       clearance: 0.5               # [m]
       on_line: 3                   # as random_blocking [1]
       line_offset: 0.05            # [m]: a centre at most 0.05 m off the line, the narrowest half width
+  # Long thin walls, static, three of them across the straight line: ways round of several metres, and pockets
+  # where two walls meet, drawn afresh each episode (a training layout for the planner in the loop, whose local
+  # goal must lead round them; the named maps below are never trained on).
+  random_long_walls:
+    random:
+      count: 7                     # three on the line and four anywhere [1]
+      shapes: [box]
+      box_length: [1.0, 3.0]       # up to half the arena's length [m]
+      box_side: [0.1, 0.2]         # wall thickness [m]
+      height: 0.3                  # [m]
+      moving: 0                    # all static: the plan is over what stands [1]
+      clearance: 0.5               # [m]
+      on_line: 3                   # [1]
+      line_offset: 0.05            # [m], the thinnest wall's half thickness: the line always crosses it
   # A wall across the arena at x = 0 with one 0.8 m gap at y in [0.7, 1.5]: the straight line y = 0 is
   # blocked; through the gap the head travels about 3.6 m, around the wall's upper end (outside the arena)
   # about 4.9 m.

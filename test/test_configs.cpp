@@ -130,6 +130,12 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     {
       EXPECT_TRUE(runWithOverrideFile(path).navigation.enabled);
     }
+    else if (name == "planner_long_walls.yaml")  // the planner on, and training among long walls
+    {
+      const snake_ddqn::RunConfig run = runWithOverrideFile(path);
+      EXPECT_TRUE(run.navigation.enabled);
+      EXPECT_EQ(run.task.obstacles, "random_long_walls");
+    }
     else if (name == "machines.example.yaml")
       continue;  // scripts/machines.py reads it; test_run_machines loads it
     else
@@ -137,7 +143,7 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     ++loaded;
   }
   closedir(dir);
-  EXPECT_EQ(loaded, 16);
+  EXPECT_EQ(loaded, 17);
 }
 
 TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)

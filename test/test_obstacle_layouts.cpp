@@ -227,7 +227,8 @@ TEST(ShippedObstacleLayouts, EveryLayoutLoadsAndPassesTheArenaChecks)
 {
   const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
   const std::vector<std::string> expected = { "random_static", "random_moving", "random_blocking",
-                                              "random_blocking_moving", "random_walls_moving", "wall_gap", "pegboard", "corridor_bend",
+                                              "random_blocking_moving", "random_walls_moving", "random_long_walls", "wall_gap",
+                                              "pegboard", "corridor_bend",
                                               "crossing", "dead_end_line", "dead_end_angle", "maze_two_turns",
                                               "far_gap", "zig_zag" };
   EXPECT_EQ(library.names(), expected);
@@ -379,7 +380,8 @@ TEST(RandomLayoutDraw, ClearOfTheStartBodyAndTheGoalAndInsideTheArenaOverManySee
   std::mt19937_64 rng(2024);
   int moving_seen = 0, segments = 0, circles = 0;
   for (const char* name :
-       { "random_static", "random_moving", "random_blocking", "random_blocking_moving", "random_walls_moving" })
+       { "random_static", "random_moving", "random_blocking", "random_blocking_moving", "random_walls_moving",
+         "random_long_walls" })
   {
     const ObstacleLayout& layout = library.get(name);
     const double clearance = layout.random()->clearance;
@@ -699,7 +701,8 @@ TEST(BadObstacleLayouts, AnUnknownLayoutNameListsTheKnownOnes)
   const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
   const std::string error = errorOf([&] { library.get("wall_gapp"); });
   expectContains(error, kShippedFile + ": unknown obstacle layout 'wall_gapp': expected one of random_static, "
-                                       "random_moving, random_blocking, random_blocking_moving, random_walls_moving, wall_gap, pegboard, "
+                                       "random_moving, random_blocking, random_blocking_moving, random_walls_moving, "
+                                       "random_long_walls, wall_gap, pegboard, "
                                        "corridor_bend, crossing, dead_end_line, dead_end_angle, maze_two_turns, far_gap, zig_zag");
   expectContains(error, "(did you mean 'wall_gap'?)");
 }
