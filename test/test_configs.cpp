@@ -126,6 +126,13 @@ TEST(ShippedConfig, EveryYamlFileLoads)
       EXPECT_EQ(run.task.camera_sensing.detector, snake_ddqn::GoalDetectorKind::LEARNED);
       EXPECT_EQ(run.task.camera_sensing.detector_weights, "");
     }
+    else if (name == "camera_sensing_randomised.yaml")  // camera sensing, best.pt by validation (drawn terrains)
+    {
+      const snake_ddqn::RunConfig run = runWithOverrideFile(path);
+      EXPECT_TRUE(run.camera.enabled);
+      EXPECT_EQ(run.task.goal_sensing, snake_ddqn::GoalSensing::CAMERA);
+      EXPECT_EQ(run.training.model_selection, snake_ddqn::ModelSelection::VALIDATION);
+    }
     else if (name == "planner.yaml")  // the override file that switches the planner on
     {
       EXPECT_TRUE(runWithOverrideFile(path).navigation.enabled);
@@ -143,7 +150,7 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     ++loaded;
   }
   closedir(dir);
-  EXPECT_EQ(loaded, 17);
+  EXPECT_EQ(loaded, 18);
 }
 
 TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)
