@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "agent_test_util.h"
+#include "learning_tolerance.h"
 #include "snake_ddqn/agent/trainer.h"
 #include "snake_ddqn/rl/task/snake_task.h"
 #include "snake_ddqn/rl/training/run_config.h"
@@ -32,9 +33,7 @@ namespace
 {
 using namespace snake_ddqn;
 
-// Relative tolerance of loss and max_q against the record, and the absolute floor for values near zero.
-constexpr double kLearningRelativeTolerance = 4e-5;
-constexpr double kLearningAbsoluteTolerance = 1e-6;
+using test::learningTolerance;
 
 std::vector<std::vector<std::string>> csvRows(const std::string& text)
 {
@@ -106,7 +105,7 @@ RecordComparison compareWithRecord(const std::string& written, const std::string
       if (scale > 0.0)
         out.max_learning_relative = std::max(out.max_learning_relative, difference / scale);
       out.max_learning_absolute = std::max(out.max_learning_absolute, difference);
-      const double tolerance = std::max(kLearningAbsoluteTolerance, kLearningRelativeTolerance * scale);
+      const double tolerance = learningTolerance(a, b);
       out.max_tolerance_share = std::max(out.max_tolerance_share, difference / tolerance);
       const bool within = difference <= tolerance;
       if (!within && out.first_learning_mismatch.empty())

@@ -1,7 +1,7 @@
 // scripts/run.sh --machines end to end: this machine declared as a remote roslaunch <machine> reached over SSH on
 // the loopback address (a throw-away sshd on a free port, generated host and client keys in a temp dir; ~/.ssh and
 // the system's sshd config are never touched; one sshd per machine), a tiny main job through it compared with the
-// same job run locally, a node killed on the "remote" reported and re-run, and a machine that vanishes (its sshd and
+// same job run locally (the same text but the learning's floats, which agree within the cross-kernel tolerance), a node killed on the "remote" reported and re-run, and a machine that vanishes (its sshd and
 // everything under it stopped with SIGSTOP) detected in time and its job re-run on the other. Also the machines
 // file's validation. The runs write under a temporary directory only (run.sh --results-dir).
 #include <arpa/inet.h>
@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "learning_tolerance.h"
 #include "process_util.h"
 
 namespace
@@ -169,6 +170,43 @@ std::vector<std::string> withoutWallTime(const fs::path& csv)
     rows.push_back(row);
   }
   return rows;
+}
+
+std::vector<std::string> cellsOf(const std::string& row)
+{
+  std::vector<std::string> cells;
+  std::stringstream in(row);
+  for (std::string cell; std::getline(in, cell, ',');)
+    cells.push_back(cell);
+  return cells;
+}
+
+// Two trainings' episodes.csv rows (withoutWallTime): the same text but in the learning's columns (mean_loss,
+// mean_max_q), which agree within the cross-kernel tolerance. A job over SSH does not inherit this process's
+// environment: where the host sets OPENBLAS_CORETYPE, the loopback machine's libtorch runs other kernels.
+void expectSameTraining(const std::vector<std::string>& remote_rows, const std::vector<std::string>& local_rows)
+{
+  ASSERT_EQ(remote_rows.size(), local_rows.size());
+  ASSERT_FALSE(remote_rows.empty());
+  const std::vector<std::string> header = cellsOf(remote_rows.front());
+  ASSERT_EQ(header, cellsOf(local_rows.front()));
+  for (std::size_t r = 1; r < remote_rows.size(); ++r)
+  {
+    const std::vector<std::string> remote = cellsOf(remote_rows[r]), local = cellsOf(local_rows[r]);
+    ASSERT_EQ(remote.size(), header.size()) << remote_rows[r];
+    ASSERT_EQ(local.size(), header.size()) << local_rows[r];
+    for (std::size_t c = 0; c < header.size(); ++c)
+    {
+      const bool learning = header[c] == "mean_loss" || header[c] == "mean_max_q";
+      if (!learning || remote[c] == local[c])  // also "nan" (no gradient step yet) on both
+      {
+        EXPECT_EQ(remote[c], local[c]) << header[c] << ", episode row " << r;
+        continue;
+      }
+      const double a = std::stod(remote[c]), b = std::stod(local[c]);
+      EXPECT_NEAR(a, b, snake_ddqn::test::learningTolerance(a, b)) << header[c] << ", episode row " << r;
+    }
+  }
 }
 
 class RunMachines : public ::testing::Test
@@ -357,9 +395,10 @@ TEST_F(RunMachines, LoopbackMachineGivesALocalRunsResultsAndReRunsAKilledJob)
   }
   for (const char* seed : { "seed_1", "seed_2" })
   {
+    SCOPED_TRACE(seed);
     const auto remote_rows = withoutWallTime(remote_dir / seed / "train/episodes.csv");
-    EXPECT_EQ(remote_rows.size(), 4u) << seed;  // the header and 3 episodes
-    EXPECT_EQ(remote_rows, withoutWallTime(local_dir / seed / "train/episodes.csv")) << seed;
+    EXPECT_EQ(remote_rows.size(), 4u);  // the header and 3 episodes
+    expectSameTraining(remote_rows, withoutWallTime(local_dir / seed / "train/episodes.csv"));
   }
 
   // The same run again: refused without --resume, and with other arguments; with --resume only the job whose
