@@ -130,6 +130,7 @@ add_library(snake_ddqn_rl
   src/rl/obstacles/obstacle_observation.cpp
   src/rl/obstacles/avoider_policy.cpp
   src/rl/obstacles/obstacle_layouts.cpp
+  src/rl/obstacles/obstacle_layout_yaml.cpp
   src/rl/obstacles/obstacle_reachability.cpp
   src/rl/terrain/terrain_randomisation.cpp
   src/rl/terrain/terrain_sweep.cpp
@@ -433,8 +434,8 @@ if(CATKIN_ENABLE_TESTING)
 
   foreach(core_test test_state_encoding test_replay_memory test_agent_config test_snake_task test_run_directory
           test_training_log test_run_config test_cli test_terrain_sweep test_terrain_randomisation
-          test_obstacle_observation test_obstacle_layouts test_obstacle_task test_observation_builder
-          test_robot_controller test_occupancy_grid test_global_planner test_navigator test_camera
+          test_obstacle_observation test_obstacle_layouts test_layout_mixture test_obstacle_task
+          test_observation_builder test_robot_controller test_occupancy_grid test_global_planner test_navigator test_camera
           test_goal_detector test_detector_dataset test_camera_sensing)
     catkin_add_gtest(${core_test} test/${core_test}.cpp)
     target_link_libraries(${core_test} snake_ddqn_rl GTest::gtest_main)

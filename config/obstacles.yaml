@@ -129,6 +129,10 @@ layouts:
       clearance: 0.5               # [m]
       on_line: 3                   # [1]
       line_offset: 0.05            # [m], the thinnest wall's half thickness: the line always crosses it
+  # Each episode one of these random layouts, picked from the episode's seed: long ways round and narrow lanes
+  # with moving pieces in one training, so that a policy fine-tuned for the one does not forget the other.
+  random_mixed_walls:
+    mixture: [random_long_walls, random_walls_moving]
   # A wall across the arena at x = 0 with one 0.8 m gap at y in [0.7, 1.5]: the straight line y = 0 is
   # blocked; through the gap the head travels about 3.6 m, around the wall's upper end (outside the arena)
   # about 4.9 m.

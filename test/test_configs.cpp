@@ -143,6 +143,14 @@ TEST(ShippedConfig, EveryYamlFileLoads)
       EXPECT_TRUE(run.navigation.enabled);
       EXPECT_EQ(run.task.obstacles, "random_long_walls");
     }
+    else if (name == "planner_mixed_walls.yaml")  // the planner on, and training among long walls and lanes
+    {
+      const snake_ddqn::RunConfig run = runWithOverrideFile(path);
+      EXPECT_TRUE(run.navigation.enabled);
+      ASSERT_TRUE(run.obstacle_layout.has_value());
+      ASSERT_NE(run.obstacle_layout->mixture(), nullptr);
+      EXPECT_EQ(run.obstacle_layout->mixture()->names.size(), 2u);
+    }
     else if (name == "machines.example.yaml")
       continue;  // scripts/machines.py reads it; test_run_machines loads it
     else
@@ -150,7 +158,7 @@ TEST(ShippedConfig, EveryYamlFileLoads)
     ++loaded;
   }
   closedir(dir);
-  EXPECT_EQ(loaded, 18);
+  EXPECT_EQ(loaded, 19);
 }
 
 TEST(ShippedConfig, SnakeYamlLoadsWithThePaperRobot)

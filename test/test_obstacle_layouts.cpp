@@ -43,24 +43,7 @@ ObstacleLayout layoutOf(const std::string& text)
 
 using test::box;
 using test::cylinder;
-
-bool sameObstacle(const Obstacle& a, const Obstacle& b)
-{
-  return a.shape == b.shape && a.x == b.x && a.y == b.y && a.yaw == b.yaw && a.length == b.length &&
-         a.width == b.width && a.radius == b.radius && a.height == b.height && a.motion == b.motion &&
-         a.to_x == b.to_x && a.to_y == b.to_y && a.centre_x == b.centre_x && a.centre_y == b.centre_y &&
-         a.speed == b.speed;
-}
-
-bool sameLayout(const std::vector<Obstacle>& a, const std::vector<Obstacle>& b)
-{
-  if (a.size() != b.size())
-    return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!sameObstacle(a[i], b[i]))
-      return false;
-  return true;
-}
+using test::sameLayout;
 
 /// A start and goal as the task draws them: 0.5 m inside the arena edge, at least 2 m apart.
 void drawStartAndGoal(std::mt19937_64& rng, StartPose& start, PlanePoint& goal)
@@ -227,8 +210,8 @@ TEST(ShippedObstacleLayouts, EveryLayoutLoadsAndPassesTheArenaChecks)
 {
   const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
   const std::vector<std::string> expected = { "random_static", "random_moving", "random_blocking",
-                                              "random_blocking_moving", "random_walls_moving", "random_long_walls", "wall_gap",
-                                              "pegboard", "corridor_bend",
+                                              "random_blocking_moving", "random_walls_moving", "random_long_walls",
+                                              "random_mixed_walls", "wall_gap", "pegboard", "corridor_bend",
                                               "crossing", "dead_end_line", "dead_end_angle", "maze_two_turns",
                                               "far_gap", "zig_zag" };
   EXPECT_EQ(library.names(), expected);
@@ -555,8 +538,8 @@ TEST(BadObstacleLayouts, MalformedFilesAndUnknownKeys)
       {
           { "    random: {cout: 3}\n", "test.yaml: layouts: test: random: unknown key 'cout' (did you mean 'count'?)" },
           { "    randm: {count: 3}\n", "test.yaml: layouts: test: unknown key 'randm' (did you mean 'random'?)" },
-          { "    {}\n", "neither 'random' nor 'map'" },
-          { "    random: {}\n    map: {}\n", "both 'random' and 'map'" },
+          { "    {}\n", "neither 'random', 'map' nor 'mixture'" },
+          { "    random: {}\n    map: {}\n", "more than one of 'random', 'map' and 'mixture'" },
           { "    random: {shapes: [box, sphere]}\n",
             "key 'shapes': value 'sphere' is invalid: expected a list of names out of box, cylinder" },
           { "    random: {shapes: [boxx]}\n", "(did you mean 'box'?)" },
@@ -702,7 +685,7 @@ TEST(BadObstacleLayouts, AnUnknownLayoutNameListsTheKnownOnes)
   const std::string error = errorOf([&] { library.get("wall_gapp"); });
   expectContains(error, kShippedFile + ": unknown obstacle layout 'wall_gapp': expected one of random_static, "
                                        "random_moving, random_blocking, random_blocking_moving, random_walls_moving, "
-                                       "random_long_walls, wall_gap, pegboard, "
+                                       "random_long_walls, random_mixed_walls, wall_gap, pegboard, "
                                        "corridor_bend, crossing, dead_end_line, dead_end_angle, maze_two_turns, far_gap, zig_zag");
   expectContains(error, "(did you mean 'wall_gap'?)");
 }

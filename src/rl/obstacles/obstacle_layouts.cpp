@@ -14,6 +14,8 @@ namespace
 /// The generator stream of an episode seed that draws the obstacles (the terrain draws from stream 1, the
 /// task's start and goal from the seed itself).
 constexpr std::uint64_t kLayoutStream = 2;
+/// The stream that picks a mixture's member (a map's jitter takes 3, the detections' drops 4).
+constexpr std::uint64_t kLayoutMemberStream = 5;
 /// Most obstacles of a random layout (each draw tests every cell near each obstacle).
 constexpr int kMaxObstacles = 200;
 /// Largest size, path length, clearance [m] and speed [m/s] a layout may name: far beyond any arena.
@@ -172,23 +174,90 @@ FixedMap mapFromYaml(ConfigReader reader)
   return map;
 }
 
-ObstacleLayout layoutFromYaml(ConfigReader entry, const std::string& name)
+const char* const kMixtureForms =
+    "a list of random layout names of this file, or a mapping of names to {random: {...}}";
+
+ObstacleLayout layoutFromYaml(ConfigReader entry, const YAML::Node& node, const std::string& name);
+
+/// A mixture's entry: the names it lists (members resolved by ObstacleLayoutLibrary::fromYaml) or the random
+/// layouts it holds (the record's form).
+LayoutMixture mixtureFromYaml(ConfigReader& entry, const YAML::Node& node)
+{
+  LayoutMixture mixture;
+  if (node.IsSequence())
+    mixture.names = entry.getStringList("mixture", {});
+  else if (node.IsMap())
+  {
+    ConfigReader held = entry.child("mixture");
+    for (const std::string& name : held.keys())
+    {
+      const ObstacleLayout member = layoutFromYaml(held.child(name), node[name], name);
+      if (!member.random())
+        fail(entry.context(), "mixture", name, "members that are random layouts ({random: {...}})");
+      mixture.names.push_back(name);
+      mixture.members.push_back(*member.random());
+    }
+  }
+  else
+    entry.fail("mixture", node.IsScalar() ? node.Scalar() : "<null>", kMixtureForms);
+  if (mixture.names.empty())
+    entry.fail("mixture", "[]", std::string(kMixtureForms) + " (at least one)");
+  for (std::size_t i = 0; i < mixture.names.size(); ++i)
+    if (std::find(mixture.names.begin(), mixture.names.begin() + i, mixture.names[i]) != mixture.names.begin() + i)
+      entry.fail("mixture", mixture.names[i], "each member once");
+  return mixture;
+}
+
+ObstacleLayout layoutFromYaml(ConfigReader entry, const YAML::Node& node, const std::string& name)
 {
   ObstacleLayout layout;
   layout.name = name;
   layout.context = entry.context();
-  const bool is_random = entry.has("random"), is_map = entry.has("map");
+  const bool is_random = entry.has("random"), is_map = entry.has("map"), is_mixture = entry.has("mixture");
   ConfigReader random = entry.child("random");
   ConfigReader map = entry.child("map");
+  std::optional<LayoutMixture> mixture;
+  if (is_mixture)
+    mixture = mixtureFromYaml(entry, node["mixture"]);
   entry.finish();
-  if (is_random == is_map)
-    throw ConfigError(entry.context() + ": " + (is_random ? "both 'random' and 'map'" : "neither 'random' nor 'map'") +
-                      ": expected exactly one of {random: {...}} or {map: {...}}");
-  if (is_random)
+  const int kinds = int(is_random) + int(is_map) + int(is_mixture);
+  if (kinds != 1)
+    throw ConfigError(entry.context() + ": " +
+                      (kinds == 0 ? "neither 'random', 'map' nor 'mixture'"
+                                  : "more than one of 'random', 'map' and 'mixture'") +
+                      ": expected exactly one of {random: {...}}, {map: {...}} or {mixture: [...]}");
+  if (mixture)
+    layout.spec = *mixture;
+  else if (is_random)
     layout.spec = randomFromYaml(random);
   else
     layout.spec = mapFromYaml(map);
   return layout;
+}
+
+/// The members of the mixtures that list names: the random layouts of `layouts` so named (a map or a mixture
+/// is refused).
+void resolveMixtures(std::map<std::string, ObstacleLayout>& layouts, const std::vector<std::string>& order,
+                     const std::string& source)
+{
+  for (auto& named : layouts)
+  {
+    const ObstacleLayout& layout = named.second;
+    LayoutMixture* mixture = std::get_if<LayoutMixture>(&named.second.spec);
+    if (!mixture || !mixture->members.empty())
+      continue;
+    for (const std::string& member : mixture->names)
+    {
+      const auto it = layouts.find(member);
+      if (it == layouts.end())
+        throw unknownNameError(layout.context + ": mixture", "obstacle layout", member, order);
+      if (!it->second.random())
+        fail(layout.context, "mixture", member,
+             "the name of a random layout of " + source + " (a map has its own start and goal; a mixture's "
+             "members are not mixtures)");
+      mixture->members.push_back(*it->second.random());
+    }
+  }
 }
 
 // ---- checks ----------------------------------------------------------------------------------------------
@@ -283,10 +352,11 @@ ObstacleLayoutLibrary ObstacleLayoutLibrary::fromYaml(const YAML::Node& root, co
   {
     if (name.empty())
       throw ConfigError(source + ": layouts: a layout with an empty name");
-    library.layouts_[name] = layoutFromYaml(layouts.child(name), name);
+    library.layouts_[name] = layoutFromYaml(layouts.child(name), root["layouts"][name], name);
     library.order_.push_back(name);
   }
   top.finish();
+  resolveMixtures(library.layouts_, library.order_, source);
   if (library.order_.empty())
     throw ConfigError(source + ": key 'layouts': no layout defined: expected a mapping of layout names to "
                                "{random: {...}} or {map: {...}}");
@@ -337,65 +407,22 @@ YAML::Node obstacleToYaml(const Obstacle& obstacle)
   return fieldsToYaml(obstacleFields(), obstacle);
 }
 
-YAML::Node obstacleLayoutToYaml(const ObstacleLayout& layout)
-{
-  YAML::Node entry(YAML::NodeType::Map);
-  const auto flow = [](std::vector<std::string> items) {
-    YAML::Node list(YAML::NodeType::Sequence);
-    for (const std::string& item : items)
-      list.push_back(item);
-    list.SetStyle(YAML::EmitterStyle::Flow);
-    return list;
-  };
-  const auto range = [&flow](const ValueRange& r) {
-    return flow({ doubleToYamlText(r.min), doubleToYamlText(r.max) });
-  };
-  if (const RandomLayout* r = layout.random())
-  {
-    std::vector<std::string> shapes, motions;
-    for (const ObstacleShape shape : r->shapes)
-      shapes.push_back(obstacleShapeName(shape));
-    for (const ObstacleMotion motion : r->motions)
-      motions.push_back(obstacleMotionName(motion));
-    YAML::Node random(YAML::NodeType::Map);
-    random["count"] = r->count;
-    random["shapes"] = flow(shapes);
-    random["box_side"] = range(r->box_side);
-    if (r->box_length)
-      random["box_length"] = range(*r->box_length);
-    random["cylinder_radius"] = range(r->cylinder_radius);
-    random["height"] = doubleToYamlText(r->height);
-    random["moving"] = r->moving;
-    random["motions"] = flow(motions);
-    random["speed"] = range(r->speed);
-    random["path_length"] = range(r->path_length);
-    random["clearance"] = doubleToYamlText(r->clearance);
-    random["on_line"] = r->on_line;
-    random["line_offset"] = doubleToYamlText(r->line_offset);
-    entry["random"] = random;
-    return entry;
-  }
-  const FixedMap& m = *layout.map();
-  YAML::Node map(YAML::NodeType::Map);
-  map["start"]["x"] = doubleToYamlText(m.start.x);
-  map["start"]["y"] = doubleToYamlText(m.start.y);
-  map["start"]["yaw"] = doubleToYamlText(m.start.yaw);
-  map["goal"]["x"] = doubleToYamlText(m.goal.x);
-  map["goal"]["y"] = doubleToYamlText(m.goal.y);
-  map["obstacles"] = YAML::Node(YAML::NodeType::Sequence);
-  for (const Obstacle& o : m.obstacles)
-    map["obstacles"].push_back(obstacleToYaml(o));
-  entry["map"] = map;
-  return entry;
-}
-
 void checkLayout(const ObstacleLayout& layout, const ArenaBox& arena, double body_length,
                  const ReachabilityGrid& grid)
 {
   if (const RandomLayout* random = layout.random())
     checkRandom(*random, layout.context + ": random", arena);
+  else if (const LayoutMixture* mixture = layout.mixture())
+    for (std::size_t i = 0; i < mixture->names.size(); ++i)
+      checkRandom(mixture->members[i], layout.context + ": mixture: " + mixture->names[i], arena);
   else
     checkMap(*layout.map(), layout.context + ": map", arena, body_length, grid);
+}
+
+std::size_t layoutMemberIndex(std::uint64_t episode_seed, std::size_t members)
+{
+  std::mt19937_64 rng(streamSeed(episode_seed, kLayoutMemberStream));
+  return uniformIndex(rng, members);
 }
 
 std::uint64_t layoutAttemptSeed(std::uint64_t episode_seed, int attempt)
@@ -484,7 +511,9 @@ std::vector<Obstacle> drawLayout(const ObstacleLayout& layout, const ArenaBox& a
 {
   if (const FixedMap* map = layout.map())
     return map->obstacles;
-  const RandomLayout& random = *layout.random();
+  const LayoutMixture* mixture = layout.mixture();
+  const std::size_t member = mixture ? layoutMemberIndex(episode_seed, mixture->members.size()) : 0;
+  const RandomLayout& random = mixture ? mixture->members[member] : *layout.random();
   int placed = 0, unplaced = 0, attempt = 0;
   for (; attempt < kMaxLayoutAttempts && unplaced < kMaxUnplacedDraws; ++attempt)
   {
@@ -499,7 +528,7 @@ std::vector<Obstacle> drawLayout(const ObstacleLayout& layout, const ArenaBox& a
     if (goalReachable(*drawn, arena, start, goal, grid.goal_radius, grid.inflate, grid.cell))
       return *drawn;
   }
-  const std::string context = layout.context + ": random";
+  const std::string context = layout.context + (mixture ? ": mixture: " + mixture->names[member] : ": random");
   const std::string episode = " (" + std::to_string(attempt) + " draws for the episode of seed " +
                               std::to_string(episode_seed) + ", start " + pointText(start.x, start.y) + ", goal " +
                               pointText(goal.x, goal.y) + ")";

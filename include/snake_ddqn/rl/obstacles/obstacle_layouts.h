@@ -80,15 +80,24 @@ struct FixedMap
   std::vector<Obstacle> obstacles;
 };
 
+/// Random layouts of which each episode draws one (layoutMemberIndex): a training that meets several kinds of
+/// obstacle field, e.g. long walls and narrow lanes, in one run.
+struct LayoutMixture
+{
+  std::vector<std::string> names;     ///< the members' layout names, each once, in the file's order
+  std::vector<RandomLayout> members;  ///< their random layouts, as named
+};
+
 /// One named layout of a layouts file.
 struct ObstacleLayout
 {
   std::string name;
   std::string context;  ///< where it came from, e.g. "config/obstacles.yaml: layouts: wall_gap" (for errors)
-  std::variant<RandomLayout, FixedMap> spec;
+  std::variant<RandomLayout, FixedMap, LayoutMixture> spec;
 
   const RandomLayout* random() const { return std::get_if<RandomLayout>(&spec); }
   const FixedMap* map() const { return std::get_if<FixedMap>(&spec); }
+  const LayoutMixture* mixture() const { return std::get_if<LayoutMixture>(&spec); }
 };
 
 /// The grid of goalReachable and of the redraw of blocked random layouts.
@@ -99,13 +108,16 @@ struct ReachabilityGrid
   double cell = 0.05;        ///< side of a grid cell [m]
 };
 
-/// All layouts of a file by name: {layouts: {<name>: {random: {...}} | {map: {...}}, ...}}.
+/// All layouts of a file by name: {layouts: {<name>: {random: {...}} | {map: {...}} | {mixture: [...]}, ...}}.
+/// A mixture lists random layouts of the same file by name ([name, ...]), or holds them
+/// ({name: {random: {...}}, ...}: the form obstacleLayoutToYaml writes, a record that stands alone).
 class ObstacleLayoutLibrary
 {
 public:
   /// Throws ConfigError naming the source, the key, the value and what was expected for malformed input,
   /// unknown keys (with a "did you mean"), a size that is not positive, min > max, moving > count, a map
-  /// obstacle that is not valid (validateObstacle) or that covers the map's start or goal, no layouts.
+  /// obstacle that is not valid (validateObstacle) or that covers the map's start or goal, no layouts; a
+  /// mixture that is empty, names a layout twice, or names one that is unknown or not a random layout.
   static ObstacleLayoutLibrary fromYaml(const YAML::Node& root, const std::string& source);
   static ObstacleLayoutLibrary load(const std::string& path);
 
@@ -129,13 +141,15 @@ YAML::Node obstacleToYaml(const Obstacle& obstacle);
 /// (prefixed with layout.context) naming the key. A random layout: a clearance that no point of the arena
 /// can keep from the goal, an obstacle (at the largest sizes, with its path) that does not fit into the arena.
 /// A map: start (the whole body of `body_length` [m]) or goal outside the arena, an obstacle outside the arena,
-/// the start body or the goal inside an obstacle, no path to the goal on `grid` (goalReachable).
+/// the start body or the goal inside an obstacle, no path to the goal on `grid` (goalReachable). A mixture:
+/// each member as a random layout (the context names it).
 void checkLayout(const ObstacleLayout& layout, const ArenaBox& arena, double body_length,
                  const ReachabilityGrid& grid);
 
 /// The obstacles of the episode with seed `episode_seed` for a snake starting at `start` (body of
 /// `body_length` [m] behind the head) that must reach `goal`. A map: its obstacles (use its own start and
-/// goal). A random layout: drawn by drawRandomObstacles from layoutAttemptSeed(episode_seed, 0), 1, ...
+/// goal). A mixture: those its member layoutMemberIndex(episode_seed, ...) alone would give for this episode.
+/// A random layout: drawn by drawRandomObstacles from layoutAttemptSeed(episode_seed, 0), 1, ...
 /// until a draw places every obstacle and leaves the goal reachable on `grid`; deterministic: the same
 /// arguments give the same obstacles. Throws ConfigError naming layout.context and key 'clearance' after
 /// kMaxUnplacedDraws draws that did not place every obstacle, or 'count' when kMaxLayoutAttempts draws gave
@@ -154,6 +168,10 @@ constexpr int kMaxLayoutAttempts = 100;
 constexpr int kMaxUnplacedDraws = 10;
 /// Positions one obstacle of a draw tries before the draw fails.
 constexpr int kMaxPlacementTries = 500;
+
+/// Which of a mixture's `members` (> 0) the episode with seed `episode_seed` draws its obstacles from: uniform,
+/// from a generator stream of the episode seed's own (the start, goal, terrain and obstacle draws do not move it).
+std::size_t layoutMemberIndex(std::uint64_t episode_seed, std::size_t members);
 
 /// The seed of attempt `attempt` (0, 1, ...) of the layout of episode `episode_seed`: a generator stream of its
 /// own, so that the task's start, goal and terrain draws do not move it.
