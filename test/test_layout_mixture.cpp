@@ -8,25 +8,22 @@
 #include "snake_ddqn/rl/obstacles/obstacle_layouts.h"
 
 #include "config_test_util.h"
+#include "layout_test_util.h"
 #include "obstacle_test_util.h"
 
 using namespace snake_ddqn;
 using snake_ddqn::test::errorOf;
 using snake_ddqn::test::expectContains;
+using snake_ddqn::test::libraryOf;
 using snake_ddqn::test::sameLayout;
 
 namespace
 {
-const std::string kShippedFile = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config/obstacles.yaml";
-const ArenaBox kArena{ 3.0, 2.0 };  // config/task.yaml: 6 x 4 m
-constexpr double kBody = 1.1;       // the paper's snake [m]
+const std::string& kShippedFile = test::kShippedLayoutsFile;
+const ArenaBox& kArena = test::kTaskArena;
+constexpr double kBody = test::kSnakeBody;
 const StartPose kStart{ -1.5, 0.5, 0.3 };
 const PlanePoint kGoal{ 1.8, -0.7 };
-
-ObstacleLayoutLibrary libraryOf(const std::string& text)
-{
-  return ObstacleLayoutLibrary::fromYaml(parseYamlText(text, "test.yaml"), "test.yaml");
-}
 
 /// Two random layouts, a map and a mixture `m` whose entry is `mixture`.
 ObstacleLayoutLibrary withMixture(const std::string& mixture)

@@ -14,27 +14,24 @@
 #include "snake_ddqn/rl/obstacles/obstacle_layouts.h"
 
 #include "config_test_util.h"
+#include "layout_test_util.h"
 #include "obstacle_test_util.h"
 #include "process_util.h"
 
 using namespace snake_ddqn;
 using snake_ddqn::test::errorOf;
 using snake_ddqn::test::expectContains;
+using snake_ddqn::test::libraryOf;
 
 namespace
 {
-const std::string kShippedFile = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config/obstacles.yaml";
-const ArenaBox kArena{ 3.0, 2.0 };  // config/task.yaml: 6 x 4 m
-constexpr double kBody = 1.1;       // the paper's snake [m]
+const std::string& kShippedFile = test::kShippedLayoutsFile;
+const ArenaBox& kArena = test::kTaskArena;
+constexpr double kBody = test::kSnakeBody;
 constexpr double kTolerance = 1e-9;
 /// A map layout up to its list of obstacles (a test adds them).
 const std::string kMapHead =
     "    map:\n      start: {x: -1.8, y: 0.0}\n      goal: {x: 2.2, y: 0.0}\n      obstacles:\n";
-
-ObstacleLayoutLibrary libraryOf(const std::string& text)
-{
-  return ObstacleLayoutLibrary::fromYaml(parseYamlText(text, "test.yaml"), "test.yaml");
-}
 
 ObstacleLayout layoutOf(const std::string& text)
 {
