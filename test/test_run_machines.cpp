@@ -149,52 +149,46 @@ std::set<std::string> filesOf(const fs::path& run)
   return files;
 }
 
-// A CSV file's rows without its wall-time columns (the only ones that differ between two runs of a seed).
-std::vector<std::string> withoutWallTime(const fs::path& csv)
+// A CSV file's rows, each its cells, without its wall-time columns (the only ones that differ between two runs of
+// a seed).
+std::vector<std::vector<std::string>> withoutWallTime(const fs::path& csv)
 {
   std::ifstream in(csv);
-  std::vector<std::string> rows;
+  std::vector<std::vector<std::string>> rows;
   std::vector<bool> keep;
   for (std::string line; std::getline(in, line);)
   {
     std::stringstream cells(line);
-    std::string cell, row;
+    std::vector<std::string> row;
     std::size_t column = 0;
-    for (; std::getline(cells, cell, ','); ++column)
+    for (std::string cell; std::getline(cells, cell, ','); ++column)
     {
       if (rows.empty())
         keep.push_back(cell.find("wall") == std::string::npos);
       if (column < keep.size() && keep[column])
-        row += cell + ",";
+        row.push_back(cell);
     }
     rows.push_back(row);
   }
   return rows;
 }
 
-std::vector<std::string> cellsOf(const std::string& row)
-{
-  std::vector<std::string> cells;
-  std::stringstream in(row);
-  for (std::string cell; std::getline(in, cell, ',');)
-    cells.push_back(cell);
-  return cells;
-}
-
 // Two trainings' episodes.csv rows (withoutWallTime): the same text but in the learning's columns (mean_loss,
 // mean_max_q), which agree within the cross-kernel tolerance. A job over SSH does not inherit this process's
 // environment: where the host sets OPENBLAS_CORETYPE, the loopback machine's libtorch runs other kernels.
-void expectSameTraining(const std::vector<std::string>& remote_rows, const std::vector<std::string>& local_rows)
+void expectSameTraining(const std::vector<std::vector<std::string>>& remote_rows,
+                        const std::vector<std::vector<std::string>>& local_rows)
 {
   ASSERT_EQ(remote_rows.size(), local_rows.size());
   ASSERT_FALSE(remote_rows.empty());
-  const std::vector<std::string> header = cellsOf(remote_rows.front());
-  ASSERT_EQ(header, cellsOf(local_rows.front()));
+  const std::vector<std::string>& header = remote_rows.front();
+  ASSERT_EQ(header, local_rows.front());
   for (std::size_t r = 1; r < remote_rows.size(); ++r)
   {
-    const std::vector<std::string> remote = cellsOf(remote_rows[r]), local = cellsOf(local_rows[r]);
-    ASSERT_EQ(remote.size(), header.size()) << remote_rows[r];
-    ASSERT_EQ(local.size(), header.size()) << local_rows[r];
+    const std::vector<std::string>& remote = remote_rows[r];
+    const std::vector<std::string>& local = local_rows[r];
+    ASSERT_EQ(remote.size(), header.size()) << "episode row " << r;
+    ASSERT_EQ(local.size(), header.size()) << "episode row " << r;
     for (std::size_t c = 0; c < header.size(); ++c)
     {
       const bool learning = header[c] == "mean_loss" || header[c] == "mean_max_q";
