@@ -14,14 +14,13 @@
 using namespace snake_ddqn;
 using snake_ddqn::test::errorOf;
 using snake_ddqn::test::expectContains;
+using snake_ddqn::test::kSnakeBody;
+using snake_ddqn::test::kTaskArena;
 using snake_ddqn::test::libraryOf;
 using snake_ddqn::test::sameLayout;
 
 namespace
 {
-const std::string& kShippedFile = test::kShippedLayoutsFile;
-const ArenaBox& kArena = test::kTaskArena;
-constexpr double kBody = test::kSnakeBody;
 const StartPose kStart{ -1.5, 0.5, 0.3 };
 const PlanePoint kGoal{ 1.8, -0.7 };
 
@@ -39,7 +38,7 @@ ObstacleLayoutLibrary withMixture(const std::string& mixture)
 
 TEST(LayoutMixture, EachEpisodeDrawsOneMemberAsThatMemberAloneWould)
 {
-  const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(kShippedFile);
+  const ObstacleLayoutLibrary library = ObstacleLayoutLibrary::load(test::kShippedLayoutsFile);
   const ObstacleLayout& mixed = library.get("random_mixed_walls");
   ASSERT_NE(mixed.mixture(), nullptr);
   EXPECT_EQ(mixed.random(), nullptr);
@@ -55,8 +54,8 @@ TEST(LayoutMixture, EachEpisodeDrawsOneMemberAsThatMemberAloneWould)
     ++drawn[k];
     EXPECT_EQ(layoutMemberIndex(seed, members.size()), k) << "the same seed, the same member";
     // The obstacles of the member alone, for the same episode: the pick moves none of its draws.
-    EXPECT_TRUE(sameLayout(drawLayout(mixed, kArena, kStart, kGoal, kBody, seed),
-                           drawLayout(*members[k], kArena, kStart, kGoal, kBody, seed)))
+    EXPECT_TRUE(sameLayout(drawLayout(mixed, kTaskArena, kStart, kGoal, kSnakeBody, seed),
+                           drawLayout(*members[k], kTaskArena, kStart, kGoal, kSnakeBody, seed)))
         << "seed " << seed;
   }
   // Both kinds, about half each (200 fair picks fall outside 70..130 with probability 2e-5; the seeds are fixed).
@@ -64,7 +63,7 @@ TEST(LayoutMixture, EachEpisodeDrawsOneMemberAsThatMemberAloneWould)
   EXPECT_LE(drawn[0], 130);
   for (std::uint64_t seed = 1; seed <= 20; ++seed)
     EXPECT_EQ(layoutMemberIndex(seed, 1), 0u);
-  EXPECT_NO_THROW(checkLayout(mixed, kArena, kBody, ReachabilityGrid{}));
+  EXPECT_NO_THROW(checkLayout(mixed, kTaskArena, kSnakeBody, ReachabilityGrid{}));
 }
 
 TEST(LayoutMixture, ListsRandomLayoutsOfTheFileAndItsRecordHoldsThem)
@@ -93,8 +92,8 @@ TEST(LayoutMixture, ListsRandomLayoutsOfTheFileAndItsRecordHoldsThem)
   second << obstacleLayoutToYaml(again);
   EXPECT_EQ(std::string(first.c_str()), std::string(second.c_str()));
   for (std::uint64_t seed = 1; seed <= 10; ++seed)
-    EXPECT_TRUE(sameLayout(drawLayout(library.get("m"), kArena, kStart, kGoal, kBody, seed),
-                           drawLayout(again, kArena, kStart, kGoal, kBody, seed)));
+    EXPECT_TRUE(sameLayout(drawLayout(library.get("m"), kTaskArena, kStart, kGoal, kSnakeBody, seed),
+                           drawLayout(again, kTaskArena, kStart, kGoal, kSnakeBody, seed)));
 }
 
 TEST(LayoutMixture, BadMixturesAreRefusedByName)
@@ -121,7 +120,7 @@ TEST(LayoutMixture, BadMixturesAreRefusedByName)
   // The arena checks name the member.
   const ObstacleLayoutLibrary big = libraryOf("layouts:\n  wide: {random: {clearance: 50.0}}\n"
                                               "  m: {mixture: [wide]}\n");
-  expectContains(errorOf([&] { checkLayout(big.get("m"), kArena, kBody, ReachabilityGrid{}); }),
+  expectContains(errorOf([&] { checkLayout(big.get("m"), kTaskArena, kSnakeBody, ReachabilityGrid{}); }),
                  "test.yaml: layouts: m: mixture: wide: key 'clearance': value '50.0' is invalid: expected less "
                  "than the arena's diagonal");
 }

@@ -242,8 +242,8 @@ void resolveMixtures(std::map<std::string, ObstacleLayout>& layouts, const std::
 {
   for (auto& named : layouts)
   {
-    const ObstacleLayout& layout = named.second;
-    LayoutMixture* mixture = std::get_if<LayoutMixture>(&named.second.spec);
+    ObstacleLayout& layout = named.second;
+    LayoutMixture* mixture = std::get_if<LayoutMixture>(&layout.spec);
     if (!mixture || !mixture->members.empty())
       continue;
     for (const std::string& member : mixture->names)
