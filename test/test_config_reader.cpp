@@ -120,6 +120,19 @@ TEST(ConfigReader, ChildThatIsNotAMappingIsRejected)
   EXPECT_NE(errorOf([&] { top.child("agent"); }), "");
 }
 
+TEST(ConfigReader, KindTellsEachFormWithoutMarkingTheKeyRead)
+{
+  ConfigReader reader(parseYamlText("l: [a]\nm: {x: 1}\ns: 3\nn: ~\n", "t"), "t");
+  using Kind = ConfigReader::ValueKind;
+  EXPECT_EQ(reader.kind("l"), Kind::list);
+  EXPECT_EQ(reader.kind("m"), Kind::mapping);
+  EXPECT_EQ(reader.kind("s"), Kind::scalar);
+  EXPECT_EQ(reader.kind("n"), Kind::null);
+  EXPECT_EQ(reader.kind("absent"), Kind::absent);
+  // Asking is not reading: every key is still unknown to finish().
+  EXPECT_NE(errorOf([&] { reader.finish(); }).find("'l'"), std::string::npos);
+}
+
 TEST(YamlText, MalformedEmptyAndNonMappingAreErrors)
 {
   EXPECT_NE(errorOf([] { parseYamlText("a: [1, 2\n", "bad.yaml"); }).find("bad.yaml: malformed YAML"),

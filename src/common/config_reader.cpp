@@ -267,6 +267,19 @@ bool ConfigReader::has(const std::string& key) const
   return index_.count(key) > 0;
 }
 
+ConfigReader::ValueKind ConfigReader::kind(const std::string& key) const
+{
+  const auto it = index_.find(key);
+  if (it == index_.end())
+    return ValueKind::absent;
+  const YAML::Node& value = entries_[it->second].second;
+  if (value.IsSequence())
+    return ValueKind::list;
+  if (value.IsMap())
+    return ValueKind::mapping;
+  return value.IsScalar() ? ValueKind::scalar : ValueKind::null;
+}
+
 std::vector<std::string> ConfigReader::keys() const
 {
   std::vector<std::string> out;

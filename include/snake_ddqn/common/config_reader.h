@@ -101,6 +101,9 @@ public:
   std::vector<ConfigReader> childList(const std::string& key);
 
   bool has(const std::string& key) const;
+  /// What `key` holds, for a key that may take more than one form (a list or a mapping); does not mark it read.
+  enum class ValueKind { absent, null, scalar, list, mapping };
+  ValueKind kind(const std::string& key) const;
   /// A nested mapping; absent gives an empty mapping (all defaults). Marks the key as read.
   ConfigReader child(const std::string& key);
   /// All keys of this mapping, in file order.

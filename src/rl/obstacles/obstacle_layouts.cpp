@@ -177,21 +177,22 @@ FixedMap mapFromYaml(ConfigReader reader)
 const char* const kMixtureForms =
     "a list of random layout names of this file, or a mapping of names to {random: {...}}";
 
-ObstacleLayout layoutFromYaml(ConfigReader entry, const YAML::Node& node, const std::string& name);
+ObstacleLayout layoutFromYaml(ConfigReader entry, const std::string& name);
 
 /// A mixture's entry: the names it lists (members resolved by ObstacleLayoutLibrary::fromYaml) or the random
 /// layouts it holds (the record's form).
-LayoutMixture mixtureFromYaml(ConfigReader& entry, const YAML::Node& node)
+LayoutMixture mixtureFromYaml(ConfigReader& entry)
 {
   LayoutMixture mixture;
-  if (node.IsSequence())
+  const ConfigReader::ValueKind kind = entry.kind("mixture");
+  if (kind == ConfigReader::ValueKind::list)
     mixture.names = entry.getStringList("mixture", {});
-  else if (node.IsMap())
+  else if (kind == ConfigReader::ValueKind::mapping)
   {
     ConfigReader held = entry.child("mixture");
     for (const std::string& name : held.keys())
     {
-      const ObstacleLayout member = layoutFromYaml(held.child(name), node[name], name);
+      const ObstacleLayout member = layoutFromYaml(held.child(name), name);
       if (!member.random())
         fail(entry.context(), "mixture", name, "members that are random layouts ({random: {...}})");
       mixture.names.push_back(name);
@@ -199,7 +200,8 @@ LayoutMixture mixtureFromYaml(ConfigReader& entry, const YAML::Node& node)
     }
   }
   else
-    entry.fail("mixture", node.IsScalar() ? node.Scalar() : "<null>", kMixtureForms);
+    entry.fail("mixture", kind == ConfigReader::ValueKind::scalar ? entry.getString("mixture", "") : "<null>",
+               kMixtureForms);
   if (mixture.names.empty())
     entry.fail("mixture", "[]", std::string(kMixtureForms) + " (at least one)");
   for (std::size_t i = 0; i < mixture.names.size(); ++i)
@@ -208,7 +210,7 @@ LayoutMixture mixtureFromYaml(ConfigReader& entry, const YAML::Node& node)
   return mixture;
 }
 
-ObstacleLayout layoutFromYaml(ConfigReader entry, const YAML::Node& node, const std::string& name)
+ObstacleLayout layoutFromYaml(ConfigReader entry, const std::string& name)
 {
   ObstacleLayout layout;
   layout.name = name;
@@ -218,7 +220,7 @@ ObstacleLayout layoutFromYaml(ConfigReader entry, const YAML::Node& node, const 
   ConfigReader map = entry.child("map");
   std::optional<LayoutMixture> mixture;
   if (is_mixture)
-    mixture = mixtureFromYaml(entry, node["mixture"]);
+    mixture = mixtureFromYaml(entry);
   entry.finish();
   const int kinds = int(is_random) + int(is_map) + int(is_mixture);
   if (kinds != 1)
@@ -352,7 +354,7 @@ ObstacleLayoutLibrary ObstacleLayoutLibrary::fromYaml(const YAML::Node& root, co
   {
     if (name.empty())
       throw ConfigError(source + ": layouts: a layout with an empty name");
-    library.layouts_[name] = layoutFromYaml(layouts.child(name), root["layouts"][name], name);
+    library.layouts_[name] = layoutFromYaml(layouts.child(name), name);
     library.order_.push_back(name);
   }
   top.finish();
