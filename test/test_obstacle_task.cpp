@@ -170,7 +170,9 @@ TEST(NavigatedTask, WithThePlannerOnBetaAndTheRewardAreTakenTowardsTheLocalGoal)
   }
   const EnvironmentInfo& last = record.infos.back();
   const HeadPose head = task->headPose();
-  EXPECT_DOUBLE_EQ(*last.beta_deg, sightGoal(head, *last.local_goal).beta_deg);
+  // beta of the local goal, rounded to kSteeringBetaQuantumDeg as the task steers by it.
+  EXPECT_DOUBLE_EQ(*last.beta_deg, steeringSighting(head, *last.local_goal, task->navigator()).beta_deg);
+  EXPECT_NEAR(*last.beta_deg, sightGoal(head, *last.local_goal).beta_deg, kSteeringBetaQuantumDeg);
   EXPECT_DOUBLE_EQ(*last.goal_distance, sightGoal(head, PlanePoint{ task->goalX(), task->goalY() }).distance);
   EXPECT_TRUE(left_the_line) << "the U's arms are at y = +-0.7 m: the plan goes round one";
   EXPECT_GE(last.navigation->plans, 1);
