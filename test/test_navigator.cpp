@@ -1,6 +1,6 @@
 // The navigator on hand-made scans: the local goal on the plan, no search while nothing changed, a search when a
 // wall appears or the head leaves the plan, the goal itself without a plan (counted), and a recovery towards
-// the roomier side after actions without progress.
+// the roomier side after actions without progress (progress counted over searches).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -158,6 +158,33 @@ TEST(Navigator, NoProgressForTenActionsTurnsAwayToTheRoomierSideForThreeThenSear
   EXPECT_EQ(right.counts().recoveries, 1);
   EXPECT_NEAR(right.localGoal().x, 0.0, 1e-12);
   EXPECT_NEAR(right.localGoal().y, -1.0, 1e-12);
+}
+
+// A head 0.05 m an action along the plan (slower than min_progress, 0.1 m, as on mud) beside a wall whose far
+// end the scan keeps finding: the occupied cells change and the plan is searched at almost every action, but
+// the best way left is kept over the searches, so every second action is progress and no recovery starts.
+TEST(Navigator, ProgressSlowerThanMinProgressPerActionCountsOverSearches)
+{
+  Navigator nav = navigator();
+  const RangeSensorConfig sensor;
+  // The rays at bearings 30-150 deg end on the line y = 0.8 m, parallel to the heading; the others see nothing.
+  auto wallOnTheLeft = [&sensor]() {
+    std::vector<double> scan = emptyScan();
+    for (int i = 0; i < sensor.rays; ++i)
+    {
+      const double bearing = (-180.0 + 3.0 * i) * M_PI / 180.0;
+      if (bearing >= M_PI / 6 - 1e-9 && bearing <= 5 * M_PI / 6 + 1e-9)
+        scan[static_cast<std::size_t>(i)] = 0.8 / std::sin(bearing);
+    }
+    return scan;
+  };
+  nav.reset(HeadPose{ 0.0, 0.0, 0.0 }, wallOnTheLeft(), PlanePoint{ 2.5, 0.0 });
+  ASSERT_TRUE(nav.plan().found());
+  for (int action = 1; action <= 20; ++action)
+    nav.update(HeadPose{ 0.05 * action, 0.0, 0.0 }, wallOnTheLeft());
+  EXPECT_GE(nav.counts().plans, 15);  // searched at most actions: the wall's front end moved into new cells
+  EXPECT_EQ(nav.counts().recoveries, 0);
+  EXPECT_FALSE(nav.recovering());
 }
 
 TEST(Navigator, TheSameScansPosesAndGoalGiveTheSameLocalGoals)

@@ -1,5 +1,6 @@
 #include "snake_ddqn/rl/navigation/navigator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -17,6 +18,7 @@ void Navigator::reset(const HeadPose& head, const std::vector<double>& ranges, c
   counts_ = NavigationCounts();
   actions_without_progress_ = 0;
   recovery_left_ = 0;
+  best_way_left_ = -std::numeric_limits<double>::infinity();
   grid_.reset();
   grid_.update(head, ranges);
   search(head);
@@ -67,7 +69,10 @@ void Navigator::search(const HeadPose& head)
     for (std::size_t i = poses.size() - 1; i-- > 0;)
       remaining_[i] = remaining_[i + 1] + std::hypot(poses[i + 1].x - poses[i].x, poses[i + 1].y - poses[i].y);
   }
-  best_way_left_ = wayLeft(head, nullptr);
+  // A search keeps the best way left unless the new route is longer (a wall seen across the old one): the map
+  // changes at almost every action, and taking the best afresh at each search would count only one action's
+  // progress, so a snake slower than min_progress per action (mud) would recover every no_progress_actions.
+  best_way_left_ = std::max(best_way_left_, wayLeft(head, nullptr));
 }
 
 double Navigator::wayLeft(const HeadPose& head, double* off_plan) const
