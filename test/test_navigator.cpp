@@ -1,6 +1,6 @@
 // The navigator on hand-made scans: the local goal on the plan, no search while nothing changed, a search when a
 // wall appears or the head leaves the plan, the goal itself without a plan (counted), and a recovery towards
-// the roomier side after actions without progress (progress counted over searches).
+// the roomier side after actions without progress.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -161,30 +161,30 @@ TEST(Navigator, NoProgressForTenActionsTurnsAwayToTheRoomierSideForThreeThenSear
 }
 
 // A head 0.05 m an action along the plan (slower than min_progress, 0.1 m, as on mud) beside a wall whose far
-// end the scan keeps finding: the occupied cells change and the plan is searched at almost every action, but
-// the best way left is kept over the searches, so every second action is progress and no recovery starts.
-TEST(Navigator, ProgressSlowerThanMinProgressPerActionCountsOverSearches)
+// end the scan keeps finding: the occupied cells change and the plan is searched at every action, and each
+// search takes the best way left afresh, so no action is progress and the tenth starts a recovery. The rule
+// the navigation results were measured with (docs/navigation.md says why it stays).
+TEST(Navigator, WithASearchAtEveryActionProgressIsOneActionsAndSlowHeadsRecoverPeriodically)
 {
   Navigator nav = navigator();
   const RangeSensorConfig sensor;
   // The rays at bearings 30-150 deg end on the line y = 0.8 m, parallel to the heading; the others see nothing.
-  auto wallOnTheLeft = [&sensor]() {
-    std::vector<double> scan = emptyScan();
-    for (int i = 0; i < sensor.rays; ++i)
-    {
-      const double bearing = (-180.0 + 3.0 * i) * M_PI / 180.0;
-      if (bearing >= M_PI / 6 - 1e-9 && bearing <= 5 * M_PI / 6 + 1e-9)
-        scan[static_cast<std::size_t>(i)] = 0.8 / std::sin(bearing);
-    }
-    return scan;
-  };
-  nav.reset(HeadPose{ 0.0, 0.0, 0.0 }, wallOnTheLeft(), PlanePoint{ 2.5, 0.0 });
+  std::vector<double> wall_on_the_left = emptyScan();
+  for (int i = 0; i < sensor.rays; ++i)
+  {
+    const double bearing = (-180.0 + 3.0 * i) * M_PI / 180.0;
+    if (bearing >= M_PI / 6 - 1e-9 && bearing <= 5 * M_PI / 6 + 1e-9)
+      wall_on_the_left[static_cast<std::size_t>(i)] = 0.8 / std::sin(bearing);
+  }
+  nav.reset(HeadPose{ 0.0, 0.0, 0.0 }, wall_on_the_left, PlanePoint{ 2.5, 0.0 });
   ASSERT_TRUE(nav.plan().found());
-  for (int action = 1; action <= 20; ++action)
-    nav.update(HeadPose{ 0.05 * action, 0.0, 0.0 }, wallOnTheLeft());
-  EXPECT_GE(nav.counts().plans, 15);  // searched at most actions: the wall's front end moved into new cells
+  for (int action = 1; action <= 9; ++action)
+    nav.update(HeadPose{ 0.05 * action, 0.0, 0.0 }, wall_on_the_left);
+  EXPECT_EQ(nav.counts().plans, 10);  // the reset's and one an action: the wall's front end moved into new cells
   EXPECT_EQ(nav.counts().recoveries, 0);
-  EXPECT_FALSE(nav.recovering());
+  nav.update(HeadPose{ 0.5, 0.0, 0.0 }, wall_on_the_left);  // 0.5 m along, but never 0.1 m within a search
+  EXPECT_EQ(nav.counts().recoveries, 1);
+  EXPECT_TRUE(nav.recovering());
 }
 
 TEST(Navigator, TheSameScansPosesAndGoalGiveTheSameLocalGoals)

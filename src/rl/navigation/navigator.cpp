@@ -1,6 +1,5 @@
 #include "snake_ddqn/rl/navigation/navigator.h"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -18,7 +17,6 @@ void Navigator::reset(const HeadPose& head, const std::vector<double>& ranges, c
   counts_ = NavigationCounts();
   actions_without_progress_ = 0;
   recovery_left_ = 0;
-  best_way_left_ = -std::numeric_limits<double>::infinity();
   grid_.reset();
   grid_.update(head, ranges);
   search(head);
@@ -69,10 +67,11 @@ void Navigator::search(const HeadPose& head)
     for (std::size_t i = poses.size() - 1; i-- > 0;)
       remaining_[i] = remaining_[i + 1] + std::hypot(poses[i + 1].x - poses[i].x, poses[i + 1].y - poses[i].y);
   }
-  // A search keeps the best way left unless the new route is longer (a wall seen across the old one): the map
-  // changes at almost every action, and taking the best afresh at each search would count only one action's
-  // progress, so a snake slower than min_progress per action (mud) would recover every no_progress_actions.
-  best_way_left_ = std::max(best_way_left_, wayLeft(head, nullptr));
+  // The best is taken afresh at each search. The map changes at almost every action, and so is the plan
+  // searched: a snake slower than min_progress an action (mud) recovers every 13 actions. Keeping the best over
+  // searches was measured worse (docs/results/navigation): those periodic turns break the loops the local
+  // planners fall into where the way round needs a tight turn, and lead the baselines out of dead ends.
+  best_way_left_ = wayLeft(head, nullptr);
 }
 
 double Navigator::wayLeft(const HeadPose& head, double* off_plan) const

@@ -70,7 +70,7 @@ struct FollowingConfig
   /// far since the last search), besides whenever the map's occupied cells have changed [m].
   double replan_distance = 0.3;
   /// A recovery starts after this many actions in a row in which the way left to the goal along the plan did
-  /// not shrink below its best by min_progress (the best since the route last grew) [1].
+  /// not shrink below its best by min_progress [1].
   int no_progress_actions = 10;
   double min_progress = 0.1;  ///< [m]
   /// A recovery steers towards a point `lookahead` to the side of the head where the scan sees more room,

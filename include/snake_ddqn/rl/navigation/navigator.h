@@ -42,8 +42,8 @@ public:
   /// A recovery starts after no_progress_actions actions in a row in which the way left (along the route, the
   /// plan or else the grid path, from its pose nearest the head, then straight to the goal; without either the
   /// straight distance) did not go
-  /// below its best by min_progress (the best kept over searches, taken afresh only when a search finds a
-  /// longer route): for recovery_actions actions the local goal is a
+  /// below its best since the last search by min_progress (so, with a search at almost every action, one
+  /// action's progress must reach min_progress): for recovery_actions actions the local goal is a
   /// point `lookahead` to the side of the head whose half of the scan sees more room (the left on a tie).
   void update(const HeadPose& head, const std::vector<double>& ranges);
 
@@ -77,7 +77,7 @@ private:
   std::vector<double> remaining_;  ///< per pose of route(): the way from it to the goal [m]
   std::uint64_t planned_revision_ = 0;  ///< the grid's occupiedRevision() at the last search
   HeadPose searched_from_;              ///< the head at the last search
-  double best_way_left_ = 0.0;          ///< since the route last grew [m]
+  double best_way_left_ = 0.0;          ///< since the last search [m]
   int actions_without_progress_ = 0;
   int recovery_left_ = 0;               ///< actions of the running recovery still to come
   int recovery_side_ = 1;               ///< +1 left, -1 right
