@@ -4,6 +4,7 @@
 #include <std_msgs/Float64MultiArray.h>
 #include <trajectory_msgs/JointTrajectory.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -224,7 +225,7 @@ void ControllerNode::onPreempt()
     std::lock_guard<std::mutex> lock(mutex_);
     controller_->stop(ControllerState::STOPPED, "the goal was cancelled or preempted");
   }
-  tick(ros::Time::now());
+  tick(stopStamp());
 }
 
 void ControllerNode::onEmergencyStop(const std_msgs::Bool::ConstPtr& msg)
@@ -239,7 +240,7 @@ void ControllerNode::onEmergencyStop(const std_msgs::Bool::ConstPtr& msg)
     std::lock_guard<std::mutex> lock(mutex_);
     controller_->stop(ControllerState::STOPPED, "emergency stop");
   }
-  tick(ros::Time::now());
+  tick(stopStamp());
 }
 
 bool ControllerNode::onStop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response)
@@ -250,8 +251,16 @@ bool ControllerNode::onStop(std_srvs::Trigger::Request&, std_srvs::Trigger::Resp
     controller_->stop(ControllerState::STOPPED, "~stop");
   }
   response.message = response.success ? "stopped: the joint targets hold" : "no goal was active; the targets hold";
-  tick(ros::Time::now());
+  tick(stopStamp());
   return true;
+}
+
+ros::Time ControllerNode::stopStamp()
+{
+  // The sensor thread ticks at the joint states' stamps, which can be a physics step ahead of /clock: a stop
+  // stamped ros::Time::now() would look older than the last command, which was decided before it.
+  std::lock_guard<std::mutex> lock(mutex_);
+  return std::max(ros::Time::now(), last_tick_);
 }
 
 void ControllerNode::tick(const ros::Time& now)
@@ -264,6 +273,7 @@ void ControllerNode::tick(const ros::Time& now)
   std::optional<nav_msgs::Path> plan;
   {
     std::unique_lock<std::mutex> lock(mutex_);
+    last_tick_ = std::max(last_tick_, now);
     const double t = now.toSec();
     // A decision whose pose is on its way: wait for it (lockstep), so the gait switches at its phase. Once
     // per decision: a pose that did not come within pose_wait is late (latency, a drop), and in lockstep

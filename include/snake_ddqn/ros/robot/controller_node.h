@@ -65,6 +65,8 @@ private:
   /// One command period at `now`: waits up to ~pose_wait for a decision's pose, ticks, publishes the
   /// command (a hold once, when the state changes to one), reports the status and ends the action.
   void tick(const ros::Time& now);
+  /// What a stop (~stop, emergency_stop, a cancel) ticks at: now, or the last tick's time when that is later.
+  ros::Time stopStamp();
   /// Starts a goal given in `goal`'s frame; false (and `error`) when it cannot be transformed.
   bool startGoal(const geometry_msgs::PoseStamped& goal, std::string& error);
   void readTfPose();
@@ -80,6 +82,7 @@ private:
   std::unique_ptr<RobotController> controller_;
   std::unique_ptr<NavigationPublisher> navigation_;  ///< with the planner
   ControllerState last_state_ = ControllerState::IDLE;
+  ros::Time last_tick_;  ///< the latest time a tick ran at [s]
   int last_actions_ = -1;
   double waited_for_decision_ = -1.0;  ///< the stamp of the last decision waited for [s]
   double published_navigation_stamp_ = -1.0;  ///< the decision stamp of the last map and plan published [s]
