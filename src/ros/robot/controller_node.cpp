@@ -221,11 +221,7 @@ void ControllerNode::onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& ms
 
 void ControllerNode::onPreempt()
 {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    controller_->stop(ControllerState::STOPPED, "the goal was cancelled or preempted");
-  }
-  tick(stopStamp());
+  stopGoal("the goal was cancelled or preempted");
 }
 
 void ControllerNode::onEmergencyStop(const std_msgs::Bool::ConstPtr& msg)
@@ -236,31 +232,30 @@ void ControllerNode::onEmergencyStop(const std_msgs::Bool::ConstPtr& msg)
     return;
   }
   stop_latched_ = ros::Time::now();
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    controller_->stop(ControllerState::STOPPED, "emergency stop");
-  }
-  tick(stopStamp());
+  stopGoal("emergency stop");
 }
 
 bool ControllerNode::onStop(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response)
 {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    response.success = controller_->status().state == ControllerState::ACTIVE;
-    controller_->stop(ControllerState::STOPPED, "~stop");
-  }
+  response.success = stopGoal("~stop") == ControllerState::ACTIVE;
   response.message = response.success ? "stopped: the joint targets hold" : "no goal was active; the targets hold";
-  tick(stopStamp());
   return true;
 }
 
-ros::Time ControllerNode::stopStamp()
+ControllerState ControllerNode::stopGoal(const std::string& reason)
 {
-  // The sensor thread ticks at the joint states' stamps, which can be a physics step ahead of /clock: a stop
-  // stamped ros::Time::now() would look older than the last command, which was decided before it.
-  std::lock_guard<std::mutex> lock(mutex_);
-  return std::max(ros::Time::now(), last_tick_);
+  ControllerState before;
+  ros::Time stamp;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    before = controller_->status().state;
+    controller_->stop(ControllerState::STOPPED, reason);
+    // The sensor thread ticks at the joint states' stamps, which can be a physics step ahead of /clock: a stop
+    // ticked at ros::Time::now() would look older than the last command, which was decided before it.
+    stamp = std::max(ros::Time::now(), last_tick_);
+  }
+  tick(stamp);
+  return before;
 }
 
 void ControllerNode::tick(const ros::Time& now)

@@ -65,8 +65,9 @@ private:
   /// One command period at `now`: waits up to ~pose_wait for a decision's pose, ticks, publishes the
   /// command (a hold once, when the state changes to one), reports the status and ends the action.
   void tick(const ros::Time& now);
-  /// What a stop (~stop, emergency_stop, a cancel) ticks at: now, or the last tick's time when that is later.
-  ros::Time stopStamp();
+  /// Stops the goal (~stop, emergency_stop, a cancel) for `reason` and ticks at now, or at the last tick's time
+  /// when that is later; returns the state before the stop.
+  ControllerState stopGoal(const std::string& reason);
   /// Starts a goal given in `goal`'s frame; false (and `error`) when it cannot be transformed.
   bool startGoal(const geometry_msgs::PoseStamped& goal, std::string& error);
   void readTfPose();
