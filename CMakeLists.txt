@@ -537,6 +537,8 @@ if(CATKIN_ENABLE_TESTING)
   # The scripts' Python unit tests: the main job's progress line (test/test_progress.py), the tests' summary
   # (test/test_count_test_results.py), the camera-sensing table and its fault overrides (with snake_evaluate).
   snake_ddqn_add_program_test(test_python_checks snake_evaluate SNAKE_EVALUATE_EXECUTABLE)
+  # snake_evaluate's ensemble of several --checkpoint files, as a process.
+  snake_ddqn_add_program_test(test_snake_evaluate_cli snake_evaluate SNAKE_EVALUATE_EXECUTABLE)
   catkin_add_gtest(test_obstacle_table_script test/test_obstacle_table_script.cpp)
   target_link_libraries(test_obstacle_table_script GTest::gtest_main)
   target_compile_definitions(test_obstacle_table_script PRIVATE ${SNAKE_DDQN_TEST_DEFS})

@@ -259,6 +259,92 @@ TEST(PolicySensing, LoadsOnlyWithTheCameraAndDetectorItWasTrainedWith)
   EXPECT_NO_THROW(loadGreedyPolicy(old_dir.file("run/latest.pt"), env.encoder(), 3, cameraRecord(90, "colour")));
 }
 
+/// Two checkpoints of the tiny environment's task with different networks: seeds 3 and 4.
+std::vector<std::string> twoTrainings(const TempDir& dir, Environment& env)
+{
+  std::vector<std::string> files;
+  for (std::uint64_t seed : { 3, 4 })
+  {
+    TrainingConfig training = test::smallTraining(dir.file("run_" + std::to_string(seed)), 6);
+    training.seed = seed;
+    Trainer trainer(test::smallAgent(), training, env);
+    trainer.run();
+    files.push_back(training.output_dir + "/latest.pt");
+  }
+  return files;
+}
+
+// An ensemble's Q is the mean of its members' (hand-computed here from each member alone), and it acts on that
+// mean, on the table of the paper's task and on the general path alike; one member is that member.
+TEST(PolicyEnsemble, ActsOnTheMeanOfItsMembersQValues)
+{
+  TinyEnvironment bins;
+  TinyRowsEnvironment rows_env;
+  for (Environment* env : { static_cast<Environment*>(&bins), static_cast<Environment*>(&rows_env) })
+  {
+    TempDir dir("policy_ensemble");
+    const std::vector<std::string> files = twoTrainings(dir, *env);
+    const std::shared_ptr<const ObservationEncoder> encoder = env->encoder();
+    const bool rows = env == &rows_env;
+    const GreedyPolicy a = GreedyPolicy::load(files[0], encoder), b = GreedyPolicy::load(files[1], encoder);
+    const GreedyPolicy ensemble = GreedyPolicy::loadEnsemble(files, encoder);
+    const GreedyPolicy alone = GreedyPolicy::loadEnsemble({ files[1] }, encoder);
+    ASSERT_EQ(ensemble.furtherMembers().size(), 1u);
+    EXPECT_EQ(ensemble.info().path, files[0]);
+    EXPECT_EQ(ensemble.furtherMembers()[0].path, files[1]);
+    EXPECT_TRUE(alone.furtherMembers().empty());
+    int members_disagree = 0;
+    for (int bin = 0; bin < kStateBins; ++bin)
+    {
+      const Observation o = rows ? TinyRowsEnvironment::rows(Observation(bin)) : Observation(bin);
+      const std::vector<double> qa = a.qValues(o), qb = b.qValues(o), q = ensemble.qValues(o);
+      ASSERT_EQ(q.size(), 3u);
+      int best = 0;
+      for (int i = 0; i < 3; ++i)
+      {
+        EXPECT_DOUBLE_EQ(q[i], (qa[i] + qb[i]) / 2) << "bin " << bin << " action " << i;
+        if (q[i] > q[best])
+          best = i;
+      }
+      EXPECT_EQ(ensemble.act(o), best) << "bin " << bin;
+      EXPECT_EQ(alone.qValues(o), qb) << "bin " << bin;  // bit-exact
+      members_disagree += a.act(o) != b.act(o);
+    }
+    EXPECT_GT(members_disagree, 0) << "two seeds' networks should differ somewhere, or the test shows nothing";
+  }
+}
+
+// Every member must fit the task: another camera than the first member's, or than the task's, is refused
+// naming the member; an empty ensemble is a programming error.
+TEST(PolicyEnsemble, EveryMemberIsCheckedAndTheOneThatDoesNotFitIsNamed)
+{
+  TempDir dir("policy_ensemble_sensing");
+  SensedTinyEnvironment env(cameraRecord(100, "colour")), other(cameraRecord(90, "colour"));
+  const std::vector<std::string> files = twoTrainings(dir, env);
+  Trainer trainer(test::smallAgent(), test::smallTraining(dir.file("other"), 3), other);
+  trainer.run();
+  const std::string other_camera = dir.file("other/latest.pt");
+
+  EXPECT_NO_THROW(loadGreedyPolicy(files, env.encoder(), 3, cameraRecord(100, "colour")));
+  std::string error =
+      checkpointErrorOf([&] { GreedyPolicy::loadEnsemble({ files[0], other_camera, files[1] }, env.encoder()); });
+  EXPECT_TRUE(contains(error, other_camera + ": the policy was trained to see through another sensing")) << error;
+  EXPECT_TRUE(contains(error, "camera.horizontal_fov: 90 at training, 100 now")) << error;
+  error = checkpointErrorOf([&] { loadGreedyPolicy(files, env.encoder(), 3, cameraRecord(90, "colour")); });
+  EXPECT_TRUE(contains(error, files[0] + ": the policy was trained to see through another sensing")) << error;
+  error = checkpointErrorOf([&] { loadGreedyPolicy(files, env.encoder(), 4, cameraRecord(100, "colour")); });
+  EXPECT_TRUE(contains(error, files[0] + ": a network of 3 actions: expected 4")) << error;
+  EXPECT_THROW(GreedyPolicy::loadEnsemble({}, env.encoder()), std::invalid_argument);
+
+  TinyEnvironment unrecorded;  // a checkpoint written before the record loads as any run's, in an ensemble too
+  Trainer old(test::smallAgent(), test::smallTraining(dir.file("old"), 3), unrecorded);
+  old.run();
+  const std::string old_file = dir.file("old/latest.pt");
+  EXPECT_NO_THROW(loadGreedyPolicy({ old_file, files[0], files[1] }, env.encoder(), 3, cameraRecord(100, "colour")));
+  error = checkpointErrorOf([&] { GreedyPolicy::loadEnsemble({ old_file, files[0], other_camera }, env.encoder()); });
+  EXPECT_TRUE(contains(error, other_camera + ": the policy was trained to see through another sensing")) << error;
+}
+
 TEST_F(PolicyFileTest, AnExportNeedsATrainingCheckpointOfTheRunConfigsObservation)
 {
   PolicyExport e;

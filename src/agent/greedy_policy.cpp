@@ -11,23 +11,38 @@ namespace snake_ddqn
 {
 struct GreedyPolicy::Impl
 {
-  CheckpointInfo info;
+  CheckpointInfo info;                ///< the first member's
+  std::vector<CheckpointInfo> members;  ///< the further members' (an ensemble)
   std::shared_ptr<const ObservationEncoder> encoder;
   int actions = 0;
   int codes = 0;             ///< fast path: the encoder's row-replicated codes; 0 for the general path
   std::vector<double> q;     ///< fast path: [codes * actions]
   std::vector<int> greedy;   ///< fast path: [codes]
-  QNetwork net{ nullptr };   ///< general path
+  std::vector<QNetwork> nets;  ///< general path: one network per member
 
-  /// Q(s, .) of an observation on the general path.
+  /// Q(s, .) of an observation on the general path: the members' mean.
   std::vector<double> evaluate(const Observation& observation)
   {
     const std::vector<float> x = encoder->input(observation);
     torch::NoGradGuard no_grad;
     const torch::Tensor in =
         torch::from_blob(const_cast<float*>(x.data()), { 1, 1, encoder->rows(), encoder->columns() }, torch::kFloat32);
-    const torch::Tensor out = net->forward(in).to(torch::kFloat64).contiguous();
-    return std::vector<double>(out.data_ptr<double>(), out.data_ptr<double>() + actions);
+    return meanQ(in);
+  }
+  /// The members' mean Q of a batch of encoded inputs, [batch * actions]; members summed in order, so the
+  /// mean of one member is its own Q.
+  std::vector<double> meanQ(const torch::Tensor& in)
+  {
+    torch::Tensor sum;
+    for (QNetwork& net : nets)
+    {
+      torch::Tensor q = net->forward(in).to(torch::kFloat64);
+      sum = sum.defined() ? sum + q : q;
+    }
+    if (nets.size() > 1)
+      sum = sum / static_cast<double>(nets.size());
+    sum = sum.contiguous();
+    return std::vector<double>(sum.data_ptr<double>(), sum.data_ptr<double>() + sum.numel());
   }
   void check(const Observation& observation) const
   {
@@ -58,40 +73,64 @@ int argmax(const double* q, int actions)
 
 GreedyPolicy GreedyPolicy::load(const std::string& checkpoint_path, std::shared_ptr<const ObservationEncoder> encoder)
 {
+  return loadEnsemble({ checkpoint_path }, std::move(encoder));
+}
+
+GreedyPolicy GreedyPolicy::loadEnsemble(const std::vector<std::string>& checkpoint_paths,
+                                        std::shared_ptr<const ObservationEncoder> encoder)
+{
   if (!encoder)
     throw std::invalid_argument("GreedyPolicy::load: no observation encoder");
+  if (checkpoint_paths.empty())
+    throw std::invalid_argument("GreedyPolicy::loadEnsemble: no checkpoint");
   GreedyPolicy policy;
   Impl& p = *policy.impl_;
   p.encoder = std::move(encoder);
-  torch::serialize::InputArchive archive;
-  p.info = readCheckpointInfo(checkpoint_path, archive);
-  const NetworkShape& shape = p.info.shape;
-  if (shape.rows != p.encoder->rows() || shape.bins != p.encoder->columns())
-    throw CheckpointError(checkpoint_path + ": the checkpoint's network input is " + std::to_string(shape.rows) + "x" +
-                          std::to_string(shape.bins) + ": expected " + std::to_string(p.encoder->rows()) + "x" +
-                          std::to_string(p.encoder->columns()) + " (the encoded observation)");
-  checkObservation(checkpoint_path, p.info.observation, *p.encoder);
-  if (shape.flattenSize() < 1 || shape.actions < 1 || shape.hidden_units < 1)
-    throw CheckpointError(checkpoint_path + ": the checkpoint's network is invalid: " + shape.describe());
-
-  QNetwork net(shape);
-  torch::serialize::InputArchive online = checkpointSection(archive, "online", checkpoint_path);
-  loadParameters(*net, online, checkpoint_path);
-  net->eval();
-  p.actions = shape.actions;
+  std::string sensing;  ///< the first record among the members
+  for (const std::string& checkpoint_path : checkpoint_paths)
+  {
+    torch::serialize::InputArchive archive;
+    CheckpointInfo info = readCheckpointInfo(checkpoint_path, archive);
+    const NetworkShape& shape = info.shape;
+    if (shape.rows != p.encoder->rows() || shape.bins != p.encoder->columns())
+      throw CheckpointError(checkpoint_path + ": the checkpoint's network input is " + std::to_string(shape.rows) +
+                            "x" + std::to_string(shape.bins) + ": expected " + std::to_string(p.encoder->rows()) +
+                            "x" + std::to_string(p.encoder->columns()) + " (the encoded observation)");
+    checkObservation(checkpoint_path, info.observation, *p.encoder);
+    if (shape.flattenSize() < 1 || shape.actions < 1 || shape.hidden_units < 1)
+      throw CheckpointError(checkpoint_path + ": the checkpoint's network is invalid: " + shape.describe());
+    if (p.nets.empty())
+      p.info = info;
+    else
+    {
+      if (shape.actions != p.info.shape.actions)
+        throw CheckpointError(checkpoint_path + ": a network of " + std::to_string(shape.actions) + " actions: " +
+                              p.info.path + ", the ensemble's first member, has " +
+                              std::to_string(p.info.shape.actions));
+      p.members.push_back(info);
+    }
+    // A member without a sensing record predates it and loads as any run's (checkSensing); the others must
+    // agree with the first that has one.
+    if (sensing.empty())
+      sensing = info.sensing;
+    else if (!info.sensing.empty())
+      checkSensing(checkpoint_path, info.sensing, sensing);
+    QNetwork net(shape);
+    torch::serialize::InputArchive online = checkpointSection(archive, "online", checkpoint_path);
+    loadParameters(*net, online, checkpoint_path);
+    net->eval();
+    p.nets.push_back(net);
+  }
+  p.actions = p.info.shape.actions;
   p.codes = p.encoder->rowReplicatedCodes();
   if (p.codes == 0)
-  {
-    p.net = net;
     return policy;
-  }
 
-  torch::Tensor q;
   {
     torch::NoGradGuard no_grad;
-    q = net->forward(encodeEveryCode(*p.encoder)).to(torch::kFloat64).contiguous();
+    p.q = p.meanQ(encodeEveryCode(*p.encoder));
   }
-  p.q.assign(q.data_ptr<double>(), q.data_ptr<double>() + q.numel());
+  p.nets.clear();  // the fast path needs only the table
   p.greedy.resize(static_cast<std::size_t>(p.codes));
   for (int s = 0; s < p.codes; ++s)
     p.greedy[s] = argmax(&p.q[static_cast<std::size_t>(s) * p.actions], p.actions);
@@ -131,13 +170,28 @@ const CheckpointInfo& GreedyPolicy::info() const
   return impl_->info;
 }
 
+const std::vector<CheckpointInfo>& GreedyPolicy::furtherMembers() const
+{
+  return impl_->members;
+}
+
 GreedyPolicy loadGreedyPolicy(const std::string& checkpoint_path, std::shared_ptr<const ObservationEncoder> encoder,
                               int action_count, const std::string& sensing_record)
 {
-  GreedyPolicy policy = GreedyPolicy::load(checkpoint_path, std::move(encoder));
-  checkSensing(checkpoint_path, policy.info().sensing, sensing_record);
+  return loadGreedyPolicy(std::vector<std::string>{ checkpoint_path }, std::move(encoder), action_count,
+                          sensing_record);
+}
+
+GreedyPolicy loadGreedyPolicy(const std::vector<std::string>& checkpoint_paths,
+                              std::shared_ptr<const ObservationEncoder> encoder, int action_count,
+                              const std::string& sensing_record)
+{
+  GreedyPolicy policy = GreedyPolicy::loadEnsemble(checkpoint_paths, std::move(encoder));
+  checkSensing(policy.info().path, policy.info().sensing, sensing_record);
+  for (const CheckpointInfo& member : policy.furtherMembers())
+    checkSensing(member.path, member.sensing, sensing_record);
   if (policy.actionCount() != action_count)
-    throw CheckpointError(checkpoint_path + ": a network of " + std::to_string(policy.actionCount()) +
+    throw CheckpointError(policy.info().path + ": a network of " + std::to_string(policy.actionCount()) +
                           " actions: expected " + std::to_string(action_count) + " (one per gait)");
   return policy;
 }

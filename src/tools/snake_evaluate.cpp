@@ -30,7 +30,7 @@ struct Args
   std::string out;
   std::string stem;
   std::vector<std::string> policies;
-  std::string checkpoint;
+  std::vector<std::string> checkpoints;
   double heuristic_threshold_deg = snake_ddqn::HeuristicPolicy::kDefaultThresholdDeg;
   bool paths = false;
   snake_ddqn::EvaluationConfig evaluation;
@@ -40,7 +40,6 @@ Args parseArgs(int argc, char** argv)
 {
   Args args;
   args.run.config_dir = SNAKE_DDQN_CONFIG_DIR;
-  args.checkpoint = std::string(SNAKE_DDQN_MODELS_DIR) + "/best.pt";
   long long seed = static_cast<long long>(args.evaluation.seed);
   snake_ddqn::CommandLine cli(
       "snake_evaluate",
@@ -55,7 +54,9 @@ Args parseArgs(int argc, char** argv)
             "NAME")
       .text("--stem", args.stem, "file name stem of the CSVs (default: the terrain)", false, "NAME")
       .list("--policy", args.policies, "a policy to evaluate (repeatable)")
-      .text("--checkpoint", args.checkpoint, "the learned policy: a policy file or a training checkpoint (default models/best.pt)", false, "FILE")
+      .list("--checkpoint", args.checkpoints,
+            "the learned policy: a policy file or a training checkpoint (default models/best.pt); repeated, an "
+            "ensemble acting on the members' mean Q")
       .number("--heuristic-threshold-deg", args.heuristic_threshold_deg, 0.0, 180.0,
               "dead band of the heuristic and the avoider [deg]")
       .integer("--episodes", args.evaluation.episodes, 1, 1000000, "episodes per policy (default 50)")
@@ -74,6 +75,8 @@ Args parseArgs(int argc, char** argv)
     args.policies = { "checkpoint", "heuristic" };
   if (args.stem.empty())
     args.stem = args.run.terrain;
+  if (args.checkpoints.empty())
+    args.checkpoints = { std::string(SNAKE_DDQN_MODELS_DIR) + "/best.pt" };
   return args;
 }
 /// Records the episodes' head paths from the task's physics steps (every kEvery-th, and each episode's first).
@@ -168,7 +171,7 @@ int main(int argc, char** argv)
       {
         auto greedy =
             std::make_unique<GreedyPolicy>(
-            loadGreedyPolicy(args.checkpoint, task->encoder(), task->actionCount(), task->sensingRecord()));
+            loadGreedyPolicy(args.checkpoints, task->encoder(), task->actionCount(), task->sensingRecord()));
         const std::string warning = physicsMismatchWarning(greedy->info(), run);
         if (!warning.empty())
           std::cerr << "snake_evaluate: warning: " << warning << std::endl;

@@ -14,7 +14,8 @@
 
 namespace snake_ddqn
 {
-/// argmax_a Q(s, a) of the online network of a policy file (models/*.pt) or a training checkpoint. With a
+/// argmax_a Q(s, a) of the online network of a policy file (models/*.pt) or a training checkpoint, or of the
+/// mean Q of an ensemble of such networks (loadEnsemble: several trainings' policies voting by mean Q). With a
 /// row-replicated encoder (the paper's task: 121 beta bins) load() evaluates the network once for every code
 /// and act() is a table lookup (no torch, thread-safe); otherwise act() encodes the observation and evaluates
 /// the network.
@@ -27,6 +28,11 @@ public:
   /// encoder's rows x columns.
   static GreedyPolicy load(const std::string& checkpoint_path,
                            std::shared_ptr<const ObservationEncoder> encoder = betaBinEncoder());
+  /// An ensemble: Q(s, a) is the mean of the members' online networks (loaded and checked as load() does),
+  /// summed in the order given; one member is load(). Also throws CheckpointError naming the member when its
+  /// number of actions or its sensing record differs from the first member's.
+  static GreedyPolicy loadEnsemble(const std::vector<std::string>& checkpoint_paths,
+                                   std::shared_ptr<const ObservationEncoder> encoder);
 
   GreedyPolicy(GreedyPolicy&&) noexcept;
   GreedyPolicy& operator=(GreedyPolicy&&) noexcept;
@@ -44,7 +50,10 @@ public:
   std::string name() const override { return "checkpoint"; }
   const ObservationEncoder& encoder() const;
   int actionCount() const;
+  /// The first member's checkpoint (the only one unless an ensemble).
   const CheckpointInfo& info() const;
+  /// An ensemble's members after the first, in order; empty for one network.
+  const std::vector<CheckpointInfo>& furtherMembers() const;
 
 private:
   GreedyPolicy();
@@ -58,6 +67,10 @@ private:
 /// (checkSensing).
 GreedyPolicy loadGreedyPolicy(const std::string& checkpoint_path, std::shared_ptr<const ObservationEncoder> encoder,
                               int action_count, const std::string& sensing_record);
+/// loadGreedyPolicy of an ensemble (GreedyPolicy::loadEnsemble); every member must pass the same checks.
+GreedyPolicy loadGreedyPolicy(const std::vector<std::string>& checkpoint_paths,
+                              std::shared_ptr<const ObservationEncoder> encoder, int action_count,
+                              const std::string& sensing_record);
 
 }  // namespace snake_ddqn
 
