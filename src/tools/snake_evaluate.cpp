@@ -172,9 +172,14 @@ int main(int argc, char** argv)
         auto greedy =
             std::make_unique<GreedyPolicy>(
             loadGreedyPolicy(args.checkpoints, task->encoder(), task->actionCount(), task->sensingRecord()));
-        const std::string warning = physicsMismatchWarning(greedy->info(), run);
-        if (!warning.empty())
-          std::cerr << "snake_evaluate: warning: " << warning << std::endl;
+        std::vector<CheckpointInfo> members = greedy->furtherMembers();
+        members.insert(members.begin(), greedy->info());
+        for (const CheckpointInfo& member : members)
+        {
+          const std::string warning = physicsMismatchWarning(member, run);
+          if (!warning.empty())
+            std::cerr << "snake_evaluate: warning: " << warning << std::endl;
+        }
         policies.push_back(std::move(greedy));
       }
       else
