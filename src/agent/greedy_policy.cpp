@@ -86,7 +86,7 @@ GreedyPolicy GreedyPolicy::loadEnsemble(const std::vector<std::string>& checkpoi
   GreedyPolicy policy;
   Impl& p = *policy.impl_;
   p.encoder = std::move(encoder);
-  std::string sensing;  ///< the first record among the members
+  std::string sensing;  // the first sensing record among the members
   for (const std::string& checkpoint_path : checkpoint_paths)
   {
     torch::serialize::InputArchive archive;
