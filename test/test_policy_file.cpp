@@ -289,10 +289,11 @@ TEST(PolicyEnsemble, ActsOnTheMeanOfItsMembersQValues)
     const GreedyPolicy a = GreedyPolicy::load(files[0], encoder), b = GreedyPolicy::load(files[1], encoder);
     const GreedyPolicy ensemble = GreedyPolicy::loadEnsemble(files, encoder);
     const GreedyPolicy alone = GreedyPolicy::loadEnsemble({ files[1] }, encoder);
-    ASSERT_EQ(ensemble.furtherMembers().size(), 1u);
+    ASSERT_EQ(ensemble.members().size(), 2u);
     EXPECT_EQ(ensemble.info().path, files[0]);
-    EXPECT_EQ(ensemble.furtherMembers()[0].path, files[1]);
-    EXPECT_TRUE(alone.furtherMembers().empty());
+    EXPECT_EQ(ensemble.members()[0].path, files[0]);
+    EXPECT_EQ(ensemble.members()[1].path, files[1]);
+    EXPECT_EQ(alone.members().size(), 1u);
     int members_disagree = 0;
     for (int bin = 0; bin < kStateBins; ++bin)
     {

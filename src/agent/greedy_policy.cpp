@@ -11,8 +11,7 @@ namespace snake_ddqn
 {
 struct GreedyPolicy::Impl
 {
-  CheckpointInfo info;                ///< the first member's
-  std::vector<CheckpointInfo> members;  ///< the further members' (an ensemble)
+  std::vector<CheckpointInfo> members;  ///< every member's, in order (one unless an ensemble)
   std::shared_ptr<const ObservationEncoder> encoder;
   int actions = 0;
   int codes = 0;             ///< fast path: the encoder's row-replicated codes; 0 for the general path
@@ -39,9 +38,7 @@ struct GreedyPolicy::Impl
       torch::Tensor q = net->forward(in).to(torch::kFloat64);
       sum = sum.defined() ? sum + q : q;
     }
-    if (nets.size() > 1)
-      sum = sum / static_cast<double>(nets.size());
-    sum = sum.contiguous();
+    sum = (sum / static_cast<double>(nets.size())).contiguous();  // x / 1.0 is x: one member is its own Q
     return std::vector<double>(sum.data_ptr<double>(), sum.data_ptr<double>() + sum.numel());
   }
   void check(const Observation& observation) const
@@ -99,16 +96,10 @@ GreedyPolicy GreedyPolicy::loadEnsemble(const std::vector<std::string>& checkpoi
     checkObservation(checkpoint_path, info.observation, *p.encoder);
     if (shape.flattenSize() < 1 || shape.actions < 1 || shape.hidden_units < 1)
       throw CheckpointError(checkpoint_path + ": the checkpoint's network is invalid: " + shape.describe());
-    if (p.nets.empty())
-      p.info = info;
-    else
-    {
-      if (shape.actions != p.info.shape.actions)
-        throw CheckpointError(checkpoint_path + ": a network of " + std::to_string(shape.actions) + " actions: " +
-                              p.info.path + ", the ensemble's first member, has " +
-                              std::to_string(p.info.shape.actions));
-      p.members.push_back(info);
-    }
+    if (!p.members.empty() && shape.actions != p.members.front().shape.actions)
+      throw CheckpointError(checkpoint_path + ": a network of " + std::to_string(shape.actions) + " actions: " +
+                            p.members.front().path + ", the ensemble's first member, has " +
+                            std::to_string(p.members.front().shape.actions));
     // A member without a sensing record predates it and loads as any run's (checkSensing); the others must
     // agree with the first that has one.
     if (sensing.empty())
@@ -120,8 +111,9 @@ GreedyPolicy GreedyPolicy::loadEnsemble(const std::vector<std::string>& checkpoi
     loadParameters(*net, online, checkpoint_path);
     net->eval();
     p.nets.push_back(net);
+    p.members.push_back(std::move(info));
   }
-  p.actions = p.info.shape.actions;
+  p.actions = p.members.front().shape.actions;
   p.codes = p.encoder->rowReplicatedCodes();
   if (p.codes == 0)
     return policy;
@@ -167,10 +159,10 @@ int GreedyPolicy::actionCount() const
 
 const CheckpointInfo& GreedyPolicy::info() const
 {
-  return impl_->info;
+  return impl_->members.front();
 }
 
-const std::vector<CheckpointInfo>& GreedyPolicy::furtherMembers() const
+const std::vector<CheckpointInfo>& GreedyPolicy::members() const
 {
   return impl_->members;
 }
@@ -187,8 +179,7 @@ GreedyPolicy loadGreedyPolicy(const std::vector<std::string>& checkpoint_paths,
                               const std::string& sensing_record)
 {
   GreedyPolicy policy = GreedyPolicy::loadEnsemble(checkpoint_paths, std::move(encoder));
-  checkSensing(policy.info().path, policy.info().sensing, sensing_record);
-  for (const CheckpointInfo& member : policy.furtherMembers())
+  for (const CheckpointInfo& member : policy.members())
     checkSensing(member.path, member.sensing, sensing_record);
   if (policy.actionCount() != action_count)
     throw CheckpointError(policy.info().path + ": a network of " + std::to_string(policy.actionCount()) +

@@ -172,9 +172,7 @@ int main(int argc, char** argv)
         auto greedy =
             std::make_unique<GreedyPolicy>(
             loadGreedyPolicy(args.checkpoints, task->encoder(), task->actionCount(), task->sensingRecord()));
-        std::vector<CheckpointInfo> members = greedy->furtherMembers();
-        members.insert(members.begin(), greedy->info());
-        for (const CheckpointInfo& member : members)
+        for (const CheckpointInfo& member : greedy->members())
         {
           const std::string warning = physicsMismatchWarning(member, run);
           if (!warning.empty())

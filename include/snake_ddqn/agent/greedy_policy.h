@@ -52,8 +52,8 @@ public:
   int actionCount() const;
   /// The first member's checkpoint (the only one unless an ensemble).
   const CheckpointInfo& info() const;
-  /// An ensemble's members after the first, in order; empty for one network.
-  const std::vector<CheckpointInfo>& furtherMembers() const;
+  /// Every member's checkpoint, in the order given (one unless an ensemble; the first is info()).
+  const std::vector<CheckpointInfo>& members() const;
 
 private:
   GreedyPolicy();
