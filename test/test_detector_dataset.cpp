@@ -3,6 +3,7 @@
 // give errors naming the file, the line, the column and what was expected.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -149,6 +150,83 @@ TEST(DetectorScenes, LabelsOfHandPlacedScenes)
   EXPECT_EQ(label.goal_pixels, 0);
 }
 
+// Plant-sized (the plant: radius 0.06 m, 0.3 m tall): height 0.2-0.4 m and width across the line of sight
+// 0.06-0.18 m. A box 0.2 m long and 0.1 m wide 2 m straight ahead shows its 0.1 m side when its length points at
+// the camera (yaw 0) and its 0.2 m side turned by 90 deg.
+TEST(DetectorScenes, PlantSizedByHand)
+{
+  const PlantConfig plant;
+  Distractor post;
+  post.shape = DistractorShape::CYLINDER;
+  post.x = kCameraX + 2.0;
+  post.radius = 0.06;
+  post.height = 0.3;
+  EXPECT_TRUE(isPlantSized(post, plant, kCameraX));
+  post.radius = 0.02;  // 0.04 m wide: thinner than half the plant
+  EXPECT_FALSE(isPlantSized(post, plant, kCameraX));
+  post.radius = 0.1;  // a barrel 0.2 m wide
+  EXPECT_FALSE(isPlantSized(post, plant, kCameraX));
+  post.radius = 0.06;
+  post.height = 0.15;
+  EXPECT_FALSE(isPlantSized(post, plant, kCameraX));
+  Distractor sphere = post;
+  sphere.shape = DistractorShape::SPHERE;
+  EXPECT_FALSE(isPlantSized(sphere, plant, kCameraX));
+  Distractor box = post;
+  box.shape = DistractorShape::BOX;
+  box.length = 0.2;
+  box.width = 0.1;
+  box.height = 0.3;
+  box.yaw = 0.0;
+  EXPECT_TRUE(isPlantSized(box, plant, kCameraX));
+  box.yaw = M_PI / 2;
+  EXPECT_FALSE(isPlantSized(box, plant, kCameraX));
+  box.x = kCameraX;  // 2 m to the left: now the length lies across the line of sight at yaw 0
+  box.y = 2.0;
+  box.yaw = 0.0;
+  EXPECT_FALSE(isPlantSized(box, plant, kCameraX));
+}
+
+// plant_sized_green_pixels counts the pixels of the scene's plant-sized green distractors in view: a post alone
+// 2 m ahead is every distractor pixel of the frame; a sphere beside it adds none; hidden behind a box, none.
+TEST(DetectorScenes, PlantSizedGreenPixels)
+{
+  auto world = worldAtOrigin();
+  const CameraConfig camera = cameraOn();
+  DetectorScene scene;
+  Distractor post;
+  post.shape = DistractorShape::CYLINDER;
+  post.x = kCameraX + 2.0;
+  post.radius = 0.06;
+  post.height = 0.3;
+  scene.appearance.distractors = { post };
+  scene.plant_sized_green = { 0 };
+  std::mt19937_64 rng(1);
+  CameraFrame frame;
+  DetectorLabel label = renderDetectorScene(*world, camera, scene, rng, frame);
+  const int post_pixels = static_cast<int>(std::count(frame.labels.begin(), frame.labels.end(), kLabelDistractor));
+  EXPECT_GT(post_pixels, 20);
+  EXPECT_EQ(label.plant_sized_green_pixels, post_pixels);
+
+  Distractor sphere;
+  sphere.shape = DistractorShape::SPHERE;
+  sphere.x = kCameraX + 2.0;
+  sphere.y = 0.6;
+  sphere.radius = 0.15;
+  scene.appearance.distractors.push_back(sphere);
+  label = renderDetectorScene(*world, camera, scene, rng, frame);
+  EXPECT_GT(std::count(frame.labels.begin(), frame.labels.end(), kLabelDistractor), post_pixels);
+  EXPECT_EQ(label.plant_sized_green_pixels, post_pixels);
+
+  scene.obstacles = { test::boxOfHeight(kCameraX + 1.0, 0.0, 0.1, 0.6, 0.6) };
+  label = renderDetectorScene(*world, camera, scene, rng, frame);
+  EXPECT_EQ(label.plant_sized_green_pixels, 0);
+  scene.plant_sized_green.clear();  // none listed: none counted, and none rendered again
+  scene.obstacles.clear();
+  label = renderDetectorScene(*world, camera, scene, rng, frame);
+  EXPECT_EQ(label.plant_sized_green_pixels, 0);
+}
+
 // The same seed gives the same scenes; the two splits never share a ground pattern, a light range or a distractor
 // kind (train: cubes, spheres, posts; held out: barrels, slabs).
 TEST(DetectorScenes, SeededAndSplitsDisjoint)
@@ -180,6 +258,12 @@ TEST(DetectorScenes, SeededAndSplitsDisjoint)
         EXPECT_GE(std::min(d.length, d.width), 0.08 * 0.8);  // cubes, never slabs
       }
     }
+    for (const DetectorScene* scene : { &train, &held })
+      for (std::size_t k : scene->plant_sized_green)
+      {
+        ASSERT_LT(k, scene->appearance.distractors.size());
+        EXPECT_TRUE(isPlantSized(scene->appearance.distractors[k], camera.plant, kCameraX));
+      }
     for (const Distractor& d : held.appearance.distractors)
     {
       EXPECT_NE(d.shape, DistractorShape::SPHERE);  // barrels and slabs only
@@ -223,6 +307,7 @@ TEST(DetectorDataset, RoundTrip)
   label.green_distractors = 2;
   label.obstacles = 1;
   label.noise_sigma = 3.5;
+  label.plant_sized_green_pixels = 17;
   appendDetectorSample(dir, label, frame);
   const DetectorDataset read = readDetectorDataset(dir);
   EXPECT_EQ(read.camera.width, 16);
@@ -244,6 +329,7 @@ TEST(DetectorDataset, RoundTrip)
   EXPECT_EQ(r.green_distractors, 2);
   EXPECT_EQ(r.obstacles, 1);
   EXPECT_DOUBLE_EQ(r.noise_sigma, 3.5);
+  EXPECT_EQ(r.plant_sized_green_pixels, 17);
   const CameraFrame back = readDetectorFrame(read, r);
   EXPECT_EQ(back.rgb, frame.rgb);
   for (std::size_t i = 0; i < frame.depth.size(); ++i)
@@ -275,8 +361,85 @@ TEST(DetectorDataset, MinimalLabFile)
   EXPECT_FALSE(read.labels[0].visible);
   EXPECT_TRUE(std::isnan(read.labels[0].range));
   EXPECT_EQ(read.labels[0].goal_pixels, -1);
+  EXPECT_EQ(read.labels[0].plant_sized_green_pixels, -1);
   const CameraFrame frame = readDetectorFrame(read, read.labels[0]);
   EXPECT_EQ(frame.depth[0], std::numeric_limits<float>::infinity());
+  fs::remove_all(dir);
+}
+
+/// Sees the goal at columns 2-3 when the frame's first pixel is bright red, else nothing.
+class RedCornerDetector : public GoalDetector
+{
+public:
+  GoalDetection detect(const CameraFrame& frame, const CameraConfig&) const override
+  {
+    GoalDetection d;
+    d.visible = frame.rgb[0] >= 128;
+    d.box = PixelBox{ 2, 3, 0, 1 };
+    d.confidence = 1.0;
+    return d;
+  }
+  YAML::Node describe() const override { return YAML::Node(); }
+};
+
+// Four frames without the goal (a plant-sized green distractor in view and detected; none in view, not detected;
+// unknown, detected; 2 px of one, fewer than in view, detected) and two with it (detected on the goal at columns
+// 1-4; detected beside it at 6-7): the false-detection rows and each frame's outcome, by hand.
+TEST(DetectorAccuracy, FalseDetectionsByPlantSizedDistractors)
+{
+  const std::string dir = scratch("accuracy");
+  CameraConfig camera = cameraOn();
+  camera.width = 8;
+  camera.height = 8;
+  createDetectorDataset(dir, camera);
+  struct Row
+  {
+    bool red;
+    bool visible;
+    int column_min, column_max;
+    int plant_sized_green_pixels;
+  };
+  const Row rows[] = { { true, false, 0, -1, 10 }, { false, false, 0, -1, 0 }, { true, false, 0, -1, -1 },
+                       { true, false, 0, -1, 2 },  { true, true, 1, 4, 0 },     { true, true, 6, 7, 0 } };
+  int n = 0;
+  for (const Row& row : rows)
+  {
+    CameraFrame frame;
+    frame.width = frame.height = 8;
+    frame.rgb.assign(8 * 8 * 3, 0);
+    frame.rgb[0] = row.red ? 200 : 0;
+    frame.depth.assign(8 * 8, 1.0f);
+    DetectorLabel label;
+    label.image = "f" + std::to_string(n++) + ".ppm";
+    label.visible = row.visible;
+    label.box = row.visible ? PixelBox{ row.column_min, row.column_max, 0, 7 } : PixelBox{};
+    label.goal_pixels = row.visible ? 8 : 0;
+    label.bearing = 0.0;
+    label.range = 1.0;
+    label.occlusion = 0.0;
+    label.at_edge = 0;
+    label.green_distractors = row.plant_sized_green_pixels != 0 ? 1 : 0;
+    label.plant_sized_green_pixels = row.plant_sized_green_pixels;
+    appendDetectorSample(dir, label, frame);
+  }
+  const DetectorDataset dataset = readDetectorDataset(dir);
+  const DetectorAccuracy accuracy = measureDetector(RedCornerDetector(), dataset);
+  ASSERT_EQ(accuracy.false_positives.size(), 4u);
+  EXPECT_EQ(accuracy.false_positives[0].frames, 4);  // every frame without the goal
+  EXPECT_EQ(accuracy.false_positives[0].detections, 3);
+  EXPECT_EQ(accuracy.false_positives[1].frames, 3);  // green distractors: the first, third and fourth
+  EXPECT_EQ(accuracy.false_positives[1].detections, 3);
+  EXPECT_EQ(accuracy.false_positives[2].frames, 1);  // a plant-sized one in view
+  EXPECT_EQ(accuracy.false_positives[2].detections, 1);
+  EXPECT_EQ(accuracy.false_positives[3].frames, 2);  // known and under 4 px: the second and the fourth
+  EXPECT_EQ(accuracy.false_positives[3].detections, 1);
+  ASSERT_EQ(accuracy.frames.size(), 6u);
+  const char* outcomes[] = { "false", "none", "false", "false", "on_goal", "elsewhere" };
+  for (std::size_t i = 0; i < 6; ++i)
+    EXPECT_EQ(accuracy.frames[i].outcome, outcomes[i]) << i;
+  const std::string csv = frameOutcomesCsv(accuracy, dataset);
+  EXPECT_NE(csv.find("f0.ppm,0,0,1.000,1,10,false,1.000,2,3,0,1,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("f1.ppm,0,0,1.000,0,0,none,,,,,,,\n"), std::string::npos) << csv;
   fs::remove_all(dir);
 }
 

@@ -1,7 +1,8 @@
 // The accuracy of a goal detector on a labelled data set (detector_accuracy.h): the classical colour detector
 // or the learned one, as markdown tables on stdout and, with --out, in a file.
 //
-//   snake_detector_report --data DIR --detector colour|learned [--weights FILE] [--out FILE]
+//   snake_detector_report --data DIR --detector colour|learned [--weights FILE] [--out FILE] [--frames FILE]
+// --frames FILE: every counted frame's outcome as CSV (frameOutcomesCsv), to look at what the detector gets wrong.
 // Exit status: 0 done, 2 bad arguments, data set or weights, 1 any other error.
 #include <cstdio>
 #include <fstream>
@@ -24,12 +25,20 @@ std::string fixedText(double value)
   std::snprintf(text, sizeof(text), "%.2f", value);
   return text;
 }
+
+void writeText(const std::string& path, const std::string& text)
+{
+  std::ofstream file(path);
+  file << text;
+  if (!file)
+    throw std::runtime_error(path + ": cannot write");
+}
 }  // namespace
 
 int main(int argc, char** argv)
 {
   using namespace snake_ddqn;
-  std::string data, detector_name, weights, out;
+  std::string data, detector_name, weights, out, frames_out;
   double threshold = 0.0;
   CommandLine cli("snake_detector_report",
                   "  Exit status: 0 done, 2 bad arguments, data set or weights, 1 any other error");
@@ -37,6 +46,7 @@ int main(int argc, char** argv)
       .choice("--detector", detector_name, { "colour", "learned" }, "which detector", true)
       .text("--weights", weights, "the learned detector's weights (needed for --detector learned)", false, "FILE")
       .text("--out", out, "also write the tables to this file", false, "FILE")
+      .text("--frames", frames_out, "write every frame's outcome to this CSV file", false, "FILE")
       .number("--threshold", threshold, 0.0, 1.0, "the learned detector's least probability (else the weights')");
   cli.parse(argc, argv);
   if (detector_name == "learned" && weights.empty())
@@ -69,15 +79,13 @@ int main(int argc, char** argv)
         detector_name == "colour" ? std::string("Colour detector")
                                   : "Learned detector (" + weights + ", threshold " + fixedText(threshold) + ")";
     const std::string title = name + " on " + data + " (" + std::to_string(dataset.labels.size()) + " frames)";
-    const std::string tables = accuracyMarkdown(title, measureDetector(*detector, dataset));
+    const DetectorAccuracy accuracy = measureDetector(*detector, dataset);
+    const std::string tables = accuracyMarkdown(title, accuracy);
     std::cout << tables;
     if (!out.empty())
-    {
-      std::ofstream file(out);
-      file << tables;
-      if (!file)
-        throw std::runtime_error(out + ": cannot write");
-    }
+      writeText(out, tables);
+    if (!frames_out.empty())
+      writeText(frames_out, frameOutcomesCsv(accuracy, dataset));
     return kExitSuccess;
   }
   catch (const std::exception& e)

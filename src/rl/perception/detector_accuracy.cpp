@@ -15,13 +15,18 @@ namespace
 {
 constexpr double kNoisySigma = 5.0;  // noise sigma from which a frame counts as noisy [0, 255 units]
 
+bool onGoal(const DetectorLabel& label, const GoalDetection& d)
+{
+  const double centre = 0.5 * (d.box.column_min + d.box.column_max);
+  return centre >= label.box.column_min - kOnGoalMarginPixels && centre <= label.box.column_max + kOnGoalMarginPixels;
+}
+
 void add(DetectionRow& row, const DetectorLabel& label, const GoalDetection& d)
 {
   ++row.frames;
   if (!d.visible)
     return;
-  const double centre = 0.5 * (d.box.column_min + d.box.column_max);
-  if (centre < label.box.column_min - kOnGoalMarginPixels || centre > label.box.column_max + kOnGoalMarginPixels)
+  if (!onGoal(label, d))
   {
     ++row.elsewhere;
     return;
@@ -72,14 +77,17 @@ DetectorAccuracy measureDetector(const GoalDetector& detector, const DetectorDat
     out.by_distance.push_back(row);
   }
   for (const char* name : { "clear", "occluded 5-50%", "occluded 50-100%", "at the image's edge",
-                            "noise sigma >= 5", "green distractor in the scene" })
+                            "noise sigma >= 5", "green distractor in the scene",
+                            "plant-sized green distractor in view" })
   {
     DetectionRow row;
     row.name = name;
     out.by_condition.push_back(row);
   }
   out.false_positives = { FalsePositiveRow{ "all frames without the goal", 0, 0 },
-                          FalsePositiveRow{ "of which with green distractors", 0, 0 } };
+                          FalsePositiveRow{ "of which with green distractors", 0, 0 },
+                          FalsePositiveRow{ "of which a plant-sized green distractor in view", 0, 0 },
+                          FalsePositiveRow{ "of which none in view (where known)", 0, 0 } };
   double seconds = 0.0;
   int timed = 0;
   for (std::size_t i = 0; i < dataset.labels.size(); ++i)
@@ -98,15 +106,22 @@ DetectorAccuracy measureDetector(const GoalDetector& detector, const DetectorDat
     const GoalDetection d = detector.detect(frame, dataset.camera);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++timed;
+    out.frames.push_back(FrameOutcome{ i, d,
+                                       absent ? (d.visible ? "false" : "none")
+                                              : (!d.visible ? "missed" : onGoal(label, d) ? "on_goal" : "elsewhere") });
     if (absent)
     {
-      ++out.false_positives[0].frames;
-      out.false_positives[0].detections += d.visible ? 1 : 0;
+      auto count = [&](FalsePositiveRow& row) {
+        ++row.frames;
+        row.detections += d.visible ? 1 : 0;
+      };
+      count(out.false_positives[0]);
       if (label.green_distractors > 0)
-      {
-        ++out.false_positives[1].frames;
-        out.false_positives[1].detections += d.visible ? 1 : 0;
-      }
+        count(out.false_positives[1]);
+      if (label.plant_sized_green_pixels >= kGoalInViewPixels)
+        count(out.false_positives[2]);
+      else if (label.plant_sized_green_pixels >= 0)
+        count(out.false_positives[3]);
       continue;
     }
     const bool clear = label.occlusion < kClearOcclusion && label.at_edge == 0;
@@ -124,6 +139,8 @@ DetectorAccuracy measureDetector(const GoalDetector& detector, const DetectorDat
       add(out.by_condition[4], label, d);
     if (label.green_distractors > 0)
       add(out.by_condition[5], label, d);
+    if (label.plant_sized_green_pixels >= kGoalInViewPixels)
+      add(out.by_condition[6], label, d);
   }
   out.seconds_per_frame = timed > 0 ? seconds / timed : 0.0;
   return out;
@@ -149,6 +166,27 @@ std::string accuracyMarkdown(const std::string& title, const DetectorAccuracy& a
   for (const FalsePositiveRow& r : accuracy.false_positives)
     out << "| " << r.name << " | " << r.frames << " | " << percent(r.detections, r.frames) << " |\n";
   out << "\nMean detection time: " << fixed(accuracy.seconds_per_frame * 1e3, 2) << " ms a frame.\n";
+  return out.str();
+}
+
+std::string frameOutcomesCsv(const DetectorAccuracy& accuracy, const DetectorDataset& dataset)
+{
+  std::ostringstream out;
+  out << "image,visible,goal_pixels,range_m,green_distractors,plant_sized_green_pixels,outcome,confidence,column_min,column_max,row_min,"
+         "row_max,detected_bearing_deg,detected_range_m\n";
+  for (const FrameOutcome& f : accuracy.frames)
+  {
+    const DetectorLabel& label = dataset.labels.at(f.label);
+    const GoalDetection& d = f.detection;
+    out << label.image << ',' << (label.visible ? 1 : 0) << ',' << label.goal_pixels << ',' << fixed(label.range, 3)
+        << ',' << label.green_distractors << ',' << label.plant_sized_green_pixels << ',' << f.outcome << ',';
+    if (d.visible)
+      out << fixed(d.confidence, 3) << ',' << d.box.column_min << ',' << d.box.column_max << ',' << d.box.row_min
+          << ',' << d.box.row_max << ',' << fixed(d.bearing / kRadiansPerDegree, 2) << ',' << fixed(d.range, 3);
+    else
+      out << ",,,,,,";
+    out << "\n";
+  }
   return out.str();
 }
 

@@ -30,7 +30,8 @@ const std::vector<std::string>& requiredColumns()
 const std::vector<std::string>& optionalColumns()
 {
   static const std::vector<std::string> names = { "bearing_deg", "range_m",           "occlusion", "at_edge",
-                                                  "goal_pixels", "green_distractors", "obstacles", "noise_sigma" };
+                                                  "goal_pixels", "green_distractors", "obstacles", "noise_sigma",
+                                                  "plant_sized_green_pixels" };
   return names;
 }
 
@@ -235,7 +236,7 @@ void appendDetectorSample(const std::string& directory, const DetectorLabel& lab
       << label.box.column_max << ',' << label.box.row_min << ',' << label.box.row_max << ','
       << number(label.bearing / kRadiansPerDegree) << ',' << number(label.range) << ',' << number(label.occlusion) << ','
       << label.at_edge << ',' << label.goal_pixels << ',' << label.green_distractors << ',' << label.obstacles << ','
-      << number(label.noise_sigma) << '\n';
+      << number(label.noise_sigma) << ',' << label.plant_sized_green_pixels << '\n';
   if (!out)
     throw std::runtime_error(directory + "/labels.csv: cannot append");
 }
@@ -317,6 +318,8 @@ DetectorDataset readDetectorDataset(const std::string& directory)
     label.green_distractors = parseInt(cell("green_distractors"), where("green_distractors"), -1);
     label.obstacles = parseInt(cell("obstacles"), where("obstacles"), -1);
     label.noise_sigma = parseDouble(cell("noise_sigma"), where("noise_sigma"));
+    label.plant_sized_green_pixels =
+        parseInt(cell("plant_sized_green_pixels"), where("plant_sized_green_pixels"), -1);
     dataset.labels.push_back(label);
   }
   return dataset;

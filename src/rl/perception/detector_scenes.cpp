@@ -132,6 +132,24 @@ int countLabel(const CameraFrame& frame, std::uint16_t label)
 }
 }  // namespace
 
+bool isPlantSized(const Distractor& d, const PlantConfig& plant, double camera_x)
+{
+  double width = 0.0;
+  if (d.shape == DistractorShape::SPHERE)
+    return false;
+  if (d.shape == DistractorShape::CYLINDER)
+    width = 2.0 * d.radius;
+  else
+  {
+    // A box's extent across the line of sight: its two sides' projections.
+    const double across = d.yaw - std::atan2(d.y, d.x - camera_x);
+    width = d.length * std::abs(std::sin(across)) + d.width * std::abs(std::cos(across));
+  }
+  const double diameter = 2.0 * plant.radius;
+  return d.height >= plant.height * 2.0 / 3.0 && d.height <= plant.height * 4.0 / 3.0 && width >= 0.5 * diameter &&
+         width <= 1.5 * diameter;
+}
+
 DetectorSplit detectorSplitFromName(const std::string& name)
 {
   if (name == "train")
@@ -189,6 +207,8 @@ DetectorScene randomDetectorScene(DetectorSplit split, const CameraConfig& camer
     if (!clearOfPlant(d.x, d.y, footprint(d)))
       continue;
     scene.green_distractors += green ? 1 : 0;
+    if (green && isPlantSized(d, camera.plant, camera_x))
+      scene.plant_sized_green.push_back(a.distractors.size());
     a.distractors.push_back(d);
   }
 
@@ -273,6 +293,21 @@ DetectorLabel renderDetectorScene(SnakeWorld& world, const CameraConfig& camera,
     const int unoccluded = countLabel(alone, kLabelGoal);
     label.occlusion = unoccluded > 0 ? 1.0 - static_cast<double>(label.goal_pixels) / unoccluded : 0.0;
     world.setObstacles(scene.obstacles);
+  }
+  label.plant_sized_green_pixels = 0;
+  if (!scene.plant_sized_green.empty())
+  {
+    // The pixels that show a distractor with them and another thing without them.
+    CameraAppearance without = scene.appearance;
+    without.distractors.clear();
+    for (std::size_t k = 0; k < scene.appearance.distractors.size(); ++k)
+      if (std::find(scene.plant_sized_green.begin(), scene.plant_sized_green.end(), k) == scene.plant_sized_green.end())
+        without.distractors.push_back(scene.appearance.distractors[k]);
+    CameraFrame reduced;
+    world.renderCamera(camera, without, reduced);
+    for (std::size_t i = 0; i < frame.labels.size(); ++i)
+      label.plant_sized_green_pixels +=
+          frame.labels[i] == kLabelDistractor && reduced.labels[i] != kLabelDistractor ? 1 : 0;
   }
   for (std::uint8_t& channel : frame.rgb)
   {

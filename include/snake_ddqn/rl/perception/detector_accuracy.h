@@ -4,6 +4,7 @@
 #ifndef SNAKE_DDQN_RL_PERCEPTION_DETECTOR_ACCURACY_H
 #define SNAKE_DDQN_RL_PERCEPTION_DETECTOR_ACCURACY_H
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -42,12 +43,26 @@ struct FalsePositiveRow
   int detections = 0;
 };
 
+/// What the detector made of one frame the report counted (a frame with the goal in view or without it).
+struct FrameOutcome
+{
+  std::size_t label = 0;  ///< its index in the data set's labels
+  GoalDetection detection;
+  /// on_goal, elsewhere (detected, not on the goal), missed (the goal in view, nothing detected), false (no goal
+  /// pixel, detected) or none (no goal pixel, nothing detected)
+  std::string outcome;
+};
+
 struct DetectorAccuracy
 {
   std::vector<DetectionRow> by_distance;   ///< clear frames, by the goal's range from the camera
-  std::vector<DetectionRow> by_condition;  ///< clear, occluded, at the edge, noisy, beside a green distractor
-  std::vector<FalsePositiveRow> false_positives;  ///< all frames without the goal, those with green distractors
+  /// Clear, occluded, at the edge, noisy, beside a green distractor, beside a plant-sized one in view.
+  std::vector<DetectionRow> by_condition;
+  /// All frames without the goal; those with green distractors; those with a plant-sized green distractor in view
+  /// (at least kGoalInViewPixels of it); those with none in view (of the frames whose label says).
+  std::vector<FalsePositiveRow> false_positives;
   double seconds_per_frame = 0.0;  ///< the detector's mean time [s]
+  std::vector<FrameOutcome> frames;  ///< every counted frame, in the data set's order
 };
 
 /// Runs `detector` on every frame of `dataset` (frames read from disk one at a time). Needs the labels'
@@ -56,6 +71,11 @@ DetectorAccuracy measureDetector(const GoalDetector& detector, const DetectorDat
 
 /// The tables as GitHub markdown, headed by `title`.
 std::string accuracyMarkdown(const std::string& title, const DetectorAccuracy& accuracy);
+
+/// The frames' outcomes as CSV with a header: the frame's image, the label's visible, goal_pixels, range_m,
+/// green_distractors, plant_sized_green_pixels, then the outcome, the detection's confidence, box (inclusive pixels), bearing_deg and range_m
+/// (empty when nothing was detected), for looking at what a detector gets wrong.
+std::string frameOutcomesCsv(const DetectorAccuracy& accuracy, const DetectorDataset& dataset);
 
 }  // namespace snake_ddqn
 

@@ -40,7 +40,13 @@ struct DetectorScene
   CameraAppearance appearance;
   double noise_sigma = 0.0;  ///< Gaussian pixel noise per channel [0, 255 units]
   int green_distractors = 0;
+  std::vector<std::size_t> plant_sized_green;  ///< indices into appearance.distractors: green and isPlantSized
 };
+
+/// Whether distractor `d`, seen from (camera_x, 0), has the plant's size: its silhouette's height within 2/3-4/3 of
+/// the plant's (cap included) and its width across the line of sight within 1/2-3/2 of the plant's diameter. A
+/// sphere is as wide as it is tall, so never.
+bool isPlantSized(const Distractor& d, const PlantConfig& plant, double camera_x);
 
 /// Draws a scene of `split` for `camera`. The plant is present with probability 0.7, at 0.25-4.2 m from the
 /// camera and within 5 deg beyond the field of view's sides (so some frames show it at the image's edge or not
@@ -51,7 +57,8 @@ DetectorScene randomDetectorScene(DetectorSplit split, const CameraConfig& camer
 /// Renders `scene` in `world` (reset to a snake at rest with its head at the origin heading +x; the world's
 /// obstacles and plant are replaced) into `frame`, adds the pixel noise from `rng` and labels it: visible and
 /// the box from the label image's goal pixels, bearing and range from the plant's and the camera's positions,
-/// occlusion from a second rendering of the plant alone. The label's image and depth paths are left empty.
+/// occlusion from a second rendering of the plant alone, plant_sized_green_pixels from one without the scene's
+/// plant-sized green distractors (only when it has some). The label's image and depth paths are left empty.
 DetectorLabel renderDetectorScene(SnakeWorld& world, const CameraConfig& camera, const DetectorScene& scene,
                                   std::mt19937_64& rng, CameraFrame& frame);
 
