@@ -45,6 +45,17 @@ std::string scratch(const std::string& name)
   return dir.string();
 }
 
+/// A fresh empty data set (createDetectorDataset) of the default camera at width x height px, in scratch(name).
+std::string emptyDataset(const std::string& name, int width, int height)
+{
+  const std::string dir = scratch(name);
+  CameraConfig camera = cameraOn();
+  camera.width = width;
+  camera.height = height;
+  createDetectorDataset(dir, camera);
+  return dir;
+}
+
 
 // With the default appearance, the frame is the one of the overload without it, byte for byte: a world with the
 // snake, a static and a moving obstacle and the plant, rendered twice in this process.
@@ -282,11 +293,7 @@ TEST(DetectorScenes, SeededAndSplitsDisjoint)
 // Written and read back: the rgb byte for byte, depth to the millimetre (+infinity stays), every label field.
 TEST(DetectorDataset, RoundTrip)
 {
-  const std::string dir = scratch("round_trip");
-  CameraConfig camera = cameraOn();
-  camera.width = 16;
-  camera.height = 8;
-  createDetectorDataset(dir, camera);
+  const std::string dir = emptyDataset("round_trip", 16, 8);
   CameraFrame frame;
   frame.width = 16;
   frame.height = 8;
@@ -349,11 +356,7 @@ TEST(DetectorDataset, RoundTrip)
 // A lab's minimal file: only the required columns, in another order, no depth; unknown fields read as unknown.
 TEST(DetectorDataset, MinimalLabFile)
 {
-  const std::string dir = scratch("minimal");
-  CameraConfig camera = cameraOn();
-  camera.width = 8;
-  camera.height = 8;
-  createDetectorDataset(dir, camera);
+  const std::string dir = emptyDataset("minimal", 8, 8);
   writePpm(dir + "/x.ppm", 8, 8, std::vector<std::uint8_t>(8 * 8 * 3, 10));
   std::ofstream(dir + "/labels.csv") << "visible,image,depth,row_min,row_max,column_min,column_max\n0,x.ppm,,0,0,0,0\n";
   const DetectorDataset read = readDetectorDataset(dir);
@@ -387,11 +390,7 @@ public:
 // 1-4; detected beside it at 6-7): the false-detection rows and each frame's outcome, by hand.
 TEST(DetectorAccuracy, FalseDetectionsByPlantSizedDistractors)
 {
-  const std::string dir = scratch("accuracy");
-  CameraConfig camera = cameraOn();
-  camera.width = 8;
-  camera.height = 8;
-  createDetectorDataset(dir, camera);
+  const std::string dir = emptyDataset("accuracy", 8, 8);
   struct Row
   {
     bool red;
