@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -189,6 +190,100 @@ TEST(LearnedGoalDetector, SaveLoadRoundTrip)
   EXPECT_EQ(described["weights_fnv1a64"].as<std::string>(), fresh.describe()["weights_fnv1a64"].as<std::string>());
   EXPECT_NE(described["weights_fnv1a64"].as<std::string>(),
             LearnedGoalDetector(32, 24, 4).describe()["weights_fnv1a64"].as<std::string>());
+}
+
+/// A data set of 32 x 24 frames in `dir`: frame i shows a green bar 2 px wide and 8 tall on a grey ground (1 m
+/// away, the rest 3 m) at column 4 + 3 (i / 2) when i is even (i < 16), nothing when i is odd.
+DetectorDataset barDataset(const std::string& dir, int frames)
+{
+  std::filesystem::remove_all(dir);
+  CameraConfig camera = cameraOn();
+  camera.width = 32;
+  camera.height = 24;
+  createDetectorDataset(dir, camera);
+  for (int i = 0; i < frames; ++i)
+  {
+    CameraFrame frame;
+    frame.width = 32;
+    frame.height = 24;
+    frame.rgb.assign(32 * 24 * 3, 120);
+    frame.depth.assign(32 * 24, 3.0f);
+    DetectorLabel label;
+    label.image = "f" + std::to_string(i) + ".ppm";
+    label.depth = "f" + std::to_string(i) + ".pgm";
+    label.visible = i % 2 == 0;
+    if (label.visible)
+    {
+      const int column = 4 + 3 * (i / 2);
+      label.box = PixelBox{ column, column + 1, 8, 15 };
+      for (int v = 8; v <= 15; ++v)
+        for (int u = column; u <= column + 1; ++u)
+        {
+          const std::size_t at = static_cast<std::size_t>(v * 32 + u);
+          frame.rgb[3 * at] = 30;
+          frame.rgb[3 * at + 1] = 200;
+          frame.rgb[3 * at + 2] = 40;
+          frame.depth[at] = 1.0f;
+        }
+    }
+    appendDetectorSample(dir, label, frame);
+  }
+  return readDetectorDataset(dir);
+}
+
+// Training: a seed gives the same weights twice; photometric jitter gives others (and the same twice); bad
+// settings name the key. The network learns the bars: it finds them and nothing in the empty frames.
+TEST(LearnedDetectorTraining, DeterministicJitteredAndLearns)
+{
+  configureTorchThreads(1, 1);
+  const std::string dir = (std::filesystem::temp_directory_path() / "snake_detector_bars").string();
+  const DetectorDataset bars = barDataset(dir, 16);
+  LearnedDetectorTraining training;
+  training.epochs = 3;
+  training.batch_size = 4;
+  std::ostringstream log;
+  auto trained = [&](const LearnedDetectorTraining& t) {
+    LearnedGoalDetector detector(32, 24, 5);
+    trainLearnedGoalDetector(detector, bars, t, log);
+    return detector;
+  };
+  auto digest = [](const LearnedGoalDetector& d) { return d.describe()["weights_fnv1a64"].as<std::string>(); };
+  const LearnedGoalDetector plain = trained(training);
+  EXPECT_EQ(digest(plain), digest(trained(training)));
+  LearnedDetectorTraining jitter = training;
+  jitter.brightness_jitter = 0.2;
+  jitter.colour_jitter = 0.1;
+  const LearnedGoalDetector lit = trained(jitter);
+  EXPECT_NE(digest(lit), digest(plain));
+  EXPECT_EQ(digest(lit), digest(trained(jitter)));
+
+  LearnedDetectorTraining longer = jitter;
+  longer.epochs = 150;
+  longer.learning_rate = 5e-3;
+  const LearnedGoalDetector learnt = trained(longer);
+  {
+    const LearnedGoalDetector* detector = &learnt;
+    int right = 0;
+    for (const DetectorLabel& label : bars.labels)
+    {
+      const GoalDetection d = detector->detect(readDetectorFrame(bars, label), bars.camera);
+      const bool on_bar = d.visible && d.box.column_max >= label.box.column_min - 1 &&
+                          d.box.column_min <= label.box.column_max + 1;
+      right += label.visible ? (on_bar ? 1 : 0) : (d.visible ? 0 : 1);
+    }
+    std::cout << "[measured] the trained network is right on " << right << " of 16 frames\n";
+    EXPECT_GE(right, 15) << log.str();
+  }
+  std::filesystem::remove_all(dir);
+
+  LearnedDetectorTraining bad = training;
+  bad.brightness_jitter = 0.6;
+  EXPECT_NE(test::exceptionMessageOf([&] { bad.validate(); })
+                .find("key 'brightness_jitter': value 0.600000 is invalid: expected 0..0.5"),
+            std::string::npos);
+  bad = training;
+  bad.colour_jitter = -0.1;
+  EXPECT_NE(test::exceptionMessageOf([&] { bad.validate(); }).find("key 'colour_jitter'"), std::string::npos);
 }
 
 RunConfig cameraSensingRun(const std::string& overrides)

@@ -3,6 +3,7 @@
 // from weights (--init, e.g. the shipped models/goal_detector.pt, to fine-tune on a lab's images).
 //
 //   snake_detector_train --data DIR --out FILE [--init FILE] [--epochs N] [--batch B] [--learning-rate X] [--seed S]
+//                        [--threshold P] [--brightness-jitter B] [--colour-jitter C]
 // One torch thread; the same data and seed give the same weights. Exit status: 0 done, 2 bad arguments or a bad
 // data set, 1 any other error.
 #include <iostream>
@@ -28,7 +29,11 @@ int main(int argc, char** argv)
       .integer("--batch", training.batch_size, 1, 4096, "frames per step")
       .number("--learning-rate", training.learning_rate, 1e-6, 0.5, "Adam's step size")
       .integer("--seed", seed, 0, 1LL << 62, "the initial weights', the order's and the flips' seed")
-      .number("--threshold", threshold, 0.01, 0.99, "a detection's least probability, saved with the weights");
+      .number("--threshold", threshold, 0.01, 0.99, "a detection's least probability, saved with the weights")
+      .number("--brightness-jitter", training.brightness_jitter, 0.0, 0.5,
+              "augmentation: each frame's colours times a gain in [1 - b, 1 + b]")
+      .number("--colour-jitter", training.colour_jitter, 0.0, 0.3,
+              "augmentation: each colour channel times a gain in [1 - c, 1 + c]");
   cli.parse(argc, argv);
   configureTorchThreads(1, 1);
   training.seed = static_cast<std::uint64_t>(seed);

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "snake_ddqn/agent/checkpoint_io.h"
+#include "snake_ddqn/common/random_utils.h"
 #include "snake_ddqn/rl/perception/detector_accuracy.h"
 
 namespace snake_ddqn
@@ -267,6 +268,12 @@ void LearnedDetectorTraining::validate() const
   if (!(learning_rate > 0.0 && learning_rate < 1.0))
     throw std::invalid_argument("learned detector training: key 'learning_rate': value " +
                                 std::to_string(learning_rate) + " is invalid: expected in (0, 1)");
+  if (!(brightness_jitter >= 0.0 && brightness_jitter <= 0.5))
+    throw std::invalid_argument("learned detector training: key 'brightness_jitter': value " +
+                                std::to_string(brightness_jitter) + " is invalid: expected 0..0.5");
+  if (!(colour_jitter >= 0.0 && colour_jitter <= 0.3))
+    throw std::invalid_argument("learned detector training: key 'colour_jitter': value " +
+                                std::to_string(colour_jitter) + " is invalid: expected 0..0.3");
 }
 
 /// One frame's training target on the cell grid.
@@ -285,6 +292,18 @@ struct LearnedDetectorTrainer
 
 namespace
 {
+/// `image` (imageTensor's 4 channels) with its colours under another light: a common gain and one per channel.
+torch::Tensor jittered(const torch::Tensor& image, const LearnedDetectorTraining& training, std::mt19937_64& rng)
+{
+  const double brightness = uniformReal(rng, 1.0 - training.brightness_jitter, 1.0 + training.brightness_jitter);
+  std::vector<float> gains(4, 1.0f);  // depth's stays 1
+  for (int channel = 0; channel < 3; ++channel)
+    gains[static_cast<std::size_t>(channel)] = static_cast<float>(
+        brightness * uniformReal(rng, 1.0 - training.colour_jitter, 1.0 + training.colour_jitter));
+  const torch::Tensor gain = torch::from_blob(gains.data(), { 4, 1, 1 }, torch::kFloat32).clone();
+  return image.add(0.5).mul(gain).clamp(0.0, 1.0).sub(0.5);
+}
+
 CellTarget cellTarget(const DetectorLabel& label, bool mirrored, int width)
 {
   CellTarget t;
@@ -364,6 +383,8 @@ void trainLearnedGoalDetector(LearnedGoalDetector& detector, const DetectorDatas
         const std::size_t j = order[k];
         const bool mirrored = (rng() & 1u) != 0;
         torch::Tensor image = imageTensor(images[j], depths[j], width, height);
+        if (training.brightness_jitter > 0.0 || training.colour_jitter > 0.0)
+          image = jittered(image, training, rng);
         inputs.push_back(mirrored ? image.flip({ 2 }) : image);
         const CellTarget t = cellTarget(dataset.labels[usable[j]], mirrored, width);
         if (!t.goal)

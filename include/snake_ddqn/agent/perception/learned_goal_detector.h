@@ -65,6 +65,11 @@ struct LearnedDetectorTraining
   int batch_size = 32;
   double learning_rate = 2e-3;  ///< Adam's, halved for the last quarter of the epochs
   std::uint64_t seed = 1;       ///< the order of the frames and the flips
+  /// Photometric augmentation, each frame drawn anew: its colours times a gain in [1 - b, 1 + b] (brighter or
+  /// dimmer light) and each channel times one in [1 - c, 1 + c] (a colour cast); depth untouched. 0 and 0: none
+  /// (and the same weights as without the fields).
+  double brightness_jitter = 0.0;  ///< b, [0, 0.5]
+  double colour_jitter = 0.0;      ///< c, [0, 0.3]
   void validate() const;
 };
 
