@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <memory>
 #include <random>
@@ -20,6 +21,7 @@
 #include "snake_ddqn/rl/perception/detector_dataset.h"
 #include "snake_ddqn/rl/perception/detector_scenes.h"
 #include "snake_ddqn/rl/training/run_config.h"
+#include "snake_ddqn/sim/snake_simulator.h"
 #include "snake_ddqn/sim/snake_world.h"
 
 #include "camera_test_util.h"
@@ -238,6 +240,84 @@ TEST(DetectorScenes, PlantSizedGreenPixels)
   EXPECT_EQ(label.plant_sized_green_pixels, 0);
 }
 
+// A scene drawn for a head at the origin, moved with the head to (2, 3) heading 90 deg: a point 1 m ahead is then
+// at (2, 4), a box's yaw turns with it.
+TEST(DetectorScenes, SceneAtHeadPoseByHand)
+{
+  DetectorScene rest;
+  rest.has_plant = true;
+  rest.plant_x = 1.0;
+  rest.plant_y = 0.0;
+  rest.obstacles = { test::boxOfHeight(0.0, -0.5, 0.2, 0.1, 0.3) };
+  Distractor box;
+  box.x = 2.0;
+  box.yaw = 0.25;
+  rest.appearance.distractors = { box };
+  const DetectorScene moved = sceneAtHeadPose(rest, 2.0, 3.0, M_PI / 2);
+  EXPECT_NEAR(moved.plant_x, 2.0, 1e-12);
+  EXPECT_NEAR(moved.plant_y, 4.0, 1e-12);
+  EXPECT_NEAR(moved.obstacles[0].x, 2.5, 1e-12);  // 0.5 m to the head's right: +x when it heads +y
+  EXPECT_NEAR(moved.obstacles[0].y, 3.0, 1e-12);
+  EXPECT_NEAR(moved.obstacles[0].yaw, M_PI / 2, 1e-12);
+  EXPECT_NEAR(moved.appearance.distractors[0].x, 2.0, 1e-12);
+  EXPECT_NEAR(moved.appearance.distractors[0].y, 5.0, 1e-12);
+  EXPECT_NEAR(moved.appearance.distractors[0].yaw, 0.25 + M_PI / 2, 1e-12);
+}
+
+// After a serpentine action the head stands elsewhere and turned; the plant placed 2 m ahead of the
+// camera in the scene's frame is then 2 m ahead of where the camera is, bearing 0 (the label's planar geometry),
+// and seen. At rest the head is level.
+TEST(DetectorScenes, FramesTakenInTheGait)
+{
+  RunSources sources;
+  sources.config_dir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
+  sources.terrain = "default";
+  sources.overrides = YAML::Load("{}");
+  sources.overrides_source = "test";
+  const RunConfig run = loadRunConfig(sources);
+  SnakeSimulator simulator(run.snake, run.gaits, run.terrain);
+  const CameraConfig camera = cameraOn();
+  DetectorScene scene;
+  scene.has_plant = true;
+  scene.plant_x = kCameraX + 2.0;
+  std::mt19937_64 rng(1);
+  CameraFrame frame;
+  DetectorLabel label = renderDetectorScene(simulator.world(), camera, scene, rng, frame);
+  EXPECT_NEAR(label.head_roll, 0.0, 1e-3);
+  EXPECT_NEAR(label.head_pitch, 0.0, 1e-3);
+  auto groundInRow30 = [&] {
+    int count = 0;
+    for (int u = 0; u < frame.width; ++u)
+      count += frame.labels[frame.index(u, 30)] == kLabelGround ? 1 : 0;
+    return count;
+  };
+  EXPECT_EQ(groundInRow30(), 0);  // level: row 30 of 120 is above the horizon
+
+  simulator.reset(0.0, 0.0, 0.0);
+  ASSERT_TRUE(simulator.executeAction(Gait::LEFT_SERPENTINE));
+  const SnakeWorld& world = simulator.world();
+  EXPECT_GT(std::hypot(world.headX(), world.headY()), 0.05);
+  label = renderDetectorSceneAsPosed(simulator.world(), camera,
+                                     sceneAtHeadPose(scene, world.headX(), world.headY(), world.headYaw()), rng, frame);
+  EXPECT_TRUE(label.visible);
+  EXPECT_NEAR(label.bearing, 0.0, 1e-9);
+  EXPECT_NEAR(label.range, 2.0, 1e-9);
+  EXPECT_TRUE(std::isfinite(label.head_roll));
+  std::cout << "[measured] after a left serpentine action the head rolls " << label.head_roll / kDeg
+            << " deg, pitches " << label.head_pitch / kDeg << " deg\n";
+
+  // The rectilinear gait's vertical wave leaves the head pitched: nose down, the camera looking at the ground,
+  // so the horizon (the ground's far edge) moves up the image.
+  simulator.reset(0.0, 0.0, 0.0);
+  ASSERT_TRUE(simulator.executeAction(Gait::RECTILINEAR));
+  scene.has_plant = false;
+  label = renderDetectorSceneAsPosed(simulator.world(), camera,
+                                     sceneAtHeadPose(scene, world.headX(), world.headY(), world.headYaw()), rng, frame);
+  std::cout << "[measured] after a rectilinear action the head pitches " << label.head_pitch / kDeg << " deg\n";
+  EXPECT_LT(label.head_pitch, -10.0 * kDeg);
+  EXPECT_GT(groundInRow30(), frame.width / 2);
+}
+
 // The same seed gives the same scenes; the two splits never share a ground pattern, a light range or a distractor
 // kind (train: cubes, spheres, posts; held out: barrels, slabs).
 TEST(DetectorScenes, SeededAndSplitsDisjoint)
@@ -315,6 +395,8 @@ TEST(DetectorDataset, RoundTrip)
   label.obstacles = 1;
   label.noise_sigma = 3.5;
   label.plant_sized_green_pixels = 17;
+  label.head_roll = -12.5 * kDeg;
+  label.head_pitch = 3.25 * kDeg;
   appendDetectorSample(dir, label, frame);
   const DetectorDataset read = readDetectorDataset(dir);
   EXPECT_EQ(read.camera.width, 16);
@@ -337,6 +419,8 @@ TEST(DetectorDataset, RoundTrip)
   EXPECT_EQ(r.obstacles, 1);
   EXPECT_DOUBLE_EQ(r.noise_sigma, 3.5);
   EXPECT_EQ(r.plant_sized_green_pixels, 17);
+  EXPECT_NEAR(r.head_roll, -12.5 * kDeg, 1e-6);
+  EXPECT_NEAR(r.head_pitch, 3.25 * kDeg, 1e-6);
   const CameraFrame back = readDetectorFrame(read, r);
   EXPECT_EQ(back.rgb, frame.rgb);
   for (std::size_t i = 0; i < frame.depth.size(); ++i)

@@ -31,7 +31,7 @@ const std::vector<std::string>& optionalColumns()
 {
   static const std::vector<std::string> names = { "bearing_deg", "range_m",           "occlusion", "at_edge",
                                                   "goal_pixels", "green_distractors", "obstacles", "noise_sigma",
-                                                  "plant_sized_green_pixels" };
+                                                  "plant_sized_green_pixels", "head_roll_deg", "head_pitch_deg" };
   return names;
 }
 
@@ -236,7 +236,8 @@ void appendDetectorSample(const std::string& directory, const DetectorLabel& lab
       << label.box.column_max << ',' << label.box.row_min << ',' << label.box.row_max << ','
       << number(label.bearing / kRadiansPerDegree) << ',' << number(label.range) << ',' << number(label.occlusion) << ','
       << label.at_edge << ',' << label.goal_pixels << ',' << label.green_distractors << ',' << label.obstacles << ','
-      << number(label.noise_sigma) << ',' << label.plant_sized_green_pixels << '\n';
+      << number(label.noise_sigma) << ',' << label.plant_sized_green_pixels << ','
+      << number(label.head_roll / kRadiansPerDegree) << ',' << number(label.head_pitch / kRadiansPerDegree) << '\n';
   if (!out)
     throw std::runtime_error(directory + "/labels.csv: cannot append");
 }
@@ -320,6 +321,8 @@ DetectorDataset readDetectorDataset(const std::string& directory)
     label.noise_sigma = parseDouble(cell("noise_sigma"), where("noise_sigma"));
     label.plant_sized_green_pixels =
         parseInt(cell("plant_sized_green_pixels"), where("plant_sized_green_pixels"), -1);
+    label.head_roll = parseDouble(cell("head_roll_deg"), where("head_roll_deg")) * kRadiansPerDegree;
+    label.head_pitch = parseDouble(cell("head_pitch_deg"), where("head_pitch_deg")) * kRadiansPerDegree;
     dataset.labels.push_back(label);
   }
   return dataset;

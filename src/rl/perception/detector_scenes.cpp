@@ -239,10 +239,39 @@ DetectorScene randomDetectorScene(DetectorSplit split, const CameraConfig& camer
   return scene;
 }
 
+DetectorScene sceneAtHeadPose(const DetectorScene& rest, double head_x, double head_y, double head_yaw)
+{
+  const double c = std::cos(head_yaw), s = std::sin(head_yaw);
+  auto move = [&](double& x, double& y) {
+    const double rx = x, ry = y;
+    x = head_x + c * rx - s * ry;
+    y = head_y + s * rx + c * ry;
+  };
+  DetectorScene scene = rest;
+  move(scene.plant_x, scene.plant_y);
+  for (Obstacle& o : scene.obstacles)
+  {
+    move(o.x, o.y);
+    o.yaw = wrapRadians(o.yaw + head_yaw);
+  }
+  for (Distractor& d : scene.appearance.distractors)
+  {
+    move(d.x, d.y);
+    d.yaw = wrapRadians(d.yaw + head_yaw);
+  }
+  return scene;
+}
+
 DetectorLabel renderDetectorScene(SnakeWorld& world, const CameraConfig& camera, const DetectorScene& scene,
                                   std::mt19937_64& rng, CameraFrame& frame)
 {
   world.reset(0.0, 0.0, 0.0);
+  return renderDetectorSceneAsPosed(world, camera, scene, rng, frame);
+}
+
+DetectorLabel renderDetectorSceneAsPosed(SnakeWorld& world, const CameraConfig& camera, const DetectorScene& scene,
+                                         std::mt19937_64& rng, CameraFrame& frame)
+{
   if (scene.has_plant)
     world.setPlant(camera.plant, scene.plant_x, scene.plant_y);
   else
@@ -258,6 +287,11 @@ DetectorLabel renderDetectorScene(SnakeWorld& world, const CameraConfig& camera,
   label.noise_sigma = scene.noise_sigma;
   label.bearing = label.range = label.occlusion = std::numeric_limits<double>::quiet_NaN();
   label.at_edge = 0;
+  const LinkPose head = world.linkPoses().front();
+  label.head_roll = std::atan2(2.0 * (head.qw * head.qx + head.qy * head.qz),
+                               1.0 - 2.0 * (head.qx * head.qx + head.qy * head.qy));
+  // Nose up positive: the head's x axis rising out of the horizontal.
+  label.head_pitch = std::asin(std::max(-1.0, std::min(1.0, 2.0 * (head.qx * head.qz - head.qw * head.qy))));
   if (scene.has_plant)
   {
     // The camera's optical centre in the world: the head's pose and the mount.

@@ -10,8 +10,8 @@
 // Columns: image, depth, visible (0/1), column_min, column_max, row_min, row_max (the goal's pixel box,
 // inclusive; ignored when not visible) are required; bearing_deg, range_m (from the camera, ground truth),
 // occlusion (the hidden fraction of the goal's pixels, [0, 1]), at_edge (0/1: the goal's box touches the image's
-// left or right side), goal_pixels, green_distractors, obstacles, noise_sigma and plant_sized_green_pixels are
-// optional ("nan" or empty: unknown). Paths are relative to the directory.
+// left or right side), goal_pixels, green_distractors, obstacles, noise_sigma, plant_sized_green_pixels and
+// head_roll_deg, head_pitch_deg are optional ("nan" or empty: unknown). Paths are relative to the directory.
 #ifndef SNAKE_DDQN_RL_PERCEPTION_DETECTOR_DATASET_H
 #define SNAKE_DDQN_RL_PERCEPTION_DETECTOR_DATASET_H
 
@@ -41,6 +41,8 @@ struct DetectorLabel
   /// Pixels of green distractors of the plant's size (isPlantSized) the frame shows: things a camera can tell from
   /// the plant by their shape's details only (a flat top, an edge), which at a few metres are a pixel. -1 unknown.
   int plant_sized_green_pixels = -1;
+  double head_roll = 0.0;   ///< the head link's roll about its axis when the frame was taken [rad]; NaN unknown
+  double head_pitch = 0.0;  ///< ... and its pitch, nose up positive [rad]; NaN unknown
 };
 
 /// A data set in memory: the camera and the labels; frames are read one at a time (readDetectorFrame).

@@ -54,13 +54,22 @@ bool isPlantSized(const Distractor& d, const PlantConfig& plant, double camera_x
 /// the plant with probability 0.3 (partial occlusion).
 DetectorScene randomDetectorScene(DetectorSplit split, const CameraConfig& camera, std::mt19937_64& rng);
 
+/// `rest` (drawn for a head at the origin heading +x) moved with the head to (head_x, head_y) [m] heading
+/// head_yaw [rad]: the plant, obstacles and distractors keep their places and headings relative to the head.
+DetectorScene sceneAtHeadPose(const DetectorScene& rest, double head_x, double head_y, double head_yaw);
+
 /// Renders `scene` in `world` (reset to a snake at rest with its head at the origin heading +x; the world's
-/// obstacles and plant are replaced) into `frame`, adds the pixel noise from `rng` and labels it: visible and
-/// the box from the label image's goal pixels, bearing and range from the plant's and the camera's positions,
-/// occlusion from a second rendering of the plant alone, plant_sized_green_pixels from one without the scene's
-/// plant-sized green distractors (only when it has some). The label's image and depth paths are left empty.
+/// obstacles and plant are replaced) into `frame`: renderDetectorSceneAsPosed after the reset.
 DetectorLabel renderDetectorScene(SnakeWorld& world, const CameraConfig& camera, const DetectorScene& scene,
                                   std::mt19937_64& rng, CameraFrame& frame);
+/// Renders `scene` in `world` with the snake as it stands (e.g. after a gait; the world's obstacles and plant
+/// are replaced) into `frame`, adds the pixel noise from `rng` and labels it: visible and
+/// the box from the label image's goal pixels, bearing and range from the plant's and the camera's positions,
+/// occlusion from a second rendering of the plant alone, plant_sized_green_pixels from one without the scene's
+/// plant-sized green distractors (only when it has some), head_roll and head_pitch from the head link. The label's image and
+/// depth paths are left empty.
+DetectorLabel renderDetectorSceneAsPosed(SnakeWorld& world, const CameraConfig& camera, const DetectorScene& scene,
+                                         std::mt19937_64& rng, CameraFrame& frame);
 
 }  // namespace snake_ddqn
 
