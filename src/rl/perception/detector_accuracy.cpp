@@ -14,7 +14,7 @@ namespace snake_ddqn
 namespace
 {
 constexpr double kNoisySigma = 5.0;  // noise sigma from which a frame counts as noisy [0, 255 units]
-constexpr double kRolledHead = 20.0 * kRadiansPerDegree;  // the head's roll from which a frame counts as rolled
+constexpr double kTiltedHead = 10.0 * kRadiansPerDegree;  // the head's roll or pitch from which a frame counts as tilted
 
 bool onGoal(const DetectorLabel& label, const GoalDetection& d)
 {
@@ -79,7 +79,7 @@ DetectorAccuracy measureDetector(const GoalDetector& detector, const DetectorDat
   }
   for (const char* name : { "clear", "occluded 5-50%", "occluded 50-100%", "at the image's edge",
                             "noise sigma >= 5", "green distractor in the scene",
-                            "plant-sized green distractor in view", "head rolled 20 deg or more" })
+                            "plant-sized green distractor in view", "head rolled or pitched 10 deg or more" })
   {
     DetectionRow row;
     row.name = name;
@@ -142,7 +142,7 @@ DetectorAccuracy measureDetector(const GoalDetector& detector, const DetectorDat
       add(out.by_condition[5], label, d);
     if (label.plant_sized_green_pixels >= kGoalInViewPixels)
       add(out.by_condition[6], label, d);
-    if (std::abs(label.head_roll) >= kRolledHead)
+    if (std::abs(label.head_roll) >= kTiltedHead || std::abs(label.head_pitch) >= kTiltedHead)
       add(out.by_condition[7], label, d);
   }
   out.seconds_per_frame = timed > 0 ? seconds / timed : 0.0;

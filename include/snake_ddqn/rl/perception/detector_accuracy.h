@@ -57,7 +57,7 @@ struct DetectorAccuracy
 {
   std::vector<DetectionRow> by_distance;   ///< clear frames, by the goal's range from the camera
   /// Clear, occluded, at the edge, noisy, beside a green distractor, beside a plant-sized one in view, the head
-  /// rolled by 20 deg or more (frames taken in the gait).
+  /// rolled or pitched by 10 deg or more (frames taken in the gait).
   std::vector<DetectionRow> by_condition;
   /// All frames without the goal; those with green distractors; those with a plant-sized green distractor in view
   /// (at least kGoalInViewPixels of it); those with none in view (of the frames whose label says).
