@@ -17,15 +17,21 @@ namespace snake_ddqn
 {
 namespace test
 {
-/// The package's run on the default terrain, its world reset at (0, 0) heading 0.
-inline std::unique_ptr<SnakeWorld> worldAtOrigin()
+/// The package's run on the default terrain.
+inline RunConfig defaultTerrainRun()
 {
   RunSources sources;
   sources.config_dir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
   sources.terrain = "default";
   sources.overrides = YAML::Load("{}");
   sources.overrides_source = "test";
-  const RunConfig run = loadRunConfig(sources);
+  return loadRunConfig(sources);
+}
+
+/// The package's run on the default terrain, its world reset at (0, 0) heading 0.
+inline std::unique_ptr<SnakeWorld> worldAtOrigin()
+{
+  const RunConfig run = defaultTerrainRun();
   auto world = std::make_unique<SnakeWorld>(run.snake, run.terrain);
   world->reset(0.0, 0.0, 0.0);
   return world;

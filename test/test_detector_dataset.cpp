@@ -269,12 +269,7 @@ TEST(DetectorScenes, SceneAtHeadPoseByHand)
 // and seen. At rest the head is level.
 TEST(DetectorScenes, FramesTakenInTheGait)
 {
-  RunSources sources;
-  sources.config_dir = std::string(SNAKE_DDQN_SOURCE_DIR) + "/config";
-  sources.terrain = "default";
-  sources.overrides = YAML::Load("{}");
-  sources.overrides_source = "test";
-  const RunConfig run = loadRunConfig(sources);
+  const RunConfig run = test::defaultTerrainRun();
   SnakeSimulator simulator(run.snake, run.gaits, run.terrain);
   const CameraConfig camera = cameraOn();
   DetectorScene scene;
