@@ -98,10 +98,8 @@ public:
     for (const snake_ddqn::LinkPose& p : world.linkPoses())
     {
       // ZYX Euler angles of the link's rotation (x along the body, z up when it lies upright).
-      const double roll = std::atan2(2.0 * (p.qw * p.qx + p.qy * p.qz), 1.0 - 2.0 * (p.qx * p.qx + p.qy * p.qy));
-      const double pitch = std::asin(std::max(-1.0, std::min(1.0, 2.0 * (p.qw * p.qy - p.qz * p.qx))));
-      const double yaw = std::atan2(2.0 * (p.qw * p.qz + p.qx * p.qy), 1.0 - 2.0 * (p.qy * p.qy + p.qz * p.qz));
-      std::fprintf(f, ",%.6f,%.6f,%.6f,%.4f,%.4f,%.4f", p.x, p.y, p.z, roll * kDeg, pitch * kDeg, yaw * kDeg);
+      const snake_ddqn::EulerZyx e = snake_ddqn::eulerZyx(p.qx, p.qy, p.qz, p.qw);
+      std::fprintf(f, ",%.6f,%.6f,%.6f,%.4f,%.4f,%.4f", p.x, p.y, p.z, e.roll * kDeg, e.pitch * kDeg, e.yaw * kDeg);
     }
     const std::vector<double> angles = world.jointAngles();
     const std::vector<double> torques = world.jointTorques();

@@ -1,4 +1,4 @@
-// Angle wraps, one place for the whole package.
+// Angle wraps and Euler angles, one place for the whole package.
 #ifndef SNAKE_DDQN_COMMON_ANGLES_H
 #define SNAKE_DDQN_COMMON_ANGLES_H
 
@@ -26,6 +26,24 @@ inline double wrapRadians(double angle_rad)
 {
   const double wrapped = std::remainder(angle_rad, 2.0 * M_PI);
   return wrapped <= -M_PI ? wrapped + 2.0 * M_PI : wrapped;
+}
+
+/// ZYX Euler angles [rad] of a rotation: yaw about z, then pitch about the new y (positive turns x down towards
+/// -z), then roll about the new x.
+struct EulerZyx
+{
+  double roll = 0.0, pitch = 0.0, yaw = 0.0;
+};
+
+/// The ZYX Euler angles of the unit quaternion (x, y, z, w); pitch clamped at +-90 deg.
+inline EulerZyx eulerZyx(double x, double y, double z, double w)
+{
+  EulerZyx e;
+  e.roll = std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
+  const double sin_pitch = 2.0 * (w * y - z * x);
+  e.pitch = std::asin(sin_pitch < -1.0 ? -1.0 : (sin_pitch > 1.0 ? 1.0 : sin_pitch));
+  e.yaw = std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+  return e;
 }
 }  // namespace snake_ddqn
 

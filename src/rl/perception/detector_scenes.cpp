@@ -288,10 +288,9 @@ DetectorLabel renderDetectorSceneAsPosed(SnakeWorld& world, const CameraConfig& 
   label.bearing = label.range = label.occlusion = std::numeric_limits<double>::quiet_NaN();
   label.at_edge = 0;
   const LinkPose head = world.linkPoses().front();
-  label.head_roll = std::atan2(2.0 * (head.qw * head.qx + head.qy * head.qz),
-                               1.0 - 2.0 * (head.qx * head.qx + head.qy * head.qy));
-  // Nose up positive: the head's x axis rising out of the horizontal.
-  label.head_pitch = std::asin(std::max(-1.0, std::min(1.0, 2.0 * (head.qx * head.qz - head.qw * head.qy))));
+  const EulerZyx head_angles = eulerZyx(head.qx, head.qy, head.qz, head.qw);
+  label.head_roll = head_angles.roll;
+  label.head_pitch = -head_angles.pitch;  // nose up positive: the head's x axis rising out of the horizontal
   if (scene.has_plant)
   {
     // The camera's optical centre in the world: the head's pose and the mount.

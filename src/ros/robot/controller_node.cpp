@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "snake_ddqn/RobotControllerStatus.h"
+#include "snake_ddqn/common/angles.h"
 #include "snake_ddqn/rl/task/snake_task.h"
 #include "snake_ddqn/ros/node_main.h"
 #include "snake_ddqn/ros/node_policy.h"
@@ -19,7 +20,7 @@ namespace
 {
 double yawOf(const geometry_msgs::Quaternion& q)
 {
-  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  return eulerZyx(q.x, q.y, q.z, q.w).yaw;
 }
 }  // namespace
 
