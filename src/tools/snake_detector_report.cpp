@@ -5,13 +5,13 @@
 // --frames FILE: every counted frame's outcome as CSV (frameOutcomesCsv), to look at what the detector gets wrong.
 // Exit status: 0 done, 2 bad arguments, data set or weights, 1 any other error.
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "snake_ddqn/agent/perception/learned_goal_detector.h"
 #include "snake_ddqn/agent/torch_threads.h"
+#include "snake_ddqn/common/atomic_file.h"
 #include "snake_ddqn/common/cli.h"
 #include "snake_ddqn/common/exit_codes.h"
 #include "snake_ddqn/rl/perception/colour_goal_detector.h"
@@ -24,14 +24,6 @@ std::string fixedText(double value)
   char text[32];
   std::snprintf(text, sizeof(text), "%.2f", value);
   return text;
-}
-
-void writeText(const std::string& path, const std::string& text)
-{
-  std::ofstream file(path);
-  file << text;
-  if (!file)
-    throw std::runtime_error(path + ": cannot write");
 }
 }  // namespace
 
@@ -83,9 +75,9 @@ int main(int argc, char** argv)
     const std::string tables = accuracyMarkdown(title, accuracy);
     std::cout << tables;
     if (!out.empty())
-      writeText(out, tables);
+      writeFileAtomically(out, tables);
     if (!frames_out.empty())
-      writeText(frames_out, frameOutcomesCsv(accuracy, dataset));
+      writeFileAtomically(frames_out, frameOutcomesCsv(accuracy, dataset));
     return kExitSuccess;
   }
   catch (const std::exception& e)
