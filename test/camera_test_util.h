@@ -5,10 +5,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <memory>
 #include <string>
 
 #include "obstacle_test_util.h"
+#include "snake_ddqn/rl/perception/detector_dataset.h"
 #include "snake_ddqn/rl/training/run_config.h"
 #include "snake_ddqn/sim/camera.h"
 #include "snake_ddqn/sim/snake_world.h"
@@ -43,6 +45,17 @@ inline CameraConfig cameraOn()
   CameraConfig camera;
   camera.enabled = true;
   return camera;
+}
+
+/// A fresh, empty detector data set in `dir` (whatever was there removed) of camera.yaml's camera, enabled, at
+/// width x height px.
+inline void createEmptyDetectorDataset(const std::string& dir, int width, int height)
+{
+  std::filesystem::remove_all(dir);
+  CameraConfig camera = cameraOn();
+  camera.width = width;
+  camera.height = height;
+  createDetectorDataset(dir, camera);
 }
 
 /// A static box centred at (x, y) [m], `length` along x, `width` along y, `height` high [m].

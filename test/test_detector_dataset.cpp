@@ -47,14 +47,11 @@ std::string scratch(const std::string& name)
   return dir.string();
 }
 
-/// A fresh empty data set (createDetectorDataset) of the default camera at width x height px, in scratch(name).
+/// A fresh empty data set of the default camera at width x height px, in scratch(name).
 std::string emptyDataset(const std::string& name, int width, int height)
 {
   const std::string dir = scratch(name);
-  CameraConfig camera = cameraOn();
-  camera.width = width;
-  camera.height = height;
-  createDetectorDataset(dir, camera);
+  test::createEmptyDetectorDataset(dir, width, height);
   return dir;
 }
 

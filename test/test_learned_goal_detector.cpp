@@ -196,11 +196,7 @@ TEST(LearnedGoalDetector, SaveLoadRoundTrip)
 /// away, the rest 3 m) at column 4 + 3 (i / 2) when i is even (i < 16), nothing when i is odd.
 DetectorDataset barDataset(const std::string& dir, int frames)
 {
-  std::filesystem::remove_all(dir);
-  CameraConfig camera = cameraOn();
-  camera.width = 32;
-  camera.height = 24;
-  createDetectorDataset(dir, camera);
+  test::createEmptyDetectorDataset(dir, 32, 24);
   for (int i = 0; i < frames; ++i)
   {
     CameraFrame frame;
