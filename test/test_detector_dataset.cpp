@@ -463,7 +463,8 @@ public:
 
 // Four frames without the goal (a plant-sized green distractor in view and detected; none in view, not detected;
 // unknown, detected; 2 px of one, fewer than in view, detected) and two with it (detected on the goal at columns
-// 1-4; detected beside it at 6-7): the false-detection rows and each frame's outcome, by hand.
+// 1-4, the head pitched; detected beside it at 6-7): the false-detection rows, the tilted-head row and each
+// frame's outcome, by hand.
 TEST(DetectorAccuracy, FalseDetectionsByPlantSizedDistractors)
 {
   const std::string dir = emptyDataset("accuracy", 8, 8);
@@ -495,6 +496,7 @@ TEST(DetectorAccuracy, FalseDetectionsByPlantSizedDistractors)
     label.at_edge = 0;
     label.green_distractors = row.plant_sized_green_pixels != 0 ? 1 : 0;
     label.plant_sized_green_pixels = row.plant_sized_green_pixels;
+    label.head_pitch = row.visible && row.column_min == 1 ? -37.0 * kDeg : 0.0;  // the head after a rectilinear action
     appendDetectorSample(dir, label, frame);
   }
   const DetectorDataset dataset = readDetectorDataset(dir);
@@ -508,6 +510,9 @@ TEST(DetectorAccuracy, FalseDetectionsByPlantSizedDistractors)
   EXPECT_EQ(accuracy.false_positives[2].detections, 1);
   EXPECT_EQ(accuracy.false_positives[3].frames, 2);  // known and under 4 px: the second and the fourth
   EXPECT_EQ(accuracy.false_positives[3].detections, 1);
+  ASSERT_EQ(accuracy.by_condition.size(), 8u);
+  EXPECT_EQ(accuracy.by_condition[7].frames, 1);  // head tilted: the frame with the goal at columns 1-4
+  EXPECT_EQ(accuracy.by_condition[7].on_goal, 1);
   ASSERT_EQ(accuracy.frames.size(), 6u);
   const char* outcomes[] = { "false", "none", "false", "false", "on_goal", "elsewhere" };
   for (std::size_t i = 0; i < 6; ++i)

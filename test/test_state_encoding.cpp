@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "snake_ddqn/common/angles.h"
 #include "snake_ddqn/rl/task/state_encoding.h"
 
 namespace snake_ddqn
@@ -44,6 +45,27 @@ TEST(StateEncoding, WrapRadiansIntoMinusPiExcludedToPi)
   EXPECT_DOUBLE_EQ(wrapRadians(-1.5 * M_PI), 0.5 * M_PI);
   EXPECT_DOUBLE_EQ(wrapRadians(1.5 * M_PI), -0.5 * M_PI);
   EXPECT_NEAR(wrapRadians(2.0 * M_PI + 0.25), 0.25, 1e-15);
+}
+
+// Single rotations by hand: about x by 20 deg is a roll of 20, about y by 30 a pitch of 30 (x turned down),
+// about z by 90 a yaw of 90; the others stay 0.
+TEST(StateEncoding, EulerZyxOfSingleRotations)
+{
+  const double deg = M_PI / 180.0;
+  auto about = [](double ax, double ay, double az, double angle) {
+    const double s = std::sin(angle / 2);
+    return eulerZyx(ax * s, ay * s, az * s, std::cos(angle / 2));
+  };
+  const EulerZyx roll = about(1, 0, 0, 20 * deg), pitch = about(0, 1, 0, 30 * deg), yaw = about(0, 0, 1, 90 * deg);
+  EXPECT_NEAR(roll.roll, 20 * deg, 1e-12);
+  EXPECT_NEAR(roll.pitch, 0.0, 1e-12);
+  EXPECT_NEAR(roll.yaw, 0.0, 1e-12);
+  EXPECT_NEAR(pitch.pitch, 30 * deg, 1e-12);
+  EXPECT_NEAR(pitch.roll, 0.0, 1e-12);
+  EXPECT_NEAR(pitch.yaw, 0.0, 1e-12);
+  EXPECT_NEAR(yaw.yaw, 90 * deg, 1e-12);
+  EXPECT_NEAR(yaw.roll, 0.0, 1e-12);
+  EXPECT_NEAR(yaw.pitch, 0.0, 1e-12);
 }
 
 TEST(StateEncoding, BetaUsesAtan2InAllQuadrants)
