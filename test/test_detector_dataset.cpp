@@ -446,6 +446,66 @@ TEST(DetectorDataset, MinimalLabFile)
   fs::remove_all(dir);
 }
 
+// Two sets read as one: the first's two frames, then the second's one (a lab's file without the head columns
+// beside one with them), each frame read back with its own pixels; a set of another camera size is refused,
+// naming its camera.yaml.
+TEST(DetectorDataset, SeveralSetsReadAsOne)
+{
+  const std::string first = emptyDataset("several_first", 8, 8), second = emptyDataset("several_second", 8, 8);
+  CameraFrame frame;
+  frame.width = 8;
+  frame.height = 8;
+  frame.depth.assign(64, 1.5f);
+  for (std::uint8_t shade : { 10, 20 })
+  {
+    frame.rgb.assign(8 * 8 * 3, shade);
+    DetectorLabel label;
+    label.image = "images/" + std::to_string(shade) + ".ppm";
+    label.depth = "depth/" + std::to_string(shade) + ".pgm";
+    label.head_pitch = -37.0 * kDeg;
+    appendDetectorSample(first, label, frame);
+  }
+  writePpm(second + "/x.ppm", 8, 8, std::vector<std::uint8_t>(8 * 8 * 3, 30));
+  std::ofstream(second + "/labels.csv") << "image,depth,visible,column_min,column_max,row_min,row_max\n"
+                                        << "x.ppm,,1,1,2,0,1\n";
+  const DetectorDataset read = readDetectorDatasets({ first, second });
+  EXPECT_EQ(read.directory, first);
+  EXPECT_EQ(read.camera.width, 8);
+  ASSERT_EQ(read.labels.size(), 3u);
+  EXPECT_EQ(read.labels[0].image, (fs::absolute(first) / "images/10.ppm").string());
+  EXPECT_EQ(read.labels[2].image, (fs::absolute(second) / "x.ppm").string());
+  EXPECT_TRUE(read.labels[2].depth.empty());
+  EXPECT_NEAR(read.labels[1].head_pitch, -37.0 * kDeg, 1e-6);
+  EXPECT_TRUE(std::isnan(read.labels[2].head_pitch));
+  EXPECT_TRUE(read.labels[2].visible);
+  const std::uint8_t shades[] = { 10, 20, 30 };
+  for (std::size_t i = 0; i < 3; ++i)
+  {
+    const CameraFrame back = readDetectorFrame(read, read.labels[i]);
+    EXPECT_EQ(back.rgb, std::vector<std::uint8_t>(8 * 8 * 3, shades[i])) << i;
+    if (i < 2)
+      EXPECT_NEAR(back.depth[0], 1.5f, 1e-6) << i;
+    else
+      EXPECT_EQ(back.depth[0], std::numeric_limits<float>::infinity());
+  }
+  const DetectorDataset one = readDetectorDatasets({ second });
+  EXPECT_EQ(one.labels[0].image, "x.ppm");
+
+  const std::string other = emptyDataset("several_other", 16, 8);
+  try
+  {
+    readDetectorDatasets({ first, other });
+    ADD_FAILURE() << "expected the other camera refused";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find(other + "/camera.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the same camera"), std::string::npos) << e.what();
+  }
+  for (const std::string& dir : { first, second, other })
+    fs::remove_all(dir);
+}
+
 /// Sees the goal at columns 2-3 when the frame's first pixel is bright red, else nothing.
 class RedCornerDetector : public GoalDetector
 {

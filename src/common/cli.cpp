@@ -104,9 +104,10 @@ CommandLine& CommandLine::flag(const std::string& flag, bool& value, const std::
               } });
 }
 
-CommandLine& CommandLine::list(const std::string& flag, std::vector<std::string>& values, const std::string& help)
+CommandLine& CommandLine::list(const std::string& flag, std::vector<std::string>& values, const std::string& help,
+                              bool required, const std::string& value_name)
 {
-  return add({ flag, "VALUE", help, false, [&values](const std::string& v) {
+  return add({ flag, value_name, help, required, [&values](const std::string& v) {
                 values.push_back(v);
                 return std::string();
               } });

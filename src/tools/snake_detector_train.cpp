@@ -1,13 +1,15 @@
 // Trains the learned goal detector (agent/perception/learned_goal_detector.h) on a data set
 // (detector_dataset.h): the simulator's (snake_detector_data) or a lab's own labelled images, from scratch or
-// from weights (--init, e.g. the shipped models/goal_detector.pt, to fine-tune on a lab's images).
+// from weights (--init, e.g. the shipped models/goal_detector.pt, to fine-tune on a lab's images). Several --data
+// train on their frames together (frames at rest and in the gait, a lab's beside the simulator's).
 //
-//   snake_detector_train --data DIR --out FILE [--init FILE] [--epochs N] [--batch B] [--learning-rate X] [--seed S]
+//   snake_detector_train --data DIR [--data DIR ...] --out FILE [--init FILE] [--epochs N] [--batch B] [--learning-rate X] [--seed S]
 //                        [--threshold P] [--brightness-jitter B] [--colour-jitter C]
 // One torch thread; the same data and seed give the same weights. Exit status: 0 done, 2 bad arguments or a bad
 // data set, 1 any other error.
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "snake_ddqn/agent/perception/learned_goal_detector.h"
 #include "snake_ddqn/agent/torch_threads.h"
@@ -17,12 +19,13 @@
 int main(int argc, char** argv)
 {
   using namespace snake_ddqn;
-  std::string data, out, init;
+  std::vector<std::string> data;
+  std::string out, init;
   LearnedDetectorTraining training;
   long long seed = 1;
   double threshold = 0.5;
   CommandLine cli("snake_detector_train", "  Exit status: 0 done, 2 bad arguments or data set, 1 any other error");
-  cli.text("--data", data, "the training data set's directory", true, "DIR")
+  cli.list("--data", data, "a training data set's directory (repeatable: the sets' frames together)", true, "DIR")
       .text("--out", out, "the weights file to write", true, "FILE")
       .text("--init", init, "start from these weights (else from seeded random ones)", false, "FILE")
       .integer("--epochs", training.epochs, 1, 1000, "passes over the data")
@@ -40,7 +43,7 @@ int main(int argc, char** argv)
   DetectorDataset dataset;
   try
   {
-    dataset = readDetectorDataset(data);
+    dataset = readDetectorDatasets(data);
   }
   catch (const std::exception& e)
   {

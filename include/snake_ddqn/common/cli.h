@@ -37,8 +37,9 @@ public:
                       const std::string& help);
   /// --flag (no value): sets `value` to true.
   CommandLine& flag(const std::string& flag, bool& value, const std::string& help);
-  /// --flag VALUE, repeatable: each value is appended.
-  CommandLine& list(const std::string& flag, std::vector<std::string>& values, const std::string& help);
+  /// --flag VALUE, repeatable: each value is appended (`required`: at least once).
+  CommandLine& list(const std::string& flag, std::vector<std::string>& values, const std::string& help,
+                    bool required = false, const std::string& value_name = "VALUE");
 
   /// Parses argv[1..argc-1]. Returns only when every argument is valid.
   void parse(int argc, char** argv) const;

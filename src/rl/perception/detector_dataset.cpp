@@ -328,17 +328,54 @@ DetectorDataset readDetectorDataset(const std::string& directory)
   return dataset;
 }
 
+DetectorDataset readDetectorDatasets(const std::vector<std::string>& directories)
+{
+  if (directories.empty())
+    throw std::invalid_argument("readDetectorDatasets: no data set's directory");
+  if (directories.size() == 1)
+    return readDetectorDataset(directories.front());
+  auto cameraText = [](const CameraConfig& camera) {
+    YAML::Emitter yaml;
+    yaml << cameraConfigToYaml(camera);
+    return std::string(yaml.c_str());
+  };
+  DetectorDataset merged;
+  for (const std::string& directory : directories)
+  {
+    DetectorDataset part = readDetectorDataset(directory);
+    if (&directory == &directories.front())
+    {
+      merged.directory = part.directory;
+      merged.camera = part.camera;
+    }
+    else if (cameraText(part.camera) != cameraText(merged.camera))
+      throw std::runtime_error(directory + "/camera.yaml: another camera than " + merged.directory +
+                               "/camera.yaml's: expected every data set's frames taken with the same camera");
+    const fs::path root = fs::absolute(directory);
+    for (DetectorLabel& label : part.labels)
+    {
+      label.image = (root / label.image).string();
+      if (!label.depth.empty())
+        label.depth = (root / label.depth).string();
+      merged.labels.push_back(std::move(label));
+    }
+  }
+  return merged;
+}
+
 CameraFrame readDetectorFrame(const DetectorDataset& dataset, const DetectorLabel& label)
 {
   CameraFrame frame;
   frame.width = dataset.camera.width;
   frame.height = dataset.camera.height;
-  frame.rgb = readPpm(dataset.directory + "/" + label.image, frame.width, frame.height);
+  // A path joined to the directory, or absolute (readDetectorDatasets').
+  const fs::path directory(dataset.directory);
+  frame.rgb = readPpm((directory / label.image).string(), frame.width, frame.height);
   if (label.depth.empty())
     frame.depth.assign(static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height),
                        std::numeric_limits<float>::infinity());
   else
-    frame.depth = readDepthPgm(dataset.directory + "/" + label.depth, frame.width, frame.height);
+    frame.depth = readDepthPgm((directory / label.depth).string(), frame.width, frame.height);
   return frame;
 }
 

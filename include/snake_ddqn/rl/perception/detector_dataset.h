@@ -11,7 +11,8 @@
 // inclusive; ignored when not visible) are required; bearing_deg, range_m (from the camera, ground truth),
 // occlusion (the hidden fraction of the goal's pixels, [0, 1]), at_edge (0/1: the goal's box touches the image's
 // left or right side), goal_pixels, green_distractors, obstacles, noise_sigma, plant_sized_green_pixels and
-// head_roll_deg, head_pitch_deg are optional ("nan" or empty: unknown). Paths are relative to the directory.
+// head_roll_deg, head_pitch_deg are optional ("nan" or empty: unknown). Paths are relative to the directory (or
+// absolute).
 #ifndef SNAKE_DDQN_RL_PERCEPTION_DETECTOR_DATASET_H
 #define SNAKE_DDQN_RL_PERCEPTION_DETECTOR_DATASET_H
 
@@ -64,6 +65,11 @@ void appendDetectorSample(const std::string& directory, const DetectorLabel& lab
 /// and what was expected for a missing file, an unknown or missing column, a malformed number or a box outside
 /// the image.
 DetectorDataset readDetectorDataset(const std::string& directory);
+/// Several data sets as one: their labels in the order given (each one's in its file's order), every path made
+/// absolute, the first's directory. They must have been taken with the same camera (camera.yaml's values); throws
+/// std::runtime_error naming both files otherwise, and what readDetectorDataset throws. One directory: exactly
+/// readDetectorDataset's.
+DetectorDataset readDetectorDatasets(const std::vector<std::string>& directories);
 /// Reads the label's PPM (and PGM) into a frame of the data set's camera size; its labels are empty. Throws
 /// std::runtime_error naming the file and what was expected (the magic number, the size, the maxval).
 CameraFrame readDetectorFrame(const DetectorDataset& dataset, const DetectorLabel& label);
