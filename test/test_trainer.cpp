@@ -658,6 +658,53 @@ TEST(Trainer, DemonstrationEpisodesAreActedByTheDemonstratorLearnedFromAndNeverB
   EXPECT_TRUE(equalNets(storedNet(resumed_dir.file("latest.pt"), "online"), storedNet(dir.file("latest.pt"), "online")));
 }
 
+/// The tiny task as a camera would sense it: the goal's bearing seen mirrored (3 (60 - bin) deg), so that the
+/// heuristic told the bin and the one steering by the camera's goal turn opposite ways off the centre. Records the
+/// latter's action before every step.
+class MirroredCameraTinyEnvironment : public RecordingTinyEnvironment
+{
+public:
+  GoalSensing goalSensing() const override { return GoalSensing::CAMERA; }
+  EnvironmentInfo info() const override
+  {
+    EnvironmentInfo i;
+    SensedGoal sensed;
+    sensed.beta_deg = 3.0 * (kCentre - observe()[0]);
+    sensed.actions_since_seen = 0;
+    i.sensed_goal = sensed;
+    return i;
+  }
+  StepResult step(int action) override
+  {
+    camera_heuristic_actions.push_back(camera_heuristic_->selectAction(observe(), info()));
+    return RecordingTinyEnvironment::step(action);
+  }
+  std::vector<int> camera_heuristic_actions;
+
+private:
+  std::unique_ptr<Policy> camera_heuristic_ =
+      makeBaselinePolicy("heuristic", 3, HeuristicPolicy::kDefaultThresholdDeg, GoalSensing::CAMERA);
+};
+
+// With camera sensing the demonstrations are the heuristic's with the camera's goal, not with the simulator's.
+TEST(Trainer, DemonstratorSteersByTheCamerasGoalWithCameraSensing)
+{
+  TempDir dir("trainer_camera_demonstrations");
+  MirroredCameraTinyEnvironment env;
+  Trainer trainer(earlyLearningAgent(), demonstratedTraining(dir.path(), 8), env);
+  const Recorded run = record(trainer);
+  std::size_t demonstrated_steps = 0, unlike_told_heuristic = 0;
+  for (std::size_t i = 0; i < run.steps.size(); ++i)
+    if (run.steps[i].episode <= 7)
+    {
+      ++demonstrated_steps;
+      EXPECT_EQ(env.taken_actions[i], env.camera_heuristic_actions[i]) << "step " << i + 1;
+      unlike_told_heuristic += env.taken_actions[i] != env.heuristic_actions[i];
+    }
+  EXPECT_GT(demonstrated_steps, 0u);
+  EXPECT_GT(unlike_told_heuristic, 0u);
+}
+
 TEST(Trainer, DemonstrationsNeedAKnownDemonstratorAndNoOverlappedPhysics)
 {
   TrainingConfig t = demonstratedTraining("unused", 10);

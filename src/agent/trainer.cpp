@@ -329,7 +329,8 @@ Trainer::Trainer(const AgentConfig& agent, const TrainingConfig& training, Envir
   m.agent = std::make_unique<DdqnAgent>(agent, env.actionCount(), env.encoder());
   if (training.demonstration_episodes > 0)
     m.demonstrator =
-        makeBaselinePolicy(training.demonstrator, env.actionCount(), HeuristicPolicy::kDefaultThresholdDeg);
+        makeBaselinePolicy(training.demonstrator, env.actionCount(), HeuristicPolicy::kDefaultThresholdDeg,
+                           env.goalSensing());
 }
 
 Trainer::~Trainer() = default;

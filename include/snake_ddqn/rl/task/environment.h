@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "snake_ddqn/rl/navigation/navigator.h"
+#include "snake_ddqn/rl/task/task_config.h"
 #include "snake_ddqn/rl/task/observation.h"
 #include "snake_ddqn/sim/obstacle.h"
 #include "snake_ddqn/sim/terrain.h"
@@ -72,6 +73,9 @@ public:
   virtual int actionCount() const = 0;
   /// Optional information about the current state (nothing by default).
   virtual EnvironmentInfo info() const { return {}; }
+  /// Where the observation's goal comes from: a baseline acting here on the policy's footing (the trainer's
+  /// demonstrator) steers by the camera's goal (info().sensed_goal) when it is CAMERA.
+  virtual GoalSensing goalSensing() const { return GoalSensing::SIMULATOR; }
   /// True if reset(seed) followed by the same actions reproduces the same step results bit for bit, whatever
   /// ran before. The trainer's overlapped loop needs it to redo a step it started with a speculative action.
   virtual bool deterministicReplay() const { return false; }

@@ -104,6 +104,7 @@ public:
   /// Simulated time, beta, distance to the goal, the episode's terrain, (with obstacles, observation
   /// obstacles or the planner) the range sensor's reading and (with the planner) the local goal and counts.
   EnvironmentInfo info() const override;
+  GoalSensing goalSensing() const override { return config_.goal_sensing; }
   /// reset() rebuilds the Bullet world from scratch: a replay repeats the physics bit for bit (tested).
   bool deterministicReplay() const override { return true; }
   /// "goal_sensing: simulator" for the simulator's beta; with goal_sensing camera a mapping of goal_sensing,

@@ -99,7 +99,8 @@ struct TrainingConfig
   /// The first demonstration_episodes episodes are acted by `demonstrator` (a baseline policy: heuristic or
   /// avoider) instead of epsilon-greedy, and learned from like the agent's own (Q-learning is off-policy);
   /// none of them makes best.pt. 0 (the paper): epsilon-greedy from the first episode. Not with
-  /// overlap_physics (its early step acts before the demonstrator could).
+  /// overlap_physics (its early step acts before the demonstrator could). With camera sensing the demonstrator
+  /// steers by the camera's goal, with search (SensedGoalPolicy): it shows what the observation can explain.
   int demonstration_episodes = 0;
   std::string demonstrator = "heuristic";
   /// A warm start: "" (the paper) draws the first weights; else a checkpoint or policy file (path absolute or
