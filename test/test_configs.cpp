@@ -133,14 +133,14 @@ TEST(ShippedConfig, EveryYamlFileLoads)
       EXPECT_EQ(run.task.goal_sensing, snake_ddqn::GoalSensing::CAMERA);
       EXPECT_EQ(run.training.model_selection, snake_ddqn::ModelSelection::VALIDATION);
     }
-    else if (name == "camera_sensing_demonstrations.yaml")  // camera sensing, 150 demonstrations with search
+    else if (name == "camera_sensing_demonstrations.yaml")  // camera sensing, 150 demonstrations with search, best.pt by validation
     {
       const snake_ddqn::RunConfig run = runWithOverrideFile(path);
       EXPECT_TRUE(run.camera.enabled);
       EXPECT_EQ(run.task.goal_sensing, snake_ddqn::GoalSensing::CAMERA);
       EXPECT_EQ(run.training.demonstration_episodes, 150);
       EXPECT_EQ(run.training.demonstrator, "heuristic");
-      EXPECT_EQ(run.training.model_selection, snake_ddqn::ModelSelection::EPISODE_REWARD);
+      EXPECT_EQ(run.training.model_selection, snake_ddqn::ModelSelection::VALIDATION);
     }
     else if (name == "planner.yaml")  // the override file that switches the planner on
     {
