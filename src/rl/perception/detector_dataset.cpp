@@ -340,10 +340,11 @@ DetectorDataset readDetectorDatasets(const std::vector<std::string>& directories
     return std::string(yaml.c_str());
   };
   DetectorDataset merged;
-  for (const std::string& directory : directories)
+  for (std::size_t i = 0; i < directories.size(); ++i)
   {
+    const std::string& directory = directories[i];
     DetectorDataset part = readDetectorDataset(directory);
-    if (&directory == &directories.front())
+    if (i == 0)
     {
       merged.directory = part.directory;
       merged.camera = part.camera;
