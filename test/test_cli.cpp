@@ -87,5 +87,23 @@ TEST(CommandLine, UsageListsEveryOption)
     EXPECT_NE(usage.find(part), std::string::npos) << part << " not in " << usage;
 }
 
+// A required repeatable option: absent is refused naming it, the usage shows it unbracketed with its value's
+// name, and every value given is kept in order.
+TEST(CommandLine, RequiredListNeedsOneValueAndKeepsAll)
+{
+  std::vector<std::string> dirs;
+  CommandLine cli("prog", "  exit status: 0 done");
+  cli.list("--data", dirs, "a directory (repeatable)", true, "DIR");
+  const std::string usage = cli.usage();
+  EXPECT_NE(usage.find("usage: prog --data DIR"), std::string::npos) << usage;
+  std::vector<std::string> args = { "prog", "--data", "a", "--data", "b" };
+  std::vector<char*> argv;
+  for (auto& a : args)
+    argv.push_back(a.data());
+  cli.parse(static_cast<int>(argv.size()), argv.data());
+  EXPECT_EQ(dirs, (std::vector<std::string>{ "a", "b" }));
+  EXPECT_EXIT(cli.parse(1, argv.data()), ::testing::ExitedWithCode(kExitBadInput), "--data is required");
+}
+
 }  // namespace
 }  // namespace snake_ddqn
