@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "snake_ddqn/rl/navigation/navigator.h"
-#include "snake_ddqn/rl/task/task_config.h"
+#include "snake_ddqn/rl/task/goal_sensing.h"
 #include "snake_ddqn/rl/task/observation.h"
 #include "snake_ddqn/sim/obstacle.h"
 #include "snake_ddqn/sim/terrain.h"

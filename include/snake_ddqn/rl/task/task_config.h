@@ -6,6 +6,7 @@
 
 #include "snake_ddqn/common/config_reader.h"
 #include "snake_ddqn/rl/obstacles/obstacle_layouts.h"
+#include "snake_ddqn/rl/task/goal_sensing.h"
 #include "snake_ddqn/sim/obstacle.h"
 
 namespace snake_ddqn
@@ -20,15 +21,6 @@ enum class TaskObservation
 };
 /// "paper", "history", "obstacles"
 const char* taskObservationName(TaskObservation observation);
-
-/// Where the observation's beta comes from (TaskConfig::goal_sensing).
-enum class GoalSensing
-{
-  SIMULATOR,  ///< the paper's: Eq. 8 from the simulator's exact head pose and goal
-  CAMERA,     ///< the goal detector's bearing in the frame taken after each action (snake_task.h)
-};
-/// "simulator", "camera"
-const char* goalSensingName(GoalSensing sensing);
 
 /// How camera sensing delivers detections (TaskConfig::camera_sensing): late by a number of actions, some lost.
 /// Which goal detector camera sensing runs (CameraSensingConfig::detector).
