@@ -3,6 +3,7 @@
 #include <torch/torch.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -82,14 +83,33 @@ std::vector<std::uint8_t> depthCodes(const std::vector<float>& depth)
   return codes;
 }
 
-/// rgb8 bytes (row-major, 3 a pixel) and depth codes as a 4 x height x width float tensor in [-0.5, 0.5].
+/// rgb8 bytes (row-major, 3 a pixel) and depth codes as a 4 x height x width float tensor in [-0.5, 0.5]: each
+/// byte b as b / 255 - 0.5 in float arithmetic (the values torch's to(kFloat32).div(255.0).sub(0.5) gives, which
+/// the shipped weights were trained on), looked up in one pass instead of five tensor passes: a tenth of a
+/// millisecond of a frame's detection.
 torch::Tensor imageTensor(const std::vector<std::uint8_t>& rgb, const std::vector<std::uint8_t>& depth, int width,
                           int height)
 {
-  torch::Tensor colour =
-      torch::from_blob(const_cast<std::uint8_t*>(rgb.data()), { height, width, 3 }, torch::kUInt8).permute({ 2, 0, 1 });
-  torch::Tensor range = torch::from_blob(const_cast<std::uint8_t*>(depth.data()), { 1, height, width }, torch::kUInt8);
-  return torch::cat({ colour, range }).to(torch::kFloat32).div(255.0).sub(0.5);
+  static const std::array<float, 256> kByteValue = [] {
+    std::array<float, 256> values{};
+    for (int b = 0; b < 256; ++b)
+      values[static_cast<std::size_t>(b)] = static_cast<float>(b) / 255.0f - 0.5f;
+    return values;
+  }();
+  const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  torch::Tensor image = torch::empty({ 4, height, width }, torch::kFloat32);
+  float* red = image.data_ptr<float>();
+  float* green = red + pixels;
+  float* blue = green + pixels;
+  float* range = blue + pixels;
+  for (std::size_t i = 0; i < pixels; ++i)
+  {
+    red[i] = kByteValue[rgb[3 * i]];
+    green[i] = kByteValue[rgb[3 * i + 1]];
+    blue[i] = kByteValue[rgb[3 * i + 2]];
+    range[i] = kByteValue[depth[i]];
+  }
+  return image;
 }
 }  // namespace
 

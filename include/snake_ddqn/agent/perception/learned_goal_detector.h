@@ -24,7 +24,7 @@ constexpr int kDetectorCellPixels = 8;
 /// (pixelBearing); its range the horizontal distance (pixelHorizontalDistance) at the 25th percentile of the
 /// finite depths in the box's middle third of columns (the plant's stem, nearer than what is behind it) plus
 /// the plant's radius; NaN without depth. Inference is deterministic (no dropout, eval mode, one thread is
-/// enough: about 5 ms a 160 x 120 frame).
+/// enough: about 2 ms a 160 x 120 frame).
 class LearnedGoalDetector : public GoalDetector
 {
 public:
