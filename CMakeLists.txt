@@ -535,7 +535,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_table2_script PRIVATE ${SNAKE_DDQN_TEST_DEFS})
   target_compile_options(test_table2_script PRIVATE ${SNAKE_DDQN_WARNINGS})
   # The scripts' Python unit tests: the main job's progress line (test/test_progress.py), the tests' summary
-  # (test/test_count_test_results.py), the camera-sensing table and its fault overrides (with snake_evaluate).
+  # (test/test_count_test_results.py), the camera-sensing table and its fault overrides (with snake_evaluate), the
+  # overrides files' merge (test/test_merge_yaml.py).
   snake_ddqn_add_program_test(test_python_checks snake_evaluate SNAKE_EVALUATE_EXECUTABLE)
   # snake_evaluate's ensemble of several --checkpoint files, as a process.
   snake_ddqn_add_program_test(test_snake_evaluate_cli snake_evaluate SNAKE_EVALUATE_EXECUTABLE)

@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """Prints the YAML files given, merged in order (mappings key by key, a later value replacing an earlier one):
-the per-training overrides file of scripts/run.sh. Run it with Debian's /usr/bin/python3 (PyYAML)."""
+the run's and the per-training overrides files of scripts/run.sh. Run it with Debian's /usr/bin/python3 (PyYAML)."""
 import sys
 
 import yaml
 
 
 def merge(base, over):
+    if over is None:  # an empty value keeps the earlier one, as the C++ loaders' merge (mergeYaml) does
+        return base
     if isinstance(base, dict) and isinstance(over, dict):
         merged = dict(base)
         for key, value in over.items():

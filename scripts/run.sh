@@ -11,7 +11,7 @@
 #
 # usage: scripts/run.sh [--seeds "1 2 3"] [--episodes 662] [--eval-episodes 50] [--run NAME] [--jobs N]
 #                       [--target double_dqn|dqn] [--overlap on|off] [--model NAME|FILE] [--no-baselines]
-#                       [--train-terrain NAME] [--randomise FILE] [--overrides FILE] [--skip-setup]
+#                       [--train-terrain NAME] [--randomise FILE] [--overrides FILE]... [--skip-setup]
 #                       [--task paper|obstacles] [--machines FILE] [--first-port N] [--results-dir DIR] [--resume]
 # --resume finishes a run that stopped (or was stopped): with the same arguments as it started with (kept in
 # <results>/<run>/run_args), every job whose output is there is skipped (a finished training, an evaluation that
@@ -21,7 +21,9 @@
 # box_240hz: the previous one) for the trainings, the evaluations and the baselines alike.
 # --train-terrain trains on another terrain than mud; --randomise FILE draws every training episode's terrain
 # around it (a terrain_randomisation file, e.g. config/randomised.yaml with --train-terrain default);
-# --overrides FILE merges run sections over the config of the trainings and evaluations (e.g. task: observation).
+# --overrides FILE merges run sections over the config of the trainings and evaluations (e.g. task: observation);
+# repeatable: the files are merged in order (a later file's value replaces an earlier one's, key by key) into
+# <results>/<run>/overrides.yaml, which every training and evaluation of the run reads.
 # --task obstacles: the obstacle task (config/tasks/obstacles.yaml: the range sensor's state, 6 random static
 # obstacles, crates, posts, planks and wall pieces, 3 of them across the line to the goal, and 2 moving; best.pt
 # by validation): trains on the training terrain among those layouts (random_walls_moving), evaluates each seed's
@@ -52,7 +54,8 @@ MODEL=""
 BASELINES=1
 TRAIN_TERRAIN=mud
 RANDOMISE=""
-OVERRIDES=""
+OVERRIDE_FILES=()  # --overrides, in order
+OVERRIDES=""  # their merge, <results>/<run>/overrides.yaml
 MACHINES_FILE=""
 FIRST_PORT=11900
 RESULTS_DIR="$REPO/results"
@@ -75,7 +78,7 @@ while (($#)); do
     --no-baselines) BASELINES=0; shift ;;
     --train-terrain) TRAIN_TERRAIN="$2"; shift 2 ;;
     --randomise) RANDOMISE="$2"; shift 2 ;;
-    --overrides) OVERRIDES="$2"; shift 2 ;;
+    --overrides) OVERRIDE_FILES+=("$2"); shift 2 ;;
     --machines) MACHINES_FILE="$2"; shift 2 ;;
     --first-port) FIRST_PORT="$2"; shift 2 ;;
     --results-dir) RESULTS_DIR="$2"; shift 2 ;;
@@ -98,12 +101,12 @@ MAP_TERRAINS="$TRAIN_TERRAIN"
 for seed in $SEEDS; do
   [[ "$seed" =~ ^[0-9]+$ ]] || { echo "run.sh: --seeds: '$seed' is not a non-negative integer" >&2; exit 2; }
 done
-for file in "$RANDOMISE" "$OVERRIDES"; do
+for file in "$RANDOMISE" "${OVERRIDE_FILES[@]}"; do
   [[ -z "$file" || -f "$file" ]] || { echo "run.sh: '$file' is not a file (--randomise / --overrides)" >&2; exit 2; }
 done
 [[ -z "$RANDOMISE" ]] || RANDOMISE="$(realpath "$RANDOMISE")"
+for i in "${!OVERRIDE_FILES[@]}"; do OVERRIDE_FILES[i]="$(realpath "${OVERRIDE_FILES[i]}")"; done
 RESULTS_DIR="$(realpath -m "$RESULTS_DIR")"
-[[ -z "$OVERRIDES" ]] || OVERRIDES="$(realpath "$OVERRIDES")"
 JOBS_GIVEN="$JOBS"
 if [[ -z "$JOBS" ]]; then
   # All trainings at once, plus one slot for the baselines: with 3 seeds on 2 cores no core idles while the
@@ -174,12 +177,6 @@ if [[ -n "$MODEL" ]]; then  # a bad model name fails here, with the loader's mes
   "$REPO/.catkin_ws/devel/lib/snake_ddqn/snake_probe" --model "$MODEL" --terrain mud --gait rectilinear --actions 0 \
     >/dev/null || { echo "run.sh: --model '$MODEL' (see above)" >&2; exit 2; }
 fi
-# The trainings' extra sections, merged in this order by each training (the run config's own merge).
-train_files=()
-[[ "$TASK" == paper ]] || train_files+=("$REPO/config/tasks/$TASK.yaml")
-[[ -z "$OVERRIDES" ]] || train_files+=("$OVERRIDES")
-[[ -z "$RANDOMISE" ]] || train_files+=("$RANDOMISE")
-
 OUT="$RESULTS_DIR/$RUN_NAME"
 # The run's arguments without --resume (and --skip-setup, which changes nothing of the run's results).
 RUN_KEY="$(sed -E ':again; s/(^| )--(resume|skip-setup)( |$)/ /; t again; s/^ +| +$//g; s/  +/ /g' <<<"$RUN_ARGS")"
@@ -195,6 +192,16 @@ if [[ $RESUME -eq 1 && -e "$OUT" ]]; then
 fi
 mkdir -p "$OUT/logs"
 echo "$RUN_KEY" > "$OUT/run_args"
+if ((${#OVERRIDE_FILES[@]})); then
+  OVERRIDES="$OUT/overrides.yaml"
+  /usr/bin/python3 "$REPO/scripts/merge_yaml.py" "${OVERRIDE_FILES[@]}" > "$OVERRIDES.tmp" &&
+    mv "$OVERRIDES.tmp" "$OVERRIDES" || { echo "run.sh: --overrides: the files could not be merged (see above)" >&2; exit 2; }
+fi
+# The trainings' extra sections, merged in this order into each training's overrides file.
+train_files=()
+[[ "$TASK" == paper ]] || train_files+=("$REPO/config/tasks/$TASK.yaml")
+[[ -z "$OVERRIDES" ]] || train_files+=("$OVERRIDES")
+[[ -z "$RANDOMISE" ]] || train_files+=("$RANDOMISE")
 export ROS_HOME="$OUT/ros_home"
 if [[ -n "$MACHINES_FILE" ]]; then
   mv "$MACHINES_DIR" "$OUT/machines"

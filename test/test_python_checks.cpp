@@ -5,7 +5,8 @@
 // - test/test_count_test_results.py: scripts/count_test_results.py, the summary that CI keeps, and the
 //   message it prints under each failed case;
 // - test/test_camera_sensing_results.py: scripts/make_camera_table.py's figures and
-//   scripts/camera_sensing_results.sh --faults, with this build's snake_evaluate.
+//   scripts/camera_sensing_results.sh --faults, with this build's snake_evaluate;
+// - test/test_merge_yaml.py: scripts/merge_yaml.py, the merge of run.sh's --overrides files.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -35,6 +36,11 @@ TEST(PythonChecks, ProgressEstimatesTheTimeLeft)
 TEST(PythonChecks, TestSummaryNamesEachFailureWithItsMessage)
 {
   expectPythonTestsPass("test_count_test_results.py");
+}
+
+TEST(PythonChecks, OverridesFilesMergeKeyByKeyInOrder)
+{
+  expectPythonTestsPass("test_merge_yaml.py");
 }
 
 TEST(PythonChecks, CameraTableAndFaultOverrides)

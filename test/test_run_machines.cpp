@@ -319,9 +319,10 @@ protected:
   }
 
   ProcessResult run(const std::string& name, int first_port, bool on_machines,
-                    const std::vector<std::string>& environment = {}, double timeout = 600.0)
+                    const std::vector<std::string>& environment = {}, double timeout = 600.0,
+                    const std::vector<std::string>& extra = {})
   {
-    return runProcess(runCommand(name, first_port, on_machines, environment), timeout);
+    return runProcess(runCommand(name, first_port, on_machines, environment, "1 2", extra), timeout);
   }
 
   fs::path dir_;
@@ -336,9 +337,15 @@ TEST_F(RunMachines, LoopbackMachineGivesALocalRunsResultsAndReRunsAKilledJob)
 {
   ASSERT_NO_FATAL_FAILURE(startSshd());
   const std::string tag = std::to_string(::getpid());
+  // Two --overrides, merged in order: the second's epsilon decay replaces the first's, the first's other key stays.
+  // (Not a shorter episode cap: the job killed below must still be running when it registers.)
+  writeFile(dir_ / "decay_10000.yaml", "agent:\n  epsilon_decay_steps: 10000\ntraining:\n  rolling_window: 10\n");
+  writeFile(dir_ / "decay_5000.yaml", "agent:\n  epsilon_decay_steps: 5000\n");
+  const std::vector<std::string> overrides = { "--overrides", (dir_ / "decay_10000.yaml").string(), "--overrides",
+                                               (dir_ / "decay_5000.yaml").string() };
   // The masters' ports follow the test port: the remote run's, then the local run's.
-  const auto remote =
-      run("test_machines_remote_" + tag, test_port_ + 1, true, { "SNAKE_DDQN_FAULT_KILL=train_seed_2:/train_node" });
+  const auto remote = run("test_machines_remote_" + tag, test_port_ + 1, true,
+                          { "SNAKE_DDQN_FAULT_KILL=train_seed_2:/train_node" }, 600.0, overrides);
   ASSERT_EQ(remote.exit_code, 0) << remote.out << remote.err;
   const fs::path remote_dir = results_ / ("test_machines_remote_" + tag);
   // Reported with machine and reason, and re-run on the other machine.
@@ -369,10 +376,29 @@ TEST_F(RunMachines, LoopbackMachineGivesALocalRunsResultsAndReRunsAKilledJob)
     }
   }
 
-  const auto local = run("test_machines_local_" + tag, test_port_ + 11, false);
+  const auto local = run("test_machines_local_" + tag, test_port_ + 11, false, {}, 600.0, overrides);
   ASSERT_EQ(local.exit_code, 0) << local.out << local.err;
   const fs::path local_dir = results_ / ("test_machines_local_" + tag);
   const auto local_table = withoutWallTime(local_dir / "table2.csv");
+  // The run's merge of the two files, and what the trainings ran with: after each episode epsilon is
+  // 1 - 0.9 x total steps / 5000 (Table I's 1.0 to 0.1 over the second file's decay; the first's 10000 or the
+  // default 20000 leave it nearer 1).
+  EXPECT_EQ(readFile(local_dir / "overrides.yaml"), "agent:\n  epsilon_decay_steps: 5000\ntraining:\n  rolling_window: 10\n");
+  for (const char* seed : { "seed_1", "seed_2" })
+  {
+    SCOPED_TRACE(seed);
+    const auto rows = withoutWallTime(local_dir / seed / "train/episodes.csv");
+    ASSERT_EQ(rows.size(), 4u);
+    const auto column = [&](const std::string& name) {
+      const auto at = std::find(rows[0].begin(), rows[0].end(), name);
+      EXPECT_NE(at, rows[0].end()) << name;
+      return static_cast<std::size_t>(at - rows[0].begin());
+    };
+    const std::size_t total_steps = column("total_steps"), epsilon = column("epsilon");
+    for (std::size_t r = 1; r < rows.size(); ++r)
+      EXPECT_NEAR(std::stod(rows[r][epsilon]), 1.0 - 0.9 * std::stod(rows[r][total_steps]) / 5000.0, 1e-6)
+          << "episode row " << r;
+  }
 
   // Every file of the local run, in the same place; beyond them only the machines' files and the failure's logs.
   const auto local_files = filesOf(local_dir);
@@ -398,17 +424,19 @@ TEST_F(RunMachines, LoopbackMachineGivesALocalRunsResultsAndReRunsAKilledJob)
   // The same run again: refused without --resume, and with other arguments; with --resume only the job whose
   // output is missing (the heuristic's evaluation, removed here) runs again, the trainings are kept as they are.
   const std::string name = "test_machines_local_" + tag;
-  const auto again = runProcess(runCommand(name, test_port_ + 11, false), 60.0);
+  const auto again = runProcess(runCommand(name, test_port_ + 11, false, {}, "1 2", overrides), 60.0);
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.err.find("already exists: choose another --run name, or --resume to finish it"), std::string::npos)
       << again.err;
-  const auto changed = runProcess(runCommand(name, test_port_ + 11, false, {}, "1", { "--resume" }), 60.0);
+  std::vector<std::string> resume = overrides;
+  resume.push_back("--resume");
+  const auto changed = runProcess(runCommand(name, test_port_ + 11, false, {}, "1", resume), 60.0);
   EXPECT_EQ(changed.exit_code, 2);
   EXPECT_NE(changed.err.find("--resume: " + local_dir.string() + " was started with '--seeds 1 2 "), std::string::npos)
       << changed.err;
   const auto trained = fs::last_write_time(local_dir / "seed_1/train/episodes.csv");
   fs::remove_all(local_dir / "baselines/eval/heuristic");
-  const auto resumed = runProcess(runCommand(name, test_port_ + 11, false, {}, "1 2", { "--resume" }), 600.0);
+  const auto resumed = runProcess(runCommand(name, test_port_ + 11, false, {}, "1 2", resume), 600.0);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.out << resumed.err;
   EXPECT_NE(resumed.out.find("[run] resuming " + local_dir.string()), std::string::npos) << resumed.out;
   EXPECT_EQ(fs::last_write_time(local_dir / "seed_1/train/episodes.csv"), trained);
