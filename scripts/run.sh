@@ -190,12 +190,18 @@ if [[ $RESUME -eq 1 && -e "$OUT" ]]; then
     { echo "run.sh: --resume: $OUT was started with '$(cat "$OUT/run_args")', not '$RUN_KEY'" >&2; exit 2; }
   echo "[run] resuming $OUT: finished jobs are skipped"
 fi
+merged_overrides=""
+if ((${#OVERRIDE_FILES[@]})); then  # merged before the run's directory is made: a bad file leaves nothing behind
+  merged_overrides="$(mktemp)"
+  /usr/bin/python3 "$REPO/scripts/merge_yaml.py" "${OVERRIDE_FILES[@]}" > "$merged_overrides" ||
+    { rm -f "$merged_overrides"; echo "run.sh: --overrides: the files could not be merged (see above)" >&2; exit 2; }
+fi
 mkdir -p "$OUT/logs"
 echo "$RUN_KEY" > "$OUT/run_args"
-if ((${#OVERRIDE_FILES[@]})); then
+if [[ -n "$merged_overrides" ]]; then
   OVERRIDES="$OUT/overrides.yaml"
-  /usr/bin/python3 "$REPO/scripts/merge_yaml.py" "${OVERRIDE_FILES[@]}" > "$OVERRIDES.tmp" &&
-    mv "$OVERRIDES.tmp" "$OVERRIDES" || { echo "run.sh: --overrides: the files could not be merged (see above)" >&2; exit 2; }
+  mv "$merged_overrides" "$OVERRIDES"
+  chmod 644 "$OVERRIDES"
 fi
 # The trainings' extra sections, merged in this order into each training's overrides file.
 train_files=()

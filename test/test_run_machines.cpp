@@ -578,6 +578,23 @@ TEST_F(RunMachines, AnUnreachableMachineFailsTheRunBeforeAnyJob)
   EXPECT_NE(r.err.find("unreachable over SSH"), std::string::npos) << r.err;
 }
 
+// --overrides files that cannot be merged (one is a list, not run sections): the merge names the file, run.sh exits
+// with status 2 and leaves no run directory behind (a second try with the same --run is not refused as existing).
+TEST_F(RunMachines, OverridesThatCannotBeMergedLeaveNoRunDirectory)
+{
+  writeFile(dir_ / "good.yaml", "training:\n  episodes: 3\n");
+  writeFile(dir_ / "list.yaml", "- training\n");
+  const auto r = runProcess(runCommand("test_bad_overrides", test_port_ + 1, false, {}, "1",
+                                       { "--overrides", (dir_ / "good.yaml").string(), "--overrides",
+                                         (dir_ / "list.yaml").string() }),
+                            60.0);
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find((dir_ / "list.yaml").string() + ": expected a mapping of run sections at the top level"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(results_ / "test_bad_overrides"));
+}
+
 // machines.py: one message naming key, value and expectation; exit status 2; run.sh stops before set-up.
 TEST_F(RunMachines, ABadMachinesFileIsRefusedWithKeyValueAndExpectation)
 {
