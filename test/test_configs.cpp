@@ -133,7 +133,7 @@ TEST(ShippedConfig, EveryYamlFileLoads)
       EXPECT_EQ(run.task.goal_sensing, snake_ddqn::GoalSensing::CAMERA);
       EXPECT_EQ(run.training.model_selection, snake_ddqn::ModelSelection::VALIDATION);
     }
-    else if (name == "camera_sensing_demonstrations.yaml")  // camera sensing, 150 demonstrations with search, best.pt by validation
+    else if (name == "camera_sensing_demonstrations.yaml")  // camera, 150 demonstrations, best.pt by validation
     {
       const snake_ddqn::RunConfig run = runWithOverrideFile(path);
       EXPECT_TRUE(run.camera.enabled);

@@ -383,18 +383,19 @@ TEST_F(RunMachines, LoopbackMachineGivesALocalRunsResultsAndReRunsAKilledJob)
   // The run's merge of the two files, and what the trainings ran with: after each episode epsilon is
   // 1 - 0.9 x total steps / 5000 (Table I's 1.0 to 0.1 over the second file's decay; the first's 10000 or the
   // default 20000 leave it nearer 1).
-  EXPECT_EQ(readFile(local_dir / "overrides.yaml"), "agent:\n  epsilon_decay_steps: 5000\ntraining:\n  rolling_window: 10\n");
+  EXPECT_EQ(readFile(local_dir / "overrides.yaml"),
+            "agent:\n  epsilon_decay_steps: 5000\ntraining:\n  rolling_window: 10\n");
   for (const char* seed : { "seed_1", "seed_2" })
   {
     SCOPED_TRACE(seed);
     const auto rows = withoutWallTime(local_dir / seed / "train/episodes.csv");
     ASSERT_EQ(rows.size(), 4u);
     const auto column = [&](const std::string& name) {
-      const auto at = std::find(rows[0].begin(), rows[0].end(), name);
-      EXPECT_NE(at, rows[0].end()) << name;
-      return static_cast<std::size_t>(at - rows[0].begin());
+      return static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), name) - rows[0].begin());
     };
     const std::size_t total_steps = column("total_steps"), epsilon = column("epsilon");
+    ASSERT_LT(total_steps, rows[0].size());
+    ASSERT_LT(epsilon, rows[0].size());
     for (std::size_t r = 1; r < rows.size(); ++r)
       EXPECT_NEAR(std::stod(rows[r][epsilon]), 1.0 - 0.9 * std::stod(rows[r][total_steps]) / 5000.0, 1e-6)
           << "episode row " << r;
